@@ -1,0 +1,182 @@
+import * as THREE from 'three';
+import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
+import { STLLoader } from 'three/addons/loaders/STLLoader.js';
+import { PLYLoader } from 'three/addons/loaders/PLYLoader.js';
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+
+/** A model file that could not be turned into a usable Group; the message starts with the file name. */
+export class ModelImportError extends Error {
+  readonly fileName: string;
+  constructor(fileName: string, problem: string, options?: { cause?: unknown }) {
+    super(`${fileName}: ${problem}`, options);
+    this.name = 'ModelImportError';
+    this.fileName = fileName;
+  }
+}
+
+export const IMPORT_EXTENSIONS = ['obj', 'stl', 'ply', 'gltf', 'glb'] as const;
+type ImportExtension = (typeof IMPORT_EXTENSIONS)[number];
+
+/**
+ * Parse one dropped/picked file into a Group of meshes (materials, hierarchy and node transforms kept).
+ * Every mesh has normals. Anything that is not a usable triangle mesh is rejected with a ModelImportError;
+ * on failure all parsed geometry is disposed, so no half-loaded model escapes.
+ */
+export async function importModelFile(
+  fileName: string,
+  bytes: ArrayBuffer,
+  onProgress?: (fraction: number) => void,
+): Promise<THREE.Group> {
+  const extension = extensionOf(fileName);
+  if (!extension) {
+    throw new ModelImportError(fileName, `unsupported file type (expected ${IMPORT_EXTENSIONS.map((e) => '.' + e).join(', ')})`);
+  }
+  if (bytes.byteLength === 0) throw new ModelImportError(fileName, 'the file is empty');
+  onProgress?.(0);
+
+  let root: THREE.Group;
+  try {
+    root = await parseByExtension(fileName, extension, bytes);
+  } catch (error) {
+    if (error instanceof ModelImportError) throw error;
+    throw new ModelImportError(fileName, `could not parse the ${extension.toUpperCase()} data (${describe(error)})`, { cause: error });
+  }
+  onProgress?.(0.8);
+
+  try {
+    keepOnlyMeshes(root);
+    validateMeshes(fileName, root);
+    ensureNormals(root);
+  } catch (error) {
+    disposeTree(root);
+    throw error;
+  }
+  root.name = root.name || fileName;
+  onProgress?.(1);
+  return root;
+}
+
+function extensionOf(fileName: string): ImportExtension | undefined {
+  const match = /\.([^./\\]+)$/.exec(fileName);
+  const ext = match?.[1].toLowerCase();
+  return (IMPORT_EXTENSIONS as readonly string[]).includes(ext ?? '') ? (ext as ImportExtension) : undefined;
+}
+
+async function parseByExtension(fileName: string, extension: ImportExtension, bytes: ArrayBuffer): Promise<THREE.Group> {
+  switch (extension) {
+    case 'obj':
+      return new OBJLoader().parse(new TextDecoder().decode(bytes));
+    case 'stl':
+      return singleMesh(fileName, new STLLoader().parse(bytes), new THREE.MeshStandardMaterial({ color: 0xb0b8c0 }));
+    case 'ply': {
+      const geometry = new PLYLoader().parse(bytes);
+      // PLYLoader only sets an index when the file has faces: without one it is a point cloud.
+      if (!geometry.index && (geometry.getAttribute('position')?.count ?? 0) > 0) {
+        geometry.dispose();
+        throw new ModelImportError(fileName, 'the PLY file has vertices but no faces (a point cloud, not a mesh)');
+      }
+      const material = new THREE.MeshStandardMaterial({ color: 0xb0b8c0, vertexColors: Boolean(geometry.getAttribute('color')) });
+      return singleMesh(fileName, geometry, material);
+    }
+    case 'gltf':
+      rejectExternalResources(fileName, bytes);
+      return parseGltf(bytes);
+    case 'glb':
+      return parseGltf(bytes);
+  }
+}
+
+function singleMesh(fileName: string, geometry: THREE.BufferGeometry, material: THREE.Material): THREE.Group {
+  const group = new THREE.Group();
+  const mesh = new THREE.Mesh(geometry, material);
+  mesh.name = fileName.replace(/\.[^.]+$/, '');
+  group.add(mesh);
+  return group;
+}
+
+function parseGltf(data: ArrayBuffer | string): Promise<THREE.Group> {
+  return new Promise((resolve, reject) => {
+    new GLTFLoader().parse(data, '', (gltf) => {
+      const group = new THREE.Group();
+      // A file may hold several scenes; the default one (gltf.scene) is what viewers show.
+      group.add(gltf.scene);
+      resolve(group);
+    }, reject);
+  });
+}
+
+/** One dropped .gltf cannot bring its .bin/.png neighbours: say so instead of a confusing fetch error. */
+function rejectExternalResources(fileName: string, bytes: ArrayBuffer): void {
+  let json: { buffers?: { uri?: string }[]; images?: { uri?: string }[] };
+  try {
+    json = JSON.parse(new TextDecoder().decode(bytes));
+  } catch (error) {
+    throw new ModelImportError(fileName, `not valid glTF JSON (${describe(error)})`, { cause: error });
+  }
+  const external = [...(json?.buffers ?? []), ...(json?.images ?? [])]
+    .map((r) => r?.uri)
+    .filter((uri): uri is string => typeof uri === 'string' && !uri.startsWith('data:'));
+  if (external.length > 0) {
+    throw new ModelImportError(fileName,
+      `references external file${external.length > 1 ? 's' : ''} ${external.map((u) => `'${u}'`).join(', ')}, ` +
+      'which cannot be loaded from a single dropped file; export it as .glb or with embedded data');
+  }
+}
+
+/** Points and lines (OBJ 'p'/'l' records, glTF point primitives) are not deformable surfaces here. */
+function keepOnlyMeshes(root: THREE.Object3D): void {
+  const strays: THREE.Object3D[] = [];
+  root.traverse((o) => {
+    if ((o as THREE.Points).isPoints || (o as THREE.Line).isLine) strays.push(o);
+  });
+  for (const o of strays) {
+    (o as THREE.Points).geometry?.dispose();
+    o.removeFromParent();
+  }
+}
+
+function meshesOf(root: THREE.Object3D): THREE.Mesh[] {
+  const meshes: THREE.Mesh[] = [];
+  root.traverse((o) => { if ((o as THREE.Mesh).isMesh) meshes.push(o as THREE.Mesh); });
+  return meshes;
+}
+
+function validateMeshes(fileName: string, root: THREE.Object3D): void {
+  const meshes = meshesOf(root);
+  if (meshes.length === 0) throw new ModelImportError(fileName, 'contains no mesh');
+  let vertices = 0;
+  let bad = 0;
+  for (const mesh of meshes) {
+    const position = mesh.geometry.getAttribute('position');
+    if (!position) continue;
+    vertices += position.count;
+    for (let i = 0; i < position.count; i++) {
+      if (!Number.isFinite(position.getX(i)) || !Number.isFinite(position.getY(i)) || !Number.isFinite(position.getZ(i))) bad++;
+    }
+  }
+  if (vertices === 0) throw new ModelImportError(fileName, 'contains no vertices (empty or unreadable mesh data)');
+  if (bad > 0) {
+    throw new ModelImportError(fileName, `${bad} of ${vertices} vertices have non-finite (NaN/Infinity) positions; the file is corrupt`);
+  }
+}
+
+function ensureNormals(root: THREE.Object3D): void {
+  for (const mesh of meshesOf(root)) {
+    const geometry = mesh.geometry;
+    if (!geometry.getAttribute('normal')) geometry.computeVertexNormals();
+    geometry.computeBoundingBox();
+    geometry.computeBoundingSphere();
+  }
+}
+
+function disposeTree(root: THREE.Object3D): void {
+  for (const mesh of meshesOf(root)) {
+    mesh.geometry.dispose();
+    for (const m of Array.isArray(mesh.material) ? mesh.material : [mesh.material]) m.dispose();
+  }
+  root.clear();
+}
+
+function describe(error: unknown): string {
+  return error instanceof Error ? error.message : String(error);
+}
