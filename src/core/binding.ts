@@ -1,0 +1,297 @@
+import type { DeformTarget, OutputArray } from './deformTarget.js';
+import { FfdError } from './errors.js';
+import { FieldEvaluator } from './fieldEvaluator.js';
+import type { Lattice } from './lattice.js';
+import { PointBuckets } from './pointBuckets.js';
+
+/** Above this share of changed control points a full evaluation is cheaper than the incremental path. */
+const INCREMENTAL_LIMIT = 0.125;
+
+function shapeKey(l: Lattice): string {
+  return JSON.stringify([l.frame, l.counts, l.basis, l.outside]);
+}
+
+/**
+ * A point set bound to one lattice shape (frame, counts, bases, outside mode): local coordinates are
+ * computed once, then `evaluate`/`update`/`sync` write deformed positions, normals and det J into
+ * caller-owned buffers with no allocation per call.
+ *
+ * Incremental updates: on local-support bases only the points in the moved points' support are
+ * recomputed (exactly, from the current lattice); on Bernstein axes (global support) the change
+ * Σ w·Δd is added, with the local Jacobian kept per point so normals stay exact.
+ */
+export class FfdBinding {
+  readonly count: number;
+  private readonly field: FieldEvaluator;
+  private readonly key: string;
+  private readonly rest: Float64Array;
+  private readonly restNormals: Float64Array | undefined;
+  /** (s,t,u) per point. */
+  private readonly local: Float64Array;
+  /** 1 where the lattice moves the point (always, in extend mode). */
+  private readonly moving: Uint8Array;
+  private readonly allLocal: boolean;
+  private buckets: PointBuckets | undefined;
+  /** Displacements last written into `lastTarget`. */
+  private readonly applied: Float64Array;
+  private readonly current: Float64Array;
+  private lastTarget: DeformTarget | undefined;
+  private lastHadNormals = false;
+  private lastHadDet = false;
+  /** ∂D/∂(s,t,u) per point (9 floats) for the global incremental path with normals/det J. */
+  private jacobians: Float32Array | undefined;
+  private readonly out = new Float64Array(12);
+  private readonly jac = new Float64Array(9);
+
+  private constructor(lattice: Lattice, positions: ArrayLike<number>, normals: ArrayLike<number> | undefined) {
+    if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
+    const count = positions.length / 3;
+    if (normals && normals.length !== positions.length) throw new FfdError(`normals: expected ${positions.length} numbers, got ${normals.length}`);
+    this.count = count;
+    this.field = new FieldEvaluator(lattice);
+    this.key = shapeKey(lattice);
+    this.rest = Float64Array.from(positions);
+    for (let i = 0; i < this.rest.length; i++) {
+      if (!Number.isFinite(this.rest[i])) throw new FfdError(`positions: point ${Math.floor(i / 3)} has a non-finite coordinate`);
+    }
+    this.restNormals = normals ? Float64Array.from(normals) : undefined;
+    this.local = new Float64Array(3 * count);
+    this.moving = new Uint8Array(count);
+    const m = this.field.dual, o = this.field.origin;
+    for (let p = 0; p < count; p++) {
+      const x = this.rest[3 * p] - o[0], y = this.rest[3 * p + 1] - o[1], z = this.rest[3 * p + 2] - o[2];
+      const s = m[0] * x + m[1] * y + m[2] * z;
+      const t = m[3] * x + m[4] * y + m[5] * z;
+      const u = m[6] * x + m[7] * y + m[8] * z;
+      this.local[3 * p] = s; this.local[3 * p + 1] = t; this.local[3 * p + 2] = u;
+      this.moving[p] = this.field.moves(s, t, u) ? 1 : 0;
+    }
+    this.allLocal = this.field.bases.every((b) => b.isLocal);
+    this.applied = new Float64Array(3 * lattice.count);
+    this.current = new Float64Array(3 * lattice.count);
+  }
+
+  /** Binds world-space positions (xyz interleaved) and optional rest normals to the lattice's shape. */
+  static bind(lattice: Lattice, positions: ArrayLike<number>, normals?: ArrayLike<number>): FfdBinding {
+    return new FfdBinding(lattice, positions, normals);
+  }
+
+  /** True if this binding can evaluate that lattice (same frame, counts, bases, outside mode). */
+  fits(lattice: Lattice): boolean {
+    return shapeKey(lattice) === this.key;
+  }
+
+  /** Local coordinates (s,t,u) of every bound point (read-only view). */
+  get localCoordinates(): Float64Array {
+    return this.local;
+  }
+
+  /** Full evaluation of every point. */
+  evaluate(lattice: Lattice, target: DeformTarget): void {
+    this.check(lattice, target);
+    lattice.displacements(this.current);
+    this.evaluateRange(this.current, target, null, 0, this.count);
+    this.remember(target);
+  }
+
+  /** Incremental update after the listed control points changed since the last call into `target`. */
+  update(lattice: Lattice, changed: ArrayLike<number>, target: DeformTarget): void {
+    this.check(lattice, target);
+    if (!this.sameTarget(target)) { this.evaluate(lattice, target); return; }
+    lattice.displacements(this.current);
+    const list: number[] = [];
+    for (let e = 0; e < changed.length; e++) {
+      const q = changed[e];
+      if (!Number.isInteger(q) || q < 0 || q >= lattice.count) throw new FfdError(`changed: control point index ${q} is out of range`);
+      list.push(q);
+    }
+    this.applyChanges(lattice, list, target);
+  }
+
+  /** Finds the control points that changed since the last call and applies them the cheapest way. */
+  sync(lattice: Lattice, target: DeformTarget): number {
+    this.check(lattice, target);
+    lattice.displacements(this.current);
+    if (!this.sameTarget(target)) {
+      this.evaluateRange(this.current, target, null, 0, this.count);
+      this.remember(target);
+      return lattice.count;
+    }
+    const cur = this.current, old = this.applied;
+    const list: number[] = [];
+    for (let q = 0; q < lattice.count; q++) {
+      if (cur[3 * q] !== old[3 * q] || cur[3 * q + 1] !== old[3 * q + 1] || cur[3 * q + 2] !== old[3 * q + 2]) list.push(q);
+    }
+    if (list.length) this.applyChanges(lattice, list, target);
+    return list.length;
+  }
+
+  private applyChanges(lattice: Lattice, list: number[], target: DeformTarget): void {
+    if (list.length === 0) return;
+    if (list.length > Math.max(1, INCREMENTAL_LIMIT * lattice.count)) {
+      this.evaluateRange(this.current, target, null, 0, this.count);
+      this.remember(target);
+      return;
+    }
+    if (this.allLocal || !this.isGlobalOnly()) this.recomputeSupport(lattice, list, target);
+    else this.addBernsteinDelta(lattice, list, target);
+    for (const q of list) {
+      this.applied[3 * q] = this.current[3 * q];
+      this.applied[3 * q + 1] = this.current[3 * q + 1];
+      this.applied[3 * q + 2] = this.current[3 * q + 2];
+    }
+  }
+
+  private isGlobalOnly(): boolean {
+    return this.field.bases.every((b) => !b.isLocal);
+  }
+
+  /** Local (or mixed) bases: recompute exactly the points in the support of the changed nodes. */
+  private recomputeSupport(lattice: Lattice, list: number[], target: DeformTarget): void {
+    this.buckets ??= new PointBuckets(this.field.bases, this.local, this.moving);
+    const buckets = this.buckets;
+    const nodes = new Int32Array(3 * list.length);
+    list.forEach((q, e) => { const [i, j, k] = lattice.ijk(q); nodes[3 * e] = i; nodes[3 * e + 1] = j; nodes[3 * e + 2] = k; });
+    const marked = new Uint8Array(buckets.bucketCount);
+    buckets.markSupport(this.field.bases, nodes, list.length, marked);
+    for (let b = 0; b < marked.length; b++) {
+      if (!marked[b]) continue;
+      const from = buckets.start[b], to = buckets.start[b + 1];
+      if (to > from) this.evaluateRange(this.current, target, buckets.order, from, to);
+    }
+  }
+
+  /** Bernstein on every axis: add w_q(p)·Δd_q for each changed q to every moving point. */
+  private addBernsteinDelta(lattice: Lattice, list: number[], target: DeformTarget): void {
+    const k = list.length;
+    const delta = new Float64Array(3 * k);
+    const node = new Int32Array(3 * k);
+    list.forEach((q, e) => {
+      for (let c = 0; c < 3; c++) delta[3 * e + c] = this.current[3 * q + c] - this.applied[3 * q + c];
+      const [i, j, kk] = lattice.ijk(q);
+      node[3 * e] = i; node[3 * e + 1] = j; node[3 * e + 2] = kk;
+    });
+    const needJ = !!(target.normals || target.detJ);
+    const G = this.jacobians;
+    if (needJ && !G) throw new Error('internal: Jacobian cache missing');
+    const [bx, by, bz] = this.field.bases;
+    const f = this.field;
+    const { ix, iy, iz, wx, wy, wz, dx, dy, dz } = f;
+    const pos = target.positions, local = this.local, moving = this.moving;
+    for (let p = 0; p < this.count; p++) {
+      if (!moving[p]) continue;
+      const s = local[3 * p], t = local[3 * p + 1], u = local[3 * p + 2];
+      bx.eval(s, ix, wx, needJ ? dx : null);
+      by.eval(t, iy, wy, needJ ? dy : null);
+      bz.eval(u, iz, wz, needJ ? dz : null);
+      let X = 0, Y = 0, Z = 0;
+      for (let e = 0; e < k; e++) {
+        const i = node[3 * e], j = node[3 * e + 1], kk = node[3 * e + 2];
+        const w = wx[i] * wy[j] * wz[kk];
+        X += w * delta[3 * e]; Y += w * delta[3 * e + 1]; Z += w * delta[3 * e + 2];
+        if (G) {
+          const gs = dx[i] * wy[j] * wz[kk], gt = wx[i] * dy[j] * wz[kk], gu = wx[i] * wy[j] * dz[kk];
+          const o = 9 * p;
+          for (let c = 0; c < 3; c++) {
+            const d = delta[3 * e + c];
+            G[o + c] += gs * d; G[o + 3 + c] += gt * d; G[o + 6 + c] += gu * d;
+          }
+        }
+      }
+      pos[3 * p] += X; pos[3 * p + 1] += Y; pos[3 * p + 2] += Z;
+      if (G) this.writeNormalAndDet(p, G[9 * p], G[9 * p + 1], G[9 * p + 2], G[9 * p + 3], G[9 * p + 4], G[9 * p + 5], G[9 * p + 6], G[9 * p + 7], G[9 * p + 8], target);
+    }
+  }
+
+  /** Full evaluation of points from..to (of `order`, or of all points when order is null). */
+  private evaluateRange(disp: Float64Array, target: DeformTarget, order: Int32Array | null, from: number, to: number): void {
+    const needJ = !!(target.normals || target.detJ);
+    const keepJ = needJ && !this.allLocal && this.isGlobalOnly();
+    if (keepJ && !this.jacobians) this.jacobians = new Float32Array(9 * this.count);
+    const G = keepJ ? this.jacobians! : null;
+    const f = this.field, out = this.out, rest = this.rest, local = this.local, moving = this.moving;
+    const pos = target.positions, nrm = target.normals, det = target.detJ, rn = this.restNormals;
+    for (let e = from; e < to; e++) {
+      const p = order ? order[e] : e;
+      const p3 = 3 * p;
+      if (!moving[p]) {
+        pos[p3] = rest[p3]; pos[p3 + 1] = rest[p3 + 1]; pos[p3 + 2] = rest[p3 + 2];
+        if (nrm) this.writeRestNormal(p, nrm);
+        if (det) det[p] = 1;
+        if (G) G.fill(0, 9 * p, 9 * p + 9);
+        continue;
+      }
+      const s = local[p3], t = local[p3 + 1], u = local[p3 + 2];
+      if (!needJ) {
+        f.displacement(disp, s, t, u, out);
+        pos[p3] = rest[p3] + out[0]; pos[p3 + 1] = rest[p3 + 1] + out[1]; pos[p3 + 2] = rest[p3 + 2] + out[2];
+        continue;
+      }
+      f.displacementAndDerivatives(disp, s, t, u, out);
+      pos[p3] = rest[p3] + out[0]; pos[p3 + 1] = rest[p3 + 1] + out[1]; pos[p3 + 2] = rest[p3 + 2] + out[2];
+      if (G) for (let c = 0; c < 9; c++) G[9 * p + c] = out[3 + c];
+      this.writeNormalAndDet(p, out[3], out[4], out[5], out[6], out[7], out[8], out[9], out[10], out[11], target);
+    }
+  }
+
+  /**
+   * From the local derivatives G = ∂D/∂(s,t,u) (columns gs, gt, gu): J = I + G·M with M = ∂(s,t,u)/∂X,
+   * det J, and n' = cof(J)·n = n₀(J₁×J₂) + n₁(J₂×J₀) + n₂(J₀×J₁) over J's columns, normalised.
+   */
+  private writeNormalAndDet(p: number, sx: number, sy: number, sz: number, tx: number, ty: number, tz: number,
+    ux: number, uy: number, uz: number, target: DeformTarget): void {
+    const m = this.field.dual;
+    // column c of J: e_c + gs·M[0][c] + gt·M[1][c] + gu·M[2][c]
+    const a0 = 1 + sx * m[0] + tx * m[3] + ux * m[6], a1 = sy * m[0] + ty * m[3] + uy * m[6], a2 = sz * m[0] + tz * m[3] + uz * m[6];
+    const b0 = sx * m[1] + tx * m[4] + ux * m[7], b1 = 1 + sy * m[1] + ty * m[4] + uy * m[7], b2 = sz * m[1] + tz * m[4] + uz * m[7];
+    const c0 = sx * m[2] + tx * m[5] + ux * m[8], c1 = sy * m[2] + ty * m[5] + uy * m[8], c2 = 1 + sz * m[2] + tz * m[5] + uz * m[8];
+    // b×c, c×a, a×b
+    const bc0 = b1 * c2 - b2 * c1, bc1 = b2 * c0 - b0 * c2, bc2 = b0 * c1 - b1 * c0;
+    if (target.detJ) target.detJ[p] = a0 * bc0 + a1 * bc1 + a2 * bc2;
+    const nrm = target.normals;
+    const rn = this.restNormals;
+    if (!nrm || !rn) return;
+    const ca0 = c1 * a2 - c2 * a1, ca1 = c2 * a0 - c0 * a2, ca2 = c0 * a1 - c1 * a0;
+    const ab0 = a1 * b2 - a2 * b1, ab1 = a2 * b0 - a0 * b2, ab2 = a0 * b1 - a1 * b0;
+    const p3 = 3 * p;
+    const n0 = rn[p3], n1 = rn[p3 + 1], n2 = rn[p3 + 2];
+    const x = n0 * bc0 + n1 * ca0 + n2 * ab0;
+    const y = n0 * bc1 + n1 * ca1 + n2 * ab1;
+    const z = n0 * bc2 + n1 * ca2 + n2 * ab2;
+    const len = Math.sqrt(x * x + y * y + z * z);
+    const inv = len > 0 ? 1 / len : 0;
+    nrm[p3] = x * inv; nrm[p3 + 1] = y * inv; nrm[p3 + 2] = z * inv;
+  }
+
+  private writeRestNormal(p: number, nrm: OutputArray): void {
+    const rn = this.restNormals;
+    if (!rn) return;
+    const p3 = 3 * p;
+    const x = rn[p3], y = rn[p3 + 1], z = rn[p3 + 2];
+    const len = Math.sqrt(x * x + y * y + z * z);
+    const inv = len > 0 ? 1 / len : 0;
+    nrm[p3] = x * inv; nrm[p3 + 1] = y * inv; nrm[p3 + 2] = z * inv;
+  }
+
+  private check(lattice: Lattice, target: DeformTarget): void {
+    if (!this.fits(lattice)) throw new FfdError('binding: the lattice frame, counts, bases or outside mode changed since bind; bind again');
+    if (target.positions.length !== 3 * this.count) throw new FfdError(`target.positions: expected ${3 * this.count} numbers, got ${target.positions.length}`);
+    if (target.normals) {
+      if (!this.restNormals) throw new FfdError('target.normals: bind with rest normals to get deformed normals');
+      if (target.normals.length !== 3 * this.count) throw new FfdError(`target.normals: expected ${3 * this.count} numbers, got ${target.normals.length}`);
+    }
+    if (target.detJ && target.detJ.length !== this.count) throw new FfdError(`target.detJ: expected ${this.count} numbers, got ${target.detJ.length}`);
+  }
+
+  private sameTarget(target: DeformTarget): boolean {
+    return this.lastTarget !== undefined && target.positions === this.lastTarget.positions && target.normals === this.lastTarget.normals
+      && target.detJ === this.lastTarget.detJ && this.lastHadNormals === !!target.normals && this.lastHadDet === !!target.detJ;
+  }
+
+  private remember(target: DeformTarget): void {
+    this.applied.set(this.current);
+    this.lastTarget = { positions: target.positions, normals: target.normals, detJ: target.detJ };
+    this.lastHadNormals = !!target.normals;
+    this.lastHadDet = !!target.detJ;
+  }
+}

@@ -1,0 +1,168 @@
+import { AxisBasis } from './basis.js';
+import { dualRows } from './frame.js';
+import type { Lattice } from './lattice.js';
+import { INSIDE_TOLERANCE, type Vec3 } from './types.js';
+
+/**
+ * Evaluates the displacement field Σ w_i(s) w_j(t) w_k(u) d_ijk of one lattice shape at local
+ * coordinates, with optional local derivatives. Owns all scratch memory, so the per-point calls
+ * allocate nothing. Shared by the bound kernels and by single-point evaluation.
+ */
+export class FieldEvaluator {
+  readonly bases: [AxisBasis, AxisBasis, AxisBasis];
+  /** ∂(s,t,u)/∂X, row-major. */
+  readonly dual: Float64Array;
+  readonly origin: Float64Array;
+  readonly extend: boolean;
+  readonly ny: number;
+  readonly nz: number;
+  readonly ix: Int32Array; readonly iy: Int32Array; readonly iz: Int32Array;
+  readonly wx: Float64Array; readonly wy: Float64Array; readonly wz: Float64Array;
+  readonly dx: Float64Array; readonly dy: Float64Array; readonly dz: Float64Array;
+  /** Per-(i,j) partial sums for the Jacobian path. */
+  private readonly scratch = new Float64Array(12);
+  private cachedVersion = -1;
+  private cachedDisp: Float64Array | undefined;
+
+  constructor(lattice: Pick<Lattice, 'frame' | 'counts' | 'basis' | 'outside'>) {
+    const [nx, ny, nz] = lattice.counts;
+    this.bases = [new AxisBasis(lattice.basis[0], nx), new AxisBasis(lattice.basis[1], ny), new AxisBasis(lattice.basis[2], nz)];
+    this.dual = dualRows(lattice.frame);
+    this.origin = new Float64Array(lattice.frame.origin);
+    this.extend = lattice.outside === 'extend';
+    this.ny = ny;
+    this.nz = nz;
+    this.ix = new Int32Array(nx); this.iy = new Int32Array(ny); this.iz = new Int32Array(nz);
+    this.wx = new Float64Array(nx); this.wy = new Float64Array(ny); this.wz = new Float64Array(nz);
+    this.dx = new Float64Array(nx); this.dy = new Float64Array(ny); this.dz = new Float64Array(nz);
+  }
+
+  /** True when a point with these local coordinates is moved at all. */
+  moves(s: number, t: number, u: number): boolean {
+    if (this.extend) return true;
+    const lo = -INSIDE_TOLERANCE, hi = 1 + INSIDE_TOLERANCE;
+    return s >= lo && s <= hi && t >= lo && t <= hi && u >= lo && u <= hi;
+  }
+
+  /** Displacement at (s,t,u) into out[0..2]. The caller has checked `moves`. */
+  displacement(disp: Float64Array, s: number, t: number, u: number, out: Float64Array): void {
+    const [bx, by, bz] = this.bases;
+    const ix = this.ix, iy = this.iy, iz = this.iz, wx = this.wx, wy = this.wy, wz = this.wz;
+    bx.eval(s, ix, wx, null); by.eval(t, iy, wy, null); bz.eval(u, iz, wz, null);
+    const mx = bx.m, my = by.m, mz = bz.m, ny = this.ny, nz = this.nz;
+    let X = 0, Y = 0, Z = 0;
+    for (let a = 0; a < mx; a++) {
+      const rowA = ix[a] * ny;
+      let ax = 0, ay = 0, az = 0;
+      for (let b = 0; b < my; b++) {
+        const rowB = (rowA + iy[b]) * nz;
+        let bxs = 0, bys = 0, bzs = 0;
+        for (let c = 0; c < mz; c++) {
+          const q = 3 * (rowB + iz[c]);
+          const w = wz[c];
+          bxs += w * disp[q]; bys += w * disp[q + 1]; bzs += w * disp[q + 2];
+        }
+        const w = wy[b];
+        ax += w * bxs; ay += w * bys; az += w * bzs;
+      }
+      const w = wx[a];
+      X += w * ax; Y += w * ay; Z += w * az;
+    }
+    out[0] = X; out[1] = Y; out[2] = Z;
+  }
+
+  /**
+   * Displacement and its local derivatives: out = [D(3), ∂D/∂s(3), ∂D/∂t(3), ∂D/∂u(3)].
+   * Contracted axis by axis so the cost is about twice that of the displacement alone.
+   */
+  displacementAndDerivatives(disp: Float64Array, s: number, t: number, u: number, out: Float64Array): void {
+    const [bx, by, bz] = this.bases;
+    const ix = this.ix, iy = this.iy, iz = this.iz, wx = this.wx, wy = this.wy, wz = this.wz;
+    const dx = this.dx, dy = this.dy, dz = this.dz;
+    bx.eval(s, ix, wx, dx); by.eval(t, iy, wy, dy); bz.eval(u, iz, wz, dz);
+    const mx = bx.m, my = by.m, mz = bz.m, ny = this.ny, nz = this.nz;
+    let X = 0, Y = 0, Z = 0, Sx = 0, Sy = 0, Sz = 0, Tx = 0, Ty = 0, Tz = 0, Ux = 0, Uy = 0, Uz = 0;
+    for (let a = 0; a < mx; a++) {
+      const rowA = ix[a] * ny;
+      // f: Σ_b wy·e, g: Σ_b dy·e, h: Σ_b wy·e' where e = Σ_c wz·d, e' = Σ_c dz·d
+      let fx = 0, fy = 0, fz = 0, gx = 0, gy = 0, gz = 0, hx = 0, hy = 0, hz = 0;
+      for (let b = 0; b < my; b++) {
+        const rowB = (rowA + iy[b]) * nz;
+        let ex = 0, ey = 0, ez = 0, px = 0, py = 0, pz = 0;
+        for (let c = 0; c < mz; c++) {
+          const q = 3 * (rowB + iz[c]);
+          const w = wz[c], v = dz[c];
+          const d0 = disp[q], d1 = disp[q + 1], d2 = disp[q + 2];
+          ex += w * d0; ey += w * d1; ez += w * d2;
+          px += v * d0; py += v * d1; pz += v * d2;
+        }
+        const w = wy[b], v = dy[b];
+        fx += w * ex; fy += w * ey; fz += w * ez;
+        gx += v * ex; gy += v * ey; gz += v * ez;
+        hx += w * px; hy += w * py; hz += w * pz;
+      }
+      const w = wx[a], v = dx[a];
+      X += w * fx; Y += w * fy; Z += w * fz;
+      Sx += v * fx; Sy += v * fy; Sz += v * fz;
+      Tx += w * gx; Ty += w * gy; Tz += w * gz;
+      Ux += w * hx; Uy += w * hy; Uz += w * hz;
+    }
+    out[0] = X; out[1] = Y; out[2] = Z;
+    out[3] = Sx; out[4] = Sy; out[5] = Sz;
+    out[6] = Tx; out[7] = Ty; out[8] = Tz;
+    out[9] = Ux; out[10] = Uy; out[11] = Uz;
+  }
+
+  toLocal(p: Vec3): Vec3 {
+    const m = this.dual, o = this.origin;
+    const x = p[0] - o[0], y = p[1] - o[1], z = p[2] - o[2];
+    return [m[0] * x + m[1] * y + m[2] * z, m[3] * x + m[4] * y + m[5] * z, m[6] * x + m[7] * y + m[8] * z];
+  }
+
+  evaluateWorld(lattice: Lattice, p: Vec3): Vec3 {
+    const [s, t, u] = this.toLocal(p);
+    if (!this.moves(s, t, u)) return [p[0], p[1], p[2]];
+    const out = this.scratch;
+    this.displacement(this.displacementsOf(lattice), s, t, u, out);
+    return [p[0] + out[0], p[1] + out[1], p[2] + out[2]];
+  }
+
+  evaluateLocal(lattice: Lattice, stu: Vec3): Vec3 {
+    const [S, T, U] = lattice.frame.axes;
+    const o = lattice.frame.origin;
+    const [s, t, u] = stu;
+    const base: Vec3 = [
+      o[0] + s * S[0] + t * T[0] + u * U[0],
+      o[1] + s * S[1] + t * T[1] + u * U[1],
+      o[2] + s * S[2] + t * T[2] + u * U[2],
+    ];
+    if (!this.moves(s, t, u)) return base;
+    const out = this.scratch;
+    this.displacement(this.displacementsOf(lattice), s, t, u, out);
+    return [base[0] + out[0], base[1] + out[1], base[2] + out[2]];
+  }
+
+  /** J = I + (∂D/∂(s,t,u))·(∂(s,t,u)/∂X), row-major. */
+  jacobianWorld(lattice: Lattice, p: Vec3): Float64Array {
+    const [s, t, u] = this.toLocal(p);
+    const J = new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    if (!this.moves(s, t, u)) return J;
+    const out = this.scratch;
+    this.displacementAndDerivatives(this.displacementsOf(lattice), s, t, u, out);
+    const m = this.dual;
+    for (let r = 0; r < 3; r++) {
+      for (let c = 0; c < 3; c++) {
+        J[3 * r + c] += out[3 + r] * m[c] + out[6 + r] * m[3 + c] + out[9 + r] * m[6 + c];
+      }
+    }
+    return J;
+  }
+
+  private displacementsOf(lattice: Lattice): Float64Array {
+    if (!this.cachedDisp || this.cachedVersion !== lattice.version) {
+      this.cachedDisp = lattice.displacements(this.cachedDisp);
+      this.cachedVersion = lattice.version;
+    }
+    return this.cachedDisp;
+  }
+}

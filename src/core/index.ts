@@ -1,0 +1,15 @@
+export { FfdError } from './errors.js';
+export { BASIS_KINDS, OUTSIDE_MODES, MIN_COUNT, MAX_COUNT, INSIDE_TOLERANCE } from './types.js';
+export type { Vec3, BasisKind, OutsideMode, AxisBases } from './types.js';
+export { validateFrame, worldToLocal, localToWorld, dualRows, frameVolume, cloneFrame } from './frame.js';
+export type { Frame } from './frame.js';
+export { AxisBasis, binomialRow } from './basis.js';
+export { Lattice, normalizeBases, validateCounts } from './lattice.js';
+export type { LatticeOptions } from './lattice.js';
+export { FfdBinding } from './binding.js';
+export type { DeformTarget } from './deformTarget.js';
+export { fitLattice } from './fit.js';
+export type { FitOptions } from './fit.js';
+export { resampleLattice, axisTransferMatrix } from './resample.js';
+export { latticeToJson, latticeFromJson, stringifyLattice, parseLattice, LATTICE_FORMAT, LATTICE_VERSION } from './latticeJson.js';
+export type { LatticeJson } from './latticeJson.js';
