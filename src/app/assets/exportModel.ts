@@ -31,11 +31,9 @@ export async function exportModel(root: THREE.Object3D, format: ExportFormat): P
       return new Blob([new Uint8Array(view.buffer as ArrayBuffer, view.byteOffset, view.byteLength)], { type: MIME_TYPES.stl });
     }
     case 'ply': {
-      const buffer = await new Promise<ArrayBuffer>((resolve, reject) => {
-        const result = new PLYExporter().parse(meshesOnly, (data) => resolve(data as ArrayBuffer),
-          { binary: true, littleEndian: true });
-        if (result === null) reject(new Error('PLY export failed (meshes must be all indexed or all non-indexed)'));
-      });
+      // parse() returns the data synchronously; its onDone callback would go through requestAnimationFrame.
+      const buffer = new PLYExporter().parse(meshesOnly, undefined as never, { binary: true, littleEndian: true });
+      if (!buffer) throw new Error('PLY export failed (the meshes must be all indexed or all non-indexed)');
       return new Blob([buffer], { type: MIME_TYPES.ply });
     }
     case 'glb': {

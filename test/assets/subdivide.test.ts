@@ -1,0 +1,42 @@
+import { describe, expect, it } from 'vitest';
+import * as THREE from 'three';
+import { subdivideGeometry } from '../../src/app/assets/subdivide.js';
+
+const triangles = (g: THREE.BufferGeometry) => (g.index ? g.index.count : g.getAttribute('position').count) / 3;
+
+describe('subdivideGeometry', () => {
+  it('level 0 returns an independent clone', () => {
+    const source = new THREE.IcosahedronGeometry(1, 1);
+    const copy = subdivideGeometry(source, 0);
+    expect(copy).not.toBe(source);
+    expect(copy.getAttribute('position').array).toEqual(source.getAttribute('position').array);
+    expect(copy.getAttribute('position').array).not.toBe(source.getAttribute('position').array);
+  });
+
+  it.each([[1], [2], [3]])('level %i multiplies the triangles by 4^level, keeps uv and normals', (level) => {
+    const source = new THREE.IcosahedronGeometry(1, 0);
+    const result = subdivideGeometry(source, level);
+    expect(triangles(result)).toBe(triangles(source) * 4 ** level);
+    expect(result.getAttribute('uv')).toBeDefined();
+    expect(result.getAttribute('normal').count).toBe(result.getAttribute('position').count);
+  });
+
+  it('smooths: an icosahedron moves toward a rounder shape inside its circumsphere', () => {
+    const result = subdivideGeometry(new THREE.IcosahedronGeometry(1, 0), 2);
+    const p = result.getAttribute('position');
+    let max = 0;
+    for (let i = 0; i < p.count; i++) max = Math.max(max, Math.hypot(p.getX(i), p.getY(i), p.getZ(i)));
+    expect(max).toBeLessThan(1);
+  });
+
+  it('does not modify its input', () => {
+    const source = new THREE.BoxGeometry(1, 1, 1, 2, 2, 2);
+    const before = Array.from(source.getAttribute('position').array);
+    subdivideGeometry(source, 1);
+    expect(Array.from(source.getAttribute('position').array)).toEqual(before);
+  });
+
+  it.each([[-1], [4], [1.5], [Number.NaN]])('rejects level %s', (level) => {
+    expect(() => subdivideGeometry(new THREE.BoxGeometry(), level)).toThrow(/integer 0\.\.3/);
+  });
+});
