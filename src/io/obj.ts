@@ -1,0 +1,155 @@
+// Wavefront OBJ: `v` and `vn` lines are rewritten in place, every other byte is kept.
+import { MeshFormatError } from './formatError.js';
+import { FloatList, IntList } from './growableArrays.js';
+import type { MeshDocument, NormalRefs } from './meshDocument.js';
+import { coordinateProblem, formatFloat64, parseDecimal } from './numberText.js';
+import { patchNumberSpans } from './textPatch.js';
+import { TokenScanner } from './tokenScanner.js';
+
+const SLASH = 0x2f;
+
+export class ObjDocument implements MeshDocument {
+  readonly positions: Float64Array;
+  readonly normals: Float64Array | null;
+  readonly normalRefs: NormalRefs | null;
+
+  /** @internal use parseObj */
+  constructor(
+    private readonly text: string,
+    private readonly restPositions: Float64Array,
+    private readonly positionSpans: { starts: Int32Array; ends: Int32Array },
+    private readonly restNormals: Float64Array,
+    private readonly normalSpans: { starts: Int32Array; ends: Int32Array },
+    normalRefs: NormalRefs,
+  ) {
+    this.positions = restPositions.slice();
+    this.normals = restNormals.length > 0 ? restNormals.slice() : null;
+    this.normalRefs = this.normals ? normalRefs : null;
+  }
+
+  /** The OBJ text with the current positions and normals (shortest round-trip decimals). */
+  write(): string {
+    return patchNumberSpans(this.text, [
+      { ...this.positionSpans, values: this.positions, rest: this.restPositions, format: formatFloat64 },
+      { ...this.normalSpans, values: this.normals ?? this.restNormals, rest: this.restNormals, format: formatFloat64 },
+    ]);
+  }
+}
+
+/** Parses OBJ text. Throws MeshFormatError naming the line for malformed v / vn / f data. */
+export function parseObj(text: string): ObjDocument {
+  const scanner = new TokenScanner(text, { hashComments: true });
+  const positionStarts = new IntList(), positionEnds = new IntList();
+  const normalStarts = new IntList(), normalEnds = new IntList();
+  const positions = new FloatList(), normals = new FloatList();
+  // Face corners that name a normal: (normal index, vertex index), 0-based, resolved.
+  const cornerNormal = new IntList(), cornerVertex = new IntList(), cornerLine = new IntList();
+
+  for (;;) {
+    if (scanner.nextInLine()) {
+      if (scanner.tokenIs('v')) {
+        readTriple(scanner, positions, positionStarts, positionEnds, 'vertex', positions.length / 3 + 1);
+      } else if (scanner.tokenIs('vn')) {
+        readTriple(scanner, normals, normalStarts, normalEnds, 'normal', normals.length / 3 + 1);
+      } else if (scanner.tokenIs('f') || scanner.tokenIs('fo')) {
+        readFaceNormals(scanner, positions.length / 3, normals.length / 3, cornerNormal, cornerVertex, cornerLine);
+      }
+    }
+    if (!scanner.skipLine()) break;
+  }
+
+  const vertexCount = positions.length / 3;
+  if (vertexCount === 0) throw new MeshFormatError('no vertices (no "v" lines)');
+  const refs = distinctRefs(cornerNormal.toArray(), cornerVertex.toArray(), cornerLine.toArray(),
+    vertexCount, normals.length / 3);
+  return new ObjDocument(
+    text,
+    positions.toArray(),
+    { starts: positionStarts.toArray(), ends: positionEnds.toArray() },
+    normals.toArray(),
+    { starts: normalStarts.toArray(), ends: normalEnds.toArray() },
+    refs,
+  );
+}
+
+/** Just the vertex positions of an OBJ text. */
+export function readObjPositions(text: string): Float64Array {
+  return parseObj(text).positions;
+}
+
+function readTriple(
+  scanner: TokenScanner, into: FloatList, starts: IntList, ends: IntList, what: string, ordinal: number,
+): void {
+  for (let axis = 0; axis < 3; axis++) {
+    if (!scanner.nextInLine()) {
+      throw new MeshFormatError(`line ${scanner.line}: ${what} ${ordinal} has ${axis} coordinate${axis === 1 ? '' : 's'}, expected 3`);
+    }
+    const token = scanner.token();
+    const value = parseDecimal(token);
+    const problem = coordinateProblem(token, value);
+    if (problem) throw new MeshFormatError(`line ${scanner.line}: ${what} ${ordinal} has a ${problem}`);
+    into.push(value);
+    starts.push(scanner.start);
+    ends.push(scanner.end);
+  }
+  // Anything after xyz (w, vertex colours) is left as it is in the text.
+}
+
+/** Reads the v and vn indices of every `v/vt/vn` or `v//vn` corner of a face line. */
+function readFaceNormals(
+  scanner: TokenScanner, vertexCount: number, normalCount: number,
+  cornerNormal: IntList, cornerVertex: IntList, cornerLine: IntList,
+): void {
+  const text = scanner.text;
+  while (scanner.nextInLine()) {
+    const firstSlash = text.indexOf('/', scanner.start);
+    if (firstSlash < 0 || firstSlash >= scanner.end) continue;
+    const secondSlash = text.indexOf('/', firstSlash + 1);
+    if (secondSlash < 0 || secondSlash >= scanner.end) continue;
+    const v = parseIndex(text, scanner.start, firstSlash);
+    const vn = parseIndex(text, secondSlash + 1, scanner.end);
+    if (Number.isNaN(v) || Number.isNaN(vn)) {
+      throw new MeshFormatError(`line ${scanner.line}: face corner "${scanner.token()}" is not v/vt/vn indices`);
+    }
+    // Negative indices count back from the elements defined so far.
+    cornerVertex.push(v < 0 ? vertexCount + v : v - 1);
+    cornerNormal.push(vn < 0 ? normalCount + vn : vn - 1);
+    cornerLine.push(scanner.line);
+  }
+}
+
+/** A nonzero integer from text[start..end), NaN otherwise. */
+function parseIndex(text: string, start: number, end: number): number {
+  let i = start, sign = 1;
+  if (i < end && text.charCodeAt(i) === 0x2d) { sign = -1; i++; }
+  if (i >= end) return NaN;
+  let value = 0;
+  for (; i < end; i++) {
+    const d = text.charCodeAt(i) - 0x30;
+    if (d < 0 || d > 9 || text.charCodeAt(i) === SLASH) return NaN;
+    value = value * 10 + d;
+  }
+  return value === 0 ? NaN : sign * value;
+}
+
+function distinctRefs(
+  normal: Int32Array, vertex: Int32Array, line: Int32Array, vertexCount: number, normalCount: number,
+): NormalRefs {
+  const seen = new Set<number>();
+  const outNormal = new IntList(), outVertex = new IntList();
+  for (let c = 0; c < normal.length; c++) {
+    const n = normal[c], v = vertex[c];
+    if (v < 0 || v >= vertexCount) {
+      throw new MeshFormatError(`line ${line[c]}: face refers to vertex ${v + 1}, but the file defines ${vertexCount}`);
+    }
+    if (n < 0 || n >= normalCount) {
+      throw new MeshFormatError(`line ${line[c]}: face refers to normal ${n + 1}, but the file defines ${normalCount}`);
+    }
+    const key = n * vertexCount + v;
+    if (seen.has(key)) continue;
+    seen.add(key);
+    outNormal.push(n);
+    outVertex.push(v);
+  }
+  return { normal: outNormal.toArray(), vertex: outVertex.toArray() };
+}

@@ -1,0 +1,88 @@
+// PLY (ascii, binary_little_endian, binary_big_endian): x y z (and nx ny nz) are rewritten in
+// place in their own property type; header, other properties and other elements are kept.
+import { bytesToLatin1, latin1ToBytes } from './latin1.js';
+import type { EncodableMeshDocument } from './meshDocument.js';
+import { readPlyAsciiBody } from './plyAsciiBody.js';
+import { readPlyBinaryBody } from './plyBinaryBody.js';
+import { parsePlyHeader, type PlyHeader } from './plyHeader.js';
+import { formatPlyScalar, writePlyScalar } from './plyTypes.js';
+import { plyVertexLayout, type PlyVertexLayout } from './plyVertexLayout.js';
+import { patchNumbers } from './textPatch.js';
+
+/** Where the coordinates live in the file: byte offsets (binary) or text spans (ascii). */
+type Storage =
+  | { kind: 'binary'; positionOffsets: Float64Array; normalOffsets: Float64Array | null }
+  | { kind: 'ascii'; starts: Int32Array; ends: Int32Array; valueIndex: Int32Array };
+
+export class PlyDocument implements EncodableMeshDocument {
+  readonly positions: Float64Array;
+  readonly normals: Float64Array | null;
+  readonly normalRefs = null;
+
+  /** @internal use parsePly */
+  constructor(
+    private readonly bytes: Uint8Array,
+    readonly header: PlyHeader,
+    private readonly layout: PlyVertexLayout,
+    private readonly restPositions: Float64Array,
+    private readonly restNormals: Float64Array | null,
+    private readonly storage: Storage,
+  ) {
+    this.positions = restPositions.slice();
+    this.normals = restNormals ? restNormals.slice() : null;
+  }
+
+  encode(): Uint8Array {
+    return this.storage.kind === 'binary' ? this.encodeBinary(this.storage) : this.encodeAscii(this.storage);
+  }
+
+  private encodeBinary(storage: Extract<Storage, { kind: 'binary' }>): Uint8Array {
+    const out = this.bytes.slice();
+    const view = new DataView(out.buffer, out.byteOffset, out.byteLength);
+    const little = this.header.format === 'binary_little_endian';
+    const write = (values: Float64Array, rest: Float64Array, offsets: Float64Array, firstSlot: number): void => {
+      for (let i = 0; i < values.length; i++) {
+        if (Object.is(values[i], rest[i])) continue; // unchanged bytes stay exactly as they were
+        writePlyScalar(view, offsets[i], this.layout.slotType[firstSlot + (i % 3)], little, values[i]);
+      }
+    };
+    write(this.positions, this.restPositions, storage.positionOffsets, 0);
+    if (this.normals && this.restNormals && storage.normalOffsets) write(this.normals, this.restNormals, storage.normalOffsets, 3);
+    return out;
+  }
+
+  private encodeAscii(storage: Extract<Storage, { kind: 'ascii' }>): Uint8Array {
+    const n3 = this.positions.length;
+    // Spans are in text order; gather the values they show into the same order.
+    const count = storage.valueIndex.length;
+    const values = new Float64Array(count), rest = new Float64Array(count);
+    for (let k = 0; k < count; k++) {
+      const c = storage.valueIndex[k];
+      values[k] = c < n3 ? this.positions[c] : this.normals![c - n3];
+      rest[k] = c < n3 ? this.restPositions[c] : this.restNormals![c - n3];
+    }
+    const text = patchNumbers(bytesToLatin1(this.bytes), storage.starts, storage.ends, values, rest, (value, k) => {
+      const c = storage.valueIndex[k];
+      const slot = c < n3 ? c % 3 : 3 + (c % 3);
+      return formatPlyScalar(value, this.layout.slotType[slot]);
+    });
+    return latin1ToBytes(text);
+  }
+}
+
+export function parsePly(bytes: Uint8Array): PlyDocument {
+  const header = parsePlyHeader(bytes);
+  const layout = plyVertexLayout(header);
+  if (header.format === 'ascii') {
+    const body = readPlyAsciiBody(bytesToLatin1(bytes), header, layout);
+    return new PlyDocument(bytes, header, layout, body.positions, body.normals,
+      { kind: 'ascii', starts: body.starts, ends: body.ends, valueIndex: body.valueIndex });
+  }
+  const body = readPlyBinaryBody(bytes, header, layout);
+  return new PlyDocument(bytes, header, layout, body.positions, body.normals,
+    { kind: 'binary', positionOffsets: body.positionOffsets, normalOffsets: body.normalOffsets });
+}
+
+export function readPlyPositions(bytes: Uint8Array): Float64Array {
+  return parsePly(bytes).positions;
+}

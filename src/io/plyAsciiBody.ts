@@ -1,0 +1,59 @@
+// Walks an ASCII PLY body token by token, recording the span of every vertex coordinate.
+import { MeshFormatError } from './formatError.js';
+import type { PlyHeader } from './plyHeader.js';
+import { coordinateProblem, parseDecimal } from './numberText.js';
+import { TokenScanner } from './tokenScanner.js';
+import { plySlotName, type PlyVertexLayout } from './plyVertexLayout.js';
+
+export interface PlyAsciiCoordinates {
+  positions: Float64Array;
+  normals: Float64Array | null;
+  /** Coordinate token spans in text order... */
+  starts: Int32Array;
+  ends: Int32Array;
+  /** ...and which value each is: 0..3n-1 index positions, 3n.. index normals (minus 3n). */
+  valueIndex: Int32Array;
+}
+
+export function readPlyAsciiBody(text: string, header: PlyHeader, layout: PlyVertexLayout): PlyAsciiCoordinates {
+  const s = new TokenScanner(text, { start: header.bodyStart, line: header.lineCount + 1 });
+  const n = layout.count;
+  const positions = new Float64Array(3 * n);
+  const normals = layout.hasNormals ? new Float64Array(3 * n) : null;
+  const spanCount = layout.hasNormals ? 6 * n : 3 * n;
+  const starts = new Int32Array(spanCount), ends = new Int32Array(spanCount), valueIndex = new Int32Array(spanCount);
+  let span = 0;
+
+  header.elements.forEach((element, e) => {
+    const isVertex = e === layout.element;
+    for (let r = 0; r < element.count; r++) {
+      const next = (): void => {
+        if (!s.next()) throw new MeshFormatError(`line ${s.line}: PLY ends inside element ${element.name} ${r + 1} of ${element.count}`);
+      };
+      for (let p = 0; p < element.properties.length; p++) {
+        next();
+        if (element.properties[p].countType) {
+          const items = Number(s.token());
+          if (!Number.isInteger(items) || items < 0) {
+            throw new MeshFormatError(`line ${s.line}: element ${element.name} ${r + 1}: list length "${s.token()}" is not a count`);
+          }
+          for (let k = 0; k < items; k++) next();
+          continue;
+        }
+        const slot = isVertex ? layout.slotOfProperty[p] : -1;
+        if (slot < 0) continue;
+        const token = s.token();
+        const value = parseDecimal(token);
+        const problem = coordinateProblem(token, value);
+        if (problem) throw new MeshFormatError(`line ${s.line}: vertex ${r + 1} has a ${problem} (${plySlotName(slot)})`);
+        const i = 3 * r + (slot % 3);
+        if (slot < 3) positions[i] = value;
+        else normals![i] = value;
+        starts[span] = s.start;
+        ends[span] = s.end;
+        valueIndex[span++] = slot < 3 ? i : 3 * n + i;
+      }
+    }
+  });
+  return { positions, normals, starts, ends, valueIndex };
+}

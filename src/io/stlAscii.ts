@@ -1,0 +1,109 @@
+// ASCII STL: `solid` / `facet normal` / `outer loop` / 3 x `vertex` / `endloop` / `endfacet` /
+// `endsolid`, several solids allowed. Vertex and normal numbers are patched in place.
+import { MeshFormatError } from './formatError.js';
+import { FloatList, IntList } from './growableArrays.js';
+import { latin1ToBytes } from './latin1.js';
+import type { EncodableMeshDocument } from './meshDocument.js';
+import { coordinateProblem, formatFloat64, parseDecimal } from './numberText.js';
+import { patchNumbers } from './textPatch.js';
+import { TokenScanner } from './tokenScanner.js';
+import { triangleNormal } from './triangleNormal.js';
+
+export class AsciiStlDocument implements EncodableMeshDocument {
+  readonly flavour = 'ascii' as const;
+  readonly positions: Float64Array;
+  readonly normals = null;
+  readonly normalRefs = null;
+
+  /** @internal use parseAsciiStl */
+  constructor(
+    private readonly text: string,
+    private readonly restPositions: Float64Array,
+    private readonly restNormals: Float64Array,
+    /** Spans per triangle: 3 normal numbers then 9 corner numbers, in text order. */
+    private readonly starts: Int32Array,
+    private readonly ends: Int32Array,
+  ) {
+    this.positions = restPositions.slice();
+  }
+
+  write(): string {
+    const triangles = this.restPositions.length / 9;
+    const values = new Float64Array(triangles * 12), rest = new Float64Array(triangles * 12);
+    for (let t = 0; t < triangles; t++) {
+      let moved = false;
+      for (let c = 0; c < 9; c++) {
+        values[t * 12 + 3 + c] = this.positions[t * 9 + c];
+        rest[t * 12 + 3 + c] = this.restPositions[t * 9 + c];
+        if (!Object.is(this.positions[t * 9 + c], this.restPositions[t * 9 + c])) moved = true;
+      }
+      for (let c = 0; c < 3; c++) rest[t * 12 + c] = this.restNormals[t * 3 + c];
+      // A facet that moved gets the normal of its new triangle; the others keep their text.
+      if (moved) triangleNormal(this.positions, t * 3, values, t * 12);
+      else for (let c = 0; c < 3; c++) values[t * 12 + c] = rest[t * 12 + c];
+    }
+    return patchNumbers(this.text, this.starts, this.ends, values, rest, formatFloat64);
+  }
+
+  /** write() as bytes, one byte per character (the text is expected to be the latin1 view of a file). */
+  encode(): Uint8Array {
+    return latin1ToBytes(this.write());
+  }
+}
+
+export function parseAsciiStl(text: string): AsciiStlDocument {
+  const s = new TokenScanner(text);
+  const positions = new FloatList(), normals = new FloatList();
+  const starts = new IntList(), ends = new IntList();
+
+  const expect = (word: string, context: string): void => {
+    if (!s.next()) throw new MeshFormatError(`line ${s.line}: file ends ${context}, expected "${word}"`);
+    if (!s.tokenIsIgnoringCase(word)) {
+      throw new MeshFormatError(`line ${s.line}: expected "${word}" ${context}, found "${s.token()}"`);
+    }
+  };
+  const readNumber = (into: FloatList, what: string): void => {
+    if (!s.next()) throw new MeshFormatError(`line ${s.line}: file ends inside ${what}`);
+    const token = s.token();
+    const value = parseDecimal(token);
+    const problem = coordinateProblem(token, value);
+    if (problem) throw new MeshFormatError(`line ${s.line}: ${what} has a ${problem}`);
+    into.push(value);
+    starts.push(s.start);
+    ends.push(s.end);
+  };
+
+  if (!s.next() || !s.tokenIsIgnoringCase('solid')) {
+    throw new MeshFormatError('ASCII STL must start with "solid"');
+  }
+  let facet = 0;
+  for (;;) {
+    // The rest of a `solid` or `endsolid` line is a free-text name.
+    s.skipLine();
+    for (;;) {
+      if (!s.next()) throw new MeshFormatError(`line ${s.line}: file ends inside a solid, expected "endsolid"`);
+      if (!s.tokenIsIgnoringCase('facet')) break;
+      facet++;
+      expect('normal', `after "facet" (facet ${facet})`);
+      for (let c = 0; c < 3; c++) readNumber(normals, `facet ${facet} normal`);
+      expect('outer', `in facet ${facet}`);
+      expect('loop', `in facet ${facet}`);
+      for (let corner = 1; corner <= 3; corner++) {
+        expect('vertex', `in facet ${facet} (a facet has 3 vertices)`);
+        for (let c = 0; c < 3; c++) readNumber(positions, `facet ${facet} vertex ${corner}`);
+      }
+      expect('endloop', `after 3 vertices of facet ${facet}`);
+      expect('endfacet', `to close facet ${facet}`);
+    }
+    if (!s.tokenIsIgnoringCase('endsolid')) {
+      throw new MeshFormatError(`line ${s.line}: expected "facet" or "endsolid", found "${s.token()}"`);
+    }
+    s.skipLine();
+    if (!s.next()) break;
+    if (!s.tokenIsIgnoringCase('solid')) {
+      throw new MeshFormatError(`line ${s.line}: expected "solid" or the end of the file, found "${s.token()}"`);
+    }
+  }
+  if (facet === 0) throw new MeshFormatError('ASCII STL has no facets');
+  return new AsciiStlDocument(text, positions.toArray(), normals.toArray(), starts.toArray(), ends.toArray());
+}

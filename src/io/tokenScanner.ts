@@ -1,0 +1,98 @@
+// A cursor over whitespace-separated tokens of a text, tracking line numbers, allocating nothing
+// until a token's text is asked for. Used by every text format so that token spans can later be
+// patched in place (see textPatch.ts).
+
+const SPACE = 0x20, TAB = 0x09, CR = 0x0d, LF = 0x0a, HASH = 0x23, COMMA = 0x2c, FF = 0x0c, VT = 0x0b;
+
+export interface ScannerOptions {
+  /** '#' at the start of a token comments out the rest of the line (OBJ, XYZ). */
+  hashComments?: boolean;
+  /** ',' separates tokens like whitespace (XYZ). */
+  commaSeparates?: boolean;
+  /** Where to start scanning (PLY bodies start after the header). */
+  start?: number;
+  /** Line number of the line `start` is on. */
+  line?: number;
+}
+
+export class TokenScanner {
+  /** Span of the current token: text.slice(start, end). */
+  start = 0;
+  end = 0;
+  /** 1-based line of the current token (or of the cursor, after a failed read). */
+  line: number;
+  private pos: number;
+  private readonly hashComments: boolean;
+  private readonly commaSeparates: boolean;
+
+  constructor(readonly text: string, options: ScannerOptions = {}) {
+    this.pos = options.start ?? 0;
+    this.line = options.line ?? 1;
+    this.hashComments = options.hashComments ?? false;
+    this.commaSeparates = options.commaSeparates ?? false;
+  }
+
+  private isSeparator(c: number): boolean {
+    return c === SPACE || c === TAB || c === CR || c === FF || c === VT || (this.commaSeparates && c === COMMA);
+  }
+
+  /** Next token on the current line; false at the end of the line, a comment, or the text. */
+  nextInLine(): boolean {
+    const text = this.text;
+    let p = this.pos;
+    while (p < text.length && this.isSeparator(text.charCodeAt(p))) p++;
+    this.pos = p;
+    if (p >= text.length) return false;
+    const c = text.charCodeAt(p);
+    if (c === LF || (this.hashComments && c === HASH)) return false;
+    let e = p + 1;
+    while (e < text.length) {
+      const d = text.charCodeAt(e);
+      if (d === LF || this.isSeparator(d)) break;
+      e++;
+    }
+    this.start = p;
+    this.end = e;
+    this.pos = e;
+    return true;
+  }
+
+  /** Moves past the end of the current line; false when there is no next line. */
+  skipLine(): boolean {
+    const i = this.text.indexOf('\n', this.pos);
+    if (i < 0) {
+      this.pos = this.text.length;
+      return false;
+    }
+    this.pos = i + 1;
+    this.line++;
+    return true;
+  }
+
+  /** Next token anywhere after the cursor, crossing lines (and skipping comments). */
+  next(): boolean {
+    for (;;) {
+      if (this.nextInLine()) return true;
+      if (!this.skipLine()) return false;
+    }
+  }
+
+  /** The current token's text (allocates). */
+  token(): string {
+    return this.text.slice(this.start, this.end);
+  }
+
+  /** Whether the current token is exactly `word`, without allocating. */
+  tokenIs(word: string): boolean {
+    return this.end - this.start === word.length && this.text.startsWith(word, this.start);
+  }
+
+  /** Whether the current token is `word` (lower-case letters) in any ASCII case, without allocating. */
+  tokenIsIgnoringCase(word: string): boolean {
+    if (this.end - this.start !== word.length) return false;
+    for (let i = 0; i < word.length; i++) {
+      if ((this.text.charCodeAt(this.start + i) | 0x20) !== word.charCodeAt(i)) return false;
+    }
+    return true;
+  }
+}
