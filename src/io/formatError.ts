@@ -1,7 +1,13 @@
+import { FfdError } from '../core/index.js';
+
 /**
- * A mesh file that cannot be read: the message names the problem and where (line or byte offset),
- * never the file name, which the caller (the CLI) knows and prefixes.
+ * A mesh file that cannot be read. An FfdError, so callers catch one class for every bad input;
+ * the message names the problem and where (line or byte), never the file name, which the caller
+ * (the CLI) knows and prefixes.
  */
-export class MeshFormatError extends Error {
-  override readonly name = 'MeshFormatError';
+export class MeshFormatError extends FfdError {
+  constructor(message: string) {
+    super(message);
+    this.name = 'MeshFormatError';
+  }
 }

@@ -1,0 +1,17 @@
+// Mesh and point formats: pure parsers/writers that keep everything but the coordinates.
+export { MeshFormatError } from './formatError.js';
+export type { MeshDocument, EncodableMeshDocument, NormalRefs } from './meshDocument.js';
+export {
+  meshFormatOf, isGltfFormat, meshFormatFamily, parseMeshBytes, MESH_EXTENSIONS,
+  type MeshFormat, type ByteMeshFormat,
+} from './meshFormat.js';
+export { ObjDocument, parseObj, readObjPositions } from './obj.js';
+export { XyzDocument, parseXyz, readXyzPositions } from './xyz.js';
+export { parseStl, readStlPositions, detectStlFlavour, type StlDocument, type StlFlavour } from './stl.js';
+export { AsciiStlDocument, parseAsciiStl } from './stlAscii.js';
+export { BinaryStlDocument, parseBinaryStl } from './stlBinary.js';
+export { PlyDocument, parsePly, readPlyPositions } from './ply.js';
+export type { PlyHeader, PlyElement, PlyProperty, PlyFormat } from './plyHeader.js';
+export type { PlyScalarType } from './plyTypes.js';
+export { GltfMeshDocument, gltfMeshDocument, readGltfPositions } from './gltf.js';
+export { bytesToLatin1, latin1ToBytes } from './latin1.js';

@@ -1,0 +1,54 @@
+// Picks a mesh format by file extension (case-insensitive) and parses the self-contained ones.
+import { MeshFormatError } from './formatError.js';
+import { bytesToLatin1, latin1ToBytes } from './latin1.js';
+import type { EncodableMeshDocument } from './meshDocument.js';
+import { parseObj } from './obj.js';
+import { parsePly } from './ply.js';
+import { parseStl } from './stl.js';
+import { parseXyz } from './xyz.js';
+
+export type MeshFormat = 'obj' | 'stl' | 'ply' | 'xyz' | 'gltf' | 'glb';
+/** Formats whose whole file is one byte array (glTF can reference other files: see gltf.ts). */
+export type ByteMeshFormat = Exclude<MeshFormat, 'gltf' | 'glb'>;
+
+const FORMAT_OF_EXTENSION: Readonly<Record<string, MeshFormat>> = {
+  '.obj': 'obj', '.stl': 'stl', '.ply': 'ply', '.xyz': 'xyz', '.gltf': 'gltf', '.glb': 'glb',
+};
+export const MESH_EXTENSIONS: readonly string[] = Object.keys(FORMAT_OF_EXTENSION);
+
+/** The format of a file name or path by its extension; throws naming an unsupported one. */
+export function meshFormatOf(path: string): MeshFormat {
+  const name = path.slice(Math.max(path.lastIndexOf('/'), path.lastIndexOf('\\')) + 1);
+  const dot = name.lastIndexOf('.');
+  const extension = dot > 0 ? name.slice(dot).toLowerCase() : '';
+  const format = Object.prototype.hasOwnProperty.call(FORMAT_OF_EXTENSION, extension) ? FORMAT_OF_EXTENSION[extension] : undefined;
+  if (format) return format;
+  const supported = MESH_EXTENSIONS.join(', ');
+  throw new MeshFormatError(extension
+    ? `unsupported mesh format "${extension}" (supported: ${supported})`
+    : `no file extension to tell the mesh format by (supported: ${supported})`);
+}
+
+export function isGltfFormat(format: MeshFormat): format is 'gltf' | 'glb' {
+  return format === 'gltf' || format === 'glb';
+}
+
+/** Formats that hold the same data, so one can be written as the other (.gltf <-> .glb). */
+export function meshFormatFamily(format: MeshFormat): string {
+  return isGltfFormat(format) ? 'gltf' : format;
+}
+
+/** Parses a self-contained format from its bytes; `encode()` gives the file back. */
+export function parseMeshBytes(format: ByteMeshFormat, bytes: Uint8Array): EncodableMeshDocument {
+  switch (format) {
+    case 'stl': return parseStl(bytes);
+    case 'ply': return parsePly(bytes);
+    case 'obj': return textDocument(parseObj(bytesToLatin1(bytes)));
+    case 'xyz': return textDocument(parseXyz(bytesToLatin1(bytes)));
+  }
+}
+
+/** Text documents were parsed from the latin1 view of the bytes, so they encode back the same way. */
+function textDocument<T extends { write(): string } & Omit<EncodableMeshDocument, 'encode'>>(document: T): T & EncodableMeshDocument {
+  return Object.assign(document, { encode: () => latin1ToBytes(document.write()) });
+}
