@@ -9,7 +9,8 @@ export function triangleNormal(positions: ArrayLike<number>, first: number, out:
   const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
   const length = Math.hypot(nx, ny, nz);
   const scale = length > 0 ? 1 / length : 0;
-  out[o] = nx * scale;
-  out[o + 1] = ny * scale;
-  out[o + 2] = nz * scale;
+  // + 0 turns -0 into 0, so flat facets do not print "-0".
+  out[o] = nx * scale + 0;
+  out[o + 1] = ny * scale + 0;
+  out[o + 2] = nz * scale + 0;
 }
