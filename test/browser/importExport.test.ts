@@ -1,0 +1,118 @@
+// Scenarios 6-8 and 10: import each format through the file input, reject a corrupt file without losing
+// the model, export each format and re-parse it in node, and re-apply a saved lattice with the core.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { FIXTURES, screenshot, startEditorHarness, type EditorHarness, type EditorPage } from './harness.js';
+import { bytesOf, download, hook, snapshot, waitForMessage, waitForModelChange } from './editorDriver.js';
+import { decodePng, pixelStats } from './png.js';
+import { latticeScreenBox, sizeOf } from './measure.js';
+import { maxAbsDifference, meshWorldPositions, unmatched, bounds } from '../assets/pointSets.js';
+import { installNodeShims } from '../assets/nodeShims.js';
+import { importModelFile } from '../../src/app/assets/importModel.js';
+import { createBuiltinModel, type BuiltinModelName } from '../../src/app/assets/builtinModels.js';
+import { parseLattice } from '../../src/core/index.js';
+
+installNodeShims();
+
+let harness: EditorHarness;
+beforeAll(async () => { harness = await startEditorHarness(); });
+afterAll(async () => { await harness?.close(); });
+
+async function withEditor(run: (editor: EditorPage) => Promise<void>): Promise<void> {
+  const editor = await harness.open();
+  try {
+    await run(editor);
+    expect(editor.errors.filter((e) => e.startsWith('pageerror')), 'uncaught page errors').toEqual([]);
+  } finally {
+    await editor.close();
+  }
+}
+
+const IMPORTS: { file: string; vertices: number; meshes: number }[] = [
+  { file: 'icosphere.obj', vertices: 540, meshes: 1 },
+  { file: 'torus-ascii.stl', vertices: 960, meshes: 1 },
+  { file: 'cone-binary.stl', vertices: 576, meshes: 1 },
+  { file: 'cylinder.ply', vertices: 229, meshes: 1 },
+  { file: 'two-meshes.glb', vertices: 6 * 25 + 17 * 11, meshes: 2 },
+];
+
+describe('import', () => {
+  it('6. each format through the file input replaces the model and renders it (one page, in sequence)', async () => {
+    await withEditor(async ({ page }) => {
+      for (const { file, vertices, meshes } of IMPORTS) {
+        const before = await hook(page, 'modelInfo');
+        await page.setInputFiles('#file-input', join(FIXTURES, file));
+        await waitForModelChange(page, before);
+        const info = await hook(page, 'modelInfo');
+        expect(info.name, file).toContain(file.replace(/\.[^.]+$/, ''));
+        expect({ vertices: info.vertices, meshes: info.meshes }, file).toEqual({ vertices, meshes });
+        const image = decodePng(await screenshot(page, `06-import-${file.replace('.', '-')}`));
+        const drawn = pixelStats(image, await latticeScreenBox(page));
+        expect(drawn.fraction, `${file}: share of the lattice box drawn`).toBeGreaterThan(0.1);
+        expect(drawn.shades, `${file}: shading`).toBeGreaterThan(20);
+        const deformed = await hook(page, 'deformedPositions');
+        expect(deformed.length).toBe(3 * vertices);
+      }
+    });
+  });
+
+  it('7. a corrupt file shows an error naming it and keeps the previous model and lattice', async () => {
+    await withEditor(async ({ page }) => {
+      await hook(page, 'moveControlPoints', [21], [0.2, 0.2, 0.2]);
+      const before = await snapshot(page);
+      for (const file of ['corrupt.glb', 'nan-vertices.obj']) {
+        await page.setInputFiles('#file-input', join(FIXTURES, file));
+        const message = await waitForMessage(page, new RegExp(file.replace('.', '\\.')));
+        expect(message.isError, `#message has class "error" for ${file}`).toBe(true);
+        expect(await page.locator('#message').getAttribute('role')).toBe('status');
+        const after = await snapshot(page);
+        expect(after.info).toEqual(before.info);
+        expect(after.lattice).toBe(before.lattice);
+        expect(maxAbsDifference(after.positions, before.positions)).toBe(0);
+      }
+      await screenshot(page, '07-corrupt-file');
+    });
+  });
+});
+
+describe('export', () => {
+  it('8. OBJ, STL, PLY and GLB downloads re-parse to the deformed vertices', async () => {
+    await withEditor(async ({ page }) => {
+      await hook(page, 'moveControlPoints', [21, 42], [0.4, 0.3, -0.25]);
+      const deformed = await hook(page, 'deformedPositions');
+      const tolerance = 1e-4 * sizeOf(deformed);
+      for (const format of ['OBJ', 'STL', 'PLY', 'GLB']) {
+        const file = await download(page, `Export ${format}`);
+        expect(file.name.toLowerCase().endsWith(`.${format.toLowerCase()}`), file.name).toBe(true);
+        const parsed = meshWorldPositions(await importModelFile(file.name, bytesOf(file.bytes)));
+        // Exporters may de-index (STL) or reorder, so compare as point sets plus bounds.
+        expect(unmatched(deformed, parsed, tolerance), `${format}: editor vertices missing from the file`).toBe(0);
+        expect(unmatched(parsed, deformed, tolerance), `${format}: file vertices the editor does not have`).toBe(0);
+        const a = bounds(deformed), b = bounds(parsed);
+        expect(maxAbsDifference([...a.min, ...a.max], [...b.min, ...b.max])).toBeLessThanOrEqual(tolerance);
+        if (format !== 'STL') expect(parsed.length, `${format} vertex count`).toBe(deformed.length);
+        else expect(parsed.length % 9, 'STL holds whole triangles').toBe(0);
+      }
+      await screenshot(page, '08-exported');
+    });
+  });
+
+  it('10. the saved lattice file, applied by the core to the rest model, reproduces the editor mesh', async () => {
+    await withEditor(async ({ page }) => {
+      const name: BuiltinModelName = 'box';
+      await hook(page, 'setModel', name);
+      await hook(page, 'moveControlPoints', [0, 21, 63], [0.3, -0.2, 0.4]);
+      const file = await download(page, 'Save lattice');
+      const lattice = parseLattice(file.bytes.toString('utf8'), file.name);
+      expect(lattice.count).toBe(await hook(page, 'controlPointCount'));
+      const rest = meshWorldPositions(createBuiltinModel(name));
+      const applied: number[] = [];
+      for (let i = 0; i < rest.length; i += 3) applied.push(...lattice.evaluate([rest[i], rest[i + 1], rest[i + 2]]));
+      const deformed = await hook(page, 'deformedPositions');
+      expect(deformed.length).toBe(applied.length);
+      expect(maxAbsDifference(applied, deformed)).toBeLessThanOrEqual(1e-4 * sizeOf(applied));
+      expect(maxAbsDifference(applied, rest), 'the saved lattice is deformed').toBeGreaterThan(1e-2);
+    });
+  });
+});
