@@ -1,0 +1,93 @@
+import { Autosave, fromSavedState, toSavedState } from './autosave.js';
+import { Editor } from './editor.js';
+import { createTestHook, type LatticeworkHook } from './testHook.js';
+import { Panel } from './ui/panel.js';
+
+declare global {
+  interface Window {
+    __latticework?: LatticeworkHook;
+  }
+}
+
+function byId<T extends HTMLElement>(id: string): T {
+  const el = document.getElementById(id);
+  if (!el) throw new Error(`index.html is missing #${id}`);
+  return el as T;
+}
+
+async function main(): Promise<void> {
+  const editor = new Editor({ container: byId('app'), message: byId('message'), stats: byId('stats') });
+  window.__latticework = createTestHook(editor);
+
+  const autosave = new Autosave(() => (editor.doc ? toSavedState(editor.doc, editor.view) : null));
+  const fileInput = byId<HTMLInputElement>('file-input');
+  const latticeInput = byId<HTMLInputElement>('lattice-input');
+
+  const importFile = async (file: File) => {
+    let bytes: ArrayBuffer;
+    try {
+      bytes = await file.arrayBuffer();
+    } catch (error) {
+      editor.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`);
+      return;
+    }
+    await editor.importFile(file.name, bytes);
+  };
+
+  const panel = new Panel(editor, {
+    openImport: () => fileInput.click(),
+    openLoadLattice: () => latticeInput.click(),
+    newDocument: () => {
+      autosave.cancel();
+      void Autosave.clear().then(() => editor.reset()).then(() => editor.message.show('New: back to the default model'));
+    },
+  });
+  editor.onChange = () => panel.refresh();
+  editor.onCommit = () => autosave.schedule();
+
+  fileInput.addEventListener('change', () => {
+    const file = fileInput.files?.[0];
+    fileInput.value = '';
+    if (file) void importFile(file);
+  });
+  latticeInput.addEventListener('change', async () => {
+    const file = latticeInput.files?.[0];
+    latticeInput.value = '';
+    if (!file) return;
+    try {
+      editor.loadLatticeText(file.name, await file.text());
+    } catch (error) {
+      editor.message.error(`${file.name}: ${error instanceof Error ? error.message : String(error)}`);
+    }
+  });
+
+  // drag & drop a model file anywhere on the page
+  const drop = byId('drop-hint');
+  window.addEventListener('dragover', (e) => {
+    e.preventDefault();
+    drop.hidden = false;
+  });
+  window.addEventListener('dragleave', (e) => {
+    if (e.relatedTarget === null) drop.hidden = true;
+  });
+  window.addEventListener('drop', (e) => {
+    e.preventDefault();
+    drop.hidden = true;
+    const file = e.dataTransfer?.files?.[0];
+    if (file) void importFile(file);
+  });
+
+  const saved = await Autosave.load();
+  await editor.init(saved ? fromSavedState(saved) : undefined);
+  panel.refresh();
+}
+
+main().catch((error) => {
+  const el = document.getElementById('message');
+  if (el) {
+    el.textContent = `The editor failed to start: ${error instanceof Error ? error.message : String(error)}`;
+    el.classList.add('error');
+    el.hidden = false;
+  }
+  console.error(error);
+});

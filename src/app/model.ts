@@ -1,0 +1,93 @@
+import * as THREE from 'three';
+import { createBuiltinModel, BUILTIN_MODELS, type BuiltinModelName } from './assets/builtinModels.js';
+import { importModelFile } from './assets/importModel.js';
+import { subdivideGeometry } from './assets/subdivide.js';
+import { collectMeshes, ObjectDeformer } from '../three/ObjectDeformer.js';
+import type { DeformBackend } from '../three/DeformBackend.js';
+import type { ModelRef } from './document.js';
+
+/**
+ * A model in the scene: `root` is an identity-transform group (the model root space the lattice lives in);
+ * `content` is the built-in or imported group under it with its own hierarchy, transforms and materials.
+ * `sources` keep each mesh's original (rest, unsubdivided) geometry, so subdivision always starts from it.
+ */
+export interface SceneModel {
+  ref: ModelRef;
+  root: THREE.Group;
+  content: THREE.Object3D;
+  sources: { mesh: THREE.Mesh; rest: THREE.BufferGeometry }[];
+  materials: Map<THREE.Mesh, THREE.Material | THREE.Material[]>;
+  subdivision: number;
+  deformer: ObjectDeformer;
+}
+
+export function isBuiltinName(name: string): name is BuiltinModelName {
+  return (BUILTIN_MODELS as readonly string[]).includes(name);
+}
+
+/** Loads the three.js group for a model reference (throws ModelImportError for bad files). */
+export async function loadModelContent(ref: ModelRef, onProgress?: (f: number) => void): Promise<THREE.Object3D> {
+  if (ref.kind === 'builtin') {
+    if (!isBuiltinName(ref.name)) throw new Error(`unknown built-in model "${ref.name}"`);
+    return createBuiltinModel(ref.name, ref.detail ? { detail: ref.detail } : {});
+  }
+  return importModelFile(ref.name, ref.bytes, onProgress);
+}
+
+/** Wraps loaded content into a SceneModel with the given subdivision level (the deformer is not bound yet). */
+export function createSceneModel(ref: ModelRef, content: THREE.Object3D, subdivision: number, backend: DeformBackend): SceneModel {
+  const root = new THREE.Group();
+  root.name = 'model root';
+  root.add(content);
+  const meshes = collectMeshes(content);
+  const seen = new Map<THREE.BufferGeometry, THREE.BufferGeometry>();
+  const sources = meshes.map((mesh) => {
+    // meshes that share a geometry keep sharing one rest source; the deformer clones their live copies
+    let rest = seen.get(mesh.geometry);
+    if (!rest) {
+      rest = mesh.geometry.clone();
+      if (!rest.getAttribute('normal')) rest.computeVertexNormals();
+      seen.set(mesh.geometry, rest);
+    }
+    return { mesh, rest };
+  });
+  const materials = new Map(meshes.map((m) => [m, m.material] as const));
+  const model: SceneModel = { ref, root, content, sources, materials, subdivision: 0, deformer: null as unknown as ObjectDeformer };
+  model.deformer = applySubdivision(model, subdivision, backend);
+  return model;
+}
+
+/** Puts (subdivided) rest geometry on every mesh and returns a fresh, unbound deformer for it. */
+export function applySubdivision(model: SceneModel, level: number, backend: DeformBackend): ObjectDeformer {
+  const old = new Set<THREE.BufferGeometry>();
+  for (const { mesh, rest } of model.sources) {
+    if (mesh.geometry !== rest) old.add(mesh.geometry);
+    mesh.geometry = level > 0 ? subdivideGeometry(rest, level) : rest.clone();
+  }
+  for (const g of old) g.dispose();
+  model.subdivision = level;
+  model.deformer?.dispose();
+  model.deformer = new ObjectDeformer(model.root, backend);
+  return model.deformer;
+}
+
+export function vertexCountOf(model: SceneModel): number {
+  return model.deformer.vertexCount;
+}
+
+export function disposeSceneModel(model: SceneModel): void {
+  model.deformer.dispose();
+  model.root.removeFromParent();
+  const geometries = new Set<THREE.BufferGeometry>();
+  const materials = new Set<THREE.Material>();
+  for (const { mesh, rest } of model.sources) {
+    geometries.add(mesh.geometry);
+    geometries.add(rest);
+  }
+  for (const m of model.materials.values()) for (const x of Array.isArray(m) ? m : [m]) materials.add(x);
+  for (const g of geometries) g.dispose();
+  for (const m of materials) {
+    for (const v of Object.values(m)) if (v instanceof THREE.Texture) v.dispose();
+    m.dispose();
+  }
+}

@@ -1,0 +1,51 @@
+import type { Editor } from './editor.js';
+
+/** `window.__latticework`: a small, stable surface for browser tests, the benchmark and developers. */
+export interface LatticeworkHook {
+  ready: boolean;
+  controlPointCount(): number;
+  controlPoint(i: number): [number, number, number];
+  controlPointToScreen(i: number): [number, number];
+  selection(): number[];
+  deformedPositions(): number[];
+  expectedPositions(): number[];
+  latticeJson(): string;
+  modelInfo(): { name: string; vertices: number; meshes: number };
+  stats(): { lastUpdateMs: number; vertices: number };
+  setModel(name: string, options?: { detail?: number }): Promise<void>;
+  moveControlPoints(indices: number[], delta: [number, number, number]): number;
+}
+
+export function createTestHook(editor: Editor): LatticeworkHook {
+  return {
+    get ready() {
+      return editor.ready && !!editor.model;
+    },
+    controlPointCount: () => editor.lattice.count,
+    controlPoint: (i) => editor.lattice.getPoint(i),
+    controlPointToScreen: (i) => {
+      const s = editor.screenPoints();
+      const r = editor.renderer.domElement.getBoundingClientRect();
+      return [r.left + window.scrollX + s[3 * i]!, r.top + window.scrollY + s[3 * i + 1]!];
+    },
+    selection: () => editor.selection.toArray(),
+    deformedPositions: () => Array.from(editor.model?.deformer.deformedPositionsInRoot() ?? []),
+    expectedPositions: () => {
+      const out: number[] = [];
+      const rest = editor.model?.deformer.restPositionArrays() ?? [];
+      for (const arr of rest) {
+        for (let i = 0; i < arr.length; i += 3) out.push(...editor.lattice.evaluate([arr[i]!, arr[i + 1]!, arr[i + 2]!]));
+      }
+      return out;
+    },
+    latticeJson: () => editor.doc?.lattice ?? '',
+    modelInfo: () => ({
+      name: editor.model ? editor.model.ref.name : '',
+      vertices: editor.model?.deformer.vertexCount ?? 0,
+      meshes: editor.model?.deformer.meshCount ?? 0,
+    }),
+    stats: () => ({ lastUpdateMs: editor.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
+    setModel: (name, options) => editor.setModel(name, options ?? {}),
+    moveControlPoints: (indices, delta) => editor.moveControlPoints(indices, delta),
+  };
+}

@@ -1,0 +1,93 @@
+import * as THREE from 'three';
+import { TransformControls } from 'three/addons/controls/TransformControls.js';
+import type { Vec3 } from '../../core/index.js';
+
+export type GizmoMode = 'translate' | 'rotate' | 'scale';
+
+export interface GizmoCallbacks {
+  /** A drag started. */
+  begin(): void;
+  /** The pivot moved: `matrix` maps positions at drag start to positions now (world). */
+  change(matrix: THREE.Matrix4): void;
+  /** The drag ended (one undo step). */
+  end(): void;
+}
+
+/**
+ * TransformControls on a pivot at the selection centroid (or the lattice centre in rest-edit mode).
+ * Reports the transform since the drag began, so multi-point drags, rotation and scale about the centroid
+ * all reduce to one matrix applied to the start positions.
+ */
+export class SelectionGizmo {
+  readonly controls: TransformControls;
+  readonly pivot = new THREE.Object3D();
+  private readonly helper: THREE.Object3D;
+  private readonly startInverse = new THREE.Matrix4();
+  private readonly current = new THREE.Matrix4();
+  private active = false;
+
+  constructor(camera: THREE.Camera, dom: HTMLElement, scene: THREE.Scene, callbacks: GizmoCallbacks) {
+    this.pivot.name = 'gizmo pivot';
+    scene.add(this.pivot);
+    this.controls = new TransformControls(camera, dom);
+    this.controls.setSpace('world');
+    this.controls.setSize(0.9);
+    this.helper = this.controls.getHelper();
+    scene.add(this.helper);
+    this.controls.addEventListener('mouseDown', () => {
+      this.pivot.updateMatrixWorld(true);
+      this.startInverse.copy(this.pivot.matrixWorld).invert();
+      this.active = true;
+      callbacks.begin();
+    });
+    this.controls.addEventListener('objectChange', () => {
+      if (!this.active) return;
+      this.pivot.updateMatrixWorld(true);
+      this.current.multiplyMatrices(this.pivot.matrixWorld, this.startInverse);
+      callbacks.change(this.current);
+    });
+    this.controls.addEventListener('mouseUp', () => {
+      if (!this.active) return;
+      this.active = false;
+      callbacks.end();
+    });
+  }
+
+  get dragging(): boolean {
+    return this.active || this.controls.dragging;
+  }
+
+  /** True while the pointer is over a gizmo handle (a press there belongs to the gizmo). */
+  get hovering(): boolean {
+    return this.controls.object !== undefined && this.controls.axis !== null;
+  }
+
+  get mode(): GizmoMode {
+    return this.controls.mode as GizmoMode;
+  }
+
+  setMode(mode: GizmoMode): void {
+    this.controls.setMode(mode);
+  }
+
+  /** Puts the pivot at `center` with no rotation/scale and shows the gizmo; null hides it. Ignored mid-drag. */
+  place(center: Vec3 | null): void {
+    if (this.dragging) return;
+    if (!center) {
+      if (this.controls.object) this.controls.detach();
+      return;
+    }
+    this.pivot.position.set(center[0], center[1], center[2]);
+    this.pivot.quaternion.identity();
+    this.pivot.scale.set(1, 1, 1);
+    this.pivot.updateMatrixWorld(true);
+    if (this.controls.object !== this.pivot) this.controls.attach(this.pivot);
+  }
+
+  dispose(): void {
+    this.controls.detach();
+    this.controls.dispose();
+    this.helper.removeFromParent();
+    this.pivot.removeFromParent();
+  }
+}

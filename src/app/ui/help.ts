@@ -1,0 +1,65 @@
+export const SHORTCUTS: readonly [string, string][] = [
+  ['Click a point', 'select it (Shift+click: add/remove)'],
+  ['Drag a point', 'move the selection in the view plane'],
+  ['Shift+drag / B then drag', 'box select (Shift adds to the selection)'],
+  ['Left drag empty space', 'orbit · right drag: pan · wheel: zoom'],
+  ['G or W', 'gizmo: move'],
+  ['R or E', 'gizmo: rotate'],
+  ['S', 'gizmo: scale (about the selection centre)'],
+  ['A', 'select all'],
+  ['Alt+A or Escape', 'select none'],
+  ['M', 'mirror on/off'],
+  ['F', 'frame the lattice'],
+  ['Ctrl+Z', 'undo'],
+  ['Ctrl+Shift+Z or Ctrl+Y', 'redo'],
+  ['?', 'this help'],
+];
+
+/** The `?` overlay listing shortcuts. Built with DOM nodes and textContent. */
+export class HelpOverlay {
+  readonly element: HTMLElement;
+
+  constructor(parent: HTMLElement) {
+    const el = document.createElement('div');
+    el.id = 'help';
+    el.hidden = true;
+    el.setAttribute('role', 'dialog');
+    el.setAttribute('aria-label', 'Keyboard shortcuts');
+    const h = document.createElement('h2');
+    h.textContent = 'Shortcuts';
+    el.appendChild(h);
+    const table = document.createElement('table');
+    for (const [key, what] of SHORTCUTS) {
+      const tr = document.createElement('tr');
+      const a = document.createElement('td');
+      a.textContent = key;
+      const b = document.createElement('td');
+      b.textContent = what;
+      tr.append(a, b);
+      table.appendChild(tr);
+    }
+    el.appendChild(table);
+    const p = document.createElement('p');
+    p.textContent = 'Press ? or Escape to close.';
+    el.appendChild(p);
+    el.addEventListener('click', () => this.hide());
+    parent.appendChild(el);
+    this.element = el;
+  }
+
+  get visible(): boolean {
+    return !this.element.hidden;
+  }
+
+  toggle(): void {
+    this.element.hidden = !this.element.hidden;
+  }
+
+  hide(): void {
+    this.element.hidden = true;
+  }
+
+  dispose(): void {
+    this.element.remove();
+  }
+}
