@@ -47,17 +47,20 @@ export async function snapshot(page: Page): Promise<{ lattice: string; positions
  */
 export async function controller(page: Page, label: string, folder?: string): Promise<Locator> {
   const found = await page.evaluate(([wanted, folderTitle]) => {
+    // lil-gui 0.21 prefixes its classes ('lil-controller'); older releases did not ('controller').
+    const title = ':scope > .lil-title, :scope > .title';
     const folders = [...document.querySelectorAll<HTMLElement>('.lil-gui')];
     const scope = folderTitle
-      ? folders.filter((f) => f.querySelector(':scope > .title')?.textContent?.trim() === folderTitle)
+      ? folders.filter((f) => f.querySelector(title)?.textContent?.trim() === folderTitle)
       : [document.body];
-    const matches = scope.flatMap((s) => [...s.querySelectorAll<HTMLElement>('.controller')])
-      .filter((c) => c.querySelector('.name')?.textContent?.trim() === wanted);
+    const matches = scope.flatMap((s) => [...s.querySelectorAll<HTMLElement>('.lil-controller, .controller')])
+      .filter((c) => c.querySelector('.lil-name, .name')?.textContent?.trim() === wanted);
     const unique = [...new Set(matches)];
     if (unique.length === 0) return { error: `no lil-gui controller labelled '${wanted}'${folderTitle ? ` in folder '${folderTitle}'` : ''}` };
     if (unique.length > 1) return { error: `${unique.length} lil-gui controllers labelled '${wanted}'; name a folder` };
     for (let el: HTMLElement | null = unique[0]; el; el = el.parentElement) {
-      if (el.classList.contains('lil-gui') && el.classList.contains('closed')) el.querySelector<HTMLElement>(':scope > .title')?.click();
+      const closed = el.classList.contains('lil-closed') || el.classList.contains('closed');
+      if (el.classList.contains('lil-gui') && closed) el.querySelector<HTMLElement>(title)?.click();
     }
     const marker = `lw-test-${Math.random().toString(36).slice(2)}`;
     unique[0].setAttribute('data-test-target', marker);
@@ -71,7 +74,7 @@ export async function controller(page: Page, label: string, folder?: string): Pr
 
 /** Clicks a lil-gui button (function controller). */
 export async function clickButton(page: Page, label: string, folder?: string): Promise<void> {
-  await (await controller(page, label, folder)).locator('button, .widget').first().click();
+  await (await controller(page, label, folder)).locator('button, .lil-widget, .widget').first().click();
 }
 
 /** Types into a lil-gui number/text field and commits it with Enter (lil-gui fires onFinishChange on blur). */

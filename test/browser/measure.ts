@@ -22,7 +22,7 @@ export async function latticeScreenBox(page: Page): Promise<{ x: number; y: numb
 /** The lil-gui panel's rectangle in page coordinates (undefined if there is none). */
 export async function panelBox(page: Page): Promise<{ x: number; y: number; width: number; height: number } | undefined> {
   return page.evaluate(() => {
-    const el = document.querySelector('.lil-gui.root');
+    const el = document.querySelector('.lil-gui.lil-root, .lil-gui.root');
     if (!el) return undefined;
     const r = el.getBoundingClientRect();
     return { x: r.left, y: r.top, width: r.width, height: r.height };
