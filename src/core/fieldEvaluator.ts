@@ -10,6 +10,7 @@ import { INSIDE_TOLERANCE, type Vec3 } from './types.js';
  */
 export class FieldEvaluator {
   readonly bases: [AxisBasis, AxisBasis, AxisBasis];
+  readonly bx: AxisBasis; readonly by: AxisBasis; readonly bz: AxisBasis;
   /** ∂(s,t,u)/∂X, row-major. */
   readonly dual: Float64Array;
   readonly origin: Float64Array;
@@ -26,15 +27,20 @@ export class FieldEvaluator {
 
   constructor(lattice: Pick<Lattice, 'frame' | 'counts' | 'basis' | 'outside'>) {
     const [nx, ny, nz] = lattice.counts;
-    this.bases = [new AxisBasis(lattice.basis[0], nx), new AxisBasis(lattice.basis[1], ny), new AxisBasis(lattice.basis[2], nz)];
+    this.bx = new AxisBasis(lattice.basis[0], nx);
+    this.by = new AxisBasis(lattice.basis[1], ny);
+    this.bz = new AxisBasis(lattice.basis[2], nz);
+    this.bases = [this.bx, this.by, this.bz];
     this.dual = dualRows(lattice.frame);
     this.origin = new Float64Array(lattice.frame.origin);
     this.extend = lattice.outside === 'extend';
     this.ny = ny;
     this.nz = nz;
-    this.ix = new Int32Array(nx); this.iy = new Int32Array(ny); this.iz = new Int32Array(nz);
-    this.wx = new Float64Array(nx); this.wy = new Float64Array(ny); this.wz = new Float64Array(nz);
-    this.dx = new Float64Array(nx); this.dy = new Float64Array(ny); this.dz = new Float64Array(nz);
+    // local bases write 4 entries even on 2- or 3-point axes
+    const mx = this.bx.m, my = this.by.m, mz = this.bz.m;
+    this.ix = new Int32Array(mx); this.iy = new Int32Array(my); this.iz = new Int32Array(mz);
+    this.wx = new Float64Array(mx); this.wy = new Float64Array(my); this.wz = new Float64Array(mz);
+    this.dx = new Float64Array(mx); this.dy = new Float64Array(my); this.dz = new Float64Array(mz);
   }
 
   /** True when a point with these local coordinates is moved at all. */
@@ -46,7 +52,7 @@ export class FieldEvaluator {
 
   /** Displacement at (s,t,u) into out[0..2]. The caller has checked `moves`. */
   displacement(disp: Float64Array, s: number, t: number, u: number, out: Float64Array): void {
-    const [bx, by, bz] = this.bases;
+    const bx = this.bx, by = this.by, bz = this.bz;
     const ix = this.ix, iy = this.iy, iz = this.iz, wx = this.wx, wy = this.wy, wz = this.wz;
     bx.eval(s, ix, wx, null); by.eval(t, iy, wy, null); bz.eval(u, iz, wz, null);
     const mx = bx.m, my = by.m, mz = bz.m, ny = this.ny, nz = this.nz;
@@ -76,7 +82,7 @@ export class FieldEvaluator {
    * Contracted axis by axis so the cost is about twice that of the displacement alone.
    */
   displacementAndDerivatives(disp: Float64Array, s: number, t: number, u: number, out: Float64Array): void {
-    const [bx, by, bz] = this.bases;
+    const bx = this.bx, by = this.by, bz = this.bz;
     const ix = this.ix, iy = this.iy, iz = this.iz, wx = this.wx, wy = this.wy, wz = this.wz;
     const dx = this.dx, dy = this.dy, dz = this.dz;
     bx.eval(s, ix, wx, dx); by.eval(t, iy, wy, dy); bz.eval(u, iz, wz, dz);

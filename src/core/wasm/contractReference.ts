@@ -1,0 +1,158 @@
+/**
+ * Plain-JS twin of the WebAssembly tensor kernels (tensorKernels.wat): the same two contractions
+ * over the same memory layouts, written for reading. It is the reference the tests compare the
+ * wasm against and the fallback where WebAssembly SIMD is unavailable. Layouts: see the header
+ * of TensorKernels.ts. Per point the sums are taken in the same order as the wasm kernel
+ * (c innermost, then b, then a), so in practice the two agree to the last bit.
+ */
+
+/** Alignment of the point stride: the wasm kernel processes 4 points per iteration. */
+export const POINT_ALIGN = 4;
+
+/**
+ * Stride (capacity, in points) for a group of `points`: rounded up to a multiple of 4, at least
+ * 4, and nudged off multiples of 128 points (1 KiB) so that the weight rows of a large group do
+ * not all fall into the same cache sets.
+ */
+export function strideFor(points: number): number {
+  let stride = Math.max(POINT_ALIGN, Math.ceil(points / POINT_ALIGN) * POINT_ALIGN);
+  if (stride % 128 === 0) stride += 8;
+  return stride;
+}
+
+/** What the wasm class and its JS fallback have in common (see TensorKernels.ts). */
+export interface TensorContractor {
+  /** Capacity stride of the point axis (rows of weights and of out are this far apart). */
+  readonly stride: number;
+  readonly wx: Float64Array; readonly wy: Float64Array; readonly wz: Float64Array;
+  readonly dx: Float64Array; readonly dy: Float64Array; readonly dz: Float64Array;
+  readonly block: Float64Array;
+  readonly out: Float64Array;
+  /** Makes room for a group; views (and stride) may change: re-read them after every call. */
+  reserve(points: number, mx: number, my: number, mz: number, derivatives: boolean): this;
+  contract(P: number, mx: number, my: number, mz: number): void;
+  contractWithDerivatives(P: number, mx: number, my: number, mz: number): void;
+}
+
+/**
+ * out[comp*stride + p] = Σ_a wx[a] Σ_b wy[b] Σ_c wz[c] block[((a*my + b)*mz + c)*3 + comp]
+ * for p in 0..P-1, comp in 0..2.
+ */
+export function contractReference(
+  P: number, mx: number, my: number, mz: number, stride: number,
+  wx: Float64Array, wy: Float64Array, wz: Float64Array,
+  block: Float64Array, out: Float64Array,
+): void {
+  for (let p = 0; p < P; p++) {
+    let Dx = 0, Dy = 0, Dz = 0;
+    let q = 0; // walks the block in storage order
+    for (let a = 0; a < mx; a++) {
+      let fx = 0, fy = 0, fz = 0;
+      for (let b = 0; b < my; b++) {
+        let ex = 0, ey = 0, ez = 0;
+        for (let c = 0; c < mz; c++, q += 3) {
+          const w = wz[c * stride + p];
+          ex += w * block[q]; ey += w * block[q + 1]; ez += w * block[q + 2];
+        }
+        const w = wy[b * stride + p];
+        fx += w * ex; fy += w * ey; fz += w * ez;
+      }
+      const w = wx[a * stride + p];
+      Dx += w * fx; Dy += w * fy; Dz += w * fz;
+    }
+    out[p] = Dx; out[stride + p] = Dy; out[2 * stride + p] = Dz;
+  }
+}
+
+/**
+ * As contractReference, plus the three local derivatives: out rows 0..11 are
+ * [D (3), ∂D/∂s (3), ∂D/∂t (3), ∂D/∂u (3)], where ∂D/∂s uses dx in place of wx, ∂D/∂t dy in
+ * place of wy and ∂D/∂u dz in place of wz.
+ */
+export function contractWithDerivativesReference(
+  P: number, mx: number, my: number, mz: number, stride: number,
+  wx: Float64Array, wy: Float64Array, wz: Float64Array,
+  dx: Float64Array, dy: Float64Array, dz: Float64Array,
+  block: Float64Array, out: Float64Array,
+): void {
+  for (let p = 0; p < P; p++) {
+    let Dx = 0, Dy = 0, Dz = 0; // D
+    let Sx = 0, Sy = 0, Sz = 0; // ∂D/∂s
+    let Tx = 0, Ty = 0, Tz = 0; // ∂D/∂t
+    let Ux = 0, Uy = 0, Uz = 0; // ∂D/∂u
+    let q = 0;
+    for (let a = 0; a < mx; a++) {
+      let fx = 0, fy = 0, fz = 0; // Σ_b wy·e
+      let gx = 0, gy = 0, gz = 0; // Σ_b dy·e
+      let hx = 0, hy = 0, hz = 0; // Σ_b wy·e'
+      for (let b = 0; b < my; b++) {
+        let ex = 0, ey = 0, ez = 0; // Σ_c wz·d
+        let px = 0, py = 0, pz = 0; // Σ_c dz·d  (e')
+        for (let c = 0; c < mz; c++, q += 3) {
+          const w = wz[c * stride + p], dw = dz[c * stride + p];
+          const d0 = block[q], d1 = block[q + 1], d2 = block[q + 2];
+          ex += w * d0; px += dw * d0;
+          ey += w * d1; py += dw * d1;
+          ez += w * d2; pz += dw * d2;
+        }
+        const w = wy[b * stride + p], dw = dy[b * stride + p];
+        fx += w * ex; fy += w * ey; fz += w * ez;
+        gx += dw * ex; gy += dw * ey; gz += dw * ez;
+        hx += w * px; hy += w * py; hz += w * pz;
+      }
+      const w = wx[a * stride + p], dw = dx[a * stride + p];
+      Dx += w * fx; Dy += w * fy; Dz += w * fz;
+      Sx += dw * fx; Sy += dw * fy; Sz += dw * fz;
+      Tx += w * gx; Ty += w * gy; Tz += w * gz;
+      Ux += w * hx; Uy += w * hy; Uz += w * hz;
+    }
+    out[p] = Dx; out[stride + p] = Dy; out[2 * stride + p] = Dz;
+    out[3 * stride + p] = Sx; out[4 * stride + p] = Sy; out[5 * stride + p] = Sz;
+    out[6 * stride + p] = Tx; out[7 * stride + p] = Ty; out[8 * stride + p] = Tz;
+    out[9 * stride + p] = Ux; out[10 * stride + p] = Uy; out[11 * stride + p] = Uz;
+  }
+}
+
+const EMPTY = new Float64Array(0);
+
+/**
+ * The fallback: the TensorContractor API over ordinary Float64Arrays, running the reference
+ * functions. Storage grows like the wasm memory does (capacities only ever increase).
+ */
+export class ReferenceTensorKernels implements TensorContractor {
+  stride = 0;
+  wx = EMPTY; wy = EMPTY; wz = EMPTY;
+  dx = EMPTY; dy = EMPTY; dz = EMPTY;
+  block = EMPTY;
+  out = EMPTY;
+  private cx = 0; private cy = 0; private cz = 0; private cd = false;
+
+  reserve(points: number, mx: number, my: number, mz: number, derivatives: boolean): this {
+    const need = strideFor(points);
+    if (need <= this.stride && mx <= this.cx && my <= this.cy && mz <= this.cz
+      && (!derivatives || this.cd)) return this;
+    const stride = this.stride = Math.max(need, this.stride);
+    const cx = this.cx = Math.max(mx, this.cx);
+    const cy = this.cy = Math.max(my, this.cy);
+    const cz = this.cz = Math.max(mz, this.cz);
+    const cd = this.cd = derivatives || this.cd;
+    this.wx = new Float64Array(cx * stride);
+    this.wy = new Float64Array(cy * stride);
+    this.wz = new Float64Array(cz * stride);
+    this.dx = cd ? new Float64Array(cx * stride) : EMPTY;
+    this.dy = cd ? new Float64Array(cy * stride) : EMPTY;
+    this.dz = cd ? new Float64Array(cz * stride) : EMPTY;
+    this.block = new Float64Array(cx * cy * cz * 3);
+    this.out = new Float64Array((cd ? 12 : 3) * stride);
+    return this;
+  }
+
+  contract(P: number, mx: number, my: number, mz: number): void {
+    contractReference(P, mx, my, mz, this.stride, this.wx, this.wy, this.wz, this.block, this.out);
+  }
+
+  contractWithDerivatives(P: number, mx: number, my: number, mz: number): void {
+    contractWithDerivativesReference(P, mx, my, mz, this.stride,
+      this.wx, this.wy, this.wz, this.dx, this.dy, this.dz, this.block, this.out);
+  }
+}

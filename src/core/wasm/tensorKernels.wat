@@ -1,0 +1,237 @@
+;; Tensor-contraction kernels for free-form deformation, WebAssembly SIMD (128-bit, f64x2).
+;;
+;; Only MVP + fixed-width SIMD instructions (no relaxed-simd, no FMA): runs on Node 20 (V8 11.3)
+;; and current browsers without flags. Built by scripts/build-wasm.mjs into
+;; src/core/wasm/tensorKernelsBinary.ts; the JS wrapper is src/core/wasm/TensorKernels.ts, whose
+;; header documents the layouts. In short (all f64, byte pointers, sb = stride in bytes):
+;;
+;;   weights  wx[a*stride + p]                      (rows of mx, my, mz; dx/dy/dz likewise)
+;;   block    block[((a*my + b)*mz + c)*3 + comp]
+;;   out      out[comp*stride + p]                  (3 rows, or 12 with derivatives)
+;;
+;; Every pointer argument is already advanced to the first point of the chunk, so the JS side
+;; can split a group into chunks by offsetting pointers (same stride). `n` is the number of
+;; points in the chunk: > 0, a multiple of 4 for `contract` and of 2 for
+;; `contractWithDerivatives`. mx, my, mz >= 1. All loops are do-while loops that stop on pointer
+;; equality, so byte offsets may use the whole unsigned 32-bit range.
+;;
+;; Contraction order (per point):   e = Σ_c wz[c]·d[a][b][c]      e' = Σ_c dz[c]·d[a][b][c]
+;;                                  f = Σ_b wy[b]·e   g = Σ_b dy[b]·e   h = Σ_b wy[b]·e'
+;;                                  D = Σ_a wx[a]·f   Ds = Σ_a dx[a]·f  Dt = Σ_a wx[a]·g  Du = Σ_a wx[a]·h
+;; The node values are splatted across lanes; lanes are consecutive points.
+(module
+  (import "env" "memory" (memory 1))
+
+  ;; D for n points, 4 points (two f64x2 vectors, "0" = points p,p+1 and "1" = p+2,p+3) per
+  ;; iteration of the point loop.
+  (func (export "contract")
+    (param $n i32) (param $sb i32) (param $mx i32) (param $my i32) (param $mz i32)
+    (param $wx i32) (param $wy i32) (param $wz i32) (param $block i32) (param $out i32)
+    (local $po i32) (local $nb i32)          ;; point offset in bytes, its end
+    (local $ia i32) (local $aEnd i32)        ;; wx row pointer (at the current points), its end
+    (local $ib i32) (local $bLen i32) (local $bEnd i32)   ;; wy row pointer, my*sb, its end
+    (local $ic i32)                          ;; wz row pointer
+    (local $q i32) (local $qLen i32) (local $qEnd i32)    ;; block pointer, mz*24, end of a c run
+    (local $s v128) (local $w0 v128) (local $w1 v128)
+    (local $e0x v128) (local $e0y v128) (local $e0z v128)
+    (local $e1x v128) (local $e1y v128) (local $e1z v128)
+    (local $f0x v128) (local $f0y v128) (local $f0z v128)
+    (local $f1x v128) (local $f1y v128) (local $f1z v128)
+    (local $D0x v128) (local $D0y v128) (local $D0z v128)
+    (local $D1x v128) (local $D1y v128) (local $D1z v128)
+
+    (local.set $nb (i32.shl (local.get $n) (i32.const 3)))
+    (local.set $bLen (i32.mul (local.get $my) (local.get $sb)))
+    (local.set $qLen (i32.mul (local.get $mz) (i32.const 24)))
+    (local.set $po (i32.const 0))
+    (loop $points
+      (local.set $D0x (v128.const f64x2 0 0)) (local.set $D0y (v128.const f64x2 0 0))
+      (local.set $D0z (v128.const f64x2 0 0)) (local.set $D1x (v128.const f64x2 0 0))
+      (local.set $D1y (v128.const f64x2 0 0)) (local.set $D1z (v128.const f64x2 0 0))
+      (local.set $ia (i32.add (local.get $wx) (local.get $po)))
+      (local.set $aEnd (i32.add (local.get $ia) (i32.mul (local.get $mx) (local.get $sb))))
+      (local.set $q (local.get $block))
+      (loop $rowsA
+        (local.set $f0x (v128.const f64x2 0 0)) (local.set $f0y (v128.const f64x2 0 0))
+        (local.set $f0z (v128.const f64x2 0 0)) (local.set $f1x (v128.const f64x2 0 0))
+        (local.set $f1y (v128.const f64x2 0 0)) (local.set $f1z (v128.const f64x2 0 0))
+        (local.set $ib (i32.add (local.get $wy) (local.get $po)))
+        (local.set $bEnd (i32.add (local.get $ib) (local.get $bLen)))
+        (loop $rowsB
+          (local.set $e0x (v128.const f64x2 0 0)) (local.set $e0y (v128.const f64x2 0 0))
+          (local.set $e0z (v128.const f64x2 0 0)) (local.set $e1x (v128.const f64x2 0 0))
+          (local.set $e1y (v128.const f64x2 0 0)) (local.set $e1z (v128.const f64x2 0 0))
+          (local.set $ic (i32.add (local.get $wz) (local.get $po)))
+          (local.set $qEnd (i32.add (local.get $q) (local.get $qLen)))
+          (loop $rowsC
+            (local.set $w0 (v128.load (local.get $ic)))
+            (local.set $w1 (v128.load offset=16 (local.get $ic)))
+            (local.set $s (v128.load64_splat (local.get $q)))
+            (local.set $e0x (f64x2.add (local.get $e0x) (f64x2.mul (local.get $w0) (local.get $s))))
+            (local.set $e1x (f64x2.add (local.get $e1x) (f64x2.mul (local.get $w1) (local.get $s))))
+            (local.set $s (v128.load64_splat offset=8 (local.get $q)))
+            (local.set $e0y (f64x2.add (local.get $e0y) (f64x2.mul (local.get $w0) (local.get $s))))
+            (local.set $e1y (f64x2.add (local.get $e1y) (f64x2.mul (local.get $w1) (local.get $s))))
+            (local.set $s (v128.load64_splat offset=16 (local.get $q)))
+            (local.set $e0z (f64x2.add (local.get $e0z) (f64x2.mul (local.get $w0) (local.get $s))))
+            (local.set $e1z (f64x2.add (local.get $e1z) (f64x2.mul (local.get $w1) (local.get $s))))
+            (local.set $ic (i32.add (local.get $ic) (local.get $sb)))
+            (local.set $q (i32.add (local.get $q) (i32.const 24)))
+            (br_if $rowsC (i32.ne (local.get $q) (local.get $qEnd))))
+          (local.set $w0 (v128.load (local.get $ib)))
+          (local.set $w1 (v128.load offset=16 (local.get $ib)))
+          (local.set $f0x (f64x2.add (local.get $f0x) (f64x2.mul (local.get $w0) (local.get $e0x))))
+          (local.set $f0y (f64x2.add (local.get $f0y) (f64x2.mul (local.get $w0) (local.get $e0y))))
+          (local.set $f0z (f64x2.add (local.get $f0z) (f64x2.mul (local.get $w0) (local.get $e0z))))
+          (local.set $f1x (f64x2.add (local.get $f1x) (f64x2.mul (local.get $w1) (local.get $e1x))))
+          (local.set $f1y (f64x2.add (local.get $f1y) (f64x2.mul (local.get $w1) (local.get $e1y))))
+          (local.set $f1z (f64x2.add (local.get $f1z) (f64x2.mul (local.get $w1) (local.get $e1z))))
+          (local.set $ib (i32.add (local.get $ib) (local.get $sb)))
+          (br_if $rowsB (i32.ne (local.get $ib) (local.get $bEnd))))
+        (local.set $w0 (v128.load (local.get $ia)))
+        (local.set $w1 (v128.load offset=16 (local.get $ia)))
+        (local.set $D0x (f64x2.add (local.get $D0x) (f64x2.mul (local.get $w0) (local.get $f0x))))
+        (local.set $D0y (f64x2.add (local.get $D0y) (f64x2.mul (local.get $w0) (local.get $f0y))))
+        (local.set $D0z (f64x2.add (local.get $D0z) (f64x2.mul (local.get $w0) (local.get $f0z))))
+        (local.set $D1x (f64x2.add (local.get $D1x) (f64x2.mul (local.get $w1) (local.get $f1x))))
+        (local.set $D1y (f64x2.add (local.get $D1y) (f64x2.mul (local.get $w1) (local.get $f1y))))
+        (local.set $D1z (f64x2.add (local.get $D1z) (f64x2.mul (local.get $w1) (local.get $f1z))))
+        (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+        (br_if $rowsA (i32.ne (local.get $ia) (local.get $aEnd))))
+      ;; out rows x, y, z at out + po, + sb, + 2 sb
+      (local.set $ia (i32.add (local.get $out) (local.get $po)))
+      (v128.store (local.get $ia) (local.get $D0x))
+      (v128.store offset=16 (local.get $ia) (local.get $D1x))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $D0y))
+      (v128.store offset=16 (local.get $ia) (local.get $D1y))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $D0z))
+      (v128.store offset=16 (local.get $ia) (local.get $D1z))
+      (local.set $po (i32.add (local.get $po) (i32.const 32)))
+      (br_if $points (i32.ne (local.get $po) (local.get $nb)))))
+
+  ;; D and its three local derivatives for n points, 2 points (one f64x2) per iteration; with
+  ;; 4 points the inner loop alone would need more than the 16 vector registers of x64.
+  (func (export "contractWithDerivatives")
+    (param $n i32) (param $sb i32) (param $mx i32) (param $my i32) (param $mz i32)
+    (param $wx i32) (param $wy i32) (param $wz i32)
+    (param $dx i32) (param $dy i32) (param $dz i32) (param $block i32) (param $out i32)
+    (local $po i32) (local $nb i32)
+    (local $ia i32) (local $aEnd i32) (local $ib i32) (local $bLen i32) (local $bEnd i32)
+    (local $ic i32) (local $q i32) (local $qLen i32) (local $qEnd i32)
+    (local $dxOff i32) (local $dyOff i32) (local $dzOff i32)   ;; dx - wx, dy - wy, dz - wz
+    (local $s v128) (local $w v128) (local $dw v128)
+    (local $ex v128) (local $ey v128) (local $ez v128)         ;; Σ_c wz·d
+    (local $px v128) (local $py v128) (local $pz v128)         ;; Σ_c dz·d  (e')
+    (local $fx v128) (local $fy v128) (local $fz v128)         ;; Σ_b wy·e
+    (local $gx v128) (local $gy v128) (local $gz v128)         ;; Σ_b dy·e
+    (local $hx v128) (local $hy v128) (local $hz v128)         ;; Σ_b wy·e'
+    (local $Dx v128) (local $Dy v128) (local $Dz v128)
+    (local $Sx v128) (local $Sy v128) (local $Sz v128)         ;; ∂D/∂s
+    (local $Tx v128) (local $Ty v128) (local $Tz v128)         ;; ∂D/∂t
+    (local $Ux v128) (local $Uy v128) (local $Uz v128)         ;; ∂D/∂u
+
+    (local.set $nb (i32.shl (local.get $n) (i32.const 3)))
+    (local.set $bLen (i32.mul (local.get $my) (local.get $sb)))
+    (local.set $qLen (i32.mul (local.get $mz) (i32.const 24)))
+    (local.set $dxOff (i32.sub (local.get $dx) (local.get $wx)))
+    (local.set $dyOff (i32.sub (local.get $dy) (local.get $wy)))
+    (local.set $dzOff (i32.sub (local.get $dz) (local.get $wz)))
+    (local.set $po (i32.const 0))
+    (loop $points
+      (local.set $Dx (v128.const f64x2 0 0)) (local.set $Dy (v128.const f64x2 0 0))
+      (local.set $Dz (v128.const f64x2 0 0)) (local.set $Sx (v128.const f64x2 0 0))
+      (local.set $Sy (v128.const f64x2 0 0)) (local.set $Sz (v128.const f64x2 0 0))
+      (local.set $Tx (v128.const f64x2 0 0)) (local.set $Ty (v128.const f64x2 0 0))
+      (local.set $Tz (v128.const f64x2 0 0)) (local.set $Ux (v128.const f64x2 0 0))
+      (local.set $Uy (v128.const f64x2 0 0)) (local.set $Uz (v128.const f64x2 0 0))
+      (local.set $ia (i32.add (local.get $wx) (local.get $po)))
+      (local.set $aEnd (i32.add (local.get $ia) (i32.mul (local.get $mx) (local.get $sb))))
+      (local.set $q (local.get $block))
+      (loop $rowsA
+        (local.set $fx (v128.const f64x2 0 0)) (local.set $fy (v128.const f64x2 0 0))
+        (local.set $fz (v128.const f64x2 0 0)) (local.set $gx (v128.const f64x2 0 0))
+        (local.set $gy (v128.const f64x2 0 0)) (local.set $gz (v128.const f64x2 0 0))
+        (local.set $hx (v128.const f64x2 0 0)) (local.set $hy (v128.const f64x2 0 0))
+        (local.set $hz (v128.const f64x2 0 0))
+        (local.set $ib (i32.add (local.get $wy) (local.get $po)))
+        (local.set $bEnd (i32.add (local.get $ib) (local.get $bLen)))
+        (loop $rowsB
+          (local.set $ex (v128.const f64x2 0 0)) (local.set $ey (v128.const f64x2 0 0))
+          (local.set $ez (v128.const f64x2 0 0)) (local.set $px (v128.const f64x2 0 0))
+          (local.set $py (v128.const f64x2 0 0)) (local.set $pz (v128.const f64x2 0 0))
+          (local.set $ic (i32.add (local.get $wz) (local.get $po)))
+          (local.set $qEnd (i32.add (local.get $q) (local.get $qLen)))
+          (loop $rowsC
+            (local.set $w (v128.load (local.get $ic)))
+            (local.set $dw (v128.load (i32.add (local.get $ic) (local.get $dzOff))))
+            (local.set $s (v128.load64_splat (local.get $q)))
+            (local.set $ex (f64x2.add (local.get $ex) (f64x2.mul (local.get $w) (local.get $s))))
+            (local.set $px (f64x2.add (local.get $px) (f64x2.mul (local.get $dw) (local.get $s))))
+            (local.set $s (v128.load64_splat offset=8 (local.get $q)))
+            (local.set $ey (f64x2.add (local.get $ey) (f64x2.mul (local.get $w) (local.get $s))))
+            (local.set $py (f64x2.add (local.get $py) (f64x2.mul (local.get $dw) (local.get $s))))
+            (local.set $s (v128.load64_splat offset=16 (local.get $q)))
+            (local.set $ez (f64x2.add (local.get $ez) (f64x2.mul (local.get $w) (local.get $s))))
+            (local.set $pz (f64x2.add (local.get $pz) (f64x2.mul (local.get $dw) (local.get $s))))
+            (local.set $ic (i32.add (local.get $ic) (local.get $sb)))
+            (local.set $q (i32.add (local.get $q) (i32.const 24)))
+            (br_if $rowsC (i32.ne (local.get $q) (local.get $qEnd))))
+          (local.set $w (v128.load (local.get $ib)))
+          (local.set $dw (v128.load (i32.add (local.get $ib) (local.get $dyOff))))
+          (local.set $fx (f64x2.add (local.get $fx) (f64x2.mul (local.get $w) (local.get $ex))))
+          (local.set $fy (f64x2.add (local.get $fy) (f64x2.mul (local.get $w) (local.get $ey))))
+          (local.set $fz (f64x2.add (local.get $fz) (f64x2.mul (local.get $w) (local.get $ez))))
+          (local.set $gx (f64x2.add (local.get $gx) (f64x2.mul (local.get $dw) (local.get $ex))))
+          (local.set $gy (f64x2.add (local.get $gy) (f64x2.mul (local.get $dw) (local.get $ey))))
+          (local.set $gz (f64x2.add (local.get $gz) (f64x2.mul (local.get $dw) (local.get $ez))))
+          (local.set $hx (f64x2.add (local.get $hx) (f64x2.mul (local.get $w) (local.get $px))))
+          (local.set $hy (f64x2.add (local.get $hy) (f64x2.mul (local.get $w) (local.get $py))))
+          (local.set $hz (f64x2.add (local.get $hz) (f64x2.mul (local.get $w) (local.get $pz))))
+          (local.set $ib (i32.add (local.get $ib) (local.get $sb)))
+          (br_if $rowsB (i32.ne (local.get $ib) (local.get $bEnd))))
+        (local.set $w (v128.load (local.get $ia)))
+        (local.set $dw (v128.load (i32.add (local.get $ia) (local.get $dxOff))))
+        (local.set $Dx (f64x2.add (local.get $Dx) (f64x2.mul (local.get $w) (local.get $fx))))
+        (local.set $Dy (f64x2.add (local.get $Dy) (f64x2.mul (local.get $w) (local.get $fy))))
+        (local.set $Dz (f64x2.add (local.get $Dz) (f64x2.mul (local.get $w) (local.get $fz))))
+        (local.set $Sx (f64x2.add (local.get $Sx) (f64x2.mul (local.get $dw) (local.get $fx))))
+        (local.set $Sy (f64x2.add (local.get $Sy) (f64x2.mul (local.get $dw) (local.get $fy))))
+        (local.set $Sz (f64x2.add (local.get $Sz) (f64x2.mul (local.get $dw) (local.get $fz))))
+        (local.set $Tx (f64x2.add (local.get $Tx) (f64x2.mul (local.get $w) (local.get $gx))))
+        (local.set $Ty (f64x2.add (local.get $Ty) (f64x2.mul (local.get $w) (local.get $gy))))
+        (local.set $Tz (f64x2.add (local.get $Tz) (f64x2.mul (local.get $w) (local.get $gz))))
+        (local.set $Ux (f64x2.add (local.get $Ux) (f64x2.mul (local.get $w) (local.get $hx))))
+        (local.set $Uy (f64x2.add (local.get $Uy) (f64x2.mul (local.get $w) (local.get $hy))))
+        (local.set $Uz (f64x2.add (local.get $Uz) (f64x2.mul (local.get $w) (local.get $hz))))
+        (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+        (br_if $rowsA (i32.ne (local.get $ia) (local.get $aEnd))))
+      ;; 12 out rows: D (x,y,z), ∂D/∂s, ∂D/∂t, ∂D/∂u, one stride apart
+      (local.set $ia (i32.add (local.get $out) (local.get $po)))
+      (v128.store (local.get $ia) (local.get $Dx))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $Dy))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $Dz))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $Sx))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $Sy))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $Sz))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $Tx))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $Ty))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $Tz))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $Ux))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $Uy))
+      (local.set $ia (i32.add (local.get $ia) (local.get $sb)))
+      (v128.store (local.get $ia) (local.get $Uz))
+      (local.set $po (i32.add (local.get $po) (i32.const 16)))
+      (br_if $points (i32.ne (local.get $po) (local.get $nb)))))
+)
