@@ -1,0 +1,182 @@
+/**
+ * WebAssembly SIMD kernels for the hot FFD tensor contraction
+ *
+ *   D(p) = Σ_a wx[a](p) Σ_b wy[b](p) Σ_c wz[c](p) · d[a][b][c]        (d a 3-vector)
+ *
+ * over a group of P points that share one node block (all points of a Bernstein lattice, or the
+ * points of one cell of a local-support lattice).
+ *
+ * Layouts — all Float64Array views into this object's own WebAssembly.Memory:
+ *
+ *   stride    capacity of the point axis, in points: a multiple of 4, ≥ P (see `strideFor`).
+ *             Padding lanes p in P..stride-1 may be read and written by the kernels; their
+ *             results are meaningless and their inputs need not be initialised.
+ *   wx        wx[a*stride + p], a in 0..mx-1, p in 0..P-1: basis weight of node row a at point p
+ *             (node-major, points contiguous). wy (my rows) and wz (mz rows) likewise.
+ *   dx,dy,dz  the derivative weights, same shapes as wx, wy, wz (only with `derivatives`).
+ *   block     block[((a*my + b)*mz + c)*3 + comp], comp 0..2: the group's node displacements.
+ *   out       out[comp*stride + p]. `contract`: comp 0..2 = D. `contractWithDerivatives`:
+ *             comp 0..11 = [Dx, Dy, Dz, ∂D/∂s (3), ∂D/∂t (3), ∂D/∂u (3)], where ∂D/∂s uses dx in
+ *             place of wx, ∂D/∂t uses dy in place of wy, ∂D/∂u uses dz in place of wz.
+ *
+ * Use: `reserve(P, mx, my, mz, derivatives)`, then re-read the views (a call that had to grow
+ * replaces them all, and may change `stride`; one that fits returns at once and allocates
+ * nothing), write weights and block, call `contract` / `contractWithDerivatives`, read `out`.
+ * Views are at least as long as the formulas above need; index them with the actual mx, my, mz.
+ * Contents are not kept across a reserve that grows.
+ *
+ * The kernel (tensorKernels.wat) contracts c innermost, then b, then a, 4 points per iteration
+ * (2 with derivatives) in f64x2 lanes, with the node values splatted. It uses fixed-width SIMD
+ * only (no relaxed-simd), so it runs on Node 20 and current browsers without flags.
+ * `TensorKernels.create()` returns null where WebAssembly SIMD is unavailable; use
+ * `createTensorContractor()` to get the plain-JS twin (contractReference.ts) there instead.
+ */
+import { TENSOR_KERNELS_WASM } from './tensorKernelsBinary.js';
+import { ReferenceTensorKernels, strideFor, type TensorContractor } from './contractReference.js';
+
+export { strideFor, type TensorContractor } from './contractReference.js';
+
+/** Points per wasm call: a big group is cut into chunks by offsetting the pointers. */
+const CHUNK = 4096;
+const PAGE = 65536;
+const EMPTY = new Float64Array(0);
+
+interface KernelExports {
+  contract(n: number, strideBytes: number, mx: number, my: number, mz: number,
+    wx: number, wy: number, wz: number, block: number, out: number): void;
+  contractWithDerivatives(n: number, strideBytes: number, mx: number, my: number, mz: number,
+    wx: number, wy: number, wz: number, dx: number, dy: number, dz: number,
+    block: number, out: number): void;
+}
+
+/** Base64 to bytes without Buffer (works in browsers and Node). */
+function decodeBase64(text: string): Uint8Array {
+  const bin = atob(text);
+  const bytes = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+  return bytes;
+}
+
+export class TensorKernels implements TensorContractor {
+  /** Capacity stride of the point axis, in points. */
+  stride = 0;
+  wx = EMPTY; wy = EMPTY; wz = EMPTY;
+  dx = EMPTY; dy = EMPTY; dz = EMPTY;
+  block = EMPTY;
+  out = EMPTY;
+
+  private readonly memory: WebAssembly.Memory;
+  private readonly kernels: KernelExports;
+  // capacities of the current layout
+  private cx = 0; private cy = 0; private cz = 0; private cd = false;
+  // byte offsets of the current layout
+  private pwx = 0; private pwy = 0; private pwz = 0;
+  private pdx = 0; private pdy = 0; private pdz = 0;
+  private pblock = 0; private pout = 0;
+
+  private constructor(module: WebAssembly.Module) {
+    this.memory = new WebAssembly.Memory({ initial: 1 });
+    const instance = new WebAssembly.Instance(module, { env: { memory: this.memory } });
+    this.kernels = instance.exports as unknown as KernelExports;
+  }
+
+  /** A new instance (own memory), or null where WebAssembly or its SIMD is unavailable. */
+  static create(): TensorKernels | null {
+    if (typeof WebAssembly !== 'object' || typeof WebAssembly.validate !== 'function') return null;
+    let bytes: Uint8Array;
+    try {
+      bytes = decodeBase64(TENSOR_KERNELS_WASM);
+      if (!WebAssembly.validate(bytes)) return null;
+      return new TensorKernels(new WebAssembly.Module(bytes));
+    } catch {
+      return null;
+    }
+  }
+
+  /**
+   * Makes room for a group of `points` points and an mx×my×mz node block (plus derivative
+   * weights and 12 out rows when `derivatives`). Capacities only grow. Returns this; re-read the
+   * views and `stride` afterwards.
+   */
+  reserve(points: number, mx: number, my: number, mz: number, derivatives: boolean): this {
+    const need = strideFor(points);
+    if (need <= this.stride && mx <= this.cx && my <= this.cy && mz <= this.cz
+      && (!derivatives || this.cd)) return this;
+    const stride = Math.max(need, this.stride);
+    const cx = Math.max(mx, this.cx, 1), cy = Math.max(my, this.cy, 1), cz = Math.max(mz, this.cz, 1);
+    const cd = derivatives || this.cd;
+    const row = stride * 8;
+    // weights first (32-byte aligned rows), then out, then the block
+    let at = 0;
+    const pwx = at; at += cx * row;
+    const pwy = at; at += cy * row;
+    const pwz = at; at += cz * row;
+    const pdx = at; if (cd) at += cx * row;
+    const pdy = at; if (cd) at += cy * row;
+    const pdz = at; if (cd) at += cz * row;
+    const pout = at; at += (cd ? 12 : 3) * row;
+    const pblock = at; at += cx * cy * cz * 3 * 8;
+    if (at > 0xffff_0000) throw new RangeError(`TensorKernels: a group of ${points} points needs ${at} bytes, over the 4 GiB of wasm32`);
+    const pages = Math.ceil(at / PAGE);
+    const have = this.memory.buffer.byteLength / PAGE;
+    if (pages > have) this.memory.grow(pages - have);
+
+    this.stride = stride;
+    this.cx = cx; this.cy = cy; this.cz = cz; this.cd = cd;
+    this.pwx = pwx; this.pwy = pwy; this.pwz = pwz;
+    this.pdx = pdx; this.pdy = pdy; this.pdz = pdz;
+    this.pout = pout; this.pblock = pblock;
+    const buf = this.memory.buffer;
+    this.wx = new Float64Array(buf, pwx, cx * stride);
+    this.wy = new Float64Array(buf, pwy, cy * stride);
+    this.wz = new Float64Array(buf, pwz, cz * stride);
+    this.dx = cd ? new Float64Array(buf, pdx, cx * stride) : EMPTY;
+    this.dy = cd ? new Float64Array(buf, pdy, cy * stride) : EMPTY;
+    this.dz = cd ? new Float64Array(buf, pdz, cz * stride) : EMPTY;
+    this.out = new Float64Array(buf, pout, (cd ? 12 : 3) * stride);
+    this.block = new Float64Array(buf, pblock, cx * cy * cz * 3);
+    return this;
+  }
+
+  /** out rows 0..2 = D for points 0..P-1 (see the header). Allocates nothing. */
+  contract(P: number, mx: number, my: number, mz: number): void {
+    if (P <= 0) return;
+    this.check(P, mx, my, mz, false);
+    const n = (P + 3) & ~3;
+    const sb = this.stride * 8;
+    const k = this.kernels;
+    for (let p0 = 0; p0 < n; p0 += CHUNK) {
+      const o = p0 * 8;
+      k.contract(Math.min(CHUNK, n - p0), sb, mx, my, mz,
+        this.pwx + o, this.pwy + o, this.pwz + o, this.pblock, this.pout + o);
+    }
+  }
+
+  /** out rows 0..11 = D, ∂D/∂s, ∂D/∂t, ∂D/∂u for points 0..P-1. Allocates nothing. */
+  contractWithDerivatives(P: number, mx: number, my: number, mz: number): void {
+    if (P <= 0) return;
+    this.check(P, mx, my, mz, true);
+    const n = (P + 3) & ~3;
+    const sb = this.stride * 8;
+    const k = this.kernels;
+    for (let p0 = 0; p0 < n; p0 += CHUNK) {
+      const o = p0 * 8;
+      k.contractWithDerivatives(Math.min(CHUNK, n - p0), sb, mx, my, mz,
+        this.pwx + o, this.pwy + o, this.pwz + o, this.pdx + o, this.pdy + o, this.pdz + o,
+        this.pblock, this.pout + o);
+    }
+  }
+
+  /** The kernels trust their arguments; a bad one would write over other regions. */
+  private check(P: number, mx: number, my: number, mz: number, derivatives: boolean): void {
+    if (!(P <= this.stride && mx >= 1 && my >= 1 && mz >= 1
+      && mx <= this.cx && my <= this.cy && mz <= this.cz && (!derivatives || this.cd))) {
+      throw new RangeError(`TensorKernels: group (P=${P}, ${mx}×${my}×${mz}${derivatives ? ', derivatives' : ''}) exceeds the reserved capacity`);
+    }
+  }
+}
+
+/** The wasm kernels where WebAssembly SIMD is available, else the plain-JS twin. */
+export function createTensorContractor(): TensorContractor {
+  return TensorKernels.create() ?? new ReferenceTensorKernels();
+}
