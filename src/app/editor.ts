@@ -48,6 +48,9 @@ export const DEFAULT_VIEW: ViewSettings = {
   restGhost: false, latticeLines: true, pointSize: 11, mirror: false, mirrorAxis: 'x',
 };
 
+/** log2(det J) that maps to full blue/orange: 0.5 means full colour at ~0.71x / ~1.41x volume. */
+export const VOLUME_COLOR_RANGE = 0.5;
+
 /** Width of the right-hand panel the view is offset for (so the panel never covers the model). */
 export const PANEL_WIDTH = 260;
 
@@ -460,8 +463,11 @@ export class Editor {
     if (this.model) {
       const r = this.model.deformer.deform(this.lattice, full);
       ms = r.coreMs;
-      this.stats.lastUpdateMs = r.coreMs;
-      this.stats.render();
+      if (r.changed !== 0) {
+        // a no-op sync (nothing moved) would show ~0 ms; keep the last real update
+        this.stats.lastUpdateMs = r.coreMs;
+        this.stats.render();
+      }
     }
     this.latticeHelper.update(this.lattice);
     if (this.view.evalPoints) this.evalHelper.update(this.lattice);
@@ -476,7 +482,7 @@ export class Editor {
     const v = this.view;
     const model = this.model;
     if (model) {
-      model.deformer.setVolumeColors(v.volumeColors);
+      model.deformer.setVolumeColors(v.volumeColors, VOLUME_COLOR_RANGE);
       const touch = (m: THREE.Material) => {
         const mat = m as THREE.MeshStandardMaterial;
         if ('wireframe' in mat) mat.wireframe = v.wireframe;
