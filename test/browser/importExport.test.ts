@@ -91,8 +91,10 @@ describe('export', () => {
         expect(unmatched(parsed, deformed, tolerance), `${format}: file vertices the editor does not have`).toBe(0);
         const a = bounds(deformed), b = bounds(parsed);
         expect(maxAbsDifference([...a.min, ...a.max], [...b.min, ...b.max])).toBeLessThanOrEqual(tolerance);
-        if (format !== 'STL') expect(parsed.length, `${format} vertex count`).toBe(deformed.length);
-        else expect(parsed.length % 9, 'STL holds whole triangles').toBe(0);
+        if (format === 'PLY' || format === 'GLB') expect(parsed.length, `${format} vertex count`).toBe(deformed.length);
+        // OBJLoader and STL de-index into triangle soup; an OBJ file still lists each vertex once.
+        if (format === 'OBJ') expect(3 * (file.bytes.toString('utf8').match(/^v /gm) ?? []).length, 'OBJ v records').toBe(deformed.length);
+        if (format === 'STL') expect(parsed.length % 9, 'STL holds whole triangles').toBe(0);
       }
       await screenshot(page, '08-exported');
     });
