@@ -322,8 +322,16 @@ export class Editor {
       }
     }
     this.doc = d;
+    this.updateStats();
     this.onCommit();
     this.onChange();
+  }
+
+  private updateStats(): void {
+    this.stats.vertices = this.model?.deformer.vertexCount ?? 0;
+    this.stats.meshes = this.model?.deformer.meshCount ?? 0;
+    this.stats.controlPoints = this.lattice?.count ?? 0;
+    this.stats.render();
   }
 
   // ---------------------------------------------------------------- models
@@ -364,10 +372,7 @@ export class Editor {
     this.selection.clear();
     this.applyView();
     this.deformNow(true);
-    this.stats.vertices = model.deformer.vertexCount;
-    this.stats.meshes = model.deformer.meshCount;
-    this.stats.controlPoints = lattice.count;
-    this.stats.render();
+    this.updateStats();
     if (frame) this.frameLattice();
   }
 
@@ -379,8 +384,7 @@ export class Editor {
     this.applyView();
     this.deformNow(true);
     if (full) this.frameLattice(false);
-    this.stats.controlPoints = lattice.count;
-    this.stats.render();
+    this.updateStats();
   }
 
   /** Loads the default (or a restored) document at start-up. */
@@ -443,8 +447,7 @@ export class Editor {
           model.deformer.bind(this.lattice);
           this.applyView();
           this.deformNow(true);
-          this.stats.vertices = model.deformer.vertexCount;
-          this.stats.render();
+          this.updateStats();
         });
         this.commit('Subdivision');
       } catch (error) {
@@ -605,7 +608,10 @@ export class Editor {
 
   setRestEdit(on: boolean): void {
     this.restEdit = on;
-    if (on) this.selection.clear();
+    if (on) {
+      this.setHover(-1);
+      this.selection.clear();
+    }
     this.placeGizmo();
     this.latticeHelper.showGhost = on || this.view.restGhost;
     this.message.show(on ? 'Editing the rest lattice: the gizmo moves the whole lattice, the model stays' : 'Back to editing points');
@@ -796,9 +802,13 @@ export class Editor {
 
   private onKey(e: KeyboardEvent): void {
     const t = e.target as HTMLElement | null;
-    if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.isContentEditable)) return;
+    const textField = !!t && (t.tagName === 'TEXTAREA' || t.isContentEditable
+      || (t.tagName === 'INPUT' && !['checkbox', 'button', 'range'].includes((t as HTMLInputElement).type)));
+    if (textField) return; // typing a number in the panel: keys belong to the field (its own undo too)
     const key = e.key;
     const ctrl = e.ctrlKey || e.metaKey;
+    // a focused dropdown uses letters to pick options: only the Ctrl shortcuts and Escape reach the editor
+    if (t?.tagName === 'SELECT' && !ctrl && key !== 'Escape') return;
     if (ctrl && (key === 'z' || key === 'Z')) {
       e.preventDefault();
       void (e.shiftKey ? this.redo() : this.undo());
