@@ -1,8 +1,17 @@
+import type { AxisBasis } from './basis.js';
 import type { DeformTarget, OutputArray } from './deformTarget.js';
 import { FfdError } from './errors.js';
 import { FieldEvaluator } from './fieldEvaluator.js';
 import type { Lattice } from './lattice.js';
 import { PointBuckets } from './pointBuckets.js';
+
+/** Past this, the Bernstein drag path computes weights from scratch instead of tabulating them. */
+const TABLE_BUDGET_BYTES = 256 * 1024 * 1024;
+
+interface WeightTables {
+  wx: Float32Array; wy: Float32Array; wz: Float32Array;
+  dx?: Float32Array; dy?: Float32Array; dz?: Float32Array;
+}
 
 /** Above this share of changed control points a full evaluation is cheaper than the incremental path. */
 const INCREMENTAL_LIMIT = 0.125;
@@ -30,7 +39,6 @@ export class FfdBinding {
   private readonly local: Float64Array;
   /** 1 where the lattice moves the point (always, in extend mode). */
   private readonly moving: Uint8Array;
-  private readonly allLocal: boolean;
   private buckets: PointBuckets | undefined;
   /** Displacements last written into `lastTarget`. */
   private readonly applied: Float64Array;
@@ -38,8 +46,10 @@ export class FfdBinding {
   private lastTarget: DeformTarget | undefined;
   private lastHadNormals = false;
   private lastHadDet = false;
-  /** ∂D/∂(s,t,u) per point (9 floats) for the global incremental path with normals/det J. */
+  /** World Jacobian per point (columns, 9 floats) for the global incremental path with normals/det J. */
   private jacobians: Float32Array | undefined;
+  private keepsJacobians = false;
+  private tables: WeightTables | undefined;
   private readonly out = new Float64Array(12);
   private readonly jac = new Float64Array(9);
 
@@ -66,7 +76,6 @@ export class FfdBinding {
       this.local[3 * p] = s; this.local[3 * p + 1] = t; this.local[3 * p + 2] = u;
       this.moving[p] = this.field.moves(s, t, u) ? 1 : 0;
     }
-    this.allLocal = this.field.bases.every((b) => b.isLocal);
     this.applied = new Float64Array(3 * lattice.count);
     this.current = new Float64Array(3 * lattice.count);
   }
@@ -133,7 +142,7 @@ export class FfdBinding {
       this.remember(target);
       return;
     }
-    if (this.allLocal || !this.isGlobalOnly()) this.recomputeSupport(lattice, list, target);
+    if (!this.isGlobalOnly()) this.recomputeSupport(lattice, list, target);
     else this.addBernsteinDelta(lattice, list, target);
     for (const q of list) {
       this.applied[3 * q] = this.current[3 * q];
@@ -161,54 +170,96 @@ export class FfdBinding {
     }
   }
 
-  /** Bernstein on every axis: add w_q(p)·Δd_q for each changed q to every moving point. */
+  /**
+   * Bernstein on every axis (global support): add w_q(p)·Δd_q for each changed q to every point.
+   * Per-axis weights are tabulated per point once (node-major, so one node's column is contiguous),
+   * which turns a drag step into a few multiply-adds per point; the world Jacobian per point gets the
+   * rank-one update J += Δd ⊗ ∇w_q, so normals stay exact.
+   */
   private addBernsteinDelta(lattice: Lattice, list: number[], target: DeformTarget): void {
-    const k = list.length;
-    const delta = new Float64Array(3 * k);
-    const node = new Int32Array(3 * k);
-    list.forEach((q, e) => {
-      for (let c = 0; c < 3; c++) delta[3 * e + c] = this.current[3 * q + c] - this.applied[3 * q + c];
-      const [i, j, kk] = lattice.ijk(q);
-      node[3 * e] = i; node[3 * e + 1] = j; node[3 * e + 2] = kk;
-    });
     const needJ = !!(target.normals || target.detJ);
-    const G = this.jacobians;
-    if (needJ && !G) throw new Error('internal: Jacobian cache missing');
+    const tables = this.weightTables(needJ);
+    if (!tables) { this.recomputeAll(target); return; }
+    const J = needJ ? this.jacobians! : null;
+    const { wx, wy, wz, dx, dy, dz } = tables;
+    const N = this.count;
+    const m = this.field.dual;
+    const pos = target.positions;
+    for (const q of list) {
+      const [i, j, k] = lattice.ijk(q);
+      const ex = this.current[3 * q] - this.applied[3 * q];
+      const ey = this.current[3 * q + 1] - this.applied[3 * q + 1];
+      const ez = this.current[3 * q + 2] - this.applied[3 * q + 2];
+      const ox = i * N, oy = j * N, oz = k * N;
+      if (!J) {
+        for (let p = 0; p < N; p++) {
+          const w = wx[ox + p] * wy[oy + p] * wz[oz + p];
+          const p3 = 3 * p;
+          pos[p3] += w * ex; pos[p3 + 1] += w * ey; pos[p3 + 2] += w * ez;
+        }
+        continue;
+      }
+      const last = q === list[list.length - 1];
+      for (let p = 0; p < N; p++) {
+        const a = wx[ox + p], b = wy[oy + p], c = wz[oz + p];
+        const w = a * b * c;
+        const p3 = 3 * p;
+        pos[p3] += w * ex; pos[p3 + 1] += w * ey; pos[p3 + 2] += w * ez;
+        // h = ∇_X w = Mᵀ (∂w/∂s, ∂w/∂t, ∂w/∂u)
+        const gs = dx![ox + p] * b * c, gt = a * dy![oy + p] * c, gu = a * b * dz![oz + p];
+        const h0 = gs * m[0] + gt * m[3] + gu * m[6];
+        const h1 = gs * m[1] + gt * m[4] + gu * m[7];
+        const h2 = gs * m[2] + gt * m[5] + gu * m[8];
+        const o = 9 * p;
+        // columns of J: column c gets Δd·h_c
+        J[o] += ex * h0; J[o + 1] += ey * h0; J[o + 2] += ez * h0;
+        J[o + 3] += ex * h1; J[o + 4] += ey * h1; J[o + 5] += ez * h1;
+        J[o + 6] += ex * h2; J[o + 7] += ey * h2; J[o + 8] += ez * h2;
+        if (last) this.writeFromColumns(p, J[o], J[o + 1], J[o + 2], J[o + 3], J[o + 4], J[o + 5], J[o + 6], J[o + 7], J[o + 8], target);
+      }
+    }
+  }
+
+  private recomputeAll(target: DeformTarget): void {
+    this.evaluateRange(this.current, target, null, 0, this.count);
+  }
+
+  /**
+   * Per-point Bernstein weights (and derivatives) per axis, node-major Float32Arrays; zero for points
+   * the lattice does not move. Built on the first incremental update; undefined past the memory budget.
+   */
+  private weightTables(withDerivatives: boolean): WeightTables | undefined {
+    if (this.tables && (!withDerivatives || this.tables.dx)) return this.tables;
     const [bx, by, bz] = this.field.bases;
+    const N = this.count;
+    const floats = N * (bx.n + by.n + bz.n) * (withDerivatives ? 2 : 1);
+    if (floats * 4 > TABLE_BUDGET_BYTES) return undefined;
+    const make = (n: number) => new Float32Array(n * N);
+    const t: WeightTables = { wx: make(bx.n), wy: make(by.n), wz: make(bz.n) };
+    if (withDerivatives) { t.dx = make(bx.n); t.dy = make(by.n); t.dz = make(bz.n); }
     const f = this.field;
-    const { ix, iy, iz, wx, wy, wz, dx, dy, dz } = f;
-    const pos = target.positions, local = this.local, moving = this.moving;
-    for (let p = 0; p < this.count; p++) {
-      if (!moving[p]) continue;
-      const s = local[3 * p], t = local[3 * p + 1], u = local[3 * p + 2];
-      bx.eval(s, ix, wx, needJ ? dx : null);
-      by.eval(t, iy, wy, needJ ? dy : null);
-      bz.eval(u, iz, wz, needJ ? dz : null);
-      let X = 0, Y = 0, Z = 0;
-      for (let e = 0; e < k; e++) {
-        const i = node[3 * e], j = node[3 * e + 1], kk = node[3 * e + 2];
-        const w = wx[i] * wy[j] * wz[kk];
-        X += w * delta[3 * e]; Y += w * delta[3 * e + 1]; Z += w * delta[3 * e + 2];
-        if (G) {
-          const gs = dx[i] * wy[j] * wz[kk], gt = wx[i] * dy[j] * wz[kk], gu = wx[i] * wy[j] * dz[kk];
-          const o = 9 * p;
-          for (let c = 0; c < 3; c++) {
-            const d = delta[3 * e + c];
-            G[o + c] += gs * d; G[o + 3 + c] += gt * d; G[o + 6 + c] += gu * d;
-          }
+    const axes: [AxisBasis, Float32Array, Float32Array | undefined, Int32Array, Float64Array, Float64Array][] = [
+      [bx, t.wx, t.dx, f.ix, f.wx, f.dx], [by, t.wy, t.dy, f.iy, f.wy, f.dy], [bz, t.wz, t.dz, f.iz, f.wz, f.dz]];
+    axes.forEach(([basis, w, d, idx, ws, ds], axis) => {
+      for (let p = 0; p < N; p++) {
+        if (!this.moving[p]) continue;
+        basis.eval(this.local[3 * p + axis], idx, ws, d ? ds : null);
+        for (let e = 0; e < basis.n; e++) {
+          w[e * N + p] = ws[e];
+          if (d) d[e * N + p] = ds[e];
         }
       }
-      pos[3 * p] += X; pos[3 * p + 1] += Y; pos[3 * p + 2] += Z;
-      if (G) this.writeNormalAndDet(p, G[9 * p], G[9 * p + 1], G[9 * p + 2], G[9 * p + 3], G[9 * p + 4], G[9 * p + 5], G[9 * p + 6], G[9 * p + 7], G[9 * p + 8], target);
-    }
+    });
+    this.tables = t;
+    return t;
   }
 
   /** Full evaluation of points from..to (of `order`, or of all points when order is null). */
   private evaluateRange(disp: Float64Array, target: DeformTarget, order: Int32Array | null, from: number, to: number): void {
     const needJ = !!(target.normals || target.detJ);
-    const keepJ = needJ && !this.allLocal && this.isGlobalOnly();
-    if (keepJ && !this.jacobians) this.jacobians = new Float32Array(9 * this.count);
-    const G = keepJ ? this.jacobians! : null;
+    this.keepsJacobians = needJ && this.isGlobalOnly();
+    if (this.keepsJacobians && !this.jacobians) this.jacobians = new Float32Array(9 * this.count);
+    const G = this.keepsJacobians ? this.jacobians! : null;
     const f = this.field, out = this.out, rest = this.rest, local = this.local, moving = this.moving;
     const pos = target.positions, nrm = target.normals, det = target.detJ, rn = this.restNormals;
     for (let e = from; e < to; e++) {
@@ -218,7 +269,7 @@ export class FfdBinding {
         pos[p3] = rest[p3]; pos[p3 + 1] = rest[p3 + 1]; pos[p3 + 2] = rest[p3 + 2];
         if (nrm) this.writeRestNormal(p, nrm);
         if (det) det[p] = 1;
-        if (G) G.fill(0, 9 * p, 9 * p + 9);
+        if (G) { G.fill(0, 9 * p, 9 * p + 9); G[9 * p] = 1; G[9 * p + 4] = 1; G[9 * p + 8] = 1; }
         continue;
       }
       const s = local[p3], t = local[p3 + 1], u = local[p3 + 2];
@@ -229,23 +280,28 @@ export class FfdBinding {
       }
       f.displacementAndDerivatives(disp, s, t, u, out);
       pos[p3] = rest[p3] + out[0]; pos[p3 + 1] = rest[p3 + 1] + out[1]; pos[p3 + 2] = rest[p3 + 2] + out[2];
-      if (G) for (let c = 0; c < 9; c++) G[9 * p + c] = out[3 + c];
       this.writeNormalAndDet(p, out[3], out[4], out[5], out[6], out[7], out[8], out[9], out[10], out[11], target);
     }
   }
 
-  /**
-   * From the local derivatives G = ∂D/∂(s,t,u) (columns gs, gt, gu): J = I + G·M with M = ∂(s,t,u)/∂X,
-   * det J, and n' = cof(J)·n = n₀(J₁×J₂) + n₁(J₂×J₀) + n₂(J₀×J₁) over J's columns, normalised.
-   */
+  /** From the local derivatives G = ∂D/∂(s,t,u): J = I + G·M with M = ∂(s,t,u)/∂X, by columns. */
   private writeNormalAndDet(p: number, sx: number, sy: number, sz: number, tx: number, ty: number, tz: number,
     ux: number, uy: number, uz: number, target: DeformTarget): void {
     const m = this.field.dual;
-    // column c of J: e_c + gs·M[0][c] + gt·M[1][c] + gu·M[2][c]
     const a0 = 1 + sx * m[0] + tx * m[3] + ux * m[6], a1 = sy * m[0] + ty * m[3] + uy * m[6], a2 = sz * m[0] + tz * m[3] + uz * m[6];
     const b0 = sx * m[1] + tx * m[4] + ux * m[7], b1 = 1 + sy * m[1] + ty * m[4] + uy * m[7], b2 = sz * m[1] + tz * m[4] + uz * m[7];
     const c0 = sx * m[2] + tx * m[5] + ux * m[8], c1 = sy * m[2] + ty * m[5] + uy * m[8], c2 = 1 + sz * m[2] + tz * m[5] + uz * m[8];
-    // b×c, c×a, a×b
+    const J = this.jacobians;
+    if (J && this.keepsJacobians) {
+      const o = 9 * p;
+      J[o] = a0; J[o + 1] = a1; J[o + 2] = a2; J[o + 3] = b0; J[o + 4] = b1; J[o + 5] = b2; J[o + 6] = c0; J[o + 7] = c1; J[o + 8] = c2;
+    }
+    this.writeFromColumns(p, a0, a1, a2, b0, b1, b2, c0, c1, c2, target);
+  }
+
+  /** det J = a·(b×c) and n' = cof(J)·n = n₀(b×c) + n₁(c×a) + n₂(a×b) for J's columns a, b, c; normalised. */
+  private writeFromColumns(p: number, a0: number, a1: number, a2: number, b0: number, b1: number, b2: number,
+    c0: number, c1: number, c2: number, target: DeformTarget): void {
     const bc0 = b1 * c2 - b2 * c1, bc1 = b2 * c0 - b0 * c2, bc2 = b0 * c1 - b1 * c0;
     if (target.detJ) target.detJ[p] = a0 * bc0 + a1 * bc1 + a2 * bc2;
     const nrm = target.normals;
