@@ -1,0 +1,111 @@
+// npm run bench [-- --json FILE] [-- --sizes 100000,1000000] [-- --quick]
+// Prints, per case, the fast path and the seed's plain triple sum side by side, and their ratio.
+import { writeFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+import { FfdBinding, fitLattice, type BasisKind, type DeformTarget, type Lattice } from '../src/core/index.js';
+import { seedEvalWorld } from './seedReference.js';
+
+interface Row { case: string; points: number; ms: number; mpoints_per_s: number; reference_ms: number; ratio: number; note: string }
+
+const { values } = parseArgs({ options: { json: { type: 'string' }, sizes: { type: 'string' }, quick: { type: 'boolean' } } });
+const sizes = (values.sizes ?? '100000,1000000').split(',').map(Number);
+const repeats = values.quick ? 2 : 5;
+
+/** Points on a sphere shell and inside it, so every lattice cell is populated. */
+function makePoints(n: number): { positions: Float64Array; normals: Float64Array } {
+  const positions = new Float64Array(3 * n), normals = new Float64Array(3 * n);
+  let seed = 12345;
+  const random = () => ((seed = (seed * 1103515245 + 12345) & 0x7fffffff) / 0x7fffffff);
+  for (let p = 0; p < n; p++) {
+    const z = 2 * random() - 1, a = 2 * Math.PI * random(), r = Math.sqrt(1 - z * z), k = 0.5 + 0.5 * random();
+    normals.set([r * Math.cos(a), r * Math.sin(a), z], 3 * p);
+    positions.set([k * r * Math.cos(a), k * r * Math.sin(a), k * z], 3 * p);
+  }
+  return { positions, normals };
+}
+
+function displaceAll(l: Lattice): void {
+  for (let q = 0; q < l.count; q++) {
+    const p = l.getPoint(q);
+    l.setPoint(q, [p[0] + 0.1 * Math.sin(q), p[1] + 0.1 * Math.cos(3 * q), p[2] + 0.05 * Math.sin(7 * q)]);
+  }
+}
+
+function median(xs: number[]): number {
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.floor(s.length / 2)];
+}
+
+function time(run: () => void, n = repeats): number {
+  run(); // warm-up (JIT, first-touch allocation)
+  const ms: number[] = [];
+  for (let r = 0; r < n; r++) {
+    const t0 = performance.now();
+    run();
+    ms.push(performance.now() - t0);
+  }
+  return median(ms);
+}
+
+/** The seed evaluates every vertex on every change; measured on a sample and scaled to `points`. */
+function referenceMs(l: Lattice, positions: Float64Array, points: number): number {
+  const sample = Math.min(points, l.count > 200 ? 2000 : 20000);
+  const ms = time(() => {
+    for (let p = 0; p < sample; p++) seedEvalWorld(l, [positions[3 * p], positions[3 * p + 1], positions[3 * p + 2]]);
+  }, 2);
+  return (ms * points) / sample;
+}
+
+const rows: Row[] = [];
+function record(name: string, points: number, ms: number, ref: number, note: string): void {
+  rows.push({ case: name, points, ms, mpoints_per_s: points / ms / 1000, reference_ms: ref, ratio: ref / ms, note });
+  const r = rows[rows.length - 1];
+  console.log(`${r.case.padEnd(20)} ${String(points).padStart(8)}  ${ms.toFixed(2).padStart(9)} ms  ${r.mpoints_per_s.toFixed(2).padStart(7)} Mpts/s   seed ${ref.toFixed(0).padStart(9)} ms   ×${r.ratio.toFixed(0).padStart(6)}   ${note}`);
+}
+
+console.log(`latticework bench — node ${process.version}, one thread, median of ${repeats}; targets are Float32Array (the editor's buffers)`);
+console.log(`${'case'.padEnd(20)} ${'points'.padStart(8)}  ${'fast'.padStart(12)}  ${'rate'.padStart(14)}   ${'seed reference'.padStart(17)}  ${'ratio'.padStart(7)}`);
+for (const n of sizes) {
+  const { positions, normals } = makePoints(n);
+  // drag: one control point of a 4×4×4 Bernstein lattice moves per step
+  {
+    const l = fitLattice(positions, { counts: [4, 4, 4] });
+    const b = FfdBinding.bind(l, positions, normals);
+    const pos: DeformTarget = { positions: new Float32Array(3 * n) };
+    b.evaluate(l, pos);
+    const q = l.index(1, 2, 1);
+    let step = 0;
+    const drag = (target: DeformTarget) => () => {
+      const p = l.getPoint(q);
+      l.setPoint(q, [p[0] + 0.01 * Math.sin(step), p[1] + 0.01, p[2]]);
+      step++;
+      b.update(l, [q], target);
+    };
+    const ref = referenceMs(l, positions, n);
+    record('drag-positions', n, time(drag(pos), 10), ref, 'Bernstein 4³, 1 point moved');
+    const withNormals: DeformTarget = { positions: new Float32Array(3 * n), normals: new Float32Array(3 * n) };
+    b.evaluate(l, withNormals);
+    record('drag-normals', n, time(drag(withNormals), 10), ref, 'positions + exact normals');
+  }
+  const full = (name: string, basis: BasisKind, count: number, withNormals = false) => {
+    const l = fitLattice(positions, { counts: [count, count, count], basis });
+    displaceAll(l);
+    const b = FfdBinding.bind(l, positions, normals);
+    const target: DeformTarget = { positions: new Float32Array(3 * n), normals: withNormals ? new Float32Array(3 * n) : undefined };
+    const heavy = basis === 'bernstein' && count >= 10 && n >= 1e6;
+    const ms = time(() => b.evaluate(l, target), heavy ? 2 : repeats);
+    // the seed has only Bernstein; for other bases the same triple sum over all control points is the plain way
+    const ref = referenceMs(basis === 'bernstein' ? l : fitLattice(positions, { counts: [count, count, count] }), positions, n);
+    record(name, n, ms, ref, `${basis} ${count}³, every point displaced${withNormals ? ', + normals' : ''}`);
+  };
+  full('full-bernstein-4', 'bernstein', 4);
+  full('full-bernstein-4-normals', 'bernstein', 4, true);
+  full('full-bernstein-10', 'bernstein', 10);
+  full('full-bspline-10', 'bspline', 10);
+  full('full-bspline-10-normals', 'bspline', 10, true);
+}
+
+if (values.json) {
+  writeFileSync(values.json, JSON.stringify(rows, null, 2) + '\n');
+  console.log(`wrote ${rows.length} rows to ${values.json}`);
+}
