@@ -1,0 +1,41 @@
+// File access for the commands: fs and format failures become InputError naming the file.
+import { readFile } from 'node:fs/promises';
+import { FfdError } from '../core/index.js';
+import { writeFileAtomic } from './atomicWrite.js';
+import { describeFsError, InputError } from './cliErrors.js';
+
+/** Reads a file's bytes; fs failures become InputError naming the file. */
+export async function readInputFile(path: string): Promise<Uint8Array> {
+  try {
+    return await readFile(path);
+  } catch (error) {
+    const problem = describeFsError(error);
+    throw problem ? new InputError(path, `cannot read: ${problem}`) : error;
+  }
+}
+
+/** Runs `work`, turning format errors (FfdError) into InputError naming `file`. */
+export async function blamingFile<T>(file: string, work: () => T | Promise<T>): Promise<T> {
+  try {
+    return await work();
+  } catch (error) {
+    if (error instanceof InputError) throw error;
+    if (error instanceof FfdError) throw new InputError(file, withoutPrefix(error.message, file));
+    throw error;
+  }
+}
+
+/** Core messages may already start with the file name they were given. */
+function withoutPrefix(message: string, file: string): string {
+  return message.startsWith(`${file}: `) ? message.slice(file.length + 2) : message;
+}
+
+/** Writes `data` to `out` atomically; fs failures name the output file. */
+export async function writeOutputFile(out: string, data: Uint8Array | string): Promise<void> {
+  try {
+    await writeFileAtomic(out, data);
+  } catch (error) {
+    const problem = describeFsError(error);
+    throw problem ? new InputError(out, `cannot write: ${problem}`) : error;
+  }
+}

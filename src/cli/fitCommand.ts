@@ -1,0 +1,28 @@
+// ffd fit IN --counts 4,4,4 [--basis ...] [--outside keep|extend] [--padding 0.05] [--oriented] --out L.json
+import { fitLattice, stringifyLattice, type BasisKind, type OutsideMode, type Vec3 } from '../core/index.js';
+import { blamingFile, writeOutputFile } from './cliFiles.js';
+import type { CliOutput } from './cliOutput.js';
+import { formatOfArgument } from './commandInputs.js';
+import { loadPositions } from './meshFiles.js';
+
+export interface FitOptions {
+  counts: Vec3;
+  basis?: BasisKind | [BasisKind, BasisKind, BasisKind];
+  outside?: OutsideMode;
+  padding?: number;
+  oriented?: boolean;
+  out: string;
+}
+
+export async function runFit(input: string, options: FitOptions, output: CliOutput): Promise<void> {
+  const { positions, warnings } = await loadPositions(input, formatOfArgument(input));
+  for (const warning of warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
+  const lattice = await blamingFile(input, () => fitLattice(positions, {
+    counts: options.counts,
+    basis: options.basis,
+    outside: options.outside,
+    padding: options.padding,
+    oriented: options.oriented ?? false,
+  }));
+  await writeOutputFile(options.out, stringifyLattice(lattice));
+}

@@ -1,0 +1,69 @@
+// The commander program: options and help text for each command; the work is in *Command.ts.
+import { Command, Option } from 'commander';
+import { BASIS_KINDS, MAX_COUNT, MIN_COUNT } from '../core/index.js';
+import { MESH_EXTENSIONS } from '../io/meshFormat.js';
+import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
+import type { CliOutput } from './cliOutput.js';
+import { runDeform } from './deformCommand.js';
+import { runFit } from './fitCommand.js';
+import { runResample } from './resampleCommand.js';
+
+const MESHES = MESH_EXTENSIONS.join(' ');
+const COUNTS_HELP = `control points per axis, nx,ny,nz or one n for all (${MIN_COUNT}..${MAX_COUNT})`;
+const BASIS_HELP = `basis for all axes, or three comma-separated (${BASIS_KINDS.join(', ')})`;
+
+export function buildProgram(version: string, output: CliOutput): Command {
+  const program = new Command('ffd');
+  configure(program, 'ffd', output);
+  program
+    .description('Free-form deformation of meshes and point sets with a lattice file.')
+    .version(version, '-V, --version', 'print the version')
+    .helpOption('-h, --help', 'show help')
+    .helpCommand(false);
+
+  configure(program.command('deform'), 'ffd deform', output)
+    .description(`Deform a mesh with a lattice, keeping everything else in the file.\nFormats: ${MESHES}; the output is written in the input's format (.gltf and .glb convert).`)
+    .argument('<input>', 'mesh or point file to deform')
+    .requiredOption('-l, --lattice <file>', 'lattice JSON (latticework/lattice)')
+    .requiredOption('-o, --out <file>', 'where to write the deformed file (may be the input)')
+    .action((input: string, options) => runDeform(input, options, output));
+
+  configure(program.command('fit'), 'ffd fit', output)
+    .description('Fit a rest lattice around a mesh or point set and write it as JSON.')
+    .argument('<input>', `mesh or point file (${MESHES})`)
+    .option('-c, --counts <counts>', COUNTS_HELP, parseCounts, [4, 4, 4])
+    .option('-b, --basis <basis>', BASIS_HELP, parseBasis)
+    .addOption(new Option('--outside <mode>', 'points outside the lattice: keep them still, or extend the deformation').choices(['keep', 'extend']))
+    .option('--padding <fraction>', 'margin on every side, as a fraction of the bounding-box diagonal (default 0.05)', parsePadding)
+    .option('--oriented', 'align the lattice with the principal axes of the points instead of the world axes')
+    .requiredOption('-o, --out <file>', 'where to write the lattice JSON')
+    .action((input: string, options) => runFit(input, options, output));
+
+  configure(program.command('resample'), 'ffd resample', output)
+    .description('Change a lattice\'s resolution (and basis) keeping its deformation.')
+    .requiredOption('-l, --lattice <file>', 'lattice JSON to resample')
+    .requiredOption('-c, --counts <counts>', COUNTS_HELP, parseCounts)
+    .option('-b, --basis <basis>', `${BASIS_HELP}; default: the lattice's own`, parseBasis)
+    .requiredOption('-o, --out <file>', 'where to write the new lattice JSON')
+    .action((options) => runResample(options));
+
+  return program;
+}
+
+/**
+ * Output through `output`, errors as one line "ffd <command>: <problem>", and no process.exit:
+ * commander throws instead and main() turns that into the exit code.
+ */
+function configure(command: Command, name: string, output: CliOutput): Command {
+  return command
+    .exitOverride()
+    .showSuggestionAfterError(true)
+    .configureOutput({
+      writeOut: (text) => output.stdout(text),
+      writeErr: (text) => output.stderr(text),
+      outputError: (text, write) => {
+        const problem = text.trim().replace(/^error: /, '').replace(/\s*\n\s*/g, ' ');
+        write(`${name}: ${problem} (see '${name} --help')\n`);
+      },
+    });
+}

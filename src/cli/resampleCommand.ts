@@ -1,0 +1,17 @@
+// ffd resample --lattice L.json --counts 6,6,6 [--basis ...] --out L2.json
+import { resampleLattice, stringifyLattice, type BasisKind, type Vec3 } from '../core/index.js';
+import { blamingFile, writeOutputFile } from './cliFiles.js';
+import { readLattice } from './commandInputs.js';
+
+export interface ResampleOptions {
+  lattice: string;
+  counts: Vec3;
+  basis?: BasisKind | [BasisKind, BasisKind, BasisKind];
+  out: string;
+}
+
+export async function runResample(options: ResampleOptions): Promise<void> {
+  const lattice = await readLattice(options.lattice);
+  const resampled = await blamingFile(options.lattice, () => resampleLattice(lattice, options.counts, options.basis));
+  await writeOutputFile(options.out, stringifyLattice(resampled));
+}
