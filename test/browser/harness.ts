@@ -14,7 +14,7 @@ export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 export const READY_TIMEOUT = 90_000;
 export const STEP_TIMEOUT = 30_000;
 
-const CHROMIUM_ARGS = [
+export const CHROMIUM_ARGS = [
   '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox', '--disable-gpu',
   '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
   // A throttled background tab would stall requestAnimationFrame and with it the editor's updates.
