@@ -157,3 +157,28 @@ describe('editor interaction', () => {
     });
   });
 });
+
+describe('editor chrome', () => {
+  it('"?" toggles the help overlay; "Import…" opens a file chooser; #stats shows the vertex count', async () => {
+    await withEditor(async ({ page }) => {
+      const visible = () => page.evaluate(() => {
+        const el = document.getElementById('help');
+        return !!el && !el.hidden && getComputedStyle(el).display !== 'none' && el.getBoundingClientRect().height > 0;
+      });
+      expect(await visible()).toBe(false);
+      await page.keyboard.press('?');
+      await page.waitForFunction(() => !!document.getElementById('help')?.getBoundingClientRect().height, undefined, { polling: 50 });
+      expect(await visible()).toBe(true);
+      expect(await page.locator('#help').textContent()).toMatch(/Ctrl\+Z|undo/i);
+      await screenshot(page, '00-help-overlay');
+      await page.keyboard.press('?');
+      await page.waitForFunction(() => !document.getElementById('help')?.getBoundingClientRect().height, undefined, { polling: 50 });
+
+      const [chooser] = await Promise.all([page.waitForEvent('filechooser'), clickButton(page, 'Import…')]);
+      expect(chooser.isMultiple()).toBe(false);
+      const info = await hook(page, 'modelInfo');
+      const stats = (await page.locator('#stats').textContent()) ?? '';
+      expect(stats.replace(/[,\s]/g, '')).toContain(String(info.vertices));
+    });
+  });
+});
