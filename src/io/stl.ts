@@ -10,15 +10,16 @@ export type StlFlavour = 'ascii' | 'binary';
 /**
  * Which flavour the bytes are. Many binary exporters start the header with "solid" too, so a file
  * whose size matches its binary triangle count is binary whatever its first bytes say; otherwise
- * a leading "solid" means ASCII.
+ * a leading "solid" followed by ASCII keywords means ASCII (a padded binary file with a "solid"
+ * header has no "facet"/"endsolid" near its start).
  */
 export function detectStlFlavour(bytes: Uint8Array): StlFlavour {
   const declared = binaryStlDeclaredCount(bytes);
   if (declared !== null && bytes.length === STL_HEADER_BYTES + declared * STL_TRIANGLE_BYTES) return 'binary';
   let i = 0;
   while (i < bytes.length && (bytes[i] === 0x20 || bytes[i] === 0x09 || bytes[i] === 0x0d || bytes[i] === 0x0a)) i++;
-  const word = String.fromCharCode(...bytes.subarray(i, i + 5)).toLowerCase();
-  return word === 'solid' ? 'ascii' : 'binary';
+  const start = bytesToLatin1(bytes.subarray(i, i + 512)).toLowerCase();
+  return start.startsWith('solid') && /\s(facet|endsolid)\s/.test(start) ? 'ascii' : 'binary';
 }
 
 /** An STL document of either flavour; `encode()` writes the same flavour back. */

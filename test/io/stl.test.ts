@@ -84,6 +84,17 @@ describe('STL binary', () => {
   it('is detected by size even when the header starts with "solid"', () => {
     expect(detectStlFlavour(binaryStl(TRIS))).toBe('binary');
     expect(detectStlFlavour(latin1ToBytes(ASCII))).toBe('ascii');
+    expect(detectStlFlavour(latin1ToBytes('solid x\nendsolid x\n'))).toBe('ascii');
+  });
+
+  it('keeps padding after the last triangle, even under a "solid" header', () => {
+    const padded = new Uint8Array([...binaryStl(TRIS), 0, 0, 7]);
+    const doc = parseStl(padded);
+    expect(doc.flavour).toBe('binary');
+    doc.positions[0] = 0.5;
+    const written = doc.encode();
+    expect(written.length).toBe(padded.length);
+    expect(Array.from(written.subarray(-3))).toEqual([0, 0, 7]);
   });
 
   it('round-trips unchanged bytes identically and reads float32 corners', () => {
