@@ -18,6 +18,9 @@ export class AxisBasis {
   private readonly binom: Float64Array;
   private readonly sPow: Float64Array;
   private readonly rPow: Float64Array;
+  private readonly idxScratch: Int32Array;
+  private readonly wScratch: Float64Array;
+  private readonly dScratch: Float64Array;
 
   constructor(kind: BasisKind, n: number) {
     this.kind = kind;
@@ -26,6 +29,9 @@ export class AxisBasis {
     this.binom = binomialRow(n - 1);
     this.sPow = new Float64Array(n + 1);
     this.rPow = new Float64Array(n + 1);
+    this.idxScratch = new Int32Array(this.m);
+    this.wScratch = new Float64Array(this.m);
+    this.dScratch = new Float64Array(this.m);
   }
 
   get isLocal(): boolean {
@@ -40,6 +46,39 @@ export class AxisBasis {
   eval(s: number, idx: Int32Array, w: Float64Array, dw: Float64Array | null): void {
     if (this.kind === 'bernstein') this.evalBernstein(s, idx, w, dw);
     else this.evalLocal(s, idx, w, dw);
+  }
+
+  /**
+   * The weights only (no node indices), written strided: w[offset + e·stride] for entry e. This is how
+   * the SIMD kernel wants them (node-major, points contiguous); within one kernel group the node
+   * indices are the same for every point, so they are not written.
+   */
+  evalStrided(s: number, w: Float64Array, dw: Float64Array | null, offset: number, stride: number): void {
+    if (this.kind === 'bernstein' && this.n === 4) {
+      let flat = false;
+      if (s < 0) { s = 0; flat = true; } else if (s > 1) { s = 1; flat = true; }
+      const r = 1 - s, s2 = s * s, r2 = r * r;
+      w[offset] = r2 * r; w[offset + stride] = 3 * s * r2; w[offset + 2 * stride] = 3 * s2 * r; w[offset + 3 * stride] = s2 * s;
+      if (dw) {
+        if (flat) { dw[offset] = 0; dw[offset + stride] = 0; dw[offset + 2 * stride] = 0; dw[offset + 3 * stride] = 0; }
+        else { dw[offset] = -3 * r2; dw[offset + stride] = 3 * r * (r - 2 * s); dw[offset + 2 * stride] = 3 * s * (2 * r - s); dw[offset + 3 * stride] = 3 * s2; }
+      }
+      return;
+    }
+    if (this.kind === 'bspline') {
+      const last = this.n - 1, x = s * last, f = x - Math.floor(x), g = 1 - f, f2 = f * f, f3 = f2 * f;
+      w[offset] = (g * g * g) / 6; w[offset + stride] = (3 * f3 - 6 * f2 + 4) / 6;
+      w[offset + 2 * stride] = (-3 * f3 + 3 * f2 + 3 * f + 1) / 6; w[offset + 3 * stride] = f3 / 6;
+      if (dw) {
+        dw[offset] = -0.5 * g * g * last; dw[offset + stride] = (1.5 * f2 - 2 * f) * last;
+        dw[offset + 2 * stride] = (-1.5 * f2 + f + 0.5) * last; dw[offset + 3 * stride] = 0.5 * f2 * last;
+      }
+      return;
+    }
+    const m = this.m, ws = this.wScratch, ds = this.dScratch;
+    this.eval(s, this.idxScratch, ws, dw ? ds : null);
+    for (let e = 0; e < m; e++) w[offset + e * stride] = ws[e];
+    if (dw) for (let e = 0; e < m; e++) dw[offset + e * stride] = ds[e];
   }
 
   private evalBernstein(s: number, idx: Int32Array, w: Float64Array, dw: Float64Array | null): void {

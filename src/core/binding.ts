@@ -4,6 +4,7 @@ import { FfdError } from './errors.js';
 import { FieldEvaluator } from './fieldEvaluator.js';
 import type { Lattice } from './lattice.js';
 import { PointBuckets } from './pointBuckets.js';
+import { createTensorContractor, type TensorContractor } from './wasm/TensorKernels.js';
 
 /** Past this, the Bernstein drag path computes weights from scratch instead of tabulating them. */
 const TABLE_BUDGET_BYTES = 256 * 1024 * 1024;
@@ -12,6 +13,9 @@ interface WeightTables {
   wx: Float32Array; wy: Float32Array; wz: Float32Array;
   dx?: Float32Array; dy?: Float32Array; dz?: Float32Array;
 }
+
+/** Points per kernel call: big enough to amortise the call, small enough to stay in cache. */
+const GROUP_CHUNK = 1024;
 
 /** Above this share of changed control points a full evaluation is cheaper than the incremental path. */
 const INCREMENTAL_LIMIT = 0.125;
@@ -50,8 +54,9 @@ export class FfdBinding {
   private jacobians: Float32Array | undefined;
   private keepsJacobians = false;
   private tables: WeightTables | undefined;
-  private readonly out = new Float64Array(12);
-  private readonly jac = new Float64Array(9);
+  /** The SIMD contraction kernel (or its plain-JS twin) and the point indices of the chunk in it. */
+  private readonly kernels: TensorContractor = createTensorContractor();
+  private readonly chunk = new Int32Array(GROUP_CHUNK);
 
   private constructor(lattice: Lattice, positions: ArrayLike<number>, normals: ArrayLike<number> | undefined) {
     if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
@@ -254,34 +259,121 @@ export class FfdBinding {
     return t;
   }
 
-  /** Full evaluation of points from..to (of `order`, or of all points when order is null). */
+  /**
+   * Full evaluation of points from..to (of `order`, or of all points when order is null).
+   * Points are contracted in groups that share one node block (all points when every axis is
+   * Bernstein; one bucket per group otherwise) by the SIMD kernel: weights per point are written
+   * node-major, the block once per group.
+   */
   private evaluateRange(disp: Float64Array, target: DeformTarget, order: Int32Array | null, from: number, to: number): void {
     const needJ = !!(target.normals || target.detJ);
     this.keepsJacobians = needJ && this.isGlobalOnly();
     if (this.keepsJacobians && !this.jacobians) this.jacobians = new Float32Array(9 * this.count);
-    const G = this.keepsJacobians ? this.jacobians! : null;
-    const f = this.field, out = this.out, rest = this.rest, local = this.local, moving = this.moving;
-    const pos = target.positions, nrm = target.normals, det = target.detJ, rn = this.restNormals;
+    if (this.isGlobalOnly()) {
+      this.loadBlock(disp, null);
+      this.contractGroup(target, order, from, to, needJ);
+      return;
+    }
+    this.buckets ??= new PointBuckets(this.field.bases, this.local, this.moving);
+    const buckets = this.buckets;
+    if (order === null) {
+      // points the lattice does not move are in no bucket
+      for (let p = 0; p < this.count; p++) if (!this.moving[p]) this.writeRest(p, target);
+      for (let b = 0; b < buckets.bucketCount; b++) {
+        const a = buckets.start[b], z = buckets.start[b + 1];
+        if (z > a) { this.loadBlock(disp, buckets.order[a]); this.contractGroup(target, buckets.order, a, z, needJ); }
+      }
+      return;
+    }
+    // `order` is the bucket order: split the range at bucket boundaries
+    let a = from;
+    while (a < to) {
+      const p0 = order[a];
+      let z = a + 1;
+      const bucket = this.bucketOfPoint(p0);
+      while (z < to && this.bucketOfPoint(order[z]) === bucket) z++;
+      this.loadBlock(disp, p0);
+      this.contractGroup(target, order, a, z, needJ);
+      a = z;
+    }
+  }
+
+  private bucketOfPoint(p: number): number {
+    const [bx, by, bz] = this.field.bases;
+    const dims = this.buckets!.dims;
+    const a = bx.bucketOf(this.local[3 * p]) + (bx.isLocal ? 2 : 0);
+    const b = by.bucketOf(this.local[3 * p + 1]) + (by.isLocal ? 2 : 0);
+    const c = bz.bucketOf(this.local[3 * p + 2]) + (bz.isLocal ? 2 : 0);
+    return (a * dims[1] + b) * dims[2] + c;
+  }
+
+  /**
+   * Copies the node block of the group containing point `p` (or the whole grid, when every axis is
+   * Bernstein and p is null) into the kernel's block: block[((a·my + b)·mz + c)·3 + comp].
+   */
+  private loadBlock(disp: Float64Array, p: number | null): void {
+    const f = this.field;
+    const [bx, by, bz] = f.bases;
+    const K = this.kernels.reserve(GROUP_CHUNK, bx.m, by.m, bz.m, true);
+    if (p === null) { K.block.set(disp); return; }
+    bx.eval(this.local[3 * p], f.ix, f.wx, null);
+    by.eval(this.local[3 * p + 1], f.iy, f.wy, null);
+    bz.eval(this.local[3 * p + 2], f.iz, f.wz, null);
+    const block = K.block, ny = f.ny, nz = f.nz;
+    let o = 0;
+    for (let a = 0; a < bx.m; a++) for (let b = 0; b < by.m; b++) for (let c = 0; c < bz.m; c++) {
+      const q = 3 * ((f.ix[a] * ny + f.iy[b]) * nz + f.iz[c]);
+      block[o++] = disp[q]; block[o++] = disp[q + 1]; block[o++] = disp[q + 2];
+    }
+  }
+
+  /** Contracts the moving points among order[from..to) (or from..to) against the loaded block, in chunks. */
+  private contractGroup(target: DeformTarget, order: Int32Array | null, from: number, to: number, needJ: boolean): void {
+    const f = this.field;
+    const [bx, by, bz] = f.bases;
+    const mx = bx.m, my = by.m, mz = bz.m;
+    const K = this.kernels.reserve(GROUP_CHUNK, mx, my, mz, true);
+    const stride = K.stride;
+    const chunk = this.chunk;
+    const local = this.local, moving = this.moving;
+    const KX = K.wx, KY = K.wy, KZ = K.wz;
+    const DX = needJ ? K.dx : null, DY = needJ ? K.dy : null, DZ = needJ ? K.dz : null;
+    let P = 0;
     for (let e = from; e < to; e++) {
       const p = order ? order[e] : e;
+      if (!moving[p]) { this.writeRest(p, target); continue; }
       const p3 = 3 * p;
-      if (!moving[p]) {
-        pos[p3] = rest[p3]; pos[p3 + 1] = rest[p3 + 1]; pos[p3 + 2] = rest[p3 + 2];
-        if (nrm) this.writeRestNormal(p, nrm);
-        if (det) det[p] = 1;
-        if (G) { G.fill(0, 9 * p, 9 * p + 9); G[9 * p] = 1; G[9 * p + 4] = 1; G[9 * p + 8] = 1; }
-        continue;
-      }
-      const s = local[p3], t = local[p3 + 1], u = local[p3 + 2];
-      if (!needJ) {
-        f.displacement(disp, s, t, u, out);
-        pos[p3] = rest[p3] + out[0]; pos[p3 + 1] = rest[p3 + 1] + out[1]; pos[p3 + 2] = rest[p3 + 2] + out[2];
-        continue;
-      }
-      f.displacementAndDerivatives(disp, s, t, u, out);
-      pos[p3] = rest[p3] + out[0]; pos[p3 + 1] = rest[p3 + 1] + out[1]; pos[p3 + 2] = rest[p3 + 2] + out[2];
-      this.writeNormalAndDet(p, out[3], out[4], out[5], out[6], out[7], out[8], out[9], out[10], out[11], target);
+      bx.evalStrided(local[p3], KX, DX, P, stride);
+      by.evalStrided(local[p3 + 1], KY, DY, P, stride);
+      bz.evalStrided(local[p3 + 2], KZ, DZ, P, stride);
+      chunk[P++] = p;
+      if (P === GROUP_CHUNK) { this.flush(K, P, target, needJ); P = 0; }
     }
+    if (P > 0) this.flush(K, P, target, needJ);
+  }
+
+  private flush(K: TensorContractor, P: number, target: DeformTarget, needJ: boolean): void {
+    const [bx, by, bz] = this.field.bases;
+    if (needJ) K.contractWithDerivatives(P, bx.m, by.m, bz.m);
+    else K.contract(P, bx.m, by.m, bz.m);
+    const out = K.out, st = K.stride, rest = this.rest, pos = target.positions, chunk = this.chunk;
+    for (let e = 0; e < P; e++) {
+      const p = chunk[e], p3 = 3 * p;
+      pos[p3] = rest[p3] + out[e]; pos[p3 + 1] = rest[p3 + 1] + out[st + e]; pos[p3 + 2] = rest[p3 + 2] + out[2 * st + e];
+      if (needJ) {
+        this.writeNormalAndDet(p, out[3 * st + e], out[4 * st + e], out[5 * st + e], out[6 * st + e], out[7 * st + e],
+          out[8 * st + e], out[9 * st + e], out[10 * st + e], out[11 * st + e], target);
+      }
+    }
+  }
+
+  private writeRest(p: number, target: DeformTarget): void {
+    const p3 = 3 * p, rest = this.rest, pos = target.positions;
+    pos[p3] = rest[p3]; pos[p3 + 1] = rest[p3 + 1]; pos[p3 + 2] = rest[p3 + 2];
+    if (target.normals) this.writeRestNormal(p, target.normals);
+    if (target.detJ) target.detJ[p] = 1;
+    const J = this.keepsJacobians ? this.jacobians : undefined;
+    if (J) { J.fill(0, 9 * p, 9 * p + 9); J[9 * p] = 1; J[9 * p + 4] = 1; J[9 * p + 8] = 1; }
   }
 
   /** From the local derivatives G = ∂D/∂(s,t,u): J = I + G·M with M = ∂(s,t,u)/∂X, by columns. */
