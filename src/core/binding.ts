@@ -205,22 +205,26 @@ export class FfdBinding {
         continue;
       }
       const last = q === list[list.length - 1];
+      // M = ∂(s,t,u)/∂X is loop-invariant: keep it in locals
+      const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7], m8 = m[8];
+      const DX = dx!, DY = dy!, DZ = dz!;
       for (let p = 0; p < N; p++) {
         const a = wx[ox + p], b = wy[oy + p], c = wz[oz + p];
-        const w = a * b * c;
+        const bc = b * c, w = a * bc;
         const p3 = 3 * p;
         pos[p3] += w * ex; pos[p3 + 1] += w * ey; pos[p3 + 2] += w * ez;
         // h = ∇_X w = Mᵀ (∂w/∂s, ∂w/∂t, ∂w/∂u)
-        const gs = dx![ox + p] * b * c, gt = a * dy![oy + p] * c, gu = a * b * dz![oz + p];
-        const h0 = gs * m[0] + gt * m[3] + gu * m[6];
-        const h1 = gs * m[1] + gt * m[4] + gu * m[7];
-        const h2 = gs * m[2] + gt * m[5] + gu * m[8];
+        const gs = DX[ox + p] * bc, gt = a * DY[oy + p] * c, gu = a * b * DZ[oz + p];
+        const h0 = gs * m0 + gt * m3 + gu * m6;
+        const h1 = gs * m1 + gt * m4 + gu * m7;
+        const h2 = gs * m2 + gt * m5 + gu * m8;
         const o = 9 * p;
-        // columns of J: column c gets Δd·h_c
-        J[o] += ex * h0; J[o + 1] += ey * h0; J[o + 2] += ez * h0;
-        J[o + 3] += ex * h1; J[o + 4] += ey * h1; J[o + 5] += ez * h1;
-        J[o + 6] += ex * h2; J[o + 7] += ey * h2; J[o + 8] += ez * h2;
-        if (last) this.writeFromColumns(p, J[o], J[o + 1], J[o + 2], J[o + 3], J[o + 4], J[o + 5], J[o + 6], J[o + 7], J[o + 8], target);
+        // column c of J gets Δd·h_c
+        const a0 = J[o] + ex * h0, a1 = J[o + 1] + ey * h0, a2 = J[o + 2] + ez * h0;
+        const b0 = J[o + 3] + ex * h1, b1 = J[o + 4] + ey * h1, b2 = J[o + 5] + ez * h1;
+        const c0 = J[o + 6] + ex * h2, c1 = J[o + 7] + ey * h2, c2 = J[o + 8] + ez * h2;
+        J[o] = a0; J[o + 1] = a1; J[o + 2] = a2; J[o + 3] = b0; J[o + 4] = b1; J[o + 5] = b2; J[o + 6] = c0; J[o + 7] = c1; J[o + 8] = c2;
+        if (last) this.writeFromColumns(p, a0, a1, a2, b0, b1, b2, c0, c1, c2, target);
       }
     }
   }
