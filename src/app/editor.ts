@@ -489,9 +489,11 @@ export class Editor {
       const touch = (m: THREE.Material) => {
         const mat = m as THREE.MeshStandardMaterial;
         if ('wireframe' in mat) mat.wireframe = v.wireframe;
+        const transparent = v.opacity < 1;
+        if (mat.transparent !== transparent) mat.needsUpdate = true;
         mat.opacity = v.opacity;
-        mat.transparent = v.opacity < 1;
-        mat.depthWrite = v.opacity >= 1;
+        mat.transparent = transparent;
+        mat.depthWrite = !transparent;
       };
       touch(this.volumeMaterial);
       for (const [mesh, original] of model.materials) {
@@ -827,7 +829,8 @@ export class Editor {
       else this.selectNone();
       return;
     }
-    const k = key.toLowerCase();
+    // physical letter keys (Alt+A types 'å' on a Mac; layouts differ), like Blender's keymap
+    const k = e.code.startsWith('Key') ? e.code.slice(3).toLowerCase() : key.toLowerCase();
     if (e.altKey && k === 'a') { e.preventDefault(); this.selectNone(); return; }
     if (e.altKey) return;
     switch (k) {
