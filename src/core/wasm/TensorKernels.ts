@@ -50,7 +50,7 @@ interface KernelExports {
 }
 
 /** Base64 to bytes without Buffer (works in browsers and Node). */
-function decodeBase64(text: string): Uint8Array {
+function decodeBase64(text: string): Uint8Array<ArrayBuffer> {
   const bin = atob(text);
   const bytes = new Uint8Array(bin.length);
   for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
@@ -83,7 +83,7 @@ export class TensorKernels implements TensorContractor {
   /** A new instance (own memory), or null where WebAssembly or its SIMD is unavailable. */
   static create(): TensorKernels | null {
     if (typeof WebAssembly !== 'object' || typeof WebAssembly.validate !== 'function') return null;
-    let bytes: Uint8Array;
+    let bytes: Uint8Array<ArrayBuffer>;
     try {
       bytes = decodeBase64(TENSOR_KERNELS_WASM);
       if (!WebAssembly.validate(bytes)) return null;

@@ -1,0 +1,165 @@
+import { readFile } from 'node:fs/promises';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { TensorKernels, createTensorContractor } from '../../src/core/wasm/TensorKernels.js';
+import { TENSOR_KERNELS_WASM } from '../../src/core/wasm/tensorKernelsBinary.js';
+import {
+  ReferenceTensorKernels, contractReference, contractWithDerivativesReference, strideFor,
+  type TensorContractor,
+} from '../../src/core/wasm/contractReference.js';
+
+/** Deterministic values in [-1, 1) (Park–Miller), so a fast-check seed reproduces a case. */
+function filler(seed: number): () => number {
+  let s = (seed % 2147483646) + 1;
+  return () => (s = (s * 48271) % 2147483647) / 1073741823.5 - 1;
+}
+
+/** Writes the same random group into both; padding lanes of the wasm side get garbage. */
+function fillGroup(k: TensorContractor, r: TensorContractor, P: number, mx: number, my: number,
+  mz: number, derivatives: boolean, seed: number): void {
+  const rnd = filler(seed);
+  const rows = (a: Float64Array, b: Float64Array, m: number) => {
+    for (let i = 0; i < m; i++) {
+      for (let p = 0; p < P; p++) { const v = rnd(); a[i * k.stride + p] = v; b[i * r.stride + p] = v; }
+      for (let p = P; p < k.stride; p++) a[i * k.stride + p] = p % 2 ? NaN : 1e300;
+    }
+  };
+  rows(k.wx, r.wx, mx); rows(k.wy, r.wy, my); rows(k.wz, r.wz, mz);
+  if (derivatives) { rows(k.dx, r.dx, mx); rows(k.dy, r.dy, my); rows(k.dz, r.dz, mz); }
+  const n = mx * my * mz * 3;
+  for (let i = 0; i < n; i++) { const v = rnd() * 10; k.block[i] = v; r.block[i] = v; }
+}
+
+/** max |wasm − reference| over the valid lanes, relative to max(1, max |reference|). */
+function relError(k: TensorContractor, r: TensorContractor, P: number, rowCount: number): number {
+  let err = 0, scale = 1;
+  for (let c = 0; c < rowCount; c++) {
+    for (let p = 0; p < P; p++) {
+      const a = k.out[c * k.stride + p], b = r.out[c * r.stride + p];
+      err = Math.max(err, Math.abs(a - b));
+      scale = Math.max(scale, Math.abs(b));
+      if (!Number.isFinite(a)) return Infinity;
+    }
+  }
+  return err / scale;
+}
+
+const size = fc.oneof(fc.constantFrom(1, 2, 4), fc.integer({ min: 1, max: 16 }));
+const points = fc.oneof(fc.constantFrom(1, 2, 3, 4, 5, 7, 255, 299), fc.integer({ min: 1, max: 300 }));
+
+describe('TensorKernels (wasm SIMD) vs the plain-JS reference', () => {
+  const kernels = TensorKernels.create();
+
+  it('is available on Node 20+', () => {
+    expect(kernels).not.toBeNull();
+    expect(createTensorContractor()).toBeInstanceOf(TensorKernels);
+  });
+
+  it('agrees on random groups (one instance reused: capacities grow between cases)', () => {
+    const k = kernels!;
+    fc.assert(fc.property(points, size, size, size, fc.boolean(), fc.nat(),
+      (P, mx, my, mz, derivatives, seed) => {
+        const r = new ReferenceTensorKernels();
+        k.reserve(P, mx, my, mz, derivatives); r.reserve(P, mx, my, mz, derivatives);
+        fillGroup(k, r, P, mx, my, mz, derivatives, seed);
+        k.contract(P, mx, my, mz); r.contract(P, mx, my, mz);
+        expect(relError(k, r, P, 3)).toBeLessThanOrEqual(1e-12);
+        if (derivatives) {
+          k.contractWithDerivatives(P, mx, my, mz); r.contractWithDerivatives(P, mx, my, mz);
+          expect(relError(k, r, P, 12)).toBeLessThanOrEqual(1e-12);
+        }
+      }), { numRuns: 300 });
+  });
+
+  it('agrees on a fresh instance per case, including groups over one wasm chunk', () => {
+    fc.assert(fc.property(fc.integer({ min: 4000, max: 9000 }), size, size, fc.nat(),
+      (P, mx, mz, seed) => {
+        const k = TensorKernels.create()!, r = new ReferenceTensorKernels();
+        const my = 3;
+        k.reserve(P, mx, my, mz, true); r.reserve(P, mx, my, mz, true);
+        fillGroup(k, r, P, mx, my, mz, true, seed);
+        k.contractWithDerivatives(P, mx, my, mz); r.contractWithDerivatives(P, mx, my, mz);
+        expect(relError(k, r, P, 12)).toBeLessThanOrEqual(1e-12);
+        k.contract(P, mx, my, mz); r.contract(P, mx, my, mz);
+        expect(relError(k, r, P, 3)).toBeLessThanOrEqual(1e-12);
+      }), { numRuns: 8 });
+  });
+
+  it('computes a tiny 2×1×2 case by hand (wasm and reference)', () => {
+    // d[a][0][c]: (1,2,3) (4,5,6) / (7,8,9) (10,11,12); one point.
+    // e = Σ_c wz·d = (2.5,3.5,4.5), (8.5,9.5,10.5); f = 2e; D = .25 f0 + .75 f1 = (14,16,18)
+    // ∂s: −f0 + f1 = (12,12,12); ∂t: Σ wx·(1·e) = (7,8,9); ∂u: e' = (3,3,3) both, h = 6 → (6,6,6)
+    const expected = [14, 16, 18, 12, 12, 12, 7, 8, 9, 6, 6, 6];
+    for (const k of [kernels!, new ReferenceTensorKernels(), TensorKernels.create()!] as TensorContractor[]) {
+      k.reserve(1, 2, 1, 2, true);
+      const S = k.stride;
+      k.wx[0] = 0.25; k.wx[S] = 0.75; k.wy[0] = 2; k.wz[0] = 0.5; k.wz[S] = 0.5;
+      k.dx[0] = -1; k.dx[S] = 1; k.dy[0] = 1; k.dz[0] = -1; k.dz[S] = 1;
+      k.block.set([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]);
+      k.contractWithDerivatives(1, 2, 1, 2);
+      expect(Array.from({ length: 12 }, (_, c) => k.out[c * S])).toEqual(expected);
+      k.out.fill(0);
+      k.contract(1, 2, 1, 2);
+      expect([k.out[0], k.out[S], k.out[2 * S]]).toEqual([14, 16, 18]);
+    }
+  });
+
+  it('the reference functions match the hand case too', () => {
+    const S = 4, out = new Float64Array(12 * S);
+    const row = (...v: number[]) => { const a = new Float64Array(v.length * S); v.forEach((x, i) => { a[i * S] = x; }); return a; };
+    const block = Float64Array.from([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]);
+    contractReference(1, 2, 1, 2, S, row(0.25, 0.75), row(2), row(0.5, 0.5), block, out);
+    expect([out[0], out[S], out[2 * S]]).toEqual([14, 16, 18]);
+    contractWithDerivativesReference(1, 2, 1, 2, S, row(0.25, 0.75), row(2), row(0.5, 0.5),
+      row(-1, 1), row(1), row(-1, 1), block, out);
+    expect(Array.from({ length: 12 }, (_, c) => out[c * S])).toEqual([14, 16, 18, 12, 12, 12, 7, 8, 9, 6, 6, 6]);
+  });
+
+  it('reserve keeps views when the group fits, replaces them when it grows', () => {
+    const k = TensorKernels.create()!;
+    k.reserve(10, 4, 4, 4, false);
+    expect(k.stride).toBe(strideFor(10));
+    expect(k.stride % 4).toBe(0);
+    expect(k.dx.length).toBe(0);
+    const wx = k.wx, out = k.out;
+    expect(k.reserve(9, 3, 4, 2, false)).toBe(k);
+    expect(k.wx).toBe(wx); expect(k.out).toBe(out);
+    k.reserve(100_000, 4, 4, 4, true); // grows the memory: old buffer detached
+    expect(k.wx === wx).toBe(false);
+    expect(wx.length).toBe(0); // the old view's buffer was detached by memory.grow
+    expect(k.wx.length).toBeGreaterThanOrEqual(4 * k.stride);
+    expect(k.dz.length).toBeGreaterThanOrEqual(4 * k.stride);
+    expect(k.out.length).toBe(12 * k.stride);
+    expect(k.block.length).toBe(4 * 4 * 4 * 3);
+    expect(() => k.contract(k.stride + 1, 4, 4, 4)).toThrow(RangeError);
+    expect(() => k.contract(4, 5, 4, 4)).toThrow(RangeError);
+    k.contract(0, 4, 4, 4); // no-op
+  });
+
+  it('strideFor: multiples of 4, never a multiple of 128', () => {
+    for (let P = 0; P < 2000; P++) {
+      const s = strideFor(P);
+      expect(s % 4).toBe(0);
+      expect(s).toBeGreaterThanOrEqual(Math.max(P, 4));
+      expect(s % 128).not.toBe(0);
+    }
+  });
+});
+
+describe('generated binary', () => {
+  it('is up to date with tensorKernels.wat (rebuilt in memory with wabt)', async () => {
+    const script = pathToFileURL(fileURLToPath(new URL('../../scripts/build-wasm.mjs', import.meta.url))).href;
+    const build = (await import(script)) as {
+      compileTensorKernels(): Promise<Uint8Array<ArrayBuffer>>;
+      binaryModuleSource(bytes: Uint8Array): string;
+      BINARY_TS_PATH: string;
+    };
+    const bytes = await build.compileTensorKernels();
+    const committed = Uint8Array.from(atob(TENSOR_KERNELS_WASM), (ch) => ch.charCodeAt(0));
+    expect(Buffer.from(committed).equals(Buffer.from(bytes)),
+      'src/core/wasm/tensorKernelsBinary.ts is stale: run `npm run build:wasm`').toBe(true);
+    expect(await readFile(build.BINARY_TS_PATH, 'utf8')).toBe(build.binaryModuleSource(bytes));
+    expect(WebAssembly.validate(bytes)).toBe(true);
+  });
+});
