@@ -45,7 +45,7 @@ describe('glTF', () => {
     const io = new NodeIO();
     const reread = await io.readBinary(await io.writeBinary(source));
     const accessor = reread.getRoot().listAccessors().find((a: Accessor) => a.getName() === 'pos')!;
-    const stored = Array.from(accessor.getArray()!);
+    const stored = Array.from(accessor.getArray() as Float32Array);
     // Float error of the rotation there and back: well under float32 resolution of these values.
     [0, 0, 0, 1, 0, 1, 0, 1, 0].forEach((x, i) => expect(Math.abs(stored[i] - x)).toBeLessThan(1e-6));
     expect(stored.slice(0, 3)).toEqual([0, 0, 0]); // vertices that did not move are bit-exact
