@@ -161,3 +161,18 @@ describe('ffd deform .gltf', () => {
     expectClose(out.getRoot().listAccessors()[0].getArray()!.subarray(9), lattice.evaluate([0, 0, 1]), 1e-6);
   }));
 });
+
+describe('ffd deform warnings', () => {
+  it('prints a warning line for a glTF mesh shared by two nodes and still succeeds', () => withTempDir(async (dir) => {
+    const doc = new Document();
+    const position = doc.createAccessor().setType('VEC3').setBuffer(doc.createBuffer())
+      .setArray(new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 1]));
+    const mesh = doc.createMesh('shared').addPrimitive(doc.createPrimitive().setAttribute('POSITION', position));
+    doc.createScene().addChild(doc.createNode('a').setMesh(mesh)).addChild(doc.createNode('b').setMesh(mesh).setTranslation([3, 0, 0]));
+    await writeFile(join(dir, 'in.glb'), await new NodeIO().writeBinary(doc));
+    await movedLattice(dir, 'in.glb');
+    const run = await runCli(['deform', '-l', join(dir, 'L.json'), join(dir, 'in.glb'), '-o', join(dir, 'out.glb')]);
+    expect(run.code).toBe(0);
+    expect(run.stderr.replaceAll(dir + '/', '')).toBe('ffd: warning: in.glb: mesh "shared" is used by 2 nodes: deformed through the transform of the first, node "a"; the others show the same deformed mesh\n');
+  }));
+});
