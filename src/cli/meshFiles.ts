@@ -1,6 +1,7 @@
 // Reading and writing mesh files: the fs side of src/io. glTF goes through gltf-transform's NodeIO
 // (a .gltf can reference .bin and image files); the other formats are one byte array each.
 import { NodeIO, type Document, type ILogger } from '@gltf-transform/core';
+import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
 import { readFile } from 'node:fs/promises';
 import { basename, dirname, resolve } from 'node:path';
 import { FfdError } from '../core/index.js';
@@ -41,7 +42,8 @@ function collectingLogger(into: string[]): ILogger {
 
 async function loadGltf(path: string): Promise<LoadedMesh> {
   const warnings: string[] = [];
-  const io = new NodeIO().setLogger(collectingLogger(warnings));
+  // every Khronos/EXT extension gltf-transform knows is read and written back, not dropped
+  const io = new NodeIO().registerExtensions(ALL_EXTENSIONS).setLogger(collectingLogger(warnings));
   await readInputFile(path); // fs errors first, with the friendly wording
   const document = await blamingFile(path, async () => {
     try {
