@@ -38,14 +38,17 @@ async function main(): Promise<void> {
     await page.goto(server.url);
     await waitForReady(page);
     const loadStart = Date.now();
+    console.log(`loading a ${vertices.toLocaleString('en-US')}-vertex sphere…`);
     await hook(page, 'setModel', 'sphere', { detail: vertices });
     await waitForReady(page);
     const loadSeconds = (Date.now() - loadStart) / 1000;
     const info = await hook(page, 'modelInfo');
 
+    console.log(`loaded in ${loadSeconds.toFixed(1)} s; dragging on the gizmo…`);
     // Real mouse on the gizmo arrow: each step is one pointer move, deformed on the next frame.
     const gizmo = await dragGizmoStepwise(page, steps);
     // The hook: each call deforms synchronously and returns the core ms.
+    console.log(gizmo ? `gizmo: ${gizmo.updateMs.length} steps` : 'gizmo handle not grabbed');
     const direct: number[] = [];
     for (let s = 0; s < steps; s++) direct.push(await hook(page, 'moveControlPoints', [21], [0.01, 0.005, -0.004]));
 
