@@ -130,6 +130,7 @@ export class Editor {
   private screenKey = '';
   private readonly disposers: (() => void)[] = [];
   private running = false;
+  private pointerEditing = false;
 
   constructor(elements: EditorElements, backend: DeformBackend = new CpuDeformBackend()) {
     this.elements = elements;
@@ -189,8 +190,10 @@ export class Editor {
     window.addEventListener('resize', onResize);
     this.disposers.push(() => window.removeEventListener('resize', onResize));
     const onKey = (e: KeyboardEvent) => this.onKey(e);
-    window.addEventListener('keydown', onKey);
-    this.disposers.push(() => window.removeEventListener('keydown', onKey));
+    // capture phase: lil-gui stops keydown propagation inside the panel, and shortcuts should still work
+    // after clicking a panel button (text fields are filtered out in onKey)
+    window.addEventListener('keydown', onKey, true);
+    this.disposers.push(() => window.removeEventListener('keydown', onKey, true));
     this.resize();
   }
 
@@ -282,7 +285,7 @@ export class Editor {
 
   undo(): Promise<void> {
     return this.run(async () => {
-      if (this.gizmo.dragging) return;
+      if (this.editing) return;
       const step = this.history.undo();
       if (!step) return;
       await this.applyDocument(step.before);
@@ -292,7 +295,7 @@ export class Editor {
 
   redo(): Promise<void> {
     return this.run(async () => {
-      if (this.gizmo.dragging) return;
+      if (this.editing) return;
       const step = this.history.redo();
       if (!step) return;
       await this.applyDocument(step.after);
@@ -623,6 +626,11 @@ export class Editor {
 
   // ---------------------------------------------------------------- point edits
 
+  /** True between the start and end of a point drag (pointer or gizmo): undo waits for the release. */
+  private get editing(): boolean {
+    return this.pointerEditing || this.gizmo.dragging;
+  }
+
   private beginPointEdit(): void {
     this.editIndices = this.selection.toArray();
     this.editStart = gatherPoints(this.lattice, this.editIndices);
@@ -865,9 +873,15 @@ export class Editor {
       toggle: (i: number) => editor.selection.toggle(i),
       clearSelection: () => editor.selection.clear(),
       setHover: (i: number) => editor.setHover(i),
-      dragBegin: () => editor.beginPointEdit(),
+      dragBegin: () => {
+        editor.pointerEditing = true;
+        editor.beginPointEdit();
+      },
       dragMove: (d: THREE.Vector3) => editor.previewPointEdit(new THREE.Matrix4().makeTranslation(d.x, d.y, d.z).elements),
-      dragEnd: () => editor.endPointEdit('Move points'),
+      dragEnd: () => {
+        editor.pointerEditing = false;
+        editor.endPointEdit('Move points');
+      },
     };
   }
 
