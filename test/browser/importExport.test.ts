@@ -2,7 +2,7 @@
 // the model, export each format and re-parse it in node, and re-apply a saved lattice with the core.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import { FIXTURES, screenshot, startEditorHarness, type EditorHarness, type EditorPage } from './harness.js';
 import { bytesOf, download, hook, snapshot, waitForMessage, waitForModelChange } from './editorDriver.js';
 import { decodePng, pixelStats } from './png.js';
@@ -14,6 +14,9 @@ import { createBuiltinModel, type BuiltinModelName } from '../../src/app/assets/
 import { parseLattice } from '../../src/core/index.js';
 
 installNodeShims();
+
+// Software WebGL on a loaded 2-core machine: each scenario gets minutes, not the default 30 s.
+vi.setConfig({ testTimeout: 180_000, hookTimeout: 180_000 });
 
 let harness: EditorHarness;
 beforeAll(async () => { harness = await startEditorHarness(); });

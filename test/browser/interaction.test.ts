@@ -1,5 +1,5 @@
 // Scenarios 1-5: default render, click-select, gizmo drag, nx change (degree elevation), undo/redo.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import { screenshot, startEditorHarness, type EditorHarness, type EditorPage } from './harness.js';
 import { hook, snapshot, typeInto, clickButton } from './editorDriver.js';
 import { dragGizmoAxis } from './gizmoDrag.js';
@@ -7,6 +7,9 @@ import { decodePng, pixelStats } from './png.js';
 import { inside, latticeScreenBox, panelBox, sizeOf } from './measure.js';
 import { maxAbsDifference } from '../assets/pointSets.js';
 import type { Page } from 'playwright-core';
+
+// Software WebGL on a loaded 2-core machine: each scenario gets minutes, not the default 30 s.
+vi.setConfig({ testTimeout: 180_000, hookTimeout: 180_000 });
 
 let harness: EditorHarness;
 beforeAll(async () => { harness = await startEditorHarness(); });

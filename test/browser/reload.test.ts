@@ -1,6 +1,6 @@
 // Scenario 9: a reload restores the autosaved state: lattice, built-in model, and an imported file.
 import { join } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import { FIXTURES, screenshot, startEditorHarness, waitForReady, READY_TIMEOUT, type EditorHarness } from './harness.js';
 import { hook, snapshot, waitForModelChange } from './editorDriver.js';
 import { waitForSavedState } from './savedState.js';
@@ -8,6 +8,9 @@ import { decodePng, pixelStats } from './png.js';
 import { sizeOf } from './measure.js';
 import { maxAbsDifference } from '../assets/pointSets.js';
 import type { Page } from 'playwright-core';
+
+// Software WebGL on a loaded 2-core machine: each scenario gets minutes, not the default 30 s.
+vi.setConfig({ testTimeout: 180_000, hookTimeout: 180_000 });
 
 let harness: EditorHarness;
 beforeAll(async () => { harness = await startEditorHarness(); });
