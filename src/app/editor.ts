@@ -381,9 +381,12 @@ export class Editor {
 
   /** Switches the lattice for one of another structure: rebinds the model and redraws. */
   private installLattice(lattice: Lattice, full: boolean): void {
+    const sameCounts = this.lattice && this.lattice.counts.every((c, a) => c === lattice.counts[a]);
     this.lattice = lattice;
     this.model?.deformer.bind(lattice);
-    this.selection.clamp(lattice.count);
+    // indices name other points after a count change: drop the selection rather than jump around
+    if (sameCounts) this.selection.clamp(lattice.count);
+    else this.selection.clear();
     this.applyView();
     this.deformNow(true);
     if (full) this.frameLattice(false);

@@ -36,8 +36,9 @@ export class StatsOverlay {
       `${this.meshes} mesh${this.meshes === 1 ? '' : 'es'}`,
       `${this.controlPoints} control points`,
       `update ${this.lastUpdateMs.toFixed(2)} ms`,
-      `${this.fps.toFixed(0)} fps`,
     ];
+    // rendering is on demand: a rate only means something while frames are being drawn
+    if (this.fps >= 1 && performance.now() - this.since < 1500) parts.push(`${this.fps.toFixed(0)} fps`);
     this.element.textContent = this.working ? `${this.working} · ${parts.join(' · ')}` : parts.join(' · ');
   }
 }
