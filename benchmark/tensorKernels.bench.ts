@@ -4,7 +4,9 @@
  *   node --import tsx benchmark/tensorKernels.bench.ts [P=1e6]
  *
  * Prints the best of a few runs (after warm-up, so V8 has tiered the wasm up to TurboFan) and the
- * multiply-add rate, counting every multiply-add of the three-level contraction.
+ * multiply-add rate, counting every multiply-add of the three-level contraction. Times are this
+ * process's CPU time (user + system), which a busy shared machine disturbs far less than wall
+ * time; the wall-clock best is printed beside it.
  */
 import { TensorKernels } from '../src/core/wasm/TensorKernels.js';
 import { ReferenceTensorKernels, type TensorContractor } from '../src/core/wasm/contractReference.js';
@@ -19,21 +21,23 @@ function fill(k: TensorContractor, seed: number): void {
   }
 }
 
-function best(fn: () => void, reps: number): number {
-  let t = Infinity;
+/** [best CPU ms, best wall ms] */
+function best(fn: () => void, reps: number): [number, number] {
+  let cpu = Infinity, wall = Infinity;
   for (let i = 0; i < reps; i++) {
-    const t0 = performance.now();
+    const c0 = process.cpuUsage(), t0 = performance.now();
     fn();
-    t = Math.min(t, performance.now() - t0);
+    const t = performance.now() - t0, c = process.cpuUsage(c0);
+    wall = Math.min(wall, t);
+    cpu = Math.min(cpu, (c.user + c.system) / 1000);
   }
-  return t;
+  return [cpu, wall];
 }
 
-const wasm = TensorKernels.create();
-if (!wasm) throw new Error('WebAssembly SIMD is unavailable here');
+if (!TensorKernels.create()) throw new Error("WebAssembly SIMD is unavailable here");
 
 console.log(`P = ${P} points, ${process.version}`);
-console.log('case                      wasm ms     JS ms   speedup   wasm GMAC/s   JS GMAC/s');
+console.log('case                   wasm ms(cpu)  JS ms(cpu)  speedup  wasm GMAC/s  JS GMAC/s   wall ms wasm / JS');
 for (const m of [4, 10]) {
   for (const derivatives of [false, true]) {
     const js = new ReferenceTensorKernels();
@@ -50,8 +54,8 @@ for (const m of [4, 10]) {
       else { k.contract(small, m, m, m); js.contract(small, m, m, m); }
     }
     const reps = m >= 10 ? 2 : 5;
-    const tw = best(run(k), reps + 1);
-    const tj = best(run(js), reps);
+    const [tw, ww] = best(run(k), reps + 1);
+    const [tj, wj] = best(run(js), reps);
     // agreement check on the first points
     let err = 0;
     const rows = derivatives ? 12 : 3;
@@ -59,7 +63,8 @@ for (const m of [4, 10]) {
       err = Math.max(err, Math.abs(k.out[c * k.stride + p] - js.out[c * js.stride + p]));
     }
     const name = `${m}x${m}x${m}${derivatives ? ' +derivatives' : ''}`.padEnd(22);
-    console.log(`${name} ${tw.toFixed(1).padStart(10)} ${tj.toFixed(1).padStart(9)} ${(tj / tw).toFixed(2).padStart(8)}x`
-      + ` ${(macs / tw / 1e6).toFixed(2).padStart(12)} ${(macs / tj / 1e6).toFixed(2).padStart(11)}   (max |Δ| ${err.toExponential(1)})`);
+    console.log(`${name} ${tw.toFixed(1).padStart(12)} ${tj.toFixed(1).padStart(11)} ${(tj / tw).toFixed(2).padStart(7)}x`
+      + ` ${(macs / tw / 1e6).toFixed(2).padStart(12)} ${(macs / tj / 1e6).toFixed(2).padStart(10)}`
+      + `   ${ww.toFixed(1)} / ${wj.toFixed(1)}   (max |Δ| ${err.toExponential(1)})`);
   }
 }
