@@ -207,7 +207,9 @@ export class Editor {
       if (this.needsDeform) this.deformNow();
       if (this.dirty) {
         this.dirty = false;
+        const t0 = performance.now();
         this.renderer.render(this.scene, this.camera);
+        this.stats.renderMs = performance.now() - t0;
         this.stats.frame(now);
       }
       requestAnimationFrame(loop);

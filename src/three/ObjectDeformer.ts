@@ -92,6 +92,9 @@ export class ObjectDeformer {
       const pos = ensureFloat32(geometry, 'position')!;
       if (!geometry.getAttribute('normal')) geometry.computeVertexNormals();
       const nor = ensureFloat32(geometry, 'normal');
+      // rewritten on every edit: hint the driver (takes effect before the first upload)
+      pos.setUsage(THREE.DynamicDrawUsage);
+      nor?.setUsage(THREE.DynamicDrawUsage);
       const count = pos.count;
       const rel = new THREE.Matrix4().multiplyMatrices(rootInv, mesh.matrixWorld);
       const identity = isIdentity(rel);

@@ -5,6 +5,8 @@ export class StatsOverlay {
   meshes = 0;
   controlPoints = 0;
   lastUpdateMs = 0;
+  /** CPU time of the last renderer.render call (GPU work is asynchronous and not included). */
+  renderMs = 0;
   private frames = 0;
   private fps = 0;
   private since = 0;
@@ -36,6 +38,7 @@ export class StatsOverlay {
       `${this.meshes} mesh${this.meshes === 1 ? '' : 'es'}`,
       `${this.controlPoints} control points`,
       `update ${this.lastUpdateMs.toFixed(2)} ms`,
+      `render ${this.renderMs.toFixed(1)} ms`,
     ];
     // rendering is on demand: a rate only means something while frames are being drawn
     if (this.fps >= 1 && performance.now() - this.since < 1500) parts.push(`${this.fps.toFixed(0)} fps`);
