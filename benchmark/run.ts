@@ -5,7 +5,7 @@ import { parseArgs } from 'node:util';
 import { FfdBinding, fitLattice, type BasisKind, type DeformTarget, type Lattice } from '../src/core/index.js';
 import { seedEvalWorld } from './seedReference.js';
 
-interface Row { case: string; points: number; ms: number; mpoints_per_s: number; reference_ms: number; ratio: number; note: string }
+interface Row { case: string; points: number; ms: number; mpoints_per_s: number; wall_ms: number; reference_ms: number; ratio: number; note: string }
 
 const { values } = parseArgs({ options: { json: { type: 'string' }, sizes: { type: 'string' }, quick: { type: 'boolean' } } });
 const sizes = (values.sizes ?? '100000,1000000').split(',').map(Number);
@@ -36,15 +36,21 @@ function median(xs: number[]): number {
   return s[Math.floor(s.length / 2)];
 }
 
-function time(run: () => void, n = repeats): number {
+/**
+ * Median CPU time of the process per run, in ms (wall time is kept for the table too). These machines
+ * are shared: CPU time does not count the time spent waiting for a core, wall time does.
+ */
+function time(run: () => void, n = repeats): { cpu: number; wall: number } {
   run(); // warm-up (JIT, first-touch allocation)
-  const ms: number[] = [];
+  const cpu: number[] = [], wall: number[] = [];
   for (let r = 0; r < n; r++) {
-    const t0 = performance.now();
+    const c0 = process.cpuUsage(), t0 = performance.now();
     run();
-    ms.push(performance.now() - t0);
+    wall.push(performance.now() - t0);
+    const c = process.cpuUsage(c0);
+    cpu.push((c.user + c.system) / 1000);
   }
-  return median(ms);
+  return { cpu: median(cpu), wall: median(wall) };
 }
 
 /** The seed evaluates every vertex on every change; measured on a sample and scaled to `points`. */
@@ -52,19 +58,22 @@ function referenceMs(l: Lattice, positions: Float64Array, points: number): numbe
   const sample = Math.min(points, l.count > 200 ? 2000 : 20000);
   const ms = time(() => {
     for (let p = 0; p < sample; p++) seedEvalWorld(l, [positions[3 * p], positions[3 * p + 1], positions[3 * p + 2]]);
-  }, 2);
+  }, 2).cpu;
   return (ms * points) / sample;
 }
 
 const rows: Row[] = [];
-function record(name: string, points: number, ms: number, ref: number, note: string): void {
-  rows.push({ case: name, points, ms, mpoints_per_s: points / ms / 1000, reference_ms: ref, ratio: ref / ms, note });
+function record(name: string, points: number, fast: { cpu: number; wall: number }, ref: number, note: string): void {
+  const ms = fast.cpu;
+  rows.push({ case: name, points, ms, mpoints_per_s: points / ms / 1000, wall_ms: fast.wall, reference_ms: ref, ratio: ref / ms, note });
   const r = rows[rows.length - 1];
-  console.log(`${r.case.padEnd(20)} ${String(points).padStart(8)}  ${ms.toFixed(2).padStart(9)} ms  ${r.mpoints_per_s.toFixed(2).padStart(7)} Mpts/s   seed ${ref.toFixed(0).padStart(9)} ms   ×${r.ratio.toFixed(0).padStart(6)}   ${note}`);
+  console.log(`| ${r.case.padEnd(24)} | ${String(points).padStart(8)} | ${ms.toFixed(2).padStart(9)} | ${r.mpoints_per_s.toFixed(2).padStart(7)} | ${r.wall_ms.toFixed(2).padStart(9)} | ${ref.toFixed(0).padStart(9)} | ${('×' + r.ratio.toFixed(0)).padStart(7)} | ${note}`);
 }
 
-console.log(`latticework bench — node ${process.version}, one thread, median of ${repeats}; targets are Float32Array (the editor's buffers)`);
-console.log(`${'case'.padEnd(20)} ${'points'.padStart(8)}  ${'fast'.padStart(12)}  ${'rate'.padStart(14)}   ${'seed reference'.padStart(17)}  ${'ratio'.padStart(7)}`);
+console.log(`latticework bench — node ${process.version}, one thread, median of ${repeats} runs of CPU time; output buffers are Float32Array (the editor's)`);
+console.log(`seed = the report's evaluator (factorials per call, triple sum per vertex), timed on a sample and scaled to the size`);
+console.log(`| ${'case'.padEnd(24)} | ${'points'.padStart(8)} | ${'ms'.padStart(9)} | ${'Mpts/s'.padStart(7)} | ${'wall ms'.padStart(9)} | ${'seed ms'.padStart(9)} | ${'ratio'.padStart(7)} | what`);
+console.log(`|${'-'.repeat(26)}|${'-'.repeat(10)}|${'-'.repeat(11)}|${'-'.repeat(9)}|${'-'.repeat(11)}|${'-'.repeat(11)}|${'-'.repeat(9)}|------`);
 for (const n of sizes) {
   const { positions, normals } = makePoints(n);
   // drag: one control point of a 4×4×4 Bernstein lattice moves per step
