@@ -10,7 +10,7 @@ import { LatticeHelper } from '../three/LatticeHelper.js';
 import { latticeStructureKey } from '../three/latticeKey.js';
 import { exportModel, type ExportFormat } from './assets/exportModel.js';
 import {
-  applyMirror, centroid, changeBasis, changeOutside, changeResolution, copyPoints, gatherPoints,
+  centroid, changeBasis, changeOutside, changeResolution, copyPoints, gatherPoints,
   resetLattice, transformPoints, transformWholeLattice, type Axis,
 } from './commands.js';
 import {
@@ -50,6 +50,9 @@ export const DEFAULT_VIEW: ViewSettings = {
 
 /** log2(det J) that maps to full blue/orange: 0.5 means full colour at ~0.71x / ~1.41x volume. */
 export const VOLUME_COLOR_RANGE = 0.5;
+
+/** Above this many vertices, rebinding shows "working" text and yields a frame first. */
+export const BIG_MESH_VERTICES = 200_000;
 
 /** Width of the right-hand panel the view is offset for (so the panel never covers the model). */
 export const PANEL_WIDTH = 260;
@@ -710,44 +713,47 @@ export class Editor {
     this.moveControlPoints(sel, d, 'Move selection (numeric)');
   }
 
-  /** Applies mirror to the current selection right away (after switching mirror on). */
-  mirrorSelectionNow(): void {
-    const axis = this.mirrorAxis;
-    if (axis === null || this.selection.size === 0) return;
-    applyMirror(this.lattice, this.selection.toArray(), axis);
-    this.deformNow();
-    this.commit('Mirror');
-  }
-
   // ---------------------------------------------------------------- lattice structure edits
 
-  private replaceLattice(label: string, make: () => Lattice): void {
-    try {
-      this.installLattice(make(), false);
-      this.commit(label);
-    } catch (error) {
-      this.message.error(`${label} failed: ${errorText(error)}`);
-      this.onChange();
-    }
+  /**
+   * Replaces the lattice by `make()` (evaluated when the job runs, against the lattice of that moment),
+   * rebinds and commits one undo step. Big meshes get "working" feedback and a painted frame first.
+   */
+  private replaceLattice(label: string, make: () => Lattice, after?: () => void): Promise<void> {
+    return this.run(async () => {
+      const vertices = this.model?.deformer.vertexCount ?? 0;
+      const apply = () => {
+        this.installLattice(make(), false);
+        this.commit(label);
+        after?.();
+      };
+      try {
+        if (vertices > BIG_MESH_VERTICES) await this.working(`${label}: rebinding ${vertices.toLocaleString('en-US')} vertices…`, apply);
+        else apply();
+      } catch (error) {
+        this.message.error(`${label} failed: ${errorText(error)}`);
+        this.onChange();
+      }
+    });
   }
 
   setCounts(counts: Vec3): void {
     const c = this.lattice.counts;
     if (c[0] === counts[0] && c[1] === counts[1] && c[2] === counts[2]) return;
-    this.replaceLattice('Resolution', () => changeResolution(this.lattice, counts));
+    void this.replaceLattice('Resolution', () => changeResolution(this.lattice, counts));
   }
 
   setBasis(axis: Axis | 'all', basis: BasisKind): void {
-    this.replaceLattice('Basis', () => changeBasis(this.lattice, basis, axis));
+    void this.replaceLattice('Basis', () => changeBasis(this.lattice, basis, axis));
   }
 
   setOutside(outside: OutsideMode): void {
     if (this.lattice.outside === outside) return;
-    this.replaceLattice('Outside mode', () => changeOutside(this.lattice, outside));
+    void this.replaceLattice('Outside mode', () => changeOutside(this.lattice, outside));
   }
 
   resetLattice(): void {
-    this.replaceLattice('Reset lattice', () => resetLattice(this.lattice));
+    void this.replaceLattice('Reset lattice', () => resetLattice(this.lattice));
   }
 
   /** New rest lattice fitted to the (rest) model; keeps counts, bases and outside mode; deformation cleared. */
@@ -755,7 +761,7 @@ export class Editor {
     if (!this.model) return;
     const model = this.model;
     this.fit = { ...this.fit, ...fit };
-    this.replaceLattice('Re-fit', () => fitLattice(model.deformer.restPositionsInRoot(), {
+    void this.replaceLattice('Re-fit', () => fitLattice(model.deformer.restPositionsInRoot(), {
       counts: [...this.lattice.counts], basis: [...this.lattice.basis], outside: this.lattice.outside,
       padding: this.fit.padding, oriented: this.fit.oriented,
     }));
@@ -793,9 +799,10 @@ export class Editor {
       this.message.error(m.includes(fileName) ? m : `${fileName}: ${m}`);
       return;
     }
-    this.replaceLattice('Load lattice', () => next);
-    this.frameLattice(false);
-    this.message.show(`Loaded lattice from ${fileName}`);
+    void this.replaceLattice('Load lattice', () => next, () => {
+      this.frameLattice(false);
+      this.message.show(`Loaded lattice from ${fileName}`);
+    });
   }
 
   /** Back to the default model and settings; history cleared. (The caller clears saved state.) */
