@@ -293,8 +293,14 @@ export class Editor {
       if (this.editing) return;
       const step = this.history.undo();
       if (!step) return;
-      await this.applyDocument(step.before);
-      this.message.show(`Undo: ${step.label}`);
+      try {
+        await this.applyDocument(step.before);
+        this.message.show(`Undo: ${step.label}`);
+      } catch (error) {
+        this.history.redo(); // put the step back: the scene still shows the old state
+        this.message.error(`Undo failed: ${errorText(error)}`);
+        this.onChange();
+      }
     });
   }
 
@@ -303,8 +309,14 @@ export class Editor {
       if (this.editing) return;
       const step = this.history.redo();
       if (!step) return;
-      await this.applyDocument(step.after);
-      this.message.show(`Redo: ${step.label}`);
+      try {
+        await this.applyDocument(step.after);
+        this.message.show(`Redo: ${step.label}`);
+      } catch (error) {
+        this.history.undo(); // put the step back: the scene still shows the old state
+        this.message.error(`Redo failed: ${errorText(error)}`);
+        this.onChange();
+      }
     });
   }
 

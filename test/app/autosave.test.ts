@@ -1,0 +1,39 @@
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+
+const saved: unknown[] = [];
+vi.mock('../../src/app/assets/persistence.js', () => ({
+  saveState: async (s: unknown) => { saved.push(s); },
+  loadState: async () => saved.at(-1),
+  clearState: async () => { saved.length = 0; },
+}));
+
+const { Autosave, toSavedState } = await import('../../src/app/autosave.js');
+const { DEFAULT_VIEW } = await import('../../src/app/editor.js');
+
+describe('Autosave', () => {
+  beforeEach(() => { vi.useFakeTimers(); saved.length = 0; });
+  afterEach(() => { vi.useRealTimers(); });
+
+  it('saves once, ~300 ms after the last of a burst of changes', async () => {
+    let n = 0;
+    const a = new Autosave(() => toSavedState({
+      model: { kind: 'file', name: 'x.obj', bytes: new ArrayBuffer(4) }, lattice: `L${++n}`, subdivision: 0,
+      fit: { oriented: false, padding: 0.05 },
+    }, DEFAULT_VIEW));
+    a.schedule();
+    vi.advanceTimersByTime(200);
+    a.schedule();
+    vi.advanceTimersByTime(200);
+    expect(saved).toHaveLength(0);
+    vi.advanceTimersByTime(150);
+    await a.pending;
+    expect(saved).toHaveLength(1);
+    const s = saved[0] as ReturnType<typeof toSavedState>;
+    expect(s.model.kind).toBe('file');
+    expect(s.lattice).toBe('L1');
+    a.schedule();
+    a.cancel();
+    vi.advanceTimersByTime(1000);
+    expect(saved).toHaveLength(1);
+  });
+});
