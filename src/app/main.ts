@@ -74,7 +74,14 @@ async function main(): Promise<void> {
     e.preventDefault();
     drop.hidden = true;
     const file = e.dataTransfer?.files?.[0];
-    if (file) void importFile(file);
+    if (!file) return;
+    if (/\.json$/i.test(file.name)) {
+      // a dropped lattice file (Save lattice) is loaded onto the current model
+      void file.text().then((text) => editor.loadLatticeText(file.name, text),
+        (error) => editor.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`));
+    } else {
+      void importFile(file);
+    }
   });
 
   const saved = await Autosave.load();
