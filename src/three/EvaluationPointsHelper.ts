@@ -85,7 +85,7 @@ export class EvaluationPointsHelper extends THREE.Points {
     pos.needsUpdate = true;
   }
 
-  dispose(): void {
+  override dispose(): void {
     this.binding?.dispose();
     this.binding = null;
     this.geometry.dispose();

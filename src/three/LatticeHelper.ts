@@ -153,7 +153,7 @@ export class LatticeHelper extends THREE.Group {
     col.needsUpdate = true;
   }
 
-  dispose(): void {
+  override dispose(): void {
     for (const o of [this.points, this.lines, this.ghost]) {
       o.geometry.dispose();
       (o.material as THREE.Material).dispose();
