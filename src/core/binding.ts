@@ -4,7 +4,7 @@ import { FfdError } from './errors.js';
 import { FieldEvaluator } from './fieldEvaluator.js';
 import type { Lattice } from './lattice.js';
 import { PointBuckets } from './pointBuckets.js';
-import { createTensorContractor, type TensorContractor } from './wasm/TensorKernels.js';
+import { createTensorContractor, type CubicKind, type TensorContractor } from './wasm/TensorKernels.js';
 
 /** Past this, the Bernstein drag path computes weights from scratch instead of tabulating them. */
 const TABLE_BUDGET_BYTES = 256 * 1024 * 1024;
@@ -57,6 +57,8 @@ export class FfdBinding {
   /** The SIMD contraction kernel (or its plain-JS twin) and the point indices of the chunk in it. */
   private readonly kernels: TensorContractor = createTensorContractor();
   private readonly chunk = new Int32Array(GROUP_CHUNK);
+  /** Per axis: the kernel's cubic weight kind (0 Bernstein-4, 1 B-spline, 2 Catmull–Rom) or −1. */
+  private readonly cubicKinds: [number, number, number];
 
   private constructor(lattice: Lattice, positions: ArrayLike<number>, normals: ArrayLike<number> | undefined) {
     if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
@@ -81,6 +83,8 @@ export class FfdBinding {
       this.local[3 * p] = s; this.local[3 * p + 1] = t; this.local[3 * p + 2] = u;
       this.moving[p] = this.field.moves(s, t, u) ? 1 : 0;
     }
+    this.cubicKinds = this.field.bases.map((b) =>
+      b.kind === 'bspline' ? 1 : b.kind === 'catmull-rom' ? 2 : b.kind === 'bernstein' && b.n === 4 ? 0 : -1) as [number, number, number];
     this.applied = new Float64Array(3 * lattice.count);
     this.current = new Float64Array(3 * lattice.count);
   }
@@ -340,16 +344,19 @@ export class FfdBinding {
     const stride = K.stride;
     const chunk = this.chunk;
     const local = this.local, moving = this.moving;
-    const KX = K.wx, KY = K.wy, KZ = K.wz;
+    const KX = K.wx, KY = K.wy, KZ = K.wz, C = K.coords;
     const DX = needJ ? K.dx : null, DY = needJ ? K.dy : null, DZ = needJ ? K.dz : null;
+    // cubic axes get their weights from the kernel, from the coordinates alone
+    const [cx, cy, cz] = this.cubicKinds;
+    const sy = stride, sz = 2 * stride;
     let P = 0;
     for (let e = from; e < to; e++) {
       const p = order ? order[e] : e;
       if (!moving[p]) { this.writeRest(p, target); continue; }
       const p3 = 3 * p;
-      bx.evalStrided(local[p3], KX, DX, P, stride);
-      by.evalStrided(local[p3 + 1], KY, DY, P, stride);
-      bz.evalStrided(local[p3 + 2], KZ, DZ, P, stride);
+      if (cx >= 0) C[P] = local[p3]; else bx.evalStrided(local[p3], KX, DX, P, stride);
+      if (cy >= 0) C[sy + P] = local[p3 + 1]; else by.evalStrided(local[p3 + 1], KY, DY, P, stride);
+      if (cz >= 0) C[sz + P] = local[p3 + 2]; else bz.evalStrided(local[p3 + 2], KZ, DZ, P, stride);
       chunk[P++] = p;
       if (P === GROUP_CHUNK) { this.flush(K, P, target, needJ); P = 0; }
     }
@@ -358,6 +365,11 @@ export class FfdBinding {
 
   private flush(K: TensorContractor, P: number, target: DeformTarget, needJ: boolean): void {
     const [bx, by, bz] = this.field.bases;
+    const kinds = this.cubicKinds;
+    for (let axis = 0; axis < 3; axis++) {
+      const kind = kinds[axis];
+      if (kind >= 0) K.cubicWeights(axis, kind as CubicKind, P, this.field.bases[axis].n - 1, needJ);
+    }
     if (needJ) K.contractWithDerivatives(P, bx.m, by.m, bz.m);
     else K.contract(P, bx.m, by.m, bz.m);
     const out = K.out, st = K.stride, rest = this.rest, pos = target.positions, chunk = this.chunk;

@@ -32,9 +32,9 @@
  * `createTensorContractor()` to get the plain-JS twin (contractReference.ts) there instead.
  */
 import { TENSOR_KERNELS_WASM } from './tensorKernelsBinary.js';
-import { ReferenceTensorKernels, strideFor, type TensorContractor } from './contractReference.js';
+import { ReferenceTensorKernels, strideFor, type CubicKind, type TensorContractor } from './contractReference.js';
 
-export { strideFor, type TensorContractor } from './contractReference.js';
+export { strideFor, type CubicKind, type TensorContractor } from './contractReference.js';
 
 /** Points per wasm call: a big group is cut into chunks by offsetting the pointers. */
 const CHUNK = 4096;
@@ -47,6 +47,7 @@ interface KernelExports {
   contractWithDerivatives(n: number, strideBytes: number, mx: number, my: number, mz: number,
     wx: number, wy: number, wz: number, dx: number, dy: number, dz: number,
     block: number, out: number): void;
+  cubicWeights(kind: number, n: number, last: number, coord: number, w: number, d: number, strideBytes: number): void;
 }
 
 /** Base64 to bytes without Buffer (works in browsers and Node). */
@@ -64,6 +65,7 @@ export class TensorKernels implements TensorContractor {
   dx = EMPTY; dy = EMPTY; dz = EMPTY;
   block = EMPTY;
   out = EMPTY;
+  coords = EMPTY;
 
   private readonly memory: WebAssembly.Memory;
   private readonly kernels: KernelExports;
@@ -72,7 +74,7 @@ export class TensorKernels implements TensorContractor {
   // byte offsets of the current layout
   private pwx = 0; private pwy = 0; private pwz = 0;
   private pdx = 0; private pdy = 0; private pdz = 0;
-  private pblock = 0; private pout = 0;
+  private pblock = 0; private pout = 0; private pcoords = 0;
 
   private constructor(module: WebAssembly.Module) {
     this.memory = new WebAssembly.Memory({ initial: 1 });
@@ -116,6 +118,7 @@ export class TensorKernels implements TensorContractor {
     const pdz = at; if (cd) at += cz * row;
     const pout = at; at += (cd ? 12 : 3) * row;
     const pblock = at; at += cx * cy * cz * 3 * 8;
+    const pcoords = at; at += 3 * row;
     if (at > 0xffff_0000) throw new RangeError(`TensorKernels: a group of ${points} points needs ${at} bytes, over the 4 GiB of wasm32`);
     const pages = Math.ceil(at / PAGE);
     const have = this.memory.buffer.byteLength / PAGE;
@@ -125,7 +128,7 @@ export class TensorKernels implements TensorContractor {
     this.cx = cx; this.cy = cy; this.cz = cz; this.cd = cd;
     this.pwx = pwx; this.pwy = pwy; this.pwz = pwz;
     this.pdx = pdx; this.pdy = pdy; this.pdz = pdz;
-    this.pout = pout; this.pblock = pblock;
+    this.pout = pout; this.pblock = pblock; this.pcoords = pcoords;
     const buf = this.memory.buffer;
     this.wx = new Float64Array(buf, pwx, cx * stride);
     this.wy = new Float64Array(buf, pwy, cy * stride);
@@ -135,7 +138,25 @@ export class TensorKernels implements TensorContractor {
     this.dz = cd ? new Float64Array(buf, pdz, cz * stride) : EMPTY;
     this.out = new Float64Array(buf, pout, (cd ? 12 : 3) * stride);
     this.block = new Float64Array(buf, pblock, cx * cy * cz * 3);
+    this.coords = new Float64Array(buf, pcoords, 3 * stride);
     return this;
+  }
+
+  /**
+   * Cubic weights of one axis from `coords` row `axis` (points 0..P−1) into wx/wy/wz (and dx/dy/dz
+   * when `derivatives`): kind 0 = Bernstein with 4 points, 1 = B-spline, 2 = Catmull–Rom; `last` =
+   * n − 1 of the axis. Needs mx/my/mz ≥ 4 reserved for that axis.
+   */
+  cubicWeights(axis: number, kind: CubicKind, P: number, last: number, derivatives: boolean): void {
+    if (P <= 0) return;
+    const cap = axis === 0 ? this.cx : axis === 1 ? this.cy : this.cz;
+    if (!(P <= this.stride && cap >= 4 && axis >= 0 && axis <= 2 && (!derivatives || this.cd))) {
+      throw new RangeError(`TensorKernels: cubic weights (axis ${axis}, P=${P}) exceed the reserved capacity`);
+    }
+    const sb = this.stride * 8;
+    const w = axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz;
+    const d = derivatives ? (axis === 0 ? this.pdx : axis === 1 ? this.pdy : this.pdz) : 0;
+    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.pcoords + axis * sb, w, d, sb);
   }
 
   /** out rows 0..2 = D for points 0..P-1 (see the header). Allocates nothing. */

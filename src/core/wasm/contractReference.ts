@@ -1,3 +1,6 @@
+import { AxisBasis } from '../basis.js';
+import type { BasisKind } from '../types.js';
+
 /**
  * Plain-JS twin of the WebAssembly tensor kernels (tensorKernels.wat): the same two contractions
  * over the same memory layouts, written for reading. It is the reference the tests compare the
@@ -20,6 +23,9 @@ export function strideFor(points: number): number {
   return stride;
 }
 
+/** 0 = Bernstein with 4 points, 1 = uniform cubic B-spline, 2 = Catmull–Rom. */
+export type CubicKind = 0 | 1 | 2;
+
 /** What the wasm class and its JS fallback have in common (see TensorKernels.ts). */
 export interface TensorContractor {
   /** Capacity stride of the point axis (rows of weights and of out are this far apart). */
@@ -28,6 +34,10 @@ export interface TensorContractor {
   readonly dx: Float64Array; readonly dy: Float64Array; readonly dz: Float64Array;
   readonly block: Float64Array;
   readonly out: Float64Array;
+  /** Coordinates for `cubicWeights`: row axis·stride + p. */
+  readonly coords: Float64Array;
+  /** Cubic weights of one axis from coords row `axis` into that axis's weight rows (see TensorKernels). */
+  cubicWeights(axis: number, kind: CubicKind, P: number, last: number, derivatives: boolean): void;
   /** Makes room for a group; views (and stride) may change: re-read them after every call. */
   reserve(points: number, mx: number, my: number, mz: number, derivatives: boolean): this;
   contract(P: number, mx: number, my: number, mz: number): void;
@@ -125,7 +135,9 @@ export class ReferenceTensorKernels implements TensorContractor {
   dx = EMPTY; dy = EMPTY; dz = EMPTY;
   block = EMPTY;
   out = EMPTY;
+  coords = EMPTY;
   private cx = 0; private cy = 0; private cz = 0; private cd = false;
+  private readonly bases = [new AxisBasis('bernstein', 4), new AxisBasis('bspline', 4), new AxisBasis('catmull-rom', 4)];
 
   reserve(points: number, mx: number, my: number, mz: number, derivatives: boolean): this {
     const need = strideFor(points);
@@ -144,7 +156,17 @@ export class ReferenceTensorKernels implements TensorContractor {
     this.dz = cd ? new Float64Array(cz * stride) : EMPTY;
     this.block = new Float64Array(cx * cy * cz * 3);
     this.out = new Float64Array((cd ? 12 : 3) * stride);
+    this.coords = new Float64Array(3 * stride);
     return this;
+  }
+
+  cubicWeights(axis: number, kind: CubicKind, P: number, last: number, derivatives: boolean): void {
+    const w = axis === 0 ? this.wx : axis === 1 ? this.wy : this.wz;
+    const d = derivatives ? (axis === 0 ? this.dx : axis === 1 ? this.dy : this.dz) : null;
+    // an AxisBasis with `last + 1` points gives the same closed forms
+    const basis = this.bases[kind].n === last + 1 ? this.bases[kind] : (this.bases[kind] = new AxisBasis(['bernstein', 'bspline', 'catmull-rom'][kind] as BasisKind, last + 1));
+    const row = axis * this.stride;
+    for (let p = 0; p < P; p++) basis.evalStrided(this.coords[row + p], w, d, p, this.stride);
   }
 
   contract(P: number, mx: number, my: number, mz: number): void {
