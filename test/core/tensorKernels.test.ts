@@ -163,3 +163,35 @@ describe('generated binary', () => {
     expect(WebAssembly.validate(bytes)).toBe(true);
   });
 });
+
+describe('cubic weights in the kernel', () => {
+  it('match AxisBasis for Bernstein-4, B-spline and Catmull-Rom, inside and outside [0,1], with derivatives', async () => {
+    const { AxisBasis } = await import('../../src/core/basis.js');
+    const wasm = TensorKernels.create()!;
+    expect(wasm).not.toBeNull();
+    fc.assert(fc.property(fc.constantFrom(0, 1, 2), fc.integer({ min: 2, max: 20 }), fc.integer({ min: 1, max: 37 }), fc.integer(), (kind, n0, P, seed) => {
+      const n = kind === 0 ? 4 : n0;
+      const basis = new AxisBasis((['bernstein', 'bspline', 'catmull-rom'] as const)[kind], n);
+      const K = wasm.reserve(P, 4, 4, 4, true);
+      let x = seed >>> 0;
+      const coords: number[] = [];
+      for (let p = 0; p < P; p++) {
+        x = (x * 1103515245 + 12345) >>> 0;
+        coords.push((x / 2 ** 32) * 1.6 - 0.3);
+      }
+      for (let axis = 0; axis < 3; axis++) {
+        coords.forEach((c, p) => { K.coords[axis * K.stride + p] = c; });
+        K.cubicWeights(axis, kind as 0 | 1 | 2, P, n - 1, true);
+        const w = [K.wx, K.wy, K.wz][axis], d = [K.dx, K.dy, K.dz][axis];
+        const idx = new Int32Array(basis.m), rw = new Float64Array(basis.m), rd = new Float64Array(basis.m);
+        coords.forEach((c, p) => {
+          basis.eval(c, idx, rw, rd);
+          for (let a = 0; a < 4; a++) {
+            expect(w[a * K.stride + p]).toBeCloseTo(rw[a], 12);
+            expect(d[a * K.stride + p]).toBeCloseTo(rd[a], 10);
+          }
+        });
+      }
+    }), { numRuns: 60 });
+  });
+});
