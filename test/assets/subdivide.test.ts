@@ -40,3 +40,13 @@ describe('subdivideGeometry', () => {
     expect(() => subdivideGeometry(new THREE.BoxGeometry(), level)).toThrow(/integer 0\.\.3/);
   });
 });
+
+describe('subdivideGeometry output', () => {
+  it('is an indexed mesh: shared vertices are welded, not one per triangle corner', () => {
+    const source = new THREE.SphereGeometry(1, 16, 12);
+    const result = subdivideGeometry(source, 1);
+    expect(result.index).not.toBeNull();
+    // a closed-ish triangle mesh has about half as many vertices as triangles
+    expect(result.getAttribute('position').count).toBeLessThan(0.75 * triangles(result));
+  });
+});

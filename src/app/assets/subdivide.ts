@@ -1,5 +1,6 @@
 import * as THREE from 'three';
 import { LoopSubdivision } from 'three-subdivide';
+import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
 
 export const MAX_SUBDIVISION_LEVEL = 3;
 
@@ -14,8 +15,13 @@ export function subdivideGeometry(geometry: THREE.BufferGeometry, level: number)
   }
   if (level === 0) return geometry.clone();
   // split: pre-split coplanar faces so flat regions (box sides) do not pucker toward the corners.
-  const result = LoopSubdivision.modify(geometry, level, { split: true, uvSmooth: false, preserveEdges: false });
-  if (!result.getAttribute('normal')) result.computeVertexNormals();
+  const soup = LoopSubdivision.modify(geometry, level, { split: true, uvSmooth: false, preserveEdges: false });
+  // three-subdivide returns a triangle soup (3 vertices per face): weld it back into an indexed mesh,
+  // so the deformer binds each surface point once and the shading is smooth across faces.
+  soup.deleteAttribute('normal');
+  const result = mergeVertices(soup, 1e-6);
+  soup.dispose();
+  result.computeVertexNormals();
   result.computeBoundingBox();
   result.computeBoundingSphere();
   return result;
