@@ -113,12 +113,13 @@ export interface DragLayout {
  */
 export function nextDragLayout(current: DragLayout, N: number, nx: number, ny: number, nz: number,
   withNormals: boolean): DragLayout | null {
+  if (!(Number.isInteger(N) && Number.isInteger(nx) && Number.isInteger(ny) && Number.isInteger(nz)
+    && N >= 0 && nx >= 1 && ny >= 1 && nz >= 1)) {
+    throw new RangeError(`DragKernels: bad reserve(${N}, ${nx}, ${ny}, ${nz})`);
+  }
   const need = dragStrideFor(N);
   if (current.stride > 0 && need <= current.stride && nx <= current.cx && ny <= current.cy
     && nz <= current.cz && (!withNormals || current.normals)) return null;
-  if (!(N >= 0 && nx >= 1 && ny >= 1 && nz >= 1)) {
-    throw new RangeError(`DragKernels: bad reserve(${N}, ${nx}, ${ny}, ${nz})`);
-  }
   return {
     stride: Math.max(need, current.stride),
     cx: Math.max(nx, current.cx), cy: Math.max(ny, current.cy), cz: Math.max(nz, current.cz),
