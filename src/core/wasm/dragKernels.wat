@@ -26,8 +26,9 @@
 ;; Interleaved xyz of 4 points = 3 vectors [x0 y0 z0 x1][y1 z1 x2 y2][z2 x3 y3 z3]. The weights of
 ;; 4 points are spread with shuffles to [w0 w0 w0 w1][w1 w1 w2 w2][w2 w3 w3 w3] and Δ is kept as
 ;; [ex ey ez ex][ey ez ex ey][ez ex ey ez]. The SoA normals x, y, z are interleaved by swizzling
-;; each (x→[x0 x3 x2 x1], y→[y1 y0 y3 y2], z→[z2 z1 z0 z3]) and blending lane-wise, which V8
-;; lowers to pshufd + pblendw.
+;; each (x→[x0 x3 x2 x1], y→[y1 y0 y3 y2], z→[z2 z1 z0 z3]) and blending lane-wise: every
+;; shuffle is a one-operand 32-bit swizzle or a lane-wise blend, patterns V8 has single x64
+;; instructions for (pshufd, blends).
 (module
   (import "env" "memory" (memory 1))
 
@@ -123,7 +124,8 @@
 
     (if (i32.eqz (local.get $write))
       (then
-        ;; positions and J only (every moved point but the last of a step)
+        ;; positions and J only (every moved point but the last of a step). In the J stores the
+        ;; address operand comes first, so it is the one that sets $q (operands run in order).
         (loop $points
           (local.set $a (v128.load (i32.add (local.get $wx) (local.get $po))))
           (local.set $b (v128.load (i32.add (local.get $wy) (local.get $po))))
