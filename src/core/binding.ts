@@ -5,6 +5,7 @@ import { FieldEvaluator } from './fieldEvaluator.js';
 import type { Lattice } from './lattice.js';
 import { PointBuckets } from './pointBuckets.js';
 import { createTensorContractor, type CubicKind, type TensorContractor } from './wasm/TensorKernels.js';
+import { createDragKernel, type DragKernel } from './wasm/DragKernels.js';
 
 /** Past this, the Bernstein drag path computes weights from scratch instead of tabulating them. */
 const TABLE_BUDGET_BYTES = 256 * 1024 * 1024;
@@ -54,6 +55,9 @@ export class FfdBinding {
   private jacobians: Float32Array | undefined;
   private keepsJacobians = false;
   private tables: WeightTables | undefined;
+  /** SIMD drag kernel and what it holds: nothing current, or the state after the last full evaluation. */
+  private dragKernel: DragKernel | undefined;
+  private dragLoaded: 'none' | 'positions' | 'normals' = 'none';
   /** The SIMD contraction kernel (or its plain-JS twin) and the point indices of the chunk in it. */
   private readonly kernels: TensorContractor = createTensorContractor();
   private readonly chunk = new Int32Array(GROUP_CHUNK);
@@ -187,6 +191,7 @@ export class FfdBinding {
    */
   private addBernsteinDelta(lattice: Lattice, list: number[], target: DeformTarget): void {
     const needJ = !!(target.normals || target.detJ);
+    if (target.positions instanceof Float32Array && this.dragWithKernel(lattice, list, target, needJ)) return;
     const tables = this.weightTables(needJ);
     if (!tables) { this.recomputeAll(target); return; }
     const J = needJ ? this.jacobians! : null;
@@ -233,6 +238,63 @@ export class FfdBinding {
     }
   }
 
+  /**
+   * The same drag step on the SIMD kernel, for float32 targets (the editor's): the kernel keeps its
+   * own float32 working copy of positions, Jacobians and normals next to the weight tables, and the
+   * result is copied into the target. Returns false where the tables would not fit the budget.
+   */
+  private dragWithKernel(lattice: Lattice, list: number[], target: DeformTarget, needJ: boolean): boolean {
+    const K = this.readyDragKernel(target, needJ);
+    if (!K) return false;
+    const N = this.count, m = this.field.dual;
+    for (let e = 0; e < list.length; e++) {
+      const q = list[e];
+      const [i, j, k] = lattice.ijk(q);
+      const ex = this.current[3 * q] - this.applied[3 * q];
+      const ey = this.current[3 * q + 1] - this.applied[3 * q + 1];
+      const ez = this.current[3 * q + 2] - this.applied[3 * q + 2];
+      if (!needJ) K.dragPositions(N, i, j, k, ex, ey, ez);
+      else K.dragWithNormals(N, i, j, k, ex, ey, ez, m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], e === list.length - 1 ? 1 : 0);
+    }
+    target.positions.set(K.positions.subarray(0, 3 * N));
+    if (target.normals) target.normals.set(K.normals.subarray(0, 3 * N));
+    if (target.detJ) target.detJ.set(K.detJ.subarray(0, N));
+    return true;
+  }
+
+  /** The drag kernel loaded with this binding's tables and the target's current state (built once per full evaluation). */
+  private readyDragKernel(target: DeformTarget, needJ: boolean): DragKernel | undefined {
+    if (this.dragLoaded === (needJ ? 'normals' : 'positions')) return this.dragKernel;
+    const [bx, by, bz] = this.field.bases;
+    const N = this.count;
+    const floats = N * ((bx.n + by.n + bz.n) * (needJ ? 2 : 1) + (needJ ? 19 : 3));
+    if (floats * 4 > TABLE_BUDGET_BYTES) return undefined;
+    this.dragKernel ??= createDragKernel();
+    const K = this.dragKernel.reserve(N, bx.n, by.n, bz.n, needJ);
+    const S = K.stride, f = this.field, local = this.local, moving = this.moving;
+    const axes: [AxisBasis, Float32Array, Float32Array | null, Int32Array, Float64Array, Float64Array][] = [
+      [bx, K.wx, needJ ? K.dx : null, f.ix, f.wx, f.dx], [by, K.wy, needJ ? K.dy : null, f.iy, f.wy, f.dy], [bz, K.wz, needJ ? K.dz : null, f.iz, f.wz, f.dz]];
+    axes.forEach(([basis, w, d, idx, ws, ds], axis) => {
+      for (let p = 0; p < N; p++) {
+        if (moving[p]) basis.eval(local[3 * p + axis], idx, ws, d ? ds : null);
+        for (let e = 0; e < basis.n; e++) {
+          w[e * S + p] = moving[p] ? ws[e] : 0;
+          if (d) d[e * S + p] = moving[p] ? ds[e] : 0;
+        }
+      }
+    });
+    K.positions.set(target.positions.subarray(0, 3 * N));
+    if (needJ) {
+      const J = this.jacobians!, KJ = K.J, rn = this.restNormals, KN = K.restNormals;
+      for (let p = 0; p < N; p++) {
+        for (let r = 0; r < 9; r++) KJ[r * S + p] = J[9 * p + r];
+        for (let c = 0; c < 3; c++) KN[c * S + p] = rn ? rn[3 * p + c] : 0;
+      }
+    }
+    this.dragLoaded = needJ ? 'normals' : 'positions';
+    return K;
+  }
+
   private recomputeAll(target: DeformTarget): void {
     this.evaluateRange(this.current, target, null, 0, this.count);
   }
@@ -274,6 +336,7 @@ export class FfdBinding {
    * node-major, the block once per group.
    */
   private evaluateRange(disp: Float64Array, target: DeformTarget, order: Int32Array | null, from: number, to: number): void {
+    this.dragLoaded = 'none';
     const needJ = !!(target.normals || target.detJ);
     this.keepsJacobians = needJ && this.isGlobalOnly();
     if (this.keepsJacobians && !this.jacobians) this.jacobians = new Float32Array(9 * this.count);
