@@ -65,6 +65,9 @@ export interface EditorElements {
 
 const AXIS_INDEX = { x: 0, y: 1, z: 2 } as const;
 
+/** Control points per axis the editor offers (the core and the CLI allow 64). */
+const EDITOR_MAX_COUNT = 16;
+
 function nextFrame(): Promise<void> {
   return new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
 }
@@ -806,6 +809,12 @@ export class Editor {
     let next: Lattice;
     try {
       next = parseLattice(text, fileName);
+      // the file format allows 64 per axis (the CLI takes them); the editor's panel, picking and
+      // undo snapshots are sized for 16
+      const big = next.counts.findIndex((n) => n > EDITOR_MAX_COUNT);
+      if (big >= 0) {
+        throw new Error(`${fileName}: counts[${big}] is ${next.counts[big]}; the editor edits up to ${EDITOR_MAX_COUNT} control points per axis (ffd deform takes up to 64)`);
+      }
     } catch (error) {
       const m = errorText(error);
       this.message.error(m.includes(fileName) ? m : `${fileName}: ${m}`);

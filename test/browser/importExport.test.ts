@@ -79,6 +79,36 @@ describe('import', () => {
   });
 });
 
+describe('lattice files', () => {
+  it('7b. a broken or oversized lattice file shows an error naming the file and keeps the lattice', async () => {
+    await withEditor(async ({ page }) => {
+      await hook(page, 'moveControlPoints', [21], [0.2, 0.2, 0.2]);
+      const before = await snapshot(page);
+      const good = JSON.parse(before.lattice);
+      const big = { ...good, counts: [20, 4, 4], points: Array.from({ length: 20 * 16 }, () => [0, 0, 0]) };
+      const cases: [string, string, RegExp][] = [
+        ['bad.json', '{ "format": "latticework/lattice", ', /bad\.json: not valid JSON/],
+        ['wrong.json', JSON.stringify({ ...good, version: 7 }), /wrong\.json: version/],
+        ['huge.json', JSON.stringify(big), /huge\.json: counts\[0\] is 20; the editor edits up to 16/],
+      ];
+      for (const [name, text, expected] of cases) {
+        await page.setInputFiles('#lattice-input', { name, mimeType: 'application/json', buffer: Buffer.from(text) });
+        const message = await waitForMessage(page, expected);
+        expect(message.isError, name).toBe(true);
+        const after = await snapshot(page);
+        expect(after.lattice, name).toBe(before.lattice);
+        expect(maxAbsDifference(after.positions, before.positions), name).toBe(0);
+      }
+      // and a good one is applied
+      const moved = { ...good, points: good.points.map((p: number[], i: number) => (i === 5 ? [p[0] + 0.3, p[1], p[2]] : p)) };
+      await page.setInputFiles('#lattice-input', { name: 'good.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(moved)) });
+      await waitForMessage(page, /Loaded lattice from good\.json/);
+      const loaded = parseLattice(await hook(page, 'latticeJson'));
+      expect(loaded.getPoint(5)[0]).toBeCloseTo(moved.points[5][0], 12);
+    });
+  });
+});
+
 describe('export', () => {
   it('8. OBJ, STL, PLY and GLB downloads re-parse to the deformed vertices', async () => {
     await withEditor(async ({ page }) => {
