@@ -58,9 +58,14 @@ export class FfdBinding {
   /** SIMD drag kernel and what it holds: nothing current, or the state after the last full evaluation. */
   private dragKernel: DragKernel | undefined;
   private dragLoaded: 'none' | 'positions' | 'normals' = 'none';
-  /** The SIMD contraction kernel (or its plain-JS twin) and the point indices of the chunk in it. */
+  /**
+   * The SIMD contraction kernel (or its plain-JS twin). From the first full evaluation on it holds
+   * the moving points as point rows in group order (see `readyRows`).
+   */
   private readonly kernels: TensorContractor = createTensorContractor();
-  private readonly chunk = new Int32Array(GROUP_CHUNK);
+  private rowsReady = false;
+  /** Points the lattice does not move (in no group), set with the point rows. */
+  private still: Int32Array | undefined;
   /** Per axis: the kernel's cubic weight kind (0 Bernstein-4, 1 B-spline, 2 Catmull–Rom) or −1. */
   private readonly cubicKinds: [number, number, number];
 
@@ -330,43 +335,94 @@ export class FfdBinding {
   }
 
   /**
-   * Full evaluation of points from..to (of `order`, or of all points when order is null).
-   * Points are contracted in groups that share one node block (all points when every axis is
-   * Bernstein; one bucket per group otherwise) by the SIMD kernel: weights per point are written
-   * node-major, the block once per group.
+   * Full evaluation of rows from..to of the group order (every point, when order is null; else
+   * `order` is the bucket order and from..to a range of it). Points are contracted in groups that
+   * share one node block (all points when every axis is Bernstein; one bucket per group otherwise)
+   * by the SIMD kernel, which holds the points' local coordinates and rest positions as rows in
+   * group order: a chunk's coordinates are a row offset, and on float32 targets the positions are
+   * finished in the kernel (scattered by index) and copied into the target once.
    */
   private evaluateRange(disp: Float64Array, target: DeformTarget, order: Int32Array | null, from: number, to: number): void {
     this.dragLoaded = 'none';
     const needJ = !!(target.normals || target.detJ);
     this.keepsJacobians = needJ && this.isGlobalOnly();
     if (this.keepsJacobians && !this.jacobians) this.jacobians = new Float32Array(9 * this.count);
-    if (this.isGlobalOnly()) {
-      this.loadBlock(disp, null);
-      this.contractGroup(target, order, from, to, needJ);
-      return;
+    const K = this.readyRows();
+    const full = order === null;
+    // float32 targets of a full evaluation: positions finished in the kernel's float32 copy
+    const direct = full && target.positions instanceof Float32Array;
+    if (full) {
+      const still = this.still!;
+      for (let e = 0; e < still.length; e++) this.writeRest(still[e], target, !direct);
     }
-    this.buckets ??= new PointBuckets(this.field.bases, this.local, this.moving);
-    const buckets = this.buckets;
-    if (order === null) {
-      // points the lattice does not move are in no bucket
-      for (let p = 0; p < this.count; p++) if (!this.moving[p]) this.writeRest(p, target);
+    if (this.isGlobalOnly()) {
+      if (!full) throw new FfdError('binding: a partial evaluation needs a local-support basis');
+      this.loadBlock(disp, null);
+      this.contractRows(target, 0, this.count - this.still!.length, needJ, direct);
+    } else if (full) {
+      const buckets = this.buckets!;
       for (let b = 0; b < buckets.bucketCount; b++) {
         const a = buckets.start[b], z = buckets.start[b + 1];
-        if (z > a) { this.loadBlock(disp, buckets.order[a]); this.contractGroup(target, buckets.order, a, z, needJ); }
+        if (z > a) { this.loadBlock(disp, buckets.order[a]); this.contractRows(target, a, z, needJ, direct); }
       }
-      return;
+    } else {
+      // `order` is the bucket order (the rows' order): split the range at bucket boundaries
+      let a = from;
+      while (a < to) {
+        const p0 = order[a];
+        let z = a + 1;
+        const bucket = this.bucketOfPoint(p0);
+        while (z < to && this.bucketOfPoint(order[z]) === bucket) z++;
+        this.loadBlock(disp, p0);
+        this.contractRows(target, a, z, needJ, direct);
+        a = z;
+      }
     }
-    // `order` is the bucket order: split the range at bucket boundaries
-    let a = from;
-    while (a < to) {
-      const p0 = order[a];
-      let z = a + 1;
-      const bucket = this.bucketOfPoint(p0);
-      while (z < to && this.bucketOfPoint(order[z]) === bucket) z++;
-      this.loadBlock(disp, p0);
-      this.contractGroup(target, order, a, z, needJ);
-      a = z;
+    if (direct) {
+      const P32 = K.positions32, n = 3 * this.count;
+      target.positions.set(P32.length === n ? P32 : P32.subarray(0, n));
     }
+  }
+
+  /**
+   * The kernel with its point rows loaded (once): row r holds the r-th moving point of the group
+   * order — index order when every axis is Bernstein, the bucket order otherwise — with its local
+   * coordinates, rest position and index; its float32 positions hold the rest positions of the
+   * points the lattice does not move (finish never writes those).
+   */
+  private readyRows(): TensorContractor {
+    const [bx, by, bz] = this.field.bases;
+    const K = this.kernels.reserve(GROUP_CHUNK, bx.m, by.m, bz.m, true);
+    if (this.rowsReady) return K;
+    const N = this.count, moving = this.moving;
+    let order: Int32Array;
+    if (this.isGlobalOnly()) {
+      let n = 0;
+      for (let p = 0; p < N; p++) n += moving[p];
+      order = new Int32Array(n);
+      for (let p = 0, r = 0; p < N; p++) if (moving[p]) order[r++] = p;
+    } else {
+      this.buckets ??= new PointBuckets(this.field.bases, this.local, this.moving);
+      order = this.buckets.order;
+    }
+    const still = this.still = new Int32Array(N - order.length);
+    for (let p = 0, e = 0; p < N; p++) if (!moving[p]) still[e++] = p;
+    K.reservePoints(order.length, N);
+    K.reserve(GROUP_CHUNK, bx.m, by.m, bz.m, true);
+    const S = K.pointStride, C = K.pointCoords, R = K.pointRest, I = K.pointIndex, P32 = K.positions32;
+    const local = this.local, rest = this.rest;
+    for (let r = 0; r < order.length; r++) {
+      const p = order[r], p3 = 3 * p;
+      C[r] = local[p3]; C[S + r] = local[p3 + 1]; C[2 * S + r] = local[p3 + 2];
+      R[r] = rest[p3]; R[S + r] = rest[p3 + 1]; R[2 * S + r] = rest[p3 + 2];
+      I[r] = p;
+    }
+    for (let e = 0; e < still.length; e++) {
+      const p3 = 3 * still[e];
+      P32[p3] = rest[p3]; P32[p3 + 1] = rest[p3 + 1]; P32[p3 + 2] = rest[p3 + 2];
+    }
+    this.rowsReady = true;
+    return K;
   }
 
   private bucketOfPoint(p: number): number {
@@ -398,57 +454,57 @@ export class FfdBinding {
     }
   }
 
-  /** Contracts the moving points among order[from..to) (or from..to) against the loaded block, in chunks. */
-  private contractGroup(target: DeformTarget, order: Int32Array | null, from: number, to: number, needJ: boolean): void {
-    const f = this.field;
-    const [bx, by, bz] = f.bases;
+  /**
+   * Contracts point rows from..to (one group) against the loaded block, in chunks of GROUP_CHUNK:
+   * cubic axes get their weights in the kernel from the rows' coordinates in place, others from
+   * AxisBasis; positions are finished in the kernel (`direct`) or here into the target.
+   */
+  private contractRows(target: DeformTarget, from: number, to: number, needJ: boolean, direct: boolean): void {
+    const bases = this.field.bases;
+    const [bx, by, bz] = bases;
     const mx = bx.m, my = by.m, mz = bz.m;
     const K = this.kernels.reserve(GROUP_CHUNK, mx, my, mz, true);
-    const stride = K.stride;
-    const chunk = this.chunk;
-    const local = this.local, moving = this.moving;
-    const KX = K.wx, KY = K.wy, KZ = K.wz, C = K.coords;
-    const DX = needJ ? K.dx : null, DY = needJ ? K.dy : null, DZ = needJ ? K.dz : null;
-    // cubic axes get their weights from the kernel, from the coordinates alone
-    const [cx, cy, cz] = this.cubicKinds;
-    const sy = stride, sz = 2 * stride;
-    let P = 0;
-    for (let e = from; e < to; e++) {
-      const p = order ? order[e] : e;
-      if (!moving[p]) { this.writeRest(p, target); continue; }
-      const p3 = 3 * p;
-      if (cx >= 0) C[P] = local[p3]; else bx.evalStrided(local[p3], KX, DX, P, stride);
-      if (cy >= 0) C[sy + P] = local[p3 + 1]; else by.evalStrided(local[p3 + 1], KY, DY, P, stride);
-      if (cz >= 0) C[sz + P] = local[p3 + 2]; else bz.evalStrided(local[p3 + 2], KZ, DZ, P, stride);
-      chunk[P++] = p;
-      if (P === GROUP_CHUNK) { this.flush(K, P, target, needJ); P = 0; }
-    }
-    if (P > 0) this.flush(K, P, target, needJ);
-  }
-
-  private flush(K: TensorContractor, P: number, target: DeformTarget, needJ: boolean): void {
-    const [bx, by, bz] = this.field.bases;
     const kinds = this.cubicKinds;
-    for (let axis = 0; axis < 3; axis++) {
-      const kind = kinds[axis];
-      if (kind >= 0) K.cubicWeights(axis, kind as CubicKind, P, this.field.bases[axis].n - 1, needJ);
-    }
-    if (needJ) K.contractWithDerivatives(P, bx.m, by.m, bz.m);
-    else K.contract(P, bx.m, by.m, bz.m);
-    const out = K.out, st = K.stride, rest = this.rest, pos = target.positions, chunk = this.chunk;
-    for (let e = 0; e < P; e++) {
-      const p = chunk[e], p3 = 3 * p;
-      pos[p3] = rest[p3] + out[e]; pos[p3 + 1] = rest[p3 + 1] + out[st + e]; pos[p3 + 2] = rest[p3 + 2] + out[2 * st + e];
-      if (needJ) {
-        this.writeNormalAndDet(p, out[3 * st + e], out[4 * st + e], out[5 * st + e], out[6 * st + e], out[7 * st + e],
-          out[8 * st + e], out[9 * st + e], out[10 * st + e], out[11 * st + e], target);
+    for (let a = from; a < to; a += GROUP_CHUNK) {
+      const P = Math.min(GROUP_CHUNK, to - a);
+      for (let axis = 0; axis < 3; axis++) {
+        const kind = kinds[axis], basis = bases[axis];
+        if (kind >= 0) { K.cubicWeightsFrom(axis, kind as CubicKind, a, P, basis.n - 1, needJ); continue; }
+        const W = axis === 0 ? K.wx : axis === 1 ? K.wy : K.wz;
+        const D = needJ ? (axis === 0 ? K.dx : axis === 1 ? K.dy : K.dz) : null;
+        const C = K.pointCoords, row = axis * K.pointStride + a, stride = K.stride;
+        for (let e = 0; e < P; e++) basis.evalStrided(C[row + e], W, D, e, stride);
       }
+      if (needJ) K.contractWithDerivatives(P, mx, my, mz);
+      else K.contract(P, mx, my, mz);
+      if (direct) K.finish(a, P);
+      else this.finishHere(K, a, P, target.positions);
+      if (needJ) this.writeDerived(K, a, P, target);
     }
   }
 
-  private writeRest(p: number, target: DeformTarget): void {
+  /** The JS form of the kernel's `finish`, into any target (float64 targets, partial evaluations). */
+  private finishHere(K: TensorContractor, from: number, P: number, pos: OutputArray): void {
+    const out = K.out, st = K.stride, R = K.pointRest, S = K.pointStride, I = K.pointIndex;
+    for (let e = 0; e < P; e++) {
+      const r = from + e, p3 = 3 * I[r];
+      pos[p3] = R[r] + out[e]; pos[p3 + 1] = R[S + r] + out[st + e]; pos[p3 + 2] = R[2 * S + r] + out[2 * st + e];
+    }
+  }
+
+  /** Normals, det J (and kept Jacobians) of the chunk's points from the out rows of the derivatives. */
+  private writeDerived(K: TensorContractor, from: number, P: number, target: DeformTarget): void {
+    const out = K.out, st = K.stride, I = K.pointIndex;
+    for (let e = 0; e < P; e++) {
+      this.writeNormalAndDet(I[from + e], out[3 * st + e], out[4 * st + e], out[5 * st + e], out[6 * st + e], out[7 * st + e],
+        out[8 * st + e], out[9 * st + e], out[10 * st + e], out[11 * st + e], target);
+    }
+  }
+
+  /** Rest state of point p (one the lattice does not move); its position only when `positions`. */
+  private writeRest(p: number, target: DeformTarget, positions: boolean): void {
     const p3 = 3 * p, rest = this.rest, pos = target.positions;
-    pos[p3] = rest[p3]; pos[p3 + 1] = rest[p3 + 1]; pos[p3 + 2] = rest[p3 + 2];
+    if (positions) { pos[p3] = rest[p3]; pos[p3 + 1] = rest[p3 + 1]; pos[p3 + 2] = rest[p3 + 2]; }
     if (target.normals) this.writeRestNormal(p, target.normals);
     if (target.detJ) target.detJ[p] = 1;
     const J = this.keepsJacobians ? this.jacobians : undefined;

@@ -25,6 +25,19 @@
  * Views are at least as long as the formulas above need; index them with the actual mx, my, mz.
  * Contents are not kept across a reserve that grows.
  *
+ * Point rows (optional, for a whole point set that stays in the kernel's memory):
+ *
+ *   pointStride  capacity of a point row, in points (≥ points + 1; see `reservePoints`).
+ *   pointCoords  pointCoords[axis*pointStride + r]: local coordinate `axis` of row r (f64).
+ *   pointRest    pointRest[comp*pointStride + r]: rest position of row r (f64).
+ *   pointIndex   pointIndex[r]: the target index (0..targets-1) of row r (i32).
+ *   positions32  positions32[3*i + comp]: the float32 positions `finish` writes into (3·targets).
+ *
+ * `reservePoints(points, targets)` makes room (contents not kept when it grows); the point rows
+ * are kept across a `reserve` that grows (they are moved). `cubicWeightsFrom` reads the
+ * coordinates of rows from..from+P−1 in place; `finish(from, P)` writes
+ * positions32[3·pointIndex[from+e] + comp] = f32(pointRest[comp][from+e] + out[comp][e]).
+ *
  * The kernel (tensorKernels.wat) contracts c innermost, then b, then a, 4 points per iteration
  * (2 with derivatives) in f64x2 lanes, with the node values splatted. It uses fixed-width SIMD
  * only (no relaxed-simd), so it runs on Node 20 and current browsers without flags.
@@ -48,7 +61,12 @@ interface KernelExports {
     wx: number, wy: number, wz: number, dx: number, dy: number, dz: number,
     block: number, out: number): void;
   cubicWeights(kind: number, n: number, last: number, coord: number, w: number, d: number, strideBytes: number): void;
+  finish(n: number, rest: number, restStrideBytes: number, out: number, outStrideBytes: number,
+    index: number, dst: number, count: number): void;
 }
+
+const EMPTY_I32 = new Int32Array(0);
+const EMPTY_F32 = new Float32Array(0);
 
 /** Base64 to bytes without Buffer (works in browsers and Node). */
 function decodeBase64(text: string): Uint8Array<ArrayBuffer> {
@@ -66,6 +84,10 @@ export class TensorKernels implements TensorContractor {
   block = EMPTY;
   out = EMPTY;
   coords = EMPTY;
+  pointStride = 0;
+  pointCoords = EMPTY; pointRest = EMPTY;
+  pointIndex = EMPTY_I32;
+  positions32 = EMPTY_F32;
 
   private readonly memory: WebAssembly.Memory;
   private readonly kernels: KernelExports;
@@ -75,6 +97,8 @@ export class TensorKernels implements TensorContractor {
   private pwx = 0; private pwy = 0; private pwz = 0;
   private pdx = 0; private pdy = 0; private pdz = 0;
   private pblock = 0; private pout = 0; private pcoords = 0;
+  // point rows: capacity in targets, byte offset and size of the point area (after the group area)
+  private ptargets = 0; private ppoints = 0; private pointBytes = 0;
 
   private constructor(module: WebAssembly.Module) {
     this.memory = new WebAssembly.Memory({ initial: 1 });
@@ -119,27 +143,99 @@ export class TensorKernels implements TensorContractor {
     const pout = at; at += (cd ? 12 : 3) * row;
     const pblock = at; at += cx * cy * cz * 3 * 8;
     const pcoords = at; at += 3 * row;
+    const ppoints = align(at);
+    at = ppoints + this.pointBytes;
     if (at > 0xffff_0000) throw new RangeError(`TensorKernels: a group of ${points} points needs ${at} bytes, over the 4 GiB of wasm32`);
-    const pages = Math.ceil(at / PAGE);
-    const have = this.memory.buffer.byteLength / PAGE;
-    if (pages > have) this.memory.grow(pages - have);
+    this.grow(at);
+    // the point rows move with the end of the group area
+    if (this.pointBytes > 0 && ppoints !== this.ppoints) {
+      new Uint8Array(this.memory.buffer).copyWithin(ppoints, this.ppoints, this.ppoints + this.pointBytes);
+    }
+    this.ppoints = ppoints;
 
     this.stride = stride;
     this.cx = cx; this.cy = cy; this.cz = cz; this.cd = cd;
     this.pwx = pwx; this.pwy = pwy; this.pwz = pwz;
     this.pdx = pdx; this.pdy = pdy; this.pdz = pdz;
     this.pout = pout; this.pblock = pblock; this.pcoords = pcoords;
-    const buf = this.memory.buffer;
-    this.wx = new Float64Array(buf, pwx, cx * stride);
-    this.wy = new Float64Array(buf, pwy, cy * stride);
-    this.wz = new Float64Array(buf, pwz, cz * stride);
-    this.dx = cd ? new Float64Array(buf, pdx, cx * stride) : EMPTY;
-    this.dy = cd ? new Float64Array(buf, pdy, cy * stride) : EMPTY;
-    this.dz = cd ? new Float64Array(buf, pdz, cz * stride) : EMPTY;
-    this.out = new Float64Array(buf, pout, (cd ? 12 : 3) * stride);
-    this.block = new Float64Array(buf, pblock, cx * cy * cz * 3);
-    this.coords = new Float64Array(buf, pcoords, 3 * stride);
+    this.groupViews();
+    this.pointViews();
     return this;
+  }
+
+  /**
+   * Makes room for `points` point rows (coordinates, rest positions, indices) and a float32
+   * position array of `targets` points. Capacities only grow; contents are not kept when they
+   * do (nor are the group views: re-read every view afterwards).
+   */
+  reservePoints(points: number, targets: number): this {
+    const need = strideFor(points + 1);
+    if (need <= this.pointStride && targets <= this.ptargets) return this;
+    const ps = Math.max(need, this.pointStride), pt = Math.max(targets, this.ptargets);
+    const bytes = align(6 * ps * 8 + ps * 4) + pt * 12;
+    const end = this.ppoints + bytes;
+    if (end > 0xffff_0000) throw new RangeError(`TensorKernels: ${points} point rows need ${end} bytes, over the 4 GiB of wasm32`);
+    this.grow(end);
+    this.pointStride = ps; this.ptargets = pt; this.pointBytes = bytes;
+    this.groupViews();
+    this.pointViews();
+    return this;
+  }
+
+  /** As cubicWeights, from pointCoords rows from..from+P−1 (read in place) into weight lanes 0..P−1. */
+  cubicWeightsFrom(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives: boolean): void {
+    if (P <= 0) return;
+    const cap = axis === 0 ? this.cx : axis === 1 ? this.cy : this.cz;
+    if (!(P <= this.stride && cap >= 4 && axis >= 0 && axis <= 2 && (!derivatives || this.cd)
+      && from >= 0 && from + P < this.pointStride)) {
+      throw new RangeError(`TensorKernels: cubic weights (axis ${axis}, rows ${from}+${P}) exceed the reserved capacity`);
+    }
+    const sb = this.stride * 8;
+    const w = axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz;
+    const d = derivatives ? (axis === 0 ? this.pdx : axis === 1 ? this.pdy : this.pdz) : 0;
+    // an odd P reads one row further: pointStride ≥ points + 1 leaves room for it
+    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.ppoints + (axis * this.pointStride + from) * 8, w, d, sb);
+  }
+
+  /** positions32 of the P points in rows from.. = rest + out rows 0..2 (see the header). */
+  finish(from: number, P: number): void {
+    if (P <= 0) return;
+    if (!(P <= this.stride && from >= 0 && from + P <= this.pointStride)) {
+      throw new RangeError(`TensorKernels: finish (rows ${from}+${P}) exceeds the reserved capacity`);
+    }
+    const ps = this.pointStride;
+    this.kernels.finish(P, this.ppoints + (3 * ps + from) * 8, ps * 8, this.pout, this.stride * 8,
+      this.ppoints + 6 * ps * 8 + from * 4, this.ppoints + align(6 * ps * 8 + ps * 4), this.ptargets);
+  }
+
+  private grow(bytes: number): void {
+    const pages = Math.ceil(bytes / PAGE);
+    const have = this.memory.buffer.byteLength / PAGE;
+    if (pages > have) this.memory.grow(pages - have);
+  }
+
+  /** Re-creates the group views over the current buffer (after a grow detached them). */
+  private groupViews(): void {
+    if (this.stride === 0) return;
+    const buf = this.memory.buffer, stride = this.stride, cd = this.cd;
+    this.wx = new Float64Array(buf, this.pwx, this.cx * stride);
+    this.wy = new Float64Array(buf, this.pwy, this.cy * stride);
+    this.wz = new Float64Array(buf, this.pwz, this.cz * stride);
+    this.dx = cd ? new Float64Array(buf, this.pdx, this.cx * stride) : EMPTY;
+    this.dy = cd ? new Float64Array(buf, this.pdy, this.cy * stride) : EMPTY;
+    this.dz = cd ? new Float64Array(buf, this.pdz, this.cz * stride) : EMPTY;
+    this.out = new Float64Array(buf, this.pout, (cd ? 12 : 3) * stride);
+    this.block = new Float64Array(buf, this.pblock, this.cx * this.cy * this.cz * 3);
+    this.coords = new Float64Array(buf, this.pcoords, 3 * stride);
+  }
+
+  private pointViews(): void {
+    if (this.pointStride === 0) return;
+    const buf = this.memory.buffer, ps = this.pointStride, at = this.ppoints;
+    this.pointCoords = new Float64Array(buf, at, 3 * ps);
+    this.pointRest = new Float64Array(buf, at + 3 * ps * 8, 3 * ps);
+    this.pointIndex = new Int32Array(buf, at + 6 * ps * 8, ps);
+    this.positions32 = new Float32Array(buf, at + align(6 * ps * 8 + ps * 4), 3 * this.ptargets);
   }
 
   /**
@@ -195,6 +291,11 @@ export class TensorKernels implements TensorContractor {
       throw new RangeError(`TensorKernels: group (P=${P}, ${mx}×${my}×${mz}${derivatives ? ', derivatives' : ''}) exceeds the reserved capacity`);
     }
   }
+}
+
+/** Rounds a byte offset up to 32. */
+function align(bytes: number): number {
+  return (bytes + 31) & ~31;
 }
 
 /** The wasm kernels where WebAssembly SIMD is available, else the plain-JS twin. */

@@ -42,6 +42,38 @@ export interface TensorContractor {
   reserve(points: number, mx: number, my: number, mz: number, derivatives: boolean): this;
   contract(P: number, mx: number, my: number, mz: number): void;
   contractWithDerivatives(P: number, mx: number, my: number, mz: number): void;
+
+  /** Capacity of a point row (≥ points + 1), in points. */
+  readonly pointStride: number;
+  /** Local coordinates of the point rows: axis·pointStride + r. */
+  readonly pointCoords: Float64Array;
+  /** Rest positions of the point rows: comp·pointStride + r. */
+  readonly pointRest: Float64Array;
+  /** Target index of each point row. */
+  readonly pointIndex: Int32Array;
+  /** Float32 positions (xyz per target index) that `finish` writes into. */
+  readonly positions32: Float32Array;
+  /** Makes room for point rows and 3·targets float32 positions; views may change (contents too, when it grows). */
+  reservePoints(points: number, targets: number): this;
+  /** As cubicWeights, reading the coordinates of point rows from..from+P−1 in place. */
+  cubicWeightsFrom(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives: boolean): void;
+  /** positions32[3·pointIndex[from+e] + comp] = f32(pointRest[comp][from+e] + out[comp][e]), e in 0..P−1. */
+  finish(from: number, P: number): void;
+}
+
+/**
+ * The plain form of `finish`: dst[3·index[from+e] + comp] = rest[comp·restStride + from + e] +
+ * out[comp·outStride + e] for e in 0..P−1 (rounded to float32 when dst is a Float32Array).
+ */
+export function finishReference(P: number, from: number, rest: Float64Array, restStride: number,
+  out: Float64Array, outStride: number, index: Int32Array, dst: Float32Array | Float64Array): void {
+  for (let e = 0; e < P; e++) {
+    const r = from + e, i = index[r];
+    if (!(i >= 0 && 3 * i + 2 < dst.length)) throw new RangeError(`finish: target index ${i} out of range`);
+    dst[3 * i] = rest[r] + out[e];
+    dst[3 * i + 1] = rest[restStride + r] + out[outStride + e];
+    dst[3 * i + 2] = rest[2 * restStride + r] + out[2 * outStride + e];
+  }
 }
 
 /**
@@ -124,6 +156,8 @@ export function contractWithDerivativesReference(
 }
 
 const EMPTY = new Float64Array(0);
+const EMPTY_I32 = new Int32Array(0);
+const EMPTY_F32 = new Float32Array(0);
 
 /**
  * The fallback: the TensorContractor API over ordinary Float64Arrays, running the reference
@@ -136,6 +170,10 @@ export class ReferenceTensorKernels implements TensorContractor {
   block = EMPTY;
   out = EMPTY;
   coords = EMPTY;
+  pointStride = 0;
+  pointCoords = EMPTY; pointRest = EMPTY;
+  pointIndex = EMPTY_I32;
+  positions32 = EMPTY_F32;
   private cx = 0; private cy = 0; private cz = 0; private cd = false;
   private readonly bases = [new AxisBasis('bernstein', 4), new AxisBasis('bspline', 4), new AxisBasis('catmull-rom', 4)];
 
@@ -161,12 +199,38 @@ export class ReferenceTensorKernels implements TensorContractor {
   }
 
   cubicWeights(axis: number, kind: CubicKind, P: number, last: number, derivatives: boolean): void {
+    this.weightsFrom(this.coords, axis * this.stride, axis, kind, P, last, derivatives);
+  }
+
+  reservePoints(points: number, targets: number): this {
+    const need = strideFor(points + 1);
+    if (need <= this.pointStride && 3 * targets <= this.positions32.length) return this;
+    const ps = this.pointStride = Math.max(need, this.pointStride);
+    this.pointCoords = new Float64Array(3 * ps);
+    this.pointRest = new Float64Array(3 * ps);
+    this.pointIndex = new Int32Array(ps);
+    this.positions32 = new Float32Array(3 * Math.max(targets, this.positions32.length / 3));
+    return this;
+  }
+
+  cubicWeightsFrom(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives: boolean): void {
+    if (P <= 0) return;
+    if (!(from >= 0 && from + P < this.pointStride)) throw new RangeError(`cubicWeightsFrom: rows ${from}+${P} exceed the reserved capacity`);
+    this.weightsFrom(this.pointCoords, axis * this.pointStride + from, axis, kind, P, last, derivatives);
+  }
+
+  finish(from: number, P: number): void {
+    if (P <= 0) return;
+    if (!(from >= 0 && from + P <= this.pointStride && P <= this.stride)) throw new RangeError(`finish: rows ${from}+${P} exceed the reserved capacity`);
+    finishReference(P, from, this.pointRest, this.pointStride, this.out, this.stride, this.pointIndex, this.positions32);
+  }
+
+  private weightsFrom(coords: Float64Array, at: number, axis: number, kind: CubicKind, P: number, last: number, derivatives: boolean): void {
     const w = axis === 0 ? this.wx : axis === 1 ? this.wy : this.wz;
     const d = derivatives ? (axis === 0 ? this.dx : axis === 1 ? this.dy : this.dz) : null;
     // an AxisBasis with `last + 1` points gives the same closed forms
     const basis = this.bases[kind].n === last + 1 ? this.bases[kind] : (this.bases[kind] = new AxisBasis(['bernstein', 'bspline', 'catmull-rom'][kind] as BasisKind, last + 1));
-    const row = axis * this.stride;
-    for (let p = 0; p < P; p++) basis.evalStrided(this.coords[row + p], w, d, p, this.stride);
+    for (let p = 0; p < P; p++) basis.evalStrided(coords[at + p], w, d, p, this.stride);
   }
 
   contract(P: number, mx: number, my: number, mz: number): void {

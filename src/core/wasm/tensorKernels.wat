@@ -334,4 +334,32 @@
           (v128.store (local.get $dp) (local.get $d3))))
       (local.set $p (i32.add (local.get $p) (i32.const 16)))
       (br_if $points (i32.lt_u (local.get $p) (local.get $end)))))
+
+  ;; Positions of n points (n > 0) into a float32 xyz array, scattered by an index list:
+  ;;   dst[3·index[e] + comp] = f32(rest[comp·rsb + 8e] + out[comp·osb + 8e]),  e in 0..n-1
+  ;; rest: 3 f64 rows rsb bytes apart, out: 3 f64 rows osb bytes apart (both already advanced to
+  ;; the chunk's first point), index: i32 per point, dst: the f32 array (12 bytes per point).
+  ;; An index ≥ count traps (unreachable) instead of writing outside the `count` points.
+  (func (export "finish")
+    (param $n i32) (param $rest i32) (param $rsb i32) (param $out i32) (param $osb i32)
+    (param $index i32) (param $dst i32) (param $count i32)
+    (local $e i32) (local $end i32) (local $i i32) (local $d i32) (local $r i32) (local $o i32)
+    (local.set $end (i32.shl (local.get $n) (i32.const 3)))
+    (local.set $e (i32.const 0))
+    (loop $points
+      (local.set $i (i32.load (local.get $index)))
+      (if (i32.ge_u (local.get $i) (local.get $count)) (then unreachable))
+      (local.set $d (i32.add (local.get $dst) (i32.mul (local.get $i) (i32.const 12))))
+      (local.set $r (i32.add (local.get $rest) (local.get $e)))
+      (local.set $o (i32.add (local.get $out) (local.get $e)))
+      (f32.store (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (local.set $r (i32.add (local.get $r) (local.get $rsb)))
+      (local.set $o (i32.add (local.get $o) (local.get $osb)))
+      (f32.store offset=4 (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (local.set $r (i32.add (local.get $r) (local.get $rsb)))
+      (local.set $o (i32.add (local.get $o) (local.get $osb)))
+      (f32.store offset=8 (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (local.set $index (i32.add (local.get $index) (i32.const 4)))
+      (local.set $e (i32.add (local.get $e) (i32.const 8)))
+      (br_if $points (i32.ne (local.get $e) (local.get $end)))))
 )
