@@ -241,7 +241,9 @@
   ;;   kind 0: Bernstein with 4 points: s clamped to [0,1] (derivatives 0 where it was clamped)
   ;;   kind 1: uniform cubic B-spline at f = frac(s·last)   (derivatives scaled by last = n−1)
   ;;   kind 2: Catmull–Rom at f = frac(s·last)
-  ;; The same closed forms as AxisBasis.evalStrided, so the two agree to rounding.
+  ;; The same closed forms as AxisBasis.evalStrided, so the two agree to rounding: the divisions
+  ;; are multiplications by the reciprocal (no divpd in the loop), exact for the /2 of Catmull–Rom,
+  ;; within an ulp for the /6 of the B-spline.
   (func (export "cubicWeights")
     (param $kind i32) (param $n i32) (param $last f64) (param $coord i32)
     (param $w i32) (param $d i32) (param $sb i32)
@@ -257,7 +259,9 @@
       (local.set $x (v128.load (i32.add (local.get $coord) (local.get $p))))
       (if (i32.eqz (local.get $kind))
         (then
-          (local.set $s (f64x2.min (f64x2.max (local.get $x) (v128.const f64x2 0 0)) (v128.const f64x2 1 1)))
+          ;; pmax/pmin (one maxpd/minpd on x64; min/max need NaN fix-ups): the same clamp for the
+          ;; finite coordinates the binding checks, −0 included (pmax(−0, 0) = −0, as in JS)
+          (local.set $s (f64x2.pmin (f64x2.pmax (local.get $x) (v128.const f64x2 0 0)) (v128.const f64x2 1 1)))
           (local.set $flat (f64x2.ne (local.get $x) (local.get $s)))
           (local.set $r (f64x2.sub (v128.const f64x2 1 1) (local.get $s)))
           (local.set $f2 (f64x2.mul (local.get $s) (local.get $s)))
@@ -282,13 +286,13 @@
             (then
               (local.set $g (f64x2.sub (v128.const f64x2 1 1) (local.get $f)))
               ;; (1−f)³/6, (3f³ − 6f² + 4)/6, (−3f³ + 3f² + 3f + 1)/6, f³/6
-              (local.set $w0 (f64x2.div (f64x2.mul (f64x2.mul (local.get $g) (local.get $g)) (local.get $g)) (v128.const f64x2 6 6)))
-              (local.set $w1 (f64x2.div (f64x2.add (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f3))
-                (f64x2.mul (v128.const f64x2 6 6) (local.get $f2))) (v128.const f64x2 4 4)) (v128.const f64x2 6 6)))
-              (local.set $w2 (f64x2.div (f64x2.add (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
+              (local.set $w0 (f64x2.mul (f64x2.mul (f64x2.mul (local.get $g) (local.get $g)) (local.get $g)) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
+              (local.set $w1 (f64x2.mul (f64x2.add (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f3))
+                (f64x2.mul (v128.const f64x2 6 6) (local.get $f2))) (v128.const f64x2 4 4)) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
+              (local.set $w2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
                 (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))) (f64x2.mul (v128.const f64x2 3 3) (local.get $f)))
-                (v128.const f64x2 1 1)) (v128.const f64x2 6 6)))
-              (local.set $w3 (f64x2.div (local.get $f3) (v128.const f64x2 6 6)))
+                (v128.const f64x2 1 1)) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
+              (local.set $w3 (f64x2.mul (local.get $f3) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
               ;; −½(1−f)², 1.5f² − 2f, −1.5f² + f + ½, ½f², times last
               (local.set $d0 (f64x2.mul (f64x2.mul (v128.const f64x2 -0.5 -0.5) (f64x2.mul (local.get $g) (local.get $g))) (local.get $L)))
               (local.set $d1 (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 1.5 1.5) (local.get $f2))
@@ -298,22 +302,22 @@
               (local.set $d3 (f64x2.mul (f64x2.mul (v128.const f64x2 0.5 0.5) (local.get $f2)) (local.get $L))))
             (else
               ;; (−f³ + 2f² − f)/2, (3f³ − 5f² + 2)/2, (−3f³ + 4f² + f)/2, (f³ − f²)/2
-              (local.set $w0 (f64x2.div (f64x2.sub (f64x2.add (f64x2.neg (local.get $f3))
-                (f64x2.mul (v128.const f64x2 2 2) (local.get $f2))) (local.get $f)) (v128.const f64x2 2 2)))
-              (local.set $w1 (f64x2.div (f64x2.add (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f3))
-                (f64x2.mul (v128.const f64x2 5 5) (local.get $f2))) (v128.const f64x2 2 2)) (v128.const f64x2 2 2)))
-              (local.set $w2 (f64x2.div (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
-                (f64x2.mul (v128.const f64x2 4 4) (local.get $f2))) (local.get $f)) (v128.const f64x2 2 2)))
-              (local.set $w3 (f64x2.div (f64x2.sub (local.get $f3) (local.get $f2)) (v128.const f64x2 2 2)))
+              (local.set $w0 (f64x2.mul (f64x2.sub (f64x2.add (f64x2.neg (local.get $f3))
+                (f64x2.mul (v128.const f64x2 2 2) (local.get $f2))) (local.get $f)) (v128.const f64x2 0.5 0.5)))
+              (local.set $w1 (f64x2.mul (f64x2.add (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f3))
+                (f64x2.mul (v128.const f64x2 5 5) (local.get $f2))) (v128.const f64x2 2 2)) (v128.const f64x2 0.5 0.5)))
+              (local.set $w2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
+                (f64x2.mul (v128.const f64x2 4 4) (local.get $f2))) (local.get $f)) (v128.const f64x2 0.5 0.5)))
+              (local.set $w3 (f64x2.mul (f64x2.sub (local.get $f3) (local.get $f2)) (v128.const f64x2 0.5 0.5)))
               ;; (−3f² + 4f − 1)/2, (9f² − 10f)/2, (−9f² + 8f + 1)/2, (3f² − 2f)/2, times last
-              (local.set $d0 (f64x2.mul (f64x2.div (f64x2.sub (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f2))
-                (f64x2.mul (v128.const f64x2 4 4) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 2 2)) (local.get $L)))
-              (local.set $d1 (f64x2.mul (f64x2.div (f64x2.sub (f64x2.mul (v128.const f64x2 9 9) (local.get $f2))
-                (f64x2.mul (v128.const f64x2 10 10) (local.get $f))) (v128.const f64x2 2 2)) (local.get $L)))
-              (local.set $d2 (f64x2.mul (f64x2.div (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -9 -9) (local.get $f2))
-                (f64x2.mul (v128.const f64x2 8 8) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 2 2)) (local.get $L)))
-              (local.set $d3 (f64x2.mul (f64x2.div (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))
-                (f64x2.add (local.get $f) (local.get $f))) (v128.const f64x2 2 2)) (local.get $L)))))))
+              (local.set $d0 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f2))
+                (f64x2.mul (v128.const f64x2 4 4) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
+              (local.set $d1 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 9 9) (local.get $f2))
+                (f64x2.mul (v128.const f64x2 10 10) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))
+              (local.set $d2 (f64x2.mul (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -9 -9) (local.get $f2))
+                (f64x2.mul (v128.const f64x2 8 8) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
+              (local.set $d3 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))
+                (f64x2.add (local.get $f) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))))))
       (local.set $wp (i32.add (local.get $w) (local.get $p)))
       (v128.store (local.get $wp) (local.get $w0))
       (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
