@@ -351,6 +351,8 @@ export class FfdBinding {
     const full = order === null;
     // float32 targets of a full evaluation: positions finished in the kernel's float32 copy
     const direct = full && target.positions instanceof Float32Array;
+    // bucket order is far from index order: write rows in order, then gather once (see readyRows)
+    const gathered = direct && !this.isGlobalOnly();
     if (full) {
       const still = this.still!;
       for (let e = 0; e < still.length; e++) this.writeRest(still[e], target, !direct);
@@ -358,12 +360,12 @@ export class FfdBinding {
     if (this.isGlobalOnly()) {
       if (!full) throw new FfdError('binding: a partial evaluation needs a local-support basis');
       this.loadBlock(disp, null);
-      this.contractRows(target, 0, this.count - this.still!.length, needJ, direct);
+      this.contractRows(target, 0, this.count - this.still!.length, needJ, direct, false);
     } else if (full) {
       const buckets = this.buckets!;
       for (let b = 0; b < buckets.bucketCount; b++) {
         const a = buckets.start[b], z = buckets.start[b + 1];
-        if (z > a) { this.loadBlock(disp, buckets.order[a]); this.contractRows(target, a, z, needJ, direct); }
+        if (z > a) { this.loadBlock(disp, buckets.order[a]); this.contractRows(target, a, z, needJ, direct, gathered); }
       }
     } else {
       // `order` is the bucket order (the rows' order): split the range at bucket boundaries
@@ -374,11 +376,12 @@ export class FfdBinding {
         const bucket = this.bucketOfPoint(p0);
         while (z < to && this.bucketOfPoint(order[z]) === bucket) z++;
         this.loadBlock(disp, p0);
-        this.contractRows(target, a, z, needJ, direct);
+        this.contractRows(target, a, z, needJ, false, false);
         a = z;
       }
     }
     if (direct) {
+      if (gathered) K.gather(this.count);
       const P32 = K.positions32, n = 3 * this.count;
       target.positions.set(P32.length === n ? P32 : P32.subarray(0, n));
     }
@@ -388,7 +391,8 @@ export class FfdBinding {
    * The kernel with its point rows loaded (once): row r holds the r-th moving point of the group
    * order — index order when every axis is Bernstein, the bucket order otherwise — with its local
    * coordinates, rest position and index; its float32 positions hold the rest positions of the
-   * points the lattice does not move (finish never writes those).
+   * points the lattice does not move (finish never writes those), and so do the rows32 triples
+   * after the rows (for the gather, with pointMap = the inverse of the order).
    */
   private readyRows(): TensorContractor {
     const [bx, by, bz] = this.field.bases;
@@ -420,6 +424,14 @@ export class FfdBinding {
     for (let e = 0; e < still.length; e++) {
       const p3 = 3 * still[e];
       P32[p3] = rest[p3]; P32[p3 + 1] = rest[p3 + 1]; P32[p3 + 2] = rest[p3 + 2];
+    }
+    // for the gather: target i reads rows32 triple map[i]; the still points' triples follow the rows
+    const map = K.pointMap, R32 = K.rows32, moved = order.length;
+    for (let r = 0; r < moved; r++) map[order[r]] = r;
+    for (let e = 0; e < still.length; e++) {
+      const p = still[e], p3 = 3 * p, o = 3 * (moved + e);
+      map[p] = moved + e;
+      R32[o] = rest[p3]; R32[o + 1] = rest[p3 + 1]; R32[o + 2] = rest[p3 + 2];
     }
     this.rowsReady = true;
     return K;
@@ -457,9 +469,10 @@ export class FfdBinding {
   /**
    * Contracts point rows from..to (one group) against the loaded block, in chunks of GROUP_CHUNK:
    * cubic axes get their weights in the kernel from the rows' coordinates in place, others from
-   * AxisBasis; positions are finished in the kernel (`direct`) or here into the target.
+   * AxisBasis; positions are finished in the kernel (`direct`: scattered into its float32 copy of
+   * the target, or, `gathered`, into float32 rows in row order) or here into the target.
    */
-  private contractRows(target: DeformTarget, from: number, to: number, needJ: boolean, direct: boolean): void {
+  private contractRows(target: DeformTarget, from: number, to: number, needJ: boolean, direct: boolean, gathered: boolean): void {
     const bases = this.field.bases;
     const [bx, by, bz] = bases;
     const mx = bx.m, my = by.m, mz = bz.m;
@@ -477,7 +490,8 @@ export class FfdBinding {
       }
       if (needJ) K.contractWithDerivatives(P, mx, my, mz);
       else K.contract(P, mx, my, mz);
-      if (direct) K.finish(a, P);
+      if (gathered) K.finishRows(a, P);
+      else if (direct) K.finish(a, P);
       else this.finishHere(K, a, P, target.positions);
       if (needJ) this.writeDerived(K, a, P, target);
     }

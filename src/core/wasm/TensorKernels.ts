@@ -33,6 +33,9 @@
  *   pointIndex   pointIndex[r]: the target index (0..targets-1) of row r (i32).
  *   positions32  positions32[3*i + comp]: the float32 positions `finish` writes into (3·targets).
  *
+ *   rows32       rows32[3*r + comp]: float32 positions in row order (`finishRows`), 3·(targets+1).
+ *   pointMap     pointMap[i]: the rows32 triple of target i, for `gather` (< targets + 1).
+ *
  * `reservePoints(points, targets)` makes room (contents not kept when it grows); the point rows
  * are kept across a `reserve` that grows (they are moved). `cubicWeightsFrom` reads the
  * coordinates of rows from..from+P−1 in place; `finish(from, P)` writes
@@ -63,6 +66,8 @@ interface KernelExports {
   cubicWeights(kind: number, n: number, last: number, coord: number, w: number, d: number, strideBytes: number): void;
   finish(n: number, rest: number, restStrideBytes: number, out: number, outStrideBytes: number,
     index: number, dst: number, count: number): void;
+  finishRows(n: number, rest: number, restStrideBytes: number, out: number, outStrideBytes: number, dst: number): void;
+  gather(n: number, map: number, src: number, dst: number, rows: number): void;
 }
 
 const EMPTY_I32 = new Int32Array(0);
@@ -88,6 +93,8 @@ export class TensorKernels implements TensorContractor {
   pointCoords = EMPTY; pointRest = EMPTY;
   pointIndex = EMPTY_I32;
   positions32 = EMPTY_F32;
+  rows32 = EMPTY_F32;
+  pointMap = EMPTY_I32;
 
   private readonly memory: WebAssembly.Memory;
   private readonly kernels: KernelExports;
@@ -172,7 +179,7 @@ export class TensorKernels implements TensorContractor {
     const need = strideFor(points + 1);
     if (need <= this.pointStride && targets <= this.ptargets) return this;
     const ps = Math.max(need, this.pointStride), pt = Math.max(targets, this.ptargets);
-    const bytes = align(6 * ps * 8 + ps * 4) + pt * 12;
+    const bytes = this.rowsOffset(ps, pt) + align((pt + 1) * 12) + pt * 4;
     const end = this.ppoints + bytes;
     if (end > 0xffff_0000) throw new RangeError(`TensorKernels: ${points} point rows need ${end} bytes, over the 4 GiB of wasm32`);
     this.grow(end);
@@ -208,6 +215,30 @@ export class TensorKernels implements TensorContractor {
       this.ppoints + 6 * ps * 8 + from * 4, this.ppoints + align(6 * ps * 8 + ps * 4), this.ptargets);
   }
 
+  /** rows32 triples from..from+P−1 = rest + out rows 0..2 of the P points in rows from.. (in row order). */
+  finishRows(from: number, P: number): void {
+    if (P <= 0) return;
+    if (!(P <= this.stride && from >= 0 && from + P <= this.pointStride && from + P <= this.ptargets + 1)) {
+      throw new RangeError(`TensorKernels: finishRows (rows ${from}+${P}) exceeds the reserved capacity`);
+    }
+    const ps = this.pointStride;
+    this.kernels.finishRows(P, this.ppoints + (3 * ps + from) * 8, ps * 8, this.pout, this.stride * 8,
+      this.ppoints + this.rowsOffset(ps, this.ptargets) + from * 12);
+  }
+
+  /** positions32[3i + comp] = rows32[3·pointMap[i] + comp] for i in 0..targets−1 (map entries < targets + 1). */
+  gather(targets: number): void {
+    if (targets <= 0) return;
+    if (!(targets <= this.ptargets)) throw new RangeError(`TensorKernels: gather of ${targets} points exceeds the reserved capacity`);
+    const ps = this.pointStride, pt = this.ptargets, rows = this.ppoints + this.rowsOffset(ps, pt);
+    this.kernels.gather(targets, rows + align((pt + 1) * 12), rows, this.ppoints + align(6 * ps * 8 + ps * 4), pt + 1);
+  }
+
+  /** Byte offset of rows32 in the point area. */
+  private rowsOffset(ps: number, pt: number): number {
+    return align(align(6 * ps * 8 + ps * 4) + pt * 12);
+  }
+
   private grow(bytes: number): void {
     const pages = Math.ceil(bytes / PAGE);
     const have = this.memory.buffer.byteLength / PAGE;
@@ -236,6 +267,9 @@ export class TensorKernels implements TensorContractor {
     this.pointRest = new Float64Array(buf, at + 3 * ps * 8, 3 * ps);
     this.pointIndex = new Int32Array(buf, at + 6 * ps * 8, ps);
     this.positions32 = new Float32Array(buf, at + align(6 * ps * 8 + ps * 4), 3 * this.ptargets);
+    const rows = at + this.rowsOffset(ps, this.ptargets);
+    this.rows32 = new Float32Array(buf, rows, 3 * (this.ptargets + 1));
+    this.pointMap = new Int32Array(buf, rows + align((this.ptargets + 1) * 12), this.ptargets);
   }
 
   /**

@@ -59,6 +59,14 @@ export interface TensorContractor {
   cubicWeightsFrom(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives: boolean): void;
   /** positions32[3·pointIndex[from+e] + comp] = f32(pointRest[comp][from+e] + out[comp][e]), e in 0..P−1. */
   finish(from: number, P: number): void;
+  /** Float32 positions in row order (3·(targets + 1)), written by `finishRows`, read by `gather`. */
+  readonly rows32: Float32Array;
+  /** rows32 triple of each target index, for `gather`. */
+  readonly pointMap: Int32Array;
+  /** As finish, into rows32 triples from..from+P−1 (sequential writes). */
+  finishRows(from: number, P: number): void;
+  /** positions32[3i + comp] = rows32[3·pointMap[i] + comp] for i in 0..targets−1. */
+  gather(targets: number): void;
 }
 
 /**
@@ -174,6 +182,8 @@ export class ReferenceTensorKernels implements TensorContractor {
   pointCoords = EMPTY; pointRest = EMPTY;
   pointIndex = EMPTY_I32;
   positions32 = EMPTY_F32;
+  rows32 = EMPTY_F32;
+  pointMap = EMPTY_I32;
   private cx = 0; private cy = 0; private cz = 0; private cd = false;
   private readonly bases = [new AxisBasis('bernstein', 4), new AxisBasis('bspline', 4), new AxisBasis('catmull-rom', 4)];
 
@@ -209,7 +219,10 @@ export class ReferenceTensorKernels implements TensorContractor {
     this.pointCoords = new Float64Array(3 * ps);
     this.pointRest = new Float64Array(3 * ps);
     this.pointIndex = new Int32Array(ps);
-    this.positions32 = new Float32Array(3 * Math.max(targets, this.positions32.length / 3));
+    const pt = Math.max(targets, this.positions32.length / 3);
+    this.positions32 = new Float32Array(3 * pt);
+    this.rows32 = new Float32Array(3 * (pt + 1));
+    this.pointMap = new Int32Array(pt);
     return this;
   }
 
@@ -223,6 +236,28 @@ export class ReferenceTensorKernels implements TensorContractor {
     if (P <= 0) return;
     if (!(from >= 0 && from + P <= this.pointStride && P <= this.stride)) throw new RangeError(`finish: rows ${from}+${P} exceed the reserved capacity`);
     finishReference(P, from, this.pointRest, this.pointStride, this.out, this.stride, this.pointIndex, this.positions32);
+  }
+
+  finishRows(from: number, P: number): void {
+    if (P <= 0) return;
+    if (!(from >= 0 && from + P <= this.pointStride && 3 * (from + P) <= this.rows32.length && P <= this.stride)) {
+      throw new RangeError(`finishRows: rows ${from}+${P} exceed the reserved capacity`);
+    }
+    const out = this.out, st = this.stride, R = this.pointRest, S = this.pointStride, dst = this.rows32;
+    for (let e = 0; e < P; e++) {
+      const r = from + e;
+      dst[3 * r] = R[r] + out[e]; dst[3 * r + 1] = R[S + r] + out[st + e]; dst[3 * r + 2] = R[2 * S + r] + out[2 * st + e];
+    }
+  }
+
+  gather(targets: number): void {
+    const map = this.pointMap, src = this.rows32, dst = this.positions32, rows = src.length / 3;
+    if (!(targets <= map.length)) throw new RangeError(`gather: ${targets} points exceed the reserved capacity`);
+    for (let i = 0; i < targets; i++) {
+      const r = map[i];
+      if (!(r >= 0 && r < rows)) throw new RangeError(`gather: row ${r} out of range`);
+      dst[3 * i] = src[3 * r]; dst[3 * i + 1] = src[3 * r + 1]; dst[3 * i + 2] = src[3 * r + 2];
+    }
   }
 
   private weightsFrom(coords: Float64Array, at: number, axis: number, kind: CubicKind, P: number, last: number, derivatives: boolean): void {

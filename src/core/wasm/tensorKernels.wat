@@ -366,4 +366,41 @@
       (local.set $index (i32.add (local.get $index) (i32.const 4)))
       (local.set $e (i32.add (local.get $e) (i32.const 8)))
       (br_if $points (i32.ne (local.get $e) (local.get $end)))))
+
+  ;; Gather of n float32 xyz triples (n > 0): dst[3i + comp] = src[3·map[i] + comp], i in 0..n-1;
+  ;; a map entry ≥ rows traps. Sequential writes, scattered reads (missed loads overlap, missed
+  ;; stores queue), for point rows in an order far from the targets'.
+  (func (export "gather")
+    (param $n i32) (param $map i32) (param $src i32) (param $dst i32) (param $rows i32)
+    (local $end i32) (local $i i32) (local $a i32)
+    (local.set $end (i32.add (local.get $dst) (i32.mul (local.get $n) (i32.const 12))))
+    (loop $points
+      (local.set $i (i32.load (local.get $map)))
+      (if (i32.ge_u (local.get $i) (local.get $rows)) (then unreachable))
+      (local.set $a (i32.add (local.get $src) (i32.mul (local.get $i) (i32.const 12))))
+      (i64.store (local.get $dst) (i64.load (local.get $a)))
+      (f32.store offset=8 (local.get $dst) (f32.load offset=8 (local.get $a)))
+      (local.set $map (i32.add (local.get $map) (i32.const 4)))
+      (local.set $dst (i32.add (local.get $dst) (i32.const 12)))
+      (br_if $points (i32.ne (local.get $dst) (local.get $end)))))
+
+  ;; `finish` into consecutive triples: dst[3e + comp] = f32(rest[comp·rsb + 8e] + out[comp·osb + 8e]).
+  (func (export "finishRows")
+    (param $n i32) (param $rest i32) (param $rsb i32) (param $out i32) (param $osb i32) (param $dst i32)
+    (local $e i32) (local $end i32) (local $r i32) (local $o i32)
+    (local.set $end (i32.shl (local.get $n) (i32.const 3)))
+    (local.set $e (i32.const 0))
+    (loop $points
+      (local.set $r (i32.add (local.get $rest) (local.get $e)))
+      (local.set $o (i32.add (local.get $out) (local.get $e)))
+      (f32.store (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (local.set $r (i32.add (local.get $r) (local.get $rsb)))
+      (local.set $o (i32.add (local.get $o) (local.get $osb)))
+      (f32.store offset=4 (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (local.set $r (i32.add (local.get $r) (local.get $rsb)))
+      (local.set $o (i32.add (local.get $o) (local.get $osb)))
+      (f32.store offset=8 (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (local.set $dst (i32.add (local.get $dst) (i32.const 12)))
+      (local.set $e (i32.add (local.get $e) (i32.const 8)))
+      (br_if $points (i32.ne (local.get $e) (local.get $end)))))
 )
