@@ -195,3 +195,87 @@ describe('cubic weights in the kernel', () => {
     }), { numRuns: 60 });
   });
 });
+
+describe('point rows in the kernel (cubicWeightsFrom, finish, finishRows, gather) vs the plain-JS twin', () => {
+  /** Loads the same point rows into both: coordinates in [-0.3, 1.3), rest, a permutation as index. */
+  function loadRows(k: TensorContractor, rows: number, targets: number, seed: number): Int32Array {
+    const rnd = filler(seed);
+    k.reservePoints(rows, targets);
+    const perm = Int32Array.from({ length: targets }, (_, i) => i);
+    for (let i = targets - 1; i > 0; i--) { const j = Math.floor(((rnd() + 1) / 2) * (i + 1)) % (i + 1); [perm[i], perm[j]] = [perm[j], perm[i]]; }
+    const S = k.pointStride;
+    for (let r = 0; r < rows; r++) {
+      for (let c = 0; c < 3; c++) { k.pointCoords[c * S + r] = 0.5 + 0.8 * rnd(); k.pointRest[c * S + r] = 10 * rnd(); }
+      k.pointIndex[r] = perm[r];
+    }
+    return perm;
+  }
+
+  it('agree on random rows, chunks at odd offsets, every cubic kind, with and without derivatives', () => {
+    const wasm = TensorKernels.create()!;
+    fc.assert(fc.property(fc.integer({ min: 1, max: 600 }), fc.integer({ min: 0, max: 40 }), fc.nat(), fc.constantFrom(0, 1, 2),
+      fc.integer({ min: 2, max: 12 }), fc.boolean(), (rows, extra, seed, kind, n0, derivatives) => {
+        const n = kind === 0 ? 4 : n0, targets = rows + extra;
+        const twin = new ReferenceTensorKernels();
+        for (const k of [wasm, twin] as TensorContractor[]) { k.reserve(256, 4, 4, 4, true); loadRows(k, rows, targets, seed); }
+        const from = (seed % rows), P = Math.min(rows - from, 1 + (seed % 256));
+        for (let axis = 0; axis < 3; axis++) {
+          wasm.cubicWeightsFrom(axis, kind as 0 | 1 | 2, from, P, n - 1, derivatives);
+          twin.cubicWeightsFrom(axis, kind as 0 | 1 | 2, from, P, n - 1, derivatives);
+          const rowsOf = (k: TensorContractor) => [[k.wx, k.wy, k.wz][axis], ...(derivatives ? [[k.dx, k.dy, k.dz][axis]] : [])];
+          const a = rowsOf(wasm), b = rowsOf(twin);
+          for (let m = 0; m < a.length; m++) for (let e = 0; e < 4; e++) for (let p = 0; p < P; p++) {
+            expect(Math.abs(a[m][e * wasm.stride + p] - b[m][e * twin.stride + p])).toBeLessThanOrEqual(1e-12 * Math.max(1, n));
+          }
+        }
+        // the same out rows in both, then finish / finishRows + gather
+        const rnd = filler(seed + 1);
+        for (let c = 0; c < 3; c++) for (let p = 0; p < P; p++) { const v = rnd(); wasm.out[c * wasm.stride + p] = v; twin.out[c * twin.stride + p] = v; }
+        wasm.positions32.fill(-7); twin.positions32.fill(-7);
+        wasm.finish(from, P); twin.finish(from, P);
+        expect(Array.from(wasm.positions32.subarray(0, 3 * targets))).toEqual(Array.from(twin.positions32.subarray(0, 3 * targets)));
+        for (let e = 0; e < P; e++) {
+          const r = from + e, i = twin.pointIndex[r];
+          for (let c = 0; c < 3; c++) {
+            expect(twin.positions32[3 * i + c]).toBe(Math.fround(twin.pointRest[c * twin.pointStride + r] + twin.out[c * twin.stride + e]));
+          }
+        }
+        for (const k of [wasm, twin] as TensorContractor[]) {
+          k.rows32.fill(0);
+          k.finishRows(from, P);
+          for (let i = 0; i < targets; i++) k.pointMap[i] = (i * 7919) % (targets + 1);
+          k.gather(targets);
+        }
+        expect(Array.from(wasm.rows32.subarray(0, 3 * (targets + 1)))).toEqual(Array.from(twin.rows32.subarray(0, 3 * (targets + 1))));
+        expect(Array.from(wasm.positions32.subarray(0, 3 * targets))).toEqual(Array.from(twin.positions32.subarray(0, 3 * targets)));
+        for (let i = 0; i < targets; i++) for (let c = 0; c < 3; c++) {
+          expect(twin.positions32[3 * i + c]).toBe(twin.rows32[3 * twin.pointMap[i] + c]);
+        }
+      }), { numRuns: 80 });
+  });
+
+  it('point rows survive a reserve that grows the group area; bad indices and ranges throw instead of writing', () => {
+    const k = TensorKernels.create()!;
+    k.reserve(8, 2, 2, 2, false);
+    loadRows(k, 50, 60, 3);
+    const coords = Array.from(k.pointCoords.subarray(0, 3 * k.pointStride));
+    const rest = Array.from(k.pointRest.subarray(0, 3 * k.pointStride));
+    const index = Array.from(k.pointIndex.subarray(0, 50));
+    k.positions32.fill(1.5);
+    const p32 = Array.from(k.positions32);
+    k.reserve(50_000, 10, 10, 10, true); // grows: the point area moves behind the larger group area
+    expect(Array.from(k.pointCoords.subarray(0, 3 * k.pointStride))).toEqual(coords);
+    expect(Array.from(k.pointRest.subarray(0, 3 * k.pointStride))).toEqual(rest);
+    expect(Array.from(k.pointIndex.subarray(0, 50))).toEqual(index);
+    expect(Array.from(k.positions32)).toEqual(p32);
+    expect(() => k.finish(45, 10)).toThrow(RangeError);
+    expect(() => k.cubicWeightsFrom(0, 1, 0, k.pointStride, 9, false)).toThrow(RangeError);
+    for (const K of [TensorKernels.create()!.reserve(8, 4, 4, 4, false), new ReferenceTensorKernels().reserve(8, 4, 4, 4, false)] as TensorContractor[]) {
+      K.reservePoints(4, 4);
+      K.pointIndex.set([0, 1, 2, 4]); // 4 is out of range
+      expect(() => K.finish(0, 4)).toThrow();
+      K.pointMap.set([0, 1, 2, 9]);
+      expect(() => K.gather(4)).toThrow();
+    }
+  });
+});
