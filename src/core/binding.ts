@@ -353,19 +353,21 @@ export class FfdBinding {
     const direct = full && target.positions instanceof Float32Array;
     // bucket order is far from index order: write rows in order, then gather once (see readyRows)
     const gathered = direct && !this.isGlobalOnly();
+    // positions only into float32: the float32 contraction (the result is rounded to float32 anyway)
+    const f32 = direct && !needJ;
     if (full) {
       const still = this.still!;
       for (let e = 0; e < still.length; e++) this.writeRest(still[e], target, !direct);
     }
     if (this.isGlobalOnly()) {
       if (!full) throw new FfdError('binding: a partial evaluation needs a local-support basis');
-      this.loadBlock(disp, null);
-      this.contractRows(target, 0, this.count - this.still!.length, needJ, direct, false);
+      this.loadBlock(disp, null, f32);
+      this.contractRows(target, 0, this.count - this.still!.length, needJ, direct, false, f32);
     } else if (full) {
       const buckets = this.buckets!;
       for (let b = 0; b < buckets.bucketCount; b++) {
         const a = buckets.start[b], z = buckets.start[b + 1];
-        if (z > a) { this.loadBlock(disp, buckets.order[a]); this.contractRows(target, a, z, needJ, direct, gathered); }
+        if (z > a) { this.loadBlock(disp, buckets.order[a], f32); this.contractRows(target, a, z, needJ, direct, gathered, f32); }
       }
     } else {
       // `order` is the bucket order (the rows' order): split the range at bucket boundaries
@@ -375,8 +377,8 @@ export class FfdBinding {
         let z = a + 1;
         const bucket = this.bucketOfPoint(p0);
         while (z < to && this.bucketOfPoint(order[z]) === bucket) z++;
-        this.loadBlock(disp, p0);
-        this.contractRows(target, a, z, needJ, false, false);
+        this.loadBlock(disp, p0, false);
+        this.contractRows(target, a, z, needJ, false, false, false);
         a = z;
       }
     }
@@ -448,17 +450,18 @@ export class FfdBinding {
 
   /**
    * Copies the node block of the group containing point `p` (or the whole grid, when every axis is
-   * Bernstein and p is null) into the kernel's block: block[((a·my + b)·mz + c)·3 + comp].
+   * Bernstein and p is null) into the kernel's block: block[((a·my + b)·mz + c)·3 + comp]
+   * (into block32, rounded, when `f32`).
    */
-  private loadBlock(disp: Float64Array, p: number | null): void {
+  private loadBlock(disp: Float64Array, p: number | null, f32: boolean): void {
     const f = this.field;
     const [bx, by, bz] = f.bases;
     const K = this.kernels.reserve(GROUP_CHUNK, bx.m, by.m, bz.m, true);
-    if (p === null) { K.block.set(disp); return; }
+    if (p === null) { (f32 ? K.block32 : K.block).set(disp); return; }
     bx.eval(this.local[3 * p], f.ix, f.wx, null);
     by.eval(this.local[3 * p + 1], f.iy, f.wy, null);
     bz.eval(this.local[3 * p + 2], f.iz, f.wz, null);
-    const block = K.block, ny = f.ny, nz = f.nz;
+    const block = f32 ? K.block32 : K.block, ny = f.ny, nz = f.nz;
     let o = 0;
     for (let a = 0; a < bx.m; a++) for (let b = 0; b < by.m; b++) for (let c = 0; c < bz.m; c++) {
       const q = 3 * ((f.ix[a] * ny + f.iy[b]) * nz + f.iz[c]);
@@ -470,9 +473,11 @@ export class FfdBinding {
    * Contracts point rows from..to (one group) against the loaded block, in chunks of GROUP_CHUNK:
    * cubic axes get their weights in the kernel from the rows' coordinates in place, others from
    * AxisBasis; positions are finished in the kernel (`direct`: scattered into its float32 copy of
-   * the target, or, `gathered`, into float32 rows in row order) or here into the target.
+   * the target, or, `gathered`, into float32 rows in row order) or here into the target. With
+   * `f32` (positions only, direct) the weights are rounded into float32 rows and the contraction
+   * runs in float32 (8 points per SIMD iteration instead of 4).
    */
-  private contractRows(target: DeformTarget, from: number, to: number, needJ: boolean, direct: boolean, gathered: boolean): void {
+  private contractRows(target: DeformTarget, from: number, to: number, needJ: boolean, direct: boolean, gathered: boolean, f32: boolean): void {
     const bases = this.field.bases;
     const [bx, by, bz] = bases;
     const mx = bx.m, my = by.m, mz = bz.m;
@@ -480,6 +485,20 @@ export class FfdBinding {
     const kinds = this.cubicKinds;
     for (let a = from; a < to; a += GROUP_CHUNK) {
       const P = Math.min(GROUP_CHUNK, to - a);
+      if (f32) {
+        for (let axis = 0; axis < 3; axis++) {
+          const kind = kinds[axis], basis = bases[axis];
+          if (kind >= 0) { K.cubicWeightsFrom32(axis, kind as CubicKind, a, P, basis.n - 1); continue; }
+          const W = axis === 0 ? K.wx : axis === 1 ? K.wy : K.wz;
+          const C = K.pointCoords, row = axis * K.pointStride + a, stride = K.stride;
+          for (let e = 0; e < P; e++) basis.evalStrided(C[row + e], W, null, e, stride);
+          K.weightsTo32(axis, basis.m, P);
+        }
+        K.contract32(P, mx, my, mz);
+        if (gathered) K.finishRows32(a, P);
+        else K.finish32(a, P);
+        continue;
+      }
       for (let axis = 0; axis < 3; axis++) {
         const kind = kinds[axis], basis = bases[axis];
         if (kind >= 0) { K.cubicWeightsFrom(axis, kind as CubicKind, a, P, basis.n - 1, needJ); continue; }

@@ -18,8 +18,22 @@ function bindOnTwin(...args: Parameters<typeof FfdBinding.bind>): FfdBinding {
   return b;
 }
 
+/**
+ * max over coordinates of |f32 − f64| / (a few float32 ulps of the coordinate plus the float32
+ * rounding of the contraction: 4e-7·max(1, |x|) + 1e-7·Σ|displacement|); ≤ 1 passes.
+ */
+function f32Error(f32: ArrayLike<number>, f64: ArrayLike<number>, disp: Float64Array): number {
+  let sum = 0;
+  for (let i = 0; i < disp.length; i++) sum += Math.abs(disp[i]);
+  let worst = 0;
+  for (let i = 0; i < f64.length; i++) {
+    worst = Math.max(worst, Math.abs(f32[i] - f64[i]) / (4e-7 * Math.max(1, Math.abs(f64[i])) + 1e-7 * sum));
+  }
+  return worst;
+}
+
 describe('full evaluation with the points kept in the kernel', () => {
-  it('float32 targets (finished in the kernel) equal float64 targets rounded, for every basis mix, keep and extend, wasm and twin', () => {
+  it('float32 targets (float32 contraction) agree with float64 targets to float32 rounding, for every basis mix, keep and extend, wasm and twin', () => {
     fc.assert(fc.property(fc.integer(), countsArb, axesArb, outsideArb, fc.integer({ min: 1, max: 2500 }), (seed, counts, basis, outside, n) => {
       const random = rng(seed);
       const l = randomLattice(random, counts, basis, outside);
@@ -28,17 +42,20 @@ describe('full evaluation with the points kept in the kernel', () => {
       const b64 = FfdBinding.bind(l, pts, normals);
       const t64 = { positions: new Float64Array(3 * n), normals: new Float64Array(3 * n), detJ: new Float64Array(n) };
       b64.evaluate(l, t64);
+      const disp = l.displacements();
+      const results: Float32Array[] = [];
       for (const b of [FfdBinding.bind(l, pts, normals), bindOnTwin(l, pts, normals)]) {
         const t32 = { positions: new Float32Array(3 * n) };
         b.evaluate(l, t32);
-        expect(Array.from(t32.positions)).toEqual(Array.from(Float32Array.from(t64.positions)));
-        // again (the point rows are kept), then with normals and det J on the same binding
+        expect(f32Error(t32.positions, t64.positions, disp)).toBeLessThanOrEqual(1);
+        results.push(t32.positions.slice());
+        // again (the point rows are kept): the same bits; then with normals and det J on the same binding
         t32.positions.fill(0);
         b.evaluate(l, t32);
-        expect(Array.from(t32.positions)).toEqual(Array.from(Float32Array.from(t64.positions)));
+        expect(Array.from(t32.positions)).toEqual(Array.from(results[results.length - 1]));
         const full = { positions: new Float32Array(3 * n), normals: new Float32Array(3 * n), detJ: new Float32Array(n) };
         b.evaluate(l, full);
-        expect(Array.from(full.positions)).toEqual(Array.from(Float32Array.from(t64.positions)));
+        expect(f32Error(full.positions, t64.positions, disp)).toBeLessThanOrEqual(1);
         expect(maxAbsDiff(full.normals, t64.normals)).toBeLessThan(1e-6);
         expect(maxAbsDiff(full.detJ, t64.detJ)).toBeLessThan(1e-5 * Math.max(1, ...t64.detJ.map(Math.abs)));
         // float64 targets through the twin / a binding that did float32 first
@@ -46,6 +63,9 @@ describe('full evaluation with the points kept in the kernel', () => {
         b.evaluate(l, again);
         expect(maxAbsDiff(again.positions, t64.positions)).toBeLessThan(1e-12);
       }
+      // wasm and twin: the same float32 arithmetic; weights (computed in f64 on both) may differ
+      // in their last f64 bit, which can flip a float32 rounding, so only nearly bit for bit
+      expect(f32Error(results[0], results[1], disp)).toBeLessThanOrEqual(0.25);
     }), { numRuns: 60 });
   });
 

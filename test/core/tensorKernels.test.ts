@@ -268,7 +268,8 @@ describe('point rows in the kernel (cubicWeightsFrom, finish, finishRows, gather
     expect(Array.from(k.pointRest.subarray(0, 3 * k.pointStride))).toEqual(rest);
     expect(Array.from(k.pointIndex.subarray(0, 50))).toEqual(index);
     expect(Array.from(k.positions32)).toEqual(p32);
-    expect(() => k.finish(45, 10)).toThrow(RangeError);
+    expect(() => k.finish(k.pointStride - 5, 10)).toThrow(RangeError);
+    expect(() => k.finish32(k.pointStride - 5, 10)).toThrow(RangeError);
     expect(() => k.cubicWeightsFrom(0, 1, 0, k.pointStride, 9, false)).toThrow(RangeError);
     for (const K of [TensorKernels.create()!.reserve(8, 4, 4, 4, false), new ReferenceTensorKernels().reserve(8, 4, 4, 4, false)] as TensorContractor[]) {
       K.reservePoints(4, 4);

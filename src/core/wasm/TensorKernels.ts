@@ -8,7 +8,7 @@
  *
  * Layouts — all Float64Array views into this object's own WebAssembly.Memory:
  *
- *   stride    capacity of the point axis, in points: a multiple of 4, ≥ P (see `strideFor`).
+ *   stride    capacity of the point axis, in points: a multiple of 8, ≥ P (see `strideFor`).
  *             Padding lanes p in P..stride-1 may be read and written by the kernels; their
  *             results are meaningless and their inputs need not be initialised.
  *   wx        wx[a*stride + p], a in 0..mx-1, p in 0..P-1: basis weight of node row a at point p
@@ -18,6 +18,17 @@
  *   out       out[comp*stride + p]. `contract`: comp 0..2 = D. `contractWithDerivatives`:
  *             comp 0..11 = [Dx, Dy, Dz, ∂D/∂s (3), ∂D/∂t (3), ∂D/∂u (3)], where ∂D/∂s uses dx in
  *             place of wx, ∂D/∂t uses dy in place of wy, ∂D/∂u uses dz in place of wz.
+ *
+ * Float32 group (full evaluations into float32 targets, positions only) — Float32Array views:
+ *
+ *   wx32,wy32,wz32  the weights as float32, same row shapes and stride as wx, wy, wz.
+ *   block32         the node block as float32, same shape as block.
+ *   out32           out32[comp*stride + p], comp 0..2 = D, written by `contract32`.
+ *
+ * `cubicWeightsFrom32` computes cubic weights in f64 (as cubicWeightsFrom) and rounds them into
+ * the float32 rows; `weightsTo32` rounds weights written by JS into the f64 rows. `contract32`
+ * is `contract` in f32x4 lanes (8 points per iteration); `finish32` / `finishRows32` are finish /
+ * finishRows reading out32 (the sum with the f64 rest position is taken in f64, then rounded).
  *
  * Use: `reserve(P, mx, my, mz, derivatives)`, then re-read the views (a call that had to grow
  * replaces them all, and may change `stride`; one that fits returns at once and allocates
@@ -42,7 +53,8 @@
  * positions32[3·pointIndex[from+e] + comp] = f32(pointRest[comp][from+e] + out[comp][e]).
  *
  * The kernel (tensorKernels.wat) contracts c innermost, then b, then a, 4 points per iteration
- * (2 with derivatives) in f64x2 lanes, with the node values splatted. It uses fixed-width SIMD
+ * (2 with derivatives) in f64x2 lanes, or 8 in f32x4 lanes (`contract32`), with the node values
+ * splatted. It uses fixed-width SIMD
  * only (no relaxed-simd), so it runs on Node 20 and current browsers without flags.
  * `TensorKernels.create()` returns null where WebAssembly SIMD is unavailable; use
  * `createTensorContractor()` to get the plain-JS twin (contractReference.ts) there instead.
@@ -68,6 +80,12 @@ interface KernelExports {
     index: number, dst: number, count: number): void;
   finishRows(n: number, rest: number, restStrideBytes: number, out: number, outStrideBytes: number, dst: number): void;
   gather(n: number, map: number, src: number, dst: number, rows: number): void;
+  contract32(n: number, strideBytes: number, mx: number, my: number, mz: number,
+    wx: number, wy: number, wz: number, block: number, out: number): void;
+  demoteRows(rows: number, n: number, src: number, srcStrideBytes: number, dst: number, dstStrideBytes: number): void;
+  finish32(n: number, rest: number, restStrideBytes: number, out: number, outStrideBytes: number,
+    index: number, dst: number, count: number): void;
+  finishRows32(n: number, rest: number, restStrideBytes: number, out: number, outStrideBytes: number, dst: number): void;
 }
 
 const EMPTY_I32 = new Int32Array(0);
@@ -89,6 +107,9 @@ export class TensorKernels implements TensorContractor {
   block = EMPTY;
   out = EMPTY;
   coords = EMPTY;
+  wx32 = EMPTY_F32; wy32 = EMPTY_F32; wz32 = EMPTY_F32;
+  block32 = EMPTY_F32;
+  out32 = EMPTY_F32;
   pointStride = 0;
   pointCoords = EMPTY; pointRest = EMPTY;
   pointIndex = EMPTY_I32;
@@ -104,6 +125,7 @@ export class TensorKernels implements TensorContractor {
   private pwx = 0; private pwy = 0; private pwz = 0;
   private pdx = 0; private pdy = 0; private pdz = 0;
   private pblock = 0; private pout = 0; private pcoords = 0;
+  private pwx32 = 0; private pwy32 = 0; private pwz32 = 0; private pblock32 = 0; private pout32 = 0;
   // point rows: capacity in targets, byte offset and size of the point area (after the group area)
   private ptargets = 0; private ppoints = 0; private pointBytes = 0;
 
@@ -150,6 +172,13 @@ export class TensorKernels implements TensorContractor {
     const pout = at; at += (cd ? 12 : 3) * row;
     const pblock = at; at += cx * cy * cz * 3 * 8;
     const pcoords = at; at += 3 * row;
+    // the float32 group: rows of stride·4 bytes (a multiple of 32: stride is a multiple of 8)
+    const row32 = stride * 4;
+    const pwx32 = at; at += cx * row32;
+    const pwy32 = at; at += cy * row32;
+    const pwz32 = at; at += cz * row32;
+    const pout32 = at; at += 3 * row32;
+    const pblock32 = at; at += cx * cy * cz * 3 * 4;
     const ppoints = align(at);
     at = ppoints + this.pointBytes;
     if (at > 0xffff_0000) throw new RangeError(`TensorKernels: a group of ${points} points needs ${at} bytes, over the 4 GiB of wasm32`);
@@ -165,6 +194,7 @@ export class TensorKernels implements TensorContractor {
     this.pwx = pwx; this.pwy = pwy; this.pwz = pwz;
     this.pdx = pdx; this.pdy = pdy; this.pdz = pdz;
     this.pout = pout; this.pblock = pblock; this.pcoords = pcoords;
+    this.pwx32 = pwx32; this.pwy32 = pwy32; this.pwz32 = pwz32; this.pout32 = pout32; this.pblock32 = pblock32;
     this.groupViews();
     this.pointViews();
     return this;
@@ -234,6 +264,61 @@ export class TensorKernels implements TensorContractor {
     this.kernels.gather(targets, rows + align((pt + 1) * 12), rows, this.ppoints + align(6 * ps * 8 + ps * 4), pt + 1);
   }
 
+  /** As cubicWeightsFrom (no derivatives), rounded into that axis's float32 weight rows. */
+  cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number): void {
+    if (P <= 0) return;
+    this.cubicWeightsFrom(axis, kind, from, P, last, false);
+    this.weightsTo32(axis, 4, P);
+  }
+
+  /** Float32 weight rows 0..rows−1 of one axis = its f64 rows rounded, points 0..P−1 (padding lanes too). */
+  weightsTo32(axis: number, rows: number, P: number): void {
+    if (P <= 0 || rows <= 0) return;
+    const cap = axis === 0 ? this.cx : axis === 1 ? this.cy : this.cz;
+    if (!(P <= this.stride && rows <= cap && axis >= 0 && axis <= 2)) {
+      throw new RangeError(`TensorKernels: weightsTo32 (axis ${axis}, ${rows} rows, P=${P}) exceeds the reserved capacity`);
+    }
+    const src = axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz;
+    const dst = axis === 0 ? this.pwx32 : axis === 1 ? this.pwy32 : this.pwz32;
+    this.kernels.demoteRows(rows, (P + 3) & ~3, src, this.stride * 8, dst, this.stride * 4);
+  }
+
+  /** out32 rows 0..2 = D for points 0..P−1 from wx32, wy32, wz32 and block32. Allocates nothing. */
+  contract32(P: number, mx: number, my: number, mz: number): void {
+    if (P <= 0) return;
+    this.check(P, mx, my, mz, false);
+    const n = (P + 7) & ~7; // ≤ stride: strides are multiples of 8
+    const sb = this.stride * 4;
+    const k = this.kernels;
+    for (let p0 = 0; p0 < n; p0 += CHUNK) {
+      const o = p0 * 4;
+      k.contract32(Math.min(CHUNK, n - p0), sb, mx, my, mz,
+        this.pwx32 + o, this.pwy32 + o, this.pwz32 + o, this.pblock32, this.pout32 + o);
+    }
+  }
+
+  /** As finish, from out32. */
+  finish32(from: number, P: number): void {
+    if (P <= 0) return;
+    if (!(P <= this.stride && from >= 0 && from + P <= this.pointStride)) {
+      throw new RangeError(`TensorKernels: finish32 (rows ${from}+${P}) exceeds the reserved capacity`);
+    }
+    const ps = this.pointStride;
+    this.kernels.finish32(P, this.ppoints + (3 * ps + from) * 8, ps * 8, this.pout32, this.stride * 4,
+      this.ppoints + 6 * ps * 8 + from * 4, this.ppoints + align(6 * ps * 8 + ps * 4), this.ptargets);
+  }
+
+  /** As finishRows, from out32. */
+  finishRows32(from: number, P: number): void {
+    if (P <= 0) return;
+    if (!(P <= this.stride && from >= 0 && from + P <= this.pointStride && from + P <= this.ptargets + 1)) {
+      throw new RangeError(`TensorKernels: finishRows32 (rows ${from}+${P}) exceeds the reserved capacity`);
+    }
+    const ps = this.pointStride;
+    this.kernels.finishRows32(P, this.ppoints + (3 * ps + from) * 8, ps * 8, this.pout32, this.stride * 4,
+      this.ppoints + this.rowsOffset(ps, this.ptargets) + from * 12);
+  }
+
   /** Byte offset of rows32 in the point area. */
   private rowsOffset(ps: number, pt: number): number {
     return align(align(6 * ps * 8 + ps * 4) + pt * 12);
@@ -258,6 +343,11 @@ export class TensorKernels implements TensorContractor {
     this.out = new Float64Array(buf, this.pout, (cd ? 12 : 3) * stride);
     this.block = new Float64Array(buf, this.pblock, this.cx * this.cy * this.cz * 3);
     this.coords = new Float64Array(buf, this.pcoords, 3 * stride);
+    this.wx32 = new Float32Array(buf, this.pwx32, this.cx * stride);
+    this.wy32 = new Float32Array(buf, this.pwy32, this.cy * stride);
+    this.wz32 = new Float32Array(buf, this.pwz32, this.cz * stride);
+    this.out32 = new Float32Array(buf, this.pout32, 3 * stride);
+    this.block32 = new Float32Array(buf, this.pblock32, this.cx * this.cy * this.cz * 3);
   }
 
   private pointViews(): void {

@@ -9,12 +9,12 @@ import type { BasisKind } from '../types.js';
  * (c innermost, then b, then a), so in practice the two agree to the last bit.
  */
 
-/** Alignment of the point stride: the wasm kernel processes 4 points per iteration. */
-export const POINT_ALIGN = 4;
+/** Alignment of the point stride: the wasm kernels process 4 (f64) or 8 (f32) points per iteration. */
+export const POINT_ALIGN = 8;
 
 /**
- * Stride (capacity, in points) for a group of `points`: rounded up to a multiple of 4, at least
- * 4, and nudged off multiples of 128 points (1 KiB) so that the weight rows of a large group do
+ * Stride (capacity, in points) for a group of `points`: rounded up to a multiple of 8, at least
+ * 8, and nudged off multiples of 128 points (1 KiB) so that the weight rows of a large group do
  * not all fall into the same cache sets.
  */
 export function strideFor(points: number): number {
@@ -67,6 +67,21 @@ export interface TensorContractor {
   finishRows(from: number, P: number): void;
   /** positions32[3i + comp] = rows32[3·pointMap[i] + comp] for i in 0..targets−1. */
   gather(targets: number): void;
+
+  /** Float32 weights (rows stride apart, as wx, wy, wz), node block and out rows 0..2 (see TensorKernels). */
+  readonly wx32: Float32Array; readonly wy32: Float32Array; readonly wz32: Float32Array;
+  readonly block32: Float32Array;
+  readonly out32: Float32Array;
+  /** As cubicWeightsFrom without derivatives (computed in f64), rounded into the axis's float32 rows. */
+  cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number): void;
+  /** Float32 weight rows 0..rows−1 of one axis = its f64 rows (points 0..P−1) rounded. */
+  weightsTo32(axis: number, rows: number, P: number): void;
+  /** out32 rows 0..2 = D from wx32, wy32, wz32, block32, every operation rounded to float32. */
+  contract32(P: number, mx: number, my: number, mz: number): void;
+  /** As finish, from out32 (the sum with the rest position in f64, then rounded). */
+  finish32(from: number, P: number): void;
+  /** As finishRows, from out32. */
+  finishRows32(from: number, P: number): void;
 }
 
 /**
@@ -74,7 +89,7 @@ export interface TensorContractor {
  * out[comp·outStride + e] for e in 0..P−1 (rounded to float32 when dst is a Float32Array).
  */
 export function finishReference(P: number, from: number, rest: Float64Array, restStride: number,
-  out: Float64Array, outStride: number, index: Int32Array, dst: Float32Array | Float64Array): void {
+  out: Float32Array | Float64Array, outStride: number, index: Int32Array, dst: Float32Array | Float64Array): void {
   for (let e = 0; e < P; e++) {
     const r = from + e, i = index[r];
     if (!(i >= 0 && 3 * i + 2 < dst.length)) throw new RangeError(`finish: target index ${i} out of range`);
@@ -109,6 +124,37 @@ export function contractReference(
       }
       const w = wx[a * stride + p];
       Dx += w * fx; Dy += w * fy; Dz += w * fz;
+    }
+    out[p] = Dx; out[stride + p] = Dy; out[2 * stride + p] = Dz;
+  }
+}
+
+/**
+ * contractReference in float32 arithmetic: every product and every sum rounded to float32 (as the
+ * wasm f32x4 kernel, which has no FMA), so the two agree to the bit.
+ */
+export function contract32Reference(
+  P: number, mx: number, my: number, mz: number, stride: number,
+  wx: Float32Array, wy: Float32Array, wz: Float32Array,
+  block: Float32Array, out: Float32Array,
+): void {
+  const r = Math.fround;
+  for (let p = 0; p < P; p++) {
+    let Dx = 0, Dy = 0, Dz = 0;
+    let q = 0;
+    for (let a = 0; a < mx; a++) {
+      let fx = 0, fy = 0, fz = 0;
+      for (let b = 0; b < my; b++) {
+        let ex = 0, ey = 0, ez = 0;
+        for (let c = 0; c < mz; c++, q += 3) {
+          const w = wz[c * stride + p];
+          ex = r(ex + r(w * block[q])); ey = r(ey + r(w * block[q + 1])); ez = r(ez + r(w * block[q + 2]));
+        }
+        const w = wy[b * stride + p];
+        fx = r(fx + r(w * ex)); fy = r(fy + r(w * ey)); fz = r(fz + r(w * ez));
+      }
+      const w = wx[a * stride + p];
+      Dx = r(Dx + r(w * fx)); Dy = r(Dy + r(w * fy)); Dz = r(Dz + r(w * fz));
     }
     out[p] = Dx; out[stride + p] = Dy; out[2 * stride + p] = Dz;
   }
@@ -178,6 +224,9 @@ export class ReferenceTensorKernels implements TensorContractor {
   block = EMPTY;
   out = EMPTY;
   coords = EMPTY;
+  wx32 = EMPTY_F32; wy32 = EMPTY_F32; wz32 = EMPTY_F32;
+  block32 = EMPTY_F32;
+  out32 = EMPTY_F32;
   pointStride = 0;
   pointCoords = EMPTY; pointRest = EMPTY;
   pointIndex = EMPTY_I32;
@@ -205,6 +254,11 @@ export class ReferenceTensorKernels implements TensorContractor {
     this.block = new Float64Array(cx * cy * cz * 3);
     this.out = new Float64Array((cd ? 12 : 3) * stride);
     this.coords = new Float64Array(3 * stride);
+    this.wx32 = new Float32Array(cx * stride);
+    this.wy32 = new Float32Array(cy * stride);
+    this.wz32 = new Float32Array(cz * stride);
+    this.block32 = new Float32Array(cx * cy * cz * 3);
+    this.out32 = new Float32Array(3 * stride);
     return this;
   }
 
@@ -257,6 +311,42 @@ export class ReferenceTensorKernels implements TensorContractor {
       const r = map[i];
       if (!(r >= 0 && r < rows)) throw new RangeError(`gather: row ${r} out of range`);
       dst[3 * i] = src[3 * r]; dst[3 * i + 1] = src[3 * r + 1]; dst[3 * i + 2] = src[3 * r + 2];
+    }
+  }
+
+  cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number): void {
+    if (P <= 0) return;
+    this.cubicWeightsFrom(axis, kind, from, P, last, false);
+    this.weightsTo32(axis, 4, P);
+  }
+
+  weightsTo32(axis: number, rows: number, P: number): void {
+    const src = axis === 0 ? this.wx : axis === 1 ? this.wy : this.wz;
+    const dst = axis === 0 ? this.wx32 : axis === 1 ? this.wy32 : this.wz32;
+    const st = this.stride;
+    if (!(P <= st && rows * st <= src.length)) throw new RangeError(`weightsTo32: ${rows} rows of ${P} points exceed the reserved capacity`);
+    for (let a = 0; a < rows; a++) for (let p = 0; p < P; p++) dst[a * st + p] = src[a * st + p];
+  }
+
+  contract32(P: number, mx: number, my: number, mz: number): void {
+    contract32Reference(P, mx, my, mz, this.stride, this.wx32, this.wy32, this.wz32, this.block32, this.out32);
+  }
+
+  finish32(from: number, P: number): void {
+    if (P <= 0) return;
+    if (!(from >= 0 && from + P <= this.pointStride && P <= this.stride)) throw new RangeError(`finish32: rows ${from}+${P} exceed the reserved capacity`);
+    finishReference(P, from, this.pointRest, this.pointStride, this.out32, this.stride, this.pointIndex, this.positions32);
+  }
+
+  finishRows32(from: number, P: number): void {
+    if (P <= 0) return;
+    if (!(from >= 0 && from + P <= this.pointStride && 3 * (from + P) <= this.rows32.length && P <= this.stride)) {
+      throw new RangeError(`finishRows32: rows ${from}+${P} exceed the reserved capacity`);
+    }
+    const out = this.out32, st = this.stride, R = this.pointRest, S = this.pointStride, dst = this.rows32;
+    for (let e = 0; e < P; e++) {
+      const r = from + e;
+      dst[3 * r] = R[r] + out[e]; dst[3 * r + 1] = R[S + r] + out[st + e]; dst[3 * r + 2] = R[2 * S + r] + out[2 * st + e];
     }
   }
 
