@@ -489,6 +489,7 @@ export class FfdBinding {
         for (let axis = 0; axis < 3; axis++) {
           const kind = kinds[axis], basis = bases[axis];
           if (kind >= 0) { K.cubicWeightsFrom32(axis, kind as CubicKind, a, P, basis.n - 1); continue; }
+          if (basis.kind === 'bernstein') { K.bernsteinWeightsFrom32(axis, a, P, basis.n); continue; }
           const W = axis === 0 ? K.wx : axis === 1 ? K.wy : K.wz;
           const C = K.pointCoords, row = axis * K.pointStride + a, stride = K.stride;
           for (let e = 0; e < P; e++) basis.evalStrided(C[row + e], W, null, e, stride);

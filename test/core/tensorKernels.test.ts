@@ -5,9 +5,10 @@ import fc from 'fast-check';
 import { TensorKernels, createTensorContractor } from '../../src/core/wasm/TensorKernels.js';
 import { TENSOR_KERNELS_WASM } from '../../src/core/wasm/tensorKernelsBinary.js';
 import {
-  ReferenceTensorKernels, contractReference, contractWithDerivativesReference, strideFor,
+  ReferenceTensorKernels, contract32Reference, contractReference, contractWithDerivativesReference, strideFor,
   type TensorContractor,
 } from '../../src/core/wasm/contractReference.js';
+import { AxisBasis } from '../../src/core/basis.js';
 
 /** Deterministic values in [-1, 1) (Park–Miller), so a fast-check seed reproduces a case. */
 function filler(seed: number): () => number {
@@ -137,11 +138,11 @@ describe('TensorKernels (wasm SIMD) vs the plain-JS reference', () => {
     k.contract(0, 4, 4, 4); // no-op
   });
 
-  it('strideFor: multiples of 4, never a multiple of 128', () => {
+  it('strideFor: multiples of 8 (the f32 kernel takes 8 points per iteration), never a multiple of 128', () => {
     for (let P = 0; P < 2000; P++) {
       const s = strideFor(P);
-      expect(s % 4).toBe(0);
-      expect(s).toBeGreaterThanOrEqual(Math.max(P, 4));
+      expect(s % 8).toBe(0);
+      expect(s).toBeGreaterThanOrEqual(Math.max(P, 8));
       expect(s % 128).not.toBe(0);
     }
   });
@@ -278,5 +279,163 @@ describe('point rows in the kernel (cubicWeightsFrom, finish, finishRows, gather
       K.pointMap.set([0, 1, 2, 9]);
       expect(() => K.gather(4)).toThrow();
     }
+  });
+});
+
+describe('float32 kernels (contract32, weightsTo32, cubic/Bernstein weights, finish32, finishRows32) vs the plain-JS twin', () => {
+  /** Random f32 weights and block into both; padding lanes of the wasm side get garbage. */
+  function fill32(k: TensorContractor, r: TensorContractor, P: number, mx: number, my: number, mz: number, seed: number): void {
+    const rnd = filler(seed);
+    const rows = (a: Float32Array, b: Float32Array, m: number) => {
+      for (let i = 0; i < m; i++) {
+        for (let p = 0; p < P; p++) { const v = rnd(); a[i * k.stride + p] = v; b[i * r.stride + p] = v; }
+        for (let p = P; p < k.stride; p++) a[i * k.stride + p] = p % 2 ? NaN : 1e30;
+      }
+    };
+    rows(k.wx32, r.wx32, mx); rows(k.wy32, r.wy32, my); rows(k.wz32, r.wz32, mz);
+    for (let i = 0; i < mx * my * mz * 3; i++) { const v = rnd() * 10; k.block32[i] = v; r.block32[i] = v; }
+  }
+
+  it('contract32 agrees with the twin bit for bit (float32 rounding after every operation), and with f64 to float32 accuracy', () => {
+    const k = TensorKernels.create()!;
+    fc.assert(fc.property(points, size, size, size, fc.nat(), (P, mx, my, mz, seed) => {
+      const r = new ReferenceTensorKernels();
+      k.reserve(P, mx, my, mz, false); r.reserve(P, mx, my, mz, false);
+      fill32(k, r, P, mx, my, mz, seed);
+      k.out32.fill(-1); r.out32.fill(-1);
+      k.contract32(P, mx, my, mz); r.contract32(P, mx, my, mz);
+      for (let c = 0; c < 3; c++) {
+        expect(Array.from(k.out32.subarray(c * k.stride, c * k.stride + P))).toEqual(Array.from(r.out32.subarray(c * r.stride, c * r.stride + P)));
+      }
+      // the same sums in f64 (the f32 inputs are exact in f64)
+      const S = r.stride, out = new Float64Array(3 * S);
+      contractReference(P, mx, my, mz, S, Float64Array.from(r.wx32), Float64Array.from(r.wy32), Float64Array.from(r.wz32), Float64Array.from(r.block32), out);
+      let bound = 0;
+      for (let i = 0; i < mx * my * mz * 3; i++) bound = Math.max(bound, Math.abs(r.block32[i]));
+      for (let c = 0; c < 3; c++) for (let p = 0; p < P; p++) {
+        let wsum = 0; // Σ |wx·wy·wz|: the scale of the rounding errors
+        for (let a = 0; a < mx; a++) for (let b = 0; b < my; b++) for (let cc = 0; cc < mz; cc++) {
+          wsum += Math.abs(r.wx32[a * S + p] * r.wy32[b * S + p] * r.wz32[cc * S + p]);
+        }
+        expect(Math.abs(r.out32[c * S + p] - out[c * S + p])).toBeLessThanOrEqual(2 * (mx + my + mz + 3) * 2 ** -24 * wsum * bound);
+      }
+    }), { numRuns: 200 });
+  });
+
+  it('contract32 over more than one wasm chunk, and the twin function on its own (hand case)', () => {
+    const k = TensorKernels.create()!, r = new ReferenceTensorKernels();
+    const P = 9001;
+    k.reserve(P, 3, 2, 4, false); r.reserve(P, 3, 2, 4, false);
+    fill32(k, r, P, 3, 2, 4, 11);
+    k.contract32(P, 3, 2, 4); r.contract32(P, 3, 2, 4);
+    expect(Array.from(k.out32.subarray(0, 3 * k.stride)).filter((_, i) => i % k.stride < P))
+      .toEqual(Array.from(r.out32.subarray(0, 3 * r.stride)).filter((_, i) => i % r.stride < P));
+    const S = 8, out = new Float32Array(3 * S);
+    const row = (...v: number[]) => { const a = new Float32Array(v.length * S); v.forEach((x, i) => { a[i * S] = x; }); return a; };
+    contract32Reference(1, 2, 1, 2, S, row(0.25, 0.75), row(2), row(0.5, 0.5), Float32Array.from([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]), out);
+    expect([out[0], out[S], out[2 * S]]).toEqual([14, 16, 18]);
+    for (const K of [TensorKernels.create()!, new ReferenceTensorKernels()] as TensorContractor[]) {
+      K.reserve(1, 2, 1, 2, false);
+      const s = K.stride;
+      K.wx32[0] = 0.25; K.wx32[s] = 0.75; K.wy32[0] = 2; K.wz32[0] = 0.5; K.wz32[s] = 0.5;
+      K.block32.set([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]);
+      K.contract32(1, 2, 1, 2);
+      expect([K.out32[0], K.out32[s], K.out32[2 * s]]).toEqual([14, 16, 18]);
+    }
+  });
+
+  it('float32 weights: weightsTo32 rounds exactly; cubic and Bernstein weights equal AxisBasis rounded to float32 (Bernstein bit for bit)', () => {
+    const wasm = TensorKernels.create()!;
+    fc.assert(fc.property(fc.constantFrom(-1, 0, 1, 2), fc.integer({ min: 2, max: 16 }), fc.integer({ min: 1, max: 300 }), fc.nat(), (kind, n0, P, seed) => {
+      const n = kind === 0 ? 4 : n0, kindName = (['bernstein', 'bernstein', 'bspline', 'catmull-rom'] as const)[kind + 1];
+      const basis = new AxisBasis(kindName, n);
+      const rows = kind === -1 ? n : 4;
+      const twin = new ReferenceTensorKernels();
+      const from = seed % 50;
+      const rnd = filler(seed);
+      for (const k of [wasm, twin] as TensorContractor[]) {
+        k.reserve(P, 16, 16, 16, false);
+        k.reservePoints(from + P, from + P);
+      }
+      for (let r = 0; r < from + P; r++) for (let c = 0; c < 3; c++) {
+        const v = 0.5 + 0.8 * rnd(); // some outside [0, 1]
+        wasm.pointCoords[c * wasm.pointStride + r] = v; twin.pointCoords[c * twin.pointStride + r] = v;
+      }
+      for (let axis = 0; axis < 3; axis++) {
+        for (const k of [wasm, twin] as TensorContractor[]) {
+          if (kind === -1) k.bernsteinWeightsFrom32(axis, from, P, n);
+          else k.cubicWeightsFrom32(axis, kind as 0 | 1 | 2, from, P, n - 1);
+        }
+        const a = [wasm.wx32, wasm.wy32, wasm.wz32][axis], b = [twin.wx32, twin.wy32, twin.wz32][axis];
+        const w = new Float64Array(basis.m * 8);
+        let bad = 0; // counted, not expected one by one (fast)
+        for (let p = 0; p < P; p++) {
+          basis.evalStrided(twin.pointCoords[axis * twin.pointStride + from + p], w, null, 0, 8);
+          for (let e = 0; e < rows; e++) {
+            const want = Math.fround(w[e * 8]), x = a[e * wasm.stride + p];
+            if (b[e * twin.stride + p] !== want) bad++;
+            // the wasm cubic forms multiply by 1/6 where AxisBasis divides: within an f64 ulp, so
+            // at most one float32 ulp apart after rounding; Bernstein is the same f64 arithmetic
+            if (kind === -1 ? x !== want : !(Math.abs(x - want) <= 2 ** -23 * Math.max(Math.abs(want), 2 ** -126))) bad++;
+          }
+        }
+        expect(bad).toBe(0);
+        // weightsTo32 from f64 rows written by hand
+        for (const k of [wasm, twin] as TensorContractor[]) {
+          const f64 = [k.wx, k.wy, k.wz][axis];
+          for (let e = 0; e < rows; e++) for (let p = 0; p < P; p++) f64[e * k.stride + p] = Math.PI * (e + 1) + p * 1e-3 * rnd();
+          k.weightsTo32(axis, rows, P);
+          const f32 = [k.wx32, k.wy32, k.wz32][axis];
+          let wrong = 0;
+          for (let e = 0; e < rows; e++) for (let p = 0; p < P; p++) if (f32[e * k.stride + p] !== Math.fround(f64[e * k.stride + p])) wrong++;
+          expect(wrong).toBe(0);
+        }
+      }
+    }), { numRuns: 60 });
+  });
+
+  it('finish32 and finishRows32 agree with the twin and add the rest position in f64 before rounding', () => {
+    const wasm = TensorKernels.create()!;
+    fc.assert(fc.property(fc.integer({ min: 1, max: 600 }), fc.integer({ min: 0, max: 40 }), fc.nat(), (rows, extra, seed) => {
+      const targets = rows + extra, rnd = filler(seed);
+      const twin = new ReferenceTensorKernels();
+      const perm = Int32Array.from({ length: targets }, (_, i) => i);
+      for (let i = targets - 1; i > 0; i--) { const j = Math.floor(((rnd() + 1) / 2) * (i + 1)) % (i + 1); [perm[i], perm[j]] = [perm[j], perm[i]]; }
+      for (const k of [wasm, twin] as TensorContractor[]) { k.reserve(256, 4, 4, 4, false); k.reservePoints(rows, targets); }
+      for (let r = 0; r < rows; r++) {
+        for (let c = 0; c < 3; c++) { const v = 1e3 * rnd(); wasm.pointRest[c * wasm.pointStride + r] = v; twin.pointRest[c * twin.pointStride + r] = v; }
+        wasm.pointIndex[r] = perm[r]; twin.pointIndex[r] = perm[r];
+      }
+      const from = seed % rows, P = Math.min(rows - from, 1 + (seed % 256));
+      for (let c = 0; c < 3; c++) for (let p = 0; p < P; p++) { const v = rnd() * 1e-3; wasm.out32[c * wasm.stride + p] = v; twin.out32[c * twin.stride + p] = v; }
+      for (const k of [wasm, twin] as TensorContractor[]) { k.positions32.fill(-7); k.finish32(from, P); k.rows32.fill(0); k.finishRows32(from, P); }
+      expect(Array.from(wasm.positions32.subarray(0, 3 * targets))).toEqual(Array.from(twin.positions32.subarray(0, 3 * targets)));
+      expect(Array.from(wasm.rows32.subarray(0, 3 * (targets + 1)))).toEqual(Array.from(twin.rows32.subarray(0, 3 * (targets + 1))));
+      for (let e = 0; e < P; e++) {
+        const r = from + e, i = twin.pointIndex[r];
+        for (let c = 0; c < 3; c++) {
+          const want = Math.fround(twin.pointRest[c * twin.pointStride + r] + twin.out32[c * twin.stride + e]);
+          expect(twin.positions32[3 * i + c]).toBe(want);
+          expect(twin.rows32[3 * r + c]).toBe(want);
+        }
+      }
+    }), { numRuns: 60 });
+  });
+
+  it('bad ranges throw instead of writing', () => {
+    for (const K of [TensorKernels.create()!, new ReferenceTensorKernels()] as TensorContractor[]) {
+      K.reserve(8, 4, 4, 4, false);
+      K.reservePoints(4, 4);
+      K.pointIndex.set([0, 1, 2, 4]); // 4 is out of range
+      expect(() => K.finish32(0, 4)).toThrow();
+      expect(() => K.finishRows32(K.pointStride, 4)).toThrow(RangeError);
+      expect(() => K.bernsteinWeightsFrom32(0, K.pointStride, 4, 4)).toThrow(RangeError);
+      expect(() => K.cubicWeightsFrom32(0, 1, K.pointStride - 2, 4, 3)).toThrow(RangeError);
+    }
+    const k = TensorKernels.create()!.reserve(8, 4, 4, 4, false);
+    k.reservePoints(4, 4);
+    expect(() => k.contract32(k.stride + 1, 4, 4, 4)).toThrow(RangeError);
+    expect(() => k.weightsTo32(0, 5, 4)).toThrow(RangeError);
+    expect(() => k.bernsteinWeightsFrom32(0, 0, 4, 5)).toThrow(RangeError);
   });
 });

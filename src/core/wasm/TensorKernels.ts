@@ -26,7 +26,9 @@
  *   out32           out32[comp*stride + p], comp 0..2 = D, written by `contract32`.
  *
  * `cubicWeightsFrom32` computes cubic weights in f64 (as cubicWeightsFrom) and rounds them into
- * the float32 rows; `weightsTo32` rounds weights written by JS into the f64 rows. `contract32`
+ * the float32 rows, `bernsteinWeightsFrom32` does the same for Bernstein axes of any degree (as
+ * AxisBasis.eval, using the f64 rows as scratch); `weightsTo32` rounds weights written by JS into
+ * the f64 rows. `contract32`
  * is `contract` in f32x4 lanes (8 points per iteration); `finish32` / `finishRows32` are finish /
  * finishRows reading out32 (the sum with the f64 rest position is taken in f64, then rounded).
  *
@@ -75,7 +77,9 @@ interface KernelExports {
   contractWithDerivatives(n: number, strideBytes: number, mx: number, my: number, mz: number,
     wx: number, wy: number, wz: number, dx: number, dy: number, dz: number,
     block: number, out: number): void;
-  cubicWeights(kind: number, n: number, last: number, coord: number, w: number, d: number, strideBytes: number): void;
+  cubicWeights(kind: number, n: number, last: number, coord: number, w: number, d: number, strideBytes: number, half: number): void;
+  bernsteinWeights32(degree: number, n: number, coord: number, binom: number, tmp: number, tmpStrideBytes: number,
+    w: number, strideBytes: number): void;
   finish(n: number, rest: number, restStrideBytes: number, out: number, outStrideBytes: number,
     index: number, dst: number, count: number): void;
   finishRows(n: number, rest: number, restStrideBytes: number, out: number, outStrideBytes: number, dst: number): void;
@@ -126,6 +130,8 @@ export class TensorKernels implements TensorContractor {
   private pdx = 0; private pdy = 0; private pdz = 0;
   private pblock = 0; private pout = 0; private pcoords = 0;
   private pwx32 = 0; private pwy32 = 0; private pwz32 = 0; private pblock32 = 0; private pout32 = 0;
+  /** Binomial row for bernsteinWeightsFrom32 (max(cx, cy, cz) f64). */
+  private pbinom = 0; private binom = EMPTY;
   // point rows: capacity in targets, byte offset and size of the point area (after the group area)
   private ptargets = 0; private ppoints = 0; private pointBytes = 0;
 
@@ -179,6 +185,7 @@ export class TensorKernels implements TensorContractor {
     const pwz32 = at; at += cz * row32;
     const pout32 = at; at += 3 * row32;
     const pblock32 = at; at += cx * cy * cz * 3 * 4;
+    const pbinom = align(at); at = pbinom + Math.max(cx, cy, cz) * 8;
     const ppoints = align(at);
     at = ppoints + this.pointBytes;
     if (at > 0xffff_0000) throw new RangeError(`TensorKernels: a group of ${points} points needs ${at} bytes, over the 4 GiB of wasm32`);
@@ -195,6 +202,7 @@ export class TensorKernels implements TensorContractor {
     this.pdx = pdx; this.pdy = pdy; this.pdz = pdz;
     this.pout = pout; this.pblock = pblock; this.pcoords = pcoords;
     this.pwx32 = pwx32; this.pwy32 = pwy32; this.pwz32 = pwz32; this.pout32 = pout32; this.pblock32 = pblock32;
+    this.pbinom = pbinom;
     this.groupViews();
     this.pointViews();
     return this;
@@ -231,7 +239,7 @@ export class TensorKernels implements TensorContractor {
     const w = axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz;
     const d = derivatives ? (axis === 0 ? this.pdx : axis === 1 ? this.pdy : this.pdz) : 0;
     // an odd P reads one row further: pointStride ≥ points + 1 leaves room for it
-    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.ppoints + (axis * this.pointStride + from) * 8, w, d, sb);
+    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.ppoints + (axis * this.pointStride + from) * 8, w, d, sb, 0);
   }
 
   /** positions32 of the P points in rows from.. = rest + out rows 0..2 (see the header). */
@@ -267,8 +275,34 @@ export class TensorKernels implements TensorContractor {
   /** As cubicWeightsFrom (no derivatives), rounded into that axis's float32 weight rows. */
   cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number): void {
     if (P <= 0) return;
-    this.cubicWeightsFrom(axis, kind, from, P, last, false);
-    this.weightsTo32(axis, 4, P);
+    const cap = axis === 0 ? this.cx : axis === 1 ? this.cy : this.cz;
+    if (!(P <= this.stride && cap >= 4 && axis >= 0 && axis <= 2 && from >= 0 && from + P < this.pointStride)) {
+      throw new RangeError(`TensorKernels: cubic weights (axis ${axis}, rows ${from}+${P}) exceed the reserved capacity`);
+    }
+    const w = axis === 0 ? this.pwx32 : axis === 1 ? this.pwy32 : this.pwz32;
+    // an odd P reads one row further: pointStride ≥ points + 1 leaves room for it
+    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.ppoints + (axis * this.pointStride + from) * 8, w, 0, this.stride * 4, 1);
+  }
+
+  /**
+   * Bernstein weights with n points (n rows) of one axis from pointCoords rows from..from+P−1, as
+   * AxisBasis.eval computes them in f64, rounded into that axis's float32 rows (its f64 rows are
+   * overwritten: scratch). Needs n ≤ the axis's reserved rows.
+   */
+  bernsteinWeightsFrom32(axis: number, from: number, P: number, n: number): void {
+    if (P <= 0) return;
+    const cap = axis === 0 ? this.cx : axis === 1 ? this.cy : this.cz;
+    if (!(P <= this.stride && n >= 1 && n <= cap && axis >= 0 && axis <= 2 && from >= 0 && from + P < this.pointStride)) {
+      throw new RangeError(`TensorKernels: Bernstein weights (axis ${axis}, n=${n}, rows ${from}+${P}) exceed the reserved capacity`);
+    }
+    // C(n−1, i) by the recurrence of basis.ts binomialRow (the same roundings)
+    const C = this.binom, d = n - 1;
+    C[0] = 1;
+    for (let i = 1; i <= d; i++) C[i] = (C[i - 1] * (d - i + 1)) / i;
+    const tmp = axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz;
+    const w = axis === 0 ? this.pwx32 : axis === 1 ? this.pwy32 : this.pwz32;
+    this.kernels.bernsteinWeights32(d, (P + 1) & ~1, this.ppoints + (axis * this.pointStride + from) * 8, this.pbinom,
+      tmp, this.stride * 8, w, this.stride * 4);
   }
 
   /** Float32 weight rows 0..rows−1 of one axis = its f64 rows rounded, points 0..P−1 (padding lanes too). */
@@ -348,6 +382,7 @@ export class TensorKernels implements TensorContractor {
     this.wz32 = new Float32Array(buf, this.pwz32, this.cz * stride);
     this.out32 = new Float32Array(buf, this.pout32, 3 * stride);
     this.block32 = new Float32Array(buf, this.pblock32, this.cx * this.cy * this.cz * 3);
+    this.binom = new Float64Array(buf, this.pbinom, Math.max(this.cx, this.cy, this.cz));
   }
 
   private pointViews(): void {
@@ -376,7 +411,7 @@ export class TensorKernels implements TensorContractor {
     const sb = this.stride * 8;
     const w = axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz;
     const d = derivatives ? (axis === 0 ? this.pdx : axis === 1 ? this.pdy : this.pdz) : 0;
-    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.pcoords + axis * sb, w, d, sb);
+    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.pcoords + axis * sb, w, d, sb, 0);
   }
 
   /** out rows 0..2 = D for points 0..P-1 (see the header). Allocates nothing. */

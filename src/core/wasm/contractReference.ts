@@ -74,6 +74,8 @@ export interface TensorContractor {
   readonly out32: Float32Array;
   /** As cubicWeightsFrom without derivatives (computed in f64), rounded into the axis's float32 rows. */
   cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number): void;
+  /** Bernstein weights with n points of one axis (as AxisBasis.eval, in f64), rounded into its float32 rows; its f64 rows are scratch. */
+  bernsteinWeightsFrom32(axis: number, from: number, P: number, n: number): void;
   /** Float32 weight rows 0..rows−1 of one axis = its f64 rows (points 0..P−1) rounded. */
   weightsTo32(axis: number, rows: number, P: number): void;
   /** out32 rows 0..2 = D from wx32, wy32, wz32, block32, every operation rounded to float32. */
@@ -235,6 +237,7 @@ export class ReferenceTensorKernels implements TensorContractor {
   pointMap = EMPTY_I32;
   private cx = 0; private cy = 0; private cz = 0; private cd = false;
   private readonly bases = [new AxisBasis('bernstein', 4), new AxisBasis('bspline', 4), new AxisBasis('catmull-rom', 4)];
+  private bernstein = new AxisBasis('bernstein', 2);
 
   reserve(points: number, mx: number, my: number, mz: number, derivatives: boolean): this {
     const need = strideFor(points);
@@ -318,6 +321,16 @@ export class ReferenceTensorKernels implements TensorContractor {
     if (P <= 0) return;
     this.cubicWeightsFrom(axis, kind, from, P, last, false);
     this.weightsTo32(axis, 4, P);
+  }
+
+  bernsteinWeightsFrom32(axis: number, from: number, P: number, n: number): void {
+    if (P <= 0) return;
+    if (!(from >= 0 && from + P < this.pointStride && P <= this.stride)) throw new RangeError(`bernsteinWeightsFrom32: rows ${from}+${P} exceed the reserved capacity`);
+    if (this.bernstein.n !== n) this.bernstein = new AxisBasis('bernstein', n);
+    const basis = this.bernstein, C = this.pointCoords, at = axis * this.pointStride + from;
+    const w = axis === 0 ? this.wx : axis === 1 ? this.wy : this.wz;
+    for (let p = 0; p < P; p++) basis.evalStrided(C[at + p], w, null, p, this.stride);
+    this.weightsTo32(axis, n, P);
   }
 
   weightsTo32(axis: number, rows: number, P: number): void {

@@ -237,7 +237,8 @@
 
   ;; Cubic per-axis weights of n points (n even, > 0) from their coordinates, 2 points per
   ;; iteration: coord[p] (f64, contiguous) → w row a at w + a*sb + 8p (a = 0..3), and the
-  ;; derivatives d/ds likewise at d (skipped when d = 0).
+  ;; derivatives d/ds likewise at d (skipped when d = 0). With half ≠ 0 the rows are f32 (the
+  ;; f64 results rounded to nearest): w + a*sb + 4p, d likewise, sb the f32 rows' stride in bytes.
   ;;   kind 0: Bernstein with 4 points: s clamped to [0,1] (derivatives 0 where it was clamped)
   ;;   kind 1: uniform cubic B-spline at f = frac(s·last)   (derivatives scaled by last = n−1)
   ;;   kind 2: Catmull–Rom at f = frac(s·last)
@@ -246,7 +247,7 @@
   ;; within an ulp for the /6 of the B-spline.
   (func (export "cubicWeights")
     (param $kind i32) (param $n i32) (param $last f64) (param $coord i32)
-    (param $w i32) (param $d i32) (param $sb i32)
+    (param $w i32) (param $d i32) (param $sb i32) (param $half i32)
     (local $p i32) (local $end i32) (local $wp i32) (local $dp i32)
     (local $x v128) (local $s v128) (local $r v128) (local $flat v128) (local $L v128)
     (local $f v128) (local $g v128) (local $f2 v128) (local $f3 v128)
@@ -318,6 +319,29 @@
                 (f64x2.mul (v128.const f64x2 8 8) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
               (local.set $d3 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))
                 (f64x2.add (local.get $f) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))))))
+      (if (local.get $half)
+        (then
+          (local.set $wp (i32.add (local.get $w) (i32.shr_u (local.get $p) (i32.const 1))))
+          (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w0)))
+          (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
+          (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w1)))
+          (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
+          (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w2)))
+          (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
+          (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w3)))
+          (if (local.get $d)
+            (then
+              (local.set $dp (i32.add (local.get $d) (i32.shr_u (local.get $p) (i32.const 1))))
+              (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d0)))
+              (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
+              (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d1)))
+              (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
+              (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d2)))
+              (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
+              (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d3)))))
+          (local.set $p (i32.add (local.get $p) (i32.const 16)))
+          (br_if $points (i32.lt_u (local.get $p) (local.get $end)))
+          (return)))
       (local.set $wp (i32.add (local.get $w) (local.get $p)))
       (v128.store (local.get $wp) (local.get $w0))
       (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
@@ -563,4 +587,48 @@
       (local.set $dst (i32.add (local.get $dst) (i32.const 12)))
       (local.set $e (i32.add (local.get $e) (i32.const 8)))
       (br_if $points (i32.ne (local.get $e) (local.get $end)))))
+
+  ;; Bernstein weights of degree deg (deg+1 rows) for n points (n even, > 0), 2 per iteration,
+  ;; computed in f64 exactly as AxisBasis.eval does — s clamped to [0,1], r = 1 − s,
+  ;; w[a] = (C[a]·s^a)·r^(deg−a) with the powers by repeated multiplication — then rounded into f32
+  ;; rows: w + a*wsb + 4p. binom: C[0..deg] (f64); tmp: deg+1 f64 rows tsb bytes apart (scratch
+  ;; for r^(deg−a)); coord: f64, contiguous.
+  (func (export "bernsteinWeights32")
+    (param $deg i32) (param $n i32) (param $coord i32) (param $binom i32)
+    (param $tmp i32) (param $tsb i32) (param $w i32) (param $wsb i32)
+    (local $p i32) (local $end i32) (local $k i32) (local $t i32) (local $o i32) (local $c i32)
+    (local $s v128) (local $r v128) (local $pw v128)
+    (local.set $end (i32.shl (local.get $n) (i32.const 3)))
+    (local.set $p (i32.const 0))
+    (loop $points
+      (local.set $s (f64x2.pmin (f64x2.pmax (v128.load (i32.add (local.get $coord) (local.get $p)))
+        (v128.const f64x2 0 0)) (v128.const f64x2 1 1)))
+      (local.set $r (f64x2.sub (v128.const f64x2 1 1) (local.get $s)))
+      ;; tmp row a = r^(deg−a), from a = deg down to 0
+      (local.set $t (i32.add (i32.add (local.get $tmp) (local.get $p)) (i32.mul (local.get $deg) (local.get $tsb))))
+      (local.set $pw (v128.const f64x2 1 1))
+      (local.set $k (i32.add (local.get $deg) (i32.const 1)))
+      (loop $down
+        (v128.store (local.get $t) (local.get $pw))
+        (local.set $pw (f64x2.mul (local.get $pw) (local.get $r)))
+        (local.set $t (i32.sub (local.get $t) (local.get $tsb)))
+        (local.set $k (i32.sub (local.get $k) (i32.const 1)))
+        (br_if $down (local.get $k)))
+      ;; w row a = (C[a]·s^a)·r^(deg−a)
+      (local.set $t (i32.add (local.get $tmp) (local.get $p)))
+      (local.set $o (i32.add (local.get $w) (i32.shr_u (local.get $p) (i32.const 1))))
+      (local.set $c (local.get $binom))
+      (local.set $pw (v128.const f64x2 1 1))
+      (local.set $k (i32.add (local.get $deg) (i32.const 1)))
+      (loop $up
+        (v128.store64_lane 0 (local.get $o) (f32x4.demote_f64x2_zero
+          (f64x2.mul (f64x2.mul (v128.load64_splat (local.get $c)) (local.get $pw)) (v128.load (local.get $t)))))
+        (local.set $pw (f64x2.mul (local.get $pw) (local.get $s)))
+        (local.set $t (i32.add (local.get $t) (local.get $tsb)))
+        (local.set $o (i32.add (local.get $o) (local.get $wsb)))
+        (local.set $c (i32.add (local.get $c) (i32.const 8)))
+        (local.set $k (i32.sub (local.get $k) (i32.const 1)))
+        (br_if $up (local.get $k)))
+      (local.set $p (i32.add (local.get $p) (i32.const 16)))
+      (br_if $points (i32.lt_u (local.get $p) (local.get $end)))))
 )
