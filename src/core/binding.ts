@@ -353,8 +353,8 @@ export class FfdBinding {
     const direct = full && target.positions instanceof Float32Array;
     // bucket order is far from index order: write rows in order, then gather once (see readyRows)
     const gathered = direct && !this.isGlobalOnly();
-    // positions only into float32: the float32 contraction (the result is rounded to float32 anyway)
-    const f32 = direct && !needJ;
+    // full evaluations into float32: the float32 contraction (the result is rounded to float32 anyway)
+    const f32 = direct;
     if (full) {
       const still = this.still!;
       for (let e = 0; e < still.length; e++) this.writeRest(still[e], target, !direct);
@@ -488,16 +488,19 @@ export class FfdBinding {
       if (f32) {
         for (let axis = 0; axis < 3; axis++) {
           const kind = kinds[axis], basis = bases[axis];
-          if (kind >= 0) { K.cubicWeightsFrom32(axis, kind as CubicKind, a, P, basis.n - 1); continue; }
-          if (basis.kind === 'bernstein') { K.bernsteinWeightsFrom32(axis, a, P, basis.n); continue; }
+          if (kind >= 0) { K.cubicWeightsFrom32(axis, kind as CubicKind, a, P, basis.n - 1, needJ); continue; }
+          if (basis.kind === 'bernstein' && !needJ) { K.bernsteinWeightsFrom32(axis, a, P, basis.n); continue; }
           const W = axis === 0 ? K.wx : axis === 1 ? K.wy : K.wz;
+          const D = needJ ? (axis === 0 ? K.dx : axis === 1 ? K.dy : K.dz) : null;
           const C = K.pointCoords, row = axis * K.pointStride + a, stride = K.stride;
-          for (let e = 0; e < P; e++) basis.evalStrided(C[row + e], W, null, e, stride);
-          K.weightsTo32(axis, basis.m, P);
+          for (let e = 0; e < P; e++) basis.evalStrided(C[row + e], W, D, e, stride);
+          K.weightsTo32(axis, basis.m, P, needJ);
         }
-        K.contract32(P, mx, my, mz);
+        if (needJ) K.contractWithDerivatives32(P, mx, my, mz);
+        else K.contract32(P, mx, my, mz);
         if (gathered) K.finishRows32(a, P);
         else K.finish32(a, P);
+        if (needJ) this.writeDerived(K.out32, K.stride, K, a, P, target);
         continue;
       }
       for (let axis = 0; axis < 3; axis++) {
@@ -513,7 +516,7 @@ export class FfdBinding {
       if (gathered) K.finishRows(a, P);
       else if (direct) K.finish(a, P);
       else this.finishHere(K, a, P, target.positions);
-      if (needJ) this.writeDerived(K, a, P, target);
+      if (needJ) this.writeDerived(K.out, K.stride, K, a, P, target);
     }
   }
 
@@ -527,8 +530,8 @@ export class FfdBinding {
   }
 
   /** Normals, det J (and kept Jacobians) of the chunk's points from the out rows of the derivatives. */
-  private writeDerived(K: TensorContractor, from: number, P: number, target: DeformTarget): void {
-    const out = K.out, st = K.stride, I = K.pointIndex;
+  private writeDerived(out: OutputArray, st: number, K: TensorContractor, from: number, P: number, target: DeformTarget): void {
+    const I = K.pointIndex;
     for (let e = 0; e < P; e++) {
       this.writeNormalAndDet(I[from + e], out[3 * st + e], out[4 * st + e], out[5 * st + e], out[6 * st + e], out[7 * st + e],
         out[8 * st + e], out[9 * st + e], out[10 * st + e], out[11 * st + e], target);

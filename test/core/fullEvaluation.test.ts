@@ -56,7 +56,9 @@ describe('full evaluation with the points kept in the kernel', () => {
         const full = { positions: new Float32Array(3 * n), normals: new Float32Array(3 * n), detJ: new Float32Array(n) };
         b.evaluate(l, full);
         expect(f32Error(full.positions, t64.positions, disp)).toBeLessThanOrEqual(1);
-        expect(maxAbsDiff(full.normals, t64.normals)).toBeLessThan(1e-6);
+        // normals and det J from the float32 derivative contraction: float32 rounding of G = ∂D/∂(s,t,u)
+        // (a few 1e-7 relative), amplified by the normal's 1/|cof(J)·n|
+        expect(maxAbsDiff(full.normals, t64.normals)).toBeLessThan(2e-5); // worst seen over 400 random cases: 3.6e-6
         expect(maxAbsDiff(full.detJ, t64.detJ)).toBeLessThan(1e-5 * Math.max(1, ...t64.detJ.map(Math.abs)));
         // float64 targets through the twin / a binding that did float32 first
         const again = { positions: new Float64Array(3 * n) };

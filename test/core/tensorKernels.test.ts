@@ -322,6 +322,30 @@ describe('float32 kernels (contract32, weightsTo32, cubic/Bernstein weights, fin
     }), { numRuns: 200 });
   });
 
+  it('contractWithDerivatives32 agrees with the twin bit for bit, and with the f64 kernel to float32 accuracy, over more than one chunk too', () => {
+    const k = TensorKernels.create()!;
+    fc.assert(fc.property(fc.oneof(points, fc.integer({ min: 4000, max: 9000 })), size, size, size, fc.nat(), (P, mx, my, mz, seed) => {
+      const r = new ReferenceTensorKernels();
+      k.reserve(P, mx, my, mz, true); r.reserve(P, mx, my, mz, true);
+      fill32(k, r, P, mx, my, mz, seed);
+      const rnd = filler(seed + 7);
+      for (const [a, b, m] of [[k.dx32, r.dx32, mx], [k.dy32, r.dy32, my], [k.dz32, r.dz32, mz]] as [Float32Array, Float32Array, number][]) {
+        for (let i = 0; i < m; i++) for (let p = 0; p < P; p++) { const v = 3 * rnd(); a[i * k.stride + p] = v; b[i * r.stride + p] = v; }
+      }
+      k.contractWithDerivatives32(P, mx, my, mz); r.contractWithDerivatives32(P, mx, my, mz);
+      let differ = 0;
+      for (let c = 0; c < 12; c++) for (let p = 0; p < P; p++) if (!Object.is(k.out32[c * k.stride + p], r.out32[c * r.stride + p])) differ++;
+      expect(differ).toBe(0);
+      // the f64 kernel on the same (exactly representable) inputs
+      const S = r.stride;
+      for (const [src, dst] of [[r.wx32, r.wx], [r.wy32, r.wy], [r.wz32, r.wz], [r.dx32, r.dx], [r.dy32, r.dy], [r.dz32, r.dz], [r.block32, r.block]] as [Float32Array, Float64Array][]) dst.set(src);
+      r.contractWithDerivatives(P, mx, my, mz);
+      let scale = 1, err = 0;
+      for (let c = 0; c < 12; c++) for (let p = 0; p < P; p++) { scale = Math.max(scale, Math.abs(r.out[c * S + p])); err = Math.max(err, Math.abs(r.out[c * S + p] - r.out32[c * S + p])); }
+      expect(err / scale).toBeLessThan(1e-4);
+    }), { numRuns: 60 });
+  });
+
   it('contract32 over more than one wasm chunk, and the twin function on its own (hand case)', () => {
     const k = TensorKernels.create()!, r = new ReferenceTensorKernels();
     const P = 9001;

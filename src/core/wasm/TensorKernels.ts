@@ -19,11 +19,13 @@
  *             comp 0..11 = [Dx, Dy, Dz, ∂D/∂s (3), ∂D/∂t (3), ∂D/∂u (3)], where ∂D/∂s uses dx in
  *             place of wx, ∂D/∂t uses dy in place of wy, ∂D/∂u uses dz in place of wz.
  *
- * Float32 group (full evaluations into float32 targets, positions only) — Float32Array views:
+ * Float32 group (full evaluations into float32 targets) — Float32Array views:
  *
  *   wx32,wy32,wz32  the weights as float32, same row shapes and stride as wx, wy, wz.
+ *   dx32,dy32,dz32  the derivative weights as float32 (only with `derivatives`).
  *   block32         the node block as float32, same shape as block.
- *   out32           out32[comp*stride + p], comp 0..2 = D, written by `contract32`.
+ *   out32           out32[comp*stride + p]: comp 0..2 = D (`contract32`), or the 12 rows of
+ *                   `contractWithDerivatives32` (as out).
  *
  * `cubicWeightsFrom32` computes cubic weights in f64 (as cubicWeightsFrom) and rounds them into
  * the float32 rows, `bernsteinWeightsFrom32` does the same for Bernstein axes of any degree (as
@@ -86,6 +88,9 @@ interface KernelExports {
   gather(n: number, map: number, src: number, dst: number, rows: number): void;
   contract32(n: number, strideBytes: number, mx: number, my: number, mz: number,
     wx: number, wy: number, wz: number, block: number, out: number): void;
+  contractWithDerivatives32(n: number, strideBytes: number, mx: number, my: number, mz: number,
+    wx: number, wy: number, wz: number, dx: number, dy: number, dz: number,
+    block: number, out: number): void;
   demoteRows(rows: number, n: number, src: number, srcStrideBytes: number, dst: number, dstStrideBytes: number): void;
   finish32(n: number, rest: number, restStrideBytes: number, out: number, outStrideBytes: number,
     index: number, dst: number, count: number): void;
@@ -112,6 +117,7 @@ export class TensorKernels implements TensorContractor {
   out = EMPTY;
   coords = EMPTY;
   wx32 = EMPTY_F32; wy32 = EMPTY_F32; wz32 = EMPTY_F32;
+  dx32 = EMPTY_F32; dy32 = EMPTY_F32; dz32 = EMPTY_F32;
   block32 = EMPTY_F32;
   out32 = EMPTY_F32;
   pointStride = 0;
@@ -130,6 +136,7 @@ export class TensorKernels implements TensorContractor {
   private pdx = 0; private pdy = 0; private pdz = 0;
   private pblock = 0; private pout = 0; private pcoords = 0;
   private pwx32 = 0; private pwy32 = 0; private pwz32 = 0; private pblock32 = 0; private pout32 = 0;
+  private pdx32 = 0; private pdy32 = 0; private pdz32 = 0;
   /** Binomial row for bernsteinWeightsFrom32 (max(cx, cy, cz) f64). */
   private pbinom = 0; private binom = EMPTY;
   // point rows: capacity in targets, byte offset and size of the point area (after the group area)
@@ -183,7 +190,10 @@ export class TensorKernels implements TensorContractor {
     const pwx32 = at; at += cx * row32;
     const pwy32 = at; at += cy * row32;
     const pwz32 = at; at += cz * row32;
-    const pout32 = at; at += 3 * row32;
+    const pdx32 = at; if (cd) at += cx * row32;
+    const pdy32 = at; if (cd) at += cy * row32;
+    const pdz32 = at; if (cd) at += cz * row32;
+    const pout32 = at; at += (cd ? 12 : 3) * row32;
     const pblock32 = at; at += cx * cy * cz * 3 * 4;
     const pbinom = align(at); at = pbinom + Math.max(cx, cy, cz) * 8;
     const ppoints = align(at);
@@ -203,6 +213,7 @@ export class TensorKernels implements TensorContractor {
     this.pout = pout; this.pblock = pblock; this.pcoords = pcoords;
     this.pwx32 = pwx32; this.pwy32 = pwy32; this.pwz32 = pwz32; this.pout32 = pout32; this.pblock32 = pblock32;
     this.pbinom = pbinom;
+    this.pdx32 = pdx32; this.pdy32 = pdy32; this.pdz32 = pdz32;
     this.groupViews();
     this.pointViews();
     return this;
@@ -272,16 +283,17 @@ export class TensorKernels implements TensorContractor {
     this.kernels.gather(targets, rows + align((pt + 1) * 12), rows, this.ppoints + align(6 * ps * 8 + ps * 4), pt + 1);
   }
 
-  /** As cubicWeightsFrom (no derivatives), rounded into that axis's float32 weight rows. */
-  cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number): void {
+  /** As cubicWeightsFrom, rounded into that axis's float32 weight (and derivative) rows. */
+  cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives = false): void {
     if (P <= 0) return;
     const cap = axis === 0 ? this.cx : axis === 1 ? this.cy : this.cz;
-    if (!(P <= this.stride && cap >= 4 && axis >= 0 && axis <= 2 && from >= 0 && from + P < this.pointStride)) {
+    if (!(P <= this.stride && cap >= 4 && axis >= 0 && axis <= 2 && (!derivatives || this.cd) && from >= 0 && from + P < this.pointStride)) {
       throw new RangeError(`TensorKernels: cubic weights (axis ${axis}, rows ${from}+${P}) exceed the reserved capacity`);
     }
     const w = axis === 0 ? this.pwx32 : axis === 1 ? this.pwy32 : this.pwz32;
+    const d = derivatives ? (axis === 0 ? this.pdx32 : axis === 1 ? this.pdy32 : this.pdz32) : 0;
     // an odd P reads one row further: pointStride ≥ points + 1 leaves room for it
-    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.ppoints + (axis * this.pointStride + from) * 8, w, 0, this.stride * 4, 1);
+    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.ppoints + (axis * this.pointStride + from) * 8, w, d, this.stride * 4, 1);
   }
 
   /**
@@ -305,16 +317,23 @@ export class TensorKernels implements TensorContractor {
       tmp, this.stride * 8, w, this.stride * 4);
   }
 
-  /** Float32 weight rows 0..rows−1 of one axis = its f64 rows rounded, points 0..P−1 (padding lanes too). */
-  weightsTo32(axis: number, rows: number, P: number): void {
+  /**
+   * Float32 weight rows 0..rows−1 of one axis = its f64 rows rounded, points 0..P−1 (padding lanes
+   * too); the derivative rows as well when `derivatives`.
+   */
+  weightsTo32(axis: number, rows: number, P: number, derivatives = false): void {
     if (P <= 0 || rows <= 0) return;
     const cap = axis === 0 ? this.cx : axis === 1 ? this.cy : this.cz;
-    if (!(P <= this.stride && rows <= cap && axis >= 0 && axis <= 2)) {
+    if (!(P <= this.stride && rows <= cap && axis >= 0 && axis <= 2 && (!derivatives || this.cd))) {
       throw new RangeError(`TensorKernels: weightsTo32 (axis ${axis}, ${rows} rows, P=${P}) exceeds the reserved capacity`);
     }
-    const src = axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz;
-    const dst = axis === 0 ? this.pwx32 : axis === 1 ? this.pwy32 : this.pwz32;
-    this.kernels.demoteRows(rows, (P + 3) & ~3, src, this.stride * 8, dst, this.stride * 4);
+    const n = (P + 3) & ~3, sb = this.stride * 8, sb32 = this.stride * 4;
+    this.kernels.demoteRows(rows, n, axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz, sb,
+      axis === 0 ? this.pwx32 : axis === 1 ? this.pwy32 : this.pwz32, sb32);
+    if (derivatives) {
+      this.kernels.demoteRows(rows, n, axis === 0 ? this.pdx : axis === 1 ? this.pdy : this.pdz, sb,
+        axis === 0 ? this.pdx32 : axis === 1 ? this.pdy32 : this.pdz32, sb32);
+    }
   }
 
   /** out32 rows 0..2 = D for points 0..P−1 from wx32, wy32, wz32 and block32. Allocates nothing. */
@@ -328,6 +347,21 @@ export class TensorKernels implements TensorContractor {
       const o = p0 * 4;
       k.contract32(Math.min(CHUNK, n - p0), sb, mx, my, mz,
         this.pwx32 + o, this.pwy32 + o, this.pwz32 + o, this.pblock32, this.pout32 + o);
+    }
+  }
+
+  /** out32 rows 0..11 = D, ∂D/∂s, ∂D/∂t, ∂D/∂u from the float32 weights, derivative weights and block32. */
+  contractWithDerivatives32(P: number, mx: number, my: number, mz: number): void {
+    if (P <= 0) return;
+    this.check(P, mx, my, mz, true);
+    const n = (P + 3) & ~3;
+    const sb = this.stride * 4;
+    const k = this.kernels;
+    for (let p0 = 0; p0 < n; p0 += CHUNK) {
+      const o = p0 * 4;
+      k.contractWithDerivatives32(Math.min(CHUNK, n - p0), sb, mx, my, mz,
+        this.pwx32 + o, this.pwy32 + o, this.pwz32 + o, this.pdx32 + o, this.pdy32 + o, this.pdz32 + o,
+        this.pblock32, this.pout32 + o);
     }
   }
 
@@ -380,7 +414,10 @@ export class TensorKernels implements TensorContractor {
     this.wx32 = new Float32Array(buf, this.pwx32, this.cx * stride);
     this.wy32 = new Float32Array(buf, this.pwy32, this.cy * stride);
     this.wz32 = new Float32Array(buf, this.pwz32, this.cz * stride);
-    this.out32 = new Float32Array(buf, this.pout32, 3 * stride);
+    this.dx32 = cd ? new Float32Array(buf, this.pdx32, this.cx * stride) : EMPTY_F32;
+    this.dy32 = cd ? new Float32Array(buf, this.pdy32, this.cy * stride) : EMPTY_F32;
+    this.dz32 = cd ? new Float32Array(buf, this.pdz32, this.cz * stride) : EMPTY_F32;
+    this.out32 = new Float32Array(buf, this.pout32, (cd ? 12 : 3) * stride);
     this.block32 = new Float32Array(buf, this.pblock32, this.cx * this.cy * this.cz * 3);
     this.binom = new Float64Array(buf, this.pbinom, Math.max(this.cx, this.cy, this.cz));
   }

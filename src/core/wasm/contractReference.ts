@@ -70,16 +70,21 @@ export interface TensorContractor {
 
   /** Float32 weights (rows stride apart, as wx, wy, wz), node block and out rows 0..2 (see TensorKernels). */
   readonly wx32: Float32Array; readonly wy32: Float32Array; readonly wz32: Float32Array;
+  /** Float32 derivative weights (only with `derivatives` reserved). */
+  readonly dx32: Float32Array; readonly dy32: Float32Array; readonly dz32: Float32Array;
   readonly block32: Float32Array;
+  /** 3 rows (12 with `derivatives` reserved), as out. */
   readonly out32: Float32Array;
-  /** As cubicWeightsFrom without derivatives (computed in f64), rounded into the axis's float32 rows. */
-  cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number): void;
+  /** As cubicWeightsFrom (computed in f64), rounded into the axis's float32 rows (and derivative rows). */
+  cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives?: boolean): void;
   /** Bernstein weights with n points of one axis (as AxisBasis.eval, in f64), rounded into its float32 rows; its f64 rows are scratch. */
   bernsteinWeightsFrom32(axis: number, from: number, P: number, n: number): void;
-  /** Float32 weight rows 0..rows−1 of one axis = its f64 rows (points 0..P−1) rounded. */
-  weightsTo32(axis: number, rows: number, P: number): void;
+  /** Float32 weight rows 0..rows−1 of one axis = its f64 rows (points 0..P−1) rounded; derivative rows too when asked. */
+  weightsTo32(axis: number, rows: number, P: number, derivatives?: boolean): void;
   /** out32 rows 0..2 = D from wx32, wy32, wz32, block32, every operation rounded to float32. */
   contract32(P: number, mx: number, my: number, mz: number): void;
+  /** out32 rows 0..11 as contractWithDerivatives, from the float32 rows, every operation rounded to float32. */
+  contractWithDerivatives32(P: number, mx: number, my: number, mz: number): void;
   /** As finish, from out32 (the sum with the rest position in f64, then rounded). */
   finish32(from: number, P: number): void;
   /** As finishRows, from out32. */
@@ -162,6 +167,46 @@ export function contract32Reference(
   }
 }
 
+/** contractWithDerivativesReference in float32 arithmetic (every product and sum rounded), as the wasm f32x4 kernel. */
+export function contractWithDerivatives32Reference(
+  P: number, mx: number, my: number, mz: number, stride: number,
+  wx: Float32Array, wy: Float32Array, wz: Float32Array,
+  dx: Float32Array, dy: Float32Array, dz: Float32Array,
+  block: Float32Array, out: Float32Array,
+): void {
+  const r = Math.fround;
+  for (let p = 0; p < P; p++) {
+    let Dx = 0, Dy = 0, Dz = 0, Sx = 0, Sy = 0, Sz = 0, Tx = 0, Ty = 0, Tz = 0, Ux = 0, Uy = 0, Uz = 0;
+    let q = 0;
+    for (let a = 0; a < mx; a++) {
+      let fx = 0, fy = 0, fz = 0, gx = 0, gy = 0, gz = 0, hx = 0, hy = 0, hz = 0;
+      for (let b = 0; b < my; b++) {
+        let ex = 0, ey = 0, ez = 0, px = 0, py = 0, pz = 0;
+        for (let c = 0; c < mz; c++, q += 3) {
+          const w = wz[c * stride + p], dw = dz[c * stride + p];
+          const d0 = block[q], d1 = block[q + 1], d2 = block[q + 2];
+          ex = r(ex + r(w * d0)); px = r(px + r(dw * d0));
+          ey = r(ey + r(w * d1)); py = r(py + r(dw * d1));
+          ez = r(ez + r(w * d2)); pz = r(pz + r(dw * d2));
+        }
+        const w = wy[b * stride + p], dw = dy[b * stride + p];
+        fx = r(fx + r(w * ex)); fy = r(fy + r(w * ey)); fz = r(fz + r(w * ez));
+        gx = r(gx + r(dw * ex)); gy = r(gy + r(dw * ey)); gz = r(gz + r(dw * ez));
+        hx = r(hx + r(w * px)); hy = r(hy + r(w * py)); hz = r(hz + r(w * pz));
+      }
+      const w = wx[a * stride + p], dw = dx[a * stride + p];
+      Dx = r(Dx + r(w * fx)); Dy = r(Dy + r(w * fy)); Dz = r(Dz + r(w * fz));
+      Sx = r(Sx + r(dw * fx)); Sy = r(Sy + r(dw * fy)); Sz = r(Sz + r(dw * fz));
+      Tx = r(Tx + r(w * gx)); Ty = r(Ty + r(w * gy)); Tz = r(Tz + r(w * gz));
+      Ux = r(Ux + r(w * hx)); Uy = r(Uy + r(w * hy)); Uz = r(Uz + r(w * hz));
+    }
+    out[p] = Dx; out[stride + p] = Dy; out[2 * stride + p] = Dz;
+    out[3 * stride + p] = Sx; out[4 * stride + p] = Sy; out[5 * stride + p] = Sz;
+    out[6 * stride + p] = Tx; out[7 * stride + p] = Ty; out[8 * stride + p] = Tz;
+    out[9 * stride + p] = Ux; out[10 * stride + p] = Uy; out[11 * stride + p] = Uz;
+  }
+}
+
 /**
  * As contractReference, plus the three local derivatives: out rows 0..11 are
  * [D (3), ∂D/∂s (3), ∂D/∂t (3), ∂D/∂u (3)], where ∂D/∂s uses dx in place of wx, ∂D/∂t dy in
@@ -227,6 +272,7 @@ export class ReferenceTensorKernels implements TensorContractor {
   out = EMPTY;
   coords = EMPTY;
   wx32 = EMPTY_F32; wy32 = EMPTY_F32; wz32 = EMPTY_F32;
+  dx32 = EMPTY_F32; dy32 = EMPTY_F32; dz32 = EMPTY_F32;
   block32 = EMPTY_F32;
   out32 = EMPTY_F32;
   pointStride = 0;
@@ -261,7 +307,10 @@ export class ReferenceTensorKernels implements TensorContractor {
     this.wy32 = new Float32Array(cy * stride);
     this.wz32 = new Float32Array(cz * stride);
     this.block32 = new Float32Array(cx * cy * cz * 3);
-    this.out32 = new Float32Array(3 * stride);
+    this.dx32 = cd ? new Float32Array(cx * stride) : EMPTY_F32;
+    this.dy32 = cd ? new Float32Array(cy * stride) : EMPTY_F32;
+    this.dz32 = cd ? new Float32Array(cz * stride) : EMPTY_F32;
+    this.out32 = new Float32Array((cd ? 12 : 3) * stride);
     return this;
   }
 
@@ -317,10 +366,10 @@ export class ReferenceTensorKernels implements TensorContractor {
     }
   }
 
-  cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number): void {
+  cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives = false): void {
     if (P <= 0) return;
-    this.cubicWeightsFrom(axis, kind, from, P, last, false);
-    this.weightsTo32(axis, 4, P);
+    this.cubicWeightsFrom(axis, kind, from, P, last, derivatives);
+    this.weightsTo32(axis, 4, P, derivatives);
   }
 
   bernsteinWeightsFrom32(axis: number, from: number, P: number, n: number): void {
@@ -333,16 +382,25 @@ export class ReferenceTensorKernels implements TensorContractor {
     this.weightsTo32(axis, n, P);
   }
 
-  weightsTo32(axis: number, rows: number, P: number): void {
+  weightsTo32(axis: number, rows: number, P: number, derivatives = false): void {
     const src = axis === 0 ? this.wx : axis === 1 ? this.wy : this.wz;
     const dst = axis === 0 ? this.wx32 : axis === 1 ? this.wy32 : this.wz32;
     const st = this.stride;
-    if (!(P <= st && rows * st <= src.length)) throw new RangeError(`weightsTo32: ${rows} rows of ${P} points exceed the reserved capacity`);
+    if (!(P <= st && rows * st <= src.length && (!derivatives || this.cd))) throw new RangeError(`weightsTo32: ${rows} rows of ${P} points exceed the reserved capacity`);
     for (let a = 0; a < rows; a++) for (let p = 0; p < P; p++) dst[a * st + p] = src[a * st + p];
+    if (!derivatives) return;
+    const ds = axis === 0 ? this.dx : axis === 1 ? this.dy : this.dz;
+    const dd = axis === 0 ? this.dx32 : axis === 1 ? this.dy32 : this.dz32;
+    for (let a = 0; a < rows; a++) for (let p = 0; p < P; p++) dd[a * st + p] = ds[a * st + p];
   }
 
   contract32(P: number, mx: number, my: number, mz: number): void {
     contract32Reference(P, mx, my, mz, this.stride, this.wx32, this.wy32, this.wz32, this.block32, this.out32);
+  }
+
+  contractWithDerivatives32(P: number, mx: number, my: number, mz: number): void {
+    contractWithDerivatives32Reference(P, mx, my, mz, this.stride, this.wx32, this.wy32, this.wz32,
+      this.dx32, this.dy32, this.dz32, this.block32, this.out32);
   }
 
   finish32(from: number, P: number): void {
