@@ -270,14 +270,7 @@
           (local.set $w0 (f64x2.mul (local.get $g) (local.get $r)))
           (local.set $w1 (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $s) (local.get $g))))
           (local.set $w2 (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $f2) (local.get $r))))
-          (local.set $w3 (f64x2.mul (local.get $f2) (local.get $s)))
-          ;; -3r², 3r(r − 2s), 3s(2r − s), 3s², zeroed where s was clamped
-          (local.set $d0 (v128.andnot (f64x2.mul (v128.const f64x2 -3 -3) (local.get $g)) (local.get $flat)))
-          (local.set $d1 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $r)
-            (f64x2.sub (local.get $r) (f64x2.add (local.get $s) (local.get $s))))) (local.get $flat)))
-          (local.set $d2 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $s)
-            (f64x2.sub (f64x2.add (local.get $r) (local.get $r)) (local.get $s)))) (local.get $flat)))
-          (local.set $d3 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (local.get $f2)) (local.get $flat))))
+          (local.set $w3 (f64x2.mul (local.get $f2) (local.get $s))))
         (else
           (local.set $x (f64x2.mul (local.get $x) (local.get $L)))
           (local.set $f (f64x2.sub (local.get $x) (f64x2.floor (local.get $x))))
@@ -293,14 +286,7 @@
               (local.set $w2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
                 (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))) (f64x2.mul (v128.const f64x2 3 3) (local.get $f)))
                 (v128.const f64x2 1 1)) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
-              (local.set $w3 (f64x2.mul (local.get $f3) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
-              ;; −½(1−f)², 1.5f² − 2f, −1.5f² + f + ½, ½f², times last
-              (local.set $d0 (f64x2.mul (f64x2.mul (v128.const f64x2 -0.5 -0.5) (f64x2.mul (local.get $g) (local.get $g))) (local.get $L)))
-              (local.set $d1 (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 1.5 1.5) (local.get $f2))
-                (f64x2.add (local.get $f) (local.get $f))) (local.get $L)))
-              (local.set $d2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -1.5 -1.5) (local.get $f2))
-                (local.get $f)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
-              (local.set $d3 (f64x2.mul (f64x2.mul (v128.const f64x2 0.5 0.5) (local.get $f2)) (local.get $L))))
+              (local.set $w3 (f64x2.mul (local.get $f3) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3))))
             (else
               ;; (−f³ + 2f² − f)/2, (3f³ − 5f² + 2)/2, (−3f³ + 4f² + f)/2, (f³ − f²)/2
               (local.set $w0 (f64x2.mul (f64x2.sub (f64x2.add (f64x2.neg (local.get $f3))
@@ -309,7 +295,29 @@
                 (f64x2.mul (v128.const f64x2 5 5) (local.get $f2))) (v128.const f64x2 2 2)) (v128.const f64x2 0.5 0.5)))
               (local.set $w2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
                 (f64x2.mul (v128.const f64x2 4 4) (local.get $f2))) (local.get $f)) (v128.const f64x2 0.5 0.5)))
-              (local.set $w3 (f64x2.mul (f64x2.sub (local.get $f3) (local.get $f2)) (v128.const f64x2 0.5 0.5)))
+              (local.set $w3 (f64x2.mul (f64x2.sub (local.get $f3) (local.get $f2)) (v128.const f64x2 0.5 0.5)))))))
+      ;; derivatives only where asked for (d ≠ 0), from the same intermediates
+      (if (local.get $d)
+        (then
+          (if (i32.eqz (local.get $kind))
+            (then
+              ;; -3r², 3r(r − 2s), 3s(2r − s), 3s², zeroed where s was clamped
+              (local.set $d0 (v128.andnot (f64x2.mul (v128.const f64x2 -3 -3) (local.get $g)) (local.get $flat)))
+              (local.set $d1 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $r)
+                (f64x2.sub (local.get $r) (f64x2.add (local.get $s) (local.get $s))))) (local.get $flat)))
+              (local.set $d2 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $s)
+                (f64x2.sub (f64x2.add (local.get $r) (local.get $r)) (local.get $s)))) (local.get $flat)))
+              (local.set $d3 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (local.get $f2)) (local.get $flat))))
+            (else (if (i32.eq (local.get $kind) (i32.const 1))
+              (then
+              ;; −½(1−f)², 1.5f² − 2f, −1.5f² + f + ½, ½f², times last
+              (local.set $d0 (f64x2.mul (f64x2.mul (v128.const f64x2 -0.5 -0.5) (f64x2.mul (local.get $g) (local.get $g))) (local.get $L)))
+              (local.set $d1 (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 1.5 1.5) (local.get $f2))
+                (f64x2.add (local.get $f) (local.get $f))) (local.get $L)))
+              (local.set $d2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -1.5 -1.5) (local.get $f2))
+                (local.get $f)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
+              (local.set $d3 (f64x2.mul (f64x2.mul (v128.const f64x2 0.5 0.5) (local.get $f2)) (local.get $L))))
+              (else
               ;; (−3f² + 4f − 1)/2, (9f² − 10f)/2, (−9f² + 8f + 1)/2, (3f² − 2f)/2, times last
               (local.set $d0 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f2))
                 (f64x2.mul (v128.const f64x2 4 4) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
@@ -318,7 +326,7 @@
               (local.set $d2 (f64x2.mul (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -9 -9) (local.get $f2))
                 (f64x2.mul (v128.const f64x2 8 8) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
               (local.set $d3 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))
-                (f64x2.add (local.get $f) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))))))
+                (f64x2.add (local.get $f) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))))))))
       (if (local.get $half)
         (then
           (local.set $wp (i32.add (local.get $w) (i32.shr_u (local.get $p) (i32.const 1))))
