@@ -529,12 +529,44 @@ export class FfdBinding {
     }
   }
 
-  /** Normals, det J (and kept Jacobians) of the chunk's points from the out rows of the derivatives. */
+  /**
+   * Normals, det J (and kept Jacobians) of the chunk's points from the out rows of the derivatives
+   * (`out`, rows `st` apart: float64, or float32 from the float32 contraction). From the local
+   * derivatives G = ∂D/∂(s,t,u): J = I + G·M with M = ∂(s,t,u)/∂X, by columns a, b, c; then as
+   * writeFromColumns (the same operations, in one loop with the invariants in locals).
+   */
   private writeDerived(out: OutputArray, st: number, K: TensorContractor, from: number, P: number, target: DeformTarget): void {
-    const I = K.pointIndex;
+    const I = K.pointIndex, m = this.field.dual;
+    const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7], m8 = m[8];
+    const J = this.keepsJacobians ? this.jacobians : undefined;
+    const det = target.detJ, nrm = target.normals, rn = this.restNormals;
+    const withNormals = !!(nrm && rn);
+    const o3 = 3 * st, o4 = 4 * st, o5 = 5 * st, o6 = 6 * st, o7 = 7 * st, o8 = 8 * st, o9 = 9 * st, o10 = 10 * st, o11 = 11 * st;
     for (let e = 0; e < P; e++) {
-      this.writeNormalAndDet(I[from + e], out[3 * st + e], out[4 * st + e], out[5 * st + e], out[6 * st + e], out[7 * st + e],
-        out[8 * st + e], out[9 * st + e], out[10 * st + e], out[11 * st + e], target);
+      const p = I[from + e];
+      const sx = out[o3 + e], sy = out[o4 + e], sz = out[o5 + e];
+      const tx = out[o6 + e], ty = out[o7 + e], tz = out[o8 + e];
+      const ux = out[o9 + e], uy = out[o10 + e], uz = out[o11 + e];
+      const a0 = 1 + sx * m0 + tx * m3 + ux * m6, a1 = sy * m0 + ty * m3 + uy * m6, a2 = sz * m0 + tz * m3 + uz * m6;
+      const b0 = sx * m1 + tx * m4 + ux * m7, b1 = 1 + sy * m1 + ty * m4 + uy * m7, b2 = sz * m1 + tz * m4 + uz * m7;
+      const c0 = sx * m2 + tx * m5 + ux * m8, c1 = sy * m2 + ty * m5 + uy * m8, c2 = 1 + sz * m2 + tz * m5 + uz * m8;
+      if (J) {
+        const o = 9 * p;
+        J[o] = a0; J[o + 1] = a1; J[o + 2] = a2; J[o + 3] = b0; J[o + 4] = b1; J[o + 5] = b2; J[o + 6] = c0; J[o + 7] = c1; J[o + 8] = c2;
+      }
+      const bc0 = b1 * c2 - b2 * c1, bc1 = b2 * c0 - b0 * c2, bc2 = b0 * c1 - b1 * c0;
+      if (det) det[p] = a0 * bc0 + a1 * bc1 + a2 * bc2;
+      if (!withNormals) continue;
+      const ca0 = c1 * a2 - c2 * a1, ca1 = c2 * a0 - c0 * a2, ca2 = c0 * a1 - c1 * a0;
+      const ab0 = a1 * b2 - a2 * b1, ab1 = a2 * b0 - a0 * b2, ab2 = a0 * b1 - a1 * b0;
+      const p3 = 3 * p;
+      const n0 = rn![p3], n1 = rn![p3 + 1], n2 = rn![p3 + 2];
+      const x = n0 * bc0 + n1 * ca0 + n2 * ab0;
+      const y = n0 * bc1 + n1 * ca1 + n2 * ab1;
+      const z = n0 * bc2 + n1 * ca2 + n2 * ab2;
+      const len = Math.sqrt(x * x + y * y + z * z);
+      const inv = len > 0 ? 1 / len : 0;
+      nrm![p3] = x * inv; nrm![p3 + 1] = y * inv; nrm![p3 + 2] = z * inv;
     }
   }
 
@@ -546,21 +578,6 @@ export class FfdBinding {
     if (target.detJ) target.detJ[p] = 1;
     const J = this.keepsJacobians ? this.jacobians : undefined;
     if (J) { J.fill(0, 9 * p, 9 * p + 9); J[9 * p] = 1; J[9 * p + 4] = 1; J[9 * p + 8] = 1; }
-  }
-
-  /** From the local derivatives G = ∂D/∂(s,t,u): J = I + G·M with M = ∂(s,t,u)/∂X, by columns. */
-  private writeNormalAndDet(p: number, sx: number, sy: number, sz: number, tx: number, ty: number, tz: number,
-    ux: number, uy: number, uz: number, target: DeformTarget): void {
-    const m = this.field.dual;
-    const a0 = 1 + sx * m[0] + tx * m[3] + ux * m[6], a1 = sy * m[0] + ty * m[3] + uy * m[6], a2 = sz * m[0] + tz * m[3] + uz * m[6];
-    const b0 = sx * m[1] + tx * m[4] + ux * m[7], b1 = 1 + sy * m[1] + ty * m[4] + uy * m[7], b2 = sz * m[1] + tz * m[4] + uz * m[7];
-    const c0 = sx * m[2] + tx * m[5] + ux * m[8], c1 = sy * m[2] + ty * m[5] + uy * m[8], c2 = 1 + sz * m[2] + tz * m[5] + uz * m[8];
-    const J = this.jacobians;
-    if (J && this.keepsJacobians) {
-      const o = 9 * p;
-      J[o] = a0; J[o + 1] = a1; J[o + 2] = a2; J[o + 3] = b0; J[o + 4] = b1; J[o + 5] = b2; J[o + 6] = c0; J[o + 7] = c1; J[o + 8] = c2;
-    }
-    this.writeFromColumns(p, a0, a1, a2, b0, b1, b2, c0, c1, c2, target);
   }
 
   /** det J = a·(b×c) and n' = cof(J)·n = n₀(b×c) + n₁(c×a) + n₂(a×b) for J's columns a, b, c; normalised. */
