@@ -396,7 +396,8 @@ describe('float32 kernels (contract32, weightsTo32, cubic/Bernstein weights, fin
         for (let p = 0; p < P; p++) {
           basis.evalStrided(twin.pointCoords[axis * twin.pointStride + from + p], w, null, 0, 8);
           for (let e = 0; e < rows; e++) {
-            const want = Math.fround(w[e * 8]), x = a[e * wasm.stride + p];
+            // Bernstein rows flush weights under 2^-36 to 0 (no denormal products in contract32)
+            const want = kind === -1 && !(w[e * 8] >= 2 ** -36) ? 0 : Math.fround(w[e * 8]), x = a[e * wasm.stride + p];
             if (b[e * twin.stride + p] !== want) bad++;
             // the wasm cubic forms multiply by 1/6 where AxisBasis divides: within an f64 ulp, so
             // at most one float32 ulp apart after rounding; Bernstein is the same f64 arithmetic

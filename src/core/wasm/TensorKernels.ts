@@ -298,8 +298,9 @@ export class TensorKernels implements TensorContractor {
 
   /**
    * Bernstein weights with n points (n rows) of one axis from pointCoords rows from..from+P−1, as
-   * AxisBasis.eval computes them in f64, rounded into that axis's float32 rows (its f64 rows are
-   * overwritten: scratch). Needs n ≤ the axis's reserved rows.
+   * AxisBasis.eval computes them in f64, rounded into that axis's float32 rows — those under 2^-36
+   * as 0, so that contract32 meets no denormal products near the lattice's corners (its f64 rows
+   * are overwritten: scratch). Needs n ≤ the axis's reserved rows.
    */
   bernsteinWeightsFrom32(axis: number, from: number, P: number, n: number): void {
     if (P <= 0) return;

@@ -77,7 +77,10 @@ export interface TensorContractor {
   readonly out32: Float32Array;
   /** As cubicWeightsFrom (computed in f64), rounded into the axis's float32 rows (and derivative rows). */
   cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives?: boolean): void;
-  /** Bernstein weights with n points of one axis (as AxisBasis.eval, in f64), rounded into its float32 rows; its f64 rows are scratch. */
+  /**
+   * Bernstein weights with n points of one axis (as AxisBasis.eval, in f64), rounded into its float32
+   * rows, those under 2^-36 as 0 (so that no product of three is a denormal float32); its f64 rows are scratch.
+   */
   bernsteinWeightsFrom32(axis: number, from: number, P: number, n: number): void;
   /** Float32 weight rows 0..rows−1 of one axis = its f64 rows (points 0..P−1) rounded; derivative rows too when asked. */
   weightsTo32(axis: number, rows: number, P: number, derivatives?: boolean): void;
@@ -380,6 +383,9 @@ export class ReferenceTensorKernels implements TensorContractor {
     const w = axis === 0 ? this.wx : axis === 1 ? this.wy : this.wz;
     for (let p = 0; p < P; p++) basis.evalStrided(C[at + p], w, null, p, this.stride);
     this.weightsTo32(axis, n, P);
+    // as the wasm kernel: weights under 2^-36 become 0 (no denormal products of three weights and a node value)
+    const w32 = axis === 0 ? this.wx32 : axis === 1 ? this.wy32 : this.wz32, st = this.stride;
+    for (let a = 0; a < n; a++) for (let p = 0; p < P; p++) if (!(w[a * st + p] >= 2 ** -36)) w32[a * st + p] = 0;
   }
 
   weightsTo32(axis: number, rows: number, P: number, derivatives = false): void {

@@ -599,13 +599,17 @@
   ;; Bernstein weights of degree deg (deg+1 rows) for n points (n even, > 0), 2 per iteration,
   ;; computed in f64 exactly as AxisBasis.eval does — s clamped to [0,1], r = 1 − s,
   ;; w[a] = (C[a]·s^a)·r^(deg−a) with the powers by repeated multiplication — then rounded into f32
-  ;; rows: w + a*wsb + 4p. binom: C[0..deg] (f64); tmp: deg+1 f64 rows tsb bytes apart (scratch
-  ;; for r^(deg−a)); coord: f64, contiguous.
+  ;; rows: w + a*wsb + 4p, where weights under 2^-36 are stored as 0: a product of three weights
+  ;; and a node value over 2^-18 then stays above 2^-126, the smallest normal f32 (no denormals in
+  ;; contract32, which x64 computes slowly: points near a corner of a high-degree lattice ran up to
+  ;; 2× slower), and what is dropped is below 2^-36 relative, far under float32 rounding.
+  ;; binom: C[0..deg] (f64); tmp: deg+1 f64 rows tsb bytes apart (scratch for r^(deg−a));
+  ;; coord: f64, contiguous.
   (func (export "bernsteinWeights32")
     (param $deg i32) (param $n i32) (param $coord i32) (param $binom i32)
     (param $tmp i32) (param $tsb i32) (param $w i32) (param $wsb i32)
     (local $p i32) (local $end i32) (local $k i32) (local $t i32) (local $o i32) (local $c i32)
-    (local $s v128) (local $r v128) (local $pw v128)
+    (local $s v128) (local $r v128) (local $pw v128) (local $v v128)
     (local.set $end (i32.shl (local.get $n) (i32.const 3)))
     (local.set $p (i32.const 0))
     (loop $points
@@ -629,8 +633,9 @@
       (local.set $pw (v128.const f64x2 1 1))
       (local.set $k (i32.add (local.get $deg) (i32.const 1)))
       (loop $up
+        (local.set $v (f64x2.mul (f64x2.mul (v128.load64_splat (local.get $c)) (local.get $pw)) (v128.load (local.get $t))))
         (v128.store64_lane 0 (local.get $o) (f32x4.demote_f64x2_zero
-          (f64x2.mul (f64x2.mul (v128.load64_splat (local.get $c)) (local.get $pw)) (v128.load (local.get $t)))))
+          (v128.and (local.get $v) (f64x2.ge (local.get $v) (v128.const f64x2 0x1p-36 0x1p-36)))))
         (local.set $pw (f64x2.mul (local.get $pw) (local.get $s)))
         (local.set $t (i32.add (local.get $t) (local.get $tsb)))
         (local.set $o (i32.add (local.get $o) (local.get $wsb)))
