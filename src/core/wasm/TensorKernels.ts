@@ -6,7 +6,7 @@
  * over a group of P points that share one node block (all points of a Bernstein lattice, or the
  * points of one cell of a local-support lattice).
  *
- * Layouts — all Float64Array views into this object's own WebAssembly.Memory:
+ * Layouts — Float64Array views into this object's own WebAssembly.Memory (float32 twins below):
  *
  *   stride    capacity of the point axis, in points: a multiple of 8, ≥ P (see `strideFor`).
  *             Padding lanes p in P..stride-1 may be read and written by the kernels; their

@@ -2,8 +2,9 @@ import { AxisBasis } from '../basis.js';
 import type { BasisKind } from '../types.js';
 
 /**
- * Plain-JS twin of the WebAssembly tensor kernels (tensorKernels.wat): the same two contractions
- * over the same memory layouts, written for reading. It is the reference the tests compare the
+ * Plain-JS twin of the WebAssembly tensor kernels (tensorKernels.wat): the same contractions
+ * (f64, and f32 with Math.fround after every operation) over the same memory layouts, written
+ * for reading. It is the reference the tests compare the
  * wasm against and the fallback where WebAssembly SIMD is unavailable. Layouts: see the header
  * of TensorKernels.ts. Per point the sums are taken in the same order as the wasm kernel
  * (c innermost, then b, then a), so in practice the two agree to the last bit.
