@@ -79,7 +79,8 @@ interface KernelExports {
   contractWithDerivatives(n: number, strideBytes: number, mx: number, my: number, mz: number,
     wx: number, wy: number, wz: number, dx: number, dy: number, dz: number,
     block: number, out: number): void;
-  cubicWeights(kind: number, n: number, last: number, coord: number, w: number, d: number, strideBytes: number, half: number): void;
+  cubicWeights(kind: number, n: number, last: number, coord: number, w: number, d: number, strideBytes: number): void;
+  cubicWeights32(kind: number, n: number, last: number, coord: number, w: number, d: number, strideBytes: number): void;
   bernsteinWeights32(degree: number, n: number, coord: number, binom: number, tmp: number, tmpStrideBytes: number,
     w: number, strideBytes: number): void;
   finish(n: number, rest: number, restStrideBytes: number, out: number, outStrideBytes: number,
@@ -250,7 +251,7 @@ export class TensorKernels implements TensorContractor {
     const w = axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz;
     const d = derivatives ? (axis === 0 ? this.pdx : axis === 1 ? this.pdy : this.pdz) : 0;
     // an odd P reads one row further: pointStride ≥ points + 1 leaves room for it
-    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.ppoints + (axis * this.pointStride + from) * 8, w, d, sb, 0);
+    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.ppoints + (axis * this.pointStride + from) * 8, w, d, sb);
   }
 
   /** positions32 of the P points in rows from.. = rest + out rows 0..2 (see the header). */
@@ -293,7 +294,7 @@ export class TensorKernels implements TensorContractor {
     const w = axis === 0 ? this.pwx32 : axis === 1 ? this.pwy32 : this.pwz32;
     const d = derivatives ? (axis === 0 ? this.pdx32 : axis === 1 ? this.pdy32 : this.pdz32) : 0;
     // an odd P reads one row further: pointStride ≥ points + 1 leaves room for it
-    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.ppoints + (axis * this.pointStride + from) * 8, w, d, this.stride * 4, 1);
+    this.kernels.cubicWeights32(kind, (P + 1) & ~1, last, this.ppoints + (axis * this.pointStride + from) * 8, w, d, this.stride * 4);
   }
 
   /**
@@ -449,7 +450,7 @@ export class TensorKernels implements TensorContractor {
     const sb = this.stride * 8;
     const w = axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz;
     const d = derivatives ? (axis === 0 ? this.pdx : axis === 1 ? this.pdy : this.pdz) : 0;
-    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.pcoords + axis * sb, w, d, sb, 0);
+    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.pcoords + axis * sb, w, d, sb);
   }
 
   /** out rows 0..2 = D for points 0..P-1 (see the header). Allocates nothing. */

@@ -237,8 +237,7 @@
 
   ;; Cubic per-axis weights of n points (n even, > 0) from their coordinates, 2 points per
   ;; iteration: coord[p] (f64, contiguous) → w row a at w + a*sb + 8p (a = 0..3), and the
-  ;; derivatives d/ds likewise at d (skipped when d = 0). With half ≠ 0 the rows are f32 (the
-  ;; f64 results rounded to nearest): w + a*sb + 4p, d likewise, sb the f32 rows' stride in bytes.
+  ;; derivatives d/ds likewise at d (skipped when d = 0).
   ;;   kind 0: Bernstein with 4 points: s clamped to [0,1] (derivatives 0 where it was clamped)
   ;;   kind 1: uniform cubic B-spline at f = frac(s·last)   (derivatives scaled by last = n−1)
   ;;   kind 2: Catmull–Rom at f = frac(s·last)
@@ -247,7 +246,7 @@
   ;; within an ulp for the /6 of the B-spline.
   (func (export "cubicWeights")
     (param $kind i32) (param $n i32) (param $last f64) (param $coord i32)
-    (param $w i32) (param $d i32) (param $sb i32) (param $half i32)
+    (param $w i32) (param $d i32) (param $sb i32)
     (local $p i32) (local $end i32) (local $wp i32) (local $dp i32)
     (local $x v128) (local $s v128) (local $r v128) (local $flat v128) (local $L v128)
     (local $f v128) (local $g v128) (local $f2 v128) (local $f3 v128)
@@ -270,7 +269,14 @@
           (local.set $w0 (f64x2.mul (local.get $g) (local.get $r)))
           (local.set $w1 (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $s) (local.get $g))))
           (local.set $w2 (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $f2) (local.get $r))))
-          (local.set $w3 (f64x2.mul (local.get $f2) (local.get $s))))
+          (local.set $w3 (f64x2.mul (local.get $f2) (local.get $s)))
+          ;; -3r², 3r(r − 2s), 3s(2r − s), 3s², zeroed where s was clamped
+          (local.set $d0 (v128.andnot (f64x2.mul (v128.const f64x2 -3 -3) (local.get $g)) (local.get $flat)))
+          (local.set $d1 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $r)
+            (f64x2.sub (local.get $r) (f64x2.add (local.get $s) (local.get $s))))) (local.get $flat)))
+          (local.set $d2 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $s)
+            (f64x2.sub (f64x2.add (local.get $r) (local.get $r)) (local.get $s)))) (local.get $flat)))
+          (local.set $d3 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (local.get $f2)) (local.get $flat))))
         (else
           (local.set $x (f64x2.mul (local.get $x) (local.get $L)))
           (local.set $f (f64x2.sub (local.get $x) (f64x2.floor (local.get $x))))
@@ -286,7 +292,14 @@
               (local.set $w2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
                 (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))) (f64x2.mul (v128.const f64x2 3 3) (local.get $f)))
                 (v128.const f64x2 1 1)) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
-              (local.set $w3 (f64x2.mul (local.get $f3) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3))))
+              (local.set $w3 (f64x2.mul (local.get $f3) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
+              ;; −½(1−f)², 1.5f² − 2f, −1.5f² + f + ½, ½f², times last
+              (local.set $d0 (f64x2.mul (f64x2.mul (v128.const f64x2 -0.5 -0.5) (f64x2.mul (local.get $g) (local.get $g))) (local.get $L)))
+              (local.set $d1 (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 1.5 1.5) (local.get $f2))
+                (f64x2.add (local.get $f) (local.get $f))) (local.get $L)))
+              (local.set $d2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -1.5 -1.5) (local.get $f2))
+                (local.get $f)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
+              (local.set $d3 (f64x2.mul (f64x2.mul (v128.const f64x2 0.5 0.5) (local.get $f2)) (local.get $L))))
             (else
               ;; (−f³ + 2f² − f)/2, (3f³ − 5f² + 2)/2, (−3f³ + 4f² + f)/2, (f³ − f²)/2
               (local.set $w0 (f64x2.mul (f64x2.sub (f64x2.add (f64x2.neg (local.get $f3))
@@ -295,29 +308,7 @@
                 (f64x2.mul (v128.const f64x2 5 5) (local.get $f2))) (v128.const f64x2 2 2)) (v128.const f64x2 0.5 0.5)))
               (local.set $w2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
                 (f64x2.mul (v128.const f64x2 4 4) (local.get $f2))) (local.get $f)) (v128.const f64x2 0.5 0.5)))
-              (local.set $w3 (f64x2.mul (f64x2.sub (local.get $f3) (local.get $f2)) (v128.const f64x2 0.5 0.5)))))))
-      ;; derivatives only where asked for (d ≠ 0), from the same intermediates
-      (if (local.get $d)
-        (then
-          (if (i32.eqz (local.get $kind))
-            (then
-              ;; -3r², 3r(r − 2s), 3s(2r − s), 3s², zeroed where s was clamped
-              (local.set $d0 (v128.andnot (f64x2.mul (v128.const f64x2 -3 -3) (local.get $g)) (local.get $flat)))
-              (local.set $d1 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $r)
-                (f64x2.sub (local.get $r) (f64x2.add (local.get $s) (local.get $s))))) (local.get $flat)))
-              (local.set $d2 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $s)
-                (f64x2.sub (f64x2.add (local.get $r) (local.get $r)) (local.get $s)))) (local.get $flat)))
-              (local.set $d3 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (local.get $f2)) (local.get $flat))))
-            (else (if (i32.eq (local.get $kind) (i32.const 1))
-              (then
-              ;; −½(1−f)², 1.5f² − 2f, −1.5f² + f + ½, ½f², times last
-              (local.set $d0 (f64x2.mul (f64x2.mul (v128.const f64x2 -0.5 -0.5) (f64x2.mul (local.get $g) (local.get $g))) (local.get $L)))
-              (local.set $d1 (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 1.5 1.5) (local.get $f2))
-                (f64x2.add (local.get $f) (local.get $f))) (local.get $L)))
-              (local.set $d2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -1.5 -1.5) (local.get $f2))
-                (local.get $f)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
-              (local.set $d3 (f64x2.mul (f64x2.mul (v128.const f64x2 0.5 0.5) (local.get $f2)) (local.get $L))))
-              (else
+              (local.set $w3 (f64x2.mul (f64x2.sub (local.get $f3) (local.get $f2)) (v128.const f64x2 0.5 0.5)))
               ;; (−3f² + 4f − 1)/2, (9f² − 10f)/2, (−9f² + 8f + 1)/2, (3f² − 2f)/2, times last
               (local.set $d0 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f2))
                 (f64x2.mul (v128.const f64x2 4 4) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
@@ -326,30 +317,7 @@
               (local.set $d2 (f64x2.mul (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -9 -9) (local.get $f2))
                 (f64x2.mul (v128.const f64x2 8 8) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
               (local.set $d3 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))
-                (f64x2.add (local.get $f) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))))))))
-      (if (local.get $half)
-        (then
-          (local.set $wp (i32.add (local.get $w) (i32.shr_u (local.get $p) (i32.const 1))))
-          (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w0)))
-          (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
-          (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w1)))
-          (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
-          (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w2)))
-          (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
-          (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w3)))
-          (if (local.get $d)
-            (then
-              (local.set $dp (i32.add (local.get $d) (i32.shr_u (local.get $p) (i32.const 1))))
-              (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d0)))
-              (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
-              (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d1)))
-              (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
-              (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d2)))
-              (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
-              (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d3)))))
-          (local.set $p (i32.add (local.get $p) (i32.const 16)))
-          (br_if $points (i32.lt_u (local.get $p) (local.get $end)))
-          (return)))
+                (f64x2.add (local.get $f) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))))))
       (local.set $wp (i32.add (local.get $w) (local.get $p)))
       (v128.store (local.get $wp) (local.get $w0))
       (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
@@ -595,6 +563,103 @@
       (local.set $dst (i32.add (local.get $dst) (i32.const 12)))
       (local.set $e (i32.add (local.get $e) (i32.const 8)))
       (br_if $points (i32.ne (local.get $e) (local.get $end)))))
+
+  ;; `cubicWeights` into f32 rows: the same f64 arithmetic, each weight (and derivative) rounded
+  ;; to nearest f32 and stored at w + a*sb + 4p (d likewise; sb the f32 rows' stride in bytes).
+  (func (export "cubicWeights32")
+    (param $kind i32) (param $n i32) (param $last f64) (param $coord i32)
+    (param $w i32) (param $d i32) (param $sb i32)
+    (local $p i32) (local $end i32) (local $wp i32) (local $dp i32)
+    (local $x v128) (local $s v128) (local $r v128) (local $flat v128) (local $L v128)
+    (local $f v128) (local $g v128) (local $f2 v128) (local $f3 v128)
+    (local $w0 v128) (local $w1 v128) (local $w2 v128) (local $w3 v128)
+    (local $d0 v128) (local $d1 v128) (local $d2 v128) (local $d3 v128)
+    (local.set $L (f64x2.splat (local.get $last)))
+    (local.set $end (i32.shl (local.get $n) (i32.const 3)))
+    (local.set $p (i32.const 0))
+    (loop $points
+      (local.set $x (v128.load (i32.add (local.get $coord) (local.get $p))))
+      (if (i32.eqz (local.get $kind))
+        (then
+          ;; pmax/pmin (one maxpd/minpd on x64; min/max need NaN fix-ups): the same clamp for the
+          ;; finite coordinates the binding checks, −0 included (pmax(−0, 0) = −0, as in JS)
+          (local.set $s (f64x2.pmin (f64x2.pmax (local.get $x) (v128.const f64x2 0 0)) (v128.const f64x2 1 1)))
+          (local.set $flat (f64x2.ne (local.get $x) (local.get $s)))
+          (local.set $r (f64x2.sub (v128.const f64x2 1 1) (local.get $s)))
+          (local.set $f2 (f64x2.mul (local.get $s) (local.get $s)))
+          (local.set $g (f64x2.mul (local.get $r) (local.get $r)))
+          (local.set $w0 (f64x2.mul (local.get $g) (local.get $r)))
+          (local.set $w1 (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $s) (local.get $g))))
+          (local.set $w2 (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $f2) (local.get $r))))
+          (local.set $w3 (f64x2.mul (local.get $f2) (local.get $s)))
+          ;; -3r², 3r(r − 2s), 3s(2r − s), 3s², zeroed where s was clamped
+          (local.set $d0 (v128.andnot (f64x2.mul (v128.const f64x2 -3 -3) (local.get $g)) (local.get $flat)))
+          (local.set $d1 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $r)
+            (f64x2.sub (local.get $r) (f64x2.add (local.get $s) (local.get $s))))) (local.get $flat)))
+          (local.set $d2 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $s)
+            (f64x2.sub (f64x2.add (local.get $r) (local.get $r)) (local.get $s)))) (local.get $flat)))
+          (local.set $d3 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (local.get $f2)) (local.get $flat))))
+        (else
+          (local.set $x (f64x2.mul (local.get $x) (local.get $L)))
+          (local.set $f (f64x2.sub (local.get $x) (f64x2.floor (local.get $x))))
+          (local.set $f2 (f64x2.mul (local.get $f) (local.get $f)))
+          (local.set $f3 (f64x2.mul (local.get $f2) (local.get $f)))
+          (if (i32.eq (local.get $kind) (i32.const 1))
+            (then
+              (local.set $g (f64x2.sub (v128.const f64x2 1 1) (local.get $f)))
+              ;; (1−f)³/6, (3f³ − 6f² + 4)/6, (−3f³ + 3f² + 3f + 1)/6, f³/6
+              (local.set $w0 (f64x2.mul (f64x2.mul (f64x2.mul (local.get $g) (local.get $g)) (local.get $g)) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
+              (local.set $w1 (f64x2.mul (f64x2.add (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f3))
+                (f64x2.mul (v128.const f64x2 6 6) (local.get $f2))) (v128.const f64x2 4 4)) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
+              (local.set $w2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
+                (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))) (f64x2.mul (v128.const f64x2 3 3) (local.get $f)))
+                (v128.const f64x2 1 1)) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
+              (local.set $w3 (f64x2.mul (local.get $f3) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
+              ;; −½(1−f)², 1.5f² − 2f, −1.5f² + f + ½, ½f², times last
+              (local.set $d0 (f64x2.mul (f64x2.mul (v128.const f64x2 -0.5 -0.5) (f64x2.mul (local.get $g) (local.get $g))) (local.get $L)))
+              (local.set $d1 (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 1.5 1.5) (local.get $f2))
+                (f64x2.add (local.get $f) (local.get $f))) (local.get $L)))
+              (local.set $d2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -1.5 -1.5) (local.get $f2))
+                (local.get $f)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
+              (local.set $d3 (f64x2.mul (f64x2.mul (v128.const f64x2 0.5 0.5) (local.get $f2)) (local.get $L))))
+            (else
+              ;; (−f³ + 2f² − f)/2, (3f³ − 5f² + 2)/2, (−3f³ + 4f² + f)/2, (f³ − f²)/2
+              (local.set $w0 (f64x2.mul (f64x2.sub (f64x2.add (f64x2.neg (local.get $f3))
+                (f64x2.mul (v128.const f64x2 2 2) (local.get $f2))) (local.get $f)) (v128.const f64x2 0.5 0.5)))
+              (local.set $w1 (f64x2.mul (f64x2.add (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f3))
+                (f64x2.mul (v128.const f64x2 5 5) (local.get $f2))) (v128.const f64x2 2 2)) (v128.const f64x2 0.5 0.5)))
+              (local.set $w2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
+                (f64x2.mul (v128.const f64x2 4 4) (local.get $f2))) (local.get $f)) (v128.const f64x2 0.5 0.5)))
+              (local.set $w3 (f64x2.mul (f64x2.sub (local.get $f3) (local.get $f2)) (v128.const f64x2 0.5 0.5)))
+              ;; (−3f² + 4f − 1)/2, (9f² − 10f)/2, (−9f² + 8f + 1)/2, (3f² − 2f)/2, times last
+              (local.set $d0 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f2))
+                (f64x2.mul (v128.const f64x2 4 4) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
+              (local.set $d1 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 9 9) (local.get $f2))
+                (f64x2.mul (v128.const f64x2 10 10) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))
+              (local.set $d2 (f64x2.mul (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -9 -9) (local.get $f2))
+                (f64x2.mul (v128.const f64x2 8 8) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
+              (local.set $d3 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))
+                (f64x2.add (local.get $f) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))))))
+      (local.set $wp (i32.add (local.get $w) (i32.shr_u (local.get $p) (i32.const 1))))
+      (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w0)))
+      (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
+      (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w1)))
+      (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
+      (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w2)))
+      (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
+      (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w3)))
+      (if (local.get $d)
+        (then
+          (local.set $dp (i32.add (local.get $d) (i32.shr_u (local.get $p) (i32.const 1))))
+          (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d0)))
+          (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
+          (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d1)))
+          (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
+          (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d2)))
+          (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
+          (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d3)))))
+      (local.set $p (i32.add (local.get $p) (i32.const 16)))
+      (br_if $points (i32.lt_u (local.get $p) (local.get $end)))))
 
   ;; Bernstein weights of degree deg (deg+1 rows) for n points (n even, > 0), 2 per iteration,
   ;; computed in f64 exactly as AxisBasis.eval does — s clamped to [0,1], r = 1 − s,
