@@ -33,7 +33,8 @@ describe('incremental updates', () => {
         }
         const fresh = { positions: new Float64Array(pts.length), normals: new Float64Array(pts.length), detJ: new Float64Array(300) };
         FfdBinding.bind(l, pts, normals).evaluate(l, fresh);
-        expect(maxAbsDiff(live.positions, fresh.positions)).toBeLessThan(1e-9);
+        // Σ w·Δd accumulated over many steps drifts by a few ulps of the displacement sums
+        expect(maxAbsDiff(live.positions, fresh.positions)).toBeLessThan(1e-8);
         // the Bernstein path keeps its Jacobians in float32
         expect(maxAbsDiff(live.normals, fresh.normals)).toBeLessThan(1e-4);
         expect(maxAbsDiff(live.detJ, fresh.detJ)).toBeLessThan(1e-4);
