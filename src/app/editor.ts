@@ -789,7 +789,7 @@ export class Editor {
     if (!model) return;
     try {
       if (this.view.volumeColors) for (const [mesh, m] of model.materials) mesh.material = m;
-      const blob = await exportModel(model.root, format);
+      const blob = await model.deformer.withOwnColors(() => exportModel(model.root, format));
       download(blob, `${modelLabel(model.ref)}-deformed.${format}`);
       this.message.show(`Exported ${modelLabel(model.ref)}-deformed.${format}`);
     } catch (error) {

@@ -3,6 +3,9 @@ import type { DeformTarget, Lattice } from '../core/index.js';
 import { CpuDeformBackend, type DeformBackend, type DeformBinding } from './DeformBackend.js';
 import { volumeColors } from './volumeColors.js';
 
+/** Name of the det J colour attribute, so it is never mistaken for the model's own colours. */
+const VOLUME_COLOR_NAME = 'latticework:volume';
+
 /** One mesh of the model, bound to the lattice in the model root's space. */
 interface BoundMesh {
   mesh: THREE.Mesh;
@@ -18,6 +21,10 @@ interface BoundMesh {
   binding: DeformBinding | null;
   target: DeformTarget; // root space buffers (the attribute arrays themselves when toRoot is null)
   detJ: Float32Array;
+  /** The model's own vertex colours (or null), put back whenever the volume colours are off. */
+  ownColor: THREE.BufferAttribute | THREE.InterleavedBufferAttribute | null;
+  /** The det J colours, shown in place of ownColor while volume colours are on. */
+  volumeColor: THREE.BufferAttribute | null;
 }
 
 export interface DeformResult {
@@ -120,10 +127,12 @@ export class ObjectDeformer {
         ? { positions: pos.array as Float32Array, normals: nor ? (nor.array as Float32Array) : undefined }
         : { positions: new Float32Array(3 * count), normals: nor ? new Float32Array(3 * count) : undefined };
       const detJ = new Float32Array(count);
+      const color = geometry.getAttribute('color');
+      const ownColor = color && color.name !== VOLUME_COLOR_NAME ? color : null;
       mesh.frustumCulled = false; // bounds change with every edit; skip recomputing them
       this.meshes.push({
         mesh, geometry, count, toRoot: identity ? null : rel, toLocal, normalToLocal,
-        restPositions, restNormals, binding: null, target, detJ,
+        restPositions, restNormals, binding: null, target, detJ, ownColor, volumeColor: null,
       });
       total += count;
     }
@@ -178,7 +187,23 @@ export class ObjectDeformer {
     this.colorRange = range;
     for (const m of this.meshes) {
       m.target.detJ = on ? m.detJ : undefined;
+      if (!on) this.showOwnColors(m);
     }
+  }
+
+  /** Runs `work` (an export) with the model's own vertex colours in place of the volume colours. */
+  async withOwnColors<T>(work: () => Promise<T>): Promise<T> {
+    for (const m of this.meshes) this.showOwnColors(m);
+    try {
+      return await work();
+    } finally {
+      if (this.colorsOn) for (const m of this.meshes) if (m.volumeColor) m.geometry.setAttribute('color', m.volumeColor);
+    }
+  }
+
+  private showOwnColors(m: BoundMesh): void {
+    if (m.ownColor) m.geometry.setAttribute('color', m.ownColor);
+    else m.geometry.deleteAttribute('color');
   }
 
   /**
@@ -214,11 +239,13 @@ export class ObjectDeformer {
       pos.needsUpdate = true;
       if (nor) nor.needsUpdate = true;
       if (this.colorsOn) {
-        let col = m.geometry.getAttribute('color') as THREE.BufferAttribute | undefined;
-        if (!col || col.count !== m.count || col.itemSize !== 3) {
-          col = new THREE.BufferAttribute(new Float32Array(3 * m.count), 3);
-          m.geometry.setAttribute('color', col);
+        // a separate attribute: the model's own colours (a PLY's, say) are kept for export and for "off"
+        if (!m.volumeColor) {
+          m.volumeColor = new THREE.BufferAttribute(new Float32Array(3 * m.count), 3);
+          m.volumeColor.name = VOLUME_COLOR_NAME;
         }
+        const col = m.volumeColor;
+        if (m.geometry.getAttribute('color') !== col) m.geometry.setAttribute('color', col);
         volumeColors(m.detJ, col.array as Float32Array, this.colorRange);
         col.needsUpdate = true;
       }
@@ -249,6 +276,7 @@ export class ObjectDeformer {
   /** Frees the bindings (the meshes and geometries belong to the caller). */
   dispose(): void {
     for (const m of this.meshes) {
+      this.showOwnColors(m);
       m.binding?.dispose();
       m.binding = null;
     }

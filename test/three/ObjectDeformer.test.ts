@@ -149,3 +149,42 @@ describe('helpers', () => {
     h.dispose();
   });
 });
+
+describe('ObjectDeformer volume colours', () => {
+  it('show det J colours without losing the model\'s own vertex colours (kept for export and when turned off)', async () => {
+    const geometry = new THREE.SphereGeometry(1, 12, 8);
+    const own = new THREE.BufferAttribute(new Float32Array(3 * geometry.getAttribute('position').count).fill(0.25), 3);
+    geometry.setAttribute('color', own);
+    const root = new THREE.Group();
+    root.add(new THREE.Mesh(geometry));
+    const d = new ObjectDeformer(root);
+    const lattice = fitLattice(d.restPositionsInRoot(), { counts: [3, 3, 3] });
+    d.bind(lattice);
+    d.setVolumeColors(true, 0.5);
+    moveControlPoints(lattice, [lattice.index(2, 2, 2)], [0.5, 0.5, 0.5]);
+    d.deform(lattice, true);
+    const shown = geometry.getAttribute('color');
+    expect(shown).not.toBe(own);
+    expect(Array.from(shown.array as Float32Array).some((c) => Math.abs(c - 0.25) > 0.05)).toBe(true);
+    const during = await d.withOwnColors(async () => geometry.getAttribute('color'));
+    expect(during).toBe(own);
+    expect(geometry.getAttribute('color')).toBe(shown); // back to the volume colours after the export
+    d.setVolumeColors(false);
+    expect(geometry.getAttribute('color')).toBe(own);
+    expect(Array.from(own.array as Float32Array).every((c) => c === 0.25)).toBe(true);
+  });
+
+  it('a model without colours has none again when volume colours are turned off', () => {
+    const geometry = new THREE.BoxGeometry(1, 1, 1, 2, 2, 2);
+    const root = new THREE.Group();
+    root.add(new THREE.Mesh(geometry));
+    const d = new ObjectDeformer(root);
+    const lattice = fitLattice(d.restPositionsInRoot(), { counts: [3, 3, 3] });
+    d.bind(lattice);
+    d.setVolumeColors(true);
+    d.deform(lattice, true);
+    expect(geometry.getAttribute('color')).toBeDefined();
+    d.setVolumeColors(false);
+    expect(geometry.getAttribute('color')).toBeUndefined();
+  });
+});
