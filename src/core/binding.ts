@@ -1,19 +1,10 @@
-import type { AxisBasis } from './basis.js';
 import type { DeformTarget, OutputArray } from './deformTarget.js';
 import { FfdError } from './errors.js';
 import { FieldEvaluator } from './fieldEvaluator.js';
 import type { Lattice } from './lattice.js';
 import { PointBuckets } from './pointBuckets.js';
 import { createTensorContractor, type CubicKind, type TensorContractor } from './wasm/TensorKernels.js';
-import { createDragKernel, type DragKernel } from './wasm/DragKernels.js';
-
-/** Past this, the Bernstein drag path computes weights from scratch instead of tabulating them. */
-const TABLE_BUDGET_BYTES = 256 * 1024 * 1024;
-
-interface WeightTables {
-  wx: Float32Array; wy: Float32Array; wz: Float32Array;
-  dx?: Float32Array; dy?: Float32Array; dz?: Float32Array;
-}
+import { BernsteinDrag } from './bernsteinDrag.js';
 
 /** Points per kernel call: big enough to amortise the call, small enough to stay in cache. */
 const GROUP_CHUNK = 1024;
@@ -54,10 +45,8 @@ export class FfdBinding {
   /** World Jacobian per point (columns, 9 floats) for the global incremental path with normals/det J. */
   private jacobians: Float32Array | undefined;
   private keepsJacobians = false;
-  private tables: WeightTables | undefined;
-  /** SIMD drag kernel and what it holds: nothing current, or the state after the last full evaluation. */
-  private dragKernel: DragKernel | undefined;
-  private dragLoaded: 'none' | 'positions' | 'normals' = 'none';
+  /** The all-Bernstein incremental path, made on the first drag. */
+  private drag: BernsteinDrag | undefined;
   /**
    * The SIMD contraction kernel (or its plain-JS twin). From the first full evaluation on it holds
    * the moving points as point rows in group order (see `readyRows`).
@@ -188,150 +177,12 @@ export class FfdBinding {
     }
   }
 
-  /**
-   * Bernstein on every axis (global support): add w_q(p)·Δd_q for each changed q to every point.
-   * Per-axis weights are tabulated per point once (node-major, so one node's column is contiguous),
-   * which turns a drag step into a few multiply-adds per point; the world Jacobian per point gets the
-   * rank-one update J += Δd ⊗ ∇w_q, so normals stay exact.
-   */
+  /** Bernstein on every axis: add w·Δd for the changed points (see BernsteinDrag); a full pass past its memory budget. */
   private addBernsteinDelta(lattice: Lattice, list: number[], target: DeformTarget): void {
-    const needJ = !!(target.normals || target.detJ);
-    if (target.positions instanceof Float32Array && this.dragWithKernel(lattice, list, target, needJ)) return;
-    const tables = this.weightTables(needJ);
-    if (!tables) { this.recomputeAll(target); return; }
-    const J = needJ ? this.jacobians! : null;
-    const { wx, wy, wz, dx, dy, dz } = tables;
-    const N = this.count;
-    const m = this.field.dual;
-    const pos = target.positions;
-    for (const q of list) {
-      const [i, j, k] = lattice.ijk(q);
-      const ex = this.current[3 * q] - this.applied[3 * q];
-      const ey = this.current[3 * q + 1] - this.applied[3 * q + 1];
-      const ez = this.current[3 * q + 2] - this.applied[3 * q + 2];
-      const ox = i * N, oy = j * N, oz = k * N;
-      if (!J) {
-        for (let p = 0; p < N; p++) {
-          const w = wx[ox + p] * wy[oy + p] * wz[oz + p];
-          const p3 = 3 * p;
-          pos[p3] += w * ex; pos[p3 + 1] += w * ey; pos[p3 + 2] += w * ez;
-        }
-        continue;
-      }
-      const last = q === list[list.length - 1];
-      // M = ∂(s,t,u)/∂X is loop-invariant: keep it in locals
-      const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7], m8 = m[8];
-      const DX = dx!, DY = dy!, DZ = dz!;
-      for (let p = 0; p < N; p++) {
-        const a = wx[ox + p], b = wy[oy + p], c = wz[oz + p];
-        const bc = b * c, w = a * bc;
-        const p3 = 3 * p;
-        pos[p3] += w * ex; pos[p3 + 1] += w * ey; pos[p3 + 2] += w * ez;
-        // h = ∇_X w = Mᵀ (∂w/∂s, ∂w/∂t, ∂w/∂u)
-        const gs = DX[ox + p] * bc, gt = a * DY[oy + p] * c, gu = a * b * DZ[oz + p];
-        const h0 = gs * m0 + gt * m3 + gu * m6;
-        const h1 = gs * m1 + gt * m4 + gu * m7;
-        const h2 = gs * m2 + gt * m5 + gu * m8;
-        const o = 9 * p;
-        // column c of J gets Δd·h_c
-        const a0 = J[o] + ex * h0, a1 = J[o + 1] + ey * h0, a2 = J[o + 2] + ez * h0;
-        const b0 = J[o + 3] + ex * h1, b1 = J[o + 4] + ey * h1, b2 = J[o + 5] + ez * h1;
-        const c0 = J[o + 6] + ex * h2, c1 = J[o + 7] + ey * h2, c2 = J[o + 8] + ez * h2;
-        J[o] = a0; J[o + 1] = a1; J[o + 2] = a2; J[o + 3] = b0; J[o + 4] = b1; J[o + 5] = b2; J[o + 6] = c0; J[o + 7] = c1; J[o + 8] = c2;
-        if (last) this.writeFromColumns(p, a0, a1, a2, b0, b1, b2, c0, c1, c2, target);
-      }
+    this.drag ??= new BernsteinDrag(this.field, this.local, this.moving, this.restNormals);
+    if (!this.drag.apply(lattice, list, this.current, this.applied, target, this.jacobians)) {
+      this.evaluateRange(this.current, target, null, 0, this.count);
     }
-  }
-
-  /**
-   * The same drag step on the SIMD kernel, for float32 targets (the editor's): the kernel keeps its
-   * own float32 working copy of positions, Jacobians and normals next to the weight tables, and the
-   * result is copied into the target. Returns false where the tables would not fit the budget.
-   */
-  private dragWithKernel(lattice: Lattice, list: number[], target: DeformTarget, needJ: boolean): boolean {
-    const K = this.readyDragKernel(target, needJ);
-    if (!K) return false;
-    const N = this.count, m = this.field.dual;
-    for (let e = 0; e < list.length; e++) {
-      const q = list[e];
-      const [i, j, k] = lattice.ijk(q);
-      const ex = this.current[3 * q] - this.applied[3 * q];
-      const ey = this.current[3 * q + 1] - this.applied[3 * q + 1];
-      const ez = this.current[3 * q + 2] - this.applied[3 * q + 2];
-      if (!needJ) K.dragPositions(N, i, j, k, ex, ey, ez);
-      else K.dragWithNormals(N, i, j, k, ex, ey, ez, m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], e === list.length - 1 ? 1 : 0);
-    }
-    target.positions.set(K.positions.subarray(0, 3 * N));
-    if (target.normals) target.normals.set(K.normals.subarray(0, 3 * N));
-    if (target.detJ) target.detJ.set(K.detJ.subarray(0, N));
-    return true;
-  }
-
-  /** The drag kernel loaded with this binding's tables and the target's current state (built once per full evaluation). */
-  private readyDragKernel(target: DeformTarget, needJ: boolean): DragKernel | undefined {
-    if (this.dragLoaded === (needJ ? 'normals' : 'positions')) return this.dragKernel;
-    const [bx, by, bz] = this.field.bases;
-    const N = this.count;
-    const floats = N * ((bx.n + by.n + bz.n) * (needJ ? 2 : 1) + (needJ ? 19 : 3));
-    if (floats * 4 > TABLE_BUDGET_BYTES) return undefined;
-    this.dragKernel ??= createDragKernel();
-    const K = this.dragKernel.reserve(N, bx.n, by.n, bz.n, needJ);
-    const S = K.stride, f = this.field, local = this.local, moving = this.moving;
-    const axes: [AxisBasis, Float32Array, Float32Array | null, Int32Array, Float64Array, Float64Array][] = [
-      [bx, K.wx, needJ ? K.dx : null, f.ix, f.wx, f.dx], [by, K.wy, needJ ? K.dy : null, f.iy, f.wy, f.dy], [bz, K.wz, needJ ? K.dz : null, f.iz, f.wz, f.dz]];
-    axes.forEach(([basis, w, d, idx, ws, ds], axis) => {
-      for (let p = 0; p < N; p++) {
-        if (moving[p]) basis.eval(local[3 * p + axis], idx, ws, d ? ds : null);
-        for (let e = 0; e < basis.n; e++) {
-          w[e * S + p] = moving[p] ? ws[e] : 0;
-          if (d) d[e * S + p] = moving[p] ? ds[e] : 0;
-        }
-      }
-    });
-    K.positions.set(target.positions.subarray(0, 3 * N));
-    if (needJ) {
-      const J = this.jacobians!, KJ = K.J, rn = this.restNormals, KN = K.restNormals;
-      for (let p = 0; p < N; p++) {
-        for (let r = 0; r < 9; r++) KJ[r * S + p] = J[9 * p + r];
-        for (let c = 0; c < 3; c++) KN[c * S + p] = rn ? rn[3 * p + c] : 0;
-      }
-    }
-    this.dragLoaded = needJ ? 'normals' : 'positions';
-    return K;
-  }
-
-  private recomputeAll(target: DeformTarget): void {
-    this.evaluateRange(this.current, target, null, 0, this.count);
-  }
-
-  /**
-   * Per-point Bernstein weights (and derivatives) per axis, node-major Float32Arrays; zero for points
-   * the lattice does not move. Built on the first incremental update; undefined past the memory budget.
-   */
-  private weightTables(withDerivatives: boolean): WeightTables | undefined {
-    if (this.tables && (!withDerivatives || this.tables.dx)) return this.tables;
-    const [bx, by, bz] = this.field.bases;
-    const N = this.count;
-    const floats = N * (bx.n + by.n + bz.n) * (withDerivatives ? 2 : 1);
-    if (floats * 4 > TABLE_BUDGET_BYTES) return undefined;
-    const make = (n: number) => new Float32Array(n * N);
-    const t: WeightTables = { wx: make(bx.n), wy: make(by.n), wz: make(bz.n) };
-    if (withDerivatives) { t.dx = make(bx.n); t.dy = make(by.n); t.dz = make(bz.n); }
-    const f = this.field;
-    const axes: [AxisBasis, Float32Array, Float32Array | undefined, Int32Array, Float64Array, Float64Array][] = [
-      [bx, t.wx, t.dx, f.ix, f.wx, f.dx], [by, t.wy, t.dy, f.iy, f.wy, f.dy], [bz, t.wz, t.dz, f.iz, f.wz, f.dz]];
-    axes.forEach(([basis, w, d, idx, ws, ds], axis) => {
-      for (let p = 0; p < N; p++) {
-        if (!this.moving[p]) continue;
-        basis.eval(this.local[3 * p + axis], idx, ws, d ? ds : null);
-        for (let e = 0; e < basis.n; e++) {
-          w[e * N + p] = ws[e];
-          if (d) d[e * N + p] = ds[e];
-        }
-      }
-    });
-    this.tables = t;
-    return t;
   }
 
   /**
@@ -343,7 +194,7 @@ export class FfdBinding {
    * finished in the kernel (scattered by index) and copied into the target once.
    */
   private evaluateRange(disp: Float64Array, target: DeformTarget, order: Int32Array | null, from: number, to: number): void {
-    this.dragLoaded = 'none';
+    this.drag?.invalidate();
     const needJ = !!(target.normals || target.detJ);
     this.keepsJacobians = needJ && this.isGlobalOnly();
     if (this.keepsJacobians && !this.jacobians) this.jacobians = new Float32Array(9 * this.count);
@@ -533,7 +384,7 @@ export class FfdBinding {
    * Normals, det J (and kept Jacobians) of the chunk's points from the out rows of the derivatives
    * (`out`, rows `st` apart: float64, or float32 from the float32 contraction). From the local
    * derivatives G = ∂D/∂(s,t,u): J = I + G·M with M = ∂(s,t,u)/∂X, by columns a, b, c; then as
-   * writeFromColumns (the same operations, in one loop with the invariants in locals).
+   * writeCofactorNormal (the same operations, in one loop with the invariants in locals).
    */
   private writeDerived(out: OutputArray, st: number, K: TensorContractor, from: number, P: number, target: DeformTarget): void {
     const I = K.pointIndex, m = this.field.dual;
@@ -578,26 +429,6 @@ export class FfdBinding {
     if (target.detJ) target.detJ[p] = 1;
     const J = this.keepsJacobians ? this.jacobians : undefined;
     if (J) { J.fill(0, 9 * p, 9 * p + 9); J[9 * p] = 1; J[9 * p + 4] = 1; J[9 * p + 8] = 1; }
-  }
-
-  /** det J = a·(b×c) and n' = cof(J)·n = n₀(b×c) + n₁(c×a) + n₂(a×b) for J's columns a, b, c; normalised. */
-  private writeFromColumns(p: number, a0: number, a1: number, a2: number, b0: number, b1: number, b2: number,
-    c0: number, c1: number, c2: number, target: DeformTarget): void {
-    const bc0 = b1 * c2 - b2 * c1, bc1 = b2 * c0 - b0 * c2, bc2 = b0 * c1 - b1 * c0;
-    if (target.detJ) target.detJ[p] = a0 * bc0 + a1 * bc1 + a2 * bc2;
-    const nrm = target.normals;
-    const rn = this.restNormals;
-    if (!nrm || !rn) return;
-    const ca0 = c1 * a2 - c2 * a1, ca1 = c2 * a0 - c0 * a2, ca2 = c0 * a1 - c1 * a0;
-    const ab0 = a1 * b2 - a2 * b1, ab1 = a2 * b0 - a0 * b2, ab2 = a0 * b1 - a1 * b0;
-    const p3 = 3 * p;
-    const n0 = rn[p3], n1 = rn[p3 + 1], n2 = rn[p3 + 2];
-    const x = n0 * bc0 + n1 * ca0 + n2 * ab0;
-    const y = n0 * bc1 + n1 * ca1 + n2 * ab1;
-    const z = n0 * bc2 + n1 * ca2 + n2 * ab2;
-    const len = Math.sqrt(x * x + y * y + z * z);
-    const inv = len > 0 ? 1 / len : 0;
-    nrm[p3] = x * inv; nrm[p3 + 1] = y * inv; nrm[p3 + 2] = z * inv;
   }
 
   private writeRestNormal(p: number, nrm: OutputArray): void {
