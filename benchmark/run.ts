@@ -70,7 +70,7 @@ function record(name: string, points: number, fast: { cpu: number; wall: number 
   console.log(`| ${r.case.padEnd(24)} | ${String(points).padStart(8)} | ${ms.toFixed(2).padStart(9)} | ${r.mpoints_per_s.toFixed(2).padStart(7)} | ${r.wall_ms.toFixed(2).padStart(9)} | ${ref.toFixed(0).padStart(9)} | ${('×' + r.ratio.toFixed(0)).padStart(7)} | ${note}`);
 }
 
-console.log(`latticework bench — node ${process.version}, one thread, median of ${repeats} runs of CPU time; output buffers are Float32Array (the editor's)`);
+console.log(`latticework bench — node ${process.version}, one thread, median of ${repeats} runs of CPU time; output buffers are Float32Array (the editor's) unless marked float64`);
 console.log(`seed = the report's evaluator (factorials per call, triple sum per vertex), timed on a sample and scaled to the size`);
 console.log(`| ${'case'.padEnd(24)} | ${'points'.padStart(8)} | ${'ms'.padStart(9)} | ${'Mpts/s'.padStart(7)} | ${'wall ms'.padStart(9)} | ${'seed ms'.padStart(9)} | ${'ratio'.padStart(7)} | what`);
 console.log(`|${'-'.repeat(26)}|${'-'.repeat(10)}|${'-'.repeat(11)}|${'-'.repeat(9)}|${'-'.repeat(11)}|${'-'.repeat(11)}|${'-'.repeat(9)}|------`);
@@ -96,22 +96,25 @@ for (const n of sizes) {
     b.evaluate(l, withNormals);
     record('drag-normals', n, time(drag(withNormals), 10), ref, 'positions + exact normals');
   }
-  const full = (name: string, basis: BasisKind, count: number, withNormals = false) => {
+  const full = (name: string, basis: BasisKind, count: number, withNormals = false, float64 = false) => {
     const l = fitLattice(positions, { counts: [count, count, count], basis });
     displaceAll(l);
     const b = FfdBinding.bind(l, positions, normals);
-    const target: DeformTarget = { positions: new Float32Array(3 * n), normals: withNormals ? new Float32Array(3 * n) : undefined };
+    const Out = float64 ? Float64Array : Float32Array;
+    const target: DeformTarget = { positions: new Out(3 * n), normals: withNormals ? new Out(3 * n) : undefined };
     const heavy = basis === 'bernstein' && count >= 10 && n >= 1e6;
     const ms = time(() => b.evaluate(l, target), heavy ? 2 : repeats);
     // the seed has only Bernstein; for other bases the same triple sum over all control points is the plain way
     const ref = referenceMs(basis === 'bernstein' ? l : fitLattice(positions, { counts: [count, count, count] }), positions, n);
-    record(name, n, ms, ref, `${basis} ${count}³, every point displaced${withNormals ? ', + normals' : ''}`);
+    record(name, n, ms, ref, `${basis} ${count}³, every point displaced${withNormals ? ', + normals' : ''}${float64 ? ', float64 output (the CLI)' : ''}`);
   };
   full('full-bernstein-4', 'bernstein', 4);
   full('full-bernstein-4-normals', 'bernstein', 4, true);
   full('full-bernstein-10', 'bernstein', 10);
   full('full-bspline-10', 'bspline', 10);
   full('full-bspline-10-normals', 'bspline', 10, true);
+  full('full-bernstein-4-f64', 'bernstein', 4, false, true);
+  full('full-bspline-10-f64', 'bspline', 10, false, true);
 }
 
 if (values.json) {
