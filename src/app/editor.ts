@@ -65,6 +65,9 @@ export interface EditorElements {
 
 const AXIS_INDEX = { x: 0, y: 1, z: 2 } as const;
 
+/** The material settings the view overrides, as the model brought them. */
+interface MaterialLook { opacity: number; transparent: boolean; depthWrite: boolean; wireframe: boolean }
+
 /** Control points per axis the editor offers (the core and the CLI allow 64). */
 const EDITOR_MAX_COUNT = 16;
 
@@ -126,6 +129,8 @@ export class Editor {
 
   private readonly elements: EditorElements;
   private readonly volumeMaterial = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.6, metalness: 0, side: THREE.DoubleSide });
+  /** Each model material's own look, recorded before the view first changes it. */
+  private readonly materialLooks = new WeakMap<THREE.Material, MaterialLook>();
   private queue: Promise<unknown> = Promise.resolve();
   private dirty = true;
   private needsDeform = false;
@@ -512,14 +517,17 @@ export class Editor {
     const model = this.model;
     if (model) {
       model.deformer.setVolumeColors(v.volumeColors, VOLUME_COLOR_RANGE);
+      // the view's opacity and wireframe are applied on top of the material's own settings, which are
+      // remembered the first time and put back for exports (see exportAs)
       const touch = (m: THREE.Material) => {
         const mat = m as THREE.MeshStandardMaterial;
-        if ('wireframe' in mat) mat.wireframe = v.wireframe;
-        const transparent = v.opacity < 1;
+        const own = this.ownLook(mat);
+        if ('wireframe' in mat) mat.wireframe = own.wireframe || v.wireframe;
+        const transparent = own.transparent || v.opacity < 1;
         if (mat.transparent !== transparent) mat.needsUpdate = true;
-        mat.opacity = v.opacity;
+        mat.opacity = own.opacity * v.opacity;
         mat.transparent = transparent;
-        mat.depthWrite = !transparent;
+        mat.depthWrite = v.opacity < 1 ? false : own.depthWrite;
       };
       touch(this.volumeMaterial);
       for (const [mesh, original] of model.materials) {
@@ -534,6 +542,31 @@ export class Editor {
     this.evalHelper.visible = v.evalPoints;
     if (v.evalPoints && this.lattice) this.evalHelper.update(this.lattice);
     this.requestRender();
+  }
+
+  /** A material's own opacity/transparency/wireframe, as it came with the model. */
+  private ownLook(mat: THREE.Material & { wireframe?: boolean }): MaterialLook {
+    let look = this.materialLooks.get(mat);
+    if (!look) {
+      look = { opacity: mat.opacity, transparent: mat.transparent, depthWrite: mat.depthWrite, wireframe: mat.wireframe ?? false };
+      this.materialLooks.set(mat, look);
+    }
+    return look;
+  }
+
+  /** Puts every model material back to its own look (for exports; applyView re-applies the view). */
+  private restoreOwnLooks(): void {
+    const model = this.model;
+    if (!model) return;
+    for (const [mesh, original] of model.materials) {
+      for (const m of Array.isArray(original) ? original : [original]) {
+        const mat = m as THREE.MeshStandardMaterial;
+        const own = this.ownLook(mat);
+        mat.opacity = own.opacity; mat.transparent = own.transparent; mat.depthWrite = own.depthWrite;
+        if ('wireframe' in mat) mat.wireframe = own.wireframe;
+      }
+      mesh.material = original;
+    }
   }
 
   /** Changes view settings (not undoable; autosaved). */
@@ -788,7 +821,7 @@ export class Editor {
     const model = this.model;
     if (!model) return;
     try {
-      if (this.view.volumeColors) for (const [mesh, m] of model.materials) mesh.material = m;
+      this.restoreOwnLooks();
       const blob = await model.deformer.withOwnColors(() => exportModel(model.root, format));
       download(blob, `${modelLabel(model.ref)}-deformed.${format}`);
       this.message.show(`Exported ${modelLabel(model.ref)}-deformed.${format}`);

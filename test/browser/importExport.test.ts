@@ -133,6 +133,33 @@ describe('export', () => {
     });
   });
 
+  it('8b. a GLB exported with x-ray, wireframe and volume colours on keeps the model\'s own materials', async () => {
+    await withEditor(async ({ page }) => {
+      await hook(page, 'moveControlPoints', [21], [0.3, 0.3, 0]);
+      await page.locator('.lil-title', { hasText: 'View' }).first().click();
+      await page.getByRole('button', { name: 'x-ray' }).click();
+      for (const label of ['wireframe', 'volume colours']) {
+        await page.locator('.lil-controller').filter({ hasText: label }).first().locator('input[type=checkbox]').check();
+      }
+      const file = await download(page, 'Export GLB');
+      const root = await importModelFile(file.name, bytesOf(file.bytes));
+      const materials: { opacity: number; transparent: boolean; wireframe: boolean; vertexColors: boolean }[] = [];
+      root.traverse((o) => {
+        const mesh = o as { isMesh?: boolean; material?: { opacity: number; transparent: boolean; wireframe: boolean; vertexColors: boolean } };
+        if (mesh.isMesh && mesh.material) materials.push(mesh.material);
+      });
+      expect(materials.length).toBeGreaterThan(0);
+      for (const m of materials) {
+        expect(m.opacity).toBe(1);
+        expect(m.transparent).toBe(false);
+        expect(m.vertexColors).toBe(false);
+      }
+      // and the view is back on after the export
+      const opacity = await page.locator('.lil-controller').filter({ hasText: 'opacity' }).first().locator('input').last().inputValue();
+      expect(Number(opacity)).toBeLessThan(1);
+    });
+  });
+
   it('10. the saved lattice file, applied by the core to the rest model, reproduces the editor mesh', async () => {
     await withEditor(async ({ page }) => {
       const name: BuiltinModelName = 'box';
