@@ -1,24 +1,10 @@
 import { readFile } from 'node:fs/promises';
 import type { Download, Locator, Page } from 'playwright-core';
 import { STEP_TIMEOUT } from './harness.js';
+import type { LatticeworkHook } from '../../src/app/testHook.js';
 
-type Vec3 = [number, number, number];
-
-/** The editor's test hook, window.__latticework (the contract the browser tests are written against). */
-export interface LatticeworkHook {
-  ready: boolean;
-  controlPointCount(): number;
-  controlPoint(i: number): Vec3;
-  controlPointToScreen(i: number): [number, number];
-  selection(): number[];
-  deformedPositions(): number[];
-  expectedPositions(): number[];
-  latticeJson(): string;
-  modelInfo(): { name: string; vertices: number; meshes: number };
-  stats(): { lastUpdateMs: number; vertices: number };
-  setModel(name: string, options?: Record<string, unknown>): Promise<void>;
-  moveControlPoints(indices: number[], delta: Vec3): number;
-}
+/** The editor's test hook, window.__latticework: the app's own declaration is the contract. */
+export type { LatticeworkHook };
 
 type HookMethod = { [K in keyof LatticeworkHook]: LatticeworkHook[K] extends (...a: never[]) => unknown ? K : never }[keyof LatticeworkHook];
 

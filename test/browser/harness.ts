@@ -2,6 +2,7 @@ import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
+import { afterAll, beforeAll, expect } from 'vitest';
 import { serveStatic, type StaticServer } from './staticServer.js';
 
 export const REPO_ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
@@ -86,4 +87,23 @@ export async function screenshot(page: Page, scenario: string): Promise<Buffer> 
   const png = await page.screenshot({ fullPage: false });
   writeFileSync(join(SCREENSHOTS, `${scenario}.png`), png);
   return png;
+}
+
+/**
+ * One harness for the calling test file (started before its tests, closed after them) and the
+ * per-scenario runner: a fresh editor page each time, failing the scenario on uncaught page errors.
+ */
+export function editorPerScenario(): (run: (editor: EditorPage) => Promise<void>) => Promise<void> {
+  let harness: EditorHarness | undefined;
+  beforeAll(async () => { harness = await startEditorHarness(); });
+  afterAll(async () => { await harness?.close(); });
+  return async (run) => {
+    const editor = await harness!.open();
+    try {
+      await run(editor);
+      expect(editor.errors.filter((e) => e.startsWith('pageerror')), 'uncaught page errors').toEqual([]);
+    } finally {
+      await editor.close();
+    }
+  };
 }

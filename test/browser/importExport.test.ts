@@ -2,8 +2,8 @@
 // the model, export each format and re-parse it in node, and re-apply a saved lattice with the core.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
-import { FIXTURES, screenshot, startEditorHarness, type EditorHarness, type EditorPage } from './harness.js';
+import { describe, expect, it, vi } from 'vitest';
+import { FIXTURES, screenshot, editorPerScenario } from './harness.js';
 import { bytesOf, download, hook, snapshot, waitForMessage, waitForModelChange } from './editorDriver.js';
 import { decodePng, pixelStats } from './png.js';
 import { latticeScreenBox, sizeOf } from './measure.js';
@@ -18,19 +18,7 @@ installNodeShims();
 // Software WebGL on a loaded 2-core machine: each scenario gets minutes, not the default 30 s.
 vi.setConfig({ testTimeout: 180_000, hookTimeout: 180_000 });
 
-let harness: EditorHarness;
-beforeAll(async () => { harness = await startEditorHarness(); });
-afterAll(async () => { await harness?.close(); });
-
-async function withEditor(run: (editor: EditorPage) => Promise<void>): Promise<void> {
-  const editor = await harness.open();
-  try {
-    await run(editor);
-    expect(editor.errors.filter((e) => e.startsWith('pageerror')), 'uncaught page errors').toEqual([]);
-  } finally {
-    await editor.close();
-  }
-}
+const withEditor = editorPerScenario();
 
 const IMPORTS: { file: string; vertices: number; meshes: number }[] = [
   { file: 'icosphere.obj', vertices: 540, meshes: 1 },

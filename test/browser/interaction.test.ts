@@ -1,6 +1,6 @@
 // Scenarios 1-5: default render, click-select, gizmo drag, nx change (degree elevation), undo/redo.
-import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
-import { screenshot, startEditorHarness, type EditorHarness, type EditorPage } from './harness.js';
+import { describe, expect, it, vi } from 'vitest';
+import { screenshot, editorPerScenario } from './harness.js';
 import { hook, snapshot, typeInto, clickButton } from './editorDriver.js';
 import { dragGizmoAxis } from './gizmoDrag.js';
 import { decodePng, pixelStats } from './png.js';
@@ -11,19 +11,7 @@ import type { Page } from 'playwright-core';
 // Software WebGL on a loaded 2-core machine: each scenario gets minutes, not the default 30 s.
 vi.setConfig({ testTimeout: 180_000, hookTimeout: 180_000 });
 
-let harness: EditorHarness;
-beforeAll(async () => { harness = await startEditorHarness(); });
-afterAll(async () => { await harness?.close(); });
-
-async function withEditor(run: (editor: EditorPage) => Promise<void>): Promise<void> {
-  const editor = await harness.open();
-  try {
-    await run(editor);
-    expect(editor.errors.filter((e) => e.startsWith('pageerror')), 'uncaught page errors').toEqual([]);
-  } finally {
-    await editor.close();
-  }
-}
+const withEditor = editorPerScenario();
 
 /** The control point drawn farthest from the lattice's screen centre and clear of the panel: easy to hit. */
 async function outlyingPoint(page: Page): Promise<number> {
