@@ -3,7 +3,7 @@ import { meshFormatFamily } from '../io/meshFormat.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
 import { formatOfArgument, readLattice } from './commandInputs.js';
-import { deformDocument } from './deformDocument.js';
+import { deformMesh } from '../io/deformMesh.js';
 import { loadMesh } from './meshFiles.js';
 
 export interface DeformOptions {
@@ -22,6 +22,6 @@ export async function runDeform(input: string, options: DeformOptions, output: C
   const lattice = await readLattice(options.lattice);
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
-  deformDocument(lattice, mesh.document);
+  deformMesh(lattice, mesh.document);
   await mesh.write(options.out, outFormat);
 }

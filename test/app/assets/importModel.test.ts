@@ -1,13 +1,13 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
-import { importModelFile, ModelImportError } from '../../src/app/assets/importModel.js';
-import { installNodeShims } from './nodeShims.js';
+import { importModelFile, ModelImportError } from '../../../src/app/assets/importModel.js';
+import { installNodeShims } from '../../assets/nodeShims.js';
 
 installNodeShims();
 
 const fixture = (name: string): ArrayBuffer => {
-  const b = readFileSync(new URL(`../fixtures/${name}`, import.meta.url));
+  const b = readFileSync(new URL(`../../fixtures/${name}`, import.meta.url));
   return b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer;
 };
 const text = (s: string): ArrayBuffer => new TextEncoder().encode(s).buffer as ArrayBuffer;

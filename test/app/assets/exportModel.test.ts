@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
-import { exportModel, EXPORT_FORMATS, type ExportFormat } from '../../src/app/assets/exportModel.js';
-import { importModelFile } from '../../src/app/assets/importModel.js';
-import { installNodeShims } from './nodeShims.js';
-import { meshWorldPositions, unmatched } from './pointSets.js';
+import { exportModel, EXPORT_FORMATS, type ExportFormat } from '../../../src/app/assets/exportModel.js';
+import { importModelFile } from '../../../src/app/assets/importModel.js';
+import { installNodeShims } from '../../assets/nodeShims.js';
+import { meshWorldPositions, unmatched } from '../../assets/pointSets.js';
 
 installNodeShims();
 
