@@ -2,6 +2,7 @@
 import { meshFormatFamily } from '../io/meshFormat.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
+import { blamingFile } from './cliFiles.js';
 import { formatOfArgument, readLattice } from './commandInputs.js';
 import { deformMesh } from '../io/deformMesh.js';
 import { loadMesh } from './meshFiles.js';
@@ -22,6 +23,7 @@ export async function runDeform(input: string, options: DeformOptions, output: C
   const lattice = await readLattice(options.lattice);
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
-  deformMesh(lattice, mesh.document);
+  // read -> deform -> write; a deformation that would overflow float64 names the input's vertex
+  await blamingFile(input, () => deformMesh(lattice, mesh.document));
   await mesh.write(options.out, outFormat);
 }

@@ -2,7 +2,7 @@ import { Document, NodeIO } from '@gltf-transform/core';
 import { readdir, readFile, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { parseLattice, stringifyLattice, type Lattice, type Vec3 } from '../../src/core/index.js';
+import { Lattice, parseLattice, stringifyLattice, type Vec3 } from '../../src/core/index.js';
 import { parseObj } from '../../src/io/obj.js';
 import { parsePly } from '../../src/io/ply.js';
 import { parseStl } from '../../src/io/stl.js';
@@ -63,6 +63,7 @@ describe('ffd deform', () => {
     const run = await runCli(['deform', '--lattice', join(dir, 'rest.json'), join(dir, 'tet.obj'), '--out', join(dir, 'out.obj')]);
     expect(run).toEqual({ code: 0, stdout: '', stderr: '' });
     const out = await readFile(join(dir, 'out.obj'), 'latin1');
+    expect(out).toBe(OBJ); // normals included: nothing moved, nothing is rewritten
     expectClose(parseObj(out).positions, parseObj(OBJ).positions, 1e-12);
     expectClose(parseObj(out).normals!, parseObj(OBJ).normals!, 1e-12);
     const notCoordinates = (text: string) => text.split('\n').filter((l) => !/^v[n ]/.test(l));
@@ -159,6 +160,34 @@ describe('ffd deform .gltf', () => {
     const out = await new NodeIO().read(join(dir, 'out.gltf'));
     expect(out.getRoot().listBuffers()[0].getURI()).toBe('out.bin');
     expectClose(out.getRoot().listAccessors()[0].getArray()!.subarray(9), lattice.evaluate([0, 0, 1]), 1e-6);
+  }));
+});
+
+describe('ffd deform at the end of float64', () => {
+  it('refuses a deformation that overflows, naming the file and the vertex, and writes nothing', () => withTempDir(async (dir) => {
+    await writeFile(join(dir, 'big.obj'), 'v 0 0 0\nv 1.2e308 0.5 0.5\n');
+    const lattice = new Lattice({ frame: { origin: [0, 0, 0], axes: [[1e308, 0, 0], [0, 1, 0], [0, 0, 1]] }, counts: [2, 2, 2], basis: 'linear', outside: 'extend' });
+    for (let q = 0; q < lattice.count; q++) { const [x, y, z] = lattice.getPoint(q); lattice.setPoint(q, [x + 0.7e308, y, z]); }
+    await writeFile(join(dir, 'L.json'), stringifyLattice(lattice));
+    const run = await runCli(['deform', '-l', join(dir, 'L.json'), join(dir, 'big.obj'), '-o', join(dir, 'out.obj')]);
+    expect(run.code).toBe(1);
+    expect(run.stderr.replaceAll(dir + '/', '')).toBe('ffd: big.obj: vertex 2: its deformed position overflows float64 (the control points move it past ±1.8e308)\n');
+    expect((await readdir(dir)).sort()).toEqual(['L.json', 'big.obj']);
+  }));
+
+  it('deforms control points at ±1.7e308 (their displacements overflow unscaled) to finite numbers', () => withTempDir(async (dir) => {
+    await writeFile(join(dir, 'm.obj'), 'v -4e307 0.25 0.75\nv 0 0.5 0.5\nvn 0 0 1\nf 1//1 2//1 1//1\n');
+    const lattice = new Lattice({ frame: { origin: [-8e307, 0, 0], axes: [[1.6e308, 0, 0], [0, 1, 0], [0, 0, 1]] }, counts: [3, 2, 2], basis: 'bernstein' });
+    for (let q = 0; q < lattice.count; q++) {
+      const [i] = lattice.ijk(q), [, y, z] = lattice.getPoint(q);
+      if (i !== 1) lattice.setPoint(q, [i === 0 ? 1.7e308 : -1.7e308, y, z]);
+    }
+    await writeFile(join(dir, 'L.json'), stringifyLattice(lattice));
+    const run = await runCli(['deform', '-l', join(dir, 'L.json'), join(dir, 'm.obj'), '-o', join(dir, 'out.obj')]);
+    expect(run).toEqual({ code: 0, stdout: '', stderr: '' });
+    const out = parseObj(await readFile(join(dir, 'out.obj'), 'latin1'));
+    expect([...out.positions, ...out.normals!].every(Number.isFinite)).toBe(true);
+    expect(out.positions[0]).not.toBe(-4e307);
   }));
 });
 
