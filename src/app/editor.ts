@@ -8,7 +8,7 @@ import { CpuDeformBackend, type DeformBackend } from '../three/DeformBackend.js'
 import { EvaluationPointsHelper } from '../three/EvaluationPointsHelper.js';
 import { LatticeHelper } from '../three/LatticeHelper.js';
 import { latticeStructureKey } from '../three/latticeKey.js';
-import { exportModel, type ExportFormat } from './assets/exportModel.js';
+import { exportSceneModel, type ExportFormat } from './assets/exportModel.js';
 import {
   centroid, changeBasis, changeOutside, changeResolution, copyPoints, gatherPoints,
   resetLattice, transformPoints, transformWholeLattice, type Axis,
@@ -822,7 +822,7 @@ export class Editor {
     if (!model) return;
     try {
       this.restoreOwnLooks();
-      const blob = await model.deformer.withOwnColors(() => exportModel(model.root, format));
+      const blob = await exportSceneModel(model, stringifyLattice(this.lattice), format);
       download(blob, `${modelLabel(model.ref)}-deformed.${format}`);
       this.message.show(`Exported ${modelLabel(model.ref)}-deformed.${format}`);
     } catch (error) {

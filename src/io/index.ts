@@ -2,7 +2,7 @@
 export { MeshFormatError } from './formatError.js';
 export type { MeshDocument, EncodableMeshDocument, NormalRefs } from './meshDocument.js';
 export {
-  meshFormatOf, isGltfFormat, meshFormatFamily, parseMeshBytes, MESH_EXTENSIONS,
+  meshFormatOf, isGltfFormat, meshFormatFamily, parseMeshBytes, MESH_EXTENSIONS, SURFACE_FORMATS, SURFACE_EXTENSIONS,
   type MeshFormat, type ByteMeshFormat,
 } from './meshFormat.js';
 export { ObjDocument, parseObj, readObjPositions } from './obj.js';

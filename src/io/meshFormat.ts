@@ -14,7 +14,12 @@ export type ByteMeshFormat = Exclude<MeshFormat, 'gltf' | 'glb'>;
 const FORMAT_OF_EXTENSION: Readonly<Record<string, MeshFormat>> = {
   '.obj': 'obj', '.stl': 'stl', '.ply': 'ply', '.xyz': 'xyz', '.gltf': 'gltf', '.glb': 'glb',
 };
+/** Every extension `ffd` reads and writes (lower case, with the dot). */
 export const MESH_EXTENSIONS: readonly string[] = Object.keys(FORMAT_OF_EXTENSION);
+/** Formats that hold surfaces (faces), not just points: what the editor imports, shows and exports. */
+export const SURFACE_FORMATS: readonly MeshFormat[] = Object.freeze(['obj', 'stl', 'ply', 'gltf', 'glb']);
+/** The extensions of SURFACE_FORMATS: the editor's import list (one list with the CLI's). */
+export const SURFACE_EXTENSIONS: readonly string[] = MESH_EXTENSIONS.filter((e) => SURFACE_FORMATS.includes(FORMAT_OF_EXTENSION[e]));
 
 /** The format of a file name or path by its extension; throws naming an unsupported one. */
 export function meshFormatOf(path: string): MeshFormat {

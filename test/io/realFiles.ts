@@ -86,14 +86,20 @@ export function binaryPlyDoubleNormals(): Uint8Array {
   const count = 20;
   const head = latin1(['ply', 'format binary_little_endian 1.0', 'comment doubles', `element vertex ${count}`,
     'property double x', 'property double y', 'property double z',
-    'property double nx', 'property double ny', 'property double nz', 'property float quality', 'end_header', ''].join('\n'));
-  const body = new DataView(new ArrayBuffer(count * 52));
+    'property double nx', 'property double ny', 'property double nz', 'property float quality',
+    `element face ${count - 2}`, 'property list uchar int vertex_index', 'end_header', ''].join('\n'));
+  const body = new DataView(new ArrayBuffer(count * 52 + (count - 2) * 13));
   for (let i = 0; i < count; i++) {
     const a = i * 0.7, b = i * 1.3;
     const n = [Math.cos(a) * Math.sin(b), Math.sin(a) * Math.sin(b), Math.cos(b)];
     const p = n.map((c, k) => c * (1 + 0.1 * k));
     for (let k = 0; k < 3; k++) { body.setFloat64(52 * i + 8 * k, p[k], true); body.setFloat64(52 * i + 24 + 8 * k, n[k], true); }
     body.setFloat32(52 * i + 48, i / 3, true);
+  }
+  for (let f = 0; f < count - 2; f++) {
+    const o = count * 52 + 13 * f;
+    body.setUint8(o, 3);
+    for (let c = 0; c < 3; c++) body.setInt32(o + 1 + 4 * c, f + c, true);
   }
   const out = new Uint8Array(head.length + body.byteLength);
   out.set(head); out.set(new Uint8Array(body.buffer), head.length);

@@ -3,6 +3,10 @@ import { OBJExporter } from 'three/addons/exporters/OBJExporter.js';
 import { STLExporter } from 'three/addons/exporters/STLExporter.js';
 import { PLYExporter } from 'three/addons/exporters/PLYExporter.js';
 import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
+import { parseLattice } from '../../core/index.js';
+import { deformMeshBytes } from '../../io/meshBytes.js';
+import { meshFormatFamily, meshFormatOf } from '../../io/meshFormat.js';
+import type { SceneModel } from '../model.js';
 
 export type ExportFormat = 'obj' | 'stl' | 'ply' | 'glb';
 
@@ -14,6 +18,33 @@ const MIME_TYPES: Record<ExportFormat, string> = {
   ply: 'application/octet-stream',
   glb: 'model/gltf-binary',
 };
+
+/**
+ * What the editor's Export writes. A model imported from a file, unsubdivided, exported in the
+ * file's own format (.gltf/.glb count as one) is the file deformed through src/io with the lattice
+ * text the editor saves: byte for byte what `ffd deform --lattice saved.json file --out out` writes,
+ * with everything but the coordinates kept (groups, materials, comments, extra vertex properties,
+ * extras). Anything else (built-in models, subdivided models, another format) goes through the
+ * three.js exporters, with the meshes as the editor shows them (indexed, shared vertices).
+ */
+export async function exportSceneModel(model: SceneModel, latticeText: string, format: ExportFormat): Promise<Blob> {
+  if (model.ref.kind === 'file' && model.subdivision === 0) {
+    const blob = await exportImportedFile(model.ref, latticeText, format);
+    if (blob) return blob;
+  }
+  return model.deformer.withOwnColors(() => exportModel(model.root, format));
+}
+
+/**
+ * The imported file's original bytes deformed with the lattice (JSON text) and written in `format`,
+ * or null when `format` is not the file's own (then only the three.js exporters can convert it).
+ */
+export async function exportImportedFile(file: { name: string; bytes: ArrayBuffer }, latticeText: string, format: ExportFormat): Promise<Blob | null> {
+  const inFormat = meshFormatOf(file.name);
+  if (meshFormatFamily(inFormat) !== meshFormatFamily(format)) return null;
+  const { bytes } = await deformMeshBytes(parseLattice(latticeText), inFormat, new Uint8Array(file.bytes), format);
+  return new Blob([bytes as Uint8Array<ArrayBuffer>], { type: MIME_TYPES[format] });
+}
 
 /**
  * Serialise the meshes under `root` exactly as their attributes hold them now (deformed positions,

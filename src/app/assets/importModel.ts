@@ -3,6 +3,9 @@ import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
 import { STLLoader } from 'three/addons/loaders/STLLoader.js';
 import { PLYLoader } from 'three/addons/loaders/PLYLoader.js';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { FfdError } from '../../core/index.js';
+import { readMeshBytes } from '../../io/meshBytes.js';
+import { meshFormatOf, SURFACE_EXTENSIONS, SURFACE_FORMATS, type MeshFormat } from '../../io/meshFormat.js';
 
 /** A model file that could not be turned into a usable Group; the message starts with the file name. */
 export class ModelImportError extends Error {
@@ -14,8 +17,9 @@ export class ModelImportError extends Error {
   }
 }
 
-export const IMPORT_EXTENSIONS = ['obj', 'stl', 'ply', 'gltf', 'glb'] as const;
-type ImportExtension = (typeof IMPORT_EXTENSIONS)[number];
+/** What the editor imports: src/io's surface formats, the list `ffd` uses too (without the dots). */
+export const IMPORT_EXTENSIONS: readonly string[] = SURFACE_EXTENSIONS.map((e) => e.slice(1));
+type ImportExtension = Exclude<MeshFormat, 'xyz'>;
 
 /**
  * Parse one dropped/picked file into a Group of meshes (materials, hierarchy and node transforms kept).
@@ -47,6 +51,8 @@ export async function importModelFile(
     keepOnlyMeshes(root);
     validateMeshes(fileName, root);
     ensureNormals(root);
+    // Exports of an imported file go through src/io (as `ffd deform` does): it must read the file too.
+    await checkReadableByIo(fileName, extension, bytes);
   } catch (error) {
     disposeTree(root);
     throw error;
@@ -57,9 +63,23 @@ export async function importModelFile(
 }
 
 function extensionOf(fileName: string): ImportExtension | undefined {
-  const match = /\.([^./\\]+)$/.exec(fileName);
-  const ext = match?.[1].toLowerCase();
-  return (IMPORT_EXTENSIONS as readonly string[]).includes(ext ?? '') ? (ext as ImportExtension) : undefined;
+  let format: MeshFormat;
+  try {
+    format = meshFormatOf(fileName);
+  } catch {
+    return undefined;
+  }
+  return SURFACE_FORMATS.includes(format) ? (format as ImportExtension) : undefined;
+}
+
+async function checkReadableByIo(fileName: string, format: ImportExtension, bytes: ArrayBuffer): Promise<void> {
+  try {
+    await readMeshBytes(format, new Uint8Array(bytes));
+  } catch (error) {
+    // FfdError/MeshFormatError messages name the place ("line 12: ..."); gltf-transform's are plain
+    const problem = error instanceof FfdError ? error.message : `could not read the ${format.toUpperCase()} data (${describe(error)})`;
+    throw new ModelImportError(fileName, problem, { cause: error });
+  }
 }
 
 async function parseByExtension(fileName: string, extension: ImportExtension, bytes: ArrayBuffer): Promise<THREE.Group> {
