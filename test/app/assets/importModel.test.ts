@@ -132,4 +132,10 @@ describe('importModelFile', () => {
     expect((await importError('cloud.ply', text(ply))).message).toMatch(/point cloud/);
     expect((await importError('lines.obj', text('v 0 0 0\nv 1 0 0\nl 1 2\n'))).message).toMatch(/no mesh/);
   });
+
+  it('rejects a file three.js shows but src/io (export, ffd deform) cannot read, with io\'s message', async () => {
+    // OBJLoader draws this triangle; its corners name normal 5, which the file does not define
+    const e = await importError('bad-normals.obj', text('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//5 2//5 3//5\n'));
+    expect(e.message).toBe('bad-normals.obj: line 4: face refers to normal 5, but the file defines 0');
+  });
 });
