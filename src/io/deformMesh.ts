@@ -4,7 +4,7 @@
 import { FfdBinding, type Lattice } from '../core/index.js';
 import { deformIndexedNormals, deformVertexNormals } from './deformNormals.js';
 import { checkFinitePositions, checkLocalCoordinates, rangeScale, scaledLattice } from './deformRange.js';
-import type { MeshDocument } from './meshDocument.js';
+import type { MeshDocument, NormalRefs } from './meshDocument.js';
 
 /**
  * Moves the document's positions with the lattice and turns its normals with cof(J), keeping each
@@ -20,7 +20,7 @@ export function deformMesh(lattice: Lattice, document: MeshDocument): void {
   const scaled = scaledLattice(lattice, factor);
   const at = factor === 1 ? rest : rest.map((x) => x / factor);
   const { normals, normalRefs } = document;
-  const perVertex = normals !== null && normalRefs === null;
+  const perVertex = normals !== null && (normalRefs === null || isOnePerVertex(normalRefs, normals.length / 3, rest.length / 3));
 
   const binding = FfdBinding.bind(scaled, at, perVertex ? normals : undefined);
   checkLocalCoordinates(scaled, binding.localCoordinates);
@@ -40,4 +40,15 @@ export function deformMesh(lattice: Lattice, document: MeshDocument): void {
     if (deformed[i] !== rest[i]) rest[i] = deformed[i];
   }
   if (turned) normals!.set(turned);
+}
+
+/**
+ * True when the refs say normal i is used at vertex i and only there (glTF's NORMAL accessors): then
+ * one binding does positions and normals, as for refs === null, with the same result.
+ */
+function isOnePerVertex(refs: NormalRefs, normalCount: number, vertexCount: number): boolean {
+  const { normal, vertex } = refs;
+  if (normal.length !== vertexCount || normalCount !== vertexCount) return false;
+  for (let r = 0; r < normal.length; r++) if (normal[r] !== r || vertex[r] !== r) return false;
+  return true;
 }

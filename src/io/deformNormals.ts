@@ -43,7 +43,8 @@ export function deformIndexedNormals(lattice: Lattice, positions: Float64Array, 
   const turnedAt = new Uint8Array(count);
   for (let r = 0; r < pairs; r++) {
     const n = normal[r];
-    if (!sameDirection(restNormal, unit, 3 * r)) turnedAt[n] = 1;
+    const o = 3 * r;
+    if (!sameDirection(restNormal, length3(restNormal[o], restNormal[o + 1], restNormal[o + 2]), unit, o)) turnedAt[n] = 1;
     for (let c = 0; c < 3; c++) sum[3 * n + c] += unit[3 * r + c];
   }
   return keepLengths(normals, sum, turnedAt);
@@ -57,26 +58,31 @@ export function deformIndexedNormals(lattice: Lattice, positions: Float64Array, 
  */
 function keepLengths(rest: Float64Array, deformed: Float64Array, turnedAt: Uint8Array | null): Float64Array {
   for (let o = 0; o < rest.length; o += 3) {
-    const length = Math.hypot(deformed[o], deformed[o + 1], deformed[o + 2]);
-    const untouched = turnedAt ? !turnedAt[o / 3] : sameDirection(rest, deformed, o);
+    const restLength = length3(rest[o], rest[o + 1], rest[o + 2]);
+    const length = length3(deformed[o], deformed[o + 1], deformed[o + 2]);
+    const untouched = turnedAt ? !turnedAt[o / 3] : sameDirection(rest, restLength, deformed, o);
     if (untouched || !(length > 0) || !Number.isFinite(length)) {
       deformed[o] = rest[o]; deformed[o + 1] = rest[o + 1]; deformed[o + 2] = rest[o + 2];
       continue;
     }
-    const scale = Math.hypot(rest[o], rest[o + 1], rest[o + 2]) / length;
+    const scale = restLength / length;
     deformed[o] *= scale; deformed[o + 1] *= scale; deformed[o + 2] *= scale;
   }
   return deformed;
 }
 
-/** True when unit[o..o+2] is rest[o..o+2]'s direction (to SAME_DIRECTION per component). */
-function sameDirection(rest: Float64Array, unit: Float64Array, o: number): boolean {
-  const length = Math.hypot(rest[o], rest[o + 1], rest[o + 2]);
-  if (!(length > 0) || !Number.isFinite(length)) return true; // nothing to turn
-  for (let c = 0; c < 3; c++) {
-    if (!(Math.abs(unit[o + c] - rest[o + c] / length) <= SAME_DIRECTION)) return false;
-  }
-  return true;
+/** True when unit[o..o+2] is the direction of rest[o..o+2] (length restLength), to SAME_DIRECTION per component. */
+function sameDirection(rest: Float64Array, restLength: number, unit: Float64Array, o: number): boolean {
+  if (!(restLength > 0) || !Number.isFinite(restLength)) return true; // nothing to turn
+  return Math.abs(unit[o] - rest[o] / restLength) <= SAME_DIRECTION
+    && Math.abs(unit[o + 1] - rest[o + 1] / restLength) <= SAME_DIRECTION
+    && Math.abs(unit[o + 2] - rest[o + 2] / restLength) <= SAME_DIRECTION;
+}
+
+/** |(x, y, z)|: a plain square root where the squares cannot over- or underflow, else Math.hypot (slower). */
+function length3(x: number, y: number, z: number): number {
+  const squares = x * x + y * y + z * z;
+  return squares > 1e-290 && squares < 1e290 ? Math.sqrt(squares) : Math.hypot(x, y, z);
 }
 
 /**
@@ -92,7 +98,7 @@ function repairUnitNormals(
   for (let o = 0; o < unit.length; o += 3) {
     const squared = unit[o] * unit[o] + unit[o + 1] * unit[o + 1] + unit[o + 2] * unit[o + 2];
     if (squared > 0.5 && squared < 2) continue; // a unit normal: fine
-    if (!(Math.hypot(rest[o], rest[o + 1], rest[o + 2]) > 0)) continue; // a zero rest normal stays zero
+    if (!(length3(rest[o], rest[o + 1], rest[o + 2]) > 0)) continue; // a zero rest normal stays zero
     const J = lattice.jacobian([at[o], at[o + 1], at[o + 2]]);
     let largest = 0;
     for (let e = 0; e < 9; e++) largest = Math.max(largest, Math.abs(J[e]));
@@ -104,7 +110,7 @@ function repairUnitNormals(
     const x = cof[0] * rest[o] + cof[1] * rest[o + 1] + cof[2] * rest[o + 2];
     const y = cof[3] * rest[o] + cof[4] * rest[o + 1] + cof[5] * rest[o + 2];
     const z = cof[6] * rest[o] + cof[7] * rest[o + 1] + cof[8] * rest[o + 2];
-    const length = Math.hypot(x, y, z);
+    const length = length3(x, y, z);
     const inverse = length > 0 && Number.isFinite(length) ? 1 / length : 0;
     unit[o] = x * inverse; unit[o + 1] = y * inverse; unit[o + 2] = z * inverse;
   }
