@@ -106,6 +106,16 @@ export function binaryPlyDoubleNormals(): Uint8Array {
   return out;
 }
 
+/** An XYZ file as scanners write them: a comment, -0, extra columns, tabs and commas. */
+export function xyzPoints(): string {
+  const lines = ['# x y z intensity'];
+  for (let i = 0; i < 40; i++) {
+    const p = [Math.cos(i), Math.sin(i * 0.5), (i % 7) / 7];
+    lines.push(`${p[0].toFixed(5)}${i % 2 ? ',' : '\t'}${i % 5 ? p[1].toFixed(5) : '-0.00000'} ${p[2].toExponential(3)} ${i * 3}`);
+  }
+  return lines.join('\r\n') + '\r\n';
+}
+
 export async function realFiles(): Promise<RealFile[]> {
   const scene = threeScene();
   const obj = new OBJExporter().parse(scene);
@@ -122,6 +132,7 @@ export async function realFiles(): Promise<RealFile[]> {
     { name: 'Blender-style OBJ', format: 'obj', bytes: latin1(blenderObj()), normals: true },
     { name: 'ASCII PLY with normals', format: 'ply', bytes: latin1(asciiPlyWithNormals()), normals: true },
     { name: 'binary PLY, double normals', format: 'ply', bytes: binaryPlyDoubleNormals(), normals: true },
+    { name: 'XYZ point list (-0, commas, comments)', format: 'xyz', bytes: latin1(xyzPoints()), normals: false },
     { name: 'fixture icosphere.obj', format: 'obj', bytes: fixture('icosphere.obj'), normals: true },
     { name: 'fixture cylinder.ply', format: 'ply', bytes: fixture('cylinder.ply'), normals: true },
     { name: 'fixture torus-ascii.stl', format: 'stl', bytes: fixture('torus-ascii.stl'), normals: false },
