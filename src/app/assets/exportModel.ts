@@ -4,7 +4,6 @@ import { STLExporter } from 'three/addons/exporters/STLExporter.js';
 import { PLYExporter } from 'three/addons/exporters/PLYExporter.js';
 import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
 import { parseLattice } from '../../core/index.js';
-import { deformMeshBytes } from '../../io/meshBytes.js';
 import { meshFormatFamily, meshFormatOf } from '../../io/meshFormat.js';
 import type { SceneModel } from '../model.js';
 
@@ -42,6 +41,7 @@ export async function exportSceneModel(model: SceneModel, latticeText: string, f
 export async function exportImportedFile(file: { name: string; bytes: ArrayBuffer }, latticeText: string, format: ExportFormat): Promise<Blob | null> {
   const inFormat = meshFormatOf(file.name);
   if (meshFormatFamily(inFormat) !== meshFormatFamily(format)) return null;
+  const { deformMeshBytes } = await import('../../io/meshBytes.js'); // a chunk of its own (gltf-transform)
   const { bytes } = await deformMeshBytes(parseLattice(latticeText), inFormat, new Uint8Array(file.bytes), format);
   return new Blob([bytes as Uint8Array<ArrayBuffer>], { type: MIME_TYPES[format] });
 }

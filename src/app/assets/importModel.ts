@@ -4,7 +4,6 @@ import { STLLoader } from 'three/addons/loaders/STLLoader.js';
 import { PLYLoader } from 'three/addons/loaders/PLYLoader.js';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { FfdError } from '../../core/index.js';
-import { readMeshBytes } from '../../io/meshBytes.js';
 import { meshFormatOf, SURFACE_EXTENSIONS, SURFACE_FORMATS, type MeshFormat } from '../../io/meshFormat.js';
 
 /** A model file that could not be turned into a usable Group; the message starts with the file name. */
@@ -74,6 +73,8 @@ function extensionOf(fileName: string): ImportExtension | undefined {
 
 async function checkReadableByIo(fileName: string, format: ImportExtension, bytes: ArrayBuffer): Promise<void> {
   try {
+    // loaded on first use: gltf-transform is ~200 kB the editor's first paint does not need
+    const { readMeshBytes } = await import('../../io/meshBytes.js');
     await readMeshBytes(format, new Uint8Array(bytes));
   } catch (error) {
     // FfdError/MeshFormatError messages name the place ("line 12: ..."); gltf-transform's are plain
