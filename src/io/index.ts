@@ -2,7 +2,7 @@
 export { MeshFormatError } from './formatError.js';
 export type { MeshDocument, EncodableMeshDocument, NormalRefs } from './meshDocument.js';
 export {
-  meshFormatOf, isGltfFormat, meshFormatFamily, parseMeshBytes, MESH_EXTENSIONS,
+  meshFormatOf, isGltfFormat, meshFormatFamily, parseMeshBytes, MESH_EXTENSIONS, SURFACE_FORMATS, SURFACE_EXTENSIONS,
   type MeshFormat, type ByteMeshFormat,
 } from './meshFormat.js';
 export { ObjDocument, parseObj, readObjPositions } from './obj.js';
@@ -15,3 +15,5 @@ export type { PlyHeader, PlyElement, PlyProperty, PlyFormat } from './plyHeader.
 export type { PlyScalarType } from './plyTypes.js';
 export { GltfMeshDocument, gltfMeshDocument, readGltfPositions } from './gltf.js';
 export { bytesToLatin1, latin1ToBytes } from './latin1.js';
+export { deformMesh } from './deformMesh.js';
+export { readMeshBytes, deformMeshBytes, encodeGlb, gltfIO, type MeshBytes } from './meshBytes.js';

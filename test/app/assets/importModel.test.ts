@@ -1,13 +1,13 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
-import { importModelFile, ModelImportError } from '../../src/app/assets/importModel.js';
-import { installNodeShims } from './nodeShims.js';
+import { importModelFile, ModelImportError } from '../../../src/app/assets/importModel.js';
+import { installNodeShims } from '../../assets/nodeShims.js';
 
 installNodeShims();
 
 const fixture = (name: string): ArrayBuffer => {
-  const b = readFileSync(new URL(`../fixtures/${name}`, import.meta.url));
+  const b = readFileSync(new URL(`../../fixtures/${name}`, import.meta.url));
   return b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer;
 };
 const text = (s: string): ArrayBuffer => new TextEncoder().encode(s).buffer as ArrayBuffer;
@@ -131,5 +131,11 @@ describe('importModelFile', () => {
     const ply = 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n';
     expect((await importError('cloud.ply', text(ply))).message).toMatch(/point cloud/);
     expect((await importError('lines.obj', text('v 0 0 0\nv 1 0 0\nl 1 2\n'))).message).toMatch(/no mesh/);
+  });
+
+  it('rejects a file three.js shows but src/io (export, ffd deform) cannot read, with io\'s message', async () => {
+    // OBJLoader draws this triangle; its corners name normal 5, which the file does not define
+    const e = await importError('bad-normals.obj', text('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//5 2//5 3//5\n'));
+    expect(e.message).toBe('bad-normals.obj: line 4: face refers to normal 5, but the file defines 0');
   });
 });
