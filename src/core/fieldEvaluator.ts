@@ -1,6 +1,7 @@
 import { AxisBasis } from './basis.js';
 import { dualRows } from './frame.js';
 import type { Lattice } from './lattice.js';
+import { multiply, transformAt } from './mat3.js';
 import { INSIDE_TOLERANCE, type Vec3 } from './types.js';
 
 /**
@@ -22,6 +23,8 @@ export class FieldEvaluator {
   readonly dx: Float64Array; readonly dy: Float64Array; readonly dz: Float64Array;
   /** Per-(i,j) partial sums for the Jacobian path. */
   private readonly scratch = new Float64Array(12);
+  /** ∂D/∂(s,t,u) as a row-major 3×3, for the Jacobian. */
+  private readonly localJacobian = new Float64Array(9);
   private cachedVersion = -1;
   private cachedDisp: Float64Array | undefined;
 
@@ -120,9 +123,9 @@ export class FieldEvaluator {
   }
 
   toLocal(p: Vec3): Vec3 {
-    const m = this.dual, o = this.origin;
-    const x = p[0] - o[0], y = p[1] - o[1], z = p[2] - o[2];
-    return [m[0] * x + m[1] * y + m[2] * z, m[3] * x + m[4] * y + m[5] * z, m[6] * x + m[7] * y + m[8] * z];
+    const o = this.origin;
+    const d: Vec3 = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
+    return transformAt(d, 0, this.dual, d, 0);
   }
 
   evaluateWorld(lattice: Lattice, p: Vec3): Vec3 {
@@ -155,12 +158,11 @@ export class FieldEvaluator {
     if (!this.moves(s, t, u)) return J;
     const out = this.scratch;
     this.displacementAndDerivatives(this.displacementsOf(lattice), s, t, u, out);
-    const m = this.dual;
-    for (let r = 0; r < 3; r++) {
-      for (let c = 0; c < 3; c++) {
-        J[3 * r + c] += out[3 + r] * m[c] + out[6 + r] * m[3 + c] + out[9 + r] * m[6 + c];
-      }
-    }
+    // G[r][k] = ∂D_r/∂(s,t,u)_k: column k is out[3 + 3k ..]
+    const G = this.localJacobian;
+    for (let r = 0; r < 3; r++) { G[3 * r] = out[3 + r]; G[3 * r + 1] = out[6 + r]; G[3 * r + 2] = out[9 + r]; }
+    multiply(J, G, this.dual);
+    J[0] += 1; J[4] += 1; J[8] += 1;
     return J;
   }
 

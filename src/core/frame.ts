@@ -1,4 +1,5 @@
 import { FfdError } from './errors.js';
+import { determinant, fromColumns, invert, transformVec3 } from './mat3.js';
 import type { Vec3 } from './types.js';
 
 /** A parallelepiped: origin X0 and edge vectors S, T, U. */
@@ -7,12 +8,10 @@ export interface Frame {
   axes: [Vec3, Vec3, Vec3];
 }
 
-function cross(a: Vec3, b: Vec3): Vec3 {
-  return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-}
-
-function dot(a: Vec3, b: Vec3): number {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+/** The frame's edge vectors as the columns of a row-major 3×3 matrix (local → world, less the origin). */
+function axesMatrix(frame: Frame): Float64Array {
+  const [S, T, U] = frame.axes;
+  return fromColumns(new Float64Array(9), S, T, U);
 }
 
 function isVec3(v: unknown): v is Vec3 {
@@ -27,7 +26,7 @@ export function validateFrame(frame: Frame): void {
     if (!isVec3(a)) throw new FfdError(`lattice frame: axis ${'STU'[i]} must be three finite numbers`);
   });
   const [S, T, U] = frame.axes;
-  const volume = dot(cross(S, T), U);
+  const volume = determinant(axesMatrix(frame));
   const scale = Math.hypot(...S) * Math.hypot(...T) * Math.hypot(...U);
   if (!(scale > 0) || !(Math.abs(volume) > 1e-12 * scale)) {
     throw new FfdError('lattice frame: the axes are degenerate (zero volume); S, T and U must be independent');
@@ -35,27 +34,20 @@ export function validateFrame(frame: Frame): void {
 }
 
 /**
- * The dual basis of the frame: rows (T×U)/((T×U)·S), (S×U)/((S×U)·T), (S×T)/((S×T)·U).
- * s = row0·(X−X0) and so on: the seed's cross-product formulas with the divisions done once.
- * Returned as a 3×3 row-major array; it is also ∂(s,t,u)/∂X, which the Jacobian needs.
+ * The dual basis of the frame: the inverse of the matrix with columns S, T, U, whose rows are
+ * (T×U)/V, (U×S)/V, (S×T)/V with V = S·(T×U) — the seed's cross-product formulas with the
+ * divisions done once. s = row0·(X−X0) and so on. Returned as a 3×3 row-major array; it is also
+ * ∂(s,t,u)/∂X, which the Jacobian needs.
  */
 export function dualRows(frame: Frame): Float64Array {
-  const [S, T, U] = frame.axes;
-  const tu = cross(T, U);
-  const su = cross(S, U);
-  const st = cross(S, T);
-  const a = dot(tu, S);
-  const b = dot(su, T);
-  const c = dot(st, U);
-  return new Float64Array([tu[0] / a, tu[1] / a, tu[2] / a, su[0] / b, su[1] / b, su[2] / b, st[0] / c, st[1] / c, st[2] / c]);
+  const m = axesMatrix(frame);
+  if (!invert(m, m)) throw new FfdError('lattice frame: the axes are degenerate (zero volume); S, T and U must be independent');
+  return m;
 }
 
 export function worldToLocal(frame: Frame, p: Vec3): Vec3 {
-  const m = dualRows(frame);
-  const x = p[0] - frame.origin[0];
-  const y = p[1] - frame.origin[1];
-  const z = p[2] - frame.origin[2];
-  return [m[0] * x + m[1] * y + m[2] * z, m[3] * x + m[4] * y + m[5] * z, m[6] * x + m[7] * y + m[8] * z];
+  const o = frame.origin;
+  return transformVec3([0, 0, 0] as Vec3, dualRows(frame), [p[0] - o[0], p[1] - o[1], p[2] - o[2]]);
 }
 
 export function localToWorld(frame: Frame, stu: Vec3): Vec3 {
@@ -74,5 +66,5 @@ export function cloneFrame(frame: Frame): Frame {
 
 /** Volume of the parallelepiped, (S×T)·U. */
 export function frameVolume(frame: Frame): number {
-  return dot(cross(frame.axes[0], frame.axes[1]), frame.axes[2]);
+  return determinant(axesMatrix(frame));
 }

@@ -7,6 +7,7 @@ export { AxisBasis, binomialRow } from './basis.js';
 export { Lattice, normalizeBases, validateCounts } from './lattice.js';
 export type { LatticeOptions } from './lattice.js';
 export { FfdBinding } from './binding.js';
+export { shapeKey } from './shapeKey.js';
 export type { DeformTarget } from './deformTarget.js';
 export { fitLattice } from './fit.js';
 export type { FitOptions } from './fit.js';

@@ -1,6 +1,18 @@
 import type { AxisBasis } from './basis.js';
 
 /**
+ * The bucket (lattice cell along the local-support axes, one bucket per Bernstein axis) of the point
+ * with local coordinates local[3p..3p+2], in a grid of `dims` buckets.
+ */
+export function cellOf(bases: readonly AxisBasis[], dims: readonly number[], local: Float64Array, p: number): number {
+  const [bx, by, bz] = bases;
+  const a = bx.bucketOf(local[3 * p]) + (bx.isLocal ? 2 : 0);
+  const b = by.bucketOf(local[3 * p + 1]) + (by.isLocal ? 2 : 0);
+  const c = bz.bucketOf(local[3 * p + 2]) + (bz.isLocal ? 2 : 0);
+  return (a * dims[1] + b) * dims[2] + c;
+}
+
+/**
  * Moving points sorted by lattice cell along the local-support axes (counting sort), so an edit of a
  * few control points visits only the points inside their support. Bernstein axes have one bucket.
  */
@@ -12,18 +24,14 @@ export class PointBuckets {
 
   constructor(bases: readonly AxisBasis[], local: Float64Array, moving: Uint8Array) {
     const [bx, by, bz] = bases;
-    this.dims = [bx.bucketCount, by.bucketCount, bz.bucketCount];
-    const [dx, dy, dz] = this.dims;
+    const dims: [number, number, number] = this.dims = [bx.bucketCount, by.bucketCount, bz.bucketCount];
     const n = moving.length;
     const bucketOf = new Int32Array(n);
-    const counts = new Int32Array(dx * dy * dz + 1);
+    const counts = new Int32Array(dims[0] * dims[1] * dims[2] + 1);
     let total = 0;
     for (let p = 0; p < n; p++) {
       if (!moving[p]) { bucketOf[p] = -1; continue; }
-      const a = bx.bucketOf(local[3 * p]) + (bx.isLocal ? 2 : 0);
-      const b = by.bucketOf(local[3 * p + 1]) + (by.isLocal ? 2 : 0);
-      const c = bz.bucketOf(local[3 * p + 2]) + (bz.isLocal ? 2 : 0);
-      const id = (a * dy + b) * dz + c;
+      const id = cellOf(bases, dims, local, p);
       bucketOf[p] = id;
       counts[id + 1]++;
       total++;
@@ -43,7 +51,7 @@ export class PointBuckets {
    * points (as i,j,k triples) can influence.
    */
   markSupport(bases: readonly AxisBasis[], nodes: ArrayLike<number>, nodeCount: number, marked: Uint8Array): void {
-    const [dx, dy, dz] = this.dims;
+    const [, dy, dz] = this.dims;
     const ranges = bases.map((basis, axis) => {
       const offset = basis.isLocal ? -2 : 0;
       const lists: number[][] = [];
@@ -58,7 +66,6 @@ export class PointBuckets {
       const xs = ranges[0][nodes[3 * e]], ys = ranges[1][nodes[3 * e + 1]], zs = ranges[2][nodes[3 * e + 2]];
       for (const a of xs) for (const b of ys) for (const c of zs) marked[(a * dy + b) * dz + c] = 1;
     }
-    void dx;
   }
 
   get bucketCount(): number {

@@ -1,4 +1,5 @@
 // Affine maps from glTF node matrices (column-major 4x4): points, their inverse, and normals.
+import { determinant, invert, transformAt, transformTransposedAt } from '../core/mat3.js';
 
 /** Column-major 3x3 linear part `m` and translation `t` of a 4x4 matrix. */
 export interface Affine {
@@ -24,30 +25,20 @@ export function sameAffine(a: Affine, b: Affine): boolean {
 
 /** Inverse of the 3x3 linear part, or null when it is singular (a zero scale). */
 export function invertLinear(m: Float64Array): Float64Array | null {
-  const [a, b, c, d, e, f, g, h, i] = m; // columns (a b c), (d e f), (g h i)
-  const A = e * i - f * h, B = f * g - d * i, C = d * h - e * g;
-  const det = a * A + b * B + c * C;
+  // inversion commutes with transposition: core/mat3 (row-major) inverts column-major matrices as well
+  const det = determinant(m);
   if (!Number.isFinite(det) || Math.abs(det) < 1e-300) return null;
-  const s = 1 / det;
-  return Float64Array.of(
-    A * s, (c * h - b * i) * s, (b * f - c * e) * s,
-    B * s, (a * i - c * g) * s, (c * d - a * f) * s,
-    C * s, (b * g - a * h) * s, (a * e - b * d) * s,
-  );
+  return invert(new Float64Array(9), m);
 }
 
-/** out[o..] = m · v[vo..] (+ t when given). */
+/** out[o..] = m · v[vo..] (+ t when given), m column-major. */
 export function applyLinear(m: ArrayLike<number>, v: ArrayLike<number>, vo: number, out: Float64Array, o: number, t?: ArrayLike<number>): void {
-  const x = v[vo], y = v[vo + 1], z = v[vo + 2];
-  out[o] = m[0] * x + m[3] * y + m[6] * z + (t ? t[0] : 0);
-  out[o + 1] = m[1] * x + m[4] * y + m[7] * z + (t ? t[1] : 0);
-  out[o + 2] = m[2] * x + m[5] * y + m[8] * z + (t ? t[2] : 0);
+  // a column-major m read as row-major is mᵀ, so m·v is the transposed transform
+  transformTransposedAt(out, o, m, v, vo);
+  if (t) { out[o] += t[0]; out[o + 1] += t[1]; out[o + 2] += t[2]; }
 }
 
-/** out[o..] = mᵀ · v[vo..]. */
+/** out[o..] = mᵀ · v[vo..], m column-major. */
 export function applyTransposed(m: ArrayLike<number>, v: ArrayLike<number>, vo: number, out: Float64Array, o: number): void {
-  const x = v[vo], y = v[vo + 1], z = v[vo + 2];
-  out[o] = m[0] * x + m[1] * y + m[2] * z;
-  out[o + 1] = m[3] * x + m[4] * y + m[5] * z;
-  out[o + 2] = m[6] * x + m[7] * y + m[8] * z;
+  transformAt(out, o, m, v, vo);
 }

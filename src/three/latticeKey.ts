@@ -1,10 +1,7 @@
-import type { Lattice } from '../core/index.js';
+import { shapeKey } from '../core/index.js';
 
 /**
  * A string that changes exactly when a binding to this lattice must be rebuilt:
- * frame, counts, bases and outside mode (not the control points).
+ * frame, counts, bases and outside mode (not the control points). The core's `shapeKey`.
  */
-export function latticeStructureKey(lattice: Lattice): string {
-  const f = lattice.frame;
-  return JSON.stringify([f.origin, f.axes, lattice.counts, lattice.basis, lattice.outside]);
-}
+export const latticeStructureKey = shapeKey;
