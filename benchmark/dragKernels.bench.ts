@@ -8,7 +8,8 @@
  * it. Cases: positions only; positions + J (writeOutputs = 0, every moved point of a step but the
  * last); positions + J + normals + detJ (writeOutputs = 1).
  */
-import { DragKernels, type DragKernel } from '../src/core/wasm/DragKernels.js';
+import { DragKernels } from '../src/core/wasm/DragKernels.js';
+import type { DragKernel } from '../src/core/wasm/dragLayout.js';
 import { ReferenceDragKernels } from '../src/core/wasm/dragReference.js';
 
 const N = Math.round(Number(process.argv[2] ?? 1e6));

@@ -9,7 +9,8 @@
  * time; the wall-clock best is printed beside it.
  */
 import { TensorKernels } from '../src/core/wasm/TensorKernels.js';
-import { ReferenceTensorKernels, type TensorContractor } from '../src/core/wasm/contractReference.js';
+import { ReferenceTensorKernels } from '../src/core/wasm/contractReference.js';
+import type { TensorContractor } from '../src/core/wasm/tensorLayout.js';
 
 const P = Math.round(Number(process.argv[2] ?? 1e6));
 

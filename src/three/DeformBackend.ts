@@ -47,7 +47,9 @@ class CpuDeformBinding implements DeformBinding {
     return this.live.sync(lattice, target);
   }
 
+  /** Frees the core binding's kernel memory; safe to call twice. */
   dispose(): void {
+    this.binding?.dispose();
     this.binding = null;
   }
 }

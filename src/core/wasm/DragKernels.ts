@@ -1,50 +1,13 @@
 /**
- * WebAssembly SIMD kernels for the drag path of all-Bernstein lattices: one moved control point
- * (i,j,k) with displacement change Δ = (ex,ey,ez) updates every point p by
- *
- *   w = wx[i·S+p]·wy[j·S+p]·wz[k·S+p]                  pos[p] += w·Δ
- *   gs = dx[i·S+p]·wy·wz, gt = wx·dy[j·S+p]·wz, gu = wx·wy·dz[k·S+p]
- *   h = Mᵀ(gs,gt,gu)  (M = ∂(s,t,u)/∂X, 3×3 row-major)  J columns a += Δ·h0, b += Δ·h1, c += Δ·h2
- *   and, when asked:  detJ[p] = a·(b×c),  normals[p] = n'/|n'| (0 if |n'| = 0),
- *                     n' = n0·(b×c) + n1·(c×a) + n2·(a×b), n the rest normal.
- *
- * Layouts — all Float32Array views into this object's own WebAssembly.Memory (S = `stride`):
- *
- *   stride       capacity of the point axis, in points: a multiple of 4, ≥ N (`dragStrideFor`).
- *                Padding lanes p in N..stride-1 may be read and written by the kernels; their
- *                values are meaningless and need not be initialised. Nothing outside the views
- *                below is ever written.
- *   wx, wy, wz   wx[i·S + p], i in 0..nx-1: weight of node row i at point p (node-major, the
- *                column of node i is wx[i·S .. i·S+N)); wy (ny rows), wz (nz rows) likewise.
- *   dx, dy, dz   the derivative tables, same shapes (only with `withNormals`).
- *   positions    xyz interleaved, positions[3p + comp], 3·S floats: the kernels' working copy
- *                (copy it out with `target.set(positions.subarray(0, 3 * N))`).
- *   J            structure of arrays, 9 rows: J[r·S + p], r = a0 a1 a2 b0 b1 b2 c0 c1 c2 (the
- *                columns a, b, c of the Jacobian). Read and written (only with `withNormals`).
- *   restNormals  SoA, 3 rows: restNormals[comp·S + p]. Input.
- *   normals      xyz interleaved, normals[3p + comp], 3·S floats. Output.
- *   detJ         detJ[p], S floats. Output.
- *
- * Use: `reserve(N, nx, ny, nz, withNormals)`, then re-read the views (a call that had to grow
- * replaces them all, and may change `stride`; one that fits returns at once and allocates
- * nothing). All memory is allocated there, so the kernels never grow it and views stay valid
- * until the next reserve that grows. Contents are not kept across a reserve that grows, except
- * that wx, wy, wz and positions keep theirs when only `withNormals` was added (same N, nx, ny,
- * nz capacities). Then fill the tables (and J, restNormals) and positions, and per drag step
- * call `dragPositions` or `dragWithNormals` once per moved control point, passing writeOutputs
- * = 1 only for the last one of the step.
+ * WebAssembly SIMD implementation of the drag kernels (layouts and contract: dragLayout.ts).
  *
  * The kernels (dragKernels.wat) process 4 points per iteration in f32x4 lanes, with fixed-width
  * SIMD only (no relaxed-simd), so they run on Node 20 and current browsers without flags.
- * `DragKernels.create()` returns null where WebAssembly SIMD is unavailable; use
- * `createDragKernel()` to get the plain-JS twin (dragReference.ts) there instead.
+ * `DragKernels.create()` returns null where WebAssembly SIMD is unavailable (see kernels.ts).
  */
+import { decodeBase64 } from './decodeBase64.js';
+import { checkDrag, nextDragLayout, sameBase, type DragKernel, type DragLayout } from './dragLayout.js';
 import { DRAG_KERNELS_WASM } from './dragKernelsBinary.js';
-import {
-  ReferenceDragKernels, checkDrag, nextDragLayout, sameBase, type DragKernel, type DragLayout,
-} from './dragReference.js';
-
-export { dragStrideFor, type DragKernel } from './dragReference.js';
 
 const PAGE = 65536;
 const EMPTY = new Float32Array(0);
@@ -59,14 +22,6 @@ interface KernelExports {
     m8: number, write: number): void;
 }
 
-/** Base64 to bytes without Buffer (works in browsers and Node). */
-function decodeBase64(text: string): Uint8Array<ArrayBuffer> {
-  const bin = atob(text);
-  const bytes = new Uint8Array(bin.length);
-  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
-  return bytes;
-}
-
 export class DragKernels implements DragKernel {
   /** Capacity stride of the point axis, in points. */
   stride = 0;
@@ -78,8 +33,8 @@ export class DragKernels implements DragKernel {
   normals = EMPTY;
   detJ = EMPTY;
 
-  private readonly memory: WebAssembly.Memory;
-  private readonly kernels: KernelExports;
+  /** The wasm memory and the instance's exports; null once disposed. */
+  private live: { memory: WebAssembly.Memory; kernels: KernelExports } | null;
   private layout: DragLayout = { stride: 0, cx: 0, cy: 0, cz: 0, normals: false };
   // byte offsets of the current layout
   private pwx = 0; private pwy = 0; private pwz = 0; private ppos = 0;
@@ -87,9 +42,28 @@ export class DragKernels implements DragKernel {
   private pJ = 0; private prn = 0; private pnrm = 0; private pdet = 0;
 
   private constructor(module: WebAssembly.Module) {
-    this.memory = new WebAssembly.Memory({ initial: 1 });
-    const instance = new WebAssembly.Instance(module, { env: { memory: this.memory } });
-    this.kernels = instance.exports as unknown as KernelExports;
+    const memory = new WebAssembly.Memory({ initial: 1 });
+    const instance = new WebAssembly.Instance(module, { env: { memory } });
+    this.live = { memory, kernels: instance.exports as unknown as KernelExports };
+  }
+
+  private get memory(): WebAssembly.Memory {
+    if (!this.live) throw new RangeError('DragKernels: used after dispose()');
+    return this.live.memory;
+  }
+
+  private get kernels(): KernelExports {
+    if (!this.live) throw new RangeError('DragKernels: used after dispose()');
+    return this.live.kernels;
+  }
+
+  /** Drops the memory and the instance (the garbage collector frees them); every view becomes empty. */
+  dispose(): void {
+    this.live = null;
+    this.layout = { stride: 0, cx: 0, cy: 0, cz: 0, normals: false };
+    this.stride = 0;
+    this.wx = this.wy = this.wz = this.dx = this.dy = this.dz = EMPTY;
+    this.positions = this.J = this.restNormals = this.normals = this.detJ = EMPTY;
   }
 
   /** A new instance (own memory), or null where WebAssembly or its SIMD is unavailable. */
@@ -146,7 +120,7 @@ export class DragKernels implements DragKernel {
   }
 
   /** Re-creates the views over the current memory buffer (reserve does this itself). */
-  refreshViews(): void {
+  private refreshViews(): void {
     const L = this.layout, S = L.stride, buf = this.memory.buffer, n = L.normals;
     const view = (at: number, floats: number) => new Float32Array(buf, at, floats);
     this.wx = view(this.pwx, L.cx * S);
@@ -187,9 +161,4 @@ export class DragKernels implements DragKernel {
       this.ppos, this.pJ, this.prn, this.pnrm, this.pdet,
       ex, ey, ez, m0, m1, m2, m3, m4, m5, m6, m7, m8, writeOutputs ? 1 : 0);
   }
-}
-
-/** The wasm kernels where WebAssembly SIMD is available, else the plain-JS twin. */
-export function createDragKernel(): DragKernel {
-  return DragKernels.create() ?? new ReferenceDragKernels();
 }

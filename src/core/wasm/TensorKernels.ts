@@ -1,72 +1,16 @@
 /**
- * WebAssembly SIMD kernels for the hot FFD tensor contraction
- *
- *   D(p) = Σ_a wx[a](p) Σ_b wy[b](p) Σ_c wz[c](p) · d[a][b][c]        (d a 3-vector)
- *
- * over a group of P points that share one node block (all points of a Bernstein lattice, or the
- * points of one cell of a local-support lattice).
- *
- * Layouts — Float64Array views into this object's own WebAssembly.Memory (float32 twins below):
- *
- *   stride    capacity of the point axis, in points: a multiple of 8, ≥ P (see `strideFor`).
- *             Padding lanes p in P..stride-1 may be read and written by the kernels; their
- *             results are meaningless and their inputs need not be initialised.
- *   wx        wx[a*stride + p], a in 0..mx-1, p in 0..P-1: basis weight of node row a at point p
- *             (node-major, points contiguous). wy (my rows) and wz (mz rows) likewise.
- *   dx,dy,dz  the derivative weights, same shapes as wx, wy, wz (only with `derivatives`).
- *   block     block[((a*my + b)*mz + c)*3 + comp], comp 0..2: the group's node displacements.
- *   out       out[comp*stride + p]. `contract`: comp 0..2 = D. `contractWithDerivatives`:
- *             comp 0..11 = [Dx, Dy, Dz, ∂D/∂s (3), ∂D/∂t (3), ∂D/∂u (3)], where ∂D/∂s uses dx in
- *             place of wx, ∂D/∂t uses dy in place of wy, ∂D/∂u uses dz in place of wz.
- *
- * Float32 group (full evaluations into float32 targets) — Float32Array views:
- *
- *   wx32,wy32,wz32  the weights as float32, same row shapes and stride as wx, wy, wz.
- *   dx32,dy32,dz32  the derivative weights as float32 (only with `derivatives`).
- *   block32         the node block as float32, same shape as block.
- *   out32           out32[comp*stride + p]: comp 0..2 = D (`contract32`), or the 12 rows of
- *                   `contractWithDerivatives32` (as out).
- *
- * `cubicWeightsFrom32` computes cubic weights in f64 (as cubicWeightsFrom) and rounds them into
- * the float32 rows, `bernsteinWeightsFrom32` does the same for Bernstein axes of any degree (as
- * AxisBasis.eval, using the f64 rows as scratch); `weightsTo32` rounds weights written by JS into
- * the f64 rows. `contract32`
- * is `contract` in f32x4 lanes (8 points per iteration); `finish32` / `finishRows32` are finish /
- * finishRows reading out32 (the sum with the f64 rest position is taken in f64, then rounded).
- *
- * Use: `reserve(P, mx, my, mz, derivatives)`, then re-read the views (a call that had to grow
- * replaces them all, and may change `stride`; one that fits returns at once and allocates
- * nothing), write weights and block, call `contract` / `contractWithDerivatives`, read `out`.
- * Views are at least as long as the formulas above need; index them with the actual mx, my, mz.
- * Contents are not kept across a reserve that grows.
- *
- * Point rows (optional, for a whole point set that stays in the kernel's memory):
- *
- *   pointStride  capacity of a point row, in points (≥ points + 1; see `reservePoints`).
- *   pointCoords  pointCoords[axis*pointStride + r]: local coordinate `axis` of row r (f64).
- *   pointRest    pointRest[comp*pointStride + r]: rest position of row r (f64).
- *   pointIndex   pointIndex[r]: the target index (0..targets-1) of row r (i32).
- *   positions32  positions32[3*i + comp]: the float32 positions `finish` writes into (3·targets).
- *
- *   rows32       rows32[3*r + comp]: float32 positions in row order (`finishRows`), 3·(targets+1).
- *   pointMap     pointMap[i]: the rows32 triple of target i, for `gather` (< targets + 1).
- *
- * `reservePoints(points, targets)` makes room (contents not kept when it grows); the point rows
- * are kept across a `reserve` that grows (they are moved). `cubicWeightsFrom` reads the
- * coordinates of rows from..from+P−1 in place; `finish(from, P)` writes
- * positions32[3·pointIndex[from+e] + comp] = f32(pointRest[comp][from+e] + out[comp][e]).
+ * WebAssembly SIMD implementation of the tensor kernels (layouts and contract: tensorLayout.ts).
  *
  * The kernel (tensorKernels.wat) contracts c innermost, then b, then a, 4 points per iteration
  * (2 with derivatives) in f64x2 lanes, or 8 in f32x4 lanes (`contract32`), with the node values
  * splatted. It uses fixed-width SIMD
  * only (no relaxed-simd), so it runs on Node 20 and current browsers without flags.
- * `TensorKernels.create()` returns null where WebAssembly SIMD is unavailable; use
- * `createTensorContractor()` to get the plain-JS twin (contractReference.ts) there instead.
+ * `TensorKernels.create()` returns null where WebAssembly SIMD is unavailable (see kernels.ts).
  */
+import { decodeBase64 } from './decodeBase64.js';
+import { binomialInto } from './kernelWeights.js';
+import { strideFor, type CubicKind, type TensorContractor } from './tensorLayout.js';
 import { TENSOR_KERNELS_WASM } from './tensorKernelsBinary.js';
-import { ReferenceTensorKernels, strideFor, type CubicKind, type TensorContractor } from './contractReference.js';
-
-export { strideFor, type CubicKind, type TensorContractor } from './contractReference.js';
 
 /** Points per wasm call: a big group is cut into chunks by offsetting the pointers. */
 const CHUNK = 4096;
@@ -101,14 +45,6 @@ interface KernelExports {
 const EMPTY_I32 = new Int32Array(0);
 const EMPTY_F32 = new Float32Array(0);
 
-/** Base64 to bytes without Buffer (works in browsers and Node). */
-function decodeBase64(text: string): Uint8Array<ArrayBuffer> {
-  const bin = atob(text);
-  const bytes = new Uint8Array(bin.length);
-  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
-  return bytes;
-}
-
 export class TensorKernels implements TensorContractor {
   /** Capacity stride of the point axis, in points. */
   stride = 0;
@@ -116,7 +52,6 @@ export class TensorKernels implements TensorContractor {
   dx = EMPTY; dy = EMPTY; dz = EMPTY;
   block = EMPTY;
   out = EMPTY;
-  coords = EMPTY;
   wx32 = EMPTY_F32; wy32 = EMPTY_F32; wz32 = EMPTY_F32;
   dx32 = EMPTY_F32; dy32 = EMPTY_F32; dz32 = EMPTY_F32;
   block32 = EMPTY_F32;
@@ -128,14 +63,14 @@ export class TensorKernels implements TensorContractor {
   rows32 = EMPTY_F32;
   pointMap = EMPTY_I32;
 
-  private readonly memory: WebAssembly.Memory;
-  private readonly kernels: KernelExports;
+  /** The wasm memory and the instance's exports; null once disposed. */
+  private live: { memory: WebAssembly.Memory; kernels: KernelExports } | null;
   // capacities of the current layout
   private cx = 0; private cy = 0; private cz = 0; private cd = false;
   // byte offsets of the current layout
   private pwx = 0; private pwy = 0; private pwz = 0;
   private pdx = 0; private pdy = 0; private pdz = 0;
-  private pblock = 0; private pout = 0; private pcoords = 0;
+  private pblock = 0; private pout = 0;
   private pwx32 = 0; private pwy32 = 0; private pwz32 = 0; private pblock32 = 0; private pout32 = 0;
   private pdx32 = 0; private pdy32 = 0; private pdz32 = 0;
   /** Binomial row for bernsteinWeightsFrom32 (max(cx, cy, cz) f64). */
@@ -144,9 +79,32 @@ export class TensorKernels implements TensorContractor {
   private ptargets = 0; private ppoints = 0; private pointBytes = 0;
 
   private constructor(module: WebAssembly.Module) {
-    this.memory = new WebAssembly.Memory({ initial: 1 });
-    const instance = new WebAssembly.Instance(module, { env: { memory: this.memory } });
-    this.kernels = instance.exports as unknown as KernelExports;
+    const memory = new WebAssembly.Memory({ initial: 1 });
+    const instance = new WebAssembly.Instance(module, { env: { memory } });
+    this.live = { memory, kernels: instance.exports as unknown as KernelExports };
+  }
+
+  private get memory(): WebAssembly.Memory {
+    if (!this.live) throw new RangeError('TensorKernels: used after dispose()');
+    return this.live.memory;
+  }
+
+  private get kernels(): KernelExports {
+    if (!this.live) throw new RangeError('TensorKernels: used after dispose()');
+    return this.live.kernels;
+  }
+
+  /** Drops the memory and the instance (the garbage collector frees them); every view becomes empty. */
+  dispose(): void {
+    this.live = null;
+    this.stride = 0; this.pointStride = 0;
+    this.cx = this.cy = this.cz = 0; this.cd = false;
+    this.ptargets = 0; this.pointBytes = 0;
+    this.wx = this.wy = this.wz = this.dx = this.dy = this.dz = this.block = this.out = EMPTY;
+    this.wx32 = this.wy32 = this.wz32 = this.dx32 = this.dy32 = this.dz32 = this.block32 = this.out32 = EMPTY_F32;
+    this.pointCoords = this.pointRest = this.binom = EMPTY;
+    this.pointIndex = this.pointMap = EMPTY_I32;
+    this.positions32 = this.rows32 = EMPTY_F32;
   }
 
   /** A new instance (own memory), or null where WebAssembly or its SIMD is unavailable. */
@@ -185,7 +143,6 @@ export class TensorKernels implements TensorContractor {
     const pdz = at; if (cd) at += cz * row;
     const pout = at; at += (cd ? 12 : 3) * row;
     const pblock = at; at += cx * cy * cz * 3 * 8;
-    const pcoords = at; at += 3 * row;
     // the float32 group: rows of stride·4 bytes (a multiple of 32: stride is a multiple of 8)
     const row32 = stride * 4;
     const pwx32 = at; at += cx * row32;
@@ -211,7 +168,7 @@ export class TensorKernels implements TensorContractor {
     this.cx = cx; this.cy = cy; this.cz = cz; this.cd = cd;
     this.pwx = pwx; this.pwy = pwy; this.pwz = pwz;
     this.pdx = pdx; this.pdy = pdy; this.pdz = pdz;
-    this.pout = pout; this.pblock = pblock; this.pcoords = pcoords;
+    this.pout = pout; this.pblock = pblock;
     this.pwx32 = pwx32; this.pwy32 = pwy32; this.pwz32 = pwz32; this.pout32 = pout32; this.pblock32 = pblock32;
     this.pbinom = pbinom;
     this.pdx32 = pdx32; this.pdy32 = pdy32; this.pdz32 = pdz32;
@@ -309,10 +266,8 @@ export class TensorKernels implements TensorContractor {
     if (!(P <= this.stride && n >= 1 && n <= cap && axis >= 0 && axis <= 2 && from >= 0 && from + P < this.pointStride)) {
       throw new RangeError(`TensorKernels: Bernstein weights (axis ${axis}, n=${n}, rows ${from}+${P}) exceed the reserved capacity`);
     }
-    // C(n−1, i) by the recurrence of basis.ts binomialRow (the same roundings)
-    const C = this.binom, d = n - 1;
-    C[0] = 1;
-    for (let i = 1; i <= d; i++) C[i] = (C[i - 1] * (d - i + 1)) / i;
+    const d = n - 1;
+    binomialInto(this.binom, d);
     const tmp = axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz;
     const w = axis === 0 ? this.pwx32 : axis === 1 ? this.pwy32 : this.pwz32;
     this.kernels.bernsteinWeights32(d, (P + 1) & ~1, this.ppoints + (axis * this.pointStride + from) * 8, this.pbinom,
@@ -412,7 +367,6 @@ export class TensorKernels implements TensorContractor {
     this.dz = cd ? new Float64Array(buf, this.pdz, this.cz * stride) : EMPTY;
     this.out = new Float64Array(buf, this.pout, (cd ? 12 : 3) * stride);
     this.block = new Float64Array(buf, this.pblock, this.cx * this.cy * this.cz * 3);
-    this.coords = new Float64Array(buf, this.pcoords, 3 * stride);
     this.wx32 = new Float32Array(buf, this.pwx32, this.cx * stride);
     this.wy32 = new Float32Array(buf, this.pwy32, this.cy * stride);
     this.wz32 = new Float32Array(buf, this.pwz32, this.cz * stride);
@@ -434,23 +388,6 @@ export class TensorKernels implements TensorContractor {
     const rows = at + this.rowsOffset(ps, this.ptargets);
     this.rows32 = new Float32Array(buf, rows, 3 * (this.ptargets + 1));
     this.pointMap = new Int32Array(buf, rows + align((this.ptargets + 1) * 12), this.ptargets);
-  }
-
-  /**
-   * Cubic weights of one axis from `coords` row `axis` (points 0..P−1) into wx/wy/wz (and dx/dy/dz
-   * when `derivatives`): kind 0 = Bernstein with 4 points, 1 = B-spline, 2 = Catmull–Rom; `last` =
-   * n − 1 of the axis. Needs mx/my/mz ≥ 4 reserved for that axis.
-   */
-  cubicWeights(axis: number, kind: CubicKind, P: number, last: number, derivatives: boolean): void {
-    if (P <= 0) return;
-    const cap = axis === 0 ? this.cx : axis === 1 ? this.cy : this.cz;
-    if (!(P <= this.stride && cap >= 4 && axis >= 0 && axis <= 2 && (!derivatives || this.cd))) {
-      throw new RangeError(`TensorKernels: cubic weights (axis ${axis}, P=${P}) exceed the reserved capacity`);
-    }
-    const sb = this.stride * 8;
-    const w = axis === 0 ? this.pwx : axis === 1 ? this.pwy : this.pwz;
-    const d = derivatives ? (axis === 0 ? this.pdx : axis === 1 ? this.pdy : this.pdz) : 0;
-    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.pcoords + axis * sb, w, d, sb);
   }
 
   /** out rows 0..2 = D for points 0..P-1 (see the header). Allocates nothing. */
@@ -494,9 +431,4 @@ export class TensorKernels implements TensorContractor {
 /** Rounds a byte offset up to 32. */
 function align(bytes: number): number {
   return (bytes + 31) & ~31;
-}
-
-/** The wasm kernels where WebAssembly SIMD is available, else the plain-JS twin. */
-export function createTensorContractor(): TensorContractor {
-  return TensorKernels.create() ?? new ReferenceTensorKernels();
 }

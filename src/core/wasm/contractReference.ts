@@ -1,99 +1,14 @@
-import { AxisBasis } from '../basis.js';
-import type { BasisKind } from '../types.js';
+import { bernsteinWeightsReference, binomialInto, cubicWeightsReference } from './kernelWeights.js';
+import { strideFor, type CubicKind, type TensorContractor } from './tensorLayout.js';
 
 /**
  * Plain-JS twin of the WebAssembly tensor kernels (tensorKernels.wat): the same contractions
  * (f64, and f32 with Math.fround after every operation) over the same memory layouts, written
  * for reading. It is the reference the tests compare the
- * wasm against and the fallback where WebAssembly SIMD is unavailable. Layouts: see the header
- * of TensorKernels.ts. Per point the sums are taken in the same order as the wasm kernel
+ * wasm against and the fallback where WebAssembly SIMD is unavailable. Layouts: see
+ * tensorLayout.ts. Per point the sums are taken in the same order as the wasm kernel
  * (c innermost, then b, then a), so in practice the two agree to the last bit.
  */
-
-/** Alignment of the point stride: the wasm kernels process 4 (f64) or 8 (f32) points per iteration. */
-export const POINT_ALIGN = 8;
-
-/**
- * Stride (capacity, in points) for a group of `points`: rounded up to a multiple of 8, at least
- * 8, and nudged off multiples of 128 points (1 KiB) so that the weight rows of a large group do
- * not all fall into the same cache sets.
- */
-export function strideFor(points: number): number {
-  let stride = Math.max(POINT_ALIGN, Math.ceil(points / POINT_ALIGN) * POINT_ALIGN);
-  if (stride % 128 === 0) stride += 8;
-  return stride;
-}
-
-/** 0 = Bernstein with 4 points, 1 = uniform cubic B-spline, 2 = Catmull–Rom. */
-export type CubicKind = 0 | 1 | 2;
-
-/** What the wasm class and its JS fallback have in common (see TensorKernels.ts). */
-export interface TensorContractor {
-  /** Capacity stride of the point axis (rows of weights and of out are this far apart). */
-  readonly stride: number;
-  readonly wx: Float64Array; readonly wy: Float64Array; readonly wz: Float64Array;
-  readonly dx: Float64Array; readonly dy: Float64Array; readonly dz: Float64Array;
-  readonly block: Float64Array;
-  readonly out: Float64Array;
-  /** Coordinates for `cubicWeights`: row axis·stride + p. */
-  readonly coords: Float64Array;
-  /** Cubic weights of one axis from coords row `axis` into that axis's weight rows (see TensorKernels). */
-  cubicWeights(axis: number, kind: CubicKind, P: number, last: number, derivatives: boolean): void;
-  /** Makes room for a group; views (and stride) may change: re-read them after every call. */
-  reserve(points: number, mx: number, my: number, mz: number, derivatives: boolean): this;
-  contract(P: number, mx: number, my: number, mz: number): void;
-  contractWithDerivatives(P: number, mx: number, my: number, mz: number): void;
-
-  /** Capacity of a point row (≥ points + 1), in points. */
-  readonly pointStride: number;
-  /** Local coordinates of the point rows: axis·pointStride + r. */
-  readonly pointCoords: Float64Array;
-  /** Rest positions of the point rows: comp·pointStride + r. */
-  readonly pointRest: Float64Array;
-  /** Target index of each point row. */
-  readonly pointIndex: Int32Array;
-  /** Float32 positions (xyz per target index) that `finish` writes into. */
-  readonly positions32: Float32Array;
-  /** Makes room for point rows and 3·targets float32 positions; views may change (contents too, when it grows). */
-  reservePoints(points: number, targets: number): this;
-  /** As cubicWeights, reading the coordinates of point rows from..from+P−1 in place. */
-  cubicWeightsFrom(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives: boolean): void;
-  /** positions32[3·pointIndex[from+e] + comp] = f32(pointRest[comp][from+e] + out[comp][e]), e in 0..P−1. */
-  finish(from: number, P: number): void;
-  /** Float32 positions in row order (3·(targets + 1)), written by `finishRows`, read by `gather`. */
-  readonly rows32: Float32Array;
-  /** rows32 triple of each target index, for `gather`. */
-  readonly pointMap: Int32Array;
-  /** As finish, into rows32 triples from..from+P−1 (sequential writes). */
-  finishRows(from: number, P: number): void;
-  /** positions32[3i + comp] = rows32[3·pointMap[i] + comp] for i in 0..targets−1. */
-  gather(targets: number): void;
-
-  /** Float32 weights (rows stride apart, as wx, wy, wz), node block and out rows 0..2 (see TensorKernels). */
-  readonly wx32: Float32Array; readonly wy32: Float32Array; readonly wz32: Float32Array;
-  /** Float32 derivative weights (only with `derivatives` reserved). */
-  readonly dx32: Float32Array; readonly dy32: Float32Array; readonly dz32: Float32Array;
-  readonly block32: Float32Array;
-  /** 3 rows (12 with `derivatives` reserved), as out. */
-  readonly out32: Float32Array;
-  /** As cubicWeightsFrom (computed in f64), rounded into the axis's float32 rows (and derivative rows). */
-  cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives?: boolean): void;
-  /**
-   * Bernstein weights with n points of one axis (as AxisBasis.eval, in f64), rounded into its float32
-   * rows, those under 2^-36 as 0 (so that no product of three is a denormal float32); its f64 rows are scratch.
-   */
-  bernsteinWeightsFrom32(axis: number, from: number, P: number, n: number): void;
-  /** Float32 weight rows 0..rows−1 of one axis = its f64 rows (points 0..P−1) rounded; derivative rows too when asked. */
-  weightsTo32(axis: number, rows: number, P: number, derivatives?: boolean): void;
-  /** out32 rows 0..2 = D from wx32, wy32, wz32, block32, every operation rounded to float32. */
-  contract32(P: number, mx: number, my: number, mz: number): void;
-  /** out32 rows 0..11 as contractWithDerivatives, from the float32 rows, every operation rounded to float32. */
-  contractWithDerivatives32(P: number, mx: number, my: number, mz: number): void;
-  /** As finish, from out32 (the sum with the rest position in f64, then rounded). */
-  finish32(from: number, P: number): void;
-  /** As finishRows, from out32. */
-  finishRows32(from: number, P: number): void;
-}
 
 /**
  * The plain form of `finish`: dst[3·index[from+e] + comp] = rest[comp·restStride + from + e] +
@@ -274,7 +189,6 @@ export class ReferenceTensorKernels implements TensorContractor {
   dx = EMPTY; dy = EMPTY; dz = EMPTY;
   block = EMPTY;
   out = EMPTY;
-  coords = EMPTY;
   wx32 = EMPTY_F32; wy32 = EMPTY_F32; wz32 = EMPTY_F32;
   dx32 = EMPTY_F32; dy32 = EMPTY_F32; dz32 = EMPTY_F32;
   block32 = EMPTY_F32;
@@ -286,10 +200,14 @@ export class ReferenceTensorKernels implements TensorContractor {
   rows32 = EMPTY_F32;
   pointMap = EMPTY_I32;
   private cx = 0; private cy = 0; private cz = 0; private cd = false;
-  private readonly bases = [new AxisBasis('bernstein', 4), new AxisBasis('bspline', 4), new AxisBasis('catmull-rom', 4)];
-  private bernstein = new AxisBasis('bernstein', 2);
+  /** Scratch of bernsteinWeightsFrom32: C(n−1, ·) and the powers of 1 − s. */
+  private binom = new Float64Array(0);
+  private rPow = new Float64Array(0);
+  private binomDegree = -1;
+  private disposed = false;
 
   reserve(points: number, mx: number, my: number, mz: number, derivatives: boolean): this {
+    if (this.disposed) throw new RangeError('ReferenceTensorKernels: used after dispose()');
     const need = strideFor(points);
     if (need <= this.stride && mx <= this.cx && my <= this.cy && mz <= this.cz
       && (!derivatives || this.cd)) return this;
@@ -306,7 +224,6 @@ export class ReferenceTensorKernels implements TensorContractor {
     this.dz = cd ? new Float64Array(cz * stride) : EMPTY;
     this.block = new Float64Array(cx * cy * cz * 3);
     this.out = new Float64Array((cd ? 12 : 3) * stride);
-    this.coords = new Float64Array(3 * stride);
     this.wx32 = new Float32Array(cx * stride);
     this.wy32 = new Float32Array(cy * stride);
     this.wz32 = new Float32Array(cz * stride);
@@ -318,11 +235,8 @@ export class ReferenceTensorKernels implements TensorContractor {
     return this;
   }
 
-  cubicWeights(axis: number, kind: CubicKind, P: number, last: number, derivatives: boolean): void {
-    this.weightsFrom(this.coords, axis * this.stride, axis, kind, P, last, derivatives);
-  }
-
   reservePoints(points: number, targets: number): this {
+    if (this.disposed) throw new RangeError('ReferenceTensorKernels: used after dispose()');
     const need = strideFor(points + 1);
     if (need <= this.pointStride && 3 * targets <= this.positions32.length) return this;
     const ps = this.pointStride = Math.max(need, this.pointStride);
@@ -379,10 +293,15 @@ export class ReferenceTensorKernels implements TensorContractor {
   bernsteinWeightsFrom32(axis: number, from: number, P: number, n: number): void {
     if (P <= 0) return;
     if (!(from >= 0 && from + P < this.pointStride && P <= this.stride)) throw new RangeError(`bernsteinWeightsFrom32: rows ${from}+${P} exceed the reserved capacity`);
-    if (this.bernstein.n !== n) this.bernstein = new AxisBasis('bernstein', n);
-    const basis = this.bernstein, C = this.pointCoords, at = axis * this.pointStride + from;
+    const d = n - 1;
+    if (this.binomDegree !== d) {
+      this.binom = binomialInto(new Float64Array(n), d);
+      this.rPow = new Float64Array(n);
+      this.binomDegree = d;
+    }
+    const C = this.pointCoords, at = axis * this.pointStride + from;
     const w = axis === 0 ? this.wx : axis === 1 ? this.wy : this.wz;
-    for (let p = 0; p < P; p++) basis.evalStrided(C[at + p], w, null, p, this.stride);
+    for (let p = 0; p < P; p++) bernsteinWeightsReference(d, this.binom, this.rPow, C[at + p], w, p, this.stride);
     this.weightsTo32(axis, n, P);
     // as the wasm kernel: weights under 2^-36 become 0 (no denormal products of three weights and a node value)
     const w32 = axis === 0 ? this.wx32 : axis === 1 ? this.wy32 : this.wz32, st = this.stride;
@@ -431,9 +350,19 @@ export class ReferenceTensorKernels implements TensorContractor {
   private weightsFrom(coords: Float64Array, at: number, axis: number, kind: CubicKind, P: number, last: number, derivatives: boolean): void {
     const w = axis === 0 ? this.wx : axis === 1 ? this.wy : this.wz;
     const d = derivatives ? (axis === 0 ? this.dx : axis === 1 ? this.dy : this.dz) : null;
-    // an AxisBasis with `last + 1` points gives the same closed forms
-    const basis = this.bases[kind].n === last + 1 ? this.bases[kind] : (this.bases[kind] = new AxisBasis(['bernstein', 'bspline', 'catmull-rom'][kind] as BasisKind, last + 1));
-    for (let p = 0; p < P; p++) basis.evalStrided(coords[at + p], w, d, p, this.stride);
+    for (let p = 0; p < P; p++) cubicWeightsReference(kind, last, coords[at + p], w, d, p, this.stride);
+  }
+
+  /** Lets go of the arrays: every view becomes empty, and the next reserve starts from nothing. */
+  dispose(): void {
+    this.stride = 0; this.pointStride = 0;
+    this.cx = this.cy = this.cz = 0; this.cd = false;
+    this.wx = this.wy = this.wz = this.dx = this.dy = this.dz = this.block = this.out = EMPTY;
+    this.wx32 = this.wy32 = this.wz32 = this.dx32 = this.dy32 = this.dz32 = this.block32 = this.out32 = EMPTY_F32;
+    this.pointCoords = this.pointRest = EMPTY;
+    this.pointIndex = this.pointMap = EMPTY_I32;
+    this.positions32 = this.rows32 = EMPTY_F32;
+    this.disposed = true;
   }
 
   contract(P: number, mx: number, my: number, mz: number): void {

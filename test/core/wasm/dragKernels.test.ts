@@ -2,11 +2,13 @@ import { readFile } from 'node:fs/promises';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { DragKernels, createDragKernel, dragStrideFor, type DragKernel } from '../../src/core/wasm/DragKernels.js';
-import { DRAG_KERNELS_WASM } from '../../src/core/wasm/dragKernelsBinary.js';
+import { DragKernels } from '../../../src/core/wasm/DragKernels.js';
+import { DRAG_KERNELS_WASM } from '../../../src/core/wasm/dragKernelsBinary.js';
+import { dragStrideFor, type DragKernel } from '../../../src/core/wasm/dragLayout.js';
 import {
   ReferenceDragKernels, dragPositionsReference, dragWithNormalsReference,
-} from '../../src/core/wasm/dragReference.js';
+} from '../../../src/core/wasm/dragReference.js';
+import { createDragKernel } from '../../../src/core/wasm/kernels.js';
 
 /** Deterministic values in [-1, 1) (Park–Miller), so a fast-check seed reproduces a case. */
 function filler(seed: number): () => number {
@@ -247,7 +249,7 @@ describe('DragKernels (wasm SIMD) vs the plain-JS twin', () => {
 
 describe('generated drag binary', () => {
   it('is up to date with dragKernels.wat (rebuilt in memory with wabt)', async () => {
-    const script = pathToFileURL(fileURLToPath(new URL('../../scripts/build-wasm.mjs', import.meta.url))).href;
+    const script = pathToFileURL(fileURLToPath(new URL('../../../scripts/build-wasm.mjs', import.meta.url))).href;
     const build = (await import(script)) as {
       compileDragKernels(): Promise<Uint8Array<ArrayBuffer>>;
       dragBinaryModuleSource(bytes: Uint8Array): string;

@@ -6,7 +6,7 @@ import { ALL_BASES, maxAbsDiff, pointsAround, randomLattice, rng } from './helpe
 const basisArb = fc.constantFrom<BasisKind>(...ALL_BASES);
 const editArb = fc.record({ point: fc.nat(), dx: fc.double({ min: -0.3, max: 0.3, noNaN: true }), dy: fc.double({ min: -0.3, max: 0.3, noNaN: true }), dz: fc.double({ min: -0.3, max: 0.3, noNaN: true }) });
 
-describe('incremental updates', () => {
+describe('FfdBinding', () => {
   it('after any sequence of edits, sync/update equal a fresh full evaluation (positions, normals, det J)', () => {
     fc.assert(fc.property(
       fc.integer(), fc.tuple(fc.integer({ min: 2, max: 8 }), fc.integer({ min: 2, max: 8 }), fc.integer({ min: 2, max: 8 })),
@@ -55,63 +55,4 @@ describe('incremental updates', () => {
     expect(b.sync(l, live)).toBe(2);
   });
 
-  it('a local-basis edit leaves points outside the moved point support bit-identical', () => {
-    const random = rng(9);
-    const l = randomLattice(random, [10, 10, 10], ['bspline', 'bspline', 'bspline'], 'keep', 0);
-    const pts = pointsAround(l, random, 5000, 0);
-    const b = FfdBinding.bind(l, pts);
-    const live = { positions: new Float64Array(pts.length) };
-    b.evaluate(l, live);
-    const before = live.positions.slice();
-    const q = l.index(0, 0, 0);
-    const p = l.getPoint(q);
-    l.setPoint(q, [p[0] + 1, p[1], p[2]]);
-    b.sync(l, live);
-    let moved = 0;
-    const local = b.localCoordinates;
-    for (let i = 0; i < 5000; i++) {
-      const changed = live.positions[3 * i] !== before[3 * i];
-      const near = local[3 * i] * 9 < 2 && local[3 * i + 1] * 9 < 2 && local[3 * i + 2] * 9 < 2;
-      if (changed) { moved++; expect(near).toBe(true); }
-    }
-    expect(moved).toBeGreaterThan(0);
-  });
-});
-
-describe('incremental updates into float32 targets (the SIMD drag kernel on all-Bernstein lattices)', () => {
-  it('after random drags, positions, normals and det J equal a fresh full evaluation to float32 precision', () => {
-    fc.assert(fc.property(
-      fc.integer(), fc.tuple(fc.integer({ min: 2, max: 6 }), fc.integer({ min: 2, max: 6 }), fc.integer({ min: 2, max: 6 })),
-      fc.constantFrom<OutsideMode>('keep', 'extend'), fc.array(fc.array(editArb, { minLength: 1, maxLength: 3 }), { minLength: 1, maxLength: 8 }),
-      fc.constantFrom('positions', 'normals', 'detJ'),
-      (seed, counts, outside, steps, outputs) => {
-        const random = rng(seed);
-        const l = randomLattice(random, counts, ['bernstein', 'bernstein', 'bernstein'], outside, 0.1);
-        const n = 257;
-        const pts = pointsAround(l, random, n, 0.3);
-        const normals = new Float64Array(pts.length);
-        for (let i = 0; i < normals.length; i++) normals[i] = random() - 0.5;
-        const make = () => ({
-          positions: new Float32Array(3 * n),
-          normals: outputs === 'normals' ? new Float32Array(3 * n) : undefined,
-          detJ: outputs !== 'positions' ? new Float32Array(n) : undefined,
-        });
-        const binding = FfdBinding.bind(l, pts, normals);
-        const live = make();
-        binding.evaluate(l, live);
-        for (const step of steps) {
-          for (const e of step) {
-            const q = e.point % l.count;
-            const p = l.getPoint(q);
-            l.setPoint(q, [p[0] + e.dx, p[1] + e.dy, p[2] + e.dz]);
-          }
-          binding.sync(l, live);
-        }
-        const fresh = make();
-        FfdBinding.bind(l, pts, normals).evaluate(l, fresh);
-        expect(maxAbsDiff(live.positions, fresh.positions)).toBeLessThan(1e-5);
-        if (fresh.normals) expect(maxAbsDiff(live.normals!, fresh.normals)).toBeLessThan(1e-3);
-        if (fresh.detJ) expect(maxAbsDiff(live.detJ!, fresh.detJ)).toBeLessThan(1e-3);
-      }), { numRuns: 80 });
-  });
 });

@@ -1,10 +1,11 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { FfdBinding, type BasisKind, type OutsideMode } from '../../src/core/index.js';
-import { ReferenceTensorKernels } from '../../src/core/wasm/contractReference.js';
-import { ALL_BASES, maxAbsDiff, plain, pointsAround, randomLattice, rng } from './helpers.js';
-import { referenceDeform } from './reference.js';
-import { INSIDE_TOLERANCE } from '../../src/core/types.js';
+import { FfdBinding, type BasisKind, type OutsideMode } from '../../../src/core/index.js';
+import { PointRows } from '../../../src/core/evaluate/pointRows.js';
+import { ReferenceTensorKernels } from '../../../src/core/wasm/contractReference.js';
+import { ALL_BASES, maxAbsDiff, plain, pointsAround, randomLattice, rng } from '../helpers.js';
+import { referenceDeform } from '../reference.js';
+import { INSIDE_TOLERANCE } from '../../../src/core/types.js';
 
 const basisArb = fc.constantFrom<BasisKind>(...ALL_BASES);
 const axesArb = fc.tuple(basisArb, basisArb, basisArb);
@@ -14,7 +15,7 @@ const outsideArb = fc.constantFrom<OutsideMode>('keep', 'extend');
 /** A binding whose contractions run on the plain-JS twin (what runs where wasm SIMD is missing). */
 function bindOnTwin(...args: Parameters<typeof FfdBinding.bind>): FfdBinding {
   const b = FfdBinding.bind(...args);
-  (b as unknown as { kernels: ReferenceTensorKernels }).kernels = new ReferenceTensorKernels();
+  (b as unknown as { rows: PointRows }).rows = new PointRows(new ReferenceTensorKernels());
   return b;
 }
 

@@ -2,13 +2,14 @@ import { readFile } from 'node:fs/promises';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { TensorKernels, createTensorContractor } from '../../src/core/wasm/TensorKernels.js';
-import { TENSOR_KERNELS_WASM } from '../../src/core/wasm/tensorKernelsBinary.js';
+import { TensorKernels } from '../../../src/core/wasm/TensorKernels.js';
+import { TENSOR_KERNELS_WASM } from '../../../src/core/wasm/tensorKernelsBinary.js';
 import {
-  ReferenceTensorKernels, contract32Reference, contractReference, contractWithDerivativesReference, strideFor,
-  type TensorContractor,
-} from '../../src/core/wasm/contractReference.js';
-import { AxisBasis } from '../../src/core/basis.js';
+  ReferenceTensorKernels, contract32Reference, contractReference, contractWithDerivativesReference,
+} from '../../../src/core/wasm/contractReference.js';
+import { createTensorContractor } from '../../../src/core/wasm/kernels.js';
+import { strideFor, type TensorContractor } from '../../../src/core/wasm/tensorLayout.js';
+import { AxisBasis } from '../../../src/core/basis.js';
 
 /** Deterministic values in [-1, 1) (Park–Miller), so a fast-check seed reproduces a case. */
 function filler(seed: number): () => number {
@@ -150,7 +151,7 @@ describe('TensorKernels (wasm SIMD) vs the plain-JS reference', () => {
 
 describe('generated binary', () => {
   it('is up to date with tensorKernels.wat (rebuilt in memory with wabt)', async () => {
-    const script = pathToFileURL(fileURLToPath(new URL('../../scripts/build-wasm.mjs', import.meta.url))).href;
+    const script = pathToFileURL(fileURLToPath(new URL('../../../scripts/build-wasm.mjs', import.meta.url))).href;
     const build = (await import(script)) as {
       compileTensorKernels(): Promise<Uint8Array<ArrayBuffer>>;
       binaryModuleSource(bytes: Uint8Array): string;
@@ -167,13 +168,13 @@ describe('generated binary', () => {
 
 describe('cubic weights in the kernel', () => {
   it('match AxisBasis for Bernstein-4, B-spline and Catmull-Rom, inside and outside [0,1], with derivatives', async () => {
-    const { AxisBasis } = await import('../../src/core/basis.js');
+    const { AxisBasis } = await import('../../../src/core/basis.js');
     const wasm = TensorKernels.create()!;
     expect(wasm).not.toBeNull();
     fc.assert(fc.property(fc.constantFrom(0, 1, 2), fc.integer({ min: 2, max: 20 }), fc.integer({ min: 1, max: 37 }), fc.integer(), (kind, n0, P, seed) => {
       const n = kind === 0 ? 4 : n0;
       const basis = new AxisBasis((['bernstein', 'bspline', 'catmull-rom'] as const)[kind], n);
-      const K = wasm.reserve(P, 4, 4, 4, true);
+      const K = wasm.reserve(P, 4, 4, 4, true).reservePoints(P, P);
       let x = seed >>> 0;
       const coords: number[] = [];
       for (let p = 0; p < P; p++) {
@@ -181,8 +182,8 @@ describe('cubic weights in the kernel', () => {
         coords.push((x / 2 ** 32) * 1.6 - 0.3);
       }
       for (let axis = 0; axis < 3; axis++) {
-        coords.forEach((c, p) => { K.coords[axis * K.stride + p] = c; });
-        K.cubicWeights(axis, kind as 0 | 1 | 2, P, n - 1, true);
+        coords.forEach((c, p) => { K.pointCoords[axis * K.pointStride + p] = c; });
+        K.cubicWeightsFrom(axis, kind as 0 | 1 | 2, 0, P, n - 1, true);
         const w = [K.wx, K.wy, K.wz][axis], d = [K.dx, K.dy, K.dz][axis];
         const idx = new Int32Array(basis.m), rw = new Float64Array(basis.m), rd = new Float64Array(basis.m);
         coords.forEach((c, p) => {

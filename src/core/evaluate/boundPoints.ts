@@ -1,0 +1,53 @@
+import { FfdError } from '../errors.js';
+import { FieldEvaluator } from '../fieldEvaluator.js';
+import type { Lattice } from '../lattice.js';
+import { transformAt } from '../mat3.js';
+
+/**
+ * A point set bound to one lattice shape, computed once at bind and read by every evaluation
+ * strategy (none of them keeps it: each gets it as an argument).
+ */
+export interface BoundPoints {
+  readonly count: number;
+  /** The shape's bases, ∂(s,t,u)/∂X (`dual`) and per-point scratch. */
+  readonly field: FieldEvaluator;
+  /** Rest positions, 3 per point. */
+  readonly rest: Float64Array;
+  readonly restNormals: Float64Array | undefined;
+  /** (s,t,u) per point. */
+  readonly local: Float64Array;
+  /** 1 where the lattice moves the point (always, in extend mode). */
+  readonly moving: Uint8Array;
+  /** Every axis Bernstein (global support): one group, no buckets. */
+  readonly globalOnly: boolean;
+  /** Per axis: the kernel's cubic weight kind (0 Bernstein-4, 1 B-spline, 2 Catmull–Rom) or −1. */
+  readonly cubicKinds: readonly [number, number, number];
+}
+
+/** Validates the point set and computes its local coordinates in the lattice's frame. */
+export function bindPoints(lattice: Lattice, positions: ArrayLike<number>, normals: ArrayLike<number> | undefined): BoundPoints {
+  if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
+  const count = positions.length / 3;
+  if (normals && normals.length !== positions.length) throw new FfdError(`normals: expected ${positions.length} numbers, got ${normals.length}`);
+  const field = new FieldEvaluator(lattice);
+  const rest = Float64Array.from(positions);
+  for (let i = 0; i < rest.length; i++) {
+    if (!Number.isFinite(rest[i])) throw new FfdError(`positions: point ${Math.floor(i / 3)} has a non-finite coordinate`);
+  }
+  const local = new Float64Array(3 * count);
+  const moving = new Uint8Array(count);
+  const m = field.dual, o = field.origin, d = new Float64Array(3);
+  for (let p = 0; p < count; p++) {
+    const p3 = 3 * p;
+    d[0] = rest[p3] - o[0]; d[1] = rest[p3 + 1] - o[1]; d[2] = rest[p3 + 2] - o[2];
+    transformAt(local, p3, m, d, 0);
+    moving[p] = field.moves(local[p3], local[p3 + 1], local[p3 + 2]) ? 1 : 0;
+  }
+  const cubicKinds = field.bases.map((b) =>
+    b.kind === 'bspline' ? 1 : b.kind === 'catmull-rom' ? 2 : b.kind === 'bernstein' && b.n === 4 ? 0 : -1) as [number, number, number];
+  return {
+    count, field, rest, local, moving, cubicKinds,
+    restNormals: normals ? Float64Array.from(normals) : undefined,
+    globalOnly: field.bases.every((b) => !b.isLocal),
+  };
+}

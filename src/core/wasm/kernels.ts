@@ -1,0 +1,20 @@
+/**
+ * Which implementation of the kernels runs: the WebAssembly SIMD one where the platform has it,
+ * else its plain-JS twin (same layout and contract, see tensorLayout.ts / dragLayout.ts).
+ */
+import { DragKernels } from './DragKernels.js';
+import type { DragKernel } from './dragLayout.js';
+import { ReferenceDragKernels } from './dragReference.js';
+import { ReferenceTensorKernels } from './contractReference.js';
+import { TensorKernels } from './TensorKernels.js';
+import type { TensorContractor } from './tensorLayout.js';
+
+/** The tensor kernels: wasm where WebAssembly SIMD is available, else the plain-JS twin. */
+export function createTensorContractor(): TensorContractor {
+  return TensorKernels.create() ?? new ReferenceTensorKernels();
+}
+
+/** The drag kernels: wasm where WebAssembly SIMD is available, else the plain-JS twin. */
+export function createDragKernel(): DragKernel {
+  return DragKernels.create() ?? new ReferenceDragKernels();
+}

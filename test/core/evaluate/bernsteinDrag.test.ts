@@ -1,0 +1,45 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { FfdBinding, type BasisKind, type OutsideMode } from '../../../src/core/index.js';
+import { ALL_BASES, maxAbsDiff, pointsAround, randomLattice, rng } from '../helpers.js';
+
+const basisArb = fc.constantFrom<BasisKind>(...ALL_BASES);
+const editArb = fc.record({ point: fc.nat(), dx: fc.double({ min: -0.3, max: 0.3, noNaN: true }), dy: fc.double({ min: -0.3, max: 0.3, noNaN: true }), dz: fc.double({ min: -0.3, max: 0.3, noNaN: true }) });
+
+describe('incremental updates into float32 targets (the SIMD drag kernel on all-Bernstein lattices)', () => {
+  it('after random drags, positions, normals and det J equal a fresh full evaluation to float32 precision', () => {
+    fc.assert(fc.property(
+      fc.integer(), fc.tuple(fc.integer({ min: 2, max: 6 }), fc.integer({ min: 2, max: 6 }), fc.integer({ min: 2, max: 6 })),
+      fc.constantFrom<OutsideMode>('keep', 'extend'), fc.array(fc.array(editArb, { minLength: 1, maxLength: 3 }), { minLength: 1, maxLength: 8 }),
+      fc.constantFrom('positions', 'normals', 'detJ'),
+      (seed, counts, outside, steps, outputs) => {
+        const random = rng(seed);
+        const l = randomLattice(random, counts, ['bernstein', 'bernstein', 'bernstein'], outside, 0.1);
+        const n = 257;
+        const pts = pointsAround(l, random, n, 0.3);
+        const normals = new Float64Array(pts.length);
+        for (let i = 0; i < normals.length; i++) normals[i] = random() - 0.5;
+        const make = () => ({
+          positions: new Float32Array(3 * n),
+          normals: outputs === 'normals' ? new Float32Array(3 * n) : undefined,
+          detJ: outputs !== 'positions' ? new Float32Array(n) : undefined,
+        });
+        const binding = FfdBinding.bind(l, pts, normals);
+        const live = make();
+        binding.evaluate(l, live);
+        for (const step of steps) {
+          for (const e of step) {
+            const q = e.point % l.count;
+            const p = l.getPoint(q);
+            l.setPoint(q, [p[0] + e.dx, p[1] + e.dy, p[2] + e.dz]);
+          }
+          binding.sync(l, live);
+        }
+        const fresh = make();
+        FfdBinding.bind(l, pts, normals).evaluate(l, fresh);
+        expect(maxAbsDiff(live.positions, fresh.positions)).toBeLessThan(1e-5);
+        if (fresh.normals) expect(maxAbsDiff(live.normals!, fresh.normals)).toBeLessThan(1e-3);
+        if (fresh.detJ) expect(maxAbsDiff(live.detJ!, fresh.detJ)).toBeLessThan(1e-3);
+      }), { numRuns: 80 });
+  });
+});
