@@ -31,6 +31,8 @@ export class FfdBinding {
   /** Displacements last written into `lastTarget`, and the lattice's current ones. */
   private readonly applied: Float64Array;
   private readonly current: Float64Array;
+  /** One byte per control point, all zero between calls: drops repeated indices from `update`'s list. */
+  private readonly listed: Uint8Array;
   private lastTarget: DeformTarget | undefined;
   private lastHadNormals = false;
   private lastHadDet = false;
@@ -49,6 +51,7 @@ export class FfdBinding {
     this.key = shapeKey(lattice);
     this.applied = new Float64Array(3 * lattice.count);
     this.current = new Float64Array(3 * lattice.count);
+    this.listed = new Uint8Array(lattice.count);
     this.rows = new PointRows(createTensorContractor());
   }
 
@@ -85,6 +88,12 @@ export class FfdBinding {
       if (!Number.isInteger(q) || q < 0 || q >= lattice.count) throw new FfdError(`changed: control point index ${q} is out of range`);
       list.push(q);
     }
+    // a point listed twice must be applied once (the Bernstein path adds its change per entry)
+    const listed = this.listed;
+    let kept = 0;
+    for (const q of list) if (!listed[q]) { listed[q] = 1; list[kept++] = q; }
+    list.length = kept;
+    for (const q of list) listed[q] = 0;
     this.applyChanges(lattice, list, target);
   }
 

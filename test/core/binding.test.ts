@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { FfdBinding, type BasisKind, type OutsideMode } from '../../src/core/index.js';
+import { FfdBinding, FfdError, type BasisKind, type OutsideMode } from '../../src/core/index.js';
 import { ALL_BASES, maxAbsDiff, pointsAround, randomLattice, rng } from './helpers.js';
 
 const basisArb = fc.constantFrom<BasisKind>(...ALL_BASES);
@@ -55,4 +55,72 @@ describe('FfdBinding', () => {
     expect(b.sync(l, live)).toBe(2);
   });
 
+});
+
+describe('FfdBinding.dispose', () => {
+  type Inside = { rows: { kernels: { wx: Float64Array; positions32: Float32Array } | null }; drag?: { kernel?: { wx: Float32Array } } };
+
+  it('frees the kernels (wasm memory or twin arrays), is safe to call twice, and a disposed binding throws FfdError', () => {
+    for (const basis of ['bernstein', 'bspline'] as const) {
+      const random = rng(3);
+      const l = randomLattice(random, [4, 4, 4], [basis, basis, basis], 'keep', 0.1);
+      const pts = pointsAround(l, random, 500, 0.2);
+      const b = FfdBinding.bind(l, pts);
+      const target = { positions: new Float32Array(pts.length) };
+      b.evaluate(l, target);
+      const p = l.getPoint(5);
+      l.setPoint(5, [p[0] + 0.2, p[1], p[2]]);
+      b.sync(l, target); // Bernstein: the drag kernel is made here
+      const inside = b as unknown as Inside;
+      const kernels = inside.rows.kernels!;
+      const drag = inside.drag?.kernel;
+      expect(kernels.wx.length).toBeGreaterThan(0);
+      expect(kernels.positions32.length).toBe(pts.length);
+      if (basis === 'bernstein') expect(drag!.wx.length).toBeGreaterThan(0);
+      b.dispose();
+      expect(kernels.wx.length).toBe(0);
+      expect(kernels.positions32.length).toBe(0);
+      expect(inside.rows.kernels).toBeNull();
+      if (drag) expect(drag.wx.length).toBe(0);
+      expect(() => b.dispose()).not.toThrow();
+      expect(() => b.evaluate(l, target)).toThrow(FfdError);
+      expect(() => b.update(l, [5], target)).toThrow(FfdError);
+      expect(() => b.sync(l, target)).toThrow(FfdError);
+      expect(b.count).toBe(500);
+      expect(b.fits(l)).toBe(true);
+    }
+  });
+
+  it('disposing one binding leaves another bound to the same lattice working', () => {
+    const random = rng(4);
+    const l = randomLattice(random, [3, 3, 3], ['bernstein', 'bernstein', 'bernstein'], 'keep', 0.1);
+    const pts = pointsAround(l, random, 200, 0.2);
+    const a = FfdBinding.bind(l, pts), b = FfdBinding.bind(l, pts);
+    const ta = { positions: new Float64Array(pts.length) }, tb = { positions: new Float64Array(pts.length) };
+    a.evaluate(l, ta);
+    a.dispose();
+    b.evaluate(l, tb);
+    expect(maxAbsDiff(ta.positions, tb.positions)).toBe(0);
+  });
+});
+
+describe('FfdBinding.update', () => {
+  it('applies a control point listed twice once (all-Bernstein drag path and local bases alike)', () => {
+    for (const basis of ['bernstein', 'bspline'] as const) {
+      for (const Out of [Float32Array, Float64Array]) {
+        const random = rng(11);
+        const l = randomLattice(random, [5, 5, 5], [basis, basis, basis], 'keep', 0.1);
+        const pts = pointsAround(l, random, 400, 0.2);
+        const b = FfdBinding.bind(l, pts);
+        const live = { positions: new Out(pts.length) };
+        b.evaluate(l, live);
+        const q = l.index(2, 2, 2), p = l.getPoint(q);
+        l.setPoint(q, [p[0] + 0.25, p[1] - 0.1, p[2]]);
+        b.update(l, [q, q, q], live);
+        const fresh = { positions: new Out(pts.length) };
+        FfdBinding.bind(l, pts).evaluate(l, fresh);
+        expect(maxAbsDiff(live.positions, fresh.positions)).toBeLessThan(1e-5);
+      }
+    }
+  });
 });

@@ -14,7 +14,7 @@ import { strideFor, type CubicKind, type TensorContractor } from './tensorLayout
  * The plain form of `finish`: dst[3·index[from+e] + comp] = rest[comp·restStride + from + e] +
  * out[comp·outStride + e] for e in 0..P−1 (rounded to float32 when dst is a Float32Array).
  */
-export function finishReference(P: number, from: number, rest: Float64Array, restStride: number,
+function finishReference(P: number, from: number, rest: Float64Array, restStride: number,
   out: Float32Array | Float64Array, outStride: number, index: Int32Array, dst: Float32Array | Float64Array): void {
   for (let e = 0; e < P; e++) {
     const r = from + e, i = index[r];

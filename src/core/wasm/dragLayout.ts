@@ -41,7 +41,7 @@
  */
 
 /** Alignment of the point stride: the wasm kernel processes 4 points per iteration. */
-export const DRAG_POINT_ALIGN = 4;
+const DRAG_POINT_ALIGN = 4;
 
 /**
  * Stride (capacity, in points) for N points: rounded up to a multiple of 4, at least 4, and

@@ -63,7 +63,7 @@
  */
 
 /** Alignment of the point stride: the wasm kernels process 4 (f64) or 8 (f32) points per iteration. */
-export const POINT_ALIGN = 8;
+const POINT_ALIGN = 8;
 
 /**
  * Stride (capacity, in points) for a group of `points`: rounded up to a multiple of 8, at least

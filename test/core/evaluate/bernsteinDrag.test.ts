@@ -43,3 +43,45 @@ describe('incremental updates into float32 targets (the SIMD drag kernel on all-
       }), { numRuns: 80 });
   });
 });
+
+describe('incremental updates into float64 targets (the drag kernels\' plain twin, in place)', () => {
+  it('positions with normals only, or with det J only, equal a fresh full evaluation', () => {
+    fc.assert(fc.property(
+      fc.integer(), fc.tuple(fc.integer({ min: 2, max: 6 }), fc.integer({ min: 2, max: 6 }), fc.integer({ min: 2, max: 6 })),
+      fc.constantFrom<OutsideMode>('keep', 'extend'), fc.array(fc.array(editArb, { minLength: 1, maxLength: 3 }), { minLength: 1, maxLength: 5 }),
+      fc.constantFrom('positions', 'normals', 'detJ'), fc.boolean(),
+      (seed, counts, outside, steps, outputs, withRestNormals) => {
+        const random = rng(seed);
+        const l = randomLattice(random, counts, ['bernstein', 'bernstein', 'bernstein'], outside, 0.1);
+        const n = 123;
+        const pts = pointsAround(l, random, n, 0.3);
+        const normals = new Float64Array(pts.length);
+        for (let i = 0; i < normals.length; i++) normals[i] = random() - 0.5;
+        const rest = withRestNormals || outputs === 'normals' ? normals : undefined;
+        const make = () => ({
+          positions: new Float64Array(3 * n),
+          normals: outputs === 'normals' ? new Float64Array(3 * n) : undefined,
+          detJ: outputs === 'detJ' ? new Float64Array(n) : undefined,
+        });
+        const binding = FfdBinding.bind(l, pts, rest);
+        const live = make();
+        binding.evaluate(l, live);
+        for (const step of steps) {
+          const changed: number[] = [];
+          for (const e of step) {
+            const q = e.point % l.count;
+            const p = l.getPoint(q);
+            l.setPoint(q, [p[0] + e.dx, p[1] + e.dy, p[2] + e.dz]);
+            changed.push(q);
+          }
+          binding.update(l, changed, live);
+        }
+        const fresh = make();
+        FfdBinding.bind(l, pts, rest).evaluate(l, fresh);
+        expect(maxAbsDiff(live.positions, fresh.positions)).toBeLessThan(1e-6); // float32 weight tables
+        // the kept Jacobians are float32
+        if (fresh.normals) expect(maxAbsDiff(live.normals!, fresh.normals)).toBeLessThan(1e-4);
+        if (fresh.detJ) expect(maxAbsDiff(live.detJ!, fresh.detJ)).toBeLessThan(1e-4);
+      }), { numRuns: 80 });
+  });
+});

@@ -263,3 +263,18 @@ describe('generated drag binary', () => {
     expect(WebAssembly.validate(bytes)).toBe(true);
   });
 });
+
+describe('dispose', () => {
+  it('empties every view and makes further use throw, for the wasm kernels and the twin', () => {
+    for (const k of [DragKernels.create()!, new ReferenceDragKernels()] as DragKernel[]) {
+      k.reserve(100, 4, 4, 4, true);
+      expect(k.J.length).toBeGreaterThan(0);
+      k.dispose();
+      for (const view of [k.wx, k.dz, k.positions, k.J, k.restNormals, k.normals, k.detJ]) expect(view.length).toBe(0);
+      expect(k.stride).toBe(0);
+      expect(() => k.reserve(10, 4, 4, 4, false)).toThrow(RangeError);
+      expect(() => k.dragPositions(4, 0, 0, 0, 1, 0, 0)).toThrow(RangeError);
+      expect(() => k.dispose()).not.toThrow();
+    }
+  });
+});

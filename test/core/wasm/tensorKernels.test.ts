@@ -465,3 +465,19 @@ describe('float32 kernels (contract32, weightsTo32, cubic/Bernstein weights, fin
     expect(() => k.bernsteinWeightsFrom32(0, 0, 4, 5)).toThrow(RangeError);
   });
 });
+
+describe('dispose', () => {
+  it('empties every view and makes further use throw, for the wasm kernels and the twin', () => {
+    for (const k of [TensorKernels.create()!, new ReferenceTensorKernels()] as TensorContractor[]) {
+      k.reserve(100, 4, 4, 4, true).reservePoints(100, 100);
+      expect(k.wx.length).toBeGreaterThan(0);
+      k.dispose();
+      for (const view of [k.wx, k.dz, k.block, k.out, k.wx32, k.out32, k.pointCoords, k.pointIndex, k.positions32, k.rows32, k.pointMap]) {
+        expect(view.length).toBe(0);
+      }
+      expect(() => k.reserve(10, 4, 4, 4, false)).toThrow(RangeError);
+      expect(() => k.reservePoints(10, 10)).toThrow(RangeError);
+      expect(() => k.dispose()).not.toThrow();
+    }
+  });
+});
