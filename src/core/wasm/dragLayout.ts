@@ -48,7 +48,7 @@ const DRAG_POINT_ALIGN = 4;
  * nudged off multiples of 256 points (1 KiB of f32) so that the many rows a drag step streams
  * through (3–6 table rows, 9 J rows, …) do not all fall into the same cache sets.
  */
-export function dragStrideFor(points: number): number {
+function dragStrideFor(points: number): number {
   let stride = Math.max(DRAG_POINT_ALIGN, Math.ceil(points / DRAG_POINT_ALIGN) * DRAG_POINT_ALIGN);
   if (stride % 256 === 0) stride += 16;
   return stride;

@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { DragKernels } from '../../../src/core/wasm/DragKernels.js';
 import { DRAG_KERNELS_WASM } from '../../../src/core/wasm/dragKernelsBinary.js';
-import { dragStrideFor, type DragKernel } from '../../../src/core/wasm/dragLayout.js';
+import type { DragKernel } from '../../../src/core/wasm/dragLayout.js';
 import {
   ReferenceDragKernels, dragPositionsReference, dragWithNormalsReference,
 } from '../../../src/core/wasm/dragReference.js';
@@ -61,6 +61,9 @@ function relError(count: number, a: Float32Array, at: (i: number) => number,
   }
   return absolute ? err : err / scale;
 }
+
+/** The stride the layout gives N points (dragLayout.ts), as a fresh twin reserves it. */
+const dragStrideFor = (N: number) => new ReferenceDragKernels().reserve(N, 1, 1, 1, false).stride;
 
 const id = (i: number) => i;
 const soa = (N: number, S: number) => (i: number) => Math.floor(i / N) * S + (i % N);
@@ -237,9 +240,10 @@ describe('DragKernels (wasm SIMD) vs the plain-JS twin', () => {
     expect(() => r.dragPositions(4, 4, 0, 0, 1, 1, 1)).toThrow(RangeError);
   });
 
-  it('dragStrideFor: multiples of 4, ≥ N, never a multiple of 256', () => {
+  it('the point stride: multiples of 4, ≥ N, never a multiple of 256 (the same in the wasm kernels and the twin)', () => {
     for (let N = 0; N < 3000; N++) {
       const s = dragStrideFor(N);
+      if (N % 97 === 0) expect(DragKernels.create()!.reserve(N, 1, 1, 1, false).stride).toBe(s);
       expect(s % 4).toBe(0);
       expect(s).toBeGreaterThanOrEqual(Math.max(N, 4));
       expect(s % 256).not.toBe(0);
