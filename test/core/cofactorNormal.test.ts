@@ -3,7 +3,8 @@ import { describe, expect, it } from 'vitest';
 import { writeCofactorNormal } from '../../src/core/cofactorNormal.js';
 import { adjugate, determinant, fromColumns, transformTransposedAt } from '../../src/core/mat3.js';
 
-const entry = fc.double({ min: -3, max: 3, noNaN: true });
+// thousandths in [-3, 3]: no subnormal products, whose square roots would round away from a unit length
+const entry = fc.integer({ min: -3000, max: 3000 }).map((x) => x / 1000);
 const vec = fc.tuple(entry, entry, entry);
 
 describe('writeCofactorNormal', () => {
@@ -19,7 +20,7 @@ describe('writeCofactorNormal', () => {
       const len = Math.hypot(want[0], want[1], want[2]);
       for (let i = 0; i < 3; i++) {
         if (len > 1e-6) expect(Math.abs(normals[3 * p + i] - want[i] / len)).toBeLessThanOrEqual(1e-9 / len);
-        else expect(Math.abs(normals[3 * p + i])).toBeLessThanOrEqual(1);
+        else expect(Math.abs(normals[3 * p + i])).toBeLessThanOrEqual(1 + 1e-9); // unit or zero
       }
       if (len === 0) expect([...normals.subarray(3 * p, 3 * p + 3)].map(Math.abs)).toEqual([0, 0, 0]);
     }));

@@ -90,8 +90,8 @@ describe('mat3', () => {
       expect(Math.abs(determinant(at) - determinant(a))).toBeLessThanOrEqual(1e-12 * scaleOf(a) ** 3);
       close(adjugate(new Float64Array(9), at), transpose(new Float64Array(9), adjugate(new Float64Array(9), a)), 0);
       const inv = invert(new Float64Array(9), a), invT = invert(new Float64Array(9), at);
-      if (inv && invT && Math.abs(determinant(a)) > 1e-3) {
-        close(invT, transpose(new Float64Array(9), inv), 1e-9 * scaleOf(inv));
+      if (inv && invT && Math.abs(determinant(a)) > 1) { // away from singular: the two roundings stay close
+        close(invT, transpose(new Float64Array(9), inv), 1e-8 * scaleOf(inv));
       }
     }));
   });

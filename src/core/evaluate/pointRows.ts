@@ -15,8 +15,7 @@ export const GROUP_CHUNK = 1024;
  * pointMap = the inverse of the order).
  */
 export class PointRows {
-  /** Points the lattice does not move (in no group), set with the rows. */
-  still: Int32Array = new Int32Array(0);
+  private stillPoints = new Int32Array(0);
   private loaded = false;
 
   constructor(private kernels: TensorContractor | null) {}
@@ -35,7 +34,7 @@ export class PointRows {
     } else {
       order = buckets!.order;
     }
-    const still = this.still = new Int32Array(N - order.length);
+    const still = this.stillPoints = new Int32Array(N - order.length);
     for (let p = 0, e = 0; p < N; p++) if (!moving[p]) still[e++] = p;
     K.reservePoints(order.length, N);
     this.group(points);
@@ -63,6 +62,11 @@ export class PointRows {
     return K;
   }
 
+  /** Points the lattice does not move (in no group), set with the rows. */
+  get still(): Int32Array {
+    return this.stillPoints;
+  }
+
   /** The kernels with room for one group (views may have moved: callers re-read them). */
   group(points: BoundPoints): TensorContractor {
     if (!this.kernels) throw new RangeError('PointRows: used after dispose()');
@@ -74,7 +78,7 @@ export class PointRows {
   dispose(): void {
     this.kernels?.dispose();
     this.kernels = null;
-    this.still = new Int32Array(0);
+    this.stillPoints = new Int32Array(0);
     this.loaded = false;
   }
 }
