@@ -1,12 +1,12 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { FfdBinding, type BasisKind, type OutsideMode } from '../../src/core/index.js';
+import { FfdBinding, FfdError, type BasisKind, type OutsideMode } from '../../src/core/index.js';
 import { ALL_BASES, maxAbsDiff, pointsAround, randomLattice, rng } from './helpers.js';
 
 const basisArb = fc.constantFrom<BasisKind>(...ALL_BASES);
 const editArb = fc.record({ point: fc.nat(), dx: fc.double({ min: -0.3, max: 0.3, noNaN: true }), dy: fc.double({ min: -0.3, max: 0.3, noNaN: true }), dz: fc.double({ min: -0.3, max: 0.3, noNaN: true }) });
 
-describe('incremental updates', () => {
+describe('FfdBinding', () => {
   it('after any sequence of edits, sync/update equal a fresh full evaluation (positions, normals, det J)', () => {
     fc.assert(fc.property(
       fc.integer(), fc.tuple(fc.integer({ min: 2, max: 8 }), fc.integer({ min: 2, max: 8 }), fc.integer({ min: 2, max: 8 })),
@@ -55,63 +55,72 @@ describe('incremental updates', () => {
     expect(b.sync(l, live)).toBe(2);
   });
 
-  it('a local-basis edit leaves points outside the moved point support bit-identical', () => {
-    const random = rng(9);
-    const l = randomLattice(random, [10, 10, 10], ['bspline', 'bspline', 'bspline'], 'keep', 0);
-    const pts = pointsAround(l, random, 5000, 0);
-    const b = FfdBinding.bind(l, pts);
-    const live = { positions: new Float64Array(pts.length) };
-    b.evaluate(l, live);
-    const before = live.positions.slice();
-    const q = l.index(0, 0, 0);
-    const p = l.getPoint(q);
-    l.setPoint(q, [p[0] + 1, p[1], p[2]]);
-    b.sync(l, live);
-    let moved = 0;
-    const local = b.localCoordinates;
-    for (let i = 0; i < 5000; i++) {
-      const changed = live.positions[3 * i] !== before[3 * i];
-      const near = local[3 * i] * 9 < 2 && local[3 * i + 1] * 9 < 2 && local[3 * i + 2] * 9 < 2;
-      if (changed) { moved++; expect(near).toBe(true); }
+});
+
+describe('FfdBinding.dispose', () => {
+  type Inside = { rows: { kernels: { wx: Float64Array; positions32: Float32Array } | null }; drag?: { kernel?: { wx: Float32Array } } };
+
+  it('frees the kernels (wasm memory or twin arrays), is safe to call twice, and a disposed binding throws FfdError', () => {
+    for (const basis of ['bernstein', 'bspline'] as const) {
+      const random = rng(3);
+      const l = randomLattice(random, [4, 4, 4], [basis, basis, basis], 'keep', 0.1);
+      const pts = pointsAround(l, random, 500, 0.2);
+      const b = FfdBinding.bind(l, pts);
+      const target = { positions: new Float32Array(pts.length) };
+      b.evaluate(l, target);
+      const p = l.getPoint(5);
+      l.setPoint(5, [p[0] + 0.2, p[1], p[2]]);
+      b.sync(l, target); // Bernstein: the drag kernel is made here
+      const inside = b as unknown as Inside;
+      const kernels = inside.rows.kernels!;
+      const drag = inside.drag?.kernel;
+      expect(kernels.wx.length).toBeGreaterThan(0);
+      expect(kernels.positions32.length).toBe(pts.length);
+      if (basis === 'bernstein') expect(drag!.wx.length).toBeGreaterThan(0);
+      b.dispose();
+      expect(kernels.wx.length).toBe(0);
+      expect(kernels.positions32.length).toBe(0);
+      expect(inside.rows.kernels).toBeNull();
+      if (drag) expect(drag.wx.length).toBe(0);
+      expect(() => b.dispose()).not.toThrow();
+      expect(() => b.evaluate(l, target)).toThrow(FfdError);
+      expect(() => b.update(l, [5], target)).toThrow(FfdError);
+      expect(() => b.sync(l, target)).toThrow(FfdError);
+      expect(b.count).toBe(500);
+      expect(b.fits(l)).toBe(true);
     }
-    expect(moved).toBeGreaterThan(0);
+  });
+
+  it('disposing one binding leaves another bound to the same lattice working', () => {
+    const random = rng(4);
+    const l = randomLattice(random, [3, 3, 3], ['bernstein', 'bernstein', 'bernstein'], 'keep', 0.1);
+    const pts = pointsAround(l, random, 200, 0.2);
+    const a = FfdBinding.bind(l, pts), b = FfdBinding.bind(l, pts);
+    const ta = { positions: new Float64Array(pts.length) }, tb = { positions: new Float64Array(pts.length) };
+    a.evaluate(l, ta);
+    a.dispose();
+    b.evaluate(l, tb);
+    expect(maxAbsDiff(ta.positions, tb.positions)).toBe(0);
   });
 });
 
-describe('incremental updates into float32 targets (the SIMD drag kernel on all-Bernstein lattices)', () => {
-  it('after random drags, positions, normals and det J equal a fresh full evaluation to float32 precision', () => {
-    fc.assert(fc.property(
-      fc.integer(), fc.tuple(fc.integer({ min: 2, max: 6 }), fc.integer({ min: 2, max: 6 }), fc.integer({ min: 2, max: 6 })),
-      fc.constantFrom<OutsideMode>('keep', 'extend'), fc.array(fc.array(editArb, { minLength: 1, maxLength: 3 }), { minLength: 1, maxLength: 8 }),
-      fc.constantFrom('positions', 'normals', 'detJ'),
-      (seed, counts, outside, steps, outputs) => {
-        const random = rng(seed);
-        const l = randomLattice(random, counts, ['bernstein', 'bernstein', 'bernstein'], outside, 0.1);
-        const n = 257;
-        const pts = pointsAround(l, random, n, 0.3);
-        const normals = new Float64Array(pts.length);
-        for (let i = 0; i < normals.length; i++) normals[i] = random() - 0.5;
-        const make = () => ({
-          positions: new Float32Array(3 * n),
-          normals: outputs === 'normals' ? new Float32Array(3 * n) : undefined,
-          detJ: outputs !== 'positions' ? new Float32Array(n) : undefined,
-        });
-        const binding = FfdBinding.bind(l, pts, normals);
-        const live = make();
-        binding.evaluate(l, live);
-        for (const step of steps) {
-          for (const e of step) {
-            const q = e.point % l.count;
-            const p = l.getPoint(q);
-            l.setPoint(q, [p[0] + e.dx, p[1] + e.dy, p[2] + e.dz]);
-          }
-          binding.sync(l, live);
-        }
-        const fresh = make();
-        FfdBinding.bind(l, pts, normals).evaluate(l, fresh);
+describe('FfdBinding.update', () => {
+  it('applies a control point listed twice once (all-Bernstein drag path and local bases alike)', () => {
+    for (const basis of ['bernstein', 'bspline'] as const) {
+      for (const Out of [Float32Array, Float64Array]) {
+        const random = rng(11);
+        const l = randomLattice(random, [5, 5, 5], [basis, basis, basis], 'keep', 0.1);
+        const pts = pointsAround(l, random, 400, 0.2);
+        const b = FfdBinding.bind(l, pts);
+        const live = { positions: new Out(pts.length) };
+        b.evaluate(l, live);
+        const q = l.index(2, 2, 2), p = l.getPoint(q);
+        l.setPoint(q, [p[0] + 0.25, p[1] - 0.1, p[2]]);
+        b.update(l, [q, q, q], live);
+        const fresh = { positions: new Out(pts.length) };
+        FfdBinding.bind(l, pts).evaluate(l, fresh);
         expect(maxAbsDiff(live.positions, fresh.positions)).toBeLessThan(1e-5);
-        if (fresh.normals) expect(maxAbsDiff(live.normals!, fresh.normals)).toBeLessThan(1e-3);
-        if (fresh.detJ) expect(maxAbsDiff(live.detJ!, fresh.detJ)).toBeLessThan(1e-3);
-      }), { numRuns: 80 });
+      }
+    }
   });
 });

@@ -2,11 +2,13 @@ import { readFile } from 'node:fs/promises';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { DragKernels, createDragKernel, dragStrideFor, type DragKernel } from '../../src/core/wasm/DragKernels.js';
-import { DRAG_KERNELS_WASM } from '../../src/core/wasm/dragKernelsBinary.js';
+import { DragKernels } from '../../../src/core/wasm/DragKernels.js';
+import { DRAG_KERNELS_WASM } from '../../../src/core/wasm/dragKernelsBinary.js';
+import type { DragKernel } from '../../../src/core/wasm/dragLayout.js';
 import {
   ReferenceDragKernels, dragPositionsReference, dragWithNormalsReference,
-} from '../../src/core/wasm/dragReference.js';
+} from '../../../src/core/wasm/dragReference.js';
+import { createDragKernel } from '../../../src/core/wasm/kernels.js';
 
 /** Deterministic values in [-1, 1) (Park–Miller), so a fast-check seed reproduces a case. */
 function filler(seed: number): () => number {
@@ -59,6 +61,9 @@ function relError(count: number, a: Float32Array, at: (i: number) => number,
   }
   return absolute ? err : err / scale;
 }
+
+/** The stride the layout gives N points (dragLayout.ts), as a fresh twin reserves it. */
+const dragStrideFor = (N: number) => new ReferenceDragKernels().reserve(N, 1, 1, 1, false).stride;
 
 const id = (i: number) => i;
 const soa = (N: number, S: number) => (i: number) => Math.floor(i / N) * S + (i % N);
@@ -235,9 +240,10 @@ describe('DragKernels (wasm SIMD) vs the plain-JS twin', () => {
     expect(() => r.dragPositions(4, 4, 0, 0, 1, 1, 1)).toThrow(RangeError);
   });
 
-  it('dragStrideFor: multiples of 4, ≥ N, never a multiple of 256', () => {
+  it('the point stride: multiples of 4, ≥ N, never a multiple of 256 (the same in the wasm kernels and the twin)', () => {
     for (let N = 0; N < 3000; N++) {
       const s = dragStrideFor(N);
+      if (N % 97 === 0) expect(DragKernels.create()!.reserve(N, 1, 1, 1, false).stride).toBe(s);
       expect(s % 4).toBe(0);
       expect(s).toBeGreaterThanOrEqual(Math.max(N, 4));
       expect(s % 256).not.toBe(0);
@@ -247,7 +253,7 @@ describe('DragKernels (wasm SIMD) vs the plain-JS twin', () => {
 
 describe('generated drag binary', () => {
   it('is up to date with dragKernels.wat (rebuilt in memory with wabt)', async () => {
-    const script = pathToFileURL(fileURLToPath(new URL('../../scripts/build-wasm.mjs', import.meta.url))).href;
+    const script = pathToFileURL(fileURLToPath(new URL('../../../scripts/build-wasm.mjs', import.meta.url))).href;
     const build = (await import(script)) as {
       compileDragKernels(): Promise<Uint8Array<ArrayBuffer>>;
       dragBinaryModuleSource(bytes: Uint8Array): string;
@@ -259,5 +265,20 @@ describe('generated drag binary', () => {
       'src/core/wasm/dragKernelsBinary.ts is stale: run `npm run build:wasm`').toBe(true);
     expect(await readFile(build.DRAG_BINARY_TS_PATH, 'utf8')).toBe(build.dragBinaryModuleSource(bytes));
     expect(WebAssembly.validate(bytes)).toBe(true);
+  });
+});
+
+describe('dispose', () => {
+  it('empties every view and makes further use throw, for the wasm kernels and the twin', () => {
+    for (const k of [DragKernels.create()!, new ReferenceDragKernels()] as DragKernel[]) {
+      k.reserve(100, 4, 4, 4, true);
+      expect(k.J.length).toBeGreaterThan(0);
+      k.dispose();
+      for (const view of [k.wx, k.dz, k.positions, k.J, k.restNormals, k.normals, k.detJ]) expect(view.length).toBe(0);
+      expect(k.stride).toBe(0);
+      expect(() => k.reserve(10, 4, 4, 4, false)).toThrow(RangeError);
+      expect(() => k.dragPositions(4, 0, 0, 0, 1, 0, 0)).toThrow(RangeError);
+      expect(() => k.dispose()).not.toThrow();
+    }
   });
 });
