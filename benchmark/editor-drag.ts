@@ -6,7 +6,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium, type Page } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, DIST_APP, REPO_ROOT, VIEWPORT, waitForReady } from '../test/browser/harness.js';
+import { CHROMIUM, CHROMIUM_ARGS, DIST_APP, REPO_ROOT, VIEWPORT, editorUrl, waitForReady } from '../test/browser/harness.js';
 import { serveStatic } from '../test/browser/staticServer.js';
 import { hook } from '../test/browser/editorDriver.js';
 
@@ -35,7 +35,7 @@ async function main(): Promise<void> {
   try {
     const page: Page = await browser.newPage({ viewport: VIEWPORT });
     page.setDefaultTimeout(300_000);
-    await page.goto(server.url);
+    await page.goto(editorUrl(server.url));
     await waitForReady(page);
     const loadStart = Date.now();
     console.log(`loading a ${vertices.toLocaleString('en-US')}-vertex sphere…`);

@@ -1,6 +1,6 @@
 import { clearState, loadState, saveState, type SavedState } from './assets/persistence.js';
-import { DEFAULT_FIT, type EditorDocument, type ModelRef } from './document.js';
-import type { ViewSettings } from './editor.js';
+import { DEFAULT_FIT, type EditorDocument, type ModelRef } from './document/document.js';
+import type { ViewSettings } from './viewStyle/viewSettings.js';
 
 /** Turns the document + view settings into the colleague's SavedState shape. */
 export function toSavedState(doc: EditorDocument, view: ViewSettings): SavedState {

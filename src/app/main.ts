@@ -1,13 +1,6 @@
 import { Autosave, fromSavedState, toSavedState } from './autosave.js';
 import { Editor } from './editor.js';
-import { createTestHook, type LatticeworkHook } from './testHook.js';
 import { Panel } from './ui/panel.js';
-
-declare global {
-  interface Window {
-    __latticework?: LatticeworkHook;
-  }
-}
 
 function byId<T extends HTMLElement>(id: string): T {
   const el = document.getElementById(id);
@@ -17,7 +10,12 @@ function byId<T extends HTMLElement>(id: string): T {
 
 async function main(): Promise<void> {
   const editor = new Editor({ container: byId('app'), message: byId('message'), stats: byId('stats') });
-  window.__latticework = createTestHook(editor);
+  // window.__latticework (browser tests, the drag benchmark): its own chunk, fetched only when the page
+  // is opened with ?testHook, so the production bundle never carries it
+  if (new URLSearchParams(window.location.search).has('testHook')) {
+    const { installTestHook } = await import('./testHook.js');
+    installTestHook(editor);
+  }
 
   const autosave = new Autosave(() => (editor.doc ? toSavedState(editor.doc, editor.view) : null));
   const fileInput = byId<HTMLInputElement>('file-input');
@@ -28,7 +26,7 @@ async function main(): Promise<void> {
     try {
       bytes = await file.arrayBuffer();
     } catch (error) {
-      editor.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`);
+      editor.overlays.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`);
       return;
     }
     await editor.importFile(file.name, bytes);
@@ -39,7 +37,7 @@ async function main(): Promise<void> {
     openLoadLattice: () => latticeInput.click(),
     newDocument: () => {
       autosave.cancel();
-      void Autosave.clear().then(() => editor.reset()).then(() => editor.message.show('New: back to the default model'));
+      void Autosave.clear().then(() => editor.reset()).then(() => editor.overlays.message.show('New: back to the default model'));
     },
   });
   editor.onChange = () => panel.refresh();
@@ -57,7 +55,7 @@ async function main(): Promise<void> {
     try {
       editor.loadLatticeText(file.name, await file.text());
     } catch (error) {
-      editor.message.error(`${file.name}: ${error instanceof Error ? error.message : String(error)}`);
+      editor.overlays.message.error(`${file.name}: ${error instanceof Error ? error.message : String(error)}`);
     }
   });
 
@@ -78,7 +76,7 @@ async function main(): Promise<void> {
     if (/\.json$/i.test(file.name)) {
       // a dropped lattice file (Save lattice) is loaded onto the current model
       void file.text().then((text) => editor.loadLatticeText(file.name, text),
-        (error) => editor.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`));
+        (error) => editor.overlays.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`));
     } else {
       void importFile(file);
     }

@@ -4,7 +4,9 @@ import { importModelFile } from './assets/importModel.js';
 import { subdivideGeometry } from './assets/subdivide.js';
 import { collectMeshes, ObjectDeformer } from '../three/ObjectDeformer.js';
 import type { DeformBackend } from '../three/DeformBackend.js';
-import type { ModelRef } from './document.js';
+import { fitLattice, parseLattice, type Lattice } from '../core/index.js';
+import { DEFAULT_COUNTS, type FitSettings, type ModelRef } from './document/document.js';
+import { nextFrame } from './jobs/nextFrame.js';
 
 /**
  * A model in the scene: `root` is an identity-transform group (the model root space the lattice lives in);
@@ -21,7 +23,7 @@ export interface SceneModel {
   deformer: ObjectDeformer;
 }
 
-export function isBuiltinName(name: string): name is BuiltinModelName {
+function isBuiltinName(name: string): name is BuiltinModelName {
   return (BUILTIN_MODELS as readonly string[]).includes(name);
 }
 
@@ -71,8 +73,34 @@ export function applySubdivision(model: SceneModel, level: number, backend: Defo
   return model.deformer;
 }
 
-export function vertexCountOf(model: SceneModel): number {
-  return model.deformer.vertexCount;
+/**
+ * Loads a model, subdivides it and binds it to its lattice (`latticeText`, or a fresh fit with `fit`)
+ * without touching the scene, so a failure leaves the current model as it was. `status` shows progress;
+ * a frame is painted before each blocking step.
+ */
+export async function prepareSceneModel(
+  ref: ModelRef, subdivision: number, latticeText: string | null, fit: FitSettings, backend: DeformBackend,
+  status: (text: string) => void,
+): Promise<{ model: SceneModel; lattice: Lattice }> {
+  const content = await loadModelContent(ref, (f) => status(`Loading ${ref.name}… ${Math.round(f * 100)}%`));
+  if (subdivision > 0) {
+    status('Subdividing…');
+    await nextFrame();
+  }
+  const model = createSceneModel(ref, content, subdivision, backend);
+  try {
+    if (model.deformer.vertexCount === 0) throw new Error(`${ref.name}: the model has no vertices`);
+    const lattice = latticeText !== null
+      ? parseLattice(latticeText)
+      : fitLattice(model.deformer.restPositionsInRoot(), { counts: [...DEFAULT_COUNTS], padding: fit.padding, oriented: fit.oriented });
+    status(`Binding ${model.deformer.vertexCount.toLocaleString('en-US')} vertices…`);
+    await nextFrame();
+    model.deformer.bind(lattice);
+    return { model, lattice };
+  } catch (error) {
+    disposeSceneModel(model);
+    throw error;
+  }
 }
 
 export function disposeSceneModel(model: SceneModel): void {

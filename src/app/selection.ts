@@ -142,3 +142,11 @@ export function nearestPoint(screen: ArrayLike<number>, x: number, y: number, to
   }
   return best;
 }
+
+/** Every point on the rows (along `axis`) or planes (fixed `axis` coordinate) through the given points. */
+export function rowsOrPlanesThrough(counts: Counts, indices: readonly number[], kind: 'row' | 'plane', axis: 0 | 1 | 2): number[] {
+  const out = new Set<number>();
+  const through = kind === 'row' ? rowIndices : planeIndices;
+  for (const i of indices) for (const j of through(counts, i, axis)) out.add(j);
+  return [...out];
+}

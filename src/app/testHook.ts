@@ -1,6 +1,15 @@
 import type { Editor } from './editor.js';
 
-/** `window.__latticework`: a small, stable surface for browser tests, the benchmark and developers. */
+declare global {
+  interface Window {
+    __latticework?: LatticeworkHook;
+  }
+}
+
+/**
+ * `window.__latticework`: a small, stable surface for browser tests, the benchmark and developers. Not in
+ * the production bundle's main chunk: main.ts imports this module only when the page URL has `?testHook`.
+ */
 export interface LatticeworkHook {
   ready: boolean;
   controlPointCount(): number;
@@ -16,7 +25,14 @@ export interface LatticeworkHook {
   moveControlPoints(indices: number[], delta: [number, number, number]): number;
 }
 
-export function createTestHook(editor: Editor): LatticeworkHook {
+/** Puts the hook on `window.__latticework`. */
+export function installTestHook(editor: Editor): LatticeworkHook {
+  const hook = createTestHook(editor);
+  window.__latticework = hook;
+  return hook;
+}
+
+function createTestHook(editor: Editor): LatticeworkHook {
   return {
     get ready() {
       return editor.ready && !!editor.model;
@@ -24,8 +40,8 @@ export function createTestHook(editor: Editor): LatticeworkHook {
     controlPointCount: () => editor.lattice.count,
     controlPoint: (i) => editor.lattice.getPoint(i),
     controlPointToScreen: (i) => {
-      const s = editor.screenPoints();
-      const r = editor.renderer.domElement.getBoundingClientRect();
+      const s = editor.picking.screenPoints();
+      const r = editor.viewport.canvas.getBoundingClientRect();
       return [r.left + window.scrollX + s[3 * i]!, r.top + window.scrollY + s[3 * i + 1]!];
     },
     selection: () => editor.selection.toArray(),
@@ -44,8 +60,8 @@ export function createTestHook(editor: Editor): LatticeworkHook {
       vertices: editor.model?.deformer.vertexCount ?? 0,
       meshes: editor.model?.deformer.meshCount ?? 0,
     }),
-    stats: () => ({ lastUpdateMs: editor.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
+    stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
     setModel: (name, options) => editor.setModel(name, options ?? {}),
-    moveControlPoints: (indices, delta) => editor.moveControlPoints(indices, delta),
+    moveControlPoints: (indices, delta) => editor.points.move(indices, delta),
   };
 }

@@ -208,18 +208,37 @@ export class ObjectDeformer {
 
   /**
    * Brings every mesh up to date with the lattice. `full` forces a full evaluation (after bind);
-   * otherwise the core's sync decides between incremental and full.
+   * otherwise the core's sync finds what moved (diffing every control point) and decides.
    */
   deform(lattice: Lattice, full = false): DeformResult {
+    return this.run(full ? -1 : 0, (b, target) => {
+      if (full) { b.evaluate(lattice, target); return -1; }
+      return b.sync(lattice, target);
+    });
+  }
+
+  /**
+   * The edit path: only the control points in `changed` moved since the last deform/update, as the caller
+   * knows (a drag step, an undo), so nothing is diffed. Nothing listed, nothing done.
+   */
+  update(lattice: Lattice, changed: ArrayLike<number>): DeformResult {
+    if (changed.length === 0) return { coreMs: 0, writeMs: 0, changed: 0 };
+    return this.run(changed.length, (b, target) => {
+      b.update(lattice, changed, target);
+      return changed.length;
+    });
+  }
+
+  /** Runs the core step on every mesh, then writes back into mesh-local attributes and colours. */
+  private run(initial: number, core: (binding: DeformBinding, target: DeformTarget) => number): DeformResult {
     let coreMs = 0;
     let writeMs = 0;
-    let changed = full ? -1 : 0;
+    let changed = initial;
     const v = new THREE.Vector3();
     for (const m of this.meshes) {
       if (!m.binding) throw new Error('ObjectDeformer.deform before bind()');
       const t0 = performance.now();
-      if (full) m.binding.evaluate(lattice, m.target);
-      else changed = Math.max(changed, m.binding.sync(lattice, m.target));
+      changed = Math.max(changed, core(m.binding, m.target));
       const t1 = performance.now();
       coreMs += t1 - t0;
       const pos = m.geometry.getAttribute('position') as THREE.BufferAttribute;
@@ -252,25 +271,6 @@ export class ObjectDeformer {
       writeMs += performance.now() - t1;
     }
     return { coreMs, writeMs, changed };
-  }
-
-  /** Puts the rest shape back into the attributes (used before exporting the undeformed model, or on dispose). */
-  restore(): void {
-    const v = new THREE.Vector3();
-    for (const m of this.meshes) {
-      const pos = m.geometry.getAttribute('position') as THREE.BufferAttribute;
-      const arr = pos.array as Float32Array;
-      if (!m.toLocal) arr.set(m.restPositions);
-      else for (let i = 0; i < m.count; i++) v.fromArray(m.restPositions, 3 * i).applyMatrix4(m.toLocal).toArray(arr, 3 * i);
-      pos.needsUpdate = true;
-      const nor = m.geometry.getAttribute('normal') as THREE.BufferAttribute | undefined;
-      if (nor && m.restNormals) {
-        const dn = nor.array as Float32Array;
-        if (!m.normalToLocal) dn.set(m.restNormals);
-        else for (let i = 0; i < m.count; i++) v.fromArray(m.restNormals, 3 * i).applyMatrix3(m.normalToLocal).normalize().toArray(dn, 3 * i);
-        nor.needsUpdate = true;
-      }
-    }
   }
 
   /** Frees the bindings (the meshes and geometries belong to the caller). */

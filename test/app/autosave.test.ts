@@ -8,7 +8,7 @@ vi.mock('../../src/app/assets/persistence.js', () => ({
 }));
 
 const { Autosave, toSavedState } = await import('../../src/app/autosave.js');
-const { DEFAULT_VIEW } = await import('../../src/app/editor.js');
+const { DEFAULT_VIEW } = await import('../../src/app/viewStyle/viewSettings.js');
 
 describe('Autosave', () => {
   beforeEach(() => { vi.useFakeTimers(); saved.length = 0; });

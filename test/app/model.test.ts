@@ -3,7 +3,7 @@ import * as THREE from 'three';
 import { fitLattice } from '../../src/core/index.js';
 import { applySubdivision, createSceneModel, disposeSceneModel, loadModelContent } from '../../src/app/model.js';
 import { CpuDeformBackend } from '../../src/three/DeformBackend.js';
-import { moveControlPoints } from '../../src/app/commands.js';
+import { moveControlPoints } from '../../src/app/latticeEdits.js';
 
 describe('SceneModel', () => {
   it('wraps a built-in model, subdivides from the rest geometry and rebinds keeping lattice edits', async () => {

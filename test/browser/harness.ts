@@ -24,6 +24,11 @@ export const CHROMIUM_ARGS = [
 
 export const VIEWPORT = { width: 1280, height: 800 };
 
+/** The editor page with its test hook (window.__latticework), which the app loads only when asked. */
+export function editorUrl(serverUrl: string): string {
+  return `${serverUrl}?testHook`;
+}
+
 /** One server + one browser per test file; each test gets its own context (fresh, isolated IndexedDB). */
 export interface EditorHarness {
   url: string;
@@ -59,7 +64,7 @@ export async function startEditorHarness(): Promise<EditorHarness> {
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
     page.on('console', (m) => { if (m.type() === 'error') errors.push(`console.error: ${m.text()}`); });
-    await page.goto(server.url, { waitUntil: 'load', timeout: READY_TIMEOUT });
+    await page.goto(editorUrl(server.url), { waitUntil: 'load', timeout: READY_TIMEOUT });
     await waitForReady(page);
     return { page, context, errors, close: () => (options.context ? page.close() : context.close()) };
   };

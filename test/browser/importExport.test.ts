@@ -1,6 +1,5 @@
 // Scenarios 6-8 and 10: import each format through the file input, reject a corrupt file without losing
 // the model, export each format and re-parse it in node, and re-apply a saved lattice with the core.
-import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it, vi } from 'vitest';
 import { FIXTURES, screenshot, editorPerScenario } from './harness.js';

@@ -5,7 +5,7 @@ import { ObjectDeformer } from '../../src/three/ObjectDeformer.js';
 import { EvaluationPointsHelper } from '../../src/three/EvaluationPointsHelper.js';
 import { LatticeHelper, latticeEdges } from '../../src/three/LatticeHelper.js';
 import { volumeColor } from '../../src/three/volumeColors.js';
-import { moveControlPoints } from '../../src/app/commands.js';
+import { moveControlPoints } from '../../src/app/latticeEdits.js';
 
 function expectClose(a: ArrayLike<number>, b: ArrayLike<number>, tol = 1e-5): void {
   expect(a.length).toBe(b.length);
@@ -40,6 +40,32 @@ describe('ObjectDeformer', () => {
     // normals stay unit length
     const n = geometry.getAttribute('normal');
     for (let i = 0; i < n.count; i += 17) expect(Math.hypot(n.getX(i), n.getY(i), n.getZ(i))).toBeCloseTo(1, 5);
+  });
+
+  it('update(changed) gives what deform() gives without diffing; an empty list does nothing', () => {
+    const make = () => {
+      const root = new THREE.Group();
+      const mesh = new THREE.Mesh(new THREE.TorusKnotGeometry(1, 0.3, 48, 8));
+      mesh.position.set(0.5, 0, 0); // not the identity: exercises the write-back into local space
+      root.add(mesh);
+      return { root, d: new ObjectDeformer(root) };
+    };
+    const a = make();
+    const b = make();
+    const lattice = fitLattice(a.d.restPositionsInRoot(), { counts: [4, 4, 4], basis: ['bspline', 'bspline', 'bspline'] });
+    const other = lattice.clone();
+    a.d.bind(lattice);
+    b.d.bind(other);
+    a.d.deform(lattice, true);
+    b.d.deform(other, true);
+    const moved = moveControlPoints(lattice, [lattice.index(3, 3, 3), lattice.index(1, 2, 1)], [0.4, 0.3, -0.2]);
+    moveControlPoints(other, [other.index(3, 3, 3), other.index(1, 2, 1)], [0.4, 0.3, -0.2]);
+    const r = a.d.update(lattice, moved);
+    expect(r.changed).toBe(2);
+    expect(b.d.deform(other).changed).toBe(2); // sync diffs every control point to find the same two
+    expectClose(a.d.deformedPositionsInRoot(), expected(a.d, (p) => lattice.evaluate(p)));
+    expectClose(a.d.deformedPositionsInRoot(), b.d.deformedPositionsInRoot(), 1e-6);
+    expect(a.d.update(lattice, []).changed).toBe(0);
   });
 
   it('handles a multi-mesh group with transforms: one lattice in root space, positions written back in local space', () => {

@@ -1,25 +1,67 @@
 import GUI, { type Controller } from 'lil-gui';
-import { BASIS_KINDS, type BasisKind, type OutsideMode, type Vec3 } from '../../core/index.js';
+import { BASIS_KINDS, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../../core/index.js';
 import { BUILTIN_MODELS } from '../assets/builtinModels.js';
 import type { ExportFormat } from '../assets/exportModel.js';
-import { centroid, type Axis } from '../commands.js';
-import { modelLabel } from '../document.js';
-import type { Editor } from '../editor.js';
+import { modelLabel, type FitSettings, type ModelRef } from '../document/document.js';
+import type { Axis } from '../latticeEdits.js';
 import type { GizmoMode } from '../tools/gizmo.js';
+import type { ViewSettings } from '../viewStyle/viewSettings.js';
 
+/** Page-level actions (file pickers, starting over) the page wires in. */
 export interface PanelActions {
   openImport(): void;
   openLoadLattice(): void;
   newDocument(): void;
 }
 
+/** Everything the panel shows. */
+export interface PanelState {
+  model: { ref: ModelRef; subdivision: number } | null;
+  lattice: Lattice | null;
+  /** Centroid of the selected points, null with none selected. */
+  selectionCentroid: Vec3 | null;
+  fit: Readonly<FitSettings>;
+  restEdit: boolean;
+  gizmoMode: GizmoMode;
+  boxMode: boolean;
+  view: Readonly<ViewSettings>;
+  undoLabel: string | undefined;
+  redoLabel: string | undefined;
+}
+
+/** What the panel's controls do: the editor hands this in (the panel never sees the editor). */
+export interface PanelHost {
+  state(): PanelState;
+  undo(): void;
+  redo(): void;
+  toggleHelp(): void;
+  setModel(name: string): void;
+  setSubdivision(level: number): void;
+  setCounts(counts: Vec3): void;
+  setBasis(axis: Axis | 'all', basis: BasisKind): void;
+  setOutside(outside: OutsideMode): void;
+  resetLattice(): void;
+  refit(fit?: Partial<FitSettings>): void;
+  setRestEdit(on: boolean): void;
+  setGizmoMode(mode: GizmoMode): void;
+  setSelectionCentroid(target: Vec3): void;
+  selectAll(): void;
+  selectNone(): void;
+  setBoxMode(on: boolean): void;
+  selectRowOrPlane(kind: 'row' | 'plane', axis: Axis): void;
+  setView(changes: Partial<ViewSettings>): void;
+  frame(): void;
+  exportAs(format: ExportFormat): Promise<void>;
+  saveLattice(): void;
+}
+
 /**
  * The lil-gui panel: folders Model, Lattice, Selection, View, File. Labels are plain words and stable
- * (browser tests click them by text). `refresh()` pulls every value back from the editor.
+ * (browser tests click them by text). `refresh()` pulls every value back from the host's state.
  */
 export class Panel {
   readonly gui: GUI;
-  private readonly editor: Editor;
+  private readonly host: PanelHost;
   private readonly params = {
     model: 'teapot', subdivision: 0,
     nx: 4, ny: 4, nz: 4,
@@ -35,11 +77,11 @@ export class Panel {
   private modelCtl: Controller;
 
   private readonly onModelPick = (v: string) => {
-    if ((BUILTIN_MODELS as readonly string[]).includes(v)) void this.editor.setModel(v);
+    if ((BUILTIN_MODELS as readonly string[]).includes(v)) this.host.setModel(v);
   };
 
-  constructor(editor: Editor, actions: PanelActions) {
-    this.editor = editor;
+  constructor(host: PanelHost, actions: PanelActions) {
+    this.host = host;
     const p = this.params;
     const gui = new GUI({ title: 'latticework', width: 250 });
     gui.domElement.id = 'panel';
@@ -47,9 +89,9 @@ export class Panel {
     const fire = (fn: () => unknown) => () => void fn();
 
     const top = {
-      Undo: () => void editor.undo(),
-      Redo: () => void editor.redo(),
-      help: () => editor.help.toggle(),
+      Undo: () => host.undo(),
+      Redo: () => host.redo(),
+      help: () => host.toggleHelp(),
     };
     this.undoCtl = gui.add(top, 'Undo').name('Undo');
     this.redoCtl = gui.add(top, 'Redo').name('Redo');
@@ -58,66 +100,66 @@ export class Panel {
     const fm = gui.addFolder('Model');
     this.modelCtl = fm.add(p, 'model', [...BUILTIN_MODELS]).name('model').onChange(this.onModelPick);
     fm.add({ imp: () => actions.openImport() }, 'imp').name('Import…');
-    fm.add(p, 'subdivision', 0, 3, 1).name('subdivision').onFinishChange((v: number) => void editor.setSubdivision(v));
+    fm.add(p, 'subdivision', 0, 3, 1).name('subdivision').onFinishChange((v: number) => host.setSubdivision(v));
 
     // Lattice
     const fl = gui.addFolder('Lattice');
-    const counts = () => editor.setCounts([p.nx, p.ny, p.nz]);
+    const counts = () => host.setCounts([p.nx, p.ny, p.nz]);
     fl.add(p, 'nx', 2, 16, 1).name('nx').onFinishChange(counts);
     fl.add(p, 'ny', 2, 16, 1).name('ny').onFinishChange(counts);
     fl.add(p, 'nz', 2, 16, 1).name('nz').onFinishChange(counts);
     const bases = [...BASIS_KINDS];
-    fl.add(p, 'basisX', bases).name('basis x').onChange((v: BasisKind) => editor.setBasis(0, v));
-    fl.add(p, 'basisY', bases).name('basis y').onChange((v: BasisKind) => editor.setBasis(1, v));
-    fl.add(p, 'basisZ', bases).name('basis z').onChange((v: BasisKind) => editor.setBasis(2, v));
-    fl.add(p, 'outside', ['keep', 'extend']).name('outside').onChange((v: OutsideMode) => editor.setOutside(v));
-    fl.add({ reset: () => editor.resetLattice() }, 'reset').name('Reset');
-    fl.add({ refit: () => editor.refit() }, 'refit').name('Re-fit');
-    fl.add(p, 'oriented').name('oriented fit').onChange((v: boolean) => editor.refit({ oriented: v }));
-    fl.add(p, 'padding', 0, 0.5, 0.01).name('padding').onFinishChange((v: number) => editor.refit({ padding: v }));
-    fl.add(p, 'restEdit').name('edit rest lattice').onChange((v: boolean) => editor.setRestEdit(v));
+    fl.add(p, 'basisX', bases).name('basis x').onChange((v: BasisKind) => host.setBasis(0, v));
+    fl.add(p, 'basisY', bases).name('basis y').onChange((v: BasisKind) => host.setBasis(1, v));
+    fl.add(p, 'basisZ', bases).name('basis z').onChange((v: BasisKind) => host.setBasis(2, v));
+    fl.add(p, 'outside', ['keep', 'extend']).name('outside').onChange((v: OutsideMode) => host.setOutside(v));
+    fl.add({ reset: () => host.resetLattice() }, 'reset').name('Reset');
+    fl.add({ refit: () => host.refit() }, 'refit').name('Re-fit');
+    fl.add(p, 'oriented').name('oriented fit').onChange((v: boolean) => host.refit({ oriented: v }));
+    fl.add(p, 'padding', 0, 0.5, 0.01).name('padding').onFinishChange((v: number) => host.refit({ padding: v }));
+    fl.add(p, 'restEdit').name('edit rest lattice').onChange((v: boolean) => host.setRestEdit(v));
 
     // Selection
     const fs = gui.addFolder('Selection');
-    fs.add(p, 'gizmo', ['translate', 'rotate', 'scale']).name('gizmo').onChange((v: GizmoMode) => editor.setGizmoMode(v));
+    fs.add(p, 'gizmo', ['translate', 'rotate', 'scale']).name('gizmo').onChange((v: GizmoMode) => host.setGizmoMode(v));
     for (const axis of ['x', 'y', 'z'] as const) {
-      this.coords.push(fs.add(p, axis).name(axis).decimals(3).onFinishChange(() => editor.setSelectionCentroid([p.x, p.y, p.z])));
+      this.coords.push(fs.add(p, axis).name(axis).decimals(3).onFinishChange(() => host.setSelectionCentroid([p.x, p.y, p.z])));
     }
-    fs.add({ all: () => editor.selectAll() }, 'all').name('Select all');
-    fs.add({ none: () => editor.selectNone() }, 'none').name('Select none');
-    fs.add(p, 'boxMode').name('box select').onChange((v: boolean) => { editor.boxMode = v; });
-    const rp = (kind: 'row' | 'plane', axis: Axis) => () => editor.selectRowOrPlane(kind, axis);
+    fs.add({ all: () => host.selectAll() }, 'all').name('Select all');
+    fs.add({ none: () => host.selectNone() }, 'none').name('Select none');
+    fs.add(p, 'boxMode').name('box select').onChange((v: boolean) => host.setBoxMode(v));
+    const rp = (kind: 'row' | 'plane', axis: Axis) => () => host.selectRowOrPlane(kind, axis);
     fs.add({ f: rp('row', 0) }, 'f').name('Select row x');
     fs.add({ f: rp('row', 1) }, 'f').name('Select row y');
     fs.add({ f: rp('row', 2) }, 'f').name('Select row z');
     fs.add({ f: rp('plane', 0) }, 'f').name('Select plane i');
     fs.add({ f: rp('plane', 1) }, 'f').name('Select plane j');
     fs.add({ f: rp('plane', 2) }, 'f').name('Select plane k');
-    fs.add(p, 'mirror').name('mirror').onChange((v: boolean) => editor.setView({ mirror: v }));
-    fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => editor.setView({ mirrorAxis: v }));
+    fs.add(p, 'mirror').name('mirror').onChange((v: boolean) => host.setView({ mirror: v }));
+    fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => host.setView({ mirrorAxis: v }));
 
     // View
     const fv = gui.addFolder('View');
-    fv.add(p, 'wireframe').name('wireframe').onChange((v: boolean) => editor.setView({ wireframe: v }));
-    fv.add(p, 'opacity', 0.1, 1, 0.05).name('opacity').onChange((v: number) => editor.setView({ opacity: v }));
-    fv.add({ xray: () => editor.setView({ opacity: editor.view.opacity < 1 ? 1 : 0.35 }) }, 'xray').name('x-ray');
-    fv.add(p, 'volumeColors').name('volume colours').onChange((v: boolean) => editor.setView({ volumeColors: v }));
-    fv.add(p, 'evalPoints').name('evaluation points').onChange((v: boolean) => editor.setView({ evalPoints: v }));
-    fv.add(p, 'evalSpans', 1, 32, 1).name('eval spans').onFinishChange((v: number) => editor.setView({ evalSpans: v }));
-    fv.add(p, 'latticeLines').name('lattice lines').onChange((v: boolean) => editor.setView({ latticeLines: v }));
-    fv.add(p, 'restGhost').name('rest lattice').onChange((v: boolean) => editor.setView({ restGhost: v }));
-    fv.add(p, 'pointSize', 4, 24, 1).name('point size').onChange((v: number) => editor.setView({ pointSize: v }));
-    fv.add({ frame: () => editor.frameLattice() }, 'frame').name('Frame model');
+    fv.add(p, 'wireframe').name('wireframe').onChange((v: boolean) => host.setView({ wireframe: v }));
+    fv.add(p, 'opacity', 0.1, 1, 0.05).name('opacity').onChange((v: number) => host.setView({ opacity: v }));
+    fv.add({ xray: () => host.setView({ opacity: host.state().view.opacity < 1 ? 1 : 0.35 }) }, 'xray').name('x-ray');
+    fv.add(p, 'volumeColors').name('volume colours').onChange((v: boolean) => host.setView({ volumeColors: v }));
+    fv.add(p, 'evalPoints').name('evaluation points').onChange((v: boolean) => host.setView({ evalPoints: v }));
+    fv.add(p, 'evalSpans', 1, 32, 1).name('eval spans').onFinishChange((v: number) => host.setView({ evalSpans: v }));
+    fv.add(p, 'latticeLines').name('lattice lines').onChange((v: boolean) => host.setView({ latticeLines: v }));
+    fv.add(p, 'restGhost').name('rest lattice').onChange((v: boolean) => host.setView({ restGhost: v }));
+    fv.add(p, 'pointSize', 4, 24, 1).name('point size').onChange((v: number) => host.setView({ pointSize: v }));
+    fv.add({ frame: () => host.frame() }, 'frame').name('Frame model');
     fv.add(top, 'help').name('Shortcuts (?)');
 
     // File
     const ff = gui.addFolder('File');
-    const exp = (f: ExportFormat) => fire(() => editor.exportAs(f));
+    const exp = (f: ExportFormat) => fire(() => host.exportAs(f));
     ff.add({ f: exp('obj') }, 'f').name('Export OBJ');
     ff.add({ f: exp('stl') }, 'f').name('Export STL');
     ff.add({ f: exp('ply') }, 'f').name('Export PLY');
     ff.add({ f: exp('glb') }, 'f').name('Export GLB');
-    ff.add({ f: () => editor.saveLattice() }, 'f').name('Save lattice');
+    ff.add({ f: () => host.saveLattice() }, 'f').name('Save lattice');
     ff.add({ f: () => actions.openLoadLattice() }, 'f').name('Load lattice…');
     ff.add({ f: () => actions.newDocument() }, 'f').name('New');
 
@@ -125,9 +167,9 @@ export class Panel {
     this.refresh();
   }
 
-  /** Pulls every shown value from the editor. */
+  /** Pulls every shown value from the host's state. */
   refresh(): void {
-    const e = this.editor;
+    const e = this.host.state();
     const p = this.params;
     if (e.model) {
       const label = e.model.ref.kind === 'builtin' ? e.model.ref.name : modelLabel(e.model.ref);
@@ -143,24 +185,24 @@ export class Panel {
       [p.nx, p.ny, p.nz] = e.lattice.counts;
       [p.basisX, p.basisY, p.basisZ] = e.lattice.basis;
       p.outside = e.lattice.outside;
-      const c: Vec3 | null = centroid(e.lattice, e.selection.toArray());
+      const c = e.selectionCentroid;
       if (c) [p.x, p.y, p.z] = c;
       for (const ctl of this.coords) ctl.disable(!c);
     }
     p.oriented = e.fit.oriented;
     p.padding = e.fit.padding;
     p.restEdit = e.restEdit;
-    p.gizmo = e.gizmo.mode;
+    p.gizmo = e.gizmoMode;
     p.boxMode = e.boxMode;
     Object.assign(p, {
       mirror: e.view.mirror, mirrorAxis: e.view.mirrorAxis, wireframe: e.view.wireframe, opacity: e.view.opacity,
       volumeColors: e.view.volumeColors, evalPoints: e.view.evalPoints, evalSpans: e.view.evalSpans,
       restGhost: e.view.restGhost, latticeLines: e.view.latticeLines, pointSize: e.view.pointSize,
     });
-    this.undoCtl.disable(!e.history.canUndo);
-    this.redoCtl.disable(!e.history.canRedo);
-    this.undoCtl.domElement.title = e.history.undoLabel ? `Undo ${e.history.undoLabel}` : 'Nothing to undo';
-    this.redoCtl.domElement.title = e.history.redoLabel ? `Redo ${e.history.redoLabel}` : 'Nothing to redo';
+    this.undoCtl.disable(e.undoLabel === undefined);
+    this.redoCtl.disable(e.redoLabel === undefined);
+    this.undoCtl.domElement.title = e.undoLabel ? `Undo ${e.undoLabel}` : 'Nothing to undo';
+    this.redoCtl.domElement.title = e.redoLabel ? `Redo ${e.redoLabel}` : 'Nothing to redo';
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
   }
 

@@ -1,7 +1,7 @@
 import 'fake-indexeddb/auto';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { createStore, set } from 'idb-keyval';
-import { clearState, loadState, saveState, type SavedState } from '../../src/app/assets/persistence.js';
+import { clearState, loadState, saveState, type SavedState } from '../../../src/app/assets/persistence.js';
 
 const builtin: SavedState = {
   version: 1, model: { kind: 'builtin', name: 'teapot' }, lattice: '{"format":"latticework/lattice"}',

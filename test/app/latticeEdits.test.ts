@@ -3,10 +3,10 @@ import { fitLattice, Lattice, type Vec3 } from '../../src/core/index.js';
 import {
   applyMirror, centroid, changeBasis, changeResolution, copyPoints, gatherPoints, mirrorPoint, moveControlPoints,
   resetLattice, transformPoints, transformWholeLattice,
-} from '../../src/app/commands.js';
-import { documentDiff, type EditorDocument } from '../../src/app/document.js';
+} from '../../src/app/latticeEdits.js';
+import { documentDiff, type EditorDocument } from '../../src/app/document/document.js';
 import { fromSavedState, toSavedState } from '../../src/app/autosave.js';
-import { DEFAULT_VIEW } from '../../src/app/editor.js';
+import { DEFAULT_VIEW } from '../../src/app/viewStyle/viewSettings.js';
 
 function box(): Lattice {
   return new Lattice({ frame: { origin: [-1, -2, -3], axes: [[2, 0, 0], [0, 4, 0], [0, 0, 6]] }, counts: [4, 4, 4] });

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import { positions as bunnyPositions } from 'bunny';
-import { BUILTIN_MODELS, createBuiltinModel } from '../../src/app/assets/builtinModels.js';
+import { BUILTIN_MODELS, createBuiltinModel } from '../../../src/app/assets/builtinModels.js';
 
 function meshes(root: THREE.Object3D): THREE.Mesh[] {
   const out: THREE.Mesh[] = [];

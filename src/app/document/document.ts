@@ -34,6 +34,12 @@ export function sameModel(a: ModelRef, b: ModelRef): boolean {
   return false;
 }
 
+/** Whether two snapshots describe the same document (one undo step needs them to differ). */
+export function sameDocument(a: EditorDocument, b: EditorDocument): boolean {
+  return a.lattice === b.lattice && a.subdivision === b.subdivision && sameModel(a.model, b.model)
+    && a.fit.oriented === b.fit.oriented && a.fit.padding === b.fit.padding;
+}
+
 /** What must be rebuilt to go from document a to document b. */
 export function documentDiff(a: EditorDocument | null, b: EditorDocument): { model: boolean; lattice: boolean } {
   if (!a) return { model: true, lattice: true };

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { History } from '../../src/app/history.js';
+import { History } from '../../../src/app/document/history.js';
 
 describe('History', () => {
   it('undoes and redoes exactly, one step per record', () => {

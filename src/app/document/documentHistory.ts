@@ -1,0 +1,79 @@
+import { errorText } from '../errorText.js';
+import { sameDocument, type EditorDocument } from './document.js';
+import { History } from './history.js';
+
+/** What the document's history needs from the editor. */
+export interface DocumentHost {
+  /** The document the scene shows now. */
+  capture(): EditorDocument;
+  /** Makes the scene show `doc` (rebuilding what differs); rejects when it could not, scene unchanged. */
+  show(doc: EditorDocument): Promise<void>;
+  /** True mid-drag: undo waits for the release. */
+  busy(): boolean;
+  status(text: string): void;
+  error(text: string): void;
+  /** The document changed (autosave, panel). */
+  committed(): void;
+  /** Something the panel shows may have changed. */
+  changed(): void;
+}
+
+export type Direction = 'undo' | 'redo';
+
+/**
+ * The current document and its undo history: `commit` records one step per completed action, `step`
+ * walks it either way (undo and redo are one function: they differ only in which end of the step they
+ * show and which way a failure is put back).
+ */
+export class DocumentHistory {
+  readonly history: History<EditorDocument>;
+  private readonly host: DocumentHost;
+  private current: EditorDocument | null = null;
+
+  constructor(host: DocumentHost, limit?: number) {
+    this.host = host;
+    this.history = new History<EditorDocument>(limit);
+  }
+
+  /** The last committed (or shown) document; null before the first model is in. */
+  get doc(): EditorDocument | null {
+    return this.current;
+  }
+
+  /** Records the scene's state as one undo step named `label` (nothing when it did not change). */
+  commit(label: string): void {
+    const after = this.host.capture();
+    if (this.current) this.history.record(label, this.current, after, sameDocument);
+    this.current = after;
+    this.host.committed();
+  }
+
+  /** Takes the scene's state as the document without a history step (start-up, after showing one). */
+  adopt(doc: EditorDocument = this.host.capture()): void {
+    this.current = doc;
+  }
+
+  /** Starts over at the scene's state: no history. */
+  restart(): void {
+    this.history.clear();
+    this.adopt();
+  }
+
+  async step(direction: Direction): Promise<void> {
+    if (this.host.busy()) return;
+    const undo = direction === 'undo';
+    const step = undo ? this.history.undo() : this.history.redo();
+    if (!step) return;
+    const name = undo ? 'Undo' : 'Redo';
+    try {
+      await this.host.show(undo ? step.before : step.after);
+      this.host.status(`${name}: ${step.label}`);
+    } catch (error) {
+      // put the step back: the scene still shows the old state
+      if (undo) this.history.redo();
+      else this.history.undo();
+      this.host.error(`${name} failed: ${errorText(error)}`);
+      this.host.changed();
+    }
+  }
+}

@@ -1,0 +1,134 @@
+import { parseLattice, type Lattice } from '../../core/index.js';
+import type { DeformBackend } from '../../three/DeformBackend.js';
+import { latticeStructureKey } from '../../three/latticeKey.js';
+import { errorText } from '../errorText.js';
+import { copyPoints } from '../latticeEdits.js';
+import { applySubdivision, prepareSceneModel, type SceneModel } from '../model.js';
+import type { BoundModel } from '../scene/boundModel.js';
+import { DEFAULT_MODEL, documentDiff, sameModel, type EditorDocument, type FitSettings, type ModelRef } from './document.js';
+import type { DocumentHistory } from './documentHistory.js';
+
+/** What loading models and showing documents needs from the editor. */
+export interface SceneLoaderHost {
+  readonly bound: BoundModel;
+  readonly backend: DeformBackend;
+  readonly docs: Pick<DocumentHistory, 'doc' | 'commit' | 'adopt'>;
+  fit(): FitSettings;
+  setFit(fit: FitSettings): void;
+  /** Runs blocking work behind "working" feedback. */
+  working<T>(text: string, job: () => Promise<T> | T): Promise<T>;
+  /** Progress text inside a working job. */
+  progress(text: string): void;
+  status(text: string): void;
+  error(text: string): void;
+  clearSelection(): void;
+  /** Drops selected indices at or past `count`. */
+  clampSelection(count: number): void;
+  frame(moveCamera: boolean): void;
+  /** The model or lattice size changed (the stats line). */
+  sizesChanged(): void;
+  /** The document changed (autosave, panel). */
+  committed(): void;
+  changed(): void;
+}
+
+/**
+ * Changes what model and lattice the scene shows: loading (built-in or imported), subdivision, start-up,
+ * and showing a document from the history (rebuilding only what differs). A load that fails leaves the
+ * scene as it was. The caller serializes these jobs.
+ */
+export class SceneLoader {
+  private readonly host: SceneLoaderHost;
+
+  constructor(host: SceneLoaderHost) {
+    this.host = host;
+  }
+
+  /** Loads `ref` (subdivided, bound to `latticeText` or a fresh fit) into the scene. Throws; scene untouched. */
+  async load(ref: ModelRef, subdivision: number, latticeText: string | null): Promise<SceneModel> {
+    const h = this.host;
+    const { model, lattice } = await h.working(`Loading ${ref.name}…`,
+      () => prepareSceneModel(ref, subdivision, latticeText, h.fit(), h.backend, (t) => h.progress(t)));
+    h.clearSelection();
+    h.bound.install(model, lattice);
+    h.sizesChanged();
+    h.frame(true);
+    return model;
+  }
+
+  /** The default model with a fitted lattice, taken as the document (no history step). */
+  async loadDefault(): Promise<void> {
+    await this.load(DEFAULT_MODEL, 0, null);
+    this.host.docs.adopt();
+  }
+
+  /** Switches the lattice for one of another structure: rebinds the model and redraws. */
+  installLattice(lattice: Lattice, frame: boolean): void {
+    const h = this.host;
+    const old = h.bound.latticeOrNull;
+    // indices name other points after a count change: drop the selection rather than jump around
+    if (old && old.counts.every((c, a) => c === lattice.counts[a])) h.clampSelection(lattice.count);
+    else h.clearSelection();
+    h.bound.rebind(lattice);
+    if (frame) h.frame(false);
+    h.sizesChanged();
+  }
+
+  /** Switches to another model as one undo step named `label`; errors name the model, scene untouched. */
+  async switchModel(ref: ModelRef, label: string): Promise<void> {
+    try {
+      const model = await this.load(ref, 0, null);
+      this.host.docs.commit(label);
+      this.host.status(`${label}: ${ref.name} (${model.deformer.vertexCount.toLocaleString('en-US')} vertices)`);
+    } catch (error) {
+      const m = errorText(error);
+      this.host.error(m.startsWith(ref.name) ? m : `${ref.name}: ${m}`);
+    }
+  }
+
+  async setSubdivision(level: number): Promise<void> {
+    const h = this.host;
+    const model = h.bound.model;
+    if (!model || model.subdivision === level) return;
+    try {
+      await h.working(`Subdividing (level ${level})…`, () => {
+        applySubdivision(model, level, h.backend);
+        h.bound.rebind(h.bound.lattice);
+        h.sizesChanged();
+      });
+      h.docs.commit('Subdivision');
+    } catch (error) {
+      h.error(`Subdivision failed: ${errorText(error)}`);
+      h.changed();
+    }
+  }
+
+  /** Makes the scene show document `d` (rebuilding only what differs), without recording history. */
+  async show(d: EditorDocument): Promise<void> {
+    const h = this.host;
+    const shown = h.docs.doc;
+    const model = h.bound.model;
+    const diff = documentDiff(shown, d);
+    h.setFit({ ...d.fit });
+    if (!model || !shown || !sameModel(model.ref, d.model)) {
+      await this.load(d.model, d.subdivision, d.lattice);
+    } else if (diff.model) {
+      await h.working('Subdividing…', () => {
+        applySubdivision(model, d.subdivision, h.backend);
+        this.installLattice(parseLattice(d.lattice), true);
+      });
+    } else if (diff.lattice) {
+      const next = parseLattice(d.lattice);
+      const live = h.bound.lattice;
+      if (latticeStructureKey(next) === latticeStructureKey(live)) {
+        h.bound.moved(copyPoints(live, next));
+        h.bound.deformPending();
+      } else {
+        this.installLattice(next, false);
+      }
+    }
+    h.docs.adopt(d);
+    h.sizesChanged();
+    h.committed();
+  }
+}

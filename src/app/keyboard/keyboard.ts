@@ -1,0 +1,58 @@
+import type { GizmoMode } from '../tools/gizmo.js';
+import { keyBinding, type KeyAction } from './keymap.js';
+
+/** The editor commands the shortcuts drive. */
+export interface ShortcutTarget {
+  undo(): void;
+  redo(): void;
+  toggleHelp(): void;
+  /** Closes the help, else leaves box mode, else clears the selection. */
+  escape(): void;
+  selectAll(): void;
+  selectNone(): void;
+  setGizmoMode(mode: GizmoMode): void;
+  startBoxSelect(): void;
+  toggleMirror(): void;
+  frame(): void;
+}
+
+/** One command per key action. */
+function shortcutCommands(t: ShortcutTarget): Record<KeyAction, () => void> {
+  return {
+    undo: () => t.undo(), redo: () => t.redo(), toggleHelp: () => t.toggleHelp(), escape: () => t.escape(),
+    selectAll: () => t.selectAll(), selectNone: () => t.selectNone(),
+    gizmoTranslate: () => t.setGizmoMode('translate'), gizmoRotate: () => t.setGizmoMode('rotate'),
+    gizmoScale: () => t.setGizmoMode('scale'), boxSelect: () => t.startBoxSelect(),
+    toggleMirror: () => t.toggleMirror(), frame: () => t.frame(),
+  };
+}
+
+/**
+ * Listens for the editor's shortcuts on `target` (the window) and calls the host. Capture phase: lil-gui
+ * stops keydown propagation inside the panel, and shortcuts should still work after clicking a panel
+ * button (text fields are left alone by the keymap).
+ */
+export class KeyboardShortcuts {
+  private readonly target: EventTarget;
+  private readonly listener: (e: Event) => void;
+
+  constructor(target: EventTarget, commands: ShortcutTarget) {
+    const host = shortcutCommands(commands);
+    this.target = target;
+    this.listener = (e) => {
+      const ke = e as KeyboardEvent;
+      const binding = keyBinding({
+        key: ke.key, code: ke.code, ctrlKey: ke.ctrlKey, metaKey: ke.metaKey, shiftKey: ke.shiftKey, altKey: ke.altKey,
+        target: ke.target as HTMLInputElement | null,
+      });
+      if (!binding) return;
+      if (binding.preventDefault) e.preventDefault();
+      host[binding.action]();
+    };
+    target.addEventListener('keydown', this.listener, true);
+  }
+
+  dispose(): void {
+    this.target.removeEventListener('keydown', this.listener, true);
+  }
+}

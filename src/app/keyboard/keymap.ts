@@ -1,0 +1,52 @@
+/** What a key press asks the editor to do. */
+export type KeyAction =
+  | 'undo' | 'redo' | 'toggleHelp' | 'escape' | 'selectAll' | 'selectNone'
+  | 'gizmoTranslate' | 'gizmoRotate' | 'gizmoScale' | 'boxSelect' | 'toggleMirror' | 'frame';
+
+/** The parts of a KeyboardEvent the mapping reads (so it is testable without a DOM). */
+export interface KeyPress {
+  key: string;
+  code: string;
+  ctrlKey: boolean;
+  metaKey: boolean;
+  shiftKey: boolean;
+  altKey: boolean;
+  target?: { tagName?: string; isContentEditable?: boolean; type?: string } | null;
+}
+
+export interface KeyBinding {
+  action: KeyAction;
+  /** The browser's own meaning of the key (its undo, Alt menus) must not run as well. */
+  preventDefault: boolean;
+}
+
+/** Letter keys by physical position (Alt+A types 'å' on a Mac; layouts differ), like Blender's keymap. */
+const LETTERS: Readonly<Record<string, KeyAction>> = {
+  a: 'selectAll', g: 'gizmoTranslate', w: 'gizmoTranslate', r: 'gizmoRotate', e: 'gizmoRotate',
+  s: 'gizmoScale', b: 'boxSelect', m: 'toggleMirror', f: 'frame',
+};
+
+function isTextField(t: KeyPress['target']): boolean {
+  if (!t) return false;
+  return t.tagName === 'TEXTAREA' || !!t.isContentEditable
+    || (t.tagName === 'INPUT' && !['checkbox', 'button', 'range'].includes(t.type ?? ''));
+}
+
+/** The editor's shortcut for a key press, or null when the key is not the editor's. */
+export function keyBinding(e: KeyPress): KeyBinding | null {
+  // typing a number in the panel: keys belong to the field (its own undo too)
+  if (isTextField(e.target)) return null;
+  const key = e.key;
+  const ctrl = e.ctrlKey || e.metaKey;
+  // a focused dropdown uses letters to pick options: only the Ctrl shortcuts and Escape reach the editor
+  if (e.target?.tagName === 'SELECT' && !ctrl && key !== 'Escape') return null;
+  if (ctrl && (key === 'z' || key === 'Z')) return { action: e.shiftKey ? 'redo' : 'undo', preventDefault: true };
+  if (ctrl && (key === 'y' || key === 'Y')) return { action: 'redo', preventDefault: true };
+  if (ctrl) return null;
+  if (key === '?') return { action: 'toggleHelp', preventDefault: false };
+  if (key === 'Escape') return { action: 'escape', preventDefault: false };
+  const k = e.code.startsWith('Key') ? e.code.slice(3).toLowerCase() : key.toLowerCase();
+  if (e.altKey) return k === 'a' ? { action: 'selectNone', preventDefault: true } : null;
+  const action = LETTERS[k];
+  return action ? { action, preventDefault: false } : null;
+}

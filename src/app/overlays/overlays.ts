@@ -1,0 +1,42 @@
+import { nextFrame } from '../jobs/nextFrame.js';
+import { HelpOverlay } from './help.js';
+import { MessageLine } from './message.js';
+import { StatsOverlay } from './stats.js';
+
+export interface OverlayElements {
+  message: HTMLElement;
+  stats: HTMLElement;
+  /** Where the help dialog is appended. */
+  helpParent: HTMLElement;
+}
+
+/** The text over the canvas: the status line, the stats line and the `?` help. */
+export class Overlays {
+  readonly message: MessageLine;
+  readonly stats: StatsOverlay;
+  readonly help: HelpOverlay;
+
+  constructor(elements: OverlayElements) {
+    this.message = new MessageLine(elements.message);
+    this.stats = new StatsOverlay(elements.stats);
+    this.help = new HelpOverlay(elements.helpParent);
+  }
+
+  /** Shows `text` as "working" in both lines, lets the browser paint it, then runs the blocking `job`. */
+  async working<T>(text: string, job: () => Promise<T> | T): Promise<T> {
+    this.stats.setWorking(text);
+    this.message.show(text, 'working');
+    await nextFrame();
+    try {
+      return await job();
+    } finally {
+      this.stats.setWorking('');
+      if (this.message.element.classList.contains('working')) this.message.clear();
+    }
+  }
+
+  dispose(): void {
+    this.help.dispose();
+    this.message.dispose();
+  }
+}

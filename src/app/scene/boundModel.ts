@@ -1,0 +1,94 @@
+import type * as THREE from 'three';
+import type { Lattice } from '../../core/index.js';
+import type { DeformResult } from '../../three/ObjectDeformer.js';
+import { disposeSceneModel, type SceneModel } from '../model.js';
+import { PendingChanges } from '../pointEdit/pendingChanges.js';
+
+/** What the bound model tells the rest of the editor. */
+export interface BoundModelHost {
+  /** Where model roots go. */
+  readonly scene: THREE.Object3D;
+  /** A model or lattice came in: style it (view settings) before its first deform. */
+  restyle(model: SceneModel | null, lattice: Lattice): void;
+  /** The deformer ran (`result` undefined with no model): helpers, gizmo and stats follow the lattice. */
+  deformed(lattice: Lattice, result: DeformResult | undefined): void;
+}
+
+/**
+ * The model in the scene, the lattice it is bound to, and the one-way edit path between them: edits say
+ * which control points moved (`moved`), and the deformer is told exactly those (`deformPending`, once a
+ * frame or when an edit completes) instead of diffing the lattice. A new lattice structure or model
+ * rebinds and evaluates in full.
+ */
+export class BoundModel {
+  private readonly host: BoundModelHost;
+  private readonly pending = new PendingChanges();
+  private scenemodel: SceneModel | null = null;
+  private current: Lattice | null = null;
+
+  constructor(host: BoundModelHost) {
+    this.host = host;
+  }
+
+  get model(): SceneModel | null {
+    return this.scenemodel;
+  }
+
+  /** The live lattice; null before the first model is in. */
+  get latticeOrNull(): Lattice | null {
+    return this.current;
+  }
+
+  get lattice(): Lattice {
+    if (!this.current) throw new Error('the lattice is used before a model is loaded');
+    return this.current;
+  }
+
+  /** Puts `model` (bound to `lattice`) in the scene in place of the current one, which is disposed. */
+  install(model: SceneModel, lattice: Lattice): void {
+    if (this.scenemodel) disposeSceneModel(this.scenemodel);
+    this.scenemodel = model;
+    this.host.scene.add(model.root);
+    this.current = lattice;
+    this.host.restyle(model, lattice);
+    this.deformAll();
+  }
+
+  /** Binds the model to `lattice` (another structure, or a new deformer after subdivision) and evaluates. */
+  rebind(lattice: Lattice): void {
+    this.current = lattice;
+    this.scenemodel?.deformer.bind(lattice);
+    this.host.restyle(this.scenemodel, lattice);
+    this.deformAll();
+  }
+
+  /** These control points moved: the deformer is told on the next `deformPending`. */
+  moved(indices: readonly number[]): void {
+    this.pending.add(indices);
+  }
+
+  get hasPending(): boolean {
+    return this.pending.size > 0;
+  }
+
+  /** Tells the deformer the points that moved since it was last told; returns the core ms. */
+  deformPending(): number {
+    return this.report(this.scenemodel?.deformer.update(this.lattice, this.pending.take()));
+  }
+
+  /** Full evaluation: after a rebind or a volume-colour switch. */
+  deformAll(): number {
+    this.pending.reset(this.lattice.count);
+    return this.report(this.scenemodel?.deformer.deform(this.lattice, true));
+  }
+
+  dispose(): void {
+    if (this.scenemodel) disposeSceneModel(this.scenemodel);
+    this.scenemodel = null;
+  }
+
+  private report(result: DeformResult | undefined): number {
+    this.host.deformed(this.lattice, result);
+    return result?.coreMs ?? 0;
+  }
+}

@@ -1,0 +1,88 @@
+import * as THREE from 'three';
+import type { Lattice } from '../../core/index.js';
+import type { EvaluationPointsHelper } from '../../three/EvaluationPointsHelper.js';
+import type { LatticeHelper } from '../../three/LatticeHelper.js';
+import type { SceneModel } from '../model.js';
+import { DEFAULT_VIEW, VOLUME_COLOR_RANGE, type ViewSettings } from './viewSettings.js';
+
+/** The material settings the view overrides, as the model brought them. */
+interface MaterialLook { opacity: number; transparent: boolean; depthWrite: boolean; wireframe: boolean }
+
+/** The helpers the view settings style besides the model. */
+export interface StyledHelpers {
+  readonly lattice: LatticeHelper;
+  readonly evalPoints: EvaluationPointsHelper;
+}
+
+/**
+ * Applies the view settings (x-ray opacity, wireframe, volume colours, helper visibility) on top of each
+ * model material's own look, which it remembers the first time it touches a material so exports and
+ * "off" get the model's own settings back.
+ */
+export class ViewStyle {
+  readonly settings: ViewSettings = { ...DEFAULT_VIEW };
+  private readonly helpers: StyledHelpers;
+  private readonly volumeMaterial = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.6, metalness: 0, side: THREE.DoubleSide });
+  private readonly looks = new WeakMap<THREE.Material, MaterialLook>();
+
+  constructor(helpers: StyledHelpers) {
+    this.helpers = helpers;
+  }
+
+  /** Styles `model` (if any) and the helpers; `lattice` feeds the evaluation points when they are shown. */
+  apply(model: SceneModel | null, lattice: Lattice | null): void {
+    const v = this.settings;
+    if (model) {
+      model.deformer.setVolumeColors(v.volumeColors, VOLUME_COLOR_RANGE);
+      const touch = (m: THREE.Material) => {
+        const mat = m as THREE.MeshStandardMaterial;
+        const own = this.ownLook(mat);
+        if ('wireframe' in mat) mat.wireframe = own.wireframe || v.wireframe;
+        const transparent = own.transparent || v.opacity < 1;
+        if (mat.transparent !== transparent) mat.needsUpdate = true;
+        mat.opacity = own.opacity * v.opacity;
+        mat.transparent = transparent;
+        mat.depthWrite = v.opacity < 1 ? false : own.depthWrite;
+      };
+      touch(this.volumeMaterial);
+      for (const [mesh, original] of model.materials) {
+        for (const m of Array.isArray(original) ? original : [original]) touch(m);
+        mesh.material = v.volumeColors ? this.volumeMaterial : original;
+      }
+    }
+    const { lattice: lh, evalPoints: eh } = this.helpers;
+    lh.showGhost = v.restGhost;
+    lh.lines.visible = v.latticeLines;
+    lh.pointSize = v.pointSize;
+    if (eh.spans[0] !== v.evalSpans) eh.spans = v.evalSpans;
+    eh.visible = v.evalPoints;
+    if (v.evalPoints && lattice) eh.update(lattice);
+  }
+
+  /** Puts every model material back to its own look (for exports; `apply` re-applies the view). */
+  restoreOwnLooks(model: SceneModel): void {
+    for (const [mesh, original] of model.materials) {
+      for (const m of Array.isArray(original) ? original : [original]) {
+        const mat = m as THREE.MeshStandardMaterial;
+        const own = this.ownLook(mat);
+        mat.opacity = own.opacity; mat.transparent = own.transparent; mat.depthWrite = own.depthWrite;
+        if ('wireframe' in mat) mat.wireframe = own.wireframe;
+      }
+      mesh.material = original;
+    }
+  }
+
+  dispose(): void {
+    this.volumeMaterial.dispose();
+  }
+
+  /** A material's own opacity/transparency/wireframe, as it came with the model. */
+  private ownLook(mat: THREE.Material & { wireframe?: boolean }): MaterialLook {
+    let look = this.looks.get(mat);
+    if (!look) {
+      look = { opacity: mat.opacity, transparent: mat.transparent, depthWrite: mat.depthWrite, wireframe: mat.wireframe ?? false };
+      this.looks.set(mat, look);
+    }
+    return look;
+  }
+}

@@ -1,0 +1,84 @@
+import { describe, expect, it } from 'vitest';
+import { DocumentHistory, type DocumentHost } from '../../../src/app/document/documentHistory.js';
+import type { EditorDocument } from '../../../src/app/document/document.js';
+
+const MODEL = { kind: 'builtin', name: 'teapot' } as const;
+const doc = (lattice: string): EditorDocument => ({ model: MODEL, lattice, subdivision: 0, fit: { oriented: false, padding: 0.05 } });
+
+/** A scene that shows one document at a time; `failNext` makes the next show reject. */
+function fakeScene() {
+  const log: string[] = [];
+  const scene = { shown: doc('L0'), busy: false, failNext: false };
+  const host: DocumentHost = {
+    capture: () => scene.shown,
+    show: async (d) => {
+      if (scene.failNext) { scene.failNext = false; throw new Error('no memory'); }
+      scene.shown = d;
+    },
+    busy: () => scene.busy,
+    status: (t) => log.push(`status ${t}`),
+    error: (t) => log.push(`error ${t}`),
+    committed: () => log.push('committed'),
+    changed: () => log.push('changed'),
+  };
+  return { scene, host, log };
+}
+
+describe('DocumentHistory', () => {
+  it('commits one step per change, none for no change, and walks them both ways', async () => {
+    const { scene, host, log } = fakeScene();
+    const h = new DocumentHistory(host);
+    h.adopt();
+    scene.shown = doc('L1');
+    h.commit('Move points');
+    h.commit('Nothing moved');
+    scene.shown = doc('L2');
+    h.commit('Basis');
+    expect(h.history.undoLabel).toBe('Basis');
+    await h.step('undo');
+    expect(scene.shown.lattice).toBe('L1');
+    await h.step('undo');
+    expect(scene.shown.lattice).toBe('L0');
+    await h.step('undo'); // nothing left: no-op
+    expect(scene.shown.lattice).toBe('L0');
+    await h.step('redo');
+    expect(scene.shown.lattice).toBe('L1');
+    expect(log.filter((l) => l.startsWith('status'))).toEqual(['status Undo: Basis', 'status Undo: Move points', 'status Redo: Move points']);
+    expect(h.history.redoLabel).toBe('Basis');
+  });
+
+  it('a failed step is put back, so the history still matches the scene', async () => {
+    const { scene, host, log } = fakeScene();
+    const h = new DocumentHistory(host);
+    h.adopt();
+    scene.shown = doc('L1');
+    h.commit('Switch model');
+    scene.failNext = true;
+    await h.step('undo');
+    expect(scene.shown.lattice).toBe('L1');
+    expect(h.history.undoLabel).toBe('Switch model');
+    expect(h.history.canRedo).toBe(false);
+    expect(log).toContain('error Undo failed: no memory');
+    await h.step('undo');
+    scene.failNext = true;
+    await h.step('redo');
+    expect(scene.shown.lattice).toBe('L0');
+    expect(h.history.redoLabel).toBe('Switch model');
+    expect(log).toContain('error Redo failed: no memory');
+  });
+
+  it('waits for a drag to end, and restart forgets the history', async () => {
+    const { scene, host } = fakeScene();
+    const h = new DocumentHistory(host);
+    h.adopt();
+    scene.shown = doc('L1');
+    h.commit('Move points');
+    scene.busy = true;
+    await h.step('undo');
+    expect(scene.shown.lattice).toBe('L1');
+    scene.busy = false;
+    h.restart();
+    expect(h.history.canUndo).toBe(false);
+    expect(h.doc?.lattice).toBe('L1');
+  });
+});

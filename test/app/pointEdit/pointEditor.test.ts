@@ -1,0 +1,67 @@
+import { describe, expect, it } from 'vitest';
+import { Lattice, type Vec3 } from '../../../src/core/index.js';
+import type { Axis } from '../../../src/app/latticeEdits.js';
+import { PointEditor } from '../../../src/app/pointEdit/pointEditor.js';
+
+function setup(mirror: Axis | null = null) {
+  const lattice = new Lattice({ counts: [3, 3, 3], frame: { origin: [0, 0, 0], axes: [[2, 0, 0], [0, 2, 0], [0, 0, 2]] } });
+  const moved: number[][] = [];
+  const finished: string[] = [];
+  const editor = new PointEditor({
+    lattice: () => lattice,
+    mirrorAxis: () => mirror,
+    moved: (indices) => moved.push([...indices]),
+    finish: (label) => { finished.push(label); return 1.5; },
+  });
+  return { lattice, moved, finished, editor };
+}
+
+const translate = (x: number, y: number, z: number) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, y, z, 1];
+
+describe('PointEditor', () => {
+  it('a drag sets points to their start positions times the matrix and reports exactly what it wrote', () => {
+    const { lattice, moved, finished, editor } = setup();
+    const i = lattice.index(1, 1, 1);
+    const start = lattice.getPoint(i);
+    editor.begin([i]);
+    expect(editor.active).toBe(true);
+    editor.preview(translate(0.1, 0, 0));
+    editor.preview(translate(0.3, 0.2, 0)); // from the start, not cumulative
+    expect(lattice.getPoint(i)).toEqual([start[0] + 0.3, start[1] + 0.2, start[2]]);
+    expect(moved).toEqual([[i], [i]]);
+    expect(finished).toEqual([]);
+    editor.end('Move points');
+    expect(editor.active).toBe(false);
+    expect(finished).toEqual(['Move points']);
+    editor.end('again'); // no drag, no second step
+    editor.preview(translate(1, 1, 1));
+    expect(finished).toEqual(['Move points']);
+    expect(lattice.getPoint(i)).toEqual([start[0] + 0.3, start[1] + 0.2, start[2]]);
+  });
+
+  it('mirror editing reports the counterparts too', () => {
+    const { lattice, moved, editor } = setup(0);
+    const i = lattice.index(0, 1, 1);
+    const counterpart = lattice.index(2, 1, 1);
+    editor.begin([i]);
+    editor.preview(translate(-0.25, 0, 0));
+    expect(moved).toEqual([[i, counterpart]]);
+    expect(lattice.getPoint(counterpart)[0]).toBeCloseTo(2.25, 12);
+  });
+
+  it('move is one step through the same path; moveCentroidTo moves by the centroid offset, not at all when there', () => {
+    const { lattice, moved, finished, editor } = setup();
+    const a = lattice.index(0, 0, 0), b = lattice.index(2, 0, 0);
+    expect(editor.move([a, b], [0, 0.5, 0])).toBe(1.5);
+    expect(moved).toEqual([[a, b]]);
+    expect(finished).toEqual(['Move points']);
+    editor.moveCentroidTo([a, b], [1, 1.5, 0]);
+    const target: Vec3 = [1, 1.5, 0];
+    const c = [0, 1, 2].map((k) => (lattice.getPoint(a)[k]! + lattice.getPoint(b)[k]!) / 2);
+    expect(c).toEqual(target);
+    expect(finished).toEqual(['Move points', 'Move selection (numeric)']);
+    editor.moveCentroidTo([a, b], target);
+    editor.moveCentroidTo([], [5, 5, 5]);
+    expect(finished.length).toBe(2);
+  });
+});
