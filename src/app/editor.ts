@@ -203,26 +203,12 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.keyboard = new KeyboardShortcuts(window, this);
   }
 
-  get model(): SceneModel | null {
-    return this.bound.model;
-  }
-
+  get model(): SceneModel | null { return this.bound.model; }
   /** The live lattice (throws before the first model is in). */
-  get lattice(): Lattice {
-    return this.bound.lattice;
-  }
-
-  get view(): ViewSettings {
-    return this.viewStyle.settings;
-  }
-
-  get doc(): EditorDocument | null {
-    return this.docs.doc;
-  }
-
-  get mirrorAxis(): Axis | null {
-    return this.view.mirror ? AXIS_INDEX[this.view.mirrorAxis] : null;
-  }
+  get lattice(): Lattice { return this.bound.lattice; }
+  get view(): ViewSettings { return this.viewStyle.settings; }
+  get doc(): EditorDocument | null { return this.docs.doc; }
+  get mirrorAxis(): Axis | null { return this.view.mirror ? AXIS_INDEX[this.view.mirrorAxis] : null; }
 
   // ---------------------------------------------------------------- document
 
@@ -231,13 +217,8 @@ export class Editor implements PanelHost, ShortcutTarget {
     return { model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit } };
   }
 
-  undo(): Promise<void> {
-    return this.jobs.run(() => this.docs.step('undo'));
-  }
-
-  redo(): Promise<void> {
-    return this.jobs.run(() => this.docs.step('redo'));
-  }
+  undo(): Promise<void> { return this.jobs.run(() => this.docs.step('undo')); }
+  redo(): Promise<void> { return this.jobs.run(() => this.docs.step('redo')); }
 
   private committed(): void {
     this.onCommit();
