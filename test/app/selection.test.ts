@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import {
-  Selection, flatIndex, ijkOf, mirrorIndex, nearestPoint, planeIndices, pointsInRect, rowIndices,
+  Selection, flatIndex, ijkOf, mirrorIndex, nearestPoint, planeIndices, pointsInRect, rowIndices, rowsOrPlanesThrough,
 } from '../../src/app/selection.js';
 import { projectPoints } from '../../src/app/tools/project.js';
 
@@ -23,6 +23,17 @@ describe('lattice index helpers', () => {
     const plane = planeIndices(counts, p, 1);
     expect(plane).toHaveLength(3 * 5);
     for (const q of plane) expect(ijkOf(counts, q)[1]).toBe(2);
+  });
+
+  it('extends a selection to the rows or planes through each point, each index once', () => {
+    const a = flatIndex(counts, 0, 1, 2), b = flatIndex(counts, 2, 1, 2); // on the same x row
+    const rows = rowsOrPlanesThrough(counts, [a, b], 'row', 0);
+    expect(rows).toEqual(rowIndices(counts, a, 0));
+    const planes = rowsOrPlanesThrough(counts, [a, flatIndex(counts, 1, 3, 0)], 'plane', 1);
+    expect(new Set(planes).size).toBe(planes.length);
+    expect(planes).toHaveLength(2 * 3 * 5);
+    expect(planes.every((q) => [1, 3].includes(ijkOf(counts, q)[1]))).toBe(true);
+    expect(rowsOrPlanesThrough(counts, [], 'row', 2)).toEqual([]);
   });
 
   it('mirrors i <-> n-1-i on the chosen axis', () => {
