@@ -5,8 +5,9 @@ import {
 import { mirrorIndex } from './selection.js';
 
 /**
- * Pure lattice edits used by the editor's commands. Each returns a new Lattice or mutates the given live
- * lattice in place (documented per function); none touches three.js objects, so all are testable in node.
+ * Pure lattice edits: what the point editor, structure edits and undo do to a lattice. Each returns a new
+ * Lattice or mutates the given live lattice in place (documented per function); none touches three.js
+ * objects, so all are testable in node.
  */
 
 export type Axis = 0 | 1 | 2;
