@@ -77,6 +77,13 @@ export function transformPoints(
   return [...indices, ...mirrored];
 }
 
+/** Sets the points `indices` to `positions` (flat 3*n), then mirrors if asked. Mutates `lattice`. Returns every index written. */
+export function setPoints(lattice: Lattice, indices: readonly number[], positions: ArrayLike<number>, mirrorAxis: Axis | null = null): number[] {
+  indices.forEach((idx, n) => lattice.setPoint(idx, [positions[3 * n]!, positions[3 * n + 1]!, positions[3 * n + 2]!]));
+  const mirrored = mirrorAxis === null ? [] : applyMirror(lattice, indices, mirrorAxis);
+  return [...indices, ...mirrored];
+}
+
 /** Moves `indices` by `delta` (world), then mirrors if asked. Mutates `lattice`. Returns every index written. */
 export function moveControlPoints(lattice: Lattice, indices: readonly number[], delta: Vec3, mirrorAxis: Axis | null = null): number[] {
   for (const idx of indices) {

@@ -1,5 +1,5 @@
 import type { Lattice, Vec3 } from '../../core/index.js';
-import { centroid, gatherPoints, moveControlPoints, transformPoints, type Axis } from '../latticeEdits.js';
+import { centroid, gatherPoints, moveControlPoints, setPoints, transformPoints, type Axis } from '../latticeEdits.js';
 
 /** What point editing needs from the editor. */
 export interface PointEditHost {
@@ -44,6 +44,19 @@ export class PointEditor {
   preview(matrix: ArrayLike<number>): void {
     if (!this.dragging) return;
     this.host.moved(transformPoints(this.host.lattice(), this.indices, this.start, matrix, this.host.mirrorAxis()));
+  }
+
+  /**
+   * Sets the points given to begin to `positions` (flat xyz, in begin's order), mirrored if asked: for
+   * tools whose points do not move by one matrix (a surface drag solving for control points, proportional
+   * falloff).
+   */
+  previewPoints(positions: ArrayLike<number>): void {
+    if (!this.dragging) return;
+    if (positions.length !== this.start.length) {
+      throw new RangeError(`previewPoints: ${positions.length / 3} positions for ${this.indices.length} points`);
+    }
+    this.host.moved(setPoints(this.host.lattice(), this.indices, positions, this.host.mirrorAxis()));
   }
 
   end(label: string): void {

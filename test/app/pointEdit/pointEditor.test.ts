@@ -39,6 +39,22 @@ describe('PointEditor', () => {
     expect(lattice.getPoint(i)).toEqual([start[0] + 0.3, start[1] + 0.2, start[2]]);
   });
 
+  it('previewPoints sets each point to its own target (tools that do not move by one matrix)', () => {
+    const { lattice, moved, finished, editor } = setup(0);
+    const a = lattice.index(0, 1, 1), b = lattice.index(1, 0, 0);
+    editor.previewPoints([9, 9, 9]); // no drag: ignored
+    expect(moved).toEqual([]);
+    editor.begin([a, b]);
+    expect(() => editor.previewPoints([1, 2, 3])).toThrow(/1 positions for 2 points/);
+    editor.previewPoints([-0.5, 1, 1, 1, 0.25, 0]);
+    expect(lattice.getPoint(a)).toEqual([-0.5, 1, 1]);
+    expect(lattice.getPoint(b)).toEqual([1, 0.25, 0]);
+    expect(moved).toEqual([[a, b, lattice.index(2, 1, 1)]]); // b is on the mirror plane: its own counterpart
+    expect(lattice.getPoint(lattice.index(2, 1, 1))[0]).toBeCloseTo(2.5, 12);
+    editor.end('Surface drag');
+    expect(finished).toEqual(['Surface drag']);
+  });
+
   it('mirror editing reports the counterparts too', () => {
     const { lattice, moved, editor } = setup(0);
     const i = lattice.index(0, 1, 1);
