@@ -14,11 +14,6 @@ export function affineFromMat4(mat4: ArrayLike<number>): Affine {
   };
 }
 
-export function isIdentityAffine(a: Affine): boolean {
-  const I = [1, 0, 0, 0, 1, 0, 0, 0, 1];
-  return a.m.every((v, i) => v === I[i]) && a.t.every((v) => v === 0);
-}
-
 export function sameAffine(a: Affine, b: Affine): boolean {
   return a.m.every((v, i) => v === b.m[i]) && a.t.every((v, i) => v === b.t[i]);
 }

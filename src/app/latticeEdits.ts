@@ -5,8 +5,9 @@ import {
 import { mirrorIndex } from './selection.js';
 
 /**
- * Pure lattice edits used by the editor's commands. Each returns a new Lattice or mutates the given live
- * lattice in place (documented per function); none touches three.js objects, so all are testable in node.
+ * Pure lattice edits: what the point editor, structure edits and undo do to a lattice. Each returns a new
+ * Lattice or mutates the given live lattice in place (documented per function); none touches three.js
+ * objects, so all are testable in node.
  */
 
 export type Axis = 0 | 1 | 2;
@@ -72,6 +73,13 @@ export function transformPoints(
     applyMatrixToPoint(matrix, src, p);
     lattice.setPoint(idx, [p[0]!, p[1]!, p[2]!]);
   });
+  const mirrored = mirrorAxis === null ? [] : applyMirror(lattice, indices, mirrorAxis);
+  return [...indices, ...mirrored];
+}
+
+/** Sets the points `indices` to `positions` (flat 3*n), then mirrors if asked. Mutates `lattice`. Returns every index written. */
+export function setPoints(lattice: Lattice, indices: readonly number[], positions: ArrayLike<number>, mirrorAxis: Axis | null = null): number[] {
+  indices.forEach((idx, n) => lattice.setPoint(idx, [positions[3 * n]!, positions[3 * n + 1]!, positions[3 * n + 2]!]));
   const mirrored = mirrorAxis === null ? [] : applyMirror(lattice, indices, mirrorAxis);
   return [...indices, ...mirrored];
 }
