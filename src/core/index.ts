@@ -2,6 +2,7 @@ export { FfdError } from './errors.js';
 export { BASIS_KINDS, OUTSIDE_MODES, MIN_COUNT, MAX_COUNT, INSIDE_TOLERANCE } from './types.js';
 export type { Vec3, BasisKind, OutsideMode, AxisBases } from './types.js';
 export { validateFrame, worldToLocal, localToWorld, dualRows, frameVolume, cloneFrame } from './frame.js';
+export { localCoordinates } from './localCoordinates.js';
 export type { Frame } from './frame.js';
 export { AxisBasis, binomialRow } from './basis.js';
 export { Lattice, normalizeBases, validateCounts } from './lattice.js';

@@ -1,4 +1,24 @@
+import type * as THREE from 'three';
 import { FfdBinding, type DeformTarget, type Lattice } from '../core/index.js';
+
+/**
+ * What a binding that deforms in the vertex shader (GpuDeformBackend's) offers beside DeformBinding. On such
+ * a binding `update`/`sync` only send the lattice to the GPU and leave the target untouched; `evaluate`
+ * still fills the target, on the CPU through the core, for whatever needs positions (export, picking,
+ * subdivision, fitting) once an edit ends.
+ */
+export interface ShaderDeformation {
+  /**
+   * Makes `mesh` (the one whose rest positions were bound) draw deformed: adds the local-coordinate attribute,
+   * replaces its materials with patched copies, sets its shadow materials and keeps its bounds around the
+   * deformed shape. `toRoot`: mesh space to the lattice's space (ObjectDeformer's toRoot; null = identity).
+   */
+  attach(mesh: THREE.Mesh, toRoot?: THREE.Matrix4 | null): void;
+  /** Puts the mesh's own materials, shadow materials and bounds back. */
+  detach(mesh: THREE.Mesh): void;
+  /** Volume colours from det J in the shader, in place of vertex colours (as volumeColors.ts). */
+  setVolumeColors(on: boolean, range?: number): void;
+}
 
 /**
  * Where the deformation runs. The editor talks to this interface only, so a GPU path (vertex shader or
@@ -14,6 +34,8 @@ export interface DeformBinding {
   /** Finds what changed since the last call and does the cheapest correct thing; returns how many points changed. */
   sync(lattice: Lattice, target: DeformTarget): number;
   dispose(): void;
+  /** Present when the deformation runs in the vertex shader (then update/sync do not write the target). */
+  readonly shader?: ShaderDeformation;
 }
 
 export interface DeformBackend {

@@ -4,3 +4,6 @@ export { LatticeHelper, latticeEdges, type LatticeHelperColors } from './Lattice
 export { EvaluationPointsHelper } from './EvaluationPointsHelper.js';
 export { volumeColor, volumeColors } from './volumeColors.js';
 export { latticeStructureKey } from './latticeKey.js';
+export type { ShaderDeformation } from './DeformBackend.js';
+export { GpuDeformBackend, gpuDeformSupport, type GpuDeformSupport, type GpuDeformBinding } from './backends/gpu/GpuDeformBackend.js';
+export { deformationGlsl, shapeKey as gpuShapeKey, type GpuLatticeShape } from './backends/gpu/deformGlsl.js';

@@ -1,0 +1,223 @@
+import * as THREE from 'three';
+import { dualRows, FfdBinding, FfdError, MAX_COUNT, type DeformTarget, type Lattice, type Vec3 } from '../../../core/index.js';
+import type { DeformBackend, DeformBinding, ShaderDeformation } from '../../DeformBackend.js';
+import { latticeStructureKey } from '../../latticeKey.js';
+import { deformationGlsl, shapeKey, shapeOf, type GpuLatticeShape } from './deformGlsl.js';
+import { deformedBox, pointsBox } from './deformedBounds.js';
+import { DisplacementTexture } from './DisplacementTexture.js';
+import { encodeLocalCoordinates } from './localAttribute.js';
+import { canPatch, LOCAL_ATTRIBUTE, patchMaterial, shadowMaterials, type FfdUniforms } from './materialPatcher.js';
+
+/** What a renderer can do for the GPU backend. */
+export interface GpuDeformSupport {
+  ok: boolean;
+  /** Why not, when ok is false. */
+  reason?: string;
+  /** Largest ny·nz the displacement texture can hold (its width): MAX_TEXTURE_SIZE. */
+  maxTextureWidth: number;
+}
+
+/**
+ * Whether `renderer` can run the GPU backend (for a lattice of `counts`, if given): WebGL2 (texelFetch of
+ * an RGBA32F texture in the vertex stage is core WebGL2, no extension), at least one vertex texture unit,
+ * and a texture as wide as ny·nz (64·64 = 4096; WebGL2 promises 2048, desktop GPUs and SwiftShader give
+ * 8192 or more).
+ */
+export function gpuDeformSupport(renderer: THREE.WebGLRenderer, counts?: Vec3): GpuDeformSupport {
+  const caps = renderer.capabilities as THREE.WebGLCapabilities & { isWebGL2?: boolean };
+  const maxTextureWidth = caps.maxTextureSize;
+  if (caps.isWebGL2 === false) return { ok: false, reason: 'needs WebGL2', maxTextureWidth };
+  if (!(caps.maxVertexTextures > 0)) return { ok: false, reason: 'no texture units in the vertex stage', maxTextureWidth };
+  if (counts && counts[1] * counts[2] > maxTextureWidth) {
+    return { ok: false, reason: `ny·nz = ${counts[1] * counts[2]} exceeds MAX_TEXTURE_SIZE ${maxTextureWidth}`, maxTextureWidth };
+  }
+  return { ok: true, maxTextureWidth };
+}
+
+interface AttachedMesh {
+  material: THREE.Material | THREE.Material[];
+  customDepthMaterial: THREE.Material | undefined;
+  customDistanceMaterial: THREE.Material | undefined;
+  frustumCulled: boolean;
+  patched: THREE.Material[];
+}
+
+const IDENTITY3 = new THREE.Matrix3();
+
+/**
+ * One mesh's rest points bound to one lattice shape, deformed in the vertex shader. Holds the encoded
+ * local coordinates (12 bytes a vertex, uploaded once as the `ffdLocal` attribute), the displacement texture
+ * (16 bytes a control point) and the uniforms every patched material of its meshes shares.
+ */
+class GpuDeformBinding implements DeformBinding, ShaderDeformation {
+  readonly count: number;
+  readonly shader: ShaderDeformation = this;
+  readonly shape: GpuLatticeShape;
+  /** The generated GLSL (the same text the agreement test compiles). */
+  readonly glsl: string;
+  readonly key: string;
+  readonly uniforms: FfdUniforms;
+  /** Encoded (s,t,u) per vertex; see localAttribute.ts. */
+  readonly local: Float32Array;
+  readonly displacements: DisplacementTexture;
+  private readonly structure: string;
+  private readonly rest: ArrayLike<number>;
+  private readonly restNormals: ArrayLike<number> | undefined;
+  private readonly restBox = new THREE.Box3();
+  private readonly box = new THREE.Box3();
+  private toRoot: THREE.Matrix4 | null = null;
+  private toLocal: THREE.Matrix4 | null = null;
+  private cpu: FfdBinding | null = null;
+  private readonly meshes = new Map<THREE.Mesh, AttachedMesh>();
+  private disposed = false;
+
+  constructor(lattice: Lattice, restPositions: ArrayLike<number>, restNormals: ArrayLike<number> | undefined) {
+    if (restPositions.length % 3 !== 0) throw new FfdError(`positions: length ${restPositions.length} is not a multiple of 3`);
+    if (restNormals && restNormals.length !== restPositions.length) throw new FfdError(`normals: expected ${restPositions.length} numbers, got ${restNormals.length}`);
+    this.count = restPositions.length / 3;
+    this.shape = shapeOf(lattice);
+    this.key = shapeKey(this.shape);
+    this.glsl = deformationGlsl(this.shape);
+    this.structure = latticeStructureKey(lattice);
+    this.rest = restPositions;
+    this.restNormals = restNormals;
+    this.local = encodeLocalCoordinates(new Float32Array(restPositions.length), lattice, restPositions);
+    pointsBox(this.restBox, restPositions);
+    this.displacements = new DisplacementTexture(lattice.counts);
+    const m = dualRows(lattice.frame);
+    this.uniforms = {
+      ffdDisplacements: { value: this.displacements.texture },
+      ffdDual: { value: new THREE.Matrix3().set(m[0]!, m[1]!, m[2]!, m[3]!, m[4]!, m[5]!, m[6]!, m[7]!, m[8]!) },
+      ffdToRoot: { value: new THREE.Matrix3() },
+      ffdToLocal: { value: new THREE.Matrix3() },
+      ffdVolumeOn: { value: false },
+      ffdVolumeRange: { value: 1 },
+    };
+    this.displacements.setAll(lattice);
+  }
+
+  /** CPU evaluation by the core (the CPU backend's exact result), and the GPU brought up to date. */
+  evaluate(lattice: Lattice, target: DeformTarget): void {
+    this.check(lattice);
+    this.cpu ??= FfdBinding.bind(lattice, this.rest, this.restNormals);
+    this.cpu.evaluate(lattice, target);
+    this.displacements.sync(lattice);
+    this.updateBounds();
+  }
+
+  /** GPU only: sends the listed control points; `target` is not written. */
+  update(lattice: Lattice, changed: ArrayLike<number>, _target: DeformTarget): void {
+    this.check(lattice);
+    this.displacements.update(lattice, changed);
+    this.updateBounds();
+  }
+
+  /** GPU only: sends the control points that changed since the last call; `target` is not written. */
+  sync(lattice: Lattice, _target: DeformTarget): number {
+    this.check(lattice);
+    const changed = this.displacements.sync(lattice);
+    if (changed > 0) this.updateBounds();
+    return changed;
+  }
+
+  attach(mesh: THREE.Mesh, toRoot: THREE.Matrix4 | null = null): void {
+    this.live();
+    const geometry = mesh.geometry;
+    const pos = geometry.getAttribute('position');
+    if (!pos || pos.count !== this.count) throw new FfdError(`attach: the mesh has ${pos ? pos.count : 0} vertices, the binding ${this.count}`);
+    if (this.meshes.has(mesh)) this.detach(mesh);
+    this.toRoot = toRoot ? toRoot.clone() : null;
+    this.toLocal = toRoot ? toRoot.clone().invert() : null;
+    this.uniforms.ffdToRoot.value.copy(toRoot ? new THREE.Matrix3().setFromMatrix4(toRoot) : IDENTITY3);
+    this.uniforms.ffdToLocal.value.copy(this.toLocal ? new THREE.Matrix3().setFromMatrix4(this.toLocal) : IDENTITY3);
+    geometry.setAttribute(LOCAL_ATTRIBUTE, new THREE.BufferAttribute(this.local, 3));
+    const patched: THREE.Material[] = [];
+    const patch = (m: THREE.Material): THREE.Material => {
+      if (!canPatch(m)) return m; // drawn undeformed: a raw shader has none of three's chunks to hook
+      const p = patchMaterial(m, this.glsl, this.key, this.uniforms, 'surface');
+      patched.push(p);
+      return p;
+    };
+    const shadows = shadowMaterials(this.glsl, this.key, this.uniforms);
+    patched.push(shadows.depth, shadows.distance);
+    this.meshes.set(mesh, {
+      material: mesh.material, customDepthMaterial: mesh.customDepthMaterial, customDistanceMaterial: mesh.customDistanceMaterial,
+      frustumCulled: mesh.frustumCulled, patched,
+    });
+    mesh.material = Array.isArray(mesh.material) ? mesh.material.map(patch) : patch(mesh.material);
+    mesh.customDepthMaterial = shadows.depth;
+    mesh.customDistanceMaterial = shadows.distance;
+    // the bounds follow the lattice (updateBounds), so culling stays on and stays right
+    mesh.frustumCulled = true;
+    this.updateBounds();
+  }
+
+  detach(mesh: THREE.Mesh): void {
+    const saved = this.meshes.get(mesh);
+    if (!saved) return;
+    this.meshes.delete(mesh);
+    mesh.material = saved.material;
+    mesh.customDepthMaterial = saved.customDepthMaterial;
+    mesh.customDistanceMaterial = saved.customDistanceMaterial;
+    mesh.frustumCulled = saved.frustumCulled;
+    for (const m of saved.patched) m.dispose();
+    mesh.geometry.deleteAttribute(LOCAL_ATTRIBUTE);
+    mesh.geometry.computeBoundingBox();
+    mesh.geometry.computeBoundingSphere();
+  }
+
+  setVolumeColors(on: boolean, range = 1): void {
+    this.uniforms.ffdVolumeOn.value = on;
+    this.uniforms.ffdVolumeRange.value = range;
+  }
+
+  /** The deformed shape's bounds in the lattice's (root) space, as set on the attached geometries. */
+  get bounds(): THREE.Box3 {
+    return this.box;
+  }
+
+  dispose(): void {
+    for (const mesh of [...this.meshes.keys()]) this.detach(mesh);
+    this.displacements.dispose();
+    this.cpu = null;
+    this.disposed = true;
+  }
+
+  private updateBounds(): void {
+    deformedBox(this.box, this.restBox, this.displacements.min, this.displacements.max, this.shape.basis);
+    for (const mesh of this.meshes.keys()) {
+      const g = mesh.geometry;
+      const box = (g.boundingBox ??= new THREE.Box3()).copy(this.box);
+      if (this.toLocal) box.applyMatrix4(this.toLocal);
+      const sphere = (g.boundingSphere ??= new THREE.Sphere());
+      box.getBoundingSphere(sphere);
+    }
+  }
+
+  private live(): void {
+    if (this.disposed) throw new Error('DeformBinding used after dispose()');
+  }
+
+  private check(lattice: Lattice): void {
+    this.live();
+    if (latticeStructureKey(lattice) !== this.structure) {
+      throw new FfdError('binding: the lattice frame, counts, bases or outside mode changed since bind; bind again');
+    }
+  }
+}
+
+/**
+ * The deformation in the vertex shader, behind the DeformBackend interface (see ShaderDeformation for what
+ * differs from the CPU backend). Counts 2..64 on every axis (the format's range), any mix of bases, both
+ * outside modes; see docs/gpu.md for the limits and the cost per vertex.
+ */
+export class GpuDeformBackend implements DeformBackend {
+  readonly name = 'gpu';
+
+  bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>): GpuDeformBinding {
+    if (lattice.counts.some((n) => n > MAX_COUNT)) throw new FfdError(`counts: at most ${MAX_COUNT} per axis`);
+    return new GpuDeformBinding(lattice, restPositions, restNormals);
+  }
+}
+
+export type { GpuDeformBinding };

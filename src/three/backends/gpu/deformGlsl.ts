@@ -1,0 +1,138 @@
+import type { AxisBases, Lattice, OutsideMode, Vec3 } from '../../../core/index.js';
+import { axisEntries, axisWeightsGlsl } from './basisGlsl.js';
+import { glslFloat } from './glslNumbers.js';
+
+/** What the generated shader depends on: counts, bases and outside mode (not the frame, not the points). */
+export interface GpuLatticeShape {
+  counts: Vec3;
+  basis: AxisBases;
+  outside: OutsideMode;
+}
+
+export function shapeOf(lattice: Pick<Lattice, 'counts' | 'basis' | 'outside'>): GpuLatticeShape {
+  return { counts: [...lattice.counts], basis: [...lattice.basis], outside: lattice.outside };
+}
+
+/** The program cache key of a shape: two materials of one kind and one shape share a program. */
+export function shapeKey(shape: GpuLatticeShape): string {
+  return `ffd:${shape.counts.join('x')}:${shape.basis.join(',')}:${shape.outside}`;
+}
+
+/** Local coordinates of points the lattice does not move (keep mode): the shader passes them through. */
+export const STILL_SENTINEL = -1e30;
+
+/** Names of the uniforms the generated code reads (see deformationGlsl). */
+export const FFD_UNIFORMS = ['ffdDisplacements', 'ffdDual', 'ffdToRoot', 'ffdToLocal'] as const;
+
+/**
+ * The deformation as GLSL ES 3.00, generated once per lattice shape and used unchanged by the material
+ * patcher (three.js) and by the transform-feedback agreement test. It declares:
+ *
+ *   uniform highp sampler2D ffdDisplacements  P − P⁰, RGBA32F, texel (j·nz + k, i) = control point (i,j,k)
+ *   uniform mat3 ffdDual                      ∂(s,t,u)/∂X in the lattice's (root) space
+ *   uniform mat3 ffdToRoot, ffdToLocal        the mesh's linear part to root space, and its inverse
+ *   vec3 ffdDisplacement(vec3 v)              D = Σ w w w d, at the encoded local coordinates v
+ *   vec3 ffdDisplacementDerivatives(vec3 v, out vec3 ds, out vec3 dt, out vec3 du)
+ *   void ffdDeformPosition(v, position, out pos)
+ *   void ffdDeform(v, position, normal, out pos, out nrm, out detJ, out mat3 jLocal)
+ *   vec3 ffdVolumeColor(float detJ, float range)   as volumeColors.ts
+ *
+ * position/normal are the mesh's rest attributes in its own space; the results are in that space too
+ * (normals as ObjectDeformer's CPU path: to root, cof(J)·n normalised, back with Rᵀ, normalised).
+ */
+export function deformationGlsl(shape: GpuLatticeShape): string {
+  const [nx, ny, nz] = shape.counts;
+  const [kx, ky, kz] = shape.basis;
+  const mx = axisEntries(kx, nx), my = axisEntries(ky, ny), mz = axisEntries(kz, nz);
+  const node = (kind: string, n: number, e: string, first: string): string =>
+    kind === 'bernstein' ? e : `clamp(${first} + ${e}, 0, ${n - 1})`;
+  const keep = shape.outside === 'keep';
+  const still = keep ? `  if (v.x < ${glslFloat(STILL_SENTINEL / 10)}) { pos = position; return; }\n` : '';
+  const stillFull = keep
+    ? `  if (v.x < ${glslFloat(STILL_SENTINEL / 10)}) { pos = position; nrm = ffdUnit(normal); detJ = 1.0; jLocal = mat3(1.0); return; }\n`
+    : '';
+  const weights = `  int fx, fy, fz;
+  float wx[${mx}], dx[${mx}], wy[${my}], dy[${my}], wz[${mz}], dz[${mz}];
+  ffdAxisX(v.x, fx, wx, dx); ffdAxisY(v.y, fy, wy, dy); ffdAxisZ(v.z, fz, wz, dz);
+`;
+  return `// latticework FFD ${shapeKey(shape)}
+uniform highp sampler2D ffdDisplacements;
+uniform mat3 ffdDual;
+uniform mat3 ffdToRoot;
+uniform mat3 ffdToLocal;
+
+${axisWeightsGlsl('X', kx, nx)}
+${axisWeightsGlsl('Y', ky, ny)}
+${axisWeightsGlsl('Z', kz, nz)}
+vec3 ffdFetch(int i, int j, int k) {
+  return texelFetch(ffdDisplacements, ivec2(j * ${nz} + k, i), 0).xyz;
+}
+
+vec3 ffdDisplacement(vec3 v) {
+${weights}  vec3 X = vec3(0.0);
+  for (int a = 0; a < ${mx}; a++) {
+    int i = ${node(kx, nx, 'a', 'fx')};
+    vec3 ax = vec3(0.0);
+    for (int b = 0; b < ${my}; b++) {
+      int j = ${node(ky, ny, 'b', 'fy')};
+      vec3 bx = vec3(0.0);
+      for (int c = 0; c < ${mz}; c++) bx += wz[c] * ffdFetch(i, j, ${node(kz, nz, 'c', 'fz')});
+      ax += wy[b] * bx;
+    }
+    X += wx[a] * ax;
+  }
+  return X;
+}
+
+// contracted axis by axis, as the core's FieldEvaluator.displacementAndDerivatives
+vec3 ffdDisplacementDerivatives(vec3 v, out vec3 S, out vec3 T, out vec3 U) {
+${weights}  vec3 X = vec3(0.0);
+  S = vec3(0.0); T = vec3(0.0); U = vec3(0.0);
+  for (int a = 0; a < ${mx}; a++) {
+    int i = ${node(kx, nx, 'a', 'fx')};
+    vec3 f = vec3(0.0), g = vec3(0.0), h = vec3(0.0);
+    for (int b = 0; b < ${my}; b++) {
+      int j = ${node(ky, ny, 'b', 'fy')};
+      vec3 e = vec3(0.0), p = vec3(0.0);
+      for (int c = 0; c < ${mz}; c++) {
+        vec3 d = ffdFetch(i, j, ${node(kz, nz, 'c', 'fz')});
+        e += wz[c] * d; p += dz[c] * d;
+      }
+      f += wy[b] * e; g += dy[b] * e; h += wy[b] * p;
+    }
+    X += wx[a] * f; S += dx[a] * f; T += wx[a] * g; U += wx[a] * h;
+  }
+  return X;
+}
+
+vec3 ffdUnit(vec3 n) {
+  float len = length(n);
+  return len > 0.0 ? n / len : vec3(0.0);
+}
+
+void ffdDeformPosition(vec3 v, vec3 position, out vec3 pos) {
+${still}  pos = position + ffdToLocal * ffdDisplacement(v);
+}
+
+void ffdDeform(vec3 v, vec3 position, vec3 normal, out vec3 pos, out vec3 nrm, out float detJ, out mat3 jLocal) {
+${stillFull}  vec3 S, T, U;
+  vec3 D = ffdDisplacementDerivatives(v, S, T, U);
+  pos = position + ffdToLocal * D;
+  // J = I + G·M with G = [∂D/∂s ∂D/∂t ∂D/∂u] and M = ∂(s,t,u)/∂X; its columns a, b, c
+  mat3 J = mat3(1.0) + mat3(S, T, U) * ffdDual;
+  vec3 a = J[0], b = J[1], c = J[2];
+  vec3 bc = cross(b, c), ca = cross(c, a), ab = cross(a, b);
+  detJ = dot(a, bc);
+  vec3 n = ffdUnit(transpose(ffdToLocal) * normal);
+  nrm = ffdUnit(transpose(ffdToRoot) * ffdUnit(n.x * bc + n.y * ca + n.z * ab));
+  jLocal = ffdToLocal * J * ffdToRoot;
+}
+
+vec3 ffdVolumeColor(float detJ, float range) {
+  if (!(detJ > 0.0)) return vec3(0.9, 0.0, 0.0);
+  float t = clamp(log2(detJ) / range, -1.0, 1.0);
+  vec3 c = t < 0.0 ? vec3(0.15, 0.4, 1.0) : vec3(1.0, 0.5, 0.05);
+  return vec3(1.0) + (c - vec3(1.0)) * abs(t);
+}
+`;
+}
