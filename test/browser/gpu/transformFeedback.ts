@@ -1,0 +1,144 @@
+/**
+ * Runs the generated deformation GLSL (deformationGlsl, the text the material patcher injects) as a
+ * transform-feedback program in WebGL2 and reads back what the vertex stage computed: the full path
+ * (ffdDeform: position, normal, det J) and the shadow passes' position-only path (ffdDeformPosition).
+ */
+export interface TfJob {
+  glsl: string;
+  count: number;
+  /** Encoded local coordinates, rest positions and rest normals, 3 floats a point. */
+  local: number[];
+  position: number[];
+  normal: number[];
+  texWidth: number;
+  texHeight: number;
+  /** RGBA32F texels of the displacement texture. */
+  texels: number[];
+  /** mat3 uniforms, column-major (GLSL order). */
+  dual: number[];
+  toRoot: number[];
+  toLocal: number[];
+}
+
+export interface TfResult {
+  position: number[];
+  normal: number[];
+  detJ: number[];
+  positionOnly: number[];
+}
+
+const OUTPUTS = ['outPosition', 'outNormal', 'outDetJ', 'outPositionOnly'] as const;
+const SIZES = [3, 3, 1, 3];
+
+function vertexSource(glsl: string): string {
+  return `#version 300 es
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+${glsl}
+in vec3 ffdLocal;
+in vec3 position;
+in vec3 normal;
+out vec3 outPosition;
+out vec3 outNormal;
+out float outDetJ;
+out vec3 outPositionOnly;
+void main() {
+  mat3 jLocal;
+  ffdDeform(ffdLocal, position, normal, outPosition, outNormal, outDetJ, jLocal);
+  ffdDeformPosition(ffdLocal, position, outPositionOnly);
+  gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+}
+`;
+}
+
+const FRAGMENT = `#version 300 es
+precision highp float;
+out vec4 colour;
+void main() { colour = vec4(0.0); }
+`;
+
+function compile(gl: WebGL2RenderingContext, type: number, source: string): WebGLShader {
+  const shader = gl.createShader(type)!;
+  gl.shaderSource(shader, source);
+  gl.compileShader(shader);
+  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) throw new Error(`shader: ${gl.getShaderInfoLog(shader)}`);
+  return shader;
+}
+
+export function runTransformFeedback(gl: WebGL2RenderingContext, job: TfJob): TfResult {
+  const program = gl.createProgram()!;
+  const vs = compile(gl, gl.VERTEX_SHADER, vertexSource(job.glsl));
+  const fs = compile(gl, gl.FRAGMENT_SHADER, FRAGMENT);
+  gl.attachShader(program, vs);
+  gl.attachShader(program, fs);
+  gl.transformFeedbackVaryings(program, [...OUTPUTS], gl.SEPARATE_ATTRIBS);
+  gl.linkProgram(program);
+  if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(`link: ${gl.getProgramInfoLog(program)}`);
+  gl.useProgram(program);
+
+  const vao = gl.createVertexArray();
+  gl.bindVertexArray(vao);
+  const buffers: WebGLBuffer[] = [];
+  const attribute = (name: string, data: number[]): void => {
+    const loc = gl.getAttribLocation(program, name);
+    const buffer = gl.createBuffer()!;
+    buffers.push(buffer);
+    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(data), gl.STATIC_DRAW);
+    if (loc < 0) return; // optimised away (e.g. normal unused): nothing to bind
+    gl.enableVertexAttribArray(loc);
+    gl.vertexAttribPointer(loc, 3, gl.FLOAT, false, 0, 0);
+  };
+  attribute('ffdLocal', job.local);
+  attribute('position', job.position);
+  attribute('normal', job.normal);
+
+  const texture = gl.createTexture();
+  gl.activeTexture(gl.TEXTURE0);
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, job.texWidth, job.texHeight, 0, gl.RGBA, gl.FLOAT, new Float32Array(job.texels));
+  gl.uniform1i(gl.getUniformLocation(program, 'ffdDisplacements'), 0);
+  gl.uniformMatrix3fv(gl.getUniformLocation(program, 'ffdDual'), false, job.dual);
+  gl.uniformMatrix3fv(gl.getUniformLocation(program, 'ffdToRoot'), false, job.toRoot);
+  gl.uniformMatrix3fv(gl.getUniformLocation(program, 'ffdToLocal'), false, job.toLocal);
+
+  const tf = gl.createTransformFeedback();
+  gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, tf);
+  const outs = SIZES.map((size, i) => {
+    const buffer = gl.createBuffer()!;
+    gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, buffer);
+    gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, 4 * size * job.count, gl.STREAM_READ);
+    gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, i, buffer);
+    return buffer;
+  });
+  gl.enable(gl.RASTERIZER_DISCARD);
+  gl.beginTransformFeedback(gl.POINTS);
+  gl.drawArrays(gl.POINTS, 0, job.count);
+  gl.endTransformFeedback();
+  gl.disable(gl.RASTERIZER_DISCARD);
+  for (let i = 0; i < outs.length; i++) gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, i, null);
+
+  const read = (i: number): number[] => {
+    const data = new Float32Array(SIZES[i]! * job.count);
+    gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, outs[i]!);
+    gl.getBufferSubData(gl.TRANSFORM_FEEDBACK_BUFFER, 0, data);
+    return Array.from(data);
+  };
+  const result: TfResult = { position: read(0), normal: read(1), detJ: read(2), positionOnly: read(3) };
+  const error = gl.getError();
+
+  gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
+  gl.deleteTransformFeedback(tf);
+  for (const b of [...buffers, ...outs]) gl.deleteBuffer(b);
+  gl.deleteTexture(texture);
+  gl.deleteVertexArray(vao);
+  gl.deleteProgram(program);
+  gl.deleteShader(vs);
+  gl.deleteShader(fs);
+  if (error !== gl.NO_ERROR) throw new Error(`WebGL error 0x${error.toString(16)}`);
+  return result;
+}

@@ -1,0 +1,60 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { agreementCases, type AgreementCase } from './gpu/agreementCases.js';
+import { gpuBrowserMissing, openGpuPage, type GpuPage } from './gpu/gpuBrowser.js';
+import type { GpuTestPage } from './gpu/page.js';
+import type { TfResult } from './gpu/transformFeedback.js';
+
+/**
+ * The GPU backend's shader against the core (float64), read back by transform feedback of the very GLSL the
+ * material patcher injects, on SwiftShader: positions within 1e-5 of the lattice diagonal, normals within
+ * 1e-3 rad, det J of the same sign wherever |det J| > 1e-3; every basis, both outside modes, mixed bases,
+ * 16³ Bernstein, 64-point axes, points on faces and knots, a mesh with its own transform, the identity.
+ */
+const missing = gpuBrowserMissing();
+
+interface Worst { position: number; normal: number; detSign: number; detRel: number; positionOnly: number }
+
+function compare(c: AgreementCase, r: TfResult): Worst {
+  const n = c.job.count;
+  let position = 0, normal = 0, detSign = 0, detRel = 0, positionOnly = 0;
+  for (let p = 0; p < n; p++) {
+    let d2 = 0, o2 = 0;
+    for (let a = 0; a < 3; a++) {
+      d2 += (r.position[3 * p + a]! - c.position[3 * p + a]!) ** 2;
+      o2 += (r.positionOnly[3 * p + a]! - c.position[3 * p + a]!) ** 2;
+    }
+    position = Math.max(position, Math.sqrt(d2) / c.diagonal);
+    positionOnly = Math.max(positionOnly, Math.sqrt(o2) / c.diagonal);
+    const ax = r.normal[3 * p]!, ay = r.normal[3 * p + 1]!, az = r.normal[3 * p + 2]!;
+    const bx = c.normal[3 * p]!, by = c.normal[3 * p + 1]!, bz = c.normal[3 * p + 2]!;
+    const cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+    const angle = Math.atan2(Math.hypot(cx, cy, cz), ax * bx + ay * by + az * bz);
+    normal = Math.max(normal, Number.isNaN(angle) ? Infinity : angle);
+    const dg = r.detJ[p]!, dc = c.detJ[p]!;
+    if (Math.abs(dc) > 1e-3 && Math.sign(dg) !== Math.sign(dc)) detSign++;
+    detRel = Math.max(detRel, Math.abs(dg - dc) / Math.max(1, Math.abs(dc)));
+  }
+  return { position, normal, detSign, detRel, positionOnly };
+}
+
+describe.skipIf(missing !== undefined)('GPU backend agrees with the core (transform feedback on SwiftShader)', () => {
+  let gpu: GpuPage;
+  const cases = agreementCases();
+  beforeAll(async () => { gpu = await openGpuPage(); }, 120_000);
+  afterAll(async () => { await gpu?.close(); });
+
+  it.each(cases.map((c) => [c.name, c] as const))('%s', async (_name, c) => {
+    const result = await gpu.page.evaluate((job) => (window as unknown as { __gpu: GpuTestPage }).__gpu.transformFeedback(job), c.job);
+    const worst = compare(c, result);
+    expect(worst.position, 'position error / lattice diagonal').toBeLessThanOrEqual(1e-5);
+    expect(worst.positionOnly, 'shadow-pass position error / lattice diagonal').toBeLessThanOrEqual(1e-5);
+    expect(worst.normal, 'normal angle (rad)').toBeLessThanOrEqual(1e-3);
+    expect(worst.detSign, 'points where det J has the other sign').toBe(0);
+    expect(gpu.errors).toEqual([]);
+    if (c.name.startsWith('rest')) {
+      // the rest lattice is the identity: D is exactly 0, so the positions are the rest attributes bit for bit
+      expect(result.position).toEqual(c.job.position.map((v) => Math.fround(v)));
+    }
+    console.log(`${c.name}: pos ${worst.position.toExponential(2)}, shadow pos ${worst.positionOnly.toExponential(2)}, normal ${worst.normal.toExponential(2)} rad, det J rel ${worst.detRel.toExponential(2)}`);
+  }, 120_000);
+});
