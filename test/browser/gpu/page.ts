@@ -1,8 +1,10 @@
+import { renderComparison, type SceneReport } from './scene.js';
 import { runTransformFeedback, type TfJob, type TfResult } from './transformFeedback.js';
 
 /** What the GPU tests call in the page (window.__gpu). */
 export interface GpuTestPage {
   transformFeedback(job: TfJob): TfResult;
+  renderComparison(): SceneReport;
 }
 
 const canvas = document.createElement('canvas');
@@ -15,5 +17,6 @@ const api: GpuTestPage = {
     if (!gl) throw new Error('no WebGL2');
     return runTransformFeedback(gl, job);
   },
+  renderComparison,
 };
 (window as unknown as { __gpu: GpuTestPage }).__gpu = api;
