@@ -17,7 +17,7 @@ describe('DisplacementTexture', () => {
   it('is RGBA32F (ny·nz) × nx with texel q = control point q holding P − P⁰', () => {
     const l = lattice();
     l.setPoint(l.index(2, 1, 3), [1.5, 1, 2.25]);
-    const t = new DisplacementTexture(l.counts);
+    const t = new DisplacementTexture(l.frame, l.counts);
     t.setAll(l);
     expect(t.size).toEqual([20, 3]);
     expect(t.texture.image.width).toBe(20);
@@ -25,12 +25,13 @@ describe('DisplacementTexture', () => {
     expect(t.texture.format).toBe(THREE.RGBAFormat);
     const d = l.displacements();
     for (let q = 0; q < l.count; q++) for (let c = 0; c < 3; c++) expect(t.texels[4 * q + c]).toBe(Math.fround(d[3 * q + c]!));
+    expect(Array.from(t.max)).toEqual([0, 0, 0].map((_, c) => Math.max(0, d[3 * l.index(2, 1, 3) + c]!)));
     expect(Array.from(t.min)).toEqual([0, 0, 0].map((_, c) => Math.min(0, d[3 * l.index(2, 1, 3) + c]!)));
   });
 
   it('sends only the changed texels on a drag step, once the texture exists on the GPU', () => {
     const l = lattice();
-    const t = new DisplacementTexture(l.counts);
+    const t = new DisplacementTexture(l.frame, l.counts);
     t.setAll(l);
     const v0 = t.texture.version;
     expect(t.texture.updateRanges).toEqual([]); // the first upload is whole
@@ -52,7 +53,7 @@ describe('DisplacementTexture', () => {
 
   it('sends the whole texture when many points changed, or before its first upload', () => {
     const l = lattice();
-    const t = new DisplacementTexture(l.counts);
+    const t = new DisplacementTexture(l.frame, l.counts);
     t.setAll(l);
     l.setPoint(0, [0.1, 0, 0]);
     expect(t.sync(l)).toBe(1);
@@ -64,8 +65,31 @@ describe('DisplacementTexture', () => {
     expect(t.texture.updateRanges).toEqual([]);
   });
 
+  it('holds lattice.displacements() after any mix of sync and update; update\'s bounds still hold every point', () => {
+    const l = lattice();
+    const t = new DisplacementTexture(l.frame, l.counts);
+    t.setAll(l);
+    uploaded(t);
+    const expectMatches = () => {
+      const d = l.displacements();
+      for (let q = 0; q < l.count; q++) for (let c = 0; c < 3; c++) expect(t.texels[4 * q + c]).toBe(Math.fround(d[3 * q + c]!));
+      for (let q = 0; q < l.count; q++) for (let c = 0; c < 3; c++) {
+        expect(d[3 * q + c]).toBeGreaterThanOrEqual(t.min[c]!);
+        expect(d[3 * q + c]).toBeLessThanOrEqual(t.max[c]!);
+      }
+    };
+    l.setPoint(7, [0.3, 0.9, 1.6]);
+    t.update(l, [7]);
+    expectMatches();
+    l.setPoint(7, [0.5, 0.7, 1.5]);
+    l.setPoint(9, [-0.5, 0.2, 2]);
+    t.sync(l);
+    expectMatches();
+    expect(t.min[0]).toBe(Math.min(...l.displacements().filter((_, i) => i % 3 === 0)));
+  });
+
   it('refuses a lattice of other counts', () => {
-    const t = new DisplacementTexture([3, 4, 5]);
+    const t = new DisplacementTexture(lattice().frame, [3, 4, 5]);
     expect(() => t.setAll(new Lattice({ frame: lattice().frame, counts: [3, 3, 3] }))).toThrow(FfdError);
   });
 });

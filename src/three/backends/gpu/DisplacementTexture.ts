@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { FfdError, type Lattice, type Vec3 } from '../../../core/index.js';
+import { FfdError, Lattice, type Frame, type Vec3 } from '../../../core/index.js';
 
 /** Above this share of changed control points one whole upload beats many row pieces. */
 const PARTIAL_LIMIT = 0.25;
@@ -9,7 +9,8 @@ const PARTIAL_LIMIT = 0.25;
  * sub-uploads only RGBA). Texel (j·nz + k, i) holds point (i,j,k), so texel index = the lattice's flat index q
  * and a changed point is the range [4q, 4q+4) of the data: a drag step sends only those texels
  * (texture.addUpdateRange → texSubImage2D of one row piece; three.js merges neighbours in a row).
- * Displacements are computed in float64 (lattice.displacements) and rounded once.
+ * Displacements are P − P⁰ in float64 with the core's own rest grid (a rest Lattice's points, so the values
+ * are lattice.displacements()' bits) and rounded once; a drag step costs one pass over the points, no allocation.
  */
 export class DisplacementTexture {
   readonly texture: THREE.DataTexture;
@@ -18,14 +19,17 @@ export class DisplacementTexture {
   readonly min = new Float64Array(3);
   readonly max = new Float64Array(3);
   private readonly data: Float32Array;
+  /** The rest grid P⁰ of the bound frame. */
+  private readonly restGrid: Float64Array;
   private readonly current: Float64Array;
   /** What the texture data holds, in float64, to find changes exactly as the core's sync does. */
   private readonly applied: Float64Array;
   private uploaded = false;
   private filled = false;
 
-  constructor(counts: Vec3) {
+  constructor(frame: Frame, counts: Vec3) {
     const [nx, ny, nz] = counts;
+    this.restGrid = new Lattice({ frame, counts }).points;
     this.counts = [nx, ny, nz];
     const n = nx * ny * nz;
     this.data = new Float32Array(4 * n);
@@ -51,7 +55,7 @@ export class DisplacementTexture {
   /** Writes every point and asks for a whole upload. */
   setAll(lattice: Lattice): void {
     this.check(lattice);
-    lattice.displacements(this.current);
+    this.displacementsOf(lattice);
     const cur = this.current, d = this.data;
     for (let q = 0; q < cur.length / 3; q++) this.write(q, cur, d);
     this.applied.set(cur);
@@ -61,47 +65,61 @@ export class DisplacementTexture {
     this.updateBounds();
   }
 
-  /** Finds the points that changed since the last call and sends only them; returns how many changed. */
+  /**
+   * Finds the points that changed since the last call and sends only them; returns how many changed.
+   * One pass over the points: P − P⁰, the comparison with what the texture holds, and the bounds.
+   */
   sync(lattice: Lattice): number {
     this.check(lattice);
     if (!this.filled) { this.setAll(lattice); return lattice.count; }
-    lattice.displacements(this.current);
-    const cur = this.current, old = this.applied;
-    let changed = 0;
+    const P = lattice.points, R = this.restGrid, old = this.applied, data = this.data, min = this.min, max = this.max;
     const ranges = this.uploaded;
     const limit = Math.max(1, PARTIAL_LIMIT * lattice.count);
-    for (let q = 0; q < lattice.count; q++) {
-      const q3 = 3 * q;
-      if (cur[q3] === old[q3] && cur[q3 + 1] === old[q3 + 1] && cur[q3 + 2] === old[q3 + 2]) continue;
-      this.write(q, cur, this.data);
-      old[q3] = cur[q3]; old[q3 + 1] = cur[q3 + 1]; old[q3 + 2] = cur[q3 + 2];
-      if (ranges && changed < limit) this.texture.addUpdateRange(4 * q, 4);
+    let changed = 0;
+    let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+    for (let q = 0, q3 = 0; q < lattice.count; q++, q3 += 3) {
+      const x = P[q3]! - R[q3]!, y = P[q3 + 1]! - R[q3 + 1]!, z = P[q3 + 2]! - R[q3 + 2]!;
+      if (x < x0) x0 = x; if (x > x1) x1 = x;
+      if (y < y0) y0 = y; if (y > y1) y1 = y;
+      if (z < z0) z0 = z; if (z > z1) z1 = z;
+      if (x === old[q3] && y === old[q3 + 1] && z === old[q3 + 2]) continue;
+      old[q3] = x; old[q3 + 1] = y; old[q3 + 2] = z;
+      const q4 = 4 * q;
+      data[q4] = x; data[q4 + 1] = y; data[q4 + 2] = z;
+      if (ranges && changed < limit) this.texture.addUpdateRange(q4, 4);
       changed++;
     }
     if (changed > 0) {
       if (!ranges || changed >= limit) this.texture.clearUpdateRanges();
       this.texture.needsUpdate = true;
-      this.updateBounds();
+      min[0] = x0; min[1] = y0; min[2] = z0; max[0] = x1; max[1] = y1; max[2] = z1;
     }
     return changed;
   }
 
-  /** Sends the listed points (the caller knows what moved). */
+  /**
+   * Sends the listed points (the caller knows what moved): O(listed), not O(lattice), so a drag on a 64³
+   * lattice stays cheap. The bounds only grow here (still bounds); sync() or setAll() make them tight again.
+   */
   update(lattice: Lattice, changed: ArrayLike<number>): void {
     this.check(lattice);
     if (!this.filled) { this.setAll(lattice); return; }
-    lattice.displacements(this.current);
+    const P = lattice.points, R = this.restGrid, old = this.applied, data = this.data, min = this.min, max = this.max;
     const partial = this.uploaded && changed.length < Math.max(1, PARTIAL_LIMIT * lattice.count);
     for (let e = 0; e < changed.length; e++) {
-      const q = changed[e];
+      const q = changed[e]!;
       if (!Number.isInteger(q) || q < 0 || q >= lattice.count) throw new FfdError(`changed: control point index ${q} is out of range`);
-      this.write(q, this.current, this.data);
-      this.applied[3 * q] = this.current[3 * q]; this.applied[3 * q + 1] = this.current[3 * q + 1]; this.applied[3 * q + 2] = this.current[3 * q + 2];
+      for (let c = 0; c < 3; c++) {
+        const v = P[3 * q + c]! - R[3 * q + c]!;
+        old[3 * q + c] = v;
+        data[4 * q + c] = v;
+        if (v < min[c]!) min[c] = v;
+        if (v > max[c]!) max[c] = v;
+      }
       if (partial) this.texture.addUpdateRange(4 * q, 4);
     }
     if (!partial) this.texture.clearUpdateRanges();
     this.texture.needsUpdate = true;
-    this.updateBounds();
   }
 
   /** Texture data as uploaded (RGBA per point; for tests and the agreement harness). */
@@ -111,6 +129,12 @@ export class DisplacementTexture {
 
   dispose(): void {
     this.texture.dispose();
+  }
+
+  /** current = P − P⁰, as Lattice.displacements computes it. */
+  private displacementsOf(lattice: Lattice): void {
+    const p = lattice.points, r = this.restGrid, out = this.current;
+    for (let i = 0; i < out.length; i++) out[i] = p[i]! - r[i]!;
   }
 
   private write(q: number, cur: Float64Array, d: Float32Array): void {

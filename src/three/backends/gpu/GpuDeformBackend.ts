@@ -83,7 +83,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     this.restNormals = restNormals;
     this.local = encodeLocalCoordinates(new Float32Array(restPositions.length), lattice, restPositions);
     pointsBox(this.restBox, restPositions);
-    this.displacements = new DisplacementTexture(lattice.counts);
+    this.displacements = new DisplacementTexture(lattice.frame, lattice.counts);
     const m = dualRows(lattice.frame);
     this.uniforms = {
       ffdDisplacements: { value: this.displacements.texture },
