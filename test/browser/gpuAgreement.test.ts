@@ -1,5 +1,5 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { agreementCases, type AgreementCase } from './gpu/agreementCases.js';
+import { agreementCases, fromBase64, type AgreementCase } from './gpu/agreementCases.js';
 import { gpuBrowserMissing, openGpuPage, type GpuPage } from './gpu/gpuBrowser.js';
 import type { GpuTestPage } from './gpu/page.js';
 import type { TfResult } from './gpu/transformFeedback.js';
@@ -14,7 +14,13 @@ const missing = gpuBrowserMissing();
 
 interface Worst { position: number; normal: number; detSign: number; detRel: number; positionOnly: number }
 
-function compare(c: AgreementCase, r: TfResult): Worst {
+interface Readback { position: Float32Array; normal: Float32Array; detJ: Float32Array; positionOnly: Float32Array }
+
+function decode(r: TfResult): Readback {
+  return { position: fromBase64(r.position), normal: fromBase64(r.normal), detJ: fromBase64(r.detJ), positionOnly: fromBase64(r.positionOnly) };
+}
+
+function compare(c: AgreementCase, r: Readback): Worst {
   const n = c.job.count;
   let position = 0, normal = 0, detSign = 0, detRel = 0, positionOnly = 0;
   for (let p = 0; p < n; p++) {
@@ -41,11 +47,16 @@ describe.skipIf(missing !== undefined)('GPU backend agrees with the core (transf
   let gpu: GpuPage;
   const cases = agreementCases();
   beforeAll(async () => { gpu = await openGpuPage(); }, 120_000);
-  afterAll(async () => { await gpu?.close(); });
+  const lines: string[] = [];
+  afterAll(async () => {
+    await gpu?.close();
+    if (lines.length) console.log(`GPU vs core, worst per case:\n${lines.join('\n')}`);
+  });
 
   it.each(cases.map((c) => [c.name, c] as const))('%s', async (_name, c) => {
     const result = await gpu.page.evaluate((job) => (window as unknown as { __gpu: GpuTestPage }).__gpu.transformFeedback(job), c.job);
-    const worst = compare(c, result);
+    const back = decode(result);
+    const worst = compare(c, back);
     expect(worst.position, 'position error / lattice diagonal').toBeLessThanOrEqual(1e-5);
     expect(worst.positionOnly, 'shadow-pass position error / lattice diagonal').toBeLessThanOrEqual(1e-5);
     expect(worst.normal, 'normal angle (rad)').toBeLessThanOrEqual(1e-3);
@@ -53,8 +64,8 @@ describe.skipIf(missing !== undefined)('GPU backend agrees with the core (transf
     expect(gpu.errors).toEqual([]);
     if (c.name.startsWith('rest')) {
       // the rest lattice is the identity: D is exactly 0, so the positions are the rest attributes bit for bit
-      expect(result.position).toEqual(c.job.position.map((v) => Math.fround(v)));
+      expect(back.position).toEqual(fromBase64(c.job.position));
     }
-    console.log(`${c.name}: pos ${worst.position.toExponential(2)}, shadow pos ${worst.positionOnly.toExponential(2)}, normal ${worst.normal.toExponential(2)} rad, det J rel ${worst.detRel.toExponential(2)}`);
+    lines.push(`  ${c.name}: pos ${worst.position.toExponential(2)}, shadow pos ${worst.positionOnly.toExponential(2)}, normal ${worst.normal.toExponential(2)} rad, det J rel ${worst.detRel.toExponential(2)}; compile ${result.compileMs.toFixed(0)} ms, run ${result.runMs.toFixed(0)} ms`);
   }, 120_000);
 });

@@ -17,6 +17,15 @@ export interface AgreementCase {
   diagonal: number;
 }
 
+export function toBase64(data: Float32Array): string {
+  return Buffer.from(data.buffer, data.byteOffset, data.byteLength).toString('base64');
+}
+
+export function fromBase64(text: string): Float32Array {
+  const bytes = Buffer.from(text, 'base64');
+  return new Float32Array(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength));
+}
+
 const KINDS: BasisKind[] = ['bernstein', 'bspline', 'linear', 'catmull-rom'];
 
 /** Points at random local coordinates in [−0.3, 1.3]³ (inside and outside), as float32 world points. */
@@ -94,8 +103,8 @@ function makeCase(name: string, lattice: Lattice, rootPoints: number[], random: 
   const Rinv = R.clone().invert();
   const [width, height] = binding.displacements.size;
   const job: TfJob = {
-    glsl: binding.glsl, count: n, local: Array.from(binding.local), position: Array.from(meshPositions), normal: Array.from(meshNormals),
-    texWidth: width, texHeight: height, texels: Array.from(binding.displacements.texels),
+    glsl: binding.glsl, count: n, local: toBase64(binding.local), position: toBase64(meshPositions), normal: toBase64(meshNormals),
+    texWidth: width, texHeight: height, texels: toBase64(binding.displacements.texels),
     dual: binding.uniforms.ffdDual.value.elements.slice(), toRoot: R.elements.slice(), toLocal: Rinv.elements.slice(),
   };
   const target = { positions: new Float64Array(3 * n), normals: new Float64Array(3 * n), detJ: new Float64Array(n) };
@@ -147,6 +156,9 @@ export function agreementCases(): AgreementCase[] {
     }
     cases.push(makeCase(`aligned faces/knots ${a}/${b}/${c} ${outside}`, lattice, alignedPoints(lattice, random), random));
   }
+  // the format's largest Bernstein lattice: degree 63 on every axis, 64³ texel fetches per point
+  const huge = randomLattice(random, [64, 64, 64], ['bernstein', 'bernstein', 'bernstein'], 'extend', 0.01);
+  cases.push(makeCase('bernstein 64×64×64 extend', huge, randomPoints(huge, random, 4), random));
   const moved = randomLattice(random, [5, 4, 5], ['bspline', 'bspline', 'bspline'], 'extend', 0.15);
   const toRoot = new THREE.Matrix4().compose(new THREE.Vector3(0.3, -0.2, 0.5), new THREE.Quaternion().setFromEuler(new THREE.Euler(0.4, -0.7, 0.2)), new THREE.Vector3(1.5, 0.7, 1.1));
   cases.push(makeCase('bspline 5×4×5 extend, mesh with a transform', moved, randomPoints(moved, random, 1200), random, toRoot));

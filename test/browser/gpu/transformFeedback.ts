@@ -6,25 +6,41 @@
 export interface TfJob {
   glsl: string;
   count: number;
-  /** Encoded local coordinates, rest positions and rest normals, 3 floats a point. */
-  local: number[];
-  position: number[];
-  normal: number[];
+  /** Encoded local coordinates, rest positions and rest normals, 3 floats a point (float32 bytes, base64). */
+  local: string;
+  position: string;
+  normal: string;
   texWidth: number;
   texHeight: number;
-  /** RGBA32F texels of the displacement texture. */
-  texels: number[];
+  /** RGBA32F texels of the displacement texture (base64). */
+  texels: string;
   /** mat3 uniforms, column-major (GLSL order). */
   dual: number[];
   toRoot: number[];
   toLocal: number[];
 }
 
+/** Float32 arrays travel as base64: a JSON array of a 64³ lattice's million numbers is slow to pass. */
 export interface TfResult {
-  position: number[];
-  normal: number[];
-  detJ: number[];
-  positionOnly: number[];
+  position: string;
+  normal: string;
+  detJ: string;
+  positionOnly: string;
+  /** Wall time of compile + link, and of the draw + read-back (ms, in the page). */
+  compileMs: number;
+  runMs: number;
+}
+
+function fromBase64(text: string): Float32Array {
+  const bytes = Uint8Array.from(atob(text), (c) => c.charCodeAt(0));
+  return new Float32Array(bytes.buffer);
+}
+
+function toBase64(data: Float32Array): string {
+  const bytes = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
+  let text = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(text);
 }
 
 const OUTPUTS = ['outPosition', 'outNormal', 'outDetJ', 'outPositionOnly'] as const;
@@ -67,6 +83,7 @@ function compile(gl: WebGL2RenderingContext, type: number, source: string): WebG
 }
 
 export function runTransformFeedback(gl: WebGL2RenderingContext, job: TfJob): TfResult {
+  const t0 = performance.now();
   const program = gl.createProgram()!;
   const vs = compile(gl, gl.VERTEX_SHADER, vertexSource(job.glsl));
   const fs = compile(gl, gl.FRAGMENT_SHADER, FRAGMENT);
@@ -76,16 +93,17 @@ export function runTransformFeedback(gl: WebGL2RenderingContext, job: TfJob): Tf
   gl.linkProgram(program);
   if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(`link: ${gl.getProgramInfoLog(program)}`);
   gl.useProgram(program);
+  const t1 = performance.now();
 
   const vao = gl.createVertexArray();
   gl.bindVertexArray(vao);
   const buffers: WebGLBuffer[] = [];
-  const attribute = (name: string, data: number[]): void => {
+  const attribute = (name: string, data: string): void => {
     const loc = gl.getAttribLocation(program, name);
     const buffer = gl.createBuffer()!;
     buffers.push(buffer);
     gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(data), gl.STATIC_DRAW);
+    gl.bufferData(gl.ARRAY_BUFFER, fromBase64(data), gl.STATIC_DRAW);
     if (loc < 0) return; // optimised away (e.g. normal unused): nothing to bind
     gl.enableVertexAttribArray(loc);
     gl.vertexAttribPointer(loc, 3, gl.FLOAT, false, 0, 0);
@@ -100,7 +118,7 @@ export function runTransformFeedback(gl: WebGL2RenderingContext, job: TfJob): Tf
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
-  gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, job.texWidth, job.texHeight, 0, gl.RGBA, gl.FLOAT, new Float32Array(job.texels));
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, job.texWidth, job.texHeight, 0, gl.RGBA, gl.FLOAT, fromBase64(job.texels));
   gl.uniform1i(gl.getUniformLocation(program, 'ffdDisplacements'), 0);
   gl.uniformMatrix3fv(gl.getUniformLocation(program, 'ffdDual'), false, job.dual);
   gl.uniformMatrix3fv(gl.getUniformLocation(program, 'ffdToRoot'), false, job.toRoot);
@@ -122,13 +140,14 @@ export function runTransformFeedback(gl: WebGL2RenderingContext, job: TfJob): Tf
   gl.disable(gl.RASTERIZER_DISCARD);
   for (let i = 0; i < outs.length; i++) gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, i, null);
 
-  const read = (i: number): number[] => {
+  const read = (i: number): string => {
     const data = new Float32Array(SIZES[i]! * job.count);
     gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, outs[i]!);
     gl.getBufferSubData(gl.TRANSFORM_FEEDBACK_BUFFER, 0, data);
-    return Array.from(data);
+    return toBase64(data);
   };
-  const result: TfResult = { position: read(0), normal: read(1), detJ: read(2), positionOnly: read(3) };
+  const result: TfResult = { position: read(0), normal: read(1), detJ: read(2), positionOnly: read(3), compileMs: t1 - t0, runMs: 0 };
+  result.runMs = performance.now() - t1;
   const error = gl.getError();
 
   gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
