@@ -20,7 +20,7 @@ function shaderOf(lib: { vertexShader: string; fragmentShader: string; uniforms:
 }
 
 describe('material patcher', () => {
-  it.each(['standard', 'physical', 'basic', 'lambert', 'phong', 'toon', 'normal', 'matcap', 'points', 'depth', 'distance'] as const)('patches ShaderLib.%s', (name) => {
+  it.each(['standard', 'physical', 'basic', 'lambert', 'phong', 'toon', 'normal', 'matcap', 'points', 'dashed', 'shadow', 'depth', 'distance'] as const)('patches ShaderLib.%s', (name) => {
     const shader = shaderOf(THREE.ShaderLib[name]);
     const u = uniforms();
     const variant = name === 'depth' ? 'depth' : name === 'distance' ? 'distance' : 'surface';
