@@ -29,6 +29,11 @@ describe.skipIf(gpuBrowserMissing() !== undefined)('GPU backend in a three.js sc
       expect(look.cpuVsGpu.mean, `${look.name}: mean channel difference CPU vs GPU`).toBeLessThan(0.5);
       expect(look.cpuVsGpu.changed, `${look.name}: share of pixels that differ CPU vs GPU`).toBeLessThan(0.002);
     }
+    // a drag after the first frame: three point ranges queued, uploaded (and cleared) by the render, right picture
+    expect(report.drag.rangesQueued).toBe(3);
+    expect(report.drag.rangesAfterRender).toBe(0);
+    expect(report.drag.gpuVsBefore.changed, 'the drag shows').toBeGreaterThan(0.005);
+    expect(report.drag.cpuVsGpu.changed, 'after the drag: share of pixels that differ CPU vs GPU').toBeLessThan(0.002);
     // the patched depth material matters: with three's own, the shadow stays at the rest shape
     expect(report.cpuVsGpuRestShadow.changed).toBeGreaterThan(5 * report.looks[0]!.cpuVsGpu.changed + 0.002);
   }, 120_000);

@@ -22,6 +22,8 @@ export interface SceneReport {
   looks: LookReport[];
   /** The GPU mesh with three's default (undeformed) shadow material: how far off the shadow would be. */
   cpuVsGpuRestShadow: ImageDiff;
+  /** A drag after the first frame: texel ranges queued, sent by texSubImage2D, and the picture the CPU's. */
+  drag: { rangesQueued: number; rangesAfterRender: number; cpuVsGpu: ImageDiff; gpuVsBefore: ImageDiff };
   /** The programs three.js compiled (the patched ones share per shape and variant). */
   programs: number;
 }
@@ -145,6 +147,36 @@ function paint(mesh: THREE.Mesh): void {
 }
 
 /**
+ * A drag on the GPU path after its first frame: the moved control points go up as texel ranges (three.js's
+ * texSubImage2D path), and the result must be the CPU backend's picture of the new lattice.
+ */
+function dragStep(start: Lattice, map: THREE.Texture, draw: (mesh: THREE.Mesh) => Uint8Array): SceneReport['drag'] {
+  const lattice = start.clone();
+  const gpuMesh = teapot(map);
+  const g = gpuMesh.geometry;
+  const binding = new GpuDeformBackend().bind(lattice, g.getAttribute('position').array as Float32Array, g.getAttribute('normal').array as Float32Array);
+  binding.shader.attach(gpuMesh);
+  const before = draw(gpuMesh); // the whole texture goes up here
+  const moved = [lattice.index(3, 3, 0), lattice.index(3, 3, 1), lattice.index(0, 3, 3)];
+  for (const q of moved) {
+    const p = lattice.getPoint(q);
+    lattice.setPoint(q, [p[0] + 0.5, p[1] + 0.4, p[2] - 0.3]);
+  }
+  binding.update(lattice, moved, { positions: new Float32Array(0) });
+  const rangesQueued = binding.displacements.texture.updateRanges.length;
+  const after = draw(gpuMesh);
+  const rangesAfterRender = binding.displacements.texture.updateRanges.length;
+  const cpuMesh = teapot(map);
+  const deformer = new ObjectDeformer(cpuMesh, new CpuDeformBackend());
+  deformer.bind(lattice);
+  deformer.deform(lattice, true);
+  const cpu = draw(cpuMesh);
+  show(after, 'GPU after a drag (sub-upload)');
+  binding.dispose();
+  return { rangesQueued, rangesAfterRender, cpuVsGpu: diff(cpu, after), gpuVsBefore: diff(before, after) };
+}
+
+/**
  * Renders the same bent teapot (textured MeshStandardMaterial, shadow from a directional light on a ground
  * plane) in one renderer: at rest, deformed by the CPU backend (ObjectDeformer), deformed by the GPU
  * backend (attach + sync), and in two more looks (vertex colours on Phong; volume colours). Shows them side
@@ -203,7 +235,8 @@ export function renderComparison(): SceneReport {
     }
     binding.dispose();
   }
+  const drag = dragStep(lattice, map, draw);
   const programs = renderer.info.programs?.length ?? 0;
   renderer.dispose();
-  return { looks, cpuVsGpuRestShadow: restShadow!, programs };
+  return { looks, cpuVsGpuRestShadow: restShadow!, drag, programs };
 }
