@@ -42,8 +42,6 @@ interface AttachedMesh {
   patched: THREE.Material[];
 }
 
-const IDENTITY3 = new THREE.Matrix3();
-
 /**
  * One mesh's rest points bound to one lattice shape, deformed in the vertex shader. Holds the encoded
  * local coordinates (12 bytes a vertex, uploaded once as the `ffdLocal` attribute), the displacement texture
@@ -65,7 +63,6 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
   private readonly restNormals: ArrayLike<number> | undefined;
   private readonly restBox = new THREE.Box3();
   private readonly box = new THREE.Box3();
-  private toRoot: THREE.Matrix4 | null = null;
   private toLocal: THREE.Matrix4 | null = null;
   private cpu: FfdBinding | null = null;
   private readonly meshes = new Map<THREE.Mesh, AttachedMesh>();
@@ -126,10 +123,9 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     const pos = geometry.getAttribute('position');
     if (!pos || pos.count !== this.count) throw new FfdError(`attach: the mesh has ${pos ? pos.count : 0} vertices, the binding ${this.count}`);
     if (this.meshes.has(mesh)) this.detach(mesh);
-    this.toRoot = toRoot ? toRoot.clone() : null;
     this.toLocal = toRoot ? toRoot.clone().invert() : null;
-    this.uniforms.ffdToRoot.value.copy(toRoot ? new THREE.Matrix3().setFromMatrix4(toRoot) : IDENTITY3);
-    this.uniforms.ffdToLocal.value.copy(this.toLocal ? new THREE.Matrix3().setFromMatrix4(this.toLocal) : IDENTITY3);
+    if (toRoot) this.uniforms.ffdToRoot.value.setFromMatrix4(toRoot); else this.uniforms.ffdToRoot.value.identity();
+    if (this.toLocal) this.uniforms.ffdToLocal.value.setFromMatrix4(this.toLocal); else this.uniforms.ffdToLocal.value.identity();
     geometry.setAttribute(LOCAL_ATTRIBUTE, new THREE.BufferAttribute(this.local, 3));
     const patched: THREE.Material[] = [];
     const patch = (m: THREE.Material): THREE.Material => {
