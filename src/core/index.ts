@@ -13,3 +13,4 @@ export type { FitOptions } from './fit.js';
 export { resampleLattice, axisTransferMatrix } from './resample.js';
 export { latticeToJson, latticeFromJson, stringifyLattice, parseLattice, LATTICE_FORMAT, LATTICE_VERSION } from './latticeJson.js';
 export type { LatticeJson } from './latticeJson.js';
+export * from './animation/index.js';
