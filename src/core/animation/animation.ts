@@ -9,7 +9,7 @@ import { Lattice } from '../lattice.js';
 export type Interpolation = 'linear' | 'smooth' | 'step';
 export const INTERPOLATIONS: readonly Interpolation[] = ['linear', 'smooth', 'step'];
 
-/** One key: a time (seconds) and a full set of control points (3·N, flat index order) of the shape. */
+/** One key: a time (seconds, ≥ 0) and a full set of control points (3·N, flat index order) of the shape. */
 export interface AnimationKey {
   readonly time: number;
   readonly points: Float64Array;
@@ -54,7 +54,10 @@ export function createAnimation(options: AnimationOptions): LatticeAnimation {
   if (typeof fps !== 'number' || !Number.isFinite(fps) || fps <= 0) throw new FfdError(`fps: expected a positive number, got ${JSON.stringify(fps)}`);
   if (!Array.isArray(options.keys) || options.keys.length === 0) throw new FfdError('keys: expected at least one key');
   const keys = options.keys.map((key, i) => {
-    if (typeof key.time !== 'number' || !Number.isFinite(key.time)) throw new FfdError(`keys[${i}].time: expected a finite number, got ${JSON.stringify(key.time)}`);
+    // glTF animation time starts at 0, and a key before it could not be exported
+    if (typeof key.time !== 'number' || !Number.isFinite(key.time) || key.time < 0) {
+      throw new FfdError(`keys[${i}].time: expected a finite number of seconds ≥ 0, got ${JSON.stringify(key.time)}`);
+    }
     if (i > 0 && !(key.time > options.keys[i - 1].time)) {
       throw new FfdError(`keys[${i}].time: keys must be in strictly increasing time (${key.time} follows ${options.keys[i - 1].time})`);
     }

@@ -76,7 +76,7 @@ export function animationFromJson(value: unknown, source?: string): LatticeAnima
     const field = `keys[${i}]`;
     if (typeof key !== 'object' || key === null || Array.isArray(key)) fail(source, `${field}: expected an object { "time", "points" }`);
     const k = key as Record<string, unknown>;
-    if (typeof k.time !== 'number' || !Number.isFinite(k.time)) fail(source, `${field}.time: expected a finite number of seconds, got ${JSON.stringify(k.time)}`);
+    if (typeof k.time !== 'number' || !Number.isFinite(k.time) || k.time < 0) fail(source, `${field}.time: expected a finite number of seconds ≥ 0, got ${JSON.stringify(k.time)}`);
     if (i > 0 && !(k.time > (v.keys as { time: number }[])[i - 1].time)) {
       fail(source, `${field}.time: keys must be in strictly increasing time (${k.time} follows ${(v.keys as { time: number }[])[i - 1].time})`);
     }

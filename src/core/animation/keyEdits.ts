@@ -31,7 +31,7 @@ export function keyIndexAt(animation: LatticeAnimation, time: number): number {
 /** Sets the key at `time` to `pose` (replacing a key there, keeping its name) or inserts a new key in order. */
 export function setKey(animation: LatticeAnimation, time: number, pose: Lattice, name?: string): LatticeAnimation {
   checkShape(animation, pose);
-  if (!Number.isFinite(time)) throw new FfdError(`time: expected a finite number, got ${time}`);
+  if (!(time >= 0) || !Number.isFinite(time)) throw new FfdError(`time: expected a finite number of seconds ≥ 0, got ${time}`);
   const at = keyIndexAt(animation, time);
   const keys = [...animation.keys];
   if (at >= 0) {
@@ -49,7 +49,7 @@ export function setKey(animation: LatticeAnimation, time: number, pose: Lattice,
 /** Moves key `index` to `time`; the keys are re-sorted. Landing on another key's time is refused. */
 export function moveKey(animation: LatticeAnimation, index: number, time: number): LatticeAnimation {
   const key = keyAt(animation, index);
-  if (!Number.isFinite(time)) throw new FfdError(`time: expected a finite number, got ${time}`);
+  if (!(time >= 0) || !Number.isFinite(time)) throw new FfdError(`time: expected a finite number of seconds ≥ 0, got ${time}`);
   const other = keyIndexAt(animation, time);
   if (other >= 0 && other !== index) throw new FfdError(`time: key ${other} is already at ${animation.keys[other].time} s`);
   const keys = animation.keys.filter((_, i) => i !== index);

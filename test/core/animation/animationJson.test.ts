@@ -47,6 +47,7 @@ describe('animation file', () => {
     ['points instead of keys', (j: any) => { j.points = j.keys[0].points; }, /^A\.json: points: an animation file has "keys"/],
     ['key not an object', (j: any) => { j.keys[1] = 3; }, /^A\.json: keys\[1\]: expected an object/],
     ['key time', (j: any) => { j.keys[1].time = 'soon'; }, /^A\.json: keys\[1\]\.time: expected a finite number/],
+    ['negative key time', (j: any) => { j.keys[0].time = -1; }, /^A\.json: keys\[0\]\.time: expected a finite number of seconds ≥ 0, got -1/],
     ['key order', (j: any) => { j.keys[2].time = j.keys[1].time; }, /^A\.json: keys\[2\]\.time: keys must be in strictly increasing time/],
     ['key name', (j: any) => { j.keys[0].name = 7; }, /^A\.json: keys\[0\]\.name: expected a string/],
     ['key point count', (j: any) => { j.keys[1].points.pop(); }, /^A\.json: keys\[1\]\.points: counts 3×3×2 need 18 control points, got 17/],

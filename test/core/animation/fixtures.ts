@@ -7,7 +7,7 @@ export function randomAnimation(seed: number, n: number, interpolation: Interpol
   const random = rng(seed);
   const base = randomLattice(random, [3, 3, 2], ['bernstein', 'bspline', 'linear'], 'keep', 0);
   const keys = [];
-  let time = random() * 2 - 1;
+  let time = random();
   for (let i = 0; i < n; i++) {
     const pose = base.clone();
     for (let e = 0; e < pose.points.length; e++) pose.points[e] += 0.3 * (random() * 2 - 1);

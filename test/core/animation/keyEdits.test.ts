@@ -23,7 +23,7 @@ describe('key edits (pure: the old animation is unchanged)', () => {
   });
 
   it('setKey at a time between keys makes poseAt there return the new pose', () => {
-    fc.assert(fc.property(fc.integer(), arbInterpolation, fc.double({ min: -2, max: 6, noNaN: true }), (seed, interpolation, t) => {
+    fc.assert(fc.property(fc.integer(), arbInterpolation, fc.double({ min: 0, max: 6, noNaN: true }), (seed, interpolation, t) => {
       const a = randomAnimation(seed, 3, interpolation);
       const pose = poseAt(a, t);
       pose.points[5] += 0.25;
