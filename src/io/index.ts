@@ -15,3 +15,6 @@ export type { PlyHeader, PlyElement, PlyProperty, PlyFormat } from './plyHeader.
 export type { PlyScalarType } from './plyTypes.js';
 export { GltfMeshDocument, gltfMeshDocument, readGltfPositions } from './gltf.js';
 export { bytesToLatin1, latin1ToBytes } from './latin1.js';
+export { addMorphTargets, type MorphTargetOptions, type MorphTargetReport } from './morphTargets.js';
+export { addMorphAnimation, type MorphAnimationOptions } from './morphAnimation.js';
+export { bakeMorphAnimation, type MorphBakeOptions } from './morphBake.js';
