@@ -2,6 +2,7 @@
 import { Command, Option } from 'commander';
 import { BASIS_KINDS, MAX_COUNT, MIN_COUNT } from '../core/index.js';
 import { MESH_EXTENSIONS } from '../io/meshFormat.js';
+import { defineBakeCommand } from './bakeCommand.js';
 import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
 import { runDeform } from './deformCommand.js';
@@ -46,6 +47,8 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .option('-b, --basis <basis>', `${BASIS_HELP}; default: the lattice's own`, parseBasis)
     .requiredOption('-o, --out <file>', 'where to write the new lattice JSON')
     .action((options) => runResample(options));
+
+  defineBakeCommand(configure(program.command('bake'), 'ffd bake', output), output);
 
   return program;
 }

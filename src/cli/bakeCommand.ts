@@ -1,0 +1,100 @@
+// ffd bake --animation A.json IN --out OUT.glb              glTF in → GLB/glTF with morph targets + animation
+// ffd bake --animation A.json IN --frames N --out 'f_%04d.obj'  a frame sequence in IN's format
+import { InvalidArgumentError, type Command } from 'commander';
+import { animationRange, parseAnimation, poseAt, type LatticeAnimation } from '../core/index.js';
+import type { GltfMeshDocument } from '../io/gltf.js';
+import { isGltfFormat, meshFormatFamily } from '../io/meshFormat.js';
+import { bakeMorphAnimation } from '../io/morphBake.js';
+import { blamingFile, readInputFile } from './cliFiles.js';
+import { UsageError } from './cliErrors.js';
+import type { CliOutput } from './cliOutput.js';
+import { formatOfArgument } from './commandInputs.js';
+import { deformDocument } from './deformDocument.js';
+import { loadMesh } from './meshFiles.js';
+
+export interface BakeOptions {
+  animation: string;
+  out: string;
+  frames?: number;
+}
+
+/** Options and help of `ffd bake` on a command configured by the program. */
+export function defineBakeCommand(command: Command, output: CliOutput): Command {
+  return command
+    .description('Bake a lattice animation (latticework/animation JSON): glTF/GLB input becomes a file with one morph\n'
+      + 'target per key and an animation of their weights that engines play; with --frames, any input becomes a\n'
+      + 'sequence of deformed files in its own format (each as `ffd deform` writes it).')
+    .argument('<input>', 'mesh file to animate')
+    .requiredOption('-a, --animation <file>', 'animation JSON (latticework/animation)')
+    .option('-f, --frames <n>', 'write n frames evenly from the first to the last key instead of morph targets', parseFrames)
+    .requiredOption('-o, --out <file>', 'output file; with --frames a pattern with one %d or %0Nd for the frame number (from 0)')
+    .action((input: string, options: BakeOptions) => runBake(input, options, output));
+}
+
+function parseFrames(text: string): number {
+  const n = /^\s*\d+\s*$/.test(text) ? Number(text) : NaN;
+  if (!Number.isInteger(n) || n < 1 || n > 100_000) throw new InvalidArgumentError('expected a whole number of frames from 1 to 100000');
+  return n;
+}
+
+export async function runBake(input: string, options: BakeOptions, output: CliOutput): Promise<void> {
+  const inFormat = formatOfArgument(input);
+  if (options.frames !== undefined) return bakeFrames(input, options, options.frames, output);
+  const outFormat = formatOfArgument(options.out);
+  if (!isGltfFormat(inFormat)) {
+    throw new UsageError(`${input}: morph targets need glTF or GLB input; use --frames N for a frame sequence in .${inFormat}`);
+  }
+  if (!isGltfFormat(outFormat)) throw new UsageError(`--out ${options.out}: morph targets are written as .glb or .gltf`);
+  const animation = await readAnimation(options.animation);
+  const mesh = await loadMesh(input, inFormat);
+  for (const warning of mesh.warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
+  const document = (mesh.document as GltfMeshDocument).document;
+  const report = await blamingFile(input, () => bakeMorphAnimation(document, animation));
+  for (const warning of report.warnings) if (!mesh.warnings.includes(warning)) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
+  await mesh.write(options.out, outFormat);
+}
+
+async function bakeFrames(input: string, options: BakeOptions, frames: number, output: CliOutput): Promise<void> {
+  const pattern = framePattern(options.out);
+  const inFormat = formatOfArgument(input);
+  const outFormat = formatOfArgument(pattern.name(0));
+  if (meshFormatFamily(inFormat) !== meshFormatFamily(outFormat)) {
+    throw new UsageError(`--out ${options.out}: cannot write a .${inFormat} input as .${outFormat}; use the input's format`);
+  }
+  const animation = await readAnimation(options.animation);
+  const [first, last] = animationRange(animation);
+  for (let f = 0; f < frames; f++) {
+    const t = frames === 1 ? first : first + (f / (frames - 1)) * (last - first);
+    // each frame is `ffd deform` with the pose at t: read, deform, write (nothing carries over)
+    const mesh = await loadMesh(input, inFormat);
+    if (f === 0) for (const warning of mesh.warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
+    deformDocument(poseAt(animation, t), mesh.document);
+    await mesh.write(pattern.name(f), outFormat);
+  }
+}
+
+/** printf-style fields: `%%` is a percent sign, `%d` / `%4d` / `%04d` the frame number, any other `%` is an error. */
+const FIELDS = /%%|%(\d*)d|%/g;
+
+/** `frame_%04d.obj` → frame f as `frame_0007.obj`; the pattern needs exactly one frame-number field. */
+export function framePattern(out: string): { name(frame: number): string } {
+  let numbers = 0, stray = false;
+  for (const [field] of out.matchAll(FIELDS)) {
+    if (field === '%') stray = true;
+    else if (field !== '%%') numbers++;
+  }
+  if (numbers !== 1 || stray) {
+    throw new UsageError(`--out ${out}: with --frames, --out needs exactly one frame-number field such as %04d (e.g. frame_%04d.obj)`);
+  }
+  return {
+    name: (frame) => out.replace(FIELDS, (field, width?: string) => {
+      if (field === '%%') return '%';
+      return width ? String(frame).padStart(Number(width), width.startsWith('0') ? '0' : ' ') : String(frame);
+    }),
+  };
+}
+
+async function readAnimation(path: string): Promise<LatticeAnimation> {
+  const bytes = await readInputFile(path);
+  return blamingFile(path, () => parseAnimation(new TextDecoder().decode(bytes), path));
+}
