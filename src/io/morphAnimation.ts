@@ -9,6 +9,19 @@ export interface MorphAnimationOptions {
   name?: string;
 }
 
+/**
+ * glTF times are float32. Rounding down (not to nearest) keeps what a player shows at a key's own
+ * time: t ≥ the stored time, so a STEP animation shows that key there, as poseAt does.
+ */
+export function float32AtOrBelow(t: number): number {
+  const f = Math.fround(t);
+  if (f <= t) return f;
+  const bits = new Float32Array([f]);
+  const int = new Int32Array(bits.buffer);
+  int[0] += f > 0 ? -1 : 1; // the next float32 toward −∞ (times are ≥ 0, so f > 0 here)
+  return bits[0];
+}
+
 const SAMPLER = { linear: 'LINEAR', step: 'STEP', smooth: 'CUBICSPLINE' } as const;
 
 /** Adds an animation driving the weights of every node whose mesh has the animation's targets. */
@@ -17,7 +30,7 @@ export function addMorphAnimation(document: Document, animation: LatticeAnimatio
   const buffer = root.listBuffers()[0] ?? document.createBuffer();
   const n = animation.keys.length;
   const interpolation = n === 1 ? 'STEP' : SAMPLER[animation.interpolation];
-  const times = Float32Array.from(animation.keys, (k) => k.time);
+  const times = Float32Array.from(animation.keys, (k) => float32AtOrBelow(k.time));
   const cubic = interpolation === 'CUBICSPLINE';
   const values = new Float32Array((cubic ? 3 : 1) * n * n);
   const tangent = new Float64Array(n);

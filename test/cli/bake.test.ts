@@ -8,6 +8,7 @@ import { promisify } from 'node:util';
 import { describe, expect, it } from 'vitest';
 import { createAnimation, fitLattice, poseAt, stringifyAnimation, stringifyLattice, type LatticeAnimation } from '../../src/core/index.js';
 import { parseObj, readGltfPositions } from '../../src/io/index.js';
+import { float32AtOrBelow } from '../../src/io/morphAnimation.js';
 import { randomMotion, sphereDocument, validateGlb } from '../io/morphFixtures.js';
 import { runCli, withTempDir } from './cliHarness.js';
 
@@ -44,7 +45,7 @@ describe('ffd bake', () => {
     expect(mesh.getExtras().targetNames).toEqual(['pose0', 'pose1', 'pose2']);
     const sampler = out.getRoot().listAnimations()[0].listSamplers()[0];
     expect(sampler.getInterpolation()).toBe('CUBICSPLINE');
-    expect(Array.from(sampler.getInput()!.getArray()!)).toEqual(animation.keys.map((k) => Math.fround(k.time)));
+    expect(Array.from(sampler.getInput()!.getArray()!)).toEqual(animation.keys.map((k) => float32AtOrBelow(k.time)));
     // the base mesh is still the rest pose
     expect(out.getRoot().listAccessors()[0].getArray()).toEqual(doc.getRoot().listAccessors()[0].getArray());
   }));

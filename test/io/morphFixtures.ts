@@ -59,7 +59,7 @@ export function randomMotion(worldPositions: Float64Array, keys: number, interpo
   const full = fitLattice(worldPositions, { counts: [3, 3, 3], basis: 'bernstein', outside: 'keep', padding: 0.05 });
   const [S, T, U] = full.frame.axes;
   const lattice = full.with({ frame: { origin: full.frame.origin, axes: [S.map((x) => x * region) as typeof S, T, U] } });
-  const size = Math.hypot(...S);
+  const size = Math.hypot(...lattice.frame.axes[0]); // motion relative to the lattice's own size
   return createAnimation({
     lattice,
     interpolation,
