@@ -71,12 +71,14 @@ export function addMorphTargets(document: Document, animation: LatticeAnimation,
   // glTF normals are per vertex: normal r sits at vertex normalRefs.vertex[r]
   const refs = mesh.normalRefs, restNormals = mesh.normals?.slice();
   let normalBinding: FfdBinding | undefined, normals: Float64Array | undefined, normalAt: Int32Array | undefined;
+  let normalSites: Float64Array | undefined;
   if (refs && restNormals) {
     normalAt = refs.vertex;
     const at = new Float64Array(restNormals.length);
     for (let r = 0; r < normalAt.length; r++) for (let c = 0; c < 3; c++) at[3 * r + c] = rest[3 * normalAt[r] + c];
     normalBinding = FfdBinding.bind(animation.shape, at, restNormals);
     normals = new Float64Array(restNormals.length);
+    normalSites = new Float64Array(restNormals.length);
   }
 
   const buffer = root.listBuffers()[0] ?? document.createBuffer();
@@ -90,8 +92,8 @@ export function addMorphTargets(document: Document, animation: LatticeAnimation,
       if (positions[v] !== rest[v] || positions[v + 1] !== rest[v + 1] || positions[v + 2] !== rest[v + 2]) moved++;
     }
     mostMoved = Math.max(mostMoved, moved);
-    if (normalBinding && normals && restNormals && normalAt && mesh.normals) {
-      normalBinding.evaluate(pose, { positions: new Float64Array(normals.length), normals });
+    if (normalBinding && normals && normalSites && restNormals && normalAt && mesh.normals) {
+      normalBinding.evaluate(pose, { positions: normalSites, normals });
       // a vertex the lattice leaves in place keeps its normal bit for bit (no rounding-noise delta)
       for (let r = 0; r < normalAt.length; r++) {
         const v = 3 * normalAt[r];
