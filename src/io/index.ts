@@ -18,3 +18,4 @@ export { bytesToLatin1, latin1ToBytes } from './latin1.js';
 export { addMorphTargets, type MorphTargetOptions, type MorphTargetReport } from './morphTargets.js';
 export { addMorphAnimation, type MorphAnimationOptions } from './morphAnimation.js';
 export { bakeMorphAnimation, type MorphBakeOptions } from './morphBake.js';
+export { addLatticeSkin, type LatticeSkinOptions, type LatticeSkinReport } from './latticeSkin.js';
