@@ -74,14 +74,22 @@ async function measure(name: string, region: number): Promise<void> {
   for (const [variant, bake] of variants) {
     const doc = variant === 'dense' ? base : sphereDocument(rings, segments);
     doc.setLogger(new Logger(Logger.Verbosity.WARN));
-    const { sparse, moving, ms } = await bake(doc);
+    const { moving, ms } = await bake(doc);
     const bytes = await io.writeBinary(doc);
+    const sparse = sparseAccessorsIn(bytes);
     const error = await playbackError(bytes, animation, rest);
     const issues = await validateGlb(bytes);
     const row = { case: `${name}, ${variant}`, vertices: rest.length / 3, moving, bytes: bytes.length, mib: +(bytes.length / MiB).toFixed(1), sparse_accessors: sparse, error: +error.toExponential(2), validator_errors: issues.numErrors, bake_ms: Math.round(ms) };
     rows.push(row);
     console.log(JSON.stringify(row));
   }
+}
+
+/** Sparse accessors in the file as written (the GLB's JSON chunk). */
+function sparseAccessorsIn(glb: Uint8Array): number {
+  const length = new DataView(glb.buffer, glb.byteOffset).getUint32(12, true);
+  const json = JSON.parse(new TextDecoder().decode(glb.subarray(20, 20 + length))) as { accessors: { sparse?: unknown }[] };
+  return json.accessors.filter((a) => a.sparse).length;
 }
 
 function timed(work: () => { sparseAccessors: number; mostMoved: number }): { sparse: number; moving: number; ms: number } {
