@@ -9,14 +9,14 @@ import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
 import { quantize } from '@gltf-transform/functions';
 import { writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { bakeMorphAnimation, readGltfPositions } from '../src/io/index.js';
-import { coreMeshAt, randomMotion, sampleWeights, sphereDocument, validateGlb } from '../test/io/morphFixtures.js';
+import { addLatticeSkin, bakeMorphAnimation, readGltfPositions } from '../src/io/index.js';
+import { coreMeshAt, randomMotion, sampleWeights, skinnedAt, sphereDocument, validateGlb } from '../test/io/morphFixtures.js';
 
 const { values } = parseArgs({ options: { rings: { type: 'string' }, segments: { type: 'string' }, json: { type: 'string' } } });
 const rings = Number(values.rings ?? 999), segments = Number(values.segments ?? 999);
 const io = new NodeIO().registerExtensions(ALL_EXTENSIONS);
 
-interface Row { case: string; vertices: number; moving: number; bytes: number; mib: number; sparse_accessors: number; error: number; validator_errors: number; bake_ms: number }
+interface Row { case: string; vertices: number; moving: number | null; note: string; bytes: number; mib: number; sparse_accessors: number; error: number; validator_errors: number; bake_ms: number }
 const rows: Row[] = [];
 const MiB = 1024 * 1024;
 
@@ -29,6 +29,7 @@ function diagonal(p: Float64Array): number {
 /** Max |engine − core| over a few times, engine = glTF sampler + targets read back from the file. */
 async function playbackError(bytes: Uint8Array, animation: ReturnType<typeof randomMotion>, rest: Float64Array): Promise<number> {
   const doc = await io.readBinary(bytes);
+  if (doc.getRoot().listSkins().length > 0) return skinError(doc, animation, rest);
   const node = doc.getRoot().listNodes().find((n) => n.getMesh())!;
   const primitive = node.getMesh()!.listPrimitives()[0];
   const sampler = doc.getRoot().listAnimations()[0].listSamplers()[0];
@@ -55,11 +56,21 @@ async function playbackError(bytes: Uint8Array, animation: ReturnType<typeof ran
   return worst / diagonal(rest);
 }
 
+function skinError(doc: Document, animation: ReturnType<typeof randomMotion>, rest: Float64Array): number {
+  const last = animation.keys[animation.keys.length - 1].time;
+  let worst = 0;
+  for (const t of [0.37 * last, 0.71 * last]) {
+    const core = coreMeshAt(animation, rest, t), skinned = skinnedAt(doc, t);
+    for (let e = 0; e < core.length; e++) worst = Math.max(worst, Math.abs(skinned[e] - core[e]));
+  }
+  return worst / diagonal(rest);
+}
+
 async function measure(name: string, region: number): Promise<void> {
   const base = sphereDocument(rings, segments);
   const rest = readGltfPositions(base);
   const animation = randomMotion(rest, 4, 'smooth', 5, region);
-  const variants: [string, (doc: Document) => Promise<{ sparse: number; moving: number; ms: number }>][] = [
+  const variants: [string, (doc: Document) => Promise<{ sparse: number; moving: number | null; note?: string; ms: number }>][] = [
     ['dense', async (doc) => timed(() => bakeMorphAnimation(doc, animation, { sparseBelow: 0 }))],
     ['sparse', async (doc) => timed(() => bakeMorphAnimation(doc, animation))],
     ['quantized (int16, dense)', async (doc) => {
@@ -71,15 +82,20 @@ async function measure(name: string, region: number): Promise<void> {
       return r;
     }],
   ];
+  variants.push(['lattice skin, 8 joints per vertex (exact only for trilinear)', async (doc) => {
+    const start = performance.now();
+    const report = addLatticeSkin(doc, animation, { influences: 8 });
+    return { sparse: 0, moving: null, note: `${report.truncated} vertices have > 8 weights (truncated)`, ms: performance.now() - start };
+  }]);
   for (const [variant, bake] of variants) {
     const doc = variant === 'dense' ? base : sphereDocument(rings, segments);
     doc.setLogger(new Logger(Logger.Verbosity.WARN));
-    const { moving, ms } = await bake(doc);
+    const { moving, note = '', ms } = await bake(doc);
     const bytes = await io.writeBinary(doc);
     const sparse = sparseAccessorsIn(bytes);
     const error = await playbackError(bytes, animation, rest);
     const issues = await validateGlb(bytes);
-    const row = { case: `${name}, ${variant}`, vertices: rest.length / 3, moving, bytes: bytes.length, mib: +(bytes.length / MiB).toFixed(1), sparse_accessors: sparse, error: +error.toExponential(2), validator_errors: issues.numErrors, bake_ms: Math.round(ms) };
+    const row = { case: `${name}, ${variant}`, vertices: rest.length / 3, moving, note, bytes: bytes.length, mib: +(bytes.length / MiB).toFixed(1), sparse_accessors: sparse, error: +error.toExponential(2), validator_errors: issues.numErrors, bake_ms: Math.round(ms) };
     rows.push(row);
     console.log(JSON.stringify(row));
   }

@@ -75,7 +75,7 @@ export function addLatticeSkin(document: Document, animation: LatticeAnimation, 
       let attributes = done.get(position);
       if (!attributes) {
         const count = position.getCount(), sets = influences / 4;
-        const jointArrays = Array.from({ length: sets }, () => new Uint16Array(4 * count));
+        const jointArrays = Array.from({ length: sets }, () => (n + 1 <= 256 ? new Uint8Array(4 * count) : new Uint16Array(4 * count)));
         const weightArrays = Array.from({ length: sets }, () => new Float32Array(4 * count));
         const local: number[] = [0, 0, 0];
         for (let v = 0; v < count; v++, vertices++) {

@@ -112,3 +112,37 @@ export function morphed(primitive: Primitive, weights: ArrayLike<number>, semant
   });
   return out;
 }
+
+/** Skinned world positions at time t, from the file alone (glTF spec skinning, translation-only joints). */
+export function skinnedAt(doc: Document, t: number): Float64Array {
+  const node = doc.getRoot().listNodes().find((n) => n.getSkin())!;
+  const skin = node.getSkin()!, joints = skin.listJoints();
+  const translation = joints.map((j) => j.getTranslation().slice());
+  for (const channel of doc.getRoot().listAnimations()[0].listChannels()) {
+    const sampler = channel.getSampler()!;
+    const value = sampleWeights(sampler.getInput()!.getArray() as Float32Array, sampler.getOutput()!.getArray() as Float32Array, sampler.getInterpolation(), t);
+    translation[joints.indexOf(channel.getTargetNode()!)] = Array.from(value);
+  }
+  const ibm = skin.getInverseBindMatrices()!.getArray()!;
+  const primitive = node.getMesh()!.listPrimitives()[0];
+  const position = primitive.getAttribute('POSITION')!;
+  const out = new Float64Array(3 * position.getCount());
+  const p: number[] = [0, 0, 0], jw: number[] = [0, 0, 0, 0], ww: number[] = [0, 0, 0, 0];
+  for (let v = 0; v < position.getCount(); v++) {
+    position.getElement(v, p);
+    for (let set = 0; primitive.getAttribute(`JOINTS_${set}`); set++) {
+      primitive.getAttribute(`JOINTS_${set}`)!.getElement(v, jw);
+      primitive.getAttribute(`WEIGHTS_${set}`)!.getElement(v, ww);
+      for (let e = 0; e < 4; e++) {
+        if (ww[e] === 0) continue;
+        const j = jw[e], m = ibm.subarray(16 * j, 16 * j + 16);
+        for (let r = 0; r < 3; r++) {
+          // joint global = T(translation) (its parent, the root, is the identity)
+          const x = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r] + translation[j][r];
+          out[3 * v + r] += ww[e] * x;
+        }
+      }
+    }
+  }
+  return out;
+}

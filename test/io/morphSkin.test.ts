@@ -1,48 +1,13 @@
 // The optional "lattice as a skin" export: checked with the Khronos validator and against the core
 // through the glTF skinning formula v' = Σ wⱼ · (global(jointⱼ) · IBMⱼ) · v, sampled like an engine.
-import type { Document } from '@gltf-transform/core';
 import { describe, expect, it } from 'vitest';
 import { createAnimation, type BasisKind, type LatticeAnimation } from '../../src/core/index.js';
 import { readGltfPositions } from '../../src/io/index.js';
 import { addLatticeSkin } from '../../src/io/latticeSkin.js';
-import { coreMeshAt, randomMotion, roundTrip, sampleWeights, sphereDocument, validateGlb } from './morphFixtures.js';
+import { coreMeshAt, randomMotion, roundTrip, skinnedAt, sphereDocument, validateGlb } from './morphFixtures.js';
 
 function withBasis(animation: LatticeAnimation, basis: BasisKind): LatticeAnimation {
   return createAnimation({ lattice: animation.shape.with({ basis }), interpolation: animation.interpolation, fps: animation.fps, keys: animation.keys });
-}
-
-/** Skinned world positions at time t, from the file alone (glTF spec skinning, translation-only joints). */
-function skinnedAt(doc: Document, t: number): Float64Array {
-  const node = doc.getRoot().listNodes().find((n) => n.getSkin())!;
-  const skin = node.getSkin()!, joints = skin.listJoints();
-  const translation = joints.map((j) => j.getTranslation().slice());
-  for (const channel of doc.getRoot().listAnimations()[0].listChannels()) {
-    const sampler = channel.getSampler()!;
-    const value = sampleWeights(sampler.getInput()!.getArray() as Float32Array, sampler.getOutput()!.getArray() as Float32Array, sampler.getInterpolation(), t);
-    translation[joints.indexOf(channel.getTargetNode()!)] = Array.from(value);
-  }
-  const ibm = skin.getInverseBindMatrices()!.getArray()!;
-  const primitive = node.getMesh()!.listPrimitives()[0];
-  const position = primitive.getAttribute('POSITION')!;
-  const out = new Float64Array(3 * position.getCount());
-  const p: number[] = [0, 0, 0], jw: number[] = [0, 0, 0, 0], ww: number[] = [0, 0, 0, 0];
-  for (let v = 0; v < position.getCount(); v++) {
-    position.getElement(v, p);
-    for (let set = 0; primitive.getAttribute(`JOINTS_${set}`); set++) {
-      primitive.getAttribute(`JOINTS_${set}`)!.getElement(v, jw);
-      primitive.getAttribute(`WEIGHTS_${set}`)!.getElement(v, ww);
-      for (let e = 0; e < 4; e++) {
-        if (ww[e] === 0) continue;
-        const j = jw[e], m = ibm.subarray(16 * j, 16 * j + 16);
-        for (let r = 0; r < 3; r++) {
-          // joint global = T(translation) (its parent, the root, is the identity)
-          const x = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r] + translation[j][r];
-          out[3 * v + r] += ww[e] * x;
-        }
-      }
-    }
-  }
-  return out;
 }
 
 describe('lattice as a skin (optional export)', () => {
