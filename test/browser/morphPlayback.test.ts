@@ -24,6 +24,12 @@ interface Playback {
   samples: { t: number; influences: number[]; positions: number[]; normals: number[] }[];
 }
 
+interface GpuReadback {
+  gl: string;
+  renderer: string;
+  samples: { t: number; positions: number[]; unwritten: number }[];
+}
+
 function coreAt(animation: LatticeAnimation, rest: Float64Array, restNormals: Float64Array, t: number) {
   const pose = poseAt(animation, t);
   const positions = new Float64Array(rest.length), normals = new Float64Array(rest.length);
@@ -116,5 +122,17 @@ describe.skipIf(missing)('morph-target playback in three.js (Chromium)', () => {
       expect(worstNormalAtKeys).toBeLessThan(1e-4); // on a key the target is that key's normal exactly (float32)
       // blending normals linearly is first order: well under the turn between neighbouring keys
       expect(worstNormal).toBeLessThan(0.5 * turn);
+
+      // the same file through three.js's morph vertex shader on the GPU (SwiftShader), read back
+      const gpu = await page.evaluate(([u, ts]) => (window as unknown as { readbackMorph(u: string, t: number[]): Promise<GpuReadback> }).readbackMorph(u, ts),
+        [url, times] as const);
+      let worstGpu = 0;
+      for (const sample of gpu.samples) {
+        expect(sample.unwritten).toBe(0);
+        const core = coreAt(animation, rest, restNormals, sample.t).positions;
+        for (let e = 0; e < core.length; e++) worstGpu = Math.max(worstGpu, Math.abs(sample.positions[e] - core[e]));
+      }
+      console.log(`[morphPlayback] ${interpolation}, region ${region}: GPU readback (${gpu.renderer}) at ${gpu.samples.length} times: position error ${(worstGpu / scale).toExponential(2)} of the diagonal`);
+      expect(worstGpu / scale).toBeLessThan(1e-5);
     }, TIMEOUT);
 });
