@@ -21,8 +21,8 @@ export interface BakeOptions {
 /** Options and help of `ffd bake` on a command configured by the program. */
 export function defineBakeCommand(command: Command, output: CliOutput): Command {
   return command
-    .description('Bake a lattice animation (latticework/animation JSON): glTF/GLB input becomes a file with one morph\n'
-      + 'target per key and an animation of their weights that engines play; with --frames, any input becomes a\n'
+    .description('Bake a lattice animation (latticework/animation JSON). glTF/GLB input becomes a file with one morph '
+      + 'target per key and an animation of their weights that engines play. With --frames, any input becomes a '
       + 'sequence of deformed files in its own format (each as `ffd deform` writes it).')
     .argument('<input>', 'mesh file to animate')
     .requiredOption('-a, --animation <file>', 'animation JSON (latticework/animation)')
