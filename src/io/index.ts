@@ -17,3 +17,7 @@ export { GltfMeshDocument, gltfMeshDocument, readGltfPositions } from './gltf.js
 export { bytesToLatin1, latin1ToBytes } from './latin1.js';
 export { deformMesh } from './deformMesh.js';
 export { readMeshBytes, deformMeshBytes, encodeGlb, gltfIO, type MeshBytes } from './meshBytes.js';
+export { addMorphTargets, type MorphTargetOptions, type MorphTargetReport } from './morphTargets.js';
+export { addMorphAnimation, type MorphAnimationOptions } from './morphAnimation.js';
+export { bakeMorphAnimation, type MorphBakeOptions } from './morphBake.js';
+export { addLatticeSkin, type LatticeSkinOptions, type LatticeSkinReport } from './latticeSkin.js';
