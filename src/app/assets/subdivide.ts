@@ -1,28 +1,22 @@
 import * as THREE from 'three';
-import { LoopSubdivision } from 'three-subdivide';
-import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
+import { geometryToSubdivisionMesh, subdivisionResultToGeometry } from './subdivision/geometryAdapter.js';
+import { loopSubdivide } from './subdivision/loopSubdivide.js';
+import { MAX_SUBDIVISION_LEVEL, type SubdivisionSettings } from './subdivision/types.js';
 
-export const MAX_SUBDIVISION_LEVEL = 3;
+export { MAX_SUBDIVISION_LEVEL };
 
 /**
- * Loop subdivision `level` times (0..3) via three-subdivide; level 0 returns a clone.
- * UVs and other attributes are carried through by three-subdivide; normals are ensured on the result.
- * The input geometry is not modified.
+ * Loop subdivision `level` times (0..3), synchronously on this thread; level 0 returns a clone.
+ * Positions are welded first (seams do not crack), creases (dihedral > 60° by default) and borders follow
+ * Loop's boundary rules, UVs and colours are subdivided per UV chart, normals are smooth within smoothing
+ * groups. The input geometry is not modified. The editor uses `subdivideInWorker` (same result, off the
+ * main thread); this is its fallback and the path for tests.
  */
-export function subdivideGeometry(geometry: THREE.BufferGeometry, level: number): THREE.BufferGeometry {
+export function subdivideGeometry(geometry: THREE.BufferGeometry, level: number, settings: SubdivisionSettings = {}): THREE.BufferGeometry {
   if (!Number.isInteger(level) || level < 0 || level > MAX_SUBDIVISION_LEVEL) {
     throw new RangeError(`subdivision level must be an integer 0..${MAX_SUBDIVISION_LEVEL}, got ${level}`);
   }
   if (level === 0) return geometry.clone();
-  // split: pre-split coplanar faces so flat regions (box sides) do not pucker toward the corners.
-  const soup = LoopSubdivision.modify(geometry, level, { split: true, uvSmooth: false, preserveEdges: false });
-  // three-subdivide returns a triangle soup (3 vertices per face): weld it back into an indexed mesh,
-  // so the deformer binds each surface point once and the shading is smooth across faces.
-  soup.deleteAttribute('normal');
-  const result = mergeVertices(soup, 1e-6);
-  soup.dispose();
-  result.computeVertexNormals();
-  result.computeBoundingBox();
-  result.computeBoundingSphere();
-  return result;
+  const { mesh, layout } = geometryToSubdivisionMesh(geometry);
+  return subdivisionResultToGeometry(loopSubdivide(mesh, level, settings), layout);
 }

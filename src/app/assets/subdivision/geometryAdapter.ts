@@ -1,0 +1,71 @@
+import * as THREE from 'three';
+import type { SubdivisionMesh, SubdivisionResult } from './types.js';
+
+/** Which BufferGeometry attributes travel through subdivision, and where in the packed floats. */
+export interface AttributeLayout { name: string; itemSize: number }
+
+/** Recomputed (normal), meaningless after refinement (tangent), or not interpolable (skinning). */
+const NOT_CARRIED = new Set(['position', 'normal', 'tangent', 'skinIndex', 'skinWeight']);
+
+/** Copies a BufferGeometry into plain arrays (the input is not touched). */
+export function geometryToSubdivisionMesh(geometry: THREE.BufferGeometry): { mesh: SubdivisionMesh; layout: AttributeLayout[] } {
+  const position = geometry.getAttribute('position');
+  if (!position) throw new RangeError('geometry: no position attribute');
+  const n = position.count;
+  const positions = new Float32Array(3 * n);
+  for (let i = 0; i < n; i++) {
+    positions[3 * i] = position.getX(i);
+    positions[3 * i + 1] = position.getY(i);
+    positions[3 * i + 2] = position.getZ(i);
+  }
+  const index = geometry.index ? Uint32Array.from(geometry.index.array as ArrayLike<number>) : null;
+  const layout: AttributeLayout[] = [];
+  for (const [name, attribute] of Object.entries(geometry.attributes)) {
+    if (NOT_CARRIED.has(name) || attribute.itemSize > 4 || attribute.count !== n) continue;
+    layout.push({ name, itemSize: attribute.itemSize });
+  }
+  const attributeSize = layout.reduce((s, a) => s + a.itemSize, 0);
+  let attributes: Float32Array | null = null;
+  if (attributeSize > 0) {
+    attributes = new Float32Array(attributeSize * n);
+    let offset = 0;
+    for (const { name, itemSize } of layout) {
+      const a = geometry.getAttribute(name);
+      for (let i = 0; i < n; i++) {
+        // getX..getW undo the normalisation of integer attributes (colours in bytes)
+        const o = i * attributeSize + offset;
+        attributes[o] = a.getX(i);
+        if (itemSize > 1) attributes[o + 1] = a.getY(i);
+        if (itemSize > 2) attributes[o + 2] = a.getZ(i);
+        if (itemSize > 3) attributes[o + 3] = a.getW(i);
+      }
+      offset += itemSize;
+    }
+  }
+  const groups = geometry.groups.map((g) => ({ start: g.start, count: g.count, materialIndex: g.materialIndex ?? 0 }));
+  return { mesh: { positions, index, attributes, attributeSize, groups }, layout };
+}
+
+/** Wraps the result's arrays (no copies) into an indexed BufferGeometry with bounds. */
+export function subdivisionResultToGeometry(result: SubdivisionResult, layout: AttributeLayout[]): THREE.BufferGeometry {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(result.positions, 3));
+  geometry.setAttribute('normal', new THREE.BufferAttribute(result.normals, 3));
+  if (result.attributes && result.attributeSize > 0) {
+    const n = result.positions.length / 3;
+    let offset = 0;
+    for (const { name, itemSize } of layout) {
+      const values = new Float32Array(itemSize * n);
+      for (let i = 0; i < n; i++) {
+        for (let k = 0; k < itemSize; k++) values[i * itemSize + k] = result.attributes[i * result.attributeSize + offset + k];
+      }
+      geometry.setAttribute(name, new THREE.BufferAttribute(values, itemSize));
+      offset += itemSize;
+    }
+  }
+  geometry.setIndex(new THREE.BufferAttribute(result.index, 1));
+  for (const g of result.groups) geometry.addGroup(g.start, g.count, g.materialIndex);
+  geometry.computeBoundingBox();
+  geometry.computeBoundingSphere();
+  return geometry;
+}
