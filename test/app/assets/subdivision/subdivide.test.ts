@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
-import { subdivideGeometry } from '../../src/app/assets/subdivide.js';
+import { subdivideGeometry } from '../../../../src/app/assets/subdivide.js';
 
 const triangles = (g: THREE.BufferGeometry) => (g.index ? g.index.count : g.getAttribute('position').count) / 3;
 
