@@ -23,20 +23,44 @@ import {
  */
 export function loopSubdivide(input: SubdivisionMesh, level: number, settings: SubdivisionSettings = {},
   hooks: SubdivisionHooks = {}): SubdivisionResult {
+  // work units: refining a level costs ~ its input faces, the output pass ~ the final faces
+  let total = 0.2;
+  for (let l = 0; l < level; l++) total += 4 ** l;
+  total += 0.7 * 4 ** level;
+  const report = (units: number, atLevel: number): void => {
+    if (hooks.isCancelled?.()) throw new SubdivisionCancelled();
+    hooks.onProgress?.({ fraction: Math.min(1, units / total), level: atLevel });
+  };
+  const surface = subdivideSurface(input, level, settings, report);
+  const out = buildOutput(surface.mesh, surface.twin);
+  report(total, level + 1);
+  return {
+    positions: out.positions,
+    normals: out.normals,
+    attributes: out.attributes,
+    attributeSize: out.attributes ? input.attributeSize : 0,
+    index: out.index,
+    groups: refinedGroups(input.groups, surface.kept, surface.kept.length, 4 ** level),
+    surfaceVertexCount: surface.mesh.vertexCount,
+  };
+}
+
+/** The welded surface after `level` refinements, and its face-varying twin (steps 1–3 above). */
+export interface SubdividedSurface {
+  mesh: RefineMesh;
+  twin: RefineMesh | null;
+  /** The input triangle each level-0 face came from (collapsed triangles dropped). */
+  kept: Uint32Array;
+}
+
+/** Steps 1–3; `report(unitsDone, level)` hears progress in the units of `loopSubdivide`. */
+export function subdivideSurface(input: SubdivisionMesh, level: number, settings: SubdivisionSettings = {},
+  report: (units: number, level: number) => void = () => {}): SubdividedSurface {
   validate(input, level);
   const creaseAngle = settings.creaseAngle ?? DEFAULT_CREASE_ANGLE;
   const tolerance = (settings.weldTolerance ?? DEFAULT_WELD_TOLERANCE) * Math.max(extentOf(input.positions), 1e-30);
   const cornerCount = input.index ? input.index.length : input.positions.length / 3;
   const inputFaces = cornerCount / 3;
-  // work units: refining a level costs ~ its input faces, the output pass ~ the final faces
-  let total = 0.2;
-  for (let l = 0; l < level; l++) total += 4 ** l;
-  total += 0.7 * 4 ** level;
-  let done = 0;
-  const report = (units: number, atLevel: number): void => {
-    if (hooks.isCancelled?.()) throw new SubdivisionCancelled();
-    hooks.onProgress?.({ fraction: Math.min(1, (done + units) / total), level: atLevel });
-  };
   report(0, 0);
 
   const welded = weldPositions(input.positions, tolerance);
@@ -57,30 +81,18 @@ export function loopSubdivide(input: SubdivisionMesh, level: number, settings: S
   const creases = markCreases(welded.positions, keptFaces, buildEdgeMap(keptFaces, welded.count), creaseAngle, hard);
   let mesh: RefineMesh = { points: welded.positions, dim: 3, vertexCount: welded.count, faces: keptFaces, creases };
   let twin = input.attributes && input.attributeSize > 0 ? attributeTwin(input, welded.remap, kept, faceCount, corner) : null;
-  done = 0.2;
-  report(0, 1);
+  let done = 0.2;
+  report(done, 1);
 
   for (let l = 0; l < level; l++) {
     const units = 4 ** l;
     const share = twin ? 0.75 : 1;
-    mesh = loopRefine(mesh, (f) => report(f * share * units, l + 1));
-    if (twin) twin = loopRefine(twin, (f) => report((share + f * (1 - share)) * units, l + 1));
+    mesh = loopRefine(mesh, (f) => report(done + f * share * units, l + 1));
+    if (twin) twin = loopRefine(twin, (f) => report(done + (share + f * (1 - share)) * units, l + 1));
     done += units;
-    report(0, l + 1);
+    report(done, l + 1);
   }
-  const surfaceVertexCount = mesh.vertexCount;
-  const out = buildOutput(mesh, twin);
-  done = total;
-  report(0, level + 1);
-  return {
-    positions: out.positions,
-    normals: out.normals,
-    attributes: out.attributes,
-    attributeSize: out.attributes ? input.attributeSize : 0,
-    index: out.index,
-    groups: refinedGroups(input.groups, kept, faceCount, 4 ** level),
-    surfaceVertexCount,
-  };
+  return { mesh, twin, kept: kept.slice(0, faceCount) };
 }
 
 function attributeTwin(input: SubdivisionMesh, remap: Uint32Array, kept: Uint32Array, faceCount: number,
