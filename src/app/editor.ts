@@ -18,6 +18,8 @@ import {
   type EditorDocument, type FitSettings, type ModelRef,
 } from './document.js';
 import { History } from './history.js';
+import { showSubdivisionProgress } from './assets/subdivision/progressPanel.js';
+import { SubdivisionCancelled, subdivideSourcesInWorker } from './assets/subdivision/subdivideInWorker.js';
 import {
   applySubdivision, createSceneModel, disposeSceneModel, loadModelContent, type SceneModel,
 } from './model.js';
@@ -472,9 +474,13 @@ export class Editor {
     return this.run(async () => {
       const model = this.model;
       if (!model || model.subdivision === level) return;
+      // the Loop subdivision runs in a worker with progress and Cancel; only installing it blocks (briefly)
+      const progress = showSubdivisionProgress(level);
       try {
+        const ready = await subdivideSourcesInWorker(model.sources, level, { onProgress: progress.update, signal: progress.signal });
+        progress.close();
         await this.working(`Subdividing (level ${level})…`, () => {
-          applySubdivision(model, level, this.backend);
+          applySubdivision(model, level, this.backend, ready);
           model.deformer.bind(this.lattice);
           this.applyView();
           this.deformNow(true);
@@ -482,8 +488,11 @@ export class Editor {
         });
         this.commit('Subdivision');
       } catch (error) {
-        this.message.error(`Subdivision failed: ${errorText(error)}`);
+        if (error instanceof SubdivisionCancelled) this.message.show('Subdivision cancelled: the model is as it was');
+        else this.message.error(`Subdivision failed: ${errorText(error)}`);
         this.onChange();
+      } finally {
+        progress.close();
       }
     });
   }

@@ -57,12 +57,18 @@ export function createSceneModel(ref: ModelRef, content: THREE.Object3D, subdivi
   return model;
 }
 
-/** Puts (subdivided) rest geometry on every mesh and returns a fresh, unbound deformer for it. */
-export function applySubdivision(model: SceneModel, level: number, backend: DeformBackend): ObjectDeformer {
+/**
+ * Puts (subdivided) rest geometry on every mesh and returns a fresh, unbound deformer for it.
+ * `ready` holds results already computed (in a worker) per rest geometry; each is used once.
+ */
+export function applySubdivision(model: SceneModel, level: number, backend: DeformBackend,
+  ready?: Map<THREE.BufferGeometry, THREE.BufferGeometry>): ObjectDeformer {
   const old = new Set<THREE.BufferGeometry>();
   for (const { mesh, rest } of model.sources) {
     if (mesh.geometry !== rest) old.add(mesh.geometry);
-    mesh.geometry = level > 0 ? subdivideGeometry(rest, level) : rest.clone();
+    const done = ready?.get(rest);
+    ready?.delete(rest);
+    mesh.geometry = level > 0 ? done ?? subdivideGeometry(rest, level) : rest.clone();
   }
   for (const g of old) g.dispose();
   model.subdivision = level;
