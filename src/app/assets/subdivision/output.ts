@@ -71,14 +71,34 @@ export function buildOutput(mesh: RefineMesh, attributes: RefineMesh | null): Ou
     sectorNormal[s + 1] += fn[f + 1];
     sectorNormal[s + 2] += fn[f + 2];
   }
-  // output vertex per (attribute vertex, sector); without attributes the sector alone decides
-  const ids = new PairIds(sectorCount + (attributes ? attributes.vertexCount : 0));
+  // output vertex per (attribute vertex, sector); without attributes the sector alone decides. Most
+  // attribute vertices lie in one sector: remember the first one directly, hash only the rest.
+  const keyCount = attributes ? attributes.vertexCount : sectorCount;
+  const firstSector = new Int32Array(keyCount).fill(-1);
+  const firstOut = new Uint32Array(keyCount);
+  const extra = new PairIds(64);
+  const extraOut: number[] = [];
   const index = new Uint32Array(faces.length);
   const source = new Uint32Array(faces.length); // first corner of each output vertex
   let count = 0;
   for (let c = 0; c < faces.length; c++) {
-    const id = ids.id(attributes ? attributes.faces[c] : 0, sector[c]);
-    if (id === count) source[count++] = c;
+    const s = sector[c];
+    const a = attributes ? attributes.faces[c] : s;
+    let id: number;
+    if (firstSector[a] === -1) {
+      firstSector[a] = s;
+      firstOut[a] = id = count;
+      source[count++] = c;
+    } else if (firstSector[a] === s) {
+      id = firstOut[a];
+    } else {
+      const pair = extra.id(a, s);
+      if (pair === extraOut.length) {
+        extraOut.push(count);
+        source[count++] = c;
+      }
+      id = extraOut[pair];
+    }
     index[c] = id;
   }
   const positions = new Float32Array(3 * count);
