@@ -170,3 +170,24 @@ describe('creases and groups', () => {
     expect(xs(hard).filter((x) => Math.abs(x) < 1e-7).length).toBeGreaterThan(xs(free).filter((x) => Math.abs(x) < 1e-7).length);
   });
 });
+
+describe('teapot lid rim', () => {
+  it.each([[1], [2], [3]])('level %i: the lid\'s only border is its rim (40·2^level edges), no seams opened as cracks', (level) => {
+    const lid = parts('teapot')[1];
+    const result = loopSubdivide(geometryToSubdivisionMesh(lid).mesh, level);
+    const use = new Map<string, number>();
+    // weld the output by position, as the eye does
+    const ids = new Map<string, number>();
+    const weld = (i: number): number => {
+      const k = posKey(result.positions, i);
+      if (!ids.has(k)) ids.set(k, ids.size);
+      return ids.get(k)!;
+    };
+    for (let h = 0; h < result.index.length; h++) {
+      const a = weld(result.index[h]), b = weld(result.index[h % 3 === 2 ? h - 2 : h + 1]);
+      const key = a < b ? `${a},${b}` : `${b},${a}`;
+      use.set(key, (use.get(key) ?? 0) + 1);
+    }
+    expect([...use.values()].filter((n) => n === 1).length).toBe(40 * 2 ** level);
+  });
+});
