@@ -42,8 +42,18 @@ export function geometryToSubdivisionMesh(geometry: THREE.BufferGeometry): { mes
       offset += itemSize;
     }
   }
+  const normal = geometry.getAttribute('normal');
+  let normals: Float32Array | null = null;
+  if (normal && normal.count === n && normal.itemSize === 3) {
+    normals = new Float32Array(3 * n);
+    for (let i = 0; i < n; i++) {
+      normals[3 * i] = normal.getX(i);
+      normals[3 * i + 1] = normal.getY(i);
+      normals[3 * i + 2] = normal.getZ(i);
+    }
+  }
   const groups = geometry.groups.map((g) => ({ start: g.start, count: g.count, materialIndex: g.materialIndex ?? 0 }));
-  return { mesh: { positions, index, attributes, attributeSize, groups }, layout };
+  return { mesh: { positions, index, attributes, attributeSize, groups, normals }, layout };
 }
 
 /** Wraps the result's arrays (no copies) into an indexed BufferGeometry with bounds. */

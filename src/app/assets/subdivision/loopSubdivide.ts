@@ -1,4 +1,4 @@
-import { buildEdgeMap } from './edgeMap.js';
+import { buildEdgeMap, type EdgeMap } from './edgeMap.js';
 import { markCreases } from './creases.js';
 import { loopRefine, type RefineMesh } from './loopRefine.js';
 import { buildOutput } from './output.js';
@@ -26,13 +26,16 @@ export function loopSubdivide(input: SubdivisionMesh, level: number, settings: S
   // work units: refining a level costs ~ its input faces, the output pass ~ the final faces
   let total = 0.2;
   for (let l = 0; l < level; l++) total += 4 ** l;
-  total += 0.7 * 4 ** level;
+  // the output pass works on the finest mesh (4× the last refinement's input): measured ~1 unit per face
+  const outputUnits = 4 ** level;
+  total += outputUnits;
   const report = (units: number, atLevel: number): void => {
     if (hooks.isCancelled?.()) throw new SubdivisionCancelled();
     hooks.onProgress?.({ fraction: Math.min(1, units / total), level: atLevel });
   };
   const surface = subdivideSurface(input, level, settings, report);
-  const out = buildOutput(surface.mesh, surface.twin);
+  const before = total - outputUnits;
+  const out = buildOutput(surface.mesh, surface.twin, (f) => report(before + f * outputUnits, level + 1));
   report(total, level + 1);
   return {
     positions: out.positions,
@@ -77,8 +80,13 @@ export function subdivideSurface(input: SubdivisionMesh, level: number, settings
     kept[faceCount++] = t;
   }
   const keptFaces = faces.slice(0, 3 * faceCount);
-  const hard = input.hardEdges ? input.hardEdges.map((v) => welded.remap[v]) : null;
-  const creases = markCreases(welded.positions, keptFaces, buildEdgeMap(keptFaces, welded.count), creaseAngle, hard);
+  const edges = buildEdgeMap(keptFaces, welded.count);
+  let hard: Uint32Array | null = input.hardEdges ? input.hardEdges.map((v) => welded.remap[v]) : null;
+  if (settings.hardNormalAngle !== undefined && input.normals) {
+    const split = normalSplitEdges(edges, keptFaces, kept, corner, input.normals, settings.hardNormalAngle);
+    hard = hard ? Uint32Array.from([...hard, ...split]) : split;
+  }
+  const creases = markCreases(welded.positions, keptFaces, edges, creaseAngle, hard);
   let mesh: RefineMesh = { points: welded.positions, dim: 3, vertexCount: welded.count, faces: keptFaces, creases };
   let twin = input.attributes && input.attributeSize > 0 ? attributeTwin(input, welded.remap, kept, faceCount, corner) : null;
   let done = 0.2;
@@ -93,6 +101,36 @@ export function subdivideSurface(input: SubdivisionMesh, level: number, settings
     report(done, l + 1);
   }
   return { mesh, twin, kept: kept.slice(0, faceCount) };
+}
+
+/**
+ * Edges (as welded vertex pairs) where the input's normals split: at either end, the corners of the
+ * edge's two faces are input vertices whose normals differ by more than `degrees`.
+ */
+function normalSplitEdges(edges: EdgeMap, faces: Uint32Array, kept: Uint32Array, corner: (c: number) => number,
+  normals: Float32Array, degrees: number): Uint32Array {
+  const cosLimit = Math.cos((degrees * Math.PI) / 180);
+  const out: number[] = [];
+  const inputVertex = (f: number, v: number): number => {
+    const k = faces[3 * f] === v ? 0 : faces[3 * f + 1] === v ? 1 : 2;
+    return corner(3 * kept[f] + k);
+  };
+  for (let e = 0; e < edges.count; e++) {
+    if (edges.faceCount[e] !== 2) continue;
+    const f0 = Math.floor(edges.halfEdges[2 * e] / 3), f1 = Math.floor(edges.halfEdges[2 * e + 1] / 3);
+    for (let end = 0; end < 2; end++) {
+      const v = edges.vertices[2 * e + end];
+      const i = 3 * inputVertex(f0, v), j = 3 * inputVertex(f1, v);
+      const li = Math.hypot(normals[i], normals[i + 1], normals[i + 2]), lj = Math.hypot(normals[j], normals[j + 1], normals[j + 2]);
+      if (li === 0 || lj === 0) continue;
+      const cos = (normals[i] * normals[j] + normals[i + 1] * normals[j + 1] + normals[i + 2] * normals[j + 2]) / (li * lj);
+      if (cos < cosLimit) {
+        out.push(edges.vertices[2 * e], edges.vertices[2 * e + 1]);
+        break;
+      }
+    }
+  }
+  return Uint32Array.from(out);
 }
 
 function attributeTwin(input: SubdivisionMesh, remap: Uint32Array, kept: Uint32Array, faceCount: number,
@@ -160,6 +198,9 @@ function validate(input: SubdivisionMesh, level: number): void {
     for (let i = 0; i < input.hardEdges.length; i++) {
       if (input.hardEdges[i] >= n) throw new RangeError(`hardEdges[${i}] = ${input.hardEdges[i]} is out of range (${n} vertices)`);
     }
+  }
+  if (input.normals && input.normals.length !== 3 * n) {
+    throw new RangeError(`normals: ${input.normals.length} floats for ${n} vertices × 3`);
   }
   if (input.attributes && input.attributes.length !== n * input.attributeSize) {
     throw new RangeError(`attributes: ${input.attributes.length} floats for ${n} vertices × ${input.attributeSize}`);

@@ -57,12 +57,14 @@ export interface OutputArrays {
 /**
  * The renderable mesh: one output vertex per (attribute vertex, smoothing group) pair, so UV seams keep
  * their UVs apart while sharing one position and one normal, and creases get one normal per side.
- * Normals are area-weighted sums of the faces in each smoothing group.
+ * Normals are area-weighted sums of the faces in each smoothing group. `step` hears the fraction done.
  */
-export function buildOutput(mesh: RefineMesh, attributes: RefineMesh | null): OutputArrays {
+export function buildOutput(mesh: RefineMesh, attributes: RefineMesh | null, step?: (fraction: number) => void): OutputArrays {
   const { faces, points } = mesh;
   const edges = buildEdgeMap(faces, mesh.vertexCount);
+  step?.(0.3);
   const { sector, count: sectorCount } = cornerSectors(faces, edges, mesh.creases);
+  step?.(0.5);
   const fn = faceNormals(points, faces);
   const sectorNormal = new Float64Array(3 * sectorCount);
   for (let c = 0; c < faces.length; c++) {
@@ -101,6 +103,7 @@ export function buildOutput(mesh: RefineMesh, attributes: RefineMesh | null): Ou
     }
     index[c] = id;
   }
+  step?.(0.8);
   const positions = new Float32Array(3 * count);
   const normals = new Float32Array(3 * count);
   const dim = attributes?.dim ?? 0;

@@ -88,7 +88,7 @@ function runInWorker(mesh: SubdivisionMesh, level: number, settings: Subdivision
       reject(new Error(`subdivision worker failed: ${event.message || 'could not start'}`));
     };
     const request: SubdivisionRequest = { mesh, level, settings };
-    worker.postMessage(request, transferablesOf([mesh.positions, mesh.index, mesh.attributes, mesh.hardEdges]));
+    worker.postMessage(request, transferablesOf([mesh.positions, mesh.index, mesh.attributes, mesh.hardEdges, mesh.normals]));
   });
 }
 

@@ -17,6 +17,8 @@ export interface SubdivisionMesh {
   groups: FaceGroup[];
   /** Pairs of input vertex indices whose edge is marked hard (a crease), whatever its dihedral angle. */
   hardEdges?: Uint32Array | null;
+  /** xyz per vertex: the input's normals, read only with `SubdivisionSettings.hardNormalAngle`. */
+  normals?: Float32Array | null;
 }
 
 export interface SubdivisionResult {
@@ -33,6 +35,12 @@ export interface SubdivisionResult {
 export interface SubdivisionSettings {
   /** Edges whose faces meet at more than this angle (degrees) are creases. Default 60; 180 = none. */
   creaseAngle?: number;
+  /**
+   * Off by default. When set, an edge where the input's normals split (the two faces' corners on one
+   * position carry normals more than this many degrees apart, as flat-shaded or "sharp" exports have) is
+   * hard too.
+   */
+  hardNormalAngle?: number;
   /** Positions closer than this fraction of the model's largest extent are welded. Default 1e-6. */
   weldTolerance?: number;
 }

@@ -191,3 +191,28 @@ describe('teapot lid rim', () => {
     expect([...use.values()].filter((n) => n === 1).length).toBe(40 * 2 ** level);
   });
 });
+
+describe('hard edges from split normals (opt-in)', () => {
+  it('a flat-shaded icosahedron keeps its facets with hardNormalAngle, and is smoothed without it', () => {
+    const flat = new THREE.IcosahedronGeometry(1, 0); // non-indexed, one flat normal per face
+    const outside = (g: THREE.BufferGeometry): number => {
+      // how far points leave the icosahedron's facets toward its centre (0 when every point stays on a facet)
+      const p = g.getAttribute('position').array;
+      let worst = 0;
+      const faces = flat.getAttribute('position').array;
+      for (let i = 0; i < p.length / 3; i++) {
+        let best = Infinity;
+        for (let t = 0; t < faces.length; t += 9) {
+          const n = faceNormal(faces, t / 3, t / 3 + 1, t / 3 + 2);
+          const l = Math.hypot(...n);
+          const d = ((p[3 * i] - faces[t]) * n[0] + (p[3 * i + 1] - faces[t + 1]) * n[1] + (p[3 * i + 2] - faces[t + 2]) * n[2]) / l;
+          best = Math.min(best, Math.abs(d));
+        }
+        worst = Math.max(worst, best);
+      }
+      return worst;
+    };
+    expect(outside(subdivideGeometry(flat, 2, { hardNormalAngle: 10 }))).toBeLessThan(1e-6);
+    expect(outside(subdivideGeometry(flat, 2))).toBeGreaterThan(0.05);
+  });
+});
