@@ -50,3 +50,27 @@ describe('subdivideGeometry output', () => {
     expect(result.getAttribute('position').count).toBeLessThan(0.75 * triangles(result));
   });
 });
+
+describe('subdivideGeometry edge cases', () => {
+  it('a geometry without triangles comes back empty, not as a crash', () => {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(0), 3));
+    const out = subdivideGeometry(g, 2);
+    expect(out.getAttribute('position').count).toBe(0);
+    expect(out.index!.count).toBe(0);
+  });
+
+  it('triangles that collapse onto one welded vertex are dropped, the rest subdivides', () => {
+    const g = new THREE.BufferGeometry();
+    // one real triangle and one whose two corners coincide
+    g.setAttribute('position', new THREE.BufferAttribute(Float32Array.from([0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 1, 1, 0, 0, 1, 0]), 3));
+    const out = subdivideGeometry(g, 1);
+    expect(out.index!.count / 3).toBe(4);
+  });
+
+  it('names the bad field: a NaN position', () => {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(Float32Array.from([0, 0, 0, 1, Number.NaN, 0, 0, 1, 0]), 3));
+    expect(() => subdivideGeometry(g, 1)).toThrow(/positions\[4\] is not finite/);
+  });
+});
