@@ -68,7 +68,7 @@ export function applySubdivision(model: SceneModel, level: number, backend: Defo
     if (mesh.geometry !== rest) old.add(mesh.geometry);
     const done = ready?.get(rest);
     ready?.delete(rest);
-    mesh.geometry = level > 0 ? done ?? subdivideGeometry(rest, level) : rest.clone();
+    mesh.geometry = done ?? (level > 0 ? subdivideGeometry(rest, level) : rest.clone());
   }
   for (const g of old) g.dispose();
   model.subdivision = level;

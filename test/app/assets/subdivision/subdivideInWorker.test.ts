@@ -56,3 +56,22 @@ describe('subdivideInWorker (Node: the synchronous fallback)', () => {
     await expect(subdivideInWorker(new THREE.BoxGeometry(), 4)).rejects.toThrow(/integer 0\.\.3/);
   });
 });
+
+describe('the editor path: worker results installed by applySubdivision', () => {
+  it('puts each precomputed geometry on its meshes instead of subdividing again', async () => {
+    const { applySubdivision, createSceneModel, disposeSceneModel, loadModelContent } = await import('../../../../src/app/model.js');
+    const { CpuDeformBackend } = await import('../../../../src/three/DeformBackend.js');
+    const backend = new CpuDeformBackend();
+    const ref = { kind: 'builtin' as const, name: 'teapot' };
+    const model = createSceneModel(ref, await loadModelContent(ref), 0, backend);
+    const ready = await subdivideSourcesInWorker(model.sources, 1);
+    const expected = model.sources.map((s) => ready.get(s.rest)!);
+    applySubdivision(model, 1, backend, ready);
+    model.sources.forEach((s, i) => {
+      expect(s.mesh.geometry.getAttribute('position').array).toBe(expected[i].getAttribute('position').array);
+    });
+    expect(ready.size).toBe(0); // each used once
+    expect(model.subdivision).toBe(1);
+    disposeSceneModel(model);
+  });
+});
