@@ -3,6 +3,7 @@
 // same run, by the path it replaced (three-subdivide's LoopSubdivision.modify + mergeVertices).
 //   npm run bench:subdivide                 (levels 1..3, best of 5 for ours, 1 run of three-subdivide)
 //   npm run bench:subdivide -- --runs 9 --model sphere --skip-old
+import os from 'node:os';
 import * as THREE from 'three';
 import { LoopSubdivision } from 'three-subdivide';
 import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
@@ -24,17 +25,23 @@ function threeSubdivide(geometry: THREE.BufferGeometry, level: number): THREE.Bu
   return result;
 }
 
-function time(run: () => THREE.BufferGeometry[], runs: number): { ms: number; vertices: number; triangles: number } {
-  let best = Infinity, vertices = 0, triangles = 0;
+/** Best wall time and best CPU time (user + system, this process) over `runs`; CPU time shows less of a busy machine. */
+function time(run: () => THREE.BufferGeometry[], runs: number): { ms: number; cpuMs: number; firstMs: number; vertices: number; triangles: number } {
+  let best = Infinity, bestCpu = Infinity, first = NaN, vertices = 0, triangles = 0;
   for (let r = 0; r < runs; r++) {
     const t0 = performance.now();
+    const c0 = process.cpuUsage();
     const out = run();
-    best = Math.min(best, performance.now() - t0);
+    const c1 = process.cpuUsage(c0);
+    const ms = performance.now() - t0;
+    if (r === 0) first = ms;
+    best = Math.min(best, ms);
+    bestCpu = Math.min(bestCpu, (c1.user + c1.system) / 1000);
     vertices = out.reduce((s, g) => s + g.getAttribute('position').count, 0);
     triangles = out.reduce((s, g) => s + (g.index ? g.index.count : g.getAttribute('position').count) / 3, 0);
     for (const g of out) g.dispose();
   }
-  return { ms: best, vertices, triangles };
+  return { ms: best, cpuMs: bestCpu, firstMs: first, vertices, triangles };
 }
 
 const model = option('model', 'teapot') as BuiltinModelName;
@@ -43,13 +50,15 @@ const runs = Number(option('runs', '5'));
 const skipOld = process.argv.includes('--skip-old');
 const parts = (createBuiltinModel(model).children as THREE.Mesh[]).map((m) => m.geometry);
 const inputVertices = parts.reduce((s, g) => s + g.getAttribute('position').count, 0);
-console.log(`${model}: ${parts.length} mesh(es), ${inputVertices} input vertices; node ${process.version}; ours best of ${runs}`);
-console.log('level | ours ms | vertices | triangles | three-subdivide ms | vertices | ratio (old / ours)');
+console.log(`${model}: ${parts.length} mesh(es), ${inputVertices} input vertices; node ${process.version}; ours best of ${runs}; `
+  + `load average ${os.loadavg()[0].toFixed(1)} on ${os.cpus().length} CPUs`);
+console.log('level | ours ms (first run, cold) | ours CPU ms | vertices | triangles | three-subdivide ms | CPU ms | vertices | ratio (old / ours, wall)');
 for (const level of [1, 2, 3]) {
   const ours = time(() => parts.map((g) => subdivideGeometry(g, level)), runs);
   const old = skipOld ? null : time(() => parts.map((g) => threeSubdivide(g, level)), 1);
   console.log([
-    level, ours.ms.toFixed(0), ours.vertices, ours.triangles,
-    old ? old.ms.toFixed(0) : '-', old ? old.vertices : '-', old ? `${(old.ms / ours.ms).toFixed(1)}x` : '-',
+    level, `${ours.ms.toFixed(0)} (${ours.firstMs.toFixed(0)})`, ours.cpuMs.toFixed(0), ours.vertices, ours.triangles,
+    old ? old.ms.toFixed(0) : '-', old ? old.cpuMs.toFixed(0) : '-', old ? old.vertices : '-',
+    old ? `${(old.ms / ours.ms).toFixed(1)}x` : '-',
   ].join(' | '));
 }
