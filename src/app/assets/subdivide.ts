@@ -1,5 +1,6 @@
 import * as THREE from 'three';
-import { geometryToSubdivisionMesh, subdivisionResultToGeometry } from './subdivision/geometryAdapter.js';
+import { geometryFromArrays, geometryToSubdivisionMesh } from './subdivision/geometryAdapter.js';
+import { toGeometryArrays } from './subdivision/geometryArrays.js';
 import { loopSubdivide } from './subdivision/loopSubdivide.js';
 import { MAX_SUBDIVISION_LEVEL, type SubdivisionSettings } from './subdivision/types.js';
 
@@ -18,5 +19,5 @@ export function subdivideGeometry(geometry: THREE.BufferGeometry, level: number,
   }
   if (level === 0) return geometry.clone();
   const { mesh, layout } = geometryToSubdivisionMesh(geometry);
-  return subdivisionResultToGeometry(loopSubdivide(mesh, level, settings), layout);
+  return geometryFromArrays(toGeometryArrays(loopSubdivide(mesh, level, settings), layout));
 }

@@ -1,8 +1,8 @@
 import * as THREE from 'three';
-import type { SubdivisionMesh, SubdivisionResult } from './types.js';
+import type { AttributeLayout, GeometryArrays } from './geometryArrays.js';
+import type { SubdivisionMesh } from './types.js';
 
-/** Which BufferGeometry attributes travel through subdivision, and where in the packed floats. */
-export interface AttributeLayout { name: string; itemSize: number }
+export type { AttributeLayout };
 
 /** Recomputed (normal), meaningless after refinement (tangent), or not interpolable (skinning). */
 const NOT_CARRIED = new Set(['position', 'normal', 'tangent', 'skinIndex', 'skinWeight']);
@@ -56,26 +56,16 @@ export function geometryToSubdivisionMesh(geometry: THREE.BufferGeometry): { mes
   return { mesh: { positions, index, attributes, attributeSize, groups, normals }, layout };
 }
 
-/** Wraps the result's arrays (no copies) into an indexed BufferGeometry with bounds. */
-export function subdivisionResultToGeometry(result: SubdivisionResult, layout: AttributeLayout[]): THREE.BufferGeometry {
+/** Wraps the arrays (no copies, no loops: cheap on the main thread) into an indexed BufferGeometry. */
+export function geometryFromArrays(arrays: GeometryArrays): THREE.BufferGeometry {
   const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.BufferAttribute(result.positions, 3));
-  geometry.setAttribute('normal', new THREE.BufferAttribute(result.normals, 3));
-  if (result.attributes && result.attributeSize > 0) {
-    const n = result.positions.length / 3;
-    let offset = 0;
-    for (const { name, itemSize } of layout) {
-      const values = new Float32Array(itemSize * n);
-      for (let i = 0; i < n; i++) {
-        for (let k = 0; k < itemSize; k++) values[i * itemSize + k] = result.attributes[i * result.attributeSize + offset + k];
-      }
-      geometry.setAttribute(name, new THREE.BufferAttribute(values, itemSize));
-      offset += itemSize;
-    }
-  }
-  geometry.setIndex(new THREE.BufferAttribute(result.index, 1));
-  for (const g of result.groups) geometry.addGroup(g.start, g.count, g.materialIndex);
-  geometry.computeBoundingBox();
-  geometry.computeBoundingSphere();
+  geometry.setAttribute('position', new THREE.BufferAttribute(arrays.positions, 3));
+  geometry.setAttribute('normal', new THREE.BufferAttribute(arrays.normals, 3));
+  for (const { name, itemSize, array } of arrays.attributes) geometry.setAttribute(name, new THREE.BufferAttribute(array, itemSize));
+  geometry.setIndex(new THREE.BufferAttribute(arrays.index, 1));
+  for (const g of arrays.groups) geometry.addGroup(g.start, g.count, g.materialIndex);
+  const { min, max, center, radius } = arrays.bounds;
+  geometry.boundingBox = new THREE.Box3(new THREE.Vector3(...min), new THREE.Vector3(...max));
+  geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(...center), radius);
   return geometry;
 }

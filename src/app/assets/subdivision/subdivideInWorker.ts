@@ -1,10 +1,10 @@
 import type * as THREE from 'three';
-import { geometryToSubdivisionMesh, subdivisionResultToGeometry } from './geometryAdapter.js';
+import { geometryFromArrays, geometryToSubdivisionMesh } from './geometryAdapter.js';
+import { toGeometryArrays, transferablesOf, type AttributeLayout, type GeometryArrays } from './geometryArrays.js';
 import { loopSubdivide } from './loopSubdivide.js';
-import { transferablesOf, type SubdivisionReply, type SubdivisionRequest } from './protocol.js';
+import type { SubdivisionReply, SubdivisionRequest } from './protocol.js';
 import {
-  MAX_SUBDIVISION_LEVEL, SubdivisionCancelled, type SubdivisionMesh, type SubdivisionProgress, type SubdivisionResult,
-  type SubdivisionSettings,
+  MAX_SUBDIVISION_LEVEL, SubdivisionCancelled, type SubdivisionMesh, type SubdivisionProgress, type SubdivisionSettings,
 } from './types.js';
 
 export interface SubdivideJobOptions {
@@ -46,10 +46,10 @@ export async function subdivideGeometriesInWorker(geometries: readonly THREE.Buf
     const share = weights[i] / total;
     const progress = (p: SubdivisionProgress): void => onProgress?.({ fraction: before + share * p.fraction, level: p.level });
     const useWorker = !options.synchronous && typeof Worker !== 'undefined';
-    const result = useWorker
-      ? await runInWorker(mesh, level, options.settings ?? {}, progress, signal)
-      : loopSubdivide(mesh, level, options.settings, { onProgress: progress, isCancelled: () => signal?.aborted ?? false });
-    results.push(subdivisionResultToGeometry(result, layout));
+    const arrays = useWorker
+      ? await runInWorker(mesh, layout, level, options.settings ?? {}, progress, signal)
+      : toGeometryArrays(loopSubdivide(mesh, level, options.settings, { onProgress: progress, isCancelled: () => signal?.aborted ?? false }), layout);
+    results.push(geometryFromArrays(arrays));
     before += share;
     if (signal?.aborted) {
       for (const r of results) r.dispose();
@@ -59,8 +59,8 @@ export async function subdivideGeometriesInWorker(geometries: readonly THREE.Buf
   return results;
 }
 
-function runInWorker(mesh: SubdivisionMesh, level: number, settings: SubdivisionSettings,
-  onProgress: (p: SubdivisionProgress) => void, signal: AbortSignal | undefined): Promise<SubdivisionResult> {
+function runInWorker(mesh: SubdivisionMesh, layout: AttributeLayout[], level: number, settings: SubdivisionSettings,
+  onProgress: (p: SubdivisionProgress) => void, signal: AbortSignal | undefined): Promise<GeometryArrays> {
   return new Promise((resolve, reject) => {
     const worker = new Worker(new URL('./subdivisionWorker.ts', import.meta.url), { type: 'module', name: 'loop-subdivision' });
     const finish = (): void => {
@@ -77,7 +77,7 @@ function runInWorker(mesh: SubdivisionMesh, level: number, settings: Subdivision
       if (reply.type === 'progress') onProgress(reply.progress);
       else if (reply.type === 'done') {
         finish();
-        resolve(reply.result);
+        resolve(reply.geometry);
       } else {
         finish();
         reject(new Error(reply.message));
@@ -87,7 +87,7 @@ function runInWorker(mesh: SubdivisionMesh, level: number, settings: Subdivision
       finish();
       reject(new Error(`subdivision worker failed: ${event.message || 'could not start'}`));
     };
-    const request: SubdivisionRequest = { mesh, level, settings };
+    const request: SubdivisionRequest = { mesh, layout, level, settings };
     worker.postMessage(request, transferablesOf([mesh.positions, mesh.index, mesh.attributes, mesh.hardEdges, mesh.normals]));
   });
 }

@@ -74,3 +74,16 @@ describe('subdivideGeometry edge cases', () => {
     expect(() => subdivideGeometry(g, 1)).toThrow(/positions\[4\] is not finite/);
   });
 });
+
+describe('subdivideGeometry bounds (computed beside the subdivision, in the worker)', () => {
+  it('match three.js computeBoundingBox/Sphere', () => {
+    const out = subdivideGeometry(new THREE.TorusKnotGeometry(1, 0.3, 32, 6), 1);
+    const check = out.clone();
+    check.computeBoundingBox();
+    check.computeBoundingSphere();
+    expect(out.boundingBox!.min.toArray()).toEqual(check.boundingBox!.min.toArray());
+    expect(out.boundingBox!.max.toArray()).toEqual(check.boundingBox!.max.toArray());
+    expect(out.boundingSphere!.center.toArray()).toEqual(check.boundingSphere!.center.toArray());
+    expect(out.boundingSphere!.radius).toBeCloseTo(check.boundingSphere!.radius, 6);
+  });
+});
