@@ -4,7 +4,7 @@ import { loopRefine, type RefineMesh } from './loopRefine.js';
 import { buildOutput } from './output.js';
 import { weldAttributes, weldPositions } from './weld.js';
 import {
-  DEFAULT_CREASE_ANGLE, DEFAULT_WELD_TOLERANCE, MAX_SUBDIVISION_LEVEL, SubdivisionCancelled,
+  DEFAULT_CREASE_ANGLE, DEFAULT_WELD_TOLERANCE, MAX_OUTPUT_TRIANGLES, MAX_SUBDIVISION_LEVEL, SubdivisionCancelled,
   type FaceGroup, type SubdivisionHooks, type SubdivisionMesh, type SubdivisionResult, type SubdivisionSettings,
 } from './types.js';
 
@@ -189,6 +189,11 @@ function validate(input: SubdivisionMesh, level: number): void {
   }
   const corners = input.index ? input.index.length : n;
   if (corners % 3 !== 0) throw new RangeError(`index: ${corners} entries is not a multiple of 3 (triangles only)`);
+  const triangles = (corners / 3) * 4 ** level;
+  if (triangles > MAX_OUTPUT_TRIANGLES) {
+    throw new RangeError(`subdivision level ${level} would make ${triangles.toLocaleString('en-US')} triangles `
+      + `(at most ${MAX_OUTPUT_TRIANGLES.toLocaleString('en-US')}): choose a lower level`);
+  }
   if (input.index) {
     for (let i = 0; i < input.index.length; i++) {
       if (input.index[i] >= n) throw new RangeError(`index[${i}] = ${input.index[i]} is out of range (${n} vertices)`);

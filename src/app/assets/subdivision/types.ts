@@ -68,3 +68,5 @@ export class SubdivisionCancelled extends Error {
 export const DEFAULT_CREASE_ANGLE = 60;
 export const DEFAULT_WELD_TOLERANCE = 1e-6;
 export const MAX_SUBDIVISION_LEVEL = 3;
+/** Largest result (triangles) subdivision will build: ~8.4M, about 1.5 GB of working arrays at the last level. */
+export const MAX_OUTPUT_TRIANGLES = 2 ** 23;

@@ -87,3 +87,13 @@ describe('subdivideGeometry bounds (computed beside the subdivision, in the work
     expect(out.boundingSphere!.radius).toBeCloseTo(check.boundingSphere!.radius, 6);
   });
 });
+
+describe('subdivideGeometry size limit', () => {
+  it('refuses a level that would exceed the triangle limit, naming both numbers', () => {
+    // 2^18 triangles × 4^3 = 2^24 > 2^23
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(9), 3));
+    g.setIndex(new THREE.BufferAttribute(new Uint32Array(3 * 2 ** 18), 1));
+    expect(() => subdivideGeometry(g, 3)).toThrow(/level 3 would make 16,777,216 triangles \(at most 8,388,608\)/);
+  });
+});
