@@ -64,9 +64,10 @@ describe('subdivision in the editor', () => {
       await typeInto(page, 'subdivision', '3');
       const box = page.locator('#subdivision-progress');
       await box.waitFor({ state: 'attached' });
+      await screenshot(page, 'subdivision-progress'); // the box with its bar and Cancel, for the eye
       const seen = new Set<string>();
       while (await box.count()) {
-        const now = await box.getAttribute('aria-valuenow').catch(() => null);
+        const now = await box.getAttribute('data-percent').catch(() => null);
         if (now) seen.add(now);
         await page.waitForTimeout(20);
       }

@@ -15,10 +15,8 @@ export function showSubdivisionProgress(level: number, parent: HTMLElement = doc
   const controller = new AbortController();
   const box = document.createElement('div');
   box.id = 'subdivision-progress';
-  box.setAttribute('role', 'progressbar');
+  box.setAttribute('role', 'group');
   box.setAttribute('aria-label', `Subdividing to level ${level}`);
-  box.setAttribute('aria-valuemin', '0');
-  box.setAttribute('aria-valuemax', '100');
   Object.assign(box.style, {
     position: 'fixed', left: '8px', top: '48px', zIndex: '20', display: 'flex', alignItems: 'center', gap: '8px',
     padding: '6px 10px', background: 'rgba(20, 22, 26, 0.85)', borderRadius: '4px', font: '12px system-ui, sans-serif',
@@ -29,6 +27,7 @@ export function showSubdivisionProgress(level: number, parent: HTMLElement = doc
   bar.max = 1;
   bar.value = 0;
   bar.style.width = '140px';
+  bar.setAttribute('aria-label', 'Subdivision progress');
   const cancel = document.createElement('button');
   cancel.type = 'button';
   cancel.textContent = 'Cancel';
@@ -41,7 +40,7 @@ export function showSubdivisionProgress(level: number, parent: HTMLElement = doc
     const percent = Math.round(p.fraction * 100);
     label.textContent = p.level <= level ? `Subdividing: level ${Math.max(1, p.level)} of ${level}… ${percent}%` : `Subdividing: finishing… ${percent}%`;
     bar.value = p.fraction;
-    box.setAttribute('aria-valuenow', String(percent));
+    box.dataset.percent = String(percent);
   };
   update({ fraction: 0, level: 0 });
   return { signal: controller.signal, element: box, update, close: () => box.remove() };
