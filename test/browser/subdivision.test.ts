@@ -64,7 +64,11 @@ describe('subdivision in the editor', () => {
       await typeInto(page, 'subdivision', '3');
       const box = page.locator('#subdivision-progress');
       await box.waitFor({ state: 'attached' });
-      await screenshot(page, 'subdivision-progress'); // the box with its bar and Cancel, for the eye
+      // the box with its bar and Cancel, for the eye; capturing paints on the main thread, so that window is
+      // left out of the long-task check (it is the test's work, not the editor's)
+      const shotFrom = await page.evaluate(() => performance.now());
+      await screenshot(page, 'subdivision-progress');
+      const shotTo = await page.evaluate(() => performance.now());
       const seen = new Set<string>();
       while (await box.count()) {
         const now = await box.getAttribute('data-percent').catch(() => null);
@@ -80,11 +84,14 @@ describe('subdivision in the editor', () => {
       const t = await timeline(page);
       expect(t.shown.length).toBe(2);
       expect(t.hidden.length).toBe(2);
-      const during = [...tasksWhileWorking(t, 0), ...tasksWhileWorking(t, 1)];
+      const inShot = (x: { start: number; duration: number }) => x.start < shotTo && x.start + x.duration > shotFrom;
+      const during = [...tasksWhileWorking(t, 0), ...tasksWhileWorking(t, 1)].filter((x) => !inShot(x));
       const longest = Math.max(0, ...during.map((x) => x.duration));
+      for (const x of during) console.log(`long task ${x.duration.toFixed(0)} ms at ${(x.start - t.shown[0]).toFixed(0)} ms (box shown at 0 and ${(t.shown[1] - t.shown[0]).toFixed(0)}, hidden at ${(t.hidden[0] - t.shown[0]).toFixed(0)} and ${(t.hidden[1] - t.shown[0]).toFixed(0)})`);
       const after = t.tasks.filter((x) => x.start >= t.hidden[1]);
       console.log(`subdivision: worker phase ${(t.hidden[1] - t.shown[1]).toFixed(0)} ms, progress values seen ${[...seen].join(',')}, `
-        + `longest main-thread task during it ${longest.toFixed(0)} ms; after it (install, bind, first render): `
+        + `longest main-thread task during it ${longest.toFixed(0)} ms `
+        + `(left out while screenshotting: ${t.tasks.filter(inShot).map((x) => x.duration.toFixed(0)).join(', ') || 'none'}); after it (install, bind, first render): `
         + `${after.map((x) => x.duration.toFixed(0)).join(', ') || 'none'} ms`);
       expect(longest, 'longest main-thread task while the worker ran').toBeLessThanOrEqual(100);
 

@@ -1,4 +1,3 @@
-/// <reference lib="webworker" />
 // The Web Worker that runs Loop subdivision off the main thread: one request per worker, progress while it
 // runs, the finished geometry's arrays (attributes unpacked, bounds computed) transferred back, so the page
 // only wraps them. Cancelling terminates the worker (see subdivideInWorker).
@@ -6,7 +5,13 @@ import { geometryArrayBuffers, toGeometryArrays } from './geometryArrays.js';
 import { loopSubdivide } from './loopSubdivide.js';
 import type { SubdivisionReply, SubdivisionRequest } from './protocol.js';
 
-const scope = self as unknown as DedicatedWorkerGlobalScope;
+/** The worker's global scope, typed narrowly (the project's lib is DOM; pulling in the webworker lib would retype globals for every file). */
+interface WorkerScope {
+  onmessage: ((event: MessageEvent<SubdivisionRequest>) => void) | null;
+  postMessage(message: SubdivisionReply, transfer: Transferable[]): void;
+}
+
+const scope = self as unknown as WorkerScope;
 
 scope.onmessage = (event: MessageEvent<SubdivisionRequest>) => {
   const { mesh, layout, level, settings } = event.data;
