@@ -1,6 +1,9 @@
+import type * as THREE from 'three';
 import { parseLattice, type Lattice } from '../../core/index.js';
 import type { DeformBackend } from '../../three/DeformBackend.js';
 import { latticeStructureKey } from '../../three/latticeKey.js';
+import { showSubdivisionProgress } from '../assets/subdivision/progressPanel.js';
+import { SubdivisionCancelled, subdivideSourcesInWorker } from '../assets/subdivision/subdivideInWorker.js';
 import { errorText } from '../errorText.js';
 import { copyPoints } from '../latticeEdits.js';
 import { applySubdivision, prepareSceneModel, type SceneModel } from '../model.js';
@@ -91,14 +94,16 @@ export class SceneLoader {
     const model = h.bound.model;
     if (!model || model.subdivision === level) return;
     try {
+      const ready = await subdivideWithProgress(model, level);
       await h.working(`Subdividing (level ${level})…`, () => {
-        applySubdivision(model, level, h.backend);
+        applySubdivision(model, level, h.backend, ready);
         h.bound.rebind(h.bound.lattice);
         h.sizesChanged();
       });
       h.docs.commit('Subdivision');
     } catch (error) {
-      h.error(`Subdivision failed: ${errorText(error)}`);
+      if (error instanceof SubdivisionCancelled) h.status('Subdivision cancelled: the model is as it was');
+      else h.error(`Subdivision failed: ${errorText(error)}`);
       h.changed();
     }
   }
@@ -113,8 +118,9 @@ export class SceneLoader {
     if (!model || !shown || !sameModel(model.ref, d.model)) {
       await this.load(d.model, d.subdivision, d.lattice);
     } else if (diff.model) {
+      const ready = await subdivideWithProgress(model, d.subdivision);
       await h.working('Subdividing…', () => {
-        applySubdivision(model, d.subdivision, h.backend);
+        applySubdivision(model, d.subdivision, h.backend, ready);
         this.installLattice(parseLattice(d.lattice), true);
       });
     } else if (diff.lattice) {
@@ -130,5 +136,19 @@ export class SceneLoader {
     h.docs.adopt(d);
     h.sizesChanged();
     h.committed();
+  }
+}
+
+/**
+ * Loop subdivision of the model's rest geometry in a worker, with a progress box and Cancel
+ * (SubdivisionCancelled; nothing in the scene has changed then). Only installing the result blocks.
+ */
+async function subdivideWithProgress(model: SceneModel, level: number): Promise<Map<THREE.BufferGeometry, THREE.BufferGeometry> | undefined> {
+  if (level === 0) return undefined;
+  const progress = showSubdivisionProgress(level);
+  try {
+    return await subdivideSourcesInWorker(model.sources, level, { onProgress: progress.update, signal: progress.signal });
+  } finally {
+    progress.close();
   }
 }
