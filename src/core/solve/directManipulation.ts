@@ -1,0 +1,143 @@
+import { FfdError } from '../errors.js';
+import type { Lattice } from '../lattice.js';
+import type { Vec3 } from '../types.js';
+import { ConstraintRows } from './constraintRows.js';
+import { ConstraintSystem } from './constraintSystem.js';
+import { resolveFreeSet, type FreeSetSpec } from './freeSet.js';
+
+/** A point of the model in rest space, dragged (it gets a target each step) or pinned where it is now. */
+export interface DragConstraint {
+  point: Vec3 | ArrayLike<number>;
+  pinned?: boolean;
+  /** Relative importance when not every constraint can be met (more constraints than free points, damping). Default 1. */
+  weight?: number;
+}
+
+export interface DirectManipulationOptions {
+  /** Which control points may move; default all. Cells and falloff are measured around the dragged points. */
+  free?: FreeSetSpec;
+  /** Tikhonov damping λ ≥ 0 (min ‖BΔP − ΔX‖² + λ‖ΔP‖²); default 0, the exact minimum-norm answer. */
+  damping?: number;
+}
+
+export interface SolveResult {
+  /** Control points the solve may change (the same every step of a session), ascending. */
+  readonly changed: Int32Array;
+  /** Largest and root-mean-square distance between a constrained point and its target, world units. */
+  readonly residualMax: number;
+  readonly residualRms: number;
+  /** Rank of the system: below the constraint count when constraints are dependent or too many. */
+  readonly rank: number;
+}
+
+/**
+ * One drag of surface points (Hsu, Hughes & Kaufman 1992). Created at drag start: it records the
+ * lattice's control points and the constrained points' current positions, builds the rows of B and
+ * factorises the system once. Each `solve(targets)` then costs a back-substitution and Bᵀz: the
+ * lattice is set to start + ΔP with ΔP the minimum-norm change of the free control points that moves
+ * every dragged point to its target and keeps every pinned point where it was at the start.
+ */
+export class DirectManipulation {
+  readonly lattice: Lattice;
+  readonly system: ConstraintSystem;
+  readonly constraintCount: number;
+  /** Indices of the dragged (not pinned) constraints, in order: targets come in this order. */
+  readonly dragged: Int32Array;
+  /** Deformed position of every constraint at the start, 3m. */
+  readonly startPositions: Float64Array;
+  private readonly startPoints: Float64Array;
+  private readonly next: Float64Array;
+  private readonly deltaX: Float64Array;
+  private readonly deltaP: Float64Array;
+  private readonly changed: Int32Array;
+  private readonly check: Float64Array;
+  private readonly disp: Float64Array;
+
+  constructor(lattice: Lattice, constraints: readonly DragConstraint[], options: DirectManipulationOptions = {}) {
+    const m = constraints.length;
+    const points = new Float64Array(3 * m), weights = new Float64Array(m), dragged: number[] = [];
+    constraints.forEach((c, i) => {
+      if (!c || !c.point || c.point.length !== 3) throw new FfdError(`constraint ${i}: point must be three numbers`);
+      points.set([c.point[0], c.point[1], c.point[2]], 3 * i);
+      weights[i] = c.weight ?? 1;
+      if (!c.pinned) dragged.push(i);
+    });
+    this.lattice = lattice;
+    this.constraintCount = m;
+    this.dragged = Int32Array.from(dragged);
+    const rows = new ConstraintRows(lattice, points);
+    this.startPoints = Float64Array.from(lattice.points);
+    const d = lattice.displacements();
+    this.startPositions = new Float64Array(3 * m);
+    for (let c = 0; c < m; c++) rows.position(c, d, this.startPositions);
+    const anchorLocal = new Float64Array(3 * dragged.length), anchorWorld = new Float64Array(3 * dragged.length);
+    dragged.forEach((c, p) => {
+      for (let a = 0; a < 3; a++) { anchorLocal[3 * p + a] = rows.local[3 * c + a]; anchorWorld[3 * p + a] = this.startPositions[3 * c + a]; }
+    });
+    const free = resolveFreeSet(lattice, options.free, { local: anchorLocal, world: anchorWorld });
+    this.system = new ConstraintSystem(rows, free, weights, options.damping ?? 0);
+    const active = this.system.active;
+    this.changed = Int32Array.from(active, (f) => free.indices[f]).sort();
+    this.next = new Float64Array(this.startPoints.length);
+    this.deltaX = new Float64Array(3 * m);
+    this.deltaP = new Float64Array(3 * active.length);
+    this.check = new Float64Array(3 * m);
+    this.disp = new Float64Array(this.startPoints.length);
+  }
+
+  /** The deformed position of constraint c at the start (a pin's target). */
+  startPosition(c: number): Vec3 {
+    return [this.startPositions[3 * c], this.startPositions[3 * c + 1], this.startPositions[3 * c + 2]];
+  }
+
+  /**
+   * Moves the dragged points to `targets` (3 numbers per dragged constraint, in `dragged` order)
+   * from the drag's start state, pins held, and writes the lattice (one `setPoints`).
+   */
+  solve(targets: ArrayLike<number>): SolveResult {
+    const nd = this.dragged.length;
+    if (targets.length !== 3 * nd) throw new FfdError(`targets: expected ${3 * nd} numbers (3 per dragged point), got ${targets.length}`);
+    const dx = this.deltaX;
+    dx.fill(0);
+    for (let p = 0; p < nd; p++) {
+      const c = this.dragged[p];
+      for (let a = 0; a < 3; a++) {
+        const t = targets[3 * p + a];
+        if (!Number.isFinite(t)) throw new FfdError(`targets: dragged point ${p} has a non-finite coordinate`);
+        dx[3 * c + a] = t - this.startPositions[3 * c + a];
+      }
+    }
+    const sys = this.system, active = sys.active, free = sys.free, dp = this.deltaP;
+    sys.solve(dx, dp);
+    const next = this.next;
+    next.set(this.startPoints);
+    for (let a = 0; a < active.length; a++) {
+      const q = free.indices[active[a]];
+      next[3 * q] += dp[3 * a]; next[3 * q + 1] += dp[3 * a + 1]; next[3 * q + 2] += dp[3 * a + 2];
+    }
+    this.lattice.setPoints(next);
+    return { changed: this.changed, ...this.residual(targets), rank: sys.rank };
+  }
+
+  /** Puts the lattice back as it was at the drag start. */
+  cancel(): void {
+    this.lattice.setPoints(this.startPoints);
+  }
+
+  private residual(targets: ArrayLike<number>): { residualMax: number; residualRms: number } {
+    const m = this.constraintCount, rows = this.system.rows, pos = this.check;
+    const d = this.lattice.displacements(this.disp);
+    let max = 0, sum = 0, p = 0;
+    for (let c = 0; c < m; c++) {
+      rows.position(c, d, pos);
+      const dragged = p < this.dragged.length && this.dragged[p] === c;
+      const tx = dragged ? targets[3 * p] : this.startPositions[3 * c];
+      const ty = dragged ? targets[3 * p + 1] : this.startPositions[3 * c + 1];
+      const tz = dragged ? targets[3 * p + 2] : this.startPositions[3 * c + 2];
+      if (dragged) p++;
+      const e = Math.hypot(pos[3 * c] - tx, pos[3 * c + 1] - ty, pos[3 * c + 2] - tz);
+      max = Math.max(max, e); sum += e * e;
+    }
+    return { residualMax: max, residualRms: m > 0 ? Math.sqrt(sum / m) : 0 };
+  }
+}

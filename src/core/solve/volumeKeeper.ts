@@ -1,0 +1,243 @@
+import { FfdError } from '../errors.js';
+import { FieldEvaluator } from '../fieldEvaluator.js';
+import { dualRows } from '../frame.js';
+import type { Lattice } from '../lattice.js';
+import { ConstraintRows } from './constraintRows.js';
+import { ConstraintSystem } from './constraintSystem.js';
+import { meshClosure } from './meshVolume.js';
+import { resolveFreeSet, type FreeSetSpec } from './freeSet.js';
+
+export interface VolumeKeeperOptions {
+  /** Stop when |V − V₀| / |V₀| is at most this. Default 1e-9. */
+  tolerance?: number;
+  /** Corrections per call (each: gradient, projection, exact line search). Default 4. */
+  maxIterations?: number;
+}
+
+export interface VolumeCorrection {
+  /** Enclosed volume after the correction. */
+  readonly volume: number;
+  /** |V − V₀| / |V₀| after the correction. */
+  readonly relativeError: number;
+  /** Corrections applied (0: the volume was already within tolerance). */
+  readonly iterations: number;
+  /** Control points the correction moved, ascending (empty when none). */
+  readonly changed: Int32Array;
+}
+
+/**
+ * "Preserve volume" for one closed mesh bound to one lattice shape (Hirota et al. 1999, Hahmann et
+ * al. 2012). `correct` moves the free control points along the minimum-norm direction that changes
+ * the enclosed volume, ∂V/∂P = Σ_v ∂V/∂x_v · w(x_v), with every component that would move a
+ * constrained point projected out (the drag and pin constraints of a DirectManipulation keep holding
+ * exactly). Because the mesh's vertices are linear in P, V along that direction is a cubic in the
+ * step length: it is solved for V = V₀ exactly, so one correction normally reaches rounding level.
+ */
+export class VolumeKeeper {
+  readonly vertexCount: number;
+  /** The volume `correct` restores; set at construction from the lattice as it is then. */
+  targetVolume: number;
+  private readonly index: Uint32Array;
+  private readonly rest: Float64Array;
+  private readonly local: Float64Array;
+  private readonly moves: Uint8Array;
+  private readonly field: FieldEvaluator;
+  private readonly shape: string;
+  private readonly tolerance: number;
+  private readonly maxIterations: number;
+  private readonly pos: Float64Array; private readonly grad: Float64Array; private readonly dir: Float64Array;
+  private readonly disp: Float64Array; private readonly g: Float64Array; private readonly D: Float64Array;
+  private readonly out = new Float64Array(3);
+
+  constructor(lattice: Lattice, restPositions: ArrayLike<number>, index: ArrayLike<number>, options: VolumeKeeperOptions = {}) {
+    const open = meshClosure(restPositions, index);
+    if (open > 0) throw new FfdError(`preserve volume: the mesh is open (${open} edge${open === 1 ? '' : 's'} not shared by exactly two triangles), so it encloses no volume`);
+    this.tolerance = options.tolerance ?? 1e-9;
+    this.maxIterations = options.maxIterations ?? 4;
+    const n = restPositions.length / 3;
+    this.vertexCount = n;
+    this.index = Uint32Array.from(index);
+    this.rest = Float64Array.from(restPositions);
+    this.field = new FieldEvaluator(lattice);
+    this.shape = shapeKey(lattice);
+    this.local = new Float64Array(3 * n);
+    this.moves = new Uint8Array(n);
+    const m = dualRows(lattice.frame), o = lattice.frame.origin;
+    for (let v = 0; v < n; v++) {
+      const x = this.rest[3 * v] - o[0], y = this.rest[3 * v + 1] - o[1], z = this.rest[3 * v + 2] - o[2];
+      const s = m[0] * x + m[1] * y + m[2] * z, t = m[3] * x + m[4] * y + m[5] * z, u = m[6] * x + m[7] * y + m[8] * z;
+      this.local[3 * v] = s; this.local[3 * v + 1] = t; this.local[3 * v + 2] = u;
+      this.moves[v] = this.field.moves(s, t, u) ? 1 : 0;
+    }
+    this.pos = new Float64Array(3 * n); this.grad = new Float64Array(3 * n); this.dir = new Float64Array(3 * n);
+    this.disp = new Float64Array(3 * lattice.count); this.g = new Float64Array(3 * lattice.count); this.D = new Float64Array(3 * lattice.count);
+    this.targetVolume = this.volume(lattice);
+    if (!(Math.abs(this.targetVolume) > 0)) throw new FfdError('preserve volume: the mesh encloses zero volume');
+  }
+
+  /** Enclosed volume of the mesh deformed by `lattice` (float64). */
+  volume(lattice: Lattice): number {
+    this.checkShape(lattice);
+    this.deformInto(lattice);
+    return this.volumeAndGradient(false);
+  }
+
+  /**
+   * Restores `targetVolume` by moving free control points. `system` is a DirectManipulation's
+   * `system` (its free set and its constraints, held exactly), or null for all points free, unconstrained.
+   */
+  correct(lattice: Lattice, system: ConstraintSystem | null = null): VolumeCorrection {
+    this.checkShape(lattice);
+    const sys = system ?? unconstrainedSystem(lattice);
+    const free = sys.free, active = sys.active, V0 = this.targetVolume;
+    const moved = new Uint8Array(lattice.count);
+    let V = 0, iterations = 0;
+    for (;;) {
+      this.deformInto(lattice);
+      V = this.volumeAndGradient(true);
+      if (Math.abs(V - V0) <= this.tolerance * Math.abs(V0) || iterations >= this.maxIterations) break;
+      this.scatterGradient();
+      // y-space direction h = W^½ g over the free points, then the constraint projection
+      const nf = free.indices.length, h = new Float64Array(3 * nf);
+      for (let f = 0; f < nf; f++) {
+        const q = free.indices[f], sw = free.sqrtWeight[f];
+        h[3 * f] = sw * this.g[3 * q]; h[3 * f + 1] = sw * this.g[3 * q + 1]; h[3 * f + 2] = sw * this.g[3 * q + 2];
+      }
+      const ha = new Float64Array(3 * active.length);
+      for (let a = 0; a < active.length; a++) for (let d = 0; d < 3; d++) ha[3 * a + d] = h[3 * active[a] + d];
+      sys.projectOut(ha);
+      for (let a = 0; a < active.length; a++) for (let d = 0; d < 3; d++) h[3 * active[a] + d] = ha[3 * a + d];
+      const D = this.D;
+      D.fill(0);
+      let slope = 0;
+      for (let f = 0; f < nf; f++) {
+        const q = free.indices[f], sw = free.sqrtWeight[f];
+        for (let d = 0; d < 3; d++) { D[3 * q + d] = sw * h[3 * f + d]; slope += h[3 * f + d] * h[3 * f + d]; }
+      }
+      if (!(slope > 1e-300)) break; // the constraints leave no direction that changes the volume
+      this.gatherDirection();
+      const mu = this.stepLength(V0);
+      if (!Number.isFinite(mu)) break;
+      const next = Float64Array.from(lattice.points);
+      for (let f = 0; f < nf; f++) {
+        const q = free.indices[f];
+        for (let d = 0; d < 3; d++) next[3 * q + d] += mu * D[3 * q + d];
+        if (D[3 * q] !== 0 || D[3 * q + 1] !== 0 || D[3 * q + 2] !== 0) moved[q] = 1;
+      }
+      lattice.setPoints(next);
+      iterations++;
+    }
+    const changed: number[] = [];
+    for (let q = 0; q < moved.length; q++) if (moved[q]) changed.push(q);
+    return { volume: V, relativeError: Math.abs(V - V0) / Math.abs(V0), iterations, changed: Int32Array.from(changed) };
+  }
+
+  /** pos = deformed vertices. */
+  private deformInto(lattice: Lattice): void {
+    const d = lattice.displacements(this.disp), L = this.local, r = this.rest, p = this.pos, out = this.out;
+    for (let v = 0; v < this.vertexCount; v++) {
+      if (this.moves[v]) {
+        this.field.displacement(d, L[3 * v], L[3 * v + 1], L[3 * v + 2], out);
+        p[3 * v] = r[3 * v] + out[0]; p[3 * v + 1] = r[3 * v + 1] + out[1]; p[3 * v + 2] = r[3 * v + 2] + out[2];
+      } else {
+        p[3 * v] = r[3 * v]; p[3 * v + 1] = r[3 * v + 1]; p[3 * v + 2] = r[3 * v + 2];
+      }
+    }
+  }
+
+  /** V of pos; with `gradient`, also grad = ∂V/∂x per vertex. */
+  private volumeAndGradient(gradient: boolean): number {
+    const p = this.pos, idx = this.index, G = this.grad;
+    if (gradient) G.fill(0);
+    let sum = 0;
+    for (let t = 0; t < idx.length; t += 3) {
+      const a = 3 * idx[t], b = 3 * idx[t + 1], c = 3 * idx[t + 2];
+      const ax = p[a], ay = p[a + 1], az = p[a + 2], bx = p[b], by = p[b + 1], bz = p[b + 2], cx = p[c], cy = p[c + 1], cz = p[c + 2];
+      const bcx = by * cz - bz * cy, bcy = bz * cx - bx * cz, bcz = bx * cy - by * cx;
+      sum += ax * bcx + ay * bcy + az * bcz;
+      if (gradient) {
+        G[a] += bcx; G[a + 1] += bcy; G[a + 2] += bcz;
+        G[b] += cy * az - cz * ay; G[b + 1] += cz * ax - cx * az; G[b + 2] += cx * ay - cy * ax;
+        G[c] += ay * bz - az * by; G[c + 1] += az * bx - ax * bz; G[c + 2] += ax * by - ay * bx;
+      }
+    }
+    if (gradient) for (let i = 0; i < G.length; i++) G[i] /= 6;
+    return sum / 6;
+  }
+
+  /** g_q = Σ_v w_q(x_v) · ∂V/∂x_v. */
+  private scatterGradient(): void {
+    const f = this.field, g = this.g, G = this.grad, L = this.local;
+    g.fill(0);
+    const { bx, by, bz, ix, iy, iz, wx, wy, wz, ny, nz } = f;
+    for (let v = 0; v < this.vertexCount; v++) {
+      if (!this.moves[v]) continue;
+      bx.eval(L[3 * v], ix, wx, null); by.eval(L[3 * v + 1], iy, wy, null); bz.eval(L[3 * v + 2], iz, wz, null);
+      const gx = G[3 * v], gy = G[3 * v + 1], gz = G[3 * v + 2];
+      for (let a = 0; a < bx.m; a++) {
+        const rowA = ix[a] * ny, wa = wx[a];
+        for (let b = 0; b < by.m; b++) {
+          const rowB = (rowA + iy[b]) * nz, wab = wa * wy[b];
+          for (let c = 0; c < bz.m; c++) {
+            const w = wab * wz[c], q = 3 * (rowB + iz[c]);
+            g[q] += w * gx; g[q + 1] += w * gy; g[q + 2] += w * gz;
+          }
+        }
+      }
+    }
+  }
+
+  /** dir_v = Σ_q w_q(x_v) · D_q: how each vertex moves per unit step. */
+  private gatherDirection(): void {
+    const L = this.local, e = this.dir, out = this.out;
+    for (let v = 0; v < this.vertexCount; v++) {
+      if (this.moves[v]) {
+        this.field.displacement(this.D, L[3 * v], L[3 * v + 1], L[3 * v + 2], out);
+        e[3 * v] = out[0]; e[3 * v + 1] = out[1]; e[3 * v + 2] = out[2];
+      } else {
+        e[3 * v] = 0; e[3 * v + 1] = 0; e[3 * v + 2] = 0;
+      }
+    }
+  }
+
+  /** The root nearest 0 of V(pos + μ·dir) = V0, V being an exact cubic in μ. */
+  private stepLength(V0: number): number {
+    const p = this.pos, e = this.dir, idx = this.index;
+    let k0 = 0, k1 = 0, k2 = 0, k3 = 0;
+    for (let t = 0; t < idx.length; t += 3) {
+      const a = 3 * idx[t], b = 3 * idx[t + 1], c = 3 * idx[t + 2];
+      k0 += triple(p, a, p, b, p, c);
+      k1 += triple(e, a, p, b, p, c) + triple(p, a, e, b, p, c) + triple(p, a, p, b, e, c);
+      k2 += triple(e, a, e, b, p, c) + triple(e, a, p, b, e, c) + triple(p, a, e, b, e, c);
+      k3 += triple(e, a, e, b, e, c);
+    }
+    const c0 = k0 / 6 - V0, c1 = k1 / 6, c2 = k2 / 6, c3 = k3 / 6;
+    let mu = 0;
+    for (let iter = 0; iter < 60; iter++) {
+      const f = ((c3 * mu + c2) * mu + c1) * mu + c0, df = (3 * c3 * mu + 2 * c2) * mu + c1;
+      if (df === 0) return NaN;
+      const step = f / df;
+      mu -= step;
+      if (Math.abs(step) <= 1e-15 * Math.abs(mu)) break;
+    }
+    return mu;
+  }
+
+  private checkShape(lattice: Lattice): void {
+    if (shapeKey(lattice) !== this.shape) throw new FfdError('preserve volume: the lattice frame, counts, basis or outside mode changed since the mesh was bound; make a new VolumeKeeper');
+  }
+}
+
+/** A system with no constraints over `free` (default all control points): for corrections outside a drag. */
+export function unconstrainedSystem(lattice: Lattice, free: FreeSetSpec = { kind: 'all' }): ConstraintSystem {
+  const empty = new Float64Array(0);
+  return new ConstraintSystem(new ConstraintRows(lattice, empty), resolveFreeSet(lattice, free, { local: empty, world: empty }), null, 0);
+}
+
+function triple(u: Float64Array, i: number, v: Float64Array, j: number, w: Float64Array, k: number): number {
+  return u[i] * (v[j + 1] * w[k + 2] - v[j + 2] * w[k + 1]) + u[i + 1] * (v[j + 2] * w[k] - v[j] * w[k + 2]) + u[i + 2] * (v[j] * w[k + 1] - v[j + 1] * w[k]);
+}
+
+function shapeKey(l: Lattice): string {
+  return JSON.stringify([l.frame, l.counts, l.basis, l.outside]);
+}
