@@ -55,10 +55,11 @@ export class ConstraintSystem {
     this.active = Int32Array.from(act);
     const n = this.active.length;
     this.A = new Float64Array(m * n);
+    const A = this.A, wx = rows.wx, wy = rows.wy, wz = rows.wz, sqrtC = this.sqrtC;
     for (let a = 0; a < n; a++) {
       const f = this.active[a], q = free.indices[f], sw = free.sqrtWeight[f];
       const i = Math.floor(q / (ny * nz)), j = Math.floor(q / nz) % ny, k = q % nz;
-      for (let c = 0; c < m; c++) this.A[c * n + a] = this.sqrtC[c] * rows.weight(c, i, j, k) * sw;
+      for (let c = 0; c < m; c++) A[c * n + a] = sqrtC[c] * wx[c * nx + i] * wy[c * ny + j] * wz[c * nz + k] * sw;
     }
     this.route = m <= n ? 'gram' : 'normal';
     this.gram = this.route === 'gram' ? this.gramMatrix() : this.normalMatrix();
@@ -85,6 +86,34 @@ export class ConstraintSystem {
     for (let a = 0; a < n; a++) {
       const sw = this.free.sqrtWeight[this.active[a]];
       out[3 * a] *= sw; out[3 * a + 1] *= sw; out[3 * a + 2] *= sw;
+    }
+  }
+
+  /**
+   * What the last `solve` achieves at each constraint, B·ΔP (3m), from the cached matrices: G·z on the
+   * Gram route (O(m²)), A·y on the normal route.
+   */
+  achieved(deltaP: Float64Array, out: Float64Array): void {
+    const m = this.m, n = this.active.length;
+    if (this.route === 'gram') {
+      const G = this.gram, z = this.zm;
+      for (let c = 0; c < m; c++) {
+        let x = 0, y = 0, w = 0;
+        for (let b = 0; b < m; b++) { const g = G[c * m + b]; x += g * z[3 * b]; y += g * z[3 * b + 1]; w += g * z[3 * b + 2]; }
+        const s = this.sqrtC[c];
+        out[3 * c] = x / s; out[3 * c + 1] = y / s; out[3 * c + 2] = w / s;
+      }
+      return;
+    }
+    const A = this.A;
+    for (let c = 0; c < m; c++) {
+      let x = 0, y = 0, w = 0;
+      for (let a = 0; a < n; a++) {
+        const v = A[c * n + a] / this.free.sqrtWeight[this.active[a]];
+        x += v * deltaP[3 * a]; y += v * deltaP[3 * a + 1]; w += v * deltaP[3 * a + 2];
+      }
+      const s = this.sqrtC[c];
+      out[3 * c] = x / s; out[3 * c + 1] = y / s; out[3 * c + 2] = w / s;
     }
   }
 

@@ -51,7 +51,6 @@ export class DirectManipulation {
   private readonly deltaP: Float64Array;
   private readonly changed: Int32Array;
   private readonly check: Float64Array;
-  private readonly disp: Float64Array;
 
   constructor(lattice: Lattice, constraints: readonly DragConstraint[], options: DirectManipulationOptions = {}) {
     const m = constraints.length;
@@ -82,7 +81,6 @@ export class DirectManipulation {
     this.deltaX = new Float64Array(3 * m);
     this.deltaP = new Float64Array(3 * active.length);
     this.check = new Float64Array(3 * m);
-    this.disp = new Float64Array(this.startPoints.length);
   }
 
   /** The deformed position of constraint c at the start (a pin's target). */
@@ -116,7 +114,7 @@ export class DirectManipulation {
       next[3 * q] += dp[3 * a]; next[3 * q + 1] += dp[3 * a + 1]; next[3 * q + 2] += dp[3 * a + 2];
     }
     this.lattice.setPoints(next);
-    return { changed: this.changed, ...this.residual(targets), rank: sys.rank };
+    return { changed: this.changed, ...this.residual(), rank: sys.rank };
   }
 
   /** Puts the lattice back as it was at the drag start. */
@@ -124,18 +122,13 @@ export class DirectManipulation {
     this.lattice.setPoints(this.startPoints);
   }
 
-  private residual(targets: ArrayLike<number>): { residualMax: number; residualRms: number } {
-    const m = this.constraintCount, rows = this.system.rows, pos = this.check;
-    const d = this.lattice.displacements(this.disp);
-    let max = 0, sum = 0, p = 0;
+  /** Distances between what the solve achieves (B·ΔP from the cached system) and each constraint's move. */
+  private residual(): { residualMax: number; residualRms: number } {
+    const m = this.constraintCount, got = this.check, want = this.deltaX;
+    this.system.achieved(this.deltaP, got);
+    let max = 0, sum = 0;
     for (let c = 0; c < m; c++) {
-      rows.position(c, d, pos);
-      const dragged = p < this.dragged.length && this.dragged[p] === c;
-      const tx = dragged ? targets[3 * p] : this.startPositions[3 * c];
-      const ty = dragged ? targets[3 * p + 1] : this.startPositions[3 * c + 1];
-      const tz = dragged ? targets[3 * p + 2] : this.startPositions[3 * c + 2];
-      if (dragged) p++;
-      const e = Math.hypot(pos[3 * c] - tx, pos[3 * c + 1] - ty, pos[3 * c + 2] - tz);
+      const e = Math.hypot(got[3 * c] - want[3 * c], got[3 * c + 1] - want[3 * c + 1], got[3 * c + 2] - want[3 * c + 2]);
       max = Math.max(max, e); sum += e * e;
     }
     return { residualMax: max, residualRms: m > 0 ? Math.sqrt(sum / m) : 0 };

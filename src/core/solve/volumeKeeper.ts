@@ -1,6 +1,6 @@
+import { FfdBinding } from '../binding.js';
 import { FfdError } from '../errors.js';
 import { FieldEvaluator } from '../fieldEvaluator.js';
-import { dualRows } from '../frame.js';
 import type { Lattice } from '../lattice.js';
 import { ConstraintRows } from './constraintRows.js';
 import { ConstraintSystem } from './constraintSystem.js';
@@ -42,12 +42,14 @@ export class VolumeKeeper {
   private readonly local: Float64Array;
   private readonly moves: Uint8Array;
   private readonly field: FieldEvaluator;
+  /** The full evaluations (vertices, and vertices moved by a direction) run through the fast bound kernels. */
+  private readonly binding: FfdBinding;
+  private readonly probe: Lattice;
   private readonly shape: string;
   private readonly tolerance: number;
   private readonly maxIterations: number;
   private readonly pos: Float64Array; private readonly grad: Float64Array; private readonly dir: Float64Array;
   private readonly disp: Float64Array; private readonly g: Float64Array; private readonly D: Float64Array;
-  private readonly out = new Float64Array(3);
 
   constructor(lattice: Lattice, restPositions: ArrayLike<number>, index: ArrayLike<number>, options: VolumeKeeperOptions = {}) {
     const open = meshClosure(restPositions, index);
@@ -60,15 +62,11 @@ export class VolumeKeeper {
     this.rest = Float64Array.from(restPositions);
     this.field = new FieldEvaluator(lattice);
     this.shape = shapeKey(lattice);
-    this.local = new Float64Array(3 * n);
+    this.binding = FfdBinding.bind(lattice, this.rest);
+    this.probe = lattice.clone();
+    this.local = this.binding.localCoordinates;
     this.moves = new Uint8Array(n);
-    const m = dualRows(lattice.frame), o = lattice.frame.origin;
-    for (let v = 0; v < n; v++) {
-      const x = this.rest[3 * v] - o[0], y = this.rest[3 * v + 1] - o[1], z = this.rest[3 * v + 2] - o[2];
-      const s = m[0] * x + m[1] * y + m[2] * z, t = m[3] * x + m[4] * y + m[5] * z, u = m[6] * x + m[7] * y + m[8] * z;
-      this.local[3 * v] = s; this.local[3 * v + 1] = t; this.local[3 * v + 2] = u;
-      this.moves[v] = this.field.moves(s, t, u) ? 1 : 0;
-    }
+    for (let v = 0; v < n; v++) this.moves[v] = this.field.moves(this.local[3 * v], this.local[3 * v + 1], this.local[3 * v + 2]) ? 1 : 0;
     this.pos = new Float64Array(3 * n); this.grad = new Float64Array(3 * n); this.dir = new Float64Array(3 * n);
     this.disp = new Float64Array(3 * lattice.count); this.g = new Float64Array(3 * lattice.count); this.D = new Float64Array(3 * lattice.count);
     this.targetVolume = this.volume(lattice);
@@ -115,7 +113,7 @@ export class VolumeKeeper {
         for (let d = 0; d < 3; d++) { D[3 * q + d] = sw * h[3 * f + d]; slope += h[3 * f + d] * h[3 * f + d]; }
       }
       if (!(slope > 1e-300)) break; // the constraints leave no direction that changes the volume
-      this.gatherDirection();
+      this.gatherDirection(lattice);
       const mu = this.stepLength(V0);
       if (!Number.isFinite(mu)) break;
       const next = Float64Array.from(lattice.points);
@@ -134,15 +132,7 @@ export class VolumeKeeper {
 
   /** pos = deformed vertices. */
   private deformInto(lattice: Lattice): void {
-    const d = lattice.displacements(this.disp), L = this.local, r = this.rest, p = this.pos, out = this.out;
-    for (let v = 0; v < this.vertexCount; v++) {
-      if (this.moves[v]) {
-        this.field.displacement(d, L[3 * v], L[3 * v + 1], L[3 * v + 2], out);
-        p[3 * v] = r[3 * v] + out[0]; p[3 * v + 1] = r[3 * v + 1] + out[1]; p[3 * v + 2] = r[3 * v + 2] + out[2];
-      } else {
-        p[3 * v] = r[3 * v]; p[3 * v + 1] = r[3 * v + 1]; p[3 * v + 2] = r[3 * v + 2];
-      }
-    }
+    this.binding.evaluate(lattice, { positions: this.pos });
   }
 
   /** V of pos; with `gradient`, also grad = ∂V/∂x per vertex. */
@@ -187,17 +177,14 @@ export class VolumeKeeper {
     }
   }
 
-  /** dir_v = Σ_q w_q(x_v) · D_q: how each vertex moves per unit step. */
-  private gatherDirection(): void {
-    const L = this.local, e = this.dir, out = this.out;
-    for (let v = 0; v < this.vertexCount; v++) {
-      if (this.moves[v]) {
-        this.field.displacement(this.D, L[3 * v], L[3 * v + 1], L[3 * v + 2], out);
-        e[3 * v] = out[0]; e[3 * v + 1] = out[1]; e[3 * v + 2] = out[2];
-      } else {
-        e[3 * v] = 0; e[3 * v + 1] = 0; e[3 * v + 2] = 0;
-      }
-    }
+  /** dir_v = Σ_q w_q(x_v) · D_q: how each vertex moves per unit step (the field of a probe lattice P⁰ + D). */
+  private gatherDirection(lattice: Lattice): void {
+    const d = lattice.displacements(this.disp), p = lattice.points, D = this.D, probe = this.probe;
+    for (let i = 0; i < d.length; i++) d[i] = p[i] - d[i] + D[i];
+    probe.setPoints(d);
+    const e = this.dir, r = this.rest;
+    this.binding.evaluate(probe, { positions: e });
+    for (let i = 0; i < e.length; i++) e[i] -= r[i];
   }
 
   /** The root nearest 0 of V(pos + μ·dir) = V0, V being an exact cubic in μ. */

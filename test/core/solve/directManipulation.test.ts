@@ -18,8 +18,13 @@ function diagonal(l: Lattice): number {
   return Math.hypot(S[0] + T[0] + U[0], S[1] + T[1] + U[1], S[2] + T[2] + U[2]);
 }
 
+/**
+ * Points in the box, and for `extend` lattices of local bases up to 0.3 outside it. (Bernstein clamps
+ * the coordinate outside, so points past the same face share rows there and may be dependent: that
+ * case is the rank-deficient one, tested on its own.)
+ */
 function points(l: Lattice, random: () => number, n: number): Vec3[] {
-  const flat = pointsAround(l, random, n, l.outside === 'keep' ? 0 : 0.3);
+  const flat = pointsAround(l, random, n, l.outside === 'keep' || l.basis.includes('bernstein') ? 0 : 0.3);
   return Array.from({ length: n }, (_, p) => [flat[3 * p], flat[3 * p + 1], flat[3 * p + 2]] as Vec3);
 }
 
