@@ -35,7 +35,7 @@ export class ConstraintSystem {
 
   constructor(rows: ConstraintRows, free: FreeSet, weights: ArrayLike<number> | null, damping = 0) {
     if (!(damping >= 0) || !Number.isFinite(damping)) throw new FfdError(`damping must be a non-negative number, got ${String(damping)}`);
-    const m = rows.m, [nx, ny, nz] = rows.counts;
+    const m = rows.m;
     this.rows = rows; this.free = free; this.m = m; this.damping = damping;
     this.sqrtC = new Float64Array(m);
     for (let c = 0; c < m; c++) {
@@ -43,24 +43,10 @@ export class ConstraintSystem {
       if (!(w > 0) || !Number.isFinite(w)) throw new FfdError(`constraint ${c}: weight must be a positive number, got ${String(w)}`);
       this.sqrtC[c] = Math.sqrt(w);
     }
-    // active = free points inside some constraint's support box (weights can still be 0 there, harmless)
-    const touched = new Uint8Array(nx * ny * nz), s = rows.support;
-    for (let c = 0; c < m; c++) {
-      for (let i = s[6 * c]; i <= s[6 * c + 1]; i++) for (let j = s[6 * c + 2]; j <= s[6 * c + 3]; j++) {
-        for (let k = s[6 * c + 4]; k <= s[6 * c + 5]; k++) touched[(i * ny + j) * nz + k] = 1;
-      }
-    }
-    const act: number[] = [];
-    for (let f = 0; f < free.indices.length; f++) if (touched[free.indices[f]]) act.push(f);
-    this.active = Int32Array.from(act);
+    this.active = activePoints(rows, free);
     const n = this.active.length;
     this.A = new Float64Array(m * n);
-    const A = this.A, wx = rows.wx, wy = rows.wy, wz = rows.wz, sqrtC = this.sqrtC;
-    for (let a = 0; a < n; a++) {
-      const f = this.active[a], q = free.indices[f], sw = free.sqrtWeight[f];
-      const i = Math.floor(q / (ny * nz)), j = Math.floor(q / nz) % ny, k = q % nz;
-      for (let c = 0; c < m; c++) A[c * n + a] = sqrtC[c] * wx[c * nx + i] * wy[c * ny + j] * wz[c * nz + k] * sw;
-    }
+    fillScaledRows(this.A, rows, free, this.active, this.sqrtC);
     this.route = m <= n ? 'gram' : 'normal';
     this.gram = this.route === 'gram' ? this.gramMatrix() : this.normalMatrix();
     this.factor = new SymmetricPseudoInverse(this.gram, this.route === 'gram' ? m : n, damping);
@@ -190,5 +176,35 @@ export class ConstraintSystem {
     }
     for (let a = 0; a < n; a++) for (let b = 0; b < a; b++) M[b * n + a] = M[a * n + b];
     return M;
+  }
+}
+
+/** Positions in free.indices of the free points inside some constraint's support box. */
+function activePoints(rows: ConstraintRows, free: FreeSet): Int32Array {
+  const [nx, ny, nz] = rows.counts, s = rows.support, touched = new Uint8Array(nx * ny * nz);
+  for (let c = 0; c < rows.m; c++) {
+    const i0 = s[6 * c], i1 = s[6 * c + 1], j0 = s[6 * c + 2], j1 = s[6 * c + 3], k0 = s[6 * c + 4], k1 = s[6 * c + 5];
+    for (let i = i0; i <= i1; i++) for (let j = j0; j <= j1; j++) {
+      const row = (i * ny + j) * nz;
+      touched.fill(1, row + k0, row + k1 + 1);
+    }
+  }
+  const indices = free.indices, out = new Int32Array(indices.length);
+  let n = 0;
+  for (let f = 0; f < indices.length; f++) if (touched[indices[f]]) out[n++] = f;
+  return out.slice(0, n);
+}
+
+/** A[c][a] = √c_c · B_c(q_a) · √w_a, row by row so A is written in order. */
+function fillScaledRows(A: Float64Array, rows: ConstraintRows, free: FreeSet, active: Int32Array, sqrtC: Float64Array): void {
+  const [nx, ny, nz] = rows.counts, n = active.length, wx = rows.wx, wy = rows.wy, wz = rows.wz;
+  const ai = new Int32Array(n), aj = new Int32Array(n), ak = new Int32Array(n), sw = new Float64Array(n);
+  for (let a = 0; a < n; a++) {
+    const f = active[a], q = free.indices[f];
+    ai[a] = Math.floor(q / (ny * nz)); aj[a] = Math.floor(q / nz) % ny; ak[a] = q % nz; sw[a] = free.sqrtWeight[f];
+  }
+  for (let c = 0; c < rows.m; c++) {
+    const ox = c * nx, oy = c * ny, oz = c * nz, row = c * n, sc = sqrtC[c];
+    for (let a = 0; a < n; a++) A[row + a] = sc * wx[ox + ai[a]] * wy[oy + aj[a]] * wz[oz + ak[a]] * sw[a];
   }
 }

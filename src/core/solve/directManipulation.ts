@@ -76,7 +76,9 @@ export class DirectManipulation {
     const free = resolveFreeSet(lattice, options.free, { local: anchorLocal, world: anchorWorld });
     this.system = new ConstraintSystem(rows, free, weights, options.damping ?? 0);
     const active = this.system.active;
-    this.changed = Int32Array.from(active, (f) => free.indices[f]).sort();
+    this.changed = new Int32Array(active.length);
+    for (let a = 0; a < active.length; a++) this.changed[a] = free.indices[active[a]];
+    this.changed.sort();
     this.next = new Float64Array(this.startPoints.length);
     this.deltaX = new Float64Array(3 * m);
     this.deltaP = new Float64Array(3 * active.length);
