@@ -6,6 +6,7 @@ import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
 import { runDeform } from './deformCommand.js';
 import { runFit } from './fitCommand.js';
+import { parseDamping, runMatch } from './matchCommand.js';
 import { runResample } from './resampleCommand.js';
 
 const MESHES = MESH_EXTENSIONS.join(' ');
@@ -46,6 +47,15 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .option('-b, --basis <basis>', `${BASIS_HELP}; default: the lattice's own`, parseBasis)
     .requiredOption('-o, --out <file>', 'where to write the new lattice JSON')
     .action((options) => runResample(options));
+
+  configure(program.command('match'), 'ffd match', output)
+    .description('Write the lattice that moves each source point to its target (landmark morphing), pins held; prints the residual.\nPairs file: one "x y z x\' y\' z\' [weight]" a line, "x y z" alone pins, # comments.')
+    .requiredOption('-l, --lattice <file>', 'lattice JSON to start from')
+    .requiredOption('-p, --pairs <file>', 'point pairs, one a line')
+    .option('--preserve-volume <mesh>', 'keep the enclosed volume of this closed mesh (.obj or .stl) as the input lattice deforms it')
+    .option('--damping <lambda>', 'Tikhonov damping for ill-conditioned pairs (default 0: the exact minimum-norm answer)', parseDamping)
+    .requiredOption('-o, --out <file>', 'where to write the new lattice JSON')
+    .action((options) => runMatch(options, output));
 
   return program;
 }
