@@ -114,7 +114,7 @@ export class VolumeKeeper {
       }
       if (!(slope > 1e-300)) break; // the constraints leave no direction that changes the volume
       this.gatherDirection(lattice);
-      const mu = this.stepLength(V0);
+      const [mu, predicted] = this.stepLength(V0);
       if (!Number.isFinite(mu)) break;
       const next = Float64Array.from(lattice.points);
       for (let f = 0; f < nf; f++) {
@@ -124,6 +124,9 @@ export class VolumeKeeper {
       }
       lattice.setPoints(next);
       iterations++;
+      // V along the direction is an exact cubic: when it says the target is met, believe it rather
+      // than pay another full evaluation to measure what rounding alone separates
+      if (Math.abs(predicted - V0) <= this.tolerance * Math.abs(V0)) { V = predicted; break; }
     }
     const changed: number[] = [];
     for (let q = 0; q < moved.length; q++) if (moved[q]) changed.push(q);
@@ -187,8 +190,8 @@ export class VolumeKeeper {
     for (let i = 0; i < e.length; i++) e[i] -= r[i];
   }
 
-  /** The root nearest 0 of V(pos + μ·dir) = V0, V being an exact cubic in μ. */
-  private stepLength(V0: number): number {
+  /** The root nearest 0 of V(pos + μ·dir) = V0, V being an exact cubic in μ; and V there. */
+  private stepLength(V0: number): [number, number] {
     const p = this.pos, e = this.dir, idx = this.index;
     let k0 = 0, k1 = 0, k2 = 0, k3 = 0;
     for (let t = 0; t < idx.length; t += 3) {
@@ -202,12 +205,12 @@ export class VolumeKeeper {
     let mu = 0;
     for (let iter = 0; iter < 60; iter++) {
       const f = ((c3 * mu + c2) * mu + c1) * mu + c0, df = (3 * c3 * mu + 2 * c2) * mu + c1;
-      if (df === 0) return NaN;
+      if (df === 0) return [NaN, NaN];
       const step = f / df;
       mu -= step;
       if (Math.abs(step) <= 1e-15 * Math.abs(mu)) break;
     }
-    return mu;
+    return [mu, ((c3 * mu + c2) * mu + c1) * mu + c0 + V0];
   }
 
   private checkShape(lattice: Lattice): void {
