@@ -198,6 +198,22 @@ function activePoints(rows: ConstraintRows, free: FreeSet): Int32Array {
 /** A[c][a] = √c_c · B_c(q_a) · √w_a, row by row so A is written in order. */
 function fillScaledRows(A: Float64Array, rows: ConstraintRows, free: FreeSet, active: Int32Array, sqrtC: Float64Array): void {
   const [nx, ny, nz] = rows.counts, n = active.length, wx = rows.wx, wy = rows.wy, wz = rows.wz;
+  const box = free.box;
+  if (box && n === free.indices.length) {
+    // every point of an index box with unit weights is active (Bernstein): fill the tensor products in order
+    for (let c = 0; c < rows.m; c++) {
+      const ox = c * nx, oy = c * ny, oz = c * nz, sc = sqrtC[c];
+      let a = c * n;
+      for (let i = box[0]; i <= box[1]; i++) {
+        const xi = sc * wx[ox + i];
+        for (let j = box[2]; j <= box[3]; j++) {
+          const xij = xi * wy[oy + j];
+          for (let k = box[4]; k <= box[5]; k++) A[a++] = xij * wz[oz + k];
+        }
+      }
+    }
+    return;
+  }
   const ai = new Int32Array(n), aj = new Int32Array(n), ak = new Int32Array(n), sw = new Float64Array(n);
   for (let a = 0; a < n; a++) {
     const f = active[a], q = free.indices[f];
