@@ -12,7 +12,7 @@
  * Times: median CPU time of this process (user + system), as benchmark/run.ts measures.
  */
 import { parseArgs } from 'node:util';
-import { AxisBasis, DirectManipulation, FfdBinding, fitLattice, Lattice, VolumeKeeper, type BasisKind, type Vec3 } from '../src/core/index.js';
+import { AxisBasis, DirectManipulation, FfdBinding, fitLattice, Lattice, meshClosure, signedVolume, VolumeKeeper, type BasisKind, type Vec3 } from '../src/core/index.js';
 
 const { values } = parseArgs({ options: { quick: { type: 'boolean' }, sizes: { type: 'string' } } });
 const repeats = values.quick ? 3 : 7;
@@ -25,7 +25,7 @@ function median(xs: number[]): number {
 
 /** Median CPU ms of one call of `run`, each sample averaging `inner` calls (sub-ms cases). */
 function time(run: () => void, inner = 1, n = repeats): number {
-  run();
+  for (let w = 0; w < 3; w++) run(); // warm-up: let V8 tier the code up before measuring
   const cpu: number[] = [];
   for (let r = 0; r < n; r++) {
     const c0 = process.cpuUsage();
@@ -93,7 +93,7 @@ for (const basis of ['bernstein', 'bspline'] as BasisKind[]) {
     const inner = basis === 'bernstein' ? 5 : 50;
     const setup = time(() => { l.setPoints(start); session = new DirectManipulation(l, constraints); }, inner);
     const step = time(() => session.solve(target), inner * 4);
-    const plain = time(() => plainSolve(l, points, dX), 1);
+    const plain = time(() => plainSolve(l, points, dX), m <= 8 ? 5 : 1);
     const row = (name: string, ms: number, what: string) =>
       console.log(`| ${name.padEnd(28)} | ${String(m).padStart(11)} | ${ms.toFixed(3).padStart(7)} | ${plain.toFixed(3).padStart(8)} | ${('×' + (plain / ms).toFixed(0)).padStart(5)} | ${what}`);
     row(`solve-setup-${basis}-16`, setup, `${basis} 16³, drag start: rows, Gram, factorisation`);
@@ -125,6 +125,13 @@ console.log(`| case                         | vertices | correct ms | full defor
 console.log(`|------------------------------|----------|------------|----------------|-------|------`);
 for (const n of sizes) {
   const sphere = uvSphere(n);
+  {
+    const V = sphere.positions.length / 3;
+    const closure = time(() => meshClosure(sphere.positions, sphere.index), 1, values.quick ? 1 : 3);
+    const volume = time(() => signedVolume(sphere.positions, sphere.index), 1, values.quick ? 3 : 5);
+    console.log(`| ${'mesh-closure'.padEnd(28)} | ${String(V).padStart(8)} | ${closure.toFixed(1).padStart(10)} | ${'—'.padStart(14)} | ${'—'.padStart(5)} | closedness check (weld + edge sort), once per model (VolumeKeeper's constructor)`);
+    console.log(`| ${'signed-volume'.padEnd(28)} | ${String(V).padStart(8)} | ${volume.toFixed(1).padStart(10)} | ${'—'.padStart(14)} | ${'—'.padStart(5)} | the volume readout, per frame`);
+  }
   for (const [basis, count] of [['bernstein', 4], ['bspline', 8]] as [BasisKind, number][]) {
     const l = fitLattice(sphere.positions, { counts: [count, count, count], basis, padding: 0.05 });
     const keeper = new VolumeKeeper(l, sphere.positions, sphere.index);
