@@ -9,6 +9,12 @@ import { resolveFreeSet, type FreeSetSpec } from './freeSet.js';
 export interface DragConstraint {
   point: Vec3 | ArrayLike<number>;
   pinned?: boolean;
+  /**
+   * For a pinned point: where it must be, world space. Default: where the lattice puts it at the start.
+   * (After an edit that moved a pin, a session over the other control points with the pins' old
+   * positions as targets puts them back.)
+   */
+  target?: Vec3 | ArrayLike<number>;
   /** Relative importance when not every constraint can be met (more constraints than free points, damping). Default 1. */
   weight?: number;
 }
@@ -45,6 +51,8 @@ export class DirectManipulation {
   readonly dragged: Int32Array;
   /** Deformed position of every constraint at the start, 3m. */
   readonly startPositions: Float64Array;
+  /** Where each pinned constraint must be, 3m (the start position unless the constraint named a target). */
+  private readonly pinTargets: Float64Array;
   private readonly startPoints: Float64Array;
   private readonly next: Float64Array;
   private readonly deltaX: Float64Array;
@@ -69,6 +77,12 @@ export class DirectManipulation {
     const d = lattice.displacements();
     this.startPositions = new Float64Array(3 * m);
     for (let c = 0; c < m; c++) rows.position(c, d, this.startPositions);
+    this.pinTargets = Float64Array.from(this.startPositions);
+    constraints.forEach((c, i) => {
+      if (!c.pinned || c.target === undefined) return;
+      if (c.target.length !== 3 || ![0, 1, 2].every((a) => Number.isFinite(c.target![a]))) throw new FfdError(`constraint ${i}: target must be three finite numbers`);
+      for (let a = 0; a < 3; a++) this.pinTargets[3 * i + a] = c.target[a];
+    });
     const anchorLocal = new Float64Array(3 * dragged.length), anchorWorld = new Float64Array(3 * dragged.length);
     dragged.forEach((c, p) => {
       for (let a = 0; a < 3; a++) { anchorLocal[3 * p + a] = rows.local[3 * c + a]; anchorWorld[3 * p + a] = this.startPositions[3 * c + a]; }
@@ -85,7 +99,7 @@ export class DirectManipulation {
     this.check = new Float64Array(3 * m);
   }
 
-  /** The deformed position of constraint c at the start (a pin's target). */
+  /** The deformed position of constraint c at the start. */
   startPosition(c: number): Vec3 {
     return [this.startPositions[3 * c], this.startPositions[3 * c + 1], this.startPositions[3 * c + 2]];
   }
@@ -97,8 +111,8 @@ export class DirectManipulation {
   solve(targets: ArrayLike<number>): SolveResult {
     const nd = this.dragged.length;
     if (targets.length !== 3 * nd) throw new FfdError(`targets: expected ${3 * nd} numbers (3 per dragged point), got ${targets.length}`);
-    const dx = this.deltaX;
-    dx.fill(0);
+    const dx = this.deltaX, pins = this.pinTargets, start = this.startPositions;
+    for (let i = 0; i < dx.length; i++) dx[i] = pins[i] - start[i];
     for (let p = 0; p < nd; p++) {
       const c = this.dragged[p];
       for (let a = 0; a < 3; a++) {

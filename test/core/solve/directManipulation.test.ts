@@ -143,6 +143,40 @@ describe('direct manipulation: exactness (float64)', () => {
   });
 });
 
+describe('direct manipulation: the bench case', () => {
+  it('32 constraints on a 16×16×16 lattice are met to 1e-9, every basis', () => {
+    for (const basis of ALL_BASES) {
+      const random = rng(21);
+      const lattice = randomLattice(random, [16, 16, 16], [basis, basis, basis], 'keep', 0.01);
+      const pts = points(lattice, random, 32);
+      const before = pts.map((p) => lattice.evaluate(p));
+      const target: Vec3 = [before[0][0] + 0.3, before[0][1] - 0.2, before[0][2] + 0.1];
+      const result = new DirectManipulation(lattice, pts.map((p, i) => ({ point: p, pinned: i > 0 }))).solve(target);
+      expect(result.rank).toBe(32);
+      expect(Math.hypot(...lattice.evaluate(pts[0]).map((v, d) => v - target[d]))).toBeLessThan(1e-9);
+      for (let i = 1; i < 32; i++) expect(Math.hypot(...lattice.evaluate(pts[i]).map((v, d) => v - before[i][d]))).toBeLessThan(1e-9);
+    }
+  });
+});
+
+describe('direct manipulation: pins after an edit', () => {
+  it('a pinned constraint with a target puts the pin back using only the free points', () => {
+    const random = rng(31);
+    const lattice = randomLattice(random, [5, 5, 5], ['bspline', 'bspline', 'bspline'], 'keep', 0.05);
+    const pins = points(lattice, random, 4);
+    const held = pins.map((p) => lattice.evaluate(p));
+    // an edit moves a few control points (a modal transform of a selection), dragging the pins along
+    const selection = [lattice.index(2, 2, 2), lattice.index(2, 3, 2), lattice.index(3, 2, 2)];
+    for (const q of selection) { const p = lattice.getPoint(q); lattice.setPoint(q, [p[0] + 0.2, p[1] + 0.1, p[2]]); }
+    const edited = selection.map((q) => lattice.getPoint(q));
+    expect(Math.max(...pins.map((p, i) => Math.hypot(...lattice.evaluate(p).map((v, d) => v - held[i][d]))))).toBeGreaterThan(1e-3);
+    const others = [...Array(lattice.count).keys()].filter((q) => !selection.includes(q));
+    new DirectManipulation(lattice, pins.map((p, i) => ({ point: p, pinned: true, target: held[i] })), { free: { kind: 'points', indices: others } }).solve([]);
+    pins.forEach((p, i) => expect(Math.hypot(...lattice.evaluate(p).map((v, d) => v - held[i][d]))).toBeLessThan(1e-9));
+    selection.forEach((q, s) => expect(lattice.getPoint(q)).toEqual(edited[s]));
+  });
+});
+
 describe('direct manipulation: free sets', () => {
   it('cells: only control points in the box around the dragged point move, and the constraints still hold', () => {
     for (const basis of ALL_BASES) {
