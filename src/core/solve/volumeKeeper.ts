@@ -41,6 +41,12 @@ export class VolumeKeeper {
   private readonly rest: Float64Array;
   private readonly local: Float64Array;
   private readonly moves: Uint8Array;
+  /** Moving vertices sorted by lattice cell, and where each cell's run starts (plus the end). */
+  private readonly order: Int32Array;
+  private readonly runs: Int32Array;
+  /** Chunk scratch for the gradient scatter: products wx·wy (node-major) and wz·∂V/∂x. */
+  private readonly wxy: Float64Array;
+  private readonly wzg: Float64Array;
   private readonly field: FieldEvaluator;
   /** The full evaluations (vertices, and vertices moved by a direction) run through the fast bound kernels. */
   private readonly binding: FfdBinding;
@@ -67,6 +73,10 @@ export class VolumeKeeper {
     this.local = this.binding.localCoordinates;
     this.moves = new Uint8Array(n);
     for (let v = 0; v < n; v++) this.moves[v] = this.field.moves(this.local[3 * v], this.local[3 * v + 1], this.local[3 * v + 2]) ? 1 : 0;
+    ({ order: this.order, runs: this.runs } = cellRuns(this.field, this.local, this.moves));
+    const { bx, by, bz } = this.field;
+    this.wxy = new Float64Array(bx.m * by.m * CHUNK);
+    this.wzg = new Float64Array(3 * bz.m * CHUNK);
     this.pos = new Float64Array(3 * n); this.grad = new Float64Array(3 * n); this.dir = new Float64Array(3 * n);
     this.disp = new Float64Array(3 * lattice.count); this.g = new Float64Array(3 * lattice.count); this.D = new Float64Array(3 * lattice.count);
     this.targetVolume = this.volume(lattice);
@@ -158,22 +168,44 @@ export class VolumeKeeper {
     return sum / 6;
   }
 
-  /** g_q = Σ_v w_q(x_v) · ∂V/∂x_v. */
+  /**
+   * g_q = Σ_v w_q(x_v) · ∂V/∂x_v. Vertices of one lattice cell share their control points, so they are
+   * taken a chunk at a time: their weights go to scratch, then each control point's sum is formed in
+   * registers and added once (instead of 64 read-modify-writes of g per vertex).
+   */
   private scatterGradient(): void {
-    const f = this.field, g = this.g, G = this.grad, L = this.local;
+    const f = this.field, g = this.g, G = this.grad, L = this.local, order = this.order, runs = this.runs;
+    const wxy = this.wxy, wzg = this.wzg;
     g.fill(0);
     const { bx, by, bz, ix, iy, iz, wx, wy, wz, ny, nz } = f;
-    for (let v = 0; v < this.vertexCount; v++) {
-      if (!this.moves[v]) continue;
-      bx.eval(L[3 * v], ix, wx, null); by.eval(L[3 * v + 1], iy, wy, null); bz.eval(L[3 * v + 2], iz, wz, null);
-      const gx = G[3 * v], gy = G[3 * v + 1], gz = G[3 * v + 2];
-      for (let a = 0; a < bx.m; a++) {
-        const rowA = ix[a] * ny, wa = wx[a];
-        for (let b = 0; b < by.m; b++) {
-          const rowB = (rowA + iy[b]) * nz, wab = wa * wy[b];
-          for (let c = 0; c < bz.m; c++) {
-            const w = wab * wz[c], q = 3 * (rowB + iz[c]);
-            g[q] += w * gx; g[q + 1] += w * gy; g[q + 2] += w * gz;
+    const mx = bx.m, my = by.m, mz = bz.m;
+    const rix = new Int32Array(mx), riy = new Int32Array(my), riz = new Int32Array(mz);
+    for (let r = 0; r + 1 < runs.length; r++) {
+      const first = order[runs[r]];
+      bx.eval(L[3 * first], rix, wx, null); by.eval(L[3 * first + 1], riy, wy, null); bz.eval(L[3 * first + 2], riz, wz, null);
+      for (let p0 = runs[r]; p0 < runs[r + 1]; p0 += CHUNK) {
+        const count = Math.min(CHUNK, runs[r + 1] - p0);
+        for (let p = 0; p < count; p++) {
+          const v = order[p0 + p];
+          bx.eval(L[3 * v], ix, wx, null); by.eval(L[3 * v + 1], iy, wy, null); bz.eval(L[3 * v + 2], iz, wz, null);
+          for (let a = 0; a < mx; a++) for (let b = 0; b < my; b++) wxy[(a * my + b) * CHUNK + p] = wx[a] * wy[b];
+          const gx = G[3 * v], gy = G[3 * v + 1], gz = G[3 * v + 2];
+          for (let c = 0; c < mz; c++) {
+            const o = 3 * c * CHUNK + p;
+            wzg[o] = wz[c] * gx; wzg[o + CHUNK] = wz[c] * gy; wzg[o + 2 * CHUNK] = wz[c] * gz;
+          }
+        }
+        for (let a = 0; a < mx; a++) for (let b = 0; b < my; b++) {
+          const o = (a * my + b) * CHUNK, rowB = (rix[a] * ny + riy[b]) * nz;
+          for (let c = 0; c < mz; c++) {
+            const oc = 3 * c * CHUNK;
+            let sx = 0, sy = 0, sz = 0;
+            for (let p = 0; p < count; p++) {
+              const w = wxy[o + p];
+              sx += w * wzg[oc + p]; sy += w * wzg[oc + CHUNK + p]; sz += w * wzg[oc + 2 * CHUNK + p];
+            }
+            const q = 3 * (rowB + riz[c]);
+            g[q] += sx; g[q + 1] += sy; g[q + 2] += sz;
           }
         }
       }
@@ -222,6 +254,34 @@ export class VolumeKeeper {
 export function unconstrainedSystem(lattice: Lattice, free: FreeSetSpec = { kind: 'all' }): ConstraintSystem {
   const empty = new Float64Array(0);
   return new ConstraintSystem(new ConstraintRows(lattice, empty), resolveFreeSet(lattice, free, { local: empty, world: empty }), null, 0);
+}
+
+/** Vertices per chunk of the gradient scatter. */
+const CHUNK = 256;
+
+/**
+ * The moving vertices grouped by the lattice cell they fall in (AxisBasis.bucketOf per axis: one bucket
+ * for a Bernstein axis), by a counting sort: every vertex of a run has the same control points.
+ */
+function cellRuns(field: FieldEvaluator, local: Float64Array, moves: Uint8Array): { order: Int32Array; runs: Int32Array } {
+  const [bx, by, bz] = field.bases, n = moves.length;
+  const cx = bx.bucketCount, cy = by.bucketCount, cz = bz.bucketCount;
+  const ox = bx.isLocal ? 2 : 0, oy = by.isLocal ? 2 : 0, oz = bz.isLocal ? 2 : 0;
+  const key = new Int32Array(n), counts = new Int32Array(cx * cy * cz + 1);
+  let moving = 0;
+  for (let v = 0; v < n; v++) {
+    if (!moves[v]) { key[v] = -1; continue; }
+    key[v] = ((bx.bucketOf(local[3 * v]) + ox) * cy + (by.bucketOf(local[3 * v + 1]) + oy)) * cz + (bz.bucketOf(local[3 * v + 2]) + oz);
+    counts[key[v] + 1]++;
+    moving++;
+  }
+  for (let k = 1; k < counts.length; k++) counts[k] += counts[k - 1];
+  const starts = Int32Array.from(counts), order = new Int32Array(moving);
+  for (let v = 0; v < n; v++) if (key[v] >= 0) order[starts[key[v]]++] = v;
+  const runs: number[] = [];
+  for (let k = 0; k + 1 < counts.length; k++) if (counts[k + 1] > counts[k]) runs.push(counts[k]);
+  runs.push(moving);
+  return { order, runs: Int32Array.from(runs) };
 }
 
 function triple(u: Float64Array, i: number, v: Float64Array, j: number, w: Float64Array, k: number): number {
