@@ -12,7 +12,7 @@ export interface MeshVolume {
 /**
  * Signed volume by tetrahedra against the origin, and whether the mesh is closed, so a caller can say
  * "open mesh" instead of showing a meaningless number. The volume is always returned (for an open
- * mesh it depends on the origin). Closedness is the slow part (a sort over the edges); when the
+ * mesh it depends on the origin). Closedness is the slow part (a sort of the vertices to weld them); when the
  * positions change but the triangles do not, call `meshClosure` once and `signedVolume` per frame.
  */
 export function meshVolume(positions: ArrayLike<number>, index: ArrayLike<number>): MeshVolume {
@@ -41,28 +41,42 @@ export function signedVolume(positions: ArrayLike<number>, index: ArrayLike<numb
  */
 export function meshClosure(positions: ArrayLike<number>, index: ArrayLike<number>): number {
   checkIndex(positions, index);
-  const canon = weld(positions);
-  const keys: number[] = [];
-  const nv = canon.length;
-  for (let t = 0; t < index.length; t += 3) {
+  const canon = weld(positions), nv = canon.length;
+  // outgoing directed edges a→b per (welded) vertex, in compressed rows
+  const start = new Int32Array(nv + 1);
+  const live = (t: number): boolean => {
     const a = canon[index[t]], b = canon[index[t + 1]], c = canon[index[t + 2]];
-    if (a === b || b === c || c === a) continue;
-    pushEdge(keys, a, b, nv); pushEdge(keys, b, c, nv); pushEdge(keys, c, a, nv);
+    return a !== b && b !== c && c !== a; // a triangle collapsed to a line or point adds no surface
+  };
+  for (let t = 0; t < index.length; t += 3) {
+    if (!live(t)) continue;
+    for (let e = 0; e < 3; e++) start[canon[index[t + e]] + 1]++;
   }
-  const sorted = Float64Array.from(keys).sort();
-  // Each undirected edge must appear exactly as one forward (even key) and one backward (odd key) use.
+  for (let v = 0; v < nv; v++) start[v + 1] += start[v];
+  const fill = start.slice(0, nv), out = new Int32Array(start[nv]);
+  for (let t = 0; t < index.length; t += 3) {
+    if (!live(t)) continue;
+    for (let e = 0; e < 3; e++) out[fill[canon[index[t + e]]]++] = canon[index[t + (e + 1) % 3]];
+  }
+  const uses = (a: number, b: number): number => {
+    let n = 0;
+    for (let i = start[a]; i < start[a + 1]; i++) if (out[i] === b) n++;
+    return n;
+  };
+  // each undirected edge must be used exactly once a→b and once b→a
   let open = 0;
-  for (let i = 0; i < sorted.length;) {
-    let j = i;
-    while (j < sorted.length && Math.floor(sorted[j] / 2) === Math.floor(sorted[i] / 2)) j++;
-    if (!(j - i === 2 && sorted[i] % 2 === 0 && sorted[i + 1] % 2 === 1)) open++;
-    i = j;
+  for (let a = 0; a < nv; a++) {
+    for (let i = start[a]; i < start[a + 1]; i++) {
+      const b = out[i];
+      let first = true;
+      for (let j = start[a]; j < i; j++) if (out[j] === b) { first = false; break; }
+      if (!first) continue;
+      const forward = uses(a, b), backward = uses(b, a);
+      // count the edge once: from its smaller end, or from this end when the other never uses it
+      if ((a < b || backward === 0) && !(forward === 1 && backward === 1)) open++;
+    }
   }
   return open;
-}
-
-function pushEdge(keys: number[], a: number, b: number, nv: number): void {
-  keys.push(a < b ? 2 * (a * nv + b) : 2 * (b * nv + a) + 1);
 }
 
 /** canon[v] = the smallest vertex index with exactly v's position. */

@@ -24,6 +24,9 @@ describe('meshVolume', () => {
     const open = meshVolume(cube.positions, cube.index.slice(3));
     expect(open.closed).toBe(false);
     expect(open.openEdges).toBe(3);
+    const oneFlipped = Uint32Array.from(cube.index);
+    [oneFlipped[1], oneFlipped[2]] = [oneFlipped[2], oneFlipped[1]];
+    expect(meshVolume(cube.positions, oneFlipped)).toMatchObject({ closed: false, openEdges: 3 }); // inconsistently oriented
     const sphere = icosphere(4);
     const v = meshVolume(sphere.positions, sphere.index);
     expect(v.closed).toBe(true);
