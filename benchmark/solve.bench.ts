@@ -129,7 +129,7 @@ for (const n of sizes) {
     const V = sphere.positions.length / 3;
     const closure = time(() => meshClosure(sphere.positions, sphere.index), 1, values.quick ? 1 : 3);
     const volume = time(() => signedVolume(sphere.positions, sphere.index), 1, values.quick ? 3 : 5);
-    console.log(`| ${'mesh-closure'.padEnd(28)} | ${String(V).padStart(8)} | ${closure.toFixed(1).padStart(10)} | ${'—'.padStart(14)} | ${'—'.padStart(5)} | closedness check (weld + edge sort), once per model (VolumeKeeper's constructor)`);
+    console.log(`| ${'mesh-closure'.padEnd(28)} | ${String(V).padStart(8)} | ${closure.toFixed(1).padStart(10)} | ${'—'.padStart(14)} | ${'—'.padStart(5)} | closedness check (weld + edge adjacency), once per model (VolumeKeeper's constructor)`);
     console.log(`| ${'signed-volume'.padEnd(28)} | ${String(V).padStart(8)} | ${volume.toFixed(1).padStart(10)} | ${'—'.padStart(14)} | ${'—'.padStart(5)} | the volume readout, per frame`);
   }
   for (const [basis, count] of [['bernstein', 4], ['bspline', 8]] as [BasisKind, number][]) {
