@@ -2,12 +2,17 @@ import { jacobiEigen } from './jacobiEigen.js';
 
 /** Pivots or eigenvalues below this fraction of the largest count as zero (a dependent constraint). */
 export const RANK_TOLERANCE = 1e-11;
+/** Above this size the O(n³·sweeps) Jacobi fallback is too slow; a tiny ridge is used instead. */
+export const JACOBI_LIMIT = 300;
+/** That ridge, relative to the largest diagonal entry. */
+const FALLBACK_RIDGE = 1e-10;
 
 /**
  * Applies (G + ridge·I)⁺ for a symmetric positive semi-definite n×n G. The fast path is a Cholesky
  * factorisation; if a pivot falls below RANK_TOLERANCE (dependent or duplicate constraints, more
  * constraints than free points) it falls back to a Jacobi eigen-decomposition and drops the null
- * directions, which is exactly the pseudo-inverse, so the caller gets the least-squares answer.
+ * directions, which is exactly the pseudo-inverse, so the caller gets the least-squares answer
+ * (above JACOBI_LIMIT unknowns, a tiny ridge instead: see the constructor).
  */
 export class SymmetricPseudoInverse {
   readonly n: number;
@@ -27,6 +32,20 @@ export class SymmetricPseudoInverse {
     if (L) {
       this.chol = L; this.eigen = null; this.rank = n;
       return;
+    }
+    if (n > JACOBI_LIMIT) {
+      // Large and rank-deficient: (G + εI)⁻¹. The caller multiplies by Aᵀ, which maps G's null
+      // directions to zero, so Aᵀ(G + εI)⁻¹b is A⁺b up to O(ε): the Tikhonov limit, not the exact
+      // pseudo-inverse. The rank is the number of pivots above the tolerance.
+      const r = Float64Array.from(a);
+      for (let i = 0; i < n; i++) r[i * n + i] += FALLBACK_RIDGE * maxDiag;
+      const R = cholesky(r, n, 0);
+      if (R) {
+        let rank = 0;
+        for (let i = 0; i < n; i++) if (R[i * n + i] * R[i * n + i] > 100 * FALLBACK_RIDGE * maxDiag) rank++;
+        this.chol = R; this.eigen = null; this.rank = rank;
+        return;
+      }
     }
     const b = Float64Array.from(G);
     for (let i = 0; i < n; i++) b[i * n + i] += ridge;

@@ -110,6 +110,22 @@ describe('direct manipulation: exactness (float64)', () => {
     expect(result.residualMax).toBeCloseTo(Math.hypot(0.1, 0.1), 10);
   });
 
+  it('hundreds of constraints with duplicates (past the Jacobi fallback) still land each pair halfway', () => {
+    const random = rng(17);
+    const lattice = randomLattice(random, [16, 16, 16], ['bspline', 'bspline', 'bspline'], 'keep', 0.01);
+    const distinct = points(lattice, random, 160);
+    const now = distinct.map((p) => lattice.evaluate(p));
+    const offsets = distinct.map(() => [0, 1, 2].map(() => 0.02 * (random() - 0.5)));
+    const constraints = distinct.flatMap((p) => [{ point: p }, { point: p }]);
+    const targets = now.flatMap((x, i) => [...x.map((v, d) => v + offsets[i][d]), ...x.map((v, d) => v - offsets[i][d] + 0.01)]);
+    const result = new DirectManipulation(lattice, constraints).solve(targets);
+    expect(result.rank).toBe(160);
+    distinct.forEach((p, i) => {
+      const landed = lattice.evaluate(p);
+      for (let d = 0; d < 3; d++) expect(Math.abs(landed[d] - (now[i][d] + 0.005))).toBeLessThan(1e-6);
+    });
+  });
+
   it('damping (Tikhonov) matches Bᵀ(BBᵀ + λI)⁻¹ΔX and is off by default', () => {
     const random = rng(9);
     const lattice = randomLattice(random, [4, 3, 5], ['bernstein', 'catmull-rom', 'bspline'], 'extend', 0.1);
