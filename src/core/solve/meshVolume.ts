@@ -12,7 +12,7 @@ export interface MeshVolume {
 /**
  * Signed volume by tetrahedra against the origin, and whether the mesh is closed, so a caller can say
  * "open mesh" instead of showing a meaningless number. The volume is always returned (for an open
- * mesh it depends on the origin). Closedness is the slow part (a sort of the vertices to weld them); when the
+ * mesh it depends on the origin). Closedness is the slower part (welding, then an adjacency pass); when the
  * positions change but the triangles do not, call `meshClosure` once and `signedVolume` per frame.
  */
 export function meshVolume(positions: ArrayLike<number>, index: ArrayLike<number>): MeshVolume {
@@ -79,16 +79,25 @@ export function meshClosure(positions: ArrayLike<number>, index: ArrayLike<numbe
   return open;
 }
 
-/** canon[v] = the smallest vertex index with exactly v's position. */
+/** canon[v] = the first vertex with exactly v's position: an open-addressing hash on the coordinates' bits. */
 function weld(positions: ArrayLike<number>): Int32Array {
   const n = positions.length / 3;
-  const order = Array.from({ length: n }, (_, i) => i);
-  order.sort((p, q) => positions[3 * p] - positions[3 * q] || positions[3 * p + 1] - positions[3 * q + 1] || positions[3 * p + 2] - positions[3 * q + 2] || p - q);
   const canon = new Int32Array(n);
-  for (let r = 0; r < n; r++) {
-    const v = order[r], prev = r > 0 ? order[r - 1] : -1;
-    const same = prev >= 0 && positions[3 * v] === positions[3 * prev] && positions[3 * v + 1] === positions[3 * prev + 1] && positions[3 * v + 2] === positions[3 * prev + 2];
-    canon[v] = same ? canon[prev] : v;
+  let size = 1;
+  while (size < 2 * n) size *= 2;
+  const table = new Int32Array(size).fill(-1), mask = size - 1;
+  const xyz = new Float64Array(3), bits = new Uint32Array(xyz.buffer);
+  for (let v = 0; v < n; v++) {
+    const x = positions[3 * v], y = positions[3 * v + 1], z = positions[3 * v + 2];
+    xyz[0] = x === 0 ? 0 : x; xyz[1] = y === 0 ? 0 : y; xyz[2] = z === 0 ? 0 : z; // −0 and 0 are the same point
+    let h = 0x811c9dc5;
+    for (let w = 0; w < 6; w++) h = Math.imul(h ^ bits[w], 0x01000193);
+    h ^= h >>> 15;
+    for (let slot = h & mask; ; slot = (slot + 1) & mask) {
+      const u = table[slot];
+      if (u < 0) { table[slot] = v; canon[v] = v; break; }
+      if (positions[3 * u] === x && positions[3 * u + 1] === y && positions[3 * u + 2] === z) { canon[v] = u; break; }
+    }
   }
   return canon;
 }
