@@ -7,6 +7,7 @@ import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
 import { runDeform } from './deformCommand.js';
 import { runFit } from './fitCommand.js';
+import { parseDamping, runMatch } from './matchCommand.js';
 import { runResample } from './resampleCommand.js';
 
 const MESHES = MESH_EXTENSIONS.join(' ');
@@ -49,6 +50,14 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .action((options) => runResample(options));
 
   defineBakeCommand(configure(program.command('bake'), 'ffd bake', output), output);
+  configure(program.command('match'), 'ffd match', output)
+    .description('Write the lattice that moves each source point to its target (landmark morphing), pins held; prints the residual.\nPairs file: one "x y z x\' y\' z\' [weight]" a line, "x y z" alone pins, # comments.')
+    .requiredOption('-l, --lattice <file>', 'lattice JSON to start from')
+    .requiredOption('-p, --pairs <file>', 'point pairs, one a line')
+    .option('--preserve-volume <mesh>', 'keep the enclosed volume of this closed mesh (.obj or .stl) as the input lattice deforms it')
+    .option('--damping <lambda>', 'Tikhonov damping for ill-conditioned pairs (default 0: the exact minimum-norm answer)', parseDamping)
+    .requiredOption('-o, --out <file>', 'where to write the new lattice JSON')
+    .action((options) => runMatch(options, output));
 
   return program;
 }
