@@ -1,35 +1,53 @@
-// Writes a file so that readers see either the old file or the whole new one, never a part:
-// write a temporary file next to it, fsync, rename over the target.
-import { randomBytes } from 'node:crypto';
-import { open, rename, rm, stat } from 'node:fs/promises';
-import { basename, dirname, join } from 'node:path';
+// Writes one file so that readers see either the old file or the whole new one, never a part
+// (an OutputSet of one file), and decides what an output path may be:
+// - a symbolic link is followed: the file it points to is replaced and the link stays;
+//   a dangling link is an error;
+// - an existing read-only file (no write permission bit, or not writable by us) is not replaced;
+// - a directory is not replaced;
+// - an existing file keeps its exact permission bits.
+import { constants } from 'node:fs';
+import { access, lstat, realpath, stat } from 'node:fs/promises';
+import { NODE_WRITE_FS, OutputSet, type WriteFs } from './outputSet.js';
 
-export async function writeFileAtomic(path: string, data: Uint8Array | string): Promise<void> {
-  const temp = join(dirname(path), `.${basename(path)}.${process.pid}.${randomBytes(6).toString('hex')}.tmp`);
-  // An existing file keeps its permissions.
-  const mode = await stat(path).then((s) => s.mode & 0o777, () => 0o666);
-  let handle: Awaited<ReturnType<typeof open>> | undefined;
-  try {
-    handle = await open(temp, 'wx', mode);
-    await handle.writeFile(data);
-    await handle.sync();
-    await handle.close();
-    handle = undefined;
-    await rename(temp, path);
-  } catch (error) {
-    await handle?.close().catch(() => undefined);
-    await rm(temp, { force: true });
-    throw error;
-  }
-  await syncDirectory(dirname(path));
+/** Where an output path really writes, and the mode to give the new file (undefined: a new file). */
+export interface OutputTarget {
+  readonly path: string;
+  readonly mode: number | undefined;
 }
 
-/** Makes the rename itself durable; not every platform can open a directory, which is fine. */
-async function syncDirectory(directory: string): Promise<void> {
+/** A plain Error with a code, so cliFiles words it like an fs error. */
+function fsProblem(code: string, message: string): NodeJS.ErrnoException {
+  return Object.assign(new Error(message), { code });
+}
+
+export async function outputTarget(path: string): Promise<OutputTarget> {
+  const link = await lstat(path).catch((error: NodeJS.ErrnoException) => {
+    if (error.code === 'ENOENT') return null;
+    throw error;
+  });
+  if (!link) return { path, mode: undefined };
+  let target = path;
+  if (link.isSymbolicLink()) {
+    target = await realpath(path).catch(() => {
+      throw fsProblem('EDANGLING', 'a symbolic link to a file that does not exist');
+    });
+  }
+  const info = await stat(target);
+  if (info.isDirectory()) throw fsProblem('EISDIR', 'is a directory');
+  if (!info.isFile()) throw fsProblem('ENOTFILE', 'not a regular file');
+  const writable = (info.mode & 0o222) !== 0 && await access(target, constants.W_OK).then(() => true, () => false);
+  if (!writable) throw fsProblem('EREADONLY', 'the file is read-only; ffd does not replace read-only files');
+  return { path: target, mode: info.mode & 0o7777 };
+}
+
+export async function writeFileAtomic(path: string, data: Uint8Array | string, fs: WriteFs = NODE_WRITE_FS): Promise<void> {
+  const target = await outputTarget(path);
+  const set = new OutputSet(fs);
   try {
-    const handle = await open(directory, 'r');
-    try { await handle.sync(); } finally { await handle.close(); }
-  } catch {
-    // best effort
+    await set.stage(target.path, data, target.mode);
+    await set.commit();
+  } catch (error) {
+    await set.abort();
+    throw error;
   }
 }

@@ -22,11 +22,16 @@ const FS_PROBLEMS: Readonly<Record<string, string>> = {
   ENOSPC: 'no space left on the device',
   EROFS: 'read-only file system',
   EEXIST: 'already exists',
+  ENAMETOOLONG: 'the file name is too long',
+  // raised by atomicWrite.ts with their own wording
+  EDANGLING: '',
+  ENOTFILE: '',
+  EREADONLY: '',
 };
 
 /** A short reason for a Node fs error, without the path and syscall Node puts in its message. */
 export function describeFsError(error: unknown): string | null {
   const code = (error as NodeJS.ErrnoException | null)?.code;
   if (typeof code !== 'string' || !code.startsWith('E')) return null;
-  return FS_PROBLEMS[code] ?? `${(error as Error).message.replace(/^[A-Z]+: /, '').replace(/, \w+ '.*'$/, '')}`;
+  return FS_PROBLEMS[code] || `${(error as Error).message.replace(/^[A-Z]+: /, '').replace(/, \w+ '.*'$/, '')}`;
 }

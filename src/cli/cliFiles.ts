@@ -2,6 +2,7 @@
 import { readFile } from 'node:fs/promises';
 import { FfdError } from '../core/index.js';
 import { writeFileAtomic } from './atomicWrite.js';
+import type { WriteFs } from './outputSet.js';
 import { describeFsError, InputError } from './cliErrors.js';
 
 /** Reads a file's bytes; fs failures become InputError naming the file. */
@@ -30,10 +31,10 @@ function withoutPrefix(message: string, file: string): string {
   return message.startsWith(`${file}: `) ? message.slice(file.length + 2) : message;
 }
 
-/** Writes `data` to `out` atomically; fs failures name the output file. */
-export async function writeOutputFile(out: string, data: Uint8Array | string): Promise<void> {
+/** Writes `data` to `out` atomically (atomicWrite.ts); fs failures name the output file. `fs`: the test seam. */
+export async function writeOutputFile(out: string, data: Uint8Array | string, fs?: WriteFs): Promise<void> {
   try {
-    await writeFileAtomic(out, data);
+    await writeFileAtomic(out, data, fs);
   } catch (error) {
     const problem = describeFsError(error);
     throw problem ? new InputError(out, `cannot write: ${problem}`) : error;

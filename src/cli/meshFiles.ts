@@ -2,21 +2,24 @@
 // (a .gltf can reference .bin and image files); the other formats are one byte array each.
 import { NodeIO, type Document, type ILogger } from '@gltf-transform/core';
 import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
-import { readFile } from 'node:fs/promises';
-import { basename, dirname, resolve } from 'node:path';
-import { FfdError } from '../core/index.js';
 import { gltfMeshDocument } from '../io/gltf.js';
 import type { MeshDocument } from '../io/meshDocument.js';
 import { isGltfFormat, parseMeshBytes, type MeshFormat } from '../io/meshFormat.js';
 import { blamingFile, readInputFile, writeOutputFile } from './cliFiles.js';
-import { describeFsError } from './cliErrors.js';
+import { describeFsError, InputError } from './cliErrors.js';
+import { readGltfFile } from './gltfFiles.js';
+import { writeGltfSet } from './gltfOutput.js';
+import type { WriteFs } from './outputSet.js';
 
 export interface LoadedMesh {
   readonly document: MeshDocument;
   /** Things to tell the user on stderr (shared glTF meshes, dropped extensions...). */
   readonly warnings: readonly string[];
-  /** Serialises the (deformed) document and writes it atomically to `path`, in `format`. */
-  write(path: string, format: MeshFormat): Promise<void>;
+  /**
+   * Serialises the (deformed) document and writes it to `path`, in `format`, so that it lands
+   * whole (atomicWrite.ts, gltfOutput.ts). `fs` is the seam tests use to inject write failures.
+   */
+  write(path: string, format: MeshFormat, fs?: WriteFs): Promise<void>;
 }
 
 export async function loadMesh(path: string, format: MeshFormat): Promise<LoadedMesh> {
@@ -26,7 +29,7 @@ export async function loadMesh(path: string, format: MeshFormat): Promise<Loaded
   return {
     document,
     warnings: [],
-    write: (out) => writeOutputFile(out, document.encode()),
+    write: (out, _format, fs) => writeOutputFile(out, document.encode(), fs),
   };
 }
 
@@ -43,27 +46,26 @@ function collectingLogger(into: string[]): ILogger {
 async function loadGltf(path: string): Promise<LoadedMesh> {
   const warnings: string[] = [];
   // every Khronos/EXT extension gltf-transform knows is read and written back, not dropped
+  // (Draco and meshopt are refused before this: their decoders are not bundled, see gltfJson.ts)
   const io = new NodeIO().registerExtensions(ALL_EXTENSIONS).setLogger(collectingLogger(warnings));
-  await readInputFile(path); // fs errors first, with the friendly wording
-  const document = await blamingFile(path, async () => {
-    try {
-      return await io.read(path);
-    } catch (error) {
-      if (error instanceof FfdError) throw error;
-      const problem = describeFsError(error);
-      // gltf-transform throws plain Errors for malformed files and missing resources.
-      throw new FfdError(problem ? `a file it references cannot be read: ${problem}` : (error as Error).message);
-    }
-  });
+  const input = await readGltfFile(path, io);
+  const { document } = input;
   const mesh = await blamingFile(path, () => gltfMeshDocument(document));
   warnings.push(...mesh.warnings);
+  const [inputFile, ...referenced] = input.files;
+  const inputResources = new Set(referenced);
   return {
     document: mesh,
     warnings,
-    write: async (out, format) => {
+    write: async (out, format, fs) => {
       mesh.apply();
-      if (format === 'glb') await writeOutputFile(out, await blamingFile(out, () => glbBytes(io, document)));
-      else await writeGltfJson(io, document, out);
+      if (format === 'glb') {
+        await writeOutputFile(out, await blamingFile(out, () => glbBytes(io, document)), fs);
+        return;
+      }
+      await naming(out, () => writeGltfSet(io, document, out, {
+        inputFile, inputResources, imageUris: input.imageUris,
+      }, fs));
     },
   };
 }
@@ -78,23 +80,14 @@ async function glbBytes(io: NodeIO, document: Document): Promise<Uint8Array> {
   return io.writeBinary(document);
 }
 
-/**
- * Writes a .gltf and its resources. Buffers get names from the output file, so writing next to
- * the input never overwrites the input's .bin; images keep their URIs (identical files are not
- * rewritten). Resources are written first and the .gltf last, each atomically.
- */
-async function writeGltfJson(io: NodeIO, document: Document, out: string): Promise<void> {
-  const stem = basename(out).replace(/\.gltf$/i, '');
-  const buffers = document.getRoot().listBuffers();
-  buffers.forEach((buffer, i) => buffer.setURI(buffers.length === 1 ? `${stem}.bin` : `${stem}_${i + 1}.bin`));
-  const { json, resources } = await blamingFile(out, () => io.writeJSON(document));
-  for (const [uri, data] of Object.entries(resources)) {
-    const target = resolve(dirname(out), decodeURIComponent(uri));
-    const existing = await readFile(target).catch(() => null);
-    if (existing && Buffer.compare(existing, data) === 0) continue;
-    await writeOutputFile(target, data);
+/** fs and format failures while writing a .gltf set name the output. */
+async function naming(out: string, work: () => Promise<void>): Promise<void> {
+  try {
+    await blamingFile(out, work);
+  } catch (error) {
+    const problem = describeFsError(error);
+    throw problem ? new InputError(out, `cannot write: ${problem}`) : error;
   }
-  await writeOutputFile(out, `${JSON.stringify(json, null, 2)}\n`);
 }
 
 /** World-space (for glTF) xyz of every vertex of a mesh file. */
