@@ -13,6 +13,16 @@ export function formatOfArgument(path: string): MeshFormat {
   }
 }
 
+/**
+ * `ffd fit` and `ffd resample` write lattice JSON: --out must end in `.json`, so a slip such as
+ * `ffd fit m.obj --out m.obj` cannot replace a mesh with a lattice.
+ */
+export function checkLatticeOut(out: string, command: string): void {
+  if (!/\.json$/i.test(out)) {
+    throw new UsageError(`--out ${out}: ${command} writes a lattice JSON file; the name must end in .json`);
+  }
+}
+
 /** Reads and validates a lattice JSON file; problems name the file. */
 export async function readLattice(path: string): Promise<Lattice> {
   const bytes = await readInputFile(path);

@@ -2,7 +2,7 @@
 import { fitLattice, stringifyLattice, type BasisKind, type OutsideMode, type Vec3 } from '../core/index.js';
 import { blamingFile, writeOutputFile } from './cliFiles.js';
 import type { CliOutput } from './cliOutput.js';
-import { formatOfArgument } from './commandInputs.js';
+import { checkLatticeOut, formatOfArgument } from './commandInputs.js';
 import { loadPositions } from './meshFiles.js';
 
 export interface FitOptions {
@@ -15,7 +15,9 @@ export interface FitOptions {
 }
 
 export async function runFit(input: string, options: FitOptions, output: CliOutput): Promise<void> {
-  const { positions, warnings } = await loadPositions(input, formatOfArgument(input));
+  const format = formatOfArgument(input);
+  checkLatticeOut(options.out, 'ffd fit');
+  const { positions, warnings } = await loadPositions(input, format);
   for (const warning of warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
   const lattice = await blamingFile(input, () => fitLattice(positions, {
     counts: options.counts,

@@ -25,7 +25,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .description(`Deform a mesh with a lattice, keeping everything else in the file.\nFormats: ${MESHES}; the output is written in the input's format (.gltf and .glb convert).`)
     .argument('<input>', 'mesh or point file to deform')
     .requiredOption('-l, --lattice <file>', 'lattice JSON (latticework/lattice)')
-    .requiredOption('-o, --out <file>', 'where to write the deformed file (may be the input)')
+    .requiredOption('-o, --out <file>', 'where to write the deformed file: same format as the input (.gltf <-> .glb allowed); may be the input')
     .action((input: string, options) => runDeform(input, options, output));
 
   configure(program.command('fit'), 'ffd fit', output)
@@ -36,7 +36,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .addOption(new Option('--outside <mode>', 'points outside the lattice: keep them still, or extend the deformation').choices(['keep', 'extend']))
     .option('--padding <fraction>', 'margin on every side, as a fraction of the bounding-box diagonal (default 0.05)', parsePadding)
     .option('--oriented', 'align the lattice with the principal axes of the points instead of the world axes')
-    .requiredOption('-o, --out <file>', 'where to write the lattice JSON')
+    .requiredOption('-o, --out <file>', 'where to write the lattice JSON (must end in .json)')
     .action((input: string, options) => runFit(input, options, output));
 
   configure(program.command('resample'), 'ffd resample', output)
@@ -44,7 +44,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .requiredOption('-l, --lattice <file>', 'lattice JSON to resample')
     .requiredOption('-c, --counts <counts>', COUNTS_HELP, parseCounts)
     .option('-b, --basis <basis>', `${BASIS_HELP}; default: the lattice's own`, parseBasis)
-    .requiredOption('-o, --out <file>', 'where to write the new lattice JSON')
+    .requiredOption('-o, --out <file>', 'where to write the new lattice JSON (must end in .json; may be the input)')
     .action((options) => runResample(options));
 
   return program;
