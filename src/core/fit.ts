@@ -28,12 +28,18 @@ function checkPoints(positions: ArrayLike<number>): number {
 
 /** Principal axes of the point set as a right-handed orthonormal basis, largest spread first. */
 function principalAxes(positions: ArrayLike<number>, n: number): [Vec3, Vec3, Vec3] {
+  // The axes do not depend on the scale: work on positions / max|coordinate| so that the sums and
+  // squares neither overflow (1e300) nor underflow (1e-300).
+  let big = 0;
+  for (let i = 0; i < 3 * n; i++) big = Math.max(big, Math.abs(positions[i]));
+  const k = big > 0 ? 1 / big : 1;
+  const scaled = (i: number): number => (k === Infinity ? positions[i] * 2 ** 1000 : positions[i] * k);
   let mx = 0, my = 0, mz = 0;
-  for (let p = 0; p < n; p++) { mx += positions[3 * p]; my += positions[3 * p + 1]; mz += positions[3 * p + 2]; }
+  for (let p = 0; p < n; p++) { mx += scaled(3 * p); my += scaled(3 * p + 1); mz += scaled(3 * p + 2); }
   mx /= n; my /= n; mz /= n;
   const c = new Float64Array(9);
   for (let p = 0; p < n; p++) {
-    const x = positions[3 * p] - mx, y = positions[3 * p + 1] - my, z = positions[3 * p + 2] - mz;
+    const x = scaled(3 * p) - mx, y = scaled(3 * p + 1) - my, z = scaled(3 * p + 2) - mz;
     c[0] += x * x; c[1] += x * y; c[2] += x * z; c[4] += y * y; c[5] += y * z; c[8] += z * z;
   }
   c[3] = c[1]; c[6] = c[2]; c[7] = c[5];
@@ -66,14 +72,20 @@ export function fitLattice(positions: ArrayLike<number>, options: FitOptions = {
       if (v > hi[a]) hi[a] = v;
     }
   }
-  const diag = Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+  // Halves (hi/2 − lo/2) cannot overflow where hi − lo would (points near ±1.7e308).
+  const halfExtent = [0, 1, 2].map((a) => hi[a] / 2 - lo[a] / 2);
+  const diag = 2 * Math.hypot(halfExtent[0], halfExtent[1], halfExtent[2]);
+  // Exactly zero, not "small": a model at 1e-150 is as fittable as one at 1.
   if (!(diag > 0)) throw new FfdError('positions: all vertices coincide; a lattice needs a model with some extent');
+  if (!Number.isFinite(diag * (1 + 2 * padding))) {
+    throw new FfdError('positions: the model spans more than float64 can hold once padded; scale it down');
+  }
   const pad = padding * diag;
   const origin: Vec3 = [0, 0, 0];
   const axes: Vec3[] = [];
   for (let a = 0; a < 3; a++) {
-    const center = (lo[a] + hi[a]) / 2;
-    const half = Math.max((hi[a] - lo[a]) / 2 + pad, MIN_HALF_THICKNESS * diag);
+    const center = lo[a] / 2 + hi[a] / 2;
+    const half = Math.max(halfExtent[a] + pad, MIN_HALF_THICKNESS * diag);
     const d = dirs[a];
     for (let c = 0; c < 3; c++) origin[c] += (center - half) * d[c];
     axes.push([2 * half * d[0], 2 * half * d[1], 2 * half * d[2]]);

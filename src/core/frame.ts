@@ -26,12 +26,20 @@ export function validateFrame(frame: Frame): void {
   frame.axes.forEach((a, i) => {
     if (!isVec3(a)) throw new FfdError(`lattice frame: axis ${'STU'[i]} must be three finite numbers`);
   });
-  const [S, T, U] = frame.axes;
-  const volume = dot(cross(S, T), U);
-  const scale = Math.hypot(...S) * Math.hypot(...T) * Math.hypot(...U);
-  if (!(scale > 0) || !(Math.abs(volume) > 1e-12 * scale)) {
+  // Relative test, on unit axes: the volume of |S|·|T|·|U| over- or underflows at scales such
+  // as 1e150 or 1e-150 although the frame is fine there.
+  const unit = frame.axes.map(normalized);
+  if (unit.some((a) => a === null)) throw new FfdError('lattice frame: an axis has zero length; S, T and U must be independent');
+  const [s, t, u] = unit as Vec3[];
+  if (!(Math.abs(dot(cross(s, t), u)) > 1e-12)) {
     throw new FfdError('lattice frame: the axes are degenerate (zero volume); S, T and U must be independent');
   }
+}
+
+/** v / |v| (|v| by hypot, so it does not overflow), or null for a zero vector. */
+function normalized(v: Vec3): Vec3 | null {
+  const length = Math.hypot(v[0], v[1], v[2]);
+  return length > 0 && Number.isFinite(length) ? [v[0] / length, v[1] / length, v[2] / length] : null;
 }
 
 /**

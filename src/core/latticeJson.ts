@@ -46,10 +46,21 @@ function fail(source: string | undefined, message: string): never {
   throw new FfdError(source ? `${source}: ${message}` : message);
 }
 
+/**
+ * A value for a message. JSON.parse reads a number beyond float64 (1e400) as ±Infinity, which
+ * JSON.stringify would show as null: say what it was instead.
+ */
+function shown(x: unknown): string {
+  if (typeof x === 'number' && Number.isNaN(x)) return 'NaN';
+  if (typeof x === 'number' && !Number.isFinite(x)) return `a ${x < 0 ? 'negative ' : ''}number out of float64 range (beyond ±1.7976931348623157e308)`;
+  return JSON.stringify(x) ?? String(x);
+}
+
 function vec3(value: unknown, field: string, source?: string): Vec3 {
   if (!Array.isArray(value) || value.length !== 3) fail(source, `${field}: expected an array of 3 numbers`);
   value.forEach((x, i) => {
-    if (typeof x !== 'number' || !Number.isFinite(x)) fail(source, `${field}[${i}]: expected a finite number, got ${JSON.stringify(x)}`);
+    if (typeof x === 'number' && !Number.isFinite(x)) fail(source, `${field}[${i}]: ${shown(x)}; expected a finite number`);
+    if (typeof x !== 'number') fail(source, `${field}[${i}]: expected a finite number, got ${shown(x)}`);
   });
   return [value[0], value[1], value[2]];
 }
@@ -59,14 +70,14 @@ export function latticeFromJson(value: unknown, source?: string): Lattice {
   if (typeof value !== 'object' || value === null || Array.isArray(value)) fail(source, 'expected a JSON object');
   const v = value as Record<string, unknown>;
   if (v.format !== LATTICE_FORMAT) fail(source, `format: expected "${LATTICE_FORMAT}", got ${JSON.stringify(v.format)}`);
-  if (v.version !== LATTICE_VERSION) fail(source, `version: this reader knows version ${LATTICE_VERSION}, got ${JSON.stringify(v.version)}`);
+  if (v.version !== LATTICE_VERSION) fail(source, `version: this reader knows version ${LATTICE_VERSION}, got ${shown(v.version)}`);
   const origin = vec3(v.origin, 'origin', source);
   if (!Array.isArray(v.axes) || v.axes.length !== 3) fail(source, 'axes: expected three vectors [S, T, U]');
   const axes = v.axes.map((a, i) => vec3(a, `axes[${i}]`, source)) as [Vec3, Vec3, Vec3];
   if (!Array.isArray(v.counts) || v.counts.length !== 3) fail(source, 'counts: expected [nx, ny, nz]');
   v.counts.forEach((n, i) => {
     if (typeof n !== 'number' || !Number.isInteger(n) || n < MIN_COUNT || n > MAX_COUNT) {
-      fail(source, `counts[${i}]: expected an integer from ${MIN_COUNT} to ${MAX_COUNT}, got ${JSON.stringify(n)}`);
+      fail(source, `counts[${i}]: expected an integer from ${MIN_COUNT} to ${MAX_COUNT}, got ${shown(n)}`);
     }
   });
   const counts = v.counts as Vec3;

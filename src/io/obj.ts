@@ -132,12 +132,17 @@ function parseIndex(text: string, start: number, end: number): number {
   return value === 0 ? NaN : sign * value;
 }
 
+/**
+ * The distinct (normal, vertex) pairs of the face corners, in order of first use. No hash set
+ * (a Set holds at most 2^24 entries; a flat-shaded 5.7M-triangle file has more pairs): the
+ * corners are bucketed by normal (a counting sort), and within a bucket a per-vertex stamp marks
+ * the vertices already paired with that normal. Memory is O(corners + vertices).
+ */
 function distinctRefs(
   normal: Int32Array, vertex: Int32Array, line: Int32Array, vertexCount: number, normalCount: number,
 ): NormalRefs {
-  const seen = new Set<number>();
-  const outNormal = new IntList(), outVertex = new IntList();
-  for (let c = 0; c < normal.length; c++) {
+  const corners = normal.length;
+  for (let c = 0; c < corners; c++) {
     const n = normal[c], v = vertex[c];
     if (v < 0 || v >= vertexCount) {
       throw new MeshFormatError(`line ${line[c]}: face refers to vertex ${v + 1}, but the file defines ${vertexCount}`);
@@ -145,11 +150,28 @@ function distinctRefs(
     if (n < 0 || n >= normalCount) {
       throw new MeshFormatError(`line ${line[c]}: face refers to normal ${n + 1}, but the file defines ${normalCount}`);
     }
-    const key = n * vertexCount + v;
-    if (seen.has(key)) continue;
-    seen.add(key);
-    outNormal.push(n);
-    outVertex.push(v);
   }
-  return { normal: outNormal.toArray(), vertex: outVertex.toArray() };
+  const bucketStart = new Int32Array(normalCount + 1);
+  for (let c = 0; c < corners; c++) bucketStart[normal[c] + 1]++;
+  for (let n = 0; n < normalCount; n++) bucketStart[n + 1] += bucketStart[n];
+  const fill = bucketStart.slice(0, normalCount), byNormal = new Int32Array(corners);
+  for (let c = 0; c < corners; c++) byNormal[fill[normal[c]]++] = c; // stable: corner order within a bucket
+  const stamp = new Int32Array(vertexCount).fill(-1), first = new Uint8Array(corners);
+  let distinct = 0;
+  for (let n = 0; n < normalCount; n++) {
+    for (let k = bucketStart[n]; k < bucketStart[n + 1]; k++) {
+      const c = byNormal[k], v = vertex[c];
+      if (stamp[v] === n) continue;
+      stamp[v] = n;
+      first[c] = 1;
+      distinct++;
+    }
+  }
+  const outNormal = new Int32Array(distinct), outVertex = new Int32Array(distinct);
+  for (let c = 0, r = 0; c < corners; c++) {
+    if (!first[c]) continue;
+    outNormal[r] = normal[c];
+    outVertex[r++] = vertex[c];
+  }
+  return { normal: outNormal, vertex: outVertex };
 }

@@ -1,7 +1,7 @@
 // The PLY header: format, elements and their properties, and where the body starts.
 import { MeshFormatError } from './formatError.js';
 import { bytesToLatin1 } from './latin1.js';
-import { plyScalarType, type PlyScalarType } from './plyTypes.js';
+import { PLY_TYPE_SIZE, plyScalarType, type PlyScalarType } from './plyTypes.js';
 
 export type PlyFormat = 'ascii' | 'binary_little_endian' | 'binary_big_endian';
 
@@ -60,6 +60,7 @@ export function parsePlyHeader(bytes: Uint8Array): PlyHeader {
         if (words.length !== 3 || !/^\d+$/.test(words[2])) {
           throw new MeshFormatError(`line ${line}: expected "element <name> <count>", found "${lines[l].trim()}"`);
         }
+        if (!Number.isSafeInteger(count)) throw new MeshFormatError(`line ${line}: element ${words[1]} count ${words[2]} is too large`);
         elements.push({ name: words[1], count, properties: [] });
         break;
       }
@@ -74,7 +75,33 @@ export function parsePlyHeader(bytes: Uint8Array): PlyHeader {
     }
   }
   if (!format) throw new MeshFormatError('PLY header has no "format" line');
+  checkCountsFit(format, elements, bytes.length - bodyStart);
   return { format, elements, bodyStart, lineCount: lines.length };
+}
+
+/**
+ * Every record takes at least some bytes (binary: its scalars and list counts; ASCII: one
+ * character and a separator per value), so the counts a header declares must fit in the body
+ * that is there. Checked before anything is allocated or looped, so a tiny file claiming 10^14
+ * records fails at once instead of looping or allocating.
+ */
+function checkCountsFit(format: PlyFormat, elements: readonly PlyElement[], bodyBytes: number): void {
+  let needed = 0;
+  for (const element of elements) {
+    if (element.count === 0) continue;
+    if (element.properties.length === 0) {
+      throw new MeshFormatError(`element ${element.name} declares ${element.count} records but has no properties`);
+    }
+    let record = 0;
+    for (const property of element.properties) {
+      record += format === 'ascii' ? 2 : PLY_TYPE_SIZE[property.countType ?? property.type];
+    }
+    needed += element.count * record;
+    const least = format === 'ascii' ? needed - 1 : needed;
+    if (least > bodyBytes) {
+      throw new MeshFormatError(`PLY body is too short: element ${element.name} declares ${element.count} records, which need at least ${least} bytes, but the body holds ${bodyBytes}`);
+    }
+  }
 }
 
 function parseProperty(words: string[], line: number): PlyProperty {

@@ -133,6 +133,6 @@ describe.each([['binary_little_endian', true], ['binary_big_endian', false]] as 
   it('reports a truncated body with its byte offset', () => {
     const bytes = binaryPly(little, false);
     expect(() => parsePly(bytes.subarray(0, bytes.length - 3))).toThrow(/byte \d+: binary PLY ends inside element face 1 of 1/);
-    expect(() => parsePly(bytes.subarray(0, bytes.length - 30))).toThrow(/binary PLY ends inside element vertex 3 of 3/);
+    expect(() => parsePly(bytes.subarray(0, bytes.length - 30))).toThrow(/PLY body is too short: element vertex declares 3 records, which need at least \d+ bytes, but the body holds \d+/);
   });
 });
