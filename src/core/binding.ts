@@ -9,6 +9,13 @@ import { BernsteinDrag } from './bernsteinDrag.js';
 /** Points per kernel call: big enough to amortise the call, small enough to stay in cache. */
 const GROUP_CHUNK = 1024;
 
+/**
+ * Tag on target arrays naming the binding that last wrote them: a target shared by two bindings
+ * then fails `sameTarget` and is evaluated in full instead of patched from another binding's state.
+ */
+const LAST_WRITER = Symbol('latticework.lastWriter');
+type Tagged = { [LAST_WRITER]?: FfdBinding };
+
 /** Above this share of changed control points a full evaluation is cheaper than the incremental path. */
 const INCREMENTAL_LIMIT = 0.125;
 
@@ -453,7 +460,10 @@ export class FfdBinding {
 
   private sameTarget(target: DeformTarget): boolean {
     return this.lastTarget !== undefined && target.positions === this.lastTarget.positions && target.normals === this.lastTarget.normals
-      && target.detJ === this.lastTarget.detJ && this.lastHadNormals === !!target.normals && this.lastHadDet === !!target.detJ;
+      && target.detJ === this.lastTarget.detJ && this.lastHadNormals === !!target.normals && this.lastHadDet === !!target.detJ
+      && (target.positions as Tagged)[LAST_WRITER] === this
+      && (!target.normals || (target.normals as Tagged)[LAST_WRITER] === this)
+      && (!target.detJ || (target.detJ as Tagged)[LAST_WRITER] === this);
   }
 
   private remember(target: DeformTarget): void {
@@ -461,5 +471,8 @@ export class FfdBinding {
     this.lastTarget = { positions: target.positions, normals: target.normals, detJ: target.detJ };
     this.lastHadNormals = !!target.normals;
     this.lastHadDet = !!target.detJ;
+    (target.positions as Tagged)[LAST_WRITER] = this;
+    if (target.normals) (target.normals as Tagged)[LAST_WRITER] = this;
+    if (target.detJ) (target.detJ as Tagged)[LAST_WRITER] = this;
   }
 }

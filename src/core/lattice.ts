@@ -51,6 +51,7 @@ export class Lattice {
   private evaluator: FieldEvaluator | undefined;
 
   constructor(options: LatticeOptions) {
+    if (typeof options !== 'object' || options === null) throw new FfdError('options: expected { frame, counts, ... }');
     validateFrame(options.frame);
     this.frame = cloneFrame(options.frame);
     this.counts = validateCounts(options.counts);
@@ -60,7 +61,8 @@ export class Lattice {
     this.outside = outside;
     this.count = this.counts[0] * this.counts[1] * this.counts[2];
     this.points = new Float64Array(3 * this.count);
-    if (options.points) {
+    if (options.points !== undefined) {
+      checkArrayLike(options.points, 'points');
       if (options.points.length !== 3 * this.count) {
         throw new FfdError(`points: expected ${this.count} control points (${this.counts.join('×')}), got ${options.points.length / 3}`);
       }
@@ -74,11 +76,19 @@ export class Lattice {
     }
   }
 
+  /** Flat index of control point (i, j, k); each must be an integer in 0..count−1 of its axis. */
   index(i: number, j: number, k: number): number {
-    return (i * this.counts[1] + j) * this.counts[2] + k;
+    const [nx, ny, nz] = this.counts;
+    // one comparison per argument when valid; the message is built only on failure
+    if (!(Number.isInteger(i) && i >= 0 && i < nx && Number.isInteger(j) && j >= 0 && j < ny && Number.isInteger(k) && k >= 0 && k < nz)) {
+      const bad = [['i', i, nx], ['j', j, ny], ['k', k, nz]].find(([, v, n]) => !(Number.isInteger(v) && (v as number) >= 0 && (v as number) < (n as number)))!;
+      throw new FfdError(`index: ${bad[0]} = ${String(bad[1])} is out of range 0..${(bad[2] as number) - 1} (lattice ${nx}×${ny}×${nz})`);
+    }
+    return (i * ny + j) * nz + k;
   }
 
   ijk(index: number): Vec3 {
+    this.checkIndex(index);
     const [, ny, nz] = this.counts;
     return [Math.floor(index / (ny * nz)), Math.floor(index / nz) % ny, index % nz];
   }
@@ -90,7 +100,7 @@ export class Lattice {
 
   setPoint(index: number, p: Vec3): void {
     this.checkIndex(index);
-    if (!p.every(Number.isFinite)) throw new FfdError(`control point ${index}: coordinates must be finite`);
+    checkVec3(p, 'setPoint: p');
     this.points[3 * index] = p[0];
     this.points[3 * index + 1] = p[1];
     this.points[3 * index + 2] = p[2];
@@ -99,6 +109,7 @@ export class Lattice {
 
   /** Copies all points at once (undo, load); `points` is 3·N numbers. */
   setPoints(points: ArrayLike<number>): void {
+    checkArrayLike(points, 'points');
     if (points.length !== this.points.length) throw new FfdError(`points: expected ${this.count} control points, got ${points.length / 3}`);
     for (let i = 0; i < points.length; i++) {
       if (!Number.isFinite(points[i])) throw new FfdError(`points: control point ${Math.floor(i / 3)} has a non-finite coordinate`);
@@ -115,6 +126,9 @@ export class Lattice {
 
   /** Rest displacement P − P⁰ of every control point, 3·N. */
   displacements(out: Float64Array = new Float64Array(3 * this.count)): Float64Array {
+    if (!(out instanceof Float64Array) || out.length !== 3 * this.count) {
+      throw new FfdError(`displacements: out must be a Float64Array of ${3 * this.count} numbers`);
+    }
     this.writeRestGrid(out);
     const p = this.points;
     for (let i = 0; i < out.length; i++) out[i] = p[i] - out[i];
@@ -122,6 +136,7 @@ export class Lattice {
   }
 
   isRest(tolerance = 0): boolean {
+    if (typeof tolerance !== 'number' || !(tolerance >= 0)) throw new FfdError(`isRest: tolerance must be a number ≥ 0, got ${String(tolerance)}`);
     const d = this.displacements();
     for (let i = 0; i < d.length; i++) if (Math.abs(d[i]) > tolerance) return false;
     return true;
@@ -151,16 +166,19 @@ export class Lattice {
 
   /** Deformed position of one world point. */
   evaluate(p: Vec3): Vec3 {
+    checkVec3(p, 'evaluate: p');
     return this.field().evaluateWorld(this, p);
   }
 
   /** Deformed position at local coordinates (s,t,u): the seed's evaluation points. */
   evaluateLocal(stu: Vec3): Vec3 {
+    checkVec3(stu, 'evaluateLocal: stu');
     return this.field().evaluateLocal(this, stu);
   }
 
   /** Jacobian ∂X'/∂X at a world point, row-major 3×3. */
   jacobian(p: Vec3): Float64Array {
+    checkVec3(p, 'jacobian: p');
     return this.field().jacobianWorld(this, p);
   }
 
@@ -187,6 +205,24 @@ export class Lattice {
   }
 
   private checkIndex(index: number): void {
-    if (!Number.isInteger(index) || index < 0 || index >= this.count) throw new FfdError(`control point index ${index} is out of range 0..${this.count - 1}`);
+    if (!Number.isInteger(index) || index < 0 || index >= this.count) throw new FfdError(`index: control point index ${String(index)} is out of range 0..${this.count - 1}`);
+  }
+}
+
+/** [x, y, z]: exactly three finite numbers (an array or typed array). */
+function checkVec3(p: unknown, name: string): void {
+  const v = p as ArrayLike<unknown> | null;
+  if (v === null || typeof v !== 'object' || v.length !== 3) {
+    const got = v !== null && typeof v === 'object' && typeof v.length === 'number' ? `${v.length} numbers` : String(p);
+    throw new FfdError(`${name}: expected [x, y, z], got ${got}`);
+  }
+  for (let c = 0; c < 3; c++) {
+    if (typeof v[c] !== 'number' || !Number.isFinite(v[c])) throw new FfdError(`${name}: ${'xyz'[c]} must be a finite number, got ${String(v[c])}`);
+  }
+}
+
+function checkArrayLike(value: unknown, name: string): void {
+  if (value === null || typeof value !== 'object' || typeof (value as ArrayLike<number>).length !== 'number') {
+    throw new FfdError(`${name}: expected an array of numbers, got ${String(value)}`);
   }
 }
