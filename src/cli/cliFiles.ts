@@ -1,15 +1,16 @@
 // File access for the commands: fs and format failures become InputError naming the file.
-import { readFile } from 'node:fs/promises';
 import { FfdError } from '../core/index.js';
 import { writeFileAtomic } from './atomicWrite.js';
+import { readWholeFile } from './chunkedRead.js';
 import type { WriteFs } from './outputSet.js';
 import { describeFsError, InputError } from './cliErrors.js';
 
 /** Reads a file's bytes; fs failures become InputError naming the file. */
 export async function readInputFile(path: string): Promise<Uint8Array> {
   try {
-    return await readFile(path);
+    return await readWholeFile(path);
   } catch (error) {
+    if ((error as NodeJS.ErrnoException).code === 'ETOOBIG') throw new InputError(path, `cannot read: ${(error as Error).message}`);
     const problem = describeFsError(error);
     throw problem ? new InputError(path, `cannot read: ${problem}`) : error;
   }
@@ -22,6 +23,10 @@ export async function blamingFile<T>(file: string, work: () => T | Promise<T>): 
   } catch (error) {
     if (error instanceof InputError) throw error;
     if (error instanceof FfdError) throw new InputError(file, withoutPrefix(error.message, file));
+    // Typed-array and string limits (huge but valid files): say which file was too big for memory.
+    if (error instanceof RangeError && !(error instanceof FfdError)) {
+      throw new InputError(file, `too large to process in memory (${error.message})`);
+    }
     throw error;
   }
 }

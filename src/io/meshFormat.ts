@@ -43,7 +43,7 @@ export function parseMeshBytes(format: ByteMeshFormat, bytes: Uint8Array): Encod
   switch (format) {
     case 'stl': return parseStl(bytes);
     case 'ply': return parsePly(bytes);
-    case 'obj': return textDocument(parseObj(bytesToLatin1(bytes)));
+    case 'obj': return parseObj(bytes); // bytes, not a string: OBJ files can pass the string size limit
     case 'xyz': return textDocument(parseXyz(bytesToLatin1(bytes)));
   }
 }

@@ -1,9 +1,10 @@
 // Wavefront OBJ: `v` and `vn` lines are rewritten in place, every other byte is kept.
 import { MeshFormatError } from './formatError.js';
-import { FloatList, IntList } from './growableArrays.js';
+import { FloatList, IntList, OffsetList } from './growableArrays.js';
 import type { MeshDocument, NormalRefs } from './meshDocument.js';
 import { coordinateProblem, formatFloat64, parseDecimal } from './numberText.js';
-import { patchNumberSpans } from './textPatch.js';
+import { bytesToLatin1 } from './latin1.js';
+import { patchNumberSpanBytes } from './bytePatch.js';
 import { TokenScanner } from './tokenScanner.js';
 
 const SLASH = 0x2f;
@@ -15,11 +16,12 @@ export class ObjDocument implements MeshDocument {
 
   /** @internal use parseObj */
   constructor(
-    private readonly text: string,
+    /** The file's bytes (a string given to parseObj, as its latin1 bytes). */
+    private readonly bytes: Uint8Array,
     private readonly restPositions: Float64Array,
-    private readonly positionSpans: { starts: Int32Array; ends: Int32Array },
+    private readonly positionSpans: { starts: Uint32Array; ends: Uint32Array },
     private readonly restNormals: Float64Array,
-    private readonly normalSpans: { starts: Int32Array; ends: Int32Array },
+    private readonly normalSpans: { starts: Uint32Array; ends: Uint32Array },
     normalRefs: NormalRefs,
   ) {
     this.positions = restPositions.slice();
@@ -29,18 +31,27 @@ export class ObjDocument implements MeshDocument {
 
   /** The OBJ text with the current positions and normals (shortest round-trip decimals). */
   write(): string {
-    return patchNumberSpans(this.text, [
+    return bytesToLatin1(this.encode());
+  }
+
+  /** The file's bytes with the current positions and normals; works past the string size limit. */
+  encode(): Uint8Array {
+    return patchNumberSpanBytes(this.bytes, [
       { ...this.positionSpans, values: this.positions, rest: this.restPositions, format: formatFloat64 },
       { ...this.normalSpans, values: this.normals ?? this.restNormals, rest: this.restNormals, format: formatFloat64 },
     ]);
   }
 }
 
-/** Parses OBJ text. Throws MeshFormatError naming the line for malformed v / vn / f data. */
-export function parseObj(text: string): ObjDocument {
-  const scanner = new TokenScanner(text, { hashComments: true });
-  const positionStarts = new IntList(), positionEnds = new IntList();
-  const normalStarts = new IntList(), normalEnds = new IntList();
+/**
+ * Parses OBJ text, or the file's bytes (any size a Uint8Array can hold; each byte is one latin1
+ * character). Throws MeshFormatError naming the line for malformed v / vn / f data.
+ */
+export function parseObj(source: string | Uint8Array): ObjDocument {
+  const scanner = new TokenScanner(source, { hashComments: true });
+  // byte offsets: Uint32, so files past 2 GiB (up to the 4 GiB a Uint8Array holds) work
+  const positionStarts = new OffsetList(), positionEnds = new OffsetList();
+  const normalStarts = new OffsetList(), normalEnds = new OffsetList();
   const positions = new FloatList(), normals = new FloatList();
   // Face corners that name a normal: (normal index, vertex index), 0-based, resolved.
   const cornerNormal = new IntList(), cornerVertex = new IntList(), cornerLine = new IntList();
@@ -63,7 +74,7 @@ export function parseObj(text: string): ObjDocument {
   const refs = distinctRefs(cornerNormal.toArray(), cornerVertex.toArray(), cornerLine.toArray(),
     vertexCount, normals.length / 3);
   return new ObjDocument(
-    text,
+    scanner.bytes,
     positions.toArray(),
     { starts: positionStarts.toArray(), ends: positionEnds.toArray() },
     normals.toArray(),
@@ -73,12 +84,12 @@ export function parseObj(text: string): ObjDocument {
 }
 
 /** Just the vertex positions of an OBJ text. */
-export function readObjPositions(text: string): Float64Array {
-  return parseObj(text).positions;
+export function readObjPositions(source: string | Uint8Array): Float64Array {
+  return parseObj(source).positions;
 }
 
 function readTriple(
-  scanner: TokenScanner, into: FloatList, starts: IntList, ends: IntList, what: string, ordinal: number,
+  scanner: TokenScanner, into: FloatList, starts: OffsetList, ends: OffsetList, what: string, ordinal: number,
 ): void {
   for (let axis = 0; axis < 3; axis++) {
     if (!scanner.nextInLine()) {
@@ -100,11 +111,11 @@ function readFaceNormals(
   scanner: TokenScanner, vertexCount: number, normalCount: number,
   cornerNormal: IntList, cornerVertex: IntList, cornerLine: IntList,
 ): void {
-  const text = scanner.text;
+  const text = scanner.bytes;
   while (scanner.nextInLine()) {
-    const firstSlash = text.indexOf('/', scanner.start);
+    const firstSlash = text.indexOf(SLASH, scanner.start);
     if (firstSlash < 0 || firstSlash >= scanner.end) continue;
-    const secondSlash = text.indexOf('/', firstSlash + 1);
+    const secondSlash = text.indexOf(SLASH, firstSlash + 1);
     if (secondSlash < 0 || secondSlash >= scanner.end) continue;
     const v = parseIndex(text, scanner.start, firstSlash);
     const vn = parseIndex(text, secondSlash + 1, scanner.end);
@@ -119,14 +130,14 @@ function readFaceNormals(
 }
 
 /** A nonzero integer from text[start..end), NaN otherwise. */
-function parseIndex(text: string, start: number, end: number): number {
+function parseIndex(text: Uint8Array, start: number, end: number): number {
   let i = start, sign = 1;
-  if (i < end && text.charCodeAt(i) === 0x2d) { sign = -1; i++; }
+  if (i < end && text[i] === 0x2d) { sign = -1; i++; }
   if (i >= end) return NaN;
   let value = 0;
   for (; i < end; i++) {
-    const d = text.charCodeAt(i) - 0x30;
-    if (d < 0 || d > 9 || text.charCodeAt(i) === SLASH) return NaN;
+    const d = text[i] - 0x30;
+    if (d < 0 || d > 9 || text[i] === SLASH) return NaN;
     value = value * 10 + d;
   }
   return value === 0 ? NaN : sign * value;

@@ -1,6 +1,10 @@
 // A cursor over whitespace-separated tokens of a text, tracking line numbers, allocating nothing
 // until a token's text is asked for. Used by every text format so that token spans can later be
-// patched in place (see textPatch.ts).
+// patched in place (see textPatch.ts, bytePatch.ts).
+//
+// It scans bytes: a file's bytes directly (no string, so an OBJ over V8's ~512 MB string limit
+// works), or a string's latin1 bytes (one byte per code unit, so spans index the string too).
+import { bytesToLatin1, latin1ToBytes } from './latin1.js';
 
 const SPACE = 0x20, TAB = 0x09, CR = 0x0d, LF = 0x0a, HASH = 0x23, COMMA = 0x2c, FF = 0x0c, VT = 0x0b;
 
@@ -25,7 +29,11 @@ export class TokenScanner {
   private readonly hashComments: boolean;
   private readonly commaSeparates: boolean;
 
-  constructor(readonly text: string, options: ScannerOptions = {}) {
+  /** The bytes scanned (a string source is converted to its latin1 bytes). */
+  readonly bytes: Uint8Array;
+
+  constructor(source: string | Uint8Array, options: ScannerOptions = {}) {
+    this.bytes = typeof source === 'string' ? latin1ToBytes(source) : source;
     this.pos = options.start ?? 0;
     this.line = options.line ?? 1;
     this.hashComments = options.hashComments ?? false;
@@ -38,16 +46,16 @@ export class TokenScanner {
 
   /** Next token on the current line; false at the end of the line, a comment, or the text. */
   nextInLine(): boolean {
-    const text = this.text;
+    const text = this.bytes;
     let p = this.pos;
-    while (p < text.length && this.isSeparator(text.charCodeAt(p))) p++;
+    while (p < text.length && this.isSeparator(text[p])) p++;
     this.pos = p;
     if (p >= text.length) return false;
-    const c = text.charCodeAt(p);
+    const c = text[p];
     if (c === LF || (this.hashComments && c === HASH)) return false;
     let e = p + 1;
     while (e < text.length) {
-      const d = text.charCodeAt(e);
+      const d = text[e];
       if (d === LF || this.isSeparator(d)) break;
       e++;
     }
@@ -59,9 +67,9 @@ export class TokenScanner {
 
   /** Moves past the end of the current line; false when there is no next line. */
   skipLine(): boolean {
-    const i = this.text.indexOf('\n', this.pos);
+    const i = this.bytes.indexOf(LF, this.pos);
     if (i < 0) {
-      this.pos = this.text.length;
+      this.pos = this.bytes.length;
       return false;
     }
     this.pos = i + 1;
@@ -79,19 +87,21 @@ export class TokenScanner {
 
   /** The current token's text (allocates). */
   token(): string {
-    return this.text.slice(this.start, this.end);
+    return bytesToLatin1(this.bytes.subarray(this.start, this.end));
   }
 
   /** Whether the current token is exactly `word`, without allocating. */
   tokenIs(word: string): boolean {
-    return this.end - this.start === word.length && this.text.startsWith(word, this.start);
+    if (this.end - this.start !== word.length) return false;
+    for (let i = 0; i < word.length; i++) if (this.bytes[this.start + i] !== word.charCodeAt(i)) return false;
+    return true;
   }
 
   /** Whether the current token is `word` (lower-case letters) in any ASCII case, without allocating. */
   tokenIsIgnoringCase(word: string): boolean {
     if (this.end - this.start !== word.length) return false;
     for (let i = 0; i < word.length; i++) {
-      if ((this.text.charCodeAt(this.start + i) | 0x20) !== word.charCodeAt(i)) return false;
+      if ((this.bytes[this.start + i] | 0x20) !== word.charCodeAt(i)) return false;
     }
     return true;
   }

@@ -1,0 +1,46 @@
+// patchNumberSpans (textPatch.ts) over bytes instead of a string, for files too big for one
+// JavaScript string (V8 caps strings near 512 MB): the result is built as one byte array.
+import type { NumberSpans } from './textPatch.js';
+
+/**
+ * `bytes` with every changed value's span replaced by its formatted text (ASCII), every other
+ * byte copied. Unchanged documents give `bytes` itself back.
+ */
+export function patchNumberSpanBytes(bytes: Uint8Array, sets: readonly NumberSpans[]): Uint8Array {
+  const cursor = sets.map(() => 0);
+  // One growing output, no object per piece: a file with millions of changed numbers would
+  // otherwise hold millions of subarray views at once.
+  let out: Uint8Array | null = null, at = 0, copied = 0;
+  const reserve = (more: number): Uint8Array => {
+    if (!out) out = new Uint8Array(Math.max(1024, Math.ceil(bytes.length * 1.25) + more));
+    if (at + more > out.length) {
+      const grown = new Uint8Array(Math.max(at + more, Math.ceil(out.length * 1.5)));
+      grown.set(out.subarray(0, at));
+      out = grown;
+    }
+    return out;
+  };
+  for (;;) {
+    let pick = -1;
+    for (let s = 0; s < sets.length; s++) {
+      const set = sets[s];
+      while (cursor[s] < set.values.length && Object.is(set.values[cursor[s]], set.rest[cursor[s]])) cursor[s]++;
+      if (cursor[s] < set.values.length && (pick < 0 || set.starts[cursor[s]] < sets[pick].starts[cursor[pick]])) pick = s;
+    }
+    if (pick < 0) break;
+    const set = sets[pick], i = cursor[pick]++;
+    const text = set.format(set.values[i], i);
+    const start = set.starts[i];
+    const target = reserve(start - copied + text.length);
+    target.set(bytes.subarray(copied, start), at);
+    at += start - copied;
+    for (let c = 0; c < text.length; c++) target[at + c] = text.charCodeAt(c);
+    at += text.length;
+    copied = set.ends[i];
+  }
+  if (!out) return bytes;
+  const target = reserve(bytes.length - copied);
+  target.set(bytes.subarray(copied), at);
+  at += bytes.length - copied;
+  return target.subarray(0, at);
+}
