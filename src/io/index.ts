@@ -14,4 +14,8 @@ export { PlyDocument, parsePly, readPlyPositions } from './ply.js';
 export type { PlyHeader, PlyElement, PlyProperty, PlyFormat } from './plyHeader.js';
 export type { PlyScalarType } from './plyTypes.js';
 export { GltfMeshDocument, gltfMeshDocument, readGltfPositions } from './gltf.js';
+export {
+  parseGltfContainer, checkDecodableExtensions, externalResources, relativeResourcePath, resourceUri, checkDeclaredSizes,
+  GLB_BIN_RESOURCE, type GltfJson, type ExternalResource,
+} from './gltfJson.js';
 export { bytesToLatin1, latin1ToBytes } from './latin1.js';
