@@ -85,6 +85,10 @@ export async function writeGltfSet(
     for (const [path, data] of writes) {
       const file = join(folder, ...path.split('/'));
       await makeFolders(folder, path, madeFolders);
+      // a subfolder that is a link out of OUT's folder would carry the write outside it
+      if (!isInside(folder, await realpath(dirname(file)))) {
+        throw new InputError(out, `${path}: its folder is a link to outside the output's folder; ffd writes only inside it`);
+      }
       await set.stage(file, data);
     }
     await set.stage(target.path, `${JSON.stringify(json, null, 2)}\n`, target.mode);

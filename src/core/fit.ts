@@ -17,11 +17,14 @@ export interface FitOptions {
 const MIN_HALF_THICKNESS = 0.01;
 
 function checkPoints(positions: ArrayLike<number>): number {
+  if (positions === null || typeof positions !== 'object' || typeof positions.length !== 'number') {
+    throw new FfdError(`positions: expected an array of x, y, z numbers, got ${String(positions)}`);
+  }
   if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
   const n = positions.length / 3;
   if (n === 0) throw new FfdError('positions: the model has no vertices');
   for (let i = 0; i < positions.length; i++) {
-    if (!Number.isFinite(positions[i])) throw new FfdError(`positions: vertex ${Math.floor(i / 3)} has a non-finite coordinate (${positions[i]})`);
+    if (typeof positions[i] !== 'number' || !Number.isFinite(positions[i])) throw new FfdError(`positions: vertex ${Math.floor(i / 3)} has a non-finite coordinate (${positions[i]})`);
   }
   return n;
 }
@@ -59,6 +62,7 @@ function principalAxes(positions: ArrayLike<number>, n: number): [Vec3, Vec3, Ve
 /** A rest lattice around the points: their box (world or principal axes) plus padding. */
 export function fitLattice(positions: ArrayLike<number>, options: FitOptions = {}): Lattice {
   const n = checkPoints(positions);
+  if (options === null || typeof options !== 'object') throw new FfdError(`options: expected an object, got ${String(options)}`);
   const padding = options.padding ?? 0.05;
   if (!Number.isFinite(padding) || padding < 0) throw new FfdError(`padding: expected a number ≥ 0, got ${padding}`);
   const dirs: [Vec3, Vec3, Vec3] = options.oriented ? principalAxes(positions, n) : [[1, 0, 0], [0, 1, 0], [0, 0, 1]];

@@ -102,6 +102,7 @@ export function latticeFromJson(value: unknown, source?: string): Lattice {
 }
 
 export function parseLattice(text: string, source?: string): Lattice {
+  if (typeof text !== 'string') fail(source, `text: expected the lattice file's text (a string), got ${typeof text}`);
   let value: unknown;
   try {
     value = JSON.parse(text);

@@ -101,6 +101,18 @@ describe('.gltf output replaces only its own files', () => {
     expect(new Uint8Array(doc.getRoot().listTextures()[0].getImage()!)).toEqual(PNG);
   }));
 
+  it('a texture subfolder in the output folder that links outside it is not written through', () => withTempDir(async (dir) => {
+    const input = await writeGltf(join(dir, 'in'), 'm.gltf', gltfJson('m.bin', 'textures/base.png'), { 'm.bin': triangleBin(), 'textures/base.png': PNG });
+    await mkdir(join(dir, 'elsewhere'));
+    await mkdir(join(dir, 'out'));
+    await symlink(join(dir, 'elsewhere'), join(dir, 'out', 'textures'));
+    const run = await deform(dir, input, join(dir, 'out', 'o.gltf'));
+    expect(run.code).toBe(1);
+    expect(run.stderr).toContain('textures/base.png: its folder is a link to outside');
+    expect(await readdir(join(dir, 'elsewhere'))).toEqual([]);
+    expect((await readdir(join(dir, 'out'))).sort()).toEqual(['textures']);
+  }));
+
   it('writing the same output again leaves one .bin (the old one is removed after the new .gltf is in place)', () => withTempDir(async (dir) => {
     const input = await writeGltf(dir, 'm.gltf', gltfJson('m.bin'), { 'm.bin': triangleBin() });
     for (let run = 0; run < 3; run++) expect((await deform(dir, input, join(dir, 'o.gltf'))).code).toBe(0);

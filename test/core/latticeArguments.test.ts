@@ -1,7 +1,7 @@
 // Wrong-shape and out-of-range arguments to the public Lattice API throw FfdError naming the
 // argument; a target shared by two bindings never gets silently wrong results.
 import { describe, expect, it } from 'vitest';
-import { FfdBinding, FfdError, fitLattice, Lattice, type Vec3 } from '../../src/core/index.js';
+import { FfdBinding, FfdError, fitLattice, Lattice, parseLattice, type Vec3 } from '../../src/core/index.js';
 
 const FRAME = { origin: [0, 0, 0] as Vec3, axes: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] as [Vec3, Vec3, Vec3] };
 
@@ -57,6 +57,10 @@ describe('Lattice arguments', () => {
     throwsNaming(() => new Lattice({ frame: FRAME, counts: [4, 4, 4], points: 7 as unknown as number[] }), /points: expected an array/);
     throwsNaming(() => new Lattice({ frame: FRAME, counts: [4, 4] as unknown as Vec3 }), /counts/);
     throwsNaming(() => fitLattice([0, 0, 0, 1, 1]), /positions: length 5/);
+    throwsNaming(() => fitLattice(null as unknown as number[]), /positions: expected an array/);
+    throwsNaming(() => fitLattice([0, 0, 0, 1, 1, '1'] as unknown as number[]), /positions: vertex 1 has a non-finite/);
+    throwsNaming(() => fitLattice([0, 0, 0, 1, 1, 1], null as never), /options/);
+    throwsNaming(() => parseLattice({} as unknown as string), /text: expected the lattice file's text/);
   });
 });
 
