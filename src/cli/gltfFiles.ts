@@ -6,6 +6,7 @@ import type { Document, NodeIO } from '@gltf-transform/core';
 import { readFile, realpath } from 'node:fs/promises';
 import { dirname, join, sep } from 'node:path';
 import { FfdError } from '../core/index.js';
+import { MeshFormatError } from '../io/formatError.js';
 import {
   checkDeclaredSizes, checkDecodableExtensions, externalResources, GLB_BIN_RESOURCE, parseGltfContainer, type GltfJson,
 } from '../io/gltfJson.js';
@@ -78,7 +79,12 @@ function bufferLengths(json: GltfJson, data: Record<string, Uint8Array>, bin: Ui
     if (uri in data) return data[uri].length;
     const comma = uri.indexOf(',');
     if (/^data:/i.test(uri) && comma > 0) {
-      return /;base64$/i.test(uri.slice(0, comma)) ? Buffer.from(uri.slice(comma + 1), 'base64').length : Buffer.from(decodeURIComponent(uri.slice(comma + 1)), 'latin1').length;
+      if (/;base64$/i.test(uri.slice(0, comma))) return Buffer.from(uri.slice(comma + 1), 'base64').length;
+      try {
+        return Buffer.from(decodeURIComponent(uri.slice(comma + 1)), 'latin1').length;
+      } catch {
+        throw new MeshFormatError(`buffers[${i}].uri: a data: URI with bad percent-encoding`);
+      }
     }
     return -1;
   });

@@ -158,7 +158,8 @@ function count(value: unknown, field: string, fallback?: number): number {
 /**
  * Checks that every bufferView fits in its buffer's bytes and every accessor (and sparse part) in
  * its bufferView, before anything is allocated. `bufferBytes[i]` is the byte length of buffer i
- * as present (file, data: URI or GLB chunk); -1 for a buffer with no data (skipped).
+ * as present (file, data: URI or GLB chunk); -1 for a buffer with no data (an error once a
+ * bufferView uses it).
  */
 export function checkDeclaredSizes(json: GltfJson, bufferBytes: readonly number[]): void {
   const buffers = list(json.buffers), views = list(json.bufferViews);
@@ -174,7 +175,8 @@ export function checkDeclaredSizes(json: GltfJson, bufferBytes: readonly number[
     const buffer = count(view.buffer, `${field}.buffer`);
     if (buffer >= buffers.length) throw new MeshFormatError(`${field}.buffer: there is no buffer ${buffer}`);
     const offset = count(view.byteOffset, `${field}.byteOffset`, 0), length = count(view.byteLength, `${field}.byteLength`);
-    const available = bufferBytes[buffer] >= 0 ? bufferBytes[buffer] : count((buffers[buffer] as { byteLength?: unknown }).byteLength, 'byteLength');
+    if (!(bufferBytes[buffer] >= 0)) throw new MeshFormatError(`${field}: buffer ${buffer} has no data (no uri, and no GLB binary chunk)`);
+    const available = bufferBytes[buffer];
     if (offset + length > available) {
       throw new MeshFormatError(`${field} (bytes ${offset}..${offset + length}) does not fit in buffer ${buffer} (${available} bytes)`);
     }

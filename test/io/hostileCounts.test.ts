@@ -90,6 +90,7 @@ describe('glTF declared sizes', () => {
     expect(() => checkDeclaredSizes({ ...accessorJson(3), bufferViews: [{ buffer: 0, byteOffset: 30, byteLength: 36 }] }, [36])).toThrow('bufferViews[0] (bytes 30..66) does not fit in buffer 0');
     expect(() => checkDeclaredSizes({ ...accessorJson(3), accessors: [{ componentType: 5126, count: 1e12, type: 'VEC3' }] }, [36])).toThrow('with no bufferView');
     expect(() => checkDeclaredSizes({ ...accessorJson(3), accessors: [{ bufferView: 7, componentType: 5126, count: 1, type: 'VEC3' }] }, [36])).toThrow('there is no bufferView 7');
+    expect(() => checkDeclaredSizes(accessorJson(3), [-1])).toThrow('bufferViews[0]: buffer 0 has no data');
     expect(() => checkDeclaredSizes({ ...accessorJson(-1) }, [36])).toThrow('accessors[0].count: expected a non-negative integer');
     expect(() => checkDeclaredSizes({
       ...accessorJson(3),
