@@ -46,7 +46,8 @@ export async function writeGltfSet(
   if (source.inputResources.has(outPath)) throw new InputError(out, 'is a file the input references; choose another output name');
   // Writing a model over itself: its old files are the output's own set, not the input's.
   const protectedFiles = outPath === source.inputFile ? new Set<string>() : new Set([source.inputFile, ...source.inputResources]);
-  const stem = basename(target.path).replace(/\.gltf$/i, '');
+  // resource names come from OUT's name, minus what a relative URI may not hold (':' '\\')
+  const stem = basename(target.path).replace(/\.gltf$/i, '').replace(/[:\\]/g, '_');
   const claimed = new Set<string>([basename(target.path).toLowerCase()]);
   const reused = new Set<string>(); // relative paths of existing identical images: referenced, not written
   const old = await oldSet(outPath, folder);

@@ -113,6 +113,14 @@ describe('.gltf output replaces only its own files', () => {
     expect((await readdir(join(dir, 'out'))).sort()).toEqual(['textures']);
   }));
 
+  it('an output name with a colon gets a buffer name a URI can carry', () => withTempDir(async (dir) => {
+    const input = await writeGltf(dir, 'm.gltf', gltfJson('m.bin'), { 'm.bin': triangleBin() });
+    const run = await deform(dir, input, join(dir, 'a:b.gltf'));
+    expect(run.stderr).toBe('');
+    expect(JSON.parse(await readFile(join(dir, 'a:b.gltf'), 'utf8')).buffers[0].uri).toBe('a_b.bin');
+    await new NodeIO().read(join(dir, 'a:b.gltf'));
+  }));
+
   it('writing the same output again leaves one .bin (the old one is removed after the new .gltf is in place)', () => withTempDir(async (dir) => {
     const input = await writeGltf(dir, 'm.gltf', gltfJson('m.bin'), { 'm.bin': triangleBin() });
     for (let run = 0; run < 3; run++) expect((await deform(dir, input, join(dir, 'o.gltf'))).code).toBe(0);
