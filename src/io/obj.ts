@@ -113,10 +113,12 @@ function readFaceNormals(
 ): void {
   const text = scanner.bytes;
   while (scanner.nextInLine()) {
-    const firstSlash = text.indexOf(SLASH, scanner.start);
-    if (firstSlash < 0 || firstSlash >= scanner.end) continue;
-    const secondSlash = text.indexOf(SLASH, firstSlash + 1);
-    if (secondSlash < 0 || secondSlash >= scanner.end) continue;
+    // Searched within the token only: an unbounded indexOf runs to the next '/' in the file,
+    // which for `f 1 2 3` files is the end: quadratic in the file size.
+    const firstSlash = slashIn(text, scanner.start, scanner.end);
+    if (firstSlash < 0) continue;
+    const secondSlash = slashIn(text, firstSlash + 1, scanner.end);
+    if (secondSlash < 0) continue;
     const v = parseIndex(text, scanner.start, firstSlash);
     const vn = parseIndex(text, secondSlash + 1, scanner.end);
     if (Number.isNaN(v) || Number.isNaN(vn)) {
@@ -127,6 +129,12 @@ function readFaceNormals(
     cornerNormal.push(vn < 0 ? normalCount + vn : vn - 1);
     cornerLine.push(scanner.line);
   }
+}
+
+/** Index of the first '/' in text[from..end), or -1. */
+function slashIn(text: Uint8Array, from: number, end: number): number {
+  for (let i = from; i < end; i++) if (text[i] === SLASH) return i;
+  return -1;
 }
 
 /** A nonzero integer from text[start..end), NaN otherwise. */

@@ -6,6 +6,9 @@
 // works), or a string's latin1 bytes (one byte per code unit, so spans index the string too).
 import { bytesToLatin1, latin1ToBytes } from './latin1.js';
 
+/** Bytes decoded at a time for token(). */
+const WINDOW = 1 << 16;
+
 const SPACE = 0x20, TAB = 0x09, CR = 0x0d, LF = 0x0a, HASH = 0x23, COMMA = 0x2c, FF = 0x0c, VT = 0x0b;
 
 export interface ScannerOptions {
@@ -26,6 +29,8 @@ export class TokenScanner {
   /** 1-based line of the current token (or of the cursor, after a failed read). */
   line: number;
   private pos: number;
+  private window = '';
+  private windowStart = 0;
   private readonly hashComments: boolean;
   private readonly commaSeparates: boolean;
 
@@ -87,7 +92,15 @@ export class TokenScanner {
 
   /** The current token's text (allocates). */
   token(): string {
-    return bytesToLatin1(this.bytes.subarray(this.start, this.end));
+    const { start, end } = this;
+    // Tokens are sliced from a latin1 string of a window of the bytes (a flat string, so the
+    // slice and the number parse after it are as fast as on a whole-file string), never from
+    // one string of the whole file.
+    if (start < this.windowStart || end > this.windowStart + this.window.length) {
+      this.windowStart = start;
+      this.window = bytesToLatin1(this.bytes.subarray(start, Math.min(this.bytes.length, start + Math.max(WINDOW, end - start))));
+    }
+    return this.window.slice(start - this.windowStart, end - this.windowStart);
   }
 
   /** Whether the current token is exactly `word`, without allocating. */
