@@ -11,7 +11,7 @@ import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 
 const { values } = parseArgs({ options: { vertices: { type: 'string' }, plain: { type: 'string' }, flat: { type: 'string' }, keep: { type: 'string' } } });
-const smoothSizes = (values.vertices ?? '1000000').split(',').filter(Boolean).map(Number);
+const smoothSizes = (values.vertices ?? '1000000').split(',').filter(Boolean).map(Number).filter((n) => n > 0);
 const flatSizes = (values.flat ?? '').split(',').filter(Boolean).map(Number);
 const plainSizes = (values.plain ?? '').split(',').filter(Boolean).map(Number);
 
