@@ -1,18 +1,17 @@
 // PLY (ascii, binary_little_endian, binary_big_endian): x y z (and nx ny nz) are rewritten in
 // place in their own property type; header, other properties and other elements are kept.
-import { bytesToLatin1, latin1ToBytes } from './latin1.js';
+import { patchNumberSpanBytes } from './bytePatch.js';
 import type { EncodableMeshDocument } from './meshDocument.js';
 import { readPlyAsciiBody } from './plyAsciiBody.js';
 import { readPlyBinaryBody } from './plyBinaryBody.js';
 import { parsePlyHeader, type PlyHeader } from './plyHeader.js';
 import { formatPlyScalar, writePlyScalar } from './plyTypes.js';
 import { plyVertexLayout, type PlyVertexLayout } from './plyVertexLayout.js';
-import { patchNumbers } from './textPatch.js';
 
 /** Where the coordinates live in the file: byte offsets (binary) or text spans (ascii). */
 type Storage =
   | { kind: 'binary'; positionOffsets: Float64Array; normalOffsets: Float64Array | null }
-  | { kind: 'ascii'; starts: Int32Array; ends: Int32Array; valueIndex: Int32Array };
+  | { kind: 'ascii'; starts: Uint32Array; ends: Uint32Array; valueIndex: Uint32Array };
 
 export class PlyDocument implements EncodableMeshDocument {
   readonly positions: Float64Array;
@@ -61,12 +60,15 @@ export class PlyDocument implements EncodableMeshDocument {
       values[k] = c < n3 ? this.positions[c] : this.normals![c - n3];
       rest[k] = c < n3 ? this.restPositions[c] : this.restNormals![c - n3];
     }
-    const text = patchNumbers(bytesToLatin1(this.bytes), storage.starts, storage.ends, values, rest, (value, k) => {
-      const c = storage.valueIndex[k];
-      const slot = c < n3 ? c % 3 : 3 + (c % 3);
-      return formatPlyScalar(value, this.layout.slotType[slot]);
-    });
-    return latin1ToBytes(text);
+    // on the bytes, not a string: an ASCII PLY may be larger than a JavaScript string can be
+    return patchNumberSpanBytes(this.bytes, [{
+      starts: storage.starts, ends: storage.ends, values, rest,
+      format: (value, k) => {
+        const c = storage.valueIndex[k];
+        const slot = c < n3 ? c % 3 : 3 + (c % 3);
+        return formatPlyScalar(value, this.layout.slotType[slot]);
+      },
+    }]);
   }
 }
 
@@ -74,7 +76,7 @@ export function parsePly(bytes: Uint8Array): PlyDocument {
   const header = parsePlyHeader(bytes);
   const layout = plyVertexLayout(header);
   if (header.format === 'ascii') {
-    const body = readPlyAsciiBody(bytesToLatin1(bytes), header, layout);
+    const body = readPlyAsciiBody(bytes, header, layout);
     return new PlyDocument(bytes, header, layout, body.positions, body.normals,
       { kind: 'ascii', starts: body.starts, ends: body.ends, valueIndex: body.valueIndex });
   }

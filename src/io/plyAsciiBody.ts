@@ -9,19 +9,20 @@ export interface PlyAsciiCoordinates {
   positions: Float64Array;
   normals: Float64Array | null;
   /** Coordinate token spans in text order... */
-  starts: Int32Array;
-  ends: Int32Array;
+  starts: Uint32Array;
+  ends: Uint32Array;
   /** ...and which value each is: 0..3n-1 index positions, 3n.. index normals (minus 3n). */
-  valueIndex: Int32Array;
+  valueIndex: Uint32Array;
 }
 
-export function readPlyAsciiBody(text: string, header: PlyHeader, layout: PlyVertexLayout): PlyAsciiCoordinates {
-  const s = new TokenScanner(text, { start: header.bodyStart, line: header.lineCount + 1 });
+/** `source`: the whole file's bytes (or their latin1 string); spans index it. */
+export function readPlyAsciiBody(source: Uint8Array | string, header: PlyHeader, layout: PlyVertexLayout): PlyAsciiCoordinates {
+  const s = new TokenScanner(source, { start: header.bodyStart, line: header.lineCount + 1 });
   const n = layout.count;
   const positions = new Float64Array(3 * n);
   const normals = layout.hasNormals ? new Float64Array(3 * n) : null;
   const spanCount = layout.hasNormals ? 6 * n : 3 * n;
-  const starts = new Int32Array(spanCount), ends = new Int32Array(spanCount), valueIndex = new Int32Array(spanCount);
+  const starts = new Uint32Array(spanCount), ends = new Uint32Array(spanCount), valueIndex = new Uint32Array(spanCount);
   let span = 0;
 
   header.elements.forEach((element, e) => {
