@@ -26,7 +26,7 @@ export function detectStlFlavour(bytes: Uint8Array): StlFlavour {
 export type StlDocument = AsciiStlDocument | BinaryStlDocument;
 
 export function parseStl(bytes: Uint8Array): StlDocument {
-  return detectStlFlavour(bytes) === 'binary' ? parseBinaryStl(bytes) : parseAsciiStl(bytesToLatin1(bytes));
+  return detectStlFlavour(bytes) === 'binary' ? parseBinaryStl(bytes) : parseAsciiStl(bytes);
 }
 
 /** xyz of every triangle corner (3 per triangle, in file order). */

@@ -1,11 +1,11 @@
 // ASCII STL: `solid` / `facet normal` / `outer loop` / 3 x `vertex` / `endloop` / `endfacet` /
 // `endsolid`, several solids allowed. Vertex and normal numbers are patched in place.
 import { MeshFormatError } from './formatError.js';
-import { FloatList, IntList } from './growableArrays.js';
-import { latin1ToBytes } from './latin1.js';
+import { FloatList, OffsetList } from './growableArrays.js';
+import { bytesToLatin1 } from './latin1.js';
+import { patchNumberSpanBytes } from './bytePatch.js';
 import type { EncodableMeshDocument } from './meshDocument.js';
 import { coordinateProblem, formatFloat64, parseDecimal } from './numberText.js';
-import { patchNumbers } from './textPatch.js';
 import { TokenScanner } from './tokenScanner.js';
 import { triangleNormal } from './triangleNormal.js';
 
@@ -17,17 +17,23 @@ export class AsciiStlDocument implements EncodableMeshDocument {
 
   /** @internal use parseAsciiStl */
   constructor(
-    private readonly text: string,
+    /** The file's bytes (a string given to parseAsciiStl, as its latin1 bytes). */
+    private readonly bytes: Uint8Array,
     private readonly restPositions: Float64Array,
     private readonly restNormals: Float64Array,
     /** Spans per triangle: 3 normal numbers then 9 corner numbers, in text order. */
-    private readonly starts: Int32Array,
-    private readonly ends: Int32Array,
+    private readonly starts: Uint32Array,
+    private readonly ends: Uint32Array,
   ) {
     this.positions = restPositions.slice();
   }
 
   write(): string {
+    return bytesToLatin1(this.encode());
+  }
+
+  /** The file's bytes with the moved facets patched; works past the string size limit. */
+  encode(): Uint8Array {
     const triangles = this.restPositions.length / 9;
     const values = new Float64Array(triangles * 12), rest = new Float64Array(triangles * 12);
     for (let t = 0; t < triangles; t++) {
@@ -42,19 +48,15 @@ export class AsciiStlDocument implements EncodableMeshDocument {
       if (moved) triangleNormal(this.positions, t * 3, values, t * 12);
       else for (let c = 0; c < 3; c++) values[t * 12 + c] = rest[t * 12 + c];
     }
-    return patchNumbers(this.text, this.starts, this.ends, values, rest, formatFloat64);
-  }
-
-  /** write() as bytes, one byte per character (the text is expected to be the latin1 view of a file). */
-  encode(): Uint8Array {
-    return latin1ToBytes(this.write());
+    return patchNumberSpanBytes(this.bytes, [{ starts: this.starts, ends: this.ends, values, rest, format: formatFloat64 }]);
   }
 }
 
-export function parseAsciiStl(text: string): AsciiStlDocument {
-  const s = new TokenScanner(text);
+/** Parses ASCII STL text, or the file's bytes (each byte one latin1 character). */
+export function parseAsciiStl(source: string | Uint8Array): AsciiStlDocument {
+  const s = new TokenScanner(source);
   const positions = new FloatList(), normals = new FloatList();
-  const starts = new IntList(), ends = new IntList();
+  const starts = new OffsetList(), ends = new OffsetList();
 
   const expect = (word: string, context: string): void => {
     if (!s.next()) throw new MeshFormatError(`line ${s.line}: file ends ${context}, expected "${word}"`);
@@ -105,5 +107,5 @@ export function parseAsciiStl(text: string): AsciiStlDocument {
     }
   }
   if (facet === 0) throw new MeshFormatError('ASCII STL has no facets');
-  return new AsciiStlDocument(text, positions.toArray(), normals.toArray(), starts.toArray(), ends.toArray());
+  return new AsciiStlDocument(s.bytes, positions.toArray(), normals.toArray(), starts.toArray(), ends.toArray());
 }
