@@ -49,7 +49,14 @@ function normalized(v: Vec3): Vec3 | null {
  */
 export function dualRows(frame: Frame): Float64Array {
   const m = axesMatrix(frame);
+  // Scaled by a power of two (exact) so that the determinant of frames at 1e-150 or 1e150 neither
+  // under- nor overflows; at ordinary scales the result is bit for bit the unscaled inverse.
+  let max = 0;
+  for (let i = 0; i < 9; i++) max = Math.max(max, Math.abs(m[i]));
+  const k = max > 0 && Number.isFinite(max) ? 2 ** -Math.ceil(Math.log2(max)) : 1;
+  for (let i = 0; i < 9; i++) m[i] *= k;
   if (!invert(m, m)) throw new FfdError('lattice frame: the axes are degenerate (zero volume); S, T and U must be independent');
+  for (let i = 0; i < 9; i++) m[i] *= k;
   return m;
 }
 
