@@ -49,14 +49,18 @@ function normalized(v: Vec3): Vec3 | null {
  */
 export function dualRows(frame: Frame): Float64Array {
   const m = axesMatrix(frame);
-  // Scaled by a power of two (exact) so that the determinant of frames at 1e-150 or 1e150 neither
-  // under- nor overflows; at ordinary scales the result is bit for bit the unscaled inverse.
-  let max = 0;
-  for (let i = 0; i < 9; i++) max = Math.max(max, Math.abs(m[i]));
-  const k = max > 0 && Number.isFinite(max) ? 2 ** -Math.ceil(Math.log2(max)) : 1;
-  for (let i = 0; i < 9; i++) m[i] *= k;
+  // Each axis (column) scaled by a power of two (exact), so that the determinant of frames at 1e-150 or
+  // 1e150, or of very thin ones, neither under- nor overflows; M = A·D gives M⁻¹ = D⁻¹·A⁻¹ (rows scaled
+  // back). Every term of the adjugate and determinant scales by the same powers, so at ordinary scales
+  // the result is bit for bit the unscaled inverse.
+  const k = [1, 1, 1];
+  for (let c = 0; c < 3; c++) {
+    const max = Math.max(Math.abs(m[c]), Math.abs(m[3 + c]), Math.abs(m[6 + c]));
+    if (max > 0 && Number.isFinite(max)) k[c] = 2 ** -Math.ceil(Math.log2(max));
+    for (let r = 0; r < 3; r++) m[3 * r + c] *= k[c];
+  }
   if (!invert(m, m)) throw new FfdError('lattice frame: the axes are degenerate (zero volume); S, T and U must be independent');
-  for (let i = 0; i < 9; i++) m[i] *= k;
+  for (let c = 0; c < 3; c++) for (let r = 0; r < 3; r++) m[3 * c + r] *= k[c];
   return m;
 }
 
