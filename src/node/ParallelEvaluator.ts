@@ -1,0 +1,108 @@
+// Full evaluation on worker threads (piscina): the points are split into chunks, each worker binds
+// its chunk with FfdBinding (its own kernel instance) and evaluates it into views of one
+// SharedArrayBuffer, so results need no copy back when the caller's target is shared.
+import { availableParallelism } from 'node:os';
+import { Piscina } from 'piscina';
+import { FfdBinding, FfdError, type DeformTarget, type Lattice } from '../core/index.js';
+import { checkTarget, latticeOptionsOf, splitIntoChunks, type ChunkTask } from '../parallel/chunkTask.js';
+import { copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
+
+export interface ParallelOptions {
+  /** Worker threads; default os.availableParallelism(). 1 evaluates on the calling thread (no pool). */
+  threads?: number;
+  /** Points per chunk (default: about four chunks per thread, at least 16384 points each). */
+  chunkSize?: number;
+}
+
+/**
+ * The worker script beside this module: evaluateWorker.js in dist/, evaluateWorker.ts when this
+ * module runs from the sources (tests, benchmarks), which the workers then load through tsx.
+ */
+function workerScript(): { filename: string; execArgv: string[] | undefined } {
+  const fromSources = import.meta.url.endsWith('.ts');
+  const filename = new URL(fromSources ? './evaluateWorker.ts' : './evaluateWorker.js', import.meta.url).href;
+  if (!fromSources) return { filename, execArgv: undefined };
+  const inherited = process.execArgv;
+  const hasTsx = inherited.some((a, i) => (a === '--import' || a === '--loader') && /tsx/.test(inherited[i + 1] ?? '')) || inherited.some((a) => /^--(import|loader)=.*tsx/.test(a));
+  return { filename, execArgv: hasTsx ? inherited : [...inherited, '--import', 'tsx'] };
+}
+
+export function defaultThreads(): number {
+  return availableParallelism();
+}
+
+function checkThreads(threads: number): number {
+  if (!Number.isInteger(threads) || threads < 1) throw new FfdError(`threads: expected a positive integer, got ${String(threads)}`);
+  return threads;
+}
+
+/**
+ * A pool of worker threads for full evaluations; reuse it across calls (starting workers costs tens
+ * of ms) and `destroy()` it when done. Results are bit-identical to one FfdBinding of all the points.
+ */
+export class ParallelEvaluator {
+  readonly threads: number;
+  private readonly chunkSize: number | undefined;
+  private pool: Piscina | undefined;
+
+  constructor(options: ParallelOptions = {}) {
+    this.threads = checkThreads(options.threads ?? defaultThreads());
+    this.chunkSize = options.chunkSize;
+  }
+
+  /**
+   * Binds `positions` (and rest `normals`) to the lattice and writes the full evaluation into
+   * `target`, as FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target) would.
+   * Arrays over SharedArrayBuffer (see sharedFloat64/sharedFloat32) are used in place; others are
+   * copied into shared memory once (inputs) and back once (outputs).
+   */
+  async evaluate(lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget): Promise<void> {
+    if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
+    const count = positions.length / 3;
+    if (normals && normals.length !== positions.length) throw new FfdError(`normals: expected ${positions.length} numbers, got ${normals.length}`);
+    checkTarget(count, normals, target);
+    const chunks = splitIntoChunks(count, this.threads, this.chunkSize);
+    if (this.threads === 1 || chunks.length < 2) {
+      FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target);
+      return;
+    }
+    for (let i = 0; i < positions.length; i++) {
+      // the same refusal one binding gives, before any worker starts
+      if (!Number.isFinite(positions[i])) throw new FfdError(`positions: point ${Math.floor(i / 3)} has a non-finite coordinate`);
+    }
+    const shared = sharedTargetFor(target);
+    const base = { lattice: latticeOptionsOf(lattice), positions: sharedCopy(positions), normals: normals && sharedCopy(normals), target: shared };
+    const pool = this.ensurePool();
+    await Promise.all(chunks.map(([from, to]) => pool.run({ ...base, from, to } satisfies ChunkTask)));
+    copyBack(shared, target);
+  }
+
+  /** Stops the workers. The evaluator can still be used; it starts new ones. */
+  async destroy(): Promise<void> {
+    const pool = this.pool;
+    this.pool = undefined;
+    await pool?.destroy();
+  }
+
+  private ensurePool(): Piscina {
+    if (this.pool) return this.pool;
+    const { filename, execArgv } = workerScript();
+    this.pool = new Piscina({ filename, execArgv, minThreads: this.threads, maxThreads: this.threads, idleTimeout: 30_000, atomics: 'disabled' });
+    return this.pool;
+  }
+}
+
+/**
+ * One full evaluation with `threads` workers (default: every core), pool started and stopped
+ * around it. For repeated evaluations keep a ParallelEvaluator instead.
+ */
+export async function evaluateParallel(
+  lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget, options: ParallelOptions = {},
+): Promise<void> {
+  const evaluator = new ParallelEvaluator(options);
+  try {
+    await evaluator.evaluate(lattice, positions, normals, target);
+  } finally {
+    await evaluator.destroy();
+  }
+}

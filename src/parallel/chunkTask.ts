@@ -1,0 +1,73 @@
+// One worker's share of a parallel full evaluation, platform-free: the points from..to of arrays
+// that every worker sees (SharedArrayBuffer views in Node and in cross-origin-isolated pages, or
+// transferred copies of the chunk elsewhere), bound and evaluated by the core's public binding.
+// Each point's result depends on that point and the lattice only, so chunks evaluated apart are
+// bit-identical to one binding of all the points.
+import { FfdBinding, FfdError, Lattice, type DeformTarget, type LatticeOptions } from '../core/index.js';
+
+/** What crosses to a worker for one chunk (structured-clone safe; the arrays may share memory). */
+export interface ChunkTask {
+  /** The lattice's options, cloned exactly (control points as a Float64Array, -0 kept). */
+  lattice: LatticeOptions;
+  /** 3·count rest positions: the whole set (shared), or a copy of just the chunk with from = 0. */
+  positions: Float64Array | Float32Array;
+  normals?: Float64Array | Float32Array;
+  target: DeformTarget;
+  /** Points from..to of the arrays (indices into the arrays as they are sent). */
+  from: number;
+  to: number;
+}
+
+/** The options a worker needs to rebuild `lattice` exactly. */
+export function latticeOptionsOf(lattice: Lattice): LatticeOptions {
+  return {
+    frame: { origin: [...lattice.frame.origin], axes: [[...lattice.frame.axes[0]], [...lattice.frame.axes[1]], [...lattice.frame.axes[2]]] },
+    counts: [...lattice.counts],
+    basis: [...lattice.basis],
+    outside: lattice.outside,
+    points: Float64Array.from(lattice.points),
+  };
+}
+
+/** Binds points from..to with their own binding (and so their own kernel instance) and evaluates them into views of the target. */
+export function evaluateChunk(task: ChunkTask): void {
+  const lattice = new Lattice(task.lattice);
+  const { from, to, target } = task;
+  const view = <T extends Float32Array | Float64Array>(a: T, width: number): T => a.subarray(width * from, width * to) as T;
+  const binding = FfdBinding.bind(lattice, view(task.positions, 3), task.normals ? view(task.normals, 3) : undefined);
+  binding.evaluate(lattice, {
+    positions: view(target.positions, 3),
+    normals: target.normals ? view(target.normals, 3) : undefined,
+    detJ: target.detJ ? view(target.detJ, 1) : undefined,
+  });
+}
+
+/** Fewest points in a chunk: below this the per-chunk bind costs more than a thread saves. */
+export const MIN_CHUNK = 16384;
+
+/**
+ * Point ranges for `threads` workers: a few chunks per thread (a busy or slower core then takes
+ * fewer), none under MIN_CHUNK points, as even as possible; or about `chunkSize` points each.
+ */
+export function splitIntoChunks(count: number, threads: number, chunkSize?: number): Array<[number, number]> {
+  if (!Number.isInteger(threads) || threads < 1) throw new FfdError(`threads: expected a positive integer, got ${String(threads)}`);
+  if (chunkSize !== undefined && (!Number.isInteger(chunkSize) || chunkSize < 1)) throw new FfdError(`chunkSize: expected a positive integer, got ${String(chunkSize)}`);
+  const chunks = chunkSize !== undefined ? Math.max(1, Math.ceil(count / chunkSize))
+    : Math.max(1, Math.min(threads * 4, Math.floor(count / MIN_CHUNK)));
+  const ranges: Array<[number, number]> = [];
+  for (let c = 0; c < chunks; c++) {
+    const from = Math.floor((c * count) / chunks), to = Math.floor(((c + 1) * count) / chunks);
+    if (to > from) ranges.push([from, to]);
+  }
+  return ranges;
+}
+
+/** Checks the target against the point count before any worker writes into it. */
+export function checkTarget(count: number, normals: ArrayLike<number> | undefined, target: DeformTarget): void {
+  if (target.positions.length !== 3 * count) throw new FfdError(`target.positions: expected ${3 * count} numbers, got ${target.positions.length}`);
+  if (target.normals) {
+    if (!normals) throw new FfdError('target.normals: pass rest normals to get deformed normals');
+    if (target.normals.length !== 3 * count) throw new FfdError(`target.normals: expected ${3 * count} numbers, got ${target.normals.length}`);
+  }
+  if (target.detJ && target.detJ.length !== count) throw new FfdError(`target.detJ: expected ${count} numbers, got ${target.detJ.length}`);
+}
