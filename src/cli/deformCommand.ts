@@ -1,15 +1,28 @@
-// ffd deform --lattice L.json IN --out OUT
+// ffd deform --lattice L.json IN --out OUT [--threads N]
+import { InvalidArgumentError } from 'commander';
 import { meshFormatFamily } from '../io/meshFormat.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
 import { blamingFile } from './cliFiles.js';
 import { formatOfArgument, readLattice } from './commandInputs.js';
-import { deformMesh } from '../io/deformMesh.js';
+import { deformMesh, deformMeshWith } from '../io/deformMesh.js';
+import { ParallelEvaluator } from '../node/ParallelEvaluator.js';
 import { loadMesh } from './meshFiles.js';
+import type { Lattice } from '../core/index.js';
+import type { MeshDocument } from '../io/meshDocument.js';
 
 export interface DeformOptions {
   lattice: string;
   out: string;
+  /** Worker threads for the evaluation; 1 (or a mesh too small to split) evaluates on the main thread. */
+  threads: number;
+}
+
+/** --threads: a whole number ≥ 1. */
+export function parseThreads(text: string): number {
+  const n = /^\s*\d+\s*$/.test(text) ? Number(text) : NaN;
+  if (!Number.isInteger(n) || n < 1) throw new InvalidArgumentError(`expected a whole number of threads ≥ 1, got "${text}"`);
+  return n;
 }
 
 export async function runDeform(input: string, options: DeformOptions, output: CliOutput): Promise<void> {
@@ -24,6 +37,17 @@ export async function runDeform(input: string, options: DeformOptions, output: C
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
   // read -> deform -> write; a deformation that would overflow float64 names the input's vertex
-  await blamingFile(input, () => deformMesh(lattice, mesh.document));
+  await blamingFile(input, () => deform(lattice, mesh.document, options.threads));
   await mesh.write(options.out, outFormat);
+}
+
+/** One thread: today's path. More: the same result, bit for bit, from a pool of worker threads. */
+async function deform(lattice: Lattice, document: MeshDocument, threads: number): Promise<void> {
+  if (threads === 1) { deformMesh(lattice, document); return; }
+  const evaluator = new ParallelEvaluator({ threads });
+  try {
+    await deformMeshWith(lattice, document, (l, positions, normals, target) => evaluator.evaluate(l, positions, normals, target));
+  } finally {
+    await evaluator.destroy();
+  }
 }

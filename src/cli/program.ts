@@ -4,7 +4,8 @@ import { BASIS_KINDS, MAX_COUNT, MIN_COUNT } from '../core/index.js';
 import { MESH_EXTENSIONS } from '../io/meshFormat.js';
 import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
-import { runDeform } from './deformCommand.js';
+import { availableParallelism } from 'node:os';
+import { parseThreads, runDeform } from './deformCommand.js';
 import { runFit } from './fitCommand.js';
 import { runResample } from './resampleCommand.js';
 
@@ -26,6 +27,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .argument('<input>', 'mesh or point file to deform')
     .requiredOption('-l, --lattice <file>', 'lattice JSON (latticework/lattice)')
     .requiredOption('-o, --out <file>', 'where to write the deformed file (may be the input)')
+    .option('-t, --threads <n>', `worker threads for the evaluation, same result bit for bit (default: the machine's cores, ${availableParallelism()} here; 1: no workers)`, parseThreads, availableParallelism())
     .action((input: string, options) => runDeform(input, options, output));
 
   configure(program.command('fit'), 'ffd fit', output)

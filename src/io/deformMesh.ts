@@ -1,10 +1,25 @@
 // Deforms a parsed mesh document in place with a lattice: positions, then the normals that follow
 // the deformation (exactly, with the lattice Jacobian at the vertex they sit at). What the lattice
 // leaves where it was keeps its exact value, so an unchanged file is written back byte for byte.
-import { FfdBinding, type Lattice } from '../core/index.js';
+import { FfdBinding, type DeformTarget, type Lattice } from '../core/index.js';
 import { deformIndexedNormals, deformVertexNormals } from './deformNormals.js';
 import { checkFinitePositions, checkLocalCoordinates, rangeScale, scaledLattice } from './deformRange.js';
 import type { MeshDocument, NormalRefs } from './meshDocument.js';
+
+/**
+ * A full evaluation, as `FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target)`
+ * computes it, bit for bit: e.g. latticework/node's ParallelEvaluator on worker threads.
+ */
+export type FullEvaluation = (lattice: Lattice, positions: Float64Array, normals: Float64Array | undefined, target: DeformTarget) => void | Promise<void>;
+
+/** The document's inputs to the evaluation (scaled into range, see deformRange.ts). */
+interface Plan {
+  factor: number;
+  scaled: Lattice;
+  at: Float64Array;
+  /** The rest normals evaluated with the positions (one per vertex), or undefined. */
+  vertexNormals: Float64Array | undefined;
+}
 
 /**
  * Moves the document's positions with the lattice and turns its normals with cof(J), keeping each
@@ -15,23 +30,55 @@ import type { MeshDocument, NormalRefs } from './meshDocument.js';
  * what would still overflow is an FfdError naming the vertex, and the document is left unchanged.
  */
 export function deformMesh(lattice: Lattice, document: MeshDocument): void {
+  const plan = planOf(lattice, document);
+  const binding = FfdBinding.bind(plan.scaled, plan.at, plan.vertexNormals);
+  checkLocalCoordinates(plan.scaled, binding.localCoordinates);
+  const target = targetOf(plan, (n) => new Float64Array(n));
+  binding.evaluate(plan.scaled, target);
+  finish(plan, document, target);
+}
+
+/**
+ * deformMesh with the full evaluation done by `evaluate` (e.g. on every core), into shared memory
+ * where the platform has it: the document comes out byte-identical to deformMesh's. Where the
+ * evaluation leaves float64's range, deformMesh itself is run so the error names the same vertex.
+ */
+export async function deformMeshWith(lattice: Lattice, document: MeshDocument, evaluate: FullEvaluation): Promise<void> {
+  const plan = planOf(lattice, document);
+  const shared = typeof SharedArrayBuffer === 'function';
+  const target = targetOf(plan, (n) => (shared ? new Float64Array(new SharedArrayBuffer(8 * n)) : new Float64Array(n)));
+  await evaluate(plan.scaled, plan.at, plan.vertexNormals, target);
+  const p = target.positions;
+  for (let i = 0; i < p.length; i++) {
+    if (!Number.isFinite(p[i])) { deformMesh(lattice, document); return; } // throws the one-thread path's error
+  }
+  finish(plan, document, target);
+}
+
+function planOf(lattice: Lattice, document: MeshDocument): Plan {
   const rest = document.positions;
   const factor = rangeScale(lattice, rest);
   const scaled = scaledLattice(lattice, factor);
   const at = factor === 1 ? rest : rest.map((x) => x / factor);
   const { normals, normalRefs } = document;
   const perVertex = normals !== null && (normalRefs === null || isOnePerVertex(normalRefs, normals.length / 3, rest.length / 3));
+  return { factor, scaled, at, vertexNormals: perVertex ? normals : undefined };
+}
 
-  const binding = FfdBinding.bind(scaled, at, perVertex ? normals : undefined);
-  checkLocalCoordinates(scaled, binding.localCoordinates);
-  const deformed = new Float64Array(rest.length);
-  const unit = perVertex ? new Float64Array(normals.length) : undefined;
-  binding.evaluate(scaled, { positions: deformed, normals: unit });
+function targetOf(plan: Plan, make: (length: number) => Float64Array): { positions: Float64Array; normals?: Float64Array } {
+  return { positions: make(plan.at.length), normals: plan.vertexNormals ? make(plan.vertexNormals.length) : undefined };
+}
+
+/** Scales back, checks the range, turns the normals and writes the changed values into the document. */
+function finish(plan: Plan, document: MeshDocument, target: { positions: Float64Array; normals?: Float64Array }): void {
+  const { factor, scaled, at } = plan;
+  const rest = document.positions, { normals, normalRefs } = document;
+  const deformed = target.positions;
   if (factor !== 1) for (let i = 0; i < deformed.length; i++) deformed[i] *= factor;
   checkFinitePositions(deformed);
 
   let turned: Float64Array | null = null;
-  if (perVertex) turned = deformVertexNormals(scaled, at, normals, unit!);
+  if (plan.vertexNormals) turned = deformVertexNormals(scaled, at, plan.vertexNormals, target.normals!);
   // Indexed normals are evaluated at the rest positions, so before those are overwritten.
   else if (normals && normalRefs && normalRefs.normal.length > 0) turned = deformIndexedNormals(scaled, at, normals, normalRefs);
 
