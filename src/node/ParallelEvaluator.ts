@@ -6,25 +6,13 @@ import { Piscina } from 'piscina';
 import { FfdBinding, FfdError, type DeformTarget, type Lattice } from '../core/index.js';
 import { checkTarget, latticeOptionsOf, splitIntoChunks, type ChunkTask } from '../parallel/chunkTask.js';
 import { copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
+import { workerScript } from './workerScript.js';
 
 export interface ParallelOptions {
   /** Worker threads; default os.availableParallelism(). 1 evaluates on the calling thread (no pool). */
   threads?: number;
   /** Points per chunk (default: about four chunks per thread, at least 16384 points each). */
   chunkSize?: number;
-}
-
-/**
- * The worker script beside this module: evaluateWorker.js in dist/, evaluateWorker.ts when this
- * module runs from the sources (tests, benchmarks), which the workers then load through tsx.
- */
-function workerScript(): { filename: string; execArgv: string[] | undefined } {
-  const fromSources = import.meta.url.endsWith('.ts');
-  const filename = new URL(fromSources ? './evaluateWorker.ts' : './evaluateWorker.js', import.meta.url).href;
-  if (!fromSources) return { filename, execArgv: undefined };
-  const inherited = process.execArgv;
-  const hasTsx = inherited.some((a, i) => (a === '--import' || a === '--loader') && /tsx/.test(inherited[i + 1] ?? '')) || inherited.some((a) => /^--(import|loader)=.*tsx/.test(a));
-  return { filename, execArgv: hasTsx ? inherited : [...inherited, '--import', 'tsx'] };
 }
 
 export function defaultThreads(): number {
@@ -60,7 +48,7 @@ export class ParallelEvaluator {
     if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
     const count = positions.length / 3;
     if (normals && normals.length !== positions.length) throw new FfdError(`normals: expected ${positions.length} numbers, got ${normals.length}`);
-    checkTarget(count, normals, target);
+    checkTarget(count, !!normals, target);
     const chunks = splitIntoChunks(count, this.threads, this.chunkSize);
     if (this.threads === 1 || chunks.length < 2) {
       FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target);
@@ -86,7 +74,7 @@ export class ParallelEvaluator {
 
   private ensurePool(): Piscina {
     if (this.pool) return this.pool;
-    const { filename, execArgv } = workerScript();
+    const { filename, execArgv } = workerScript('evaluateWorker');
     this.pool = new Piscina({ filename, execArgv, minThreads: this.threads, maxThreads: this.threads, idleTimeout: 30_000, atomics: 'disabled' });
     return this.pool;
   }

@@ -63,10 +63,10 @@ export function splitIntoChunks(count: number, threads: number, chunkSize?: numb
 }
 
 /** Checks the target against the point count before any worker writes into it. */
-export function checkTarget(count: number, normals: ArrayLike<number> | undefined, target: DeformTarget): void {
+export function checkTarget(count: number, hasNormals: boolean, target: DeformTarget): void {
   if (target.positions.length !== 3 * count) throw new FfdError(`target.positions: expected ${3 * count} numbers, got ${target.positions.length}`);
   if (target.normals) {
-    if (!normals) throw new FfdError('target.normals: pass rest normals to get deformed normals');
+    if (!hasNormals) throw new FfdError('target.normals: pass rest normals to get deformed normals');
     if (target.normals.length !== 3 * count) throw new FfdError(`target.normals: expected ${3 * count} numbers, got ${target.normals.length}`);
   }
   if (target.detJ && target.detJ.length !== count) throw new FfdError(`target.detJ: expected ${count} numbers, got ${target.detJ.length}`);

@@ -1,0 +1,106 @@
+// npm run bench:parallel [-- --sizes 1000000] [-- --threads 1,2] [-- --quick] [-- --json FILE]
+// Full evaluation, one thread against N worker threads in the same run, in two forms:
+//   NAME-tN          evaluate of a bound point set: FfdBinding (t1, `npm run bench`'s fast path)
+//                    against latticework/node's ParallelBinding (tN), shared float32/float64 targets;
+//   NAME-bind-tN     bind + evaluate, what `ffd deform` does once per file: FfdBinding.bind + evaluate
+//                    (t1) against ParallelEvaluator.evaluate (tN, a warm pool).
+import { writeFileSync } from 'node:fs';
+import { availableParallelism, loadavg } from 'node:os';
+import { parseArgs } from 'node:util';
+import { FfdBinding, fitLattice, type BasisKind, type DeformTarget, type Lattice } from '../src/core/index.js';
+import { ParallelBinding, ParallelEvaluator, sharedFloat32, sharedFloat64 } from '../src/node/index.js';
+
+interface Row { case: string; threads: number; points: number; wall_ms: number; cpu_ms: number; mpoints_per_s: number; speedup: number; note: string }
+
+const { values } = parseArgs({ options: { json: { type: 'string' }, sizes: { type: 'string' }, threads: { type: 'string' }, quick: { type: 'boolean' } } });
+const sizes = (values.sizes ?? '1000000').split(',').map(Number);
+const cores = availableParallelism();
+const threadCounts = (values.threads ?? Array.from({ length: cores }, (_, i) => i + 1).join(',')).split(',').map(Number);
+const repeats = values.quick ? 3 : 7;
+
+function makePoints(n: number): { positions: Float64Array; normals: Float64Array } {
+  const positions = sharedFloat64(3 * n), normals = sharedFloat64(3 * n);
+  let seed = 12345;
+  const random = () => ((seed = (seed * 1103515245 + 12345) & 0x7fffffff) / 0x7fffffff);
+  for (let p = 0; p < n; p++) {
+    const z = 2 * random() - 1, a = 2 * Math.PI * random(), r = Math.sqrt(1 - z * z), k = 0.5 + 0.5 * random();
+    normals.set([r * Math.cos(a), r * Math.sin(a), z], 3 * p);
+    positions.set([k * r * Math.cos(a), k * r * Math.sin(a), k * z], 3 * p);
+  }
+  return { positions, normals };
+}
+
+function displaceAll(l: Lattice): void {
+  for (let q = 0; q < l.count; q++) {
+    const p = l.getPoint(q);
+    l.setPoint(q, [p[0] + 0.1 * Math.sin(q), p[1] + 0.1 * Math.cos(3 * q), p[2] + 0.05 * Math.sin(7 * q)]);
+  }
+}
+
+const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+/** Median wall and process CPU time (all threads: process.cpuUsage counts the workers too), in ms. */
+async function time(run: () => unknown): Promise<{ wall: number; cpu: number }> {
+  await run(); // warm-up: JIT, pool start, first touch
+  const wall: number[] = [], cpu: number[] = [];
+  for (let r = 0; r < repeats; r++) {
+    const c0 = process.cpuUsage(), t0 = performance.now();
+    await run();
+    wall.push(performance.now() - t0);
+    const c = process.cpuUsage(c0);
+    cpu.push((c.user + c.system) / 1000);
+  }
+  return { wall: median(wall), cpu: median(cpu) };
+}
+
+const rows: Row[] = [];
+function record(name: string, threads: number, points: number, t: { wall: number; cpu: number }, base: number, note: string): void {
+  const row: Row = { case: name, threads, points, wall_ms: t.wall, cpu_ms: t.cpu, mpoints_per_s: points / t.wall / 1000, speedup: base / t.wall, note };
+  rows.push(row);
+  const label = `${name}-t${threads}`;
+  console.log(`| ${label.padEnd(30)} | ${String(points).padStart(8)} | ${t.wall.toFixed(1).padStart(8)} | ${t.cpu.toFixed(1).padStart(8)} | ${row.mpoints_per_s.toFixed(2).padStart(7)} | ${('×' + row.speedup.toFixed(2)).padStart(6)} | ${note}`);
+}
+
+console.log(`latticework parallel bench — node ${process.version}, ${cores} cores, load average ${loadavg().map((x) => x.toFixed(2)).join(' ')} at start`);
+console.log(`median of ${repeats} runs; rate and speedup (×t1) from wall time against the same case's t1 row; CPU = the process, workers included`);
+console.log(`| ${'case'.padEnd(30)} | ${'points'.padStart(8)} | ${'wall ms'.padStart(8)} | ${'CPU ms'.padStart(8)} | ${'Mpts/s'.padStart(7)} | ${'×t1'.padStart(6)} | what`);
+console.log(`|${'-'.repeat(32)}|${'-'.repeat(10)}|${'-'.repeat(10)}|${'-'.repeat(10)}|${'-'.repeat(9)}|${'-'.repeat(8)}|------`);
+
+const pools = new Map(threadCounts.filter((t) => t > 1).map((t) => [t, new ParallelEvaluator({ threads: t })]));
+const cases: Array<[string, BasisKind, number, boolean, boolean]> = [
+  ['full-bernstein-4', 'bernstein', 4, false, false],
+  ['full-bspline-10', 'bspline', 10, false, false],
+  ['full-bernstein-4-normals', 'bernstein', 4, true, false],
+  ['full-bspline-10-f64', 'bspline', 10, false, true],
+];
+for (const n of sizes) {
+  const { positions, normals } = makePoints(n);
+  for (const [name, basis, count, withNormals, float64] of cases) {
+    const l = fitLattice(positions, { counts: [count, count, count], basis });
+    displaceAll(l);
+    const make = float64 ? sharedFloat64 : sharedFloat32;
+    const target: DeformTarget = { positions: make(3 * n), normals: withNormals ? make(3 * n) : undefined };
+    const rest = withNormals ? normals : undefined;
+    const what = `${basis} ${count}³${withNormals ? ', + normals' : ''}, ${float64 ? 'float64' : 'float32'} output`;
+    const bound = FfdBinding.bind(l, positions, rest);
+    const one = await time(() => bound.evaluate(l, target));
+    record(name, 1, n, one, one.wall, `${what}; FfdBinding.evaluate, main thread`);
+    for (const threads of pools.keys()) {
+      const parallel = await ParallelBinding.bind(l, positions, rest, { threads });
+      record(name, threads, n, await time(() => parallel.evaluate(l, target)), one.wall, `ParallelBinding.evaluate, ${threads} workers`);
+      await parallel.dispose();
+    }
+    const oneBind = await time(() => FfdBinding.bind(l, positions, rest).evaluate(l, target));
+    record(`${name}-bind`, 1, n, oneBind, oneBind.wall, 'FfdBinding.bind + evaluate, main thread (ffd deform --threads 1)');
+    for (const [threads, pool] of pools) {
+      record(`${name}-bind`, threads, n, await time(() => pool.evaluate(l, positions, rest, target)), oneBind.wall, `ParallelEvaluator.evaluate, ${threads} workers, ≤ ${threads * 4} chunks`);
+    }
+  }
+}
+await Promise.all([...pools.values()].map((p) => p.destroy()));
+console.log(`load average ${loadavg().map((x) => x.toFixed(2)).join(' ')} at the end`);
+
+if (values.json) {
+  writeFileSync(values.json, JSON.stringify(rows, null, 2) + '\n');
+  console.log(`wrote ${rows.length} rows to ${values.json}`);
+}

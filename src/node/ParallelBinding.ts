@@ -1,0 +1,75 @@
+// A point set bound once on worker threads, evaluated many times: one chunk per thread, each worker
+// keeping its chunk's FfdBinding (and kernel) between calls, results written into shared memory.
+// Each thread is a one-worker piscina pool, so a chunk always goes back to the worker that holds it.
+import { Piscina } from 'piscina';
+import { FfdError, type DeformTarget, type Lattice } from '../core/index.js';
+import { checkTarget, latticeOptionsOf } from '../parallel/chunkTask.js';
+import { copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
+import type { BindingTask } from './bindingWorker.js';
+import { defaultThreads, type ParallelOptions } from './ParallelEvaluator.js';
+import { workerScript } from './workerScript.js';
+
+export class ParallelBinding {
+  readonly count: number;
+  readonly threads: number;
+  private readonly pools: Piscina[];
+  private readonly hasNormals: boolean;
+  private disposed = false;
+
+  private constructor(count: number, pools: Piscina[], hasNormals: boolean) {
+    this.count = count;
+    this.threads = pools.length;
+    this.pools = pools;
+    this.hasNormals = hasNormals;
+  }
+
+  /**
+   * Binds `positions` (and rest `normals`) in `threads` chunks (default: every core), each on its
+   * own worker; as FfdBinding.bind, bit for bit. `dispose()` stops the workers.
+   */
+  static async bind(lattice: Lattice, positions: FloatArray, normals?: FloatArray, options: ParallelOptions = {}): Promise<ParallelBinding> {
+    const threads = options.threads ?? defaultThreads();
+    if (!Number.isInteger(threads) || threads < 1) throw new FfdError(`threads: expected a positive integer, got ${String(threads)}`);
+    if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
+    if (normals && normals.length !== positions.length) throw new FfdError(`normals: expected ${positions.length} numbers, got ${normals.length}`);
+    for (let i = 0; i < positions.length; i++) {
+      if (!Number.isFinite(positions[i])) throw new FfdError(`positions: point ${Math.floor(i / 3)} has a non-finite coordinate`);
+    }
+    const count = positions.length / 3;
+    const parts = Math.max(1, Math.min(threads, count));
+    const { filename, execArgv } = workerScript('bindingWorker');
+    const pools = Array.from({ length: parts }, () => new Piscina({ filename, execArgv, minThreads: 1, maxThreads: 1, idleTimeout: Number.POSITIVE_INFINITY, atomics: 'disabled' }));
+    const binding = new ParallelBinding(count, pools, !!normals);
+    const options_ = latticeOptionsOf(lattice), sharedPositions = sharedCopy(positions), sharedNormals = normals && sharedCopy(normals);
+    try {
+      await Promise.all(pools.map((pool, c) => pool.run({
+        op: 'bind', id: c, lattice: options_, positions: sharedPositions, normals: sharedNormals, ...binding.range(c),
+      } satisfies BindingTask)));
+    } catch (error) {
+      await binding.dispose();
+      throw error;
+    }
+    return binding;
+  }
+
+  /** Full evaluation into `target` (shared arrays are written in place; others get one copy back). */
+  async evaluate(lattice: Lattice, target: DeformTarget): Promise<void> {
+    if (this.disposed) throw new FfdError('ParallelBinding: evaluate after dispose');
+    checkTarget(this.count, this.hasNormals, target);
+    const shared = sharedTargetFor(target);
+    const options = latticeOptionsOf(lattice);
+    await Promise.all(this.pools.map((pool, c) => pool.run({ op: 'evaluate', id: c, lattice: options, target: shared } satisfies BindingTask)));
+    copyBack(shared, target);
+  }
+
+  async dispose(): Promise<void> {
+    if (this.disposed) return;
+    this.disposed = true;
+    await Promise.all(this.pools.map((pool) => pool.destroy()));
+  }
+
+  private range(c: number): { from: number; to: number } {
+    const parts = this.pools.length;
+    return { from: Math.floor((c * this.count) / parts), to: Math.floor(((c + 1) * this.count) / parts) };
+  }
+}
