@@ -37,7 +37,7 @@ describe('package layers', () => {
     }
     expect(pkg.files.some((f: string) => f === 'src' || f.startsWith('src/app'))).toBe(false);
     // every runtime dependency is imported by the shipped code
-    const shipped = ['src/core', 'src/io', 'src/cli', 'src/three'].flatMap(sources).flatMap(specifiers);
+    const shipped = ['src/core', 'src/io', 'src/cli', 'src/three', 'src/node', 'src/web'].flatMap(sources).flatMap(specifiers);
     for (const name of Object.keys(pkg.dependencies)) expect(shipped.some((s) => s === name || s.startsWith(`${name}/`)), name).toBe(true);
   });
 });
