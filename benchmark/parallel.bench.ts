@@ -1,4 +1,4 @@
-// npm run bench:parallel [-- --sizes 1000000] [-- --threads 1,2] [-- --quick] [-- --json FILE]
+// npm run bench:parallel [-- --sizes 1000000] [-- --threads 1,2] [-- --cases full-bspline-10,...] [-- --repeats 7] [-- --quick] [-- --json FILE]
 // Full evaluation, one thread against N worker threads in the same run, in two forms:
 //   NAME-tN          evaluate of a bound point set: FfdBinding (t1, `npm run bench`'s fast path)
 //                    against latticework/node's ParallelBinding (tN), shared float32/float64 targets;
@@ -12,11 +12,12 @@ import { ParallelBinding, ParallelEvaluator, sharedFloat32, sharedFloat64 } from
 
 interface Row { case: string; threads: number; points: number; wall_ms: number; cpu_ms: number; mpoints_per_s: number; speedup: number; note: string }
 
-const { values } = parseArgs({ options: { json: { type: 'string' }, sizes: { type: 'string' }, threads: { type: 'string' }, quick: { type: 'boolean' } } });
+const { values } = parseArgs({ options: { json: { type: 'string' }, sizes: { type: 'string' }, threads: { type: 'string' }, cases: { type: 'string' }, repeats: { type: 'string' }, quick: { type: 'boolean' } } });
 const sizes = (values.sizes ?? '1000000').split(',').map(Number);
 const cores = availableParallelism();
 const threadCounts = (values.threads ?? Array.from({ length: cores }, (_, i) => i + 1).join(',')).split(',').map(Number);
-const repeats = values.quick ? 3 : 7;
+const repeats = values.repeats ? Number(values.repeats) : values.quick ? 3 : 7;
+const only = values.cases?.split(',');
 
 function makePoints(n: number): { positions: Float64Array; normals: Float64Array } {
   const positions = sharedFloat64(3 * n), normals = sharedFloat64(3 * n);
@@ -76,6 +77,7 @@ const cases: Array<[string, BasisKind, number, boolean, boolean]> = [
 for (const n of sizes) {
   const { positions, normals } = makePoints(n);
   for (const [name, basis, count, withNormals, float64] of cases) {
+    if (only && !only.includes(name)) continue;
     const l = fitLattice(positions, { counts: [count, count, count], basis });
     displaceAll(l);
     const make = float64 ? sharedFloat64 : sharedFloat32;
