@@ -81,6 +81,25 @@ describe('ffd deform --threads', () => {
     expect(one.toString('latin1')).not.toBe(text);
   }), 60_000);
 
+  for (const [name, vertex, frame] of [
+    ['a deformed position past float64', '1.2e308 0.5 0.5', { origin: [0, 0, 0], axes: [[1e308, 0, 0], [0, 1, 0], [0, 0, 1]] }],
+    ['a lattice coordinate past float64 (thin lattice, extend)', '1e10 0.5 0.5', { origin: [0, 0, 0], axes: [[1e-300, 0, 0], [0, 1, 0], [0, 0, 1]] }],
+  ] as const) {
+    it(`refuses ${name} with the one-thread message on 2 threads`, () => withTempDir(async (dir) => {
+      const lines: string[] = [];
+      for (let v = 0; v < N; v++) lines.push(v === 30001 ? `v ${vertex}` : `v ${(v % 7) / 7} 0.5 0.5`);
+      await writeFile(join(dir, 'big.obj'), lines.join('\n') + '\n');
+      const l = new Lattice({ frame: frame as never, counts: [2, 2, 2], basis: 'linear', outside: 'extend' });
+      for (let q = 0; q < l.count; q++) { const [x, y, z] = l.getPoint(q); l.setPoint(q, [x + 0.7 * frame.axes[0][0], y, z]); }
+      await writeFile(join(dir, 'L.json'), stringifyLattice(l));
+      const runs = [];
+      for (const threads of ['1', '2']) runs.push(await runCli(['deform', '-l', join(dir, 'L.json'), join(dir, 'big.obj'), '-o', join(dir, 'out.obj'), '-t', threads]));
+      expect(runs[0].code).toBe(1);
+      expect(runs[0].stderr).toMatch(/vertex 30002: /);
+      expect(runs[1]).toEqual(runs[0]);
+    }), 60_000);
+  }
+
   it('refuses --threads 0 and non-numbers as usage errors; --help names the option', async () => {
     for (const bad of ['0', '-1', '1.5', 'many']) {
       const run = await runCli(['deform', '-l', 'L.json', 'in.obj', '-o', 'out.obj', '--threads', bad]);
