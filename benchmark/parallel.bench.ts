@@ -40,22 +40,30 @@ function displaceAll(l: Lattice): void {
 
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-/** Median wall and process CPU time (all threads: process.cpuUsage counts the workers too), in ms. */
-async function time(run: () => unknown): Promise<{ wall: number; cpu: number }> {
-  await run(); // warm-up: JIT, pool start, first touch
-  const wall: number[] = [], cpu: number[] = [];
+type Timing = { wall: number; cpu: number };
+
+/**
+ * Median wall and process CPU time (all threads: process.cpuUsage counts the workers too), in ms, of
+ * each runner; the runners take turns, run by run, so a one-thread and an N-thread row see the same
+ * load on a shared machine.
+ */
+async function timeTogether(runners: Array<() => unknown>): Promise<Timing[]> {
+  for (const run of runners) await run(); // warm-up: JIT, pool start, first touch
+  const wall = runners.map((): number[] => []), cpu = runners.map((): number[] => []);
   for (let r = 0; r < repeats; r++) {
-    const c0 = process.cpuUsage(), t0 = performance.now();
-    await run();
-    wall.push(performance.now() - t0);
-    const c = process.cpuUsage(c0);
-    cpu.push((c.user + c.system) / 1000);
+    for (let i = 0; i < runners.length; i++) {
+      const c0 = process.cpuUsage(), t0 = performance.now();
+      await runners[i]();
+      wall[i].push(performance.now() - t0);
+      const c = process.cpuUsage(c0);
+      cpu[i].push((c.user + c.system) / 1000);
+    }
   }
-  return { wall: median(wall), cpu: median(cpu) };
+  return runners.map((_, i) => ({ wall: median(wall[i]), cpu: median(cpu[i]) }));
 }
 
 const rows: Row[] = [];
-function record(name: string, threads: number, points: number, t: { wall: number; cpu: number }, base: number, note: string): void {
+function record(name: string, threads: number, points: number, t: Timing, base: number, note: string): void {
   const row: Row = { case: name, threads, points, wall_ms: t.wall, cpu_ms: t.cpu, mpoints_per_s: points / t.wall / 1000, speedup: base / t.wall, note };
   rows.push(row);
   const label = `${name}-t${threads}`;
@@ -63,7 +71,7 @@ function record(name: string, threads: number, points: number, t: { wall: number
 }
 
 console.log(`latticework parallel bench — node ${process.version}, ${cores} cores, load average ${loadavg().map((x) => x.toFixed(2)).join(' ')} at start`);
-console.log(`median of ${repeats} runs; rate and speedup (×t1) from wall time against the same case's t1 row; CPU = the process, workers included`);
+console.log(`median of ${repeats} runs, the rows of a case taking turns run by run; rate and speedup (×t1) from wall time against the same case's t1 row; CPU = the process, workers included`);
 console.log(`| ${'case'.padEnd(30)} | ${'points'.padStart(8)} | ${'wall ms'.padStart(8)} | ${'CPU ms'.padStart(8)} | ${'Mpts/s'.padStart(7)} | ${'×t1'.padStart(6)} | what`);
 console.log(`|${'-'.repeat(32)}|${'-'.repeat(10)}|${'-'.repeat(10)}|${'-'.repeat(10)}|${'-'.repeat(9)}|${'-'.repeat(8)}|------`);
 
@@ -85,18 +93,17 @@ for (const n of sizes) {
     const rest = withNormals ? normals : undefined;
     const what = `${basis} ${count}³${withNormals ? ', + normals' : ''}, ${float64 ? 'float64' : 'float32'} output`;
     const bound = FfdBinding.bind(l, positions, rest);
-    const one = await time(() => bound.evaluate(l, target));
+    const parallel = await Promise.all([...pools.keys()].map((threads) => ParallelBinding.bind(l, positions, rest, { threads })));
+    const [one, ...many] = await timeTogether([() => bound.evaluate(l, target), ...parallel.map((p) => () => p.evaluate(l, target))]);
     record(name, 1, n, one, one.wall, `${what}; FfdBinding.evaluate, main thread`);
-    for (const threads of pools.keys()) {
-      const parallel = await ParallelBinding.bind(l, positions, rest, { threads });
-      record(name, threads, n, await time(() => parallel.evaluate(l, target)), one.wall, `ParallelBinding.evaluate, ${threads} workers`);
-      await parallel.dispose();
-    }
-    const oneBind = await time(() => FfdBinding.bind(l, positions, rest).evaluate(l, target));
+    many.forEach((t, i) => record(name, parallel[i].threads, n, t, one.wall, `ParallelBinding.evaluate, ${parallel[i].threads} workers`));
+    await Promise.all(parallel.map((p) => p.dispose()));
+    const evaluators = [...pools.values()];
+    const [oneBind, ...manyBind] = await timeTogether([
+      () => FfdBinding.bind(l, positions, rest).evaluate(l, target), ...evaluators.map((pool) => () => pool.evaluate(l, positions, rest, target)),
+    ]);
     record(`${name}-bind`, 1, n, oneBind, oneBind.wall, 'FfdBinding.bind + evaluate, main thread (ffd deform --threads 1)');
-    for (const [threads, pool] of pools) {
-      record(`${name}-bind`, threads, n, await time(() => pool.evaluate(l, positions, rest, target)), oneBind.wall, `ParallelEvaluator.evaluate, ${threads} workers, ≤ ${threads * 4} chunks`);
-    }
+    manyBind.forEach((t, i) => record(`${name}-bind`, evaluators[i].threads, n, t, oneBind.wall, `ParallelEvaluator.evaluate, ${evaluators[i].threads} workers, ≤ ${evaluators[i].threads * 4} chunks`));
   }
 }
 await Promise.all([...pools.values()].map((p) => p.destroy()));
