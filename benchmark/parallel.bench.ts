@@ -7,6 +7,7 @@
 import { writeFileSync } from 'node:fs';
 import { availableParallelism, loadavg } from 'node:os';
 import { parseArgs } from 'node:util';
+import { Worker } from 'node:worker_threads';
 import { FfdBinding, fitLattice, type BasisKind, type DeformTarget, type Lattice } from '../src/core/index.js';
 import { ParallelBinding, ParallelEvaluator, sharedFloat32, sharedFloat64 } from '../src/node/index.js';
 
@@ -62,6 +63,27 @@ async function timeTogether(runners: Array<() => unknown>): Promise<Timing[]> {
   return runners.map((_, i) => ({ wall: median(wall[i]), cpu: median(cpu[i]) }));
 }
 
+/** Fixed integer work in a worker (no memory traffic): the control rows. */
+const CONTROL = `const { parentPort } = require('node:worker_threads');
+parentPort.on('message', (n) => { let x = 0; for (let i = 0; i < n; i++) x = (x + i * 7) % 1000003; parentPort.postMessage(x); });`;
+
+/**
+ * How much parallelism the machine gives this process right now: the same fixed work on one worker,
+ * then split over N, taking turns. On a shared machine (the scheduler's autogroups share the cores
+ * between sessions) this bounds what any N-thread row can show; on idle cores it is ≈ N.
+ */
+async function control(threads: number): Promise<{ one: Timing; many: Timing }> {
+  const workers = Array.from({ length: threads }, () => new Worker(CONTROL, { eval: true }));
+  const ask = (w: Worker, n: number) => new Promise((done) => { w.once('message', done); w.postMessage(n); });
+  const work = 40_000_000;
+  try {
+    const [one, many] = await timeTogether([() => ask(workers[0], work), () => Promise.all(workers.map((w) => ask(w, work / threads)))]);
+    return { one, many };
+  } finally {
+    await Promise.all(workers.map((w) => w.terminate()));
+  }
+}
+
 const rows: Row[] = [];
 function record(name: string, threads: number, points: number, t: Timing, base: number, note: string): void {
   const row: Row = { case: name, threads, points, wall_ms: t.wall, cpu_ms: t.cpu, mpoints_per_s: points / t.wall / 1000, speedup: base / t.wall, note };
@@ -75,6 +97,11 @@ console.log(`median of ${repeats} runs, the rows of a case taking turns run by r
 console.log(`| ${'case'.padEnd(30)} | ${'points'.padStart(8)} | ${'wall ms'.padStart(8)} | ${'CPU ms'.padStart(8)} | ${'Mpts/s'.padStart(7)} | ${'×t1'.padStart(6)} | what`);
 console.log(`|${'-'.repeat(32)}|${'-'.repeat(10)}|${'-'.repeat(10)}|${'-'.repeat(10)}|${'-'.repeat(9)}|${'-'.repeat(8)}|------`);
 
+for (const threads of threadCounts.filter((t) => t > 1)) {
+  const { one, many } = await control(threads);
+  record('control-alu', 1, 0, one, one.wall, 'fixed integer work on one worker (no memory traffic)');
+  record('control-alu', threads, 0, many, one.wall, `the same work split over ${threads} workers: the parallelism this machine gives now`);
+}
 const pools = new Map(threadCounts.filter((t) => t > 1).map((t) => [t, new ParallelEvaluator({ threads: t })]));
 const cases: Array<[string, BasisKind, number, boolean, boolean]> = [
   ['full-bernstein-4', 'bernstein', 4, false, false],
