@@ -15,5 +15,5 @@ export type { PlyHeader, PlyElement, PlyProperty, PlyFormat } from './plyHeader.
 export type { PlyScalarType } from './plyTypes.js';
 export { GltfMeshDocument, gltfMeshDocument, readGltfPositions } from './gltf.js';
 export { bytesToLatin1, latin1ToBytes } from './latin1.js';
-export { deformMesh } from './deformMesh.js';
+export { deformMesh, deformMeshWith, type FullEvaluation } from './deformMesh.js';
 export { readMeshBytes, deformMeshBytes, encodeGlb, gltfIO, type MeshBytes } from './meshBytes.js';
