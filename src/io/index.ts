@@ -19,7 +19,7 @@ export {
   GLB_BIN_RESOURCE, type GltfJson, type ExternalResource,
 } from './gltfJson.js';
 export { bytesToLatin1, latin1ToBytes } from './latin1.js';
-export { deformMesh } from './deformMesh.js';
+export { deformMesh, deformMeshWith, type FullEvaluation } from './deformMesh.js';
 export { readMeshBytes, deformMeshBytes, encodeGlb, gltfIO, type MeshBytes } from './meshBytes.js';
 export { addMorphTargets, type MorphTargetOptions, type MorphTargetReport } from './morphTargets.js';
 export { addMorphAnimation, type MorphAnimationOptions } from './morphAnimation.js';
