@@ -1,9 +1,19 @@
 import { clearState, loadState, saveState, type SavedState } from './assets/persistence.js';
 import { DEFAULT_FIT, type EditorDocument, type ModelRef } from './document/document.js';
+import type { PersistedHistory } from './document/historyCodec.js';
+import type { ImportedModel } from './document/importedModels.js';
+import type { CameraState } from './viewport/viewport.js';
 import type { ViewSettings } from './viewStyle/viewSettings.js';
 
-/** Turns the document + view settings into the colleague's SavedState shape. */
-export function toSavedState(doc: EditorDocument, view: ViewSettings): SavedState {
+/** What is saved beside the document: the undo history (as diffs), the camera, the imported-model list. */
+export interface SavedExtras {
+  history?: PersistedHistory;
+  camera?: CameraState;
+  imported?: readonly ImportedModel[];
+}
+
+/** Turns the document + view settings (+ extras) into the colleague's SavedState shape. */
+export function toSavedState(doc: EditorDocument, view: ViewSettings, extras: SavedExtras = {}): SavedState {
   const model: SavedState['model'] = doc.model.kind === 'builtin'
     ? { kind: 'builtin', name: doc.model.name }
     : { kind: 'file', name: doc.model.name, bytes: doc.model.bytes };
@@ -13,11 +23,14 @@ export function toSavedState(doc: EditorDocument, view: ViewSettings): SavedStat
     lattice: doc.lattice,
     settings: { view: { ...view }, fit: { ...doc.fit }, detail: doc.model.kind === 'builtin' ? doc.model.detail ?? 0 : 0 },
     subdivision: doc.subdivision,
+    ...(extras.history ? { history: extras.history } : {}),
+    ...(extras.camera ? { camera: { ...extras.camera } } : {}),
+    ...(extras.imported ? { imported: extras.imported.map((m) => ({ name: m.name, bytes: m.bytes })) } : {}),
   };
 }
 
 /** The inverse of toSavedState (tolerant of missing settings). */
-export function fromSavedState(state: SavedState): { doc: EditorDocument; view: Partial<ViewSettings> } {
+export function fromSavedState(state: SavedState): { doc: EditorDocument; view: Partial<ViewSettings> } & SavedExtras {
   const s = state.settings ?? {};
   const fitIn = (s.fit ?? {}) as Partial<EditorDocument['fit']>;
   const detail = typeof s.detail === 'number' && s.detail > 0 ? s.detail : undefined;
@@ -35,6 +48,9 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
       },
     },
     view: (typeof s.view === 'object' && s.view !== null ? s.view : {}) as Partial<ViewSettings>,
+    ...(state.history ? { history: state.history } : {}),
+    ...(state.camera ? { camera: state.camera } : {}),
+    ...(state.imported ? { imported: state.imported } : {}),
   };
 }
 

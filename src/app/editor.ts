@@ -3,8 +3,11 @@ import { CpuDeformBackend, type DeformBackend } from '../three/DeformBackend.js'
 import { EvaluationPointsHelper } from '../three/EvaluationPointsHelper.js';
 import { LatticeHelper } from '../three/LatticeHelper.js';
 import type { ExportFormat } from './assets/exportModel.js';
-import { DEFAULT_FIT, type EditorDocument, type FitSettings, type ModelRef } from './document/document.js';
+import type { SavedExtras } from './autosave.js';
+import { DEFAULT_FIT, DEFAULT_MODEL, sameModel, type EditorDocument, type FitSettings, type ModelRef } from './document/document.js';
 import { DocumentHistory } from './document/documentHistory.js';
+import { decodeHistory, encodeHistory } from './document/historyCodec.js';
+import { ImportedModels } from './document/importedModels.js';
 import { SceneLoader } from './document/sceneLoader.js';
 import { StructureEdits } from './document/structureEdits.js';
 import { errorText } from './errorText.js';
@@ -13,6 +16,7 @@ import { JobQueue } from './jobs/jobQueue.js';
 import { KeyboardShortcuts, type ShortcutTarget } from './keyboard/keyboard.js';
 import { centroid, type Axis } from './latticeEdits.js';
 import type { SceneModel } from './model.js';
+import { InfluenceOverlay } from './overlays/influence.js';
 import { Overlays } from './overlays/overlays.js';
 import { PointEditor } from './pointEdit/pointEditor.js';
 import { BoundModel } from './scene/boundModel.js';
@@ -57,9 +61,13 @@ export class Editor implements PanelHost, ShortcutTarget {
   readonly picking: Picking;
   /** The model in the scene and the lattice it is bound to. */
   readonly bound: BoundModel;
+  /** Imported files the model list offers until removed (autosaved). */
+  readonly importedModels = new ImportedModels();
+  /** Hovering a point shows the vertices it moves. */
+  readonly influence: InfluenceOverlay;
   fit: FitSettings = { ...DEFAULT_FIT };
   ready = false;
-  boxMode = false;
+  private box = false;
   /** "Edit rest lattice" (Set Volume): the gizmo moves the whole lattice, the model stays. */
   restEdit = false;
 
@@ -73,6 +81,14 @@ export class Editor implements PanelHost, ShortcutTarget {
   private readonly restLattice: RestLatticeEdit;
   private readonly keyboard: KeyboardShortcuts;
 
+  /** B-key box mode: the next plain drag draws a rectangle (the panel's checkbox and toolbar show it). */
+  get boxMode(): boolean { return this.box; }
+  set boxMode(on: boolean) {
+    if (on === this.box) return;
+    this.box = on;
+    this.onChange();
+  }
+
   constructor(elements: EditorElements, backend: DeformBackend = new CpuDeformBackend()) {
     this.backend = backend;
     this.overlays = new Overlays({ message: elements.message, stats: elements.stats, helpParent: document.body });
@@ -84,7 +100,11 @@ export class Editor implements PanelHost, ShortcutTarget {
     const { scene, camera, canvas } = this.viewport;
     this.evalHelper = new EvaluationPointsHelper(16, backend);
     this.evalHelper.visible = false;
-    scene.add(this.latticeHelper, this.evalHelper);
+    this.influence = new InfluenceOverlay({
+      rest: () => this.model?.deformer.restPositionsInRoot() ?? null,
+      deformed: () => this.model?.deformer.deformedPositionsInRoot() ?? null,
+    });
+    scene.add(this.latticeHelper, this.evalHelper, this.influence);
     this.viewStyle = new ViewStyle({ lattice: this.latticeHelper, evalPoints: this.evalHelper });
     this.bound = new BoundModel({
       scene,
@@ -97,6 +117,9 @@ export class Editor implements PanelHost, ShortcutTarget {
         }
         this.latticeHelper.update(lattice);
         if (this.view.evalPoints) this.evalHelper.update(lattice);
+        // the dots follow the model; mid-drag they would lag a frame behind, so they wait for the release
+        const hover = (this.picking as Picking | undefined)?.hover ?? -1; // undefined during construction
+        if (this.influence.visible || hover >= 0) this.influence.show(lattice, this.points.active ? -1 : hover);
         this.placeGizmo();
         this.viewport.requestRender();
       },
@@ -183,13 +206,23 @@ export class Editor implements PanelHost, ShortcutTarget {
     // eslint-disable-next-line @typescript-eslint/no-this-alias
     const editor = this;
     this.picking = new Picking({
-      viewport: this.viewport, selection: this.selection, gizmo: this.gizmo, points: this.points, latticeHelper: this.latticeHelper,
+      viewport: this.viewport, selection: this.selection, gizmo: this.gizmo, points: this.points,
+      latticeHelper: {
+        setHighlight: (sel, hover) => {
+          this.latticeHelper.setHighlight(sel, hover);
+          this.influence.show(this.bound.latticeOrNull, hover ?? -1);
+        },
+      },
       lattice: () => this.lattice,
       get boxMode() { return editor.boxMode; },
       set boxMode(v: boolean) { editor.boxMode = v; },
       pickingEnabled: () => !this.restEdit && this.ready,
     });
     const orbit = this.viewport.addOrbitControls();
+    // the camera is autosaved too (restored on reload)
+    orbit.addEventListener('end', () => this.onCommit());
+    // the pointer left the canvas (onto the panel, out of the window): nothing is hovered any more
+    canvas.addEventListener('pointerleave', () => { if (!this.points.active) this.picking.setHover(-1); });
     this.gizmo.controls.addEventListener('change', () => this.viewport.requestRender());
     this.gizmo.controls.addEventListener('dragging-changed', (e) => {
       orbit.enabled = !(e as unknown as { value: boolean }).value;
@@ -236,16 +269,26 @@ export class Editor implements PanelHost, ShortcutTarget {
   // ---------------------------------------------------------------- models (one job at a time)
 
   /** Loads the default (or a restored) document at start-up. */
-  async init(restored?: { doc: EditorDocument; view?: Partial<ViewSettings> }): Promise<void> {
+  async init(restored?: { doc: EditorDocument; view?: Partial<ViewSettings> } & SavedExtras): Promise<void> {
     await this.jobs.run(async () => {
       if (restored) {
+        this.importedModels.replaceAll(restored.imported ?? []);
         try {
           Object.assign(this.view, restored.view ?? {});
           this.fit = { ...restored.doc.fit };
           await this.loader.load(restored.doc.model, restored.doc.subdivision, restored.doc.lattice);
           this.docs.adopt();
+          if (restored.camera) this.viewport.setCameraState(restored.camera);
         } catch (error) {
           this.overlays.message.error(`Could not restore the saved session: ${errorText(error)}`);
+        }
+        if (restored.history && this.doc) {
+          try {
+            const steps = decodeHistory(this.doc, restored.history);
+            this.docs.history.restore(steps.done, steps.undone);
+          } catch (error) {
+            console.warn('latticework: the saved undo history could not be read; starting without it', error);
+          }
         }
       }
       if (!this.model) await this.loader.loadDefault();
@@ -256,16 +299,31 @@ export class Editor implements PanelHost, ShortcutTarget {
     });
   }
 
-  /** Back to the default model and settings; history cleared. (The caller clears saved state.) */
-  reset(): Promise<void> {
+  /** Back to the default model, fit and view: one undo step ("New"), so Ctrl+Z brings the work back. */
+  newDocument(): Promise<void> {
     return this.jobs.run(async () => {
       Object.assign(this.view, DEFAULT_VIEW);
       this.fit = { ...DEFAULT_FIT };
-      this.restEdit = false;
-      await this.loader.loadDefault();
-      this.docs.restart();
-      this.committed();
+      if (this.restEdit) this.setRestEdit(false);
+      this.applyView();
+      await this.loader.switchModel(DEFAULT_MODEL, 'New');
+      this.overlays.message.show('New: the default teapot (Ctrl+Z brings your work back)');
     });
+  }
+
+  /** Whether there is work a "New" would replace: undoable steps, or another model than the default. */
+  hasEdits(): boolean {
+    const ref = this.model?.ref;
+    return this.docs.history.canUndo || (!!ref && !sameModel(ref, DEFAULT_MODEL));
+  }
+
+  /** What the autosave stores beside the document: history (as diffs), camera, imported-model list. */
+  persisted(): SavedExtras {
+    return {
+      history: this.doc ? encodeHistory(this.doc, this.docs.history.steps()) : undefined,
+      camera: this.viewport.cameraState(),
+      imported: this.importedModels.all,
+    };
   }
 
   /** Switches to a built-in model (one undo step); the new model gets a fitted 4x4x4 lattice. */
@@ -276,7 +334,33 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   /** Imports a file (one undo step). Errors name the file; the current model and edits stay untouched. */
   importFile(name: string, bytes: ArrayBuffer): Promise<void> {
-    return this.jobs.run(() => this.loader.switchModel({ kind: 'file', name, bytes }, 'Import model'));
+    return this.jobs.run(async () => {
+      await this.loader.switchModel({ kind: 'file', name, bytes }, 'Import model');
+      const ref = this.model?.ref;
+      if (ref?.kind === 'file' && ref.bytes === bytes) {
+        this.importedModels.add(name, bytes);
+        this.committed();
+      }
+    });
+  }
+
+  /** Shows a model-list entry (a built-in or a kept import) as one undo step; nothing when it is on screen. */
+  pickModel(entry: string): void {
+    const ref = this.model?.ref;
+    if (ref && ref.name === entry) return;
+    const file = this.importedModels.get(entry);
+    if (file) void this.jobs.run(() => this.loader.switchModel({ kind: 'file', name: file.name, bytes: file.bytes }, 'Switch model'));
+    else void this.setModel(entry);
+  }
+
+  /** Takes an imported file off the model list; if it is on screen, the default model replaces it (undoable). */
+  removeImportedModel(entry: string): void {
+    if (!this.importedModels.remove(entry)) return;
+    if (this.model?.ref.kind === 'file' && this.model.ref.name === entry) {
+      void this.jobs.run(() => this.loader.switchModel(DEFAULT_MODEL, 'Remove model'));
+    }
+    this.overlays.message.show(`Removed ${entry} from the model list`);
+    this.committed();
   }
 
   setSubdivision(level: number): Promise<void> {
@@ -304,18 +388,35 @@ export class Editor implements PanelHost, ShortcutTarget {
     const lattice = this.bound.latticeOrNull;
     if (!lattice) return;
     this.viewport.frame(lattice.points, moveCamera);
+    this.placeGrid();
     this.gizmo.controls.setSize(0.9);
+  }
+
+  /** The floor grid under the model's lowest point (a lattice over part of a model must not cut it). */
+  private placeGrid(): void {
+    const p = this.model?.deformer.deformedPositionsInRoot();
+    if (!p || p.length < 3) return;
+    let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxZ = -Infinity, maxY = -Infinity;
+    for (let i = 0; i < p.length; i += 3) {
+      const x = p[i]!, y = p[i + 1]!, z = p[i + 2]!;
+      if (x < minX) minX = x; if (x > maxX) maxX = x;
+      if (y < minY) minY = y; if (y > maxY) maxY = y;
+      if (z < minZ) minZ = z; if (z > maxZ) maxZ = z;
+    }
+    const radius = 0.5 * Math.hypot(maxX - minX, maxY - minY, maxZ - minZ);
+    this.viewport.placeGrid({ minY, centerX: (minX + maxX) / 2, centerZ: (minZ + maxZ) / 2, radius });
   }
 
   // ---------------------------------------------------------------- the panel's host
 
   state(): PanelState {
+    const ref = this.model?.ref;
     return {
-      model: this.model ? { ref: this.model.ref, subdivision: this.model.subdivision } : null,
+      model: ref && this.model ? { entry: ref.name, imported: ref.kind === 'file', subdivision: this.model.subdivision } : null,
+      importedModels: this.importedModels.names,
       lattice: this.bound.latticeOrNull,
       selectionCentroid: this.bound.latticeOrNull ? centroid(this.lattice, this.selection.toArray()) : null,
-      fit: this.fit, restEdit: this.restEdit, gizmoMode: this.gizmo.mode, boxMode: this.boxMode, view: this.view,
-      undoLabel: this.docs.history.undoLabel, redoLabel: this.docs.history.redoLabel,
+      fit: this.fit, restEdit: this.restEdit, boxMode: this.boxMode, view: this.view,
     };
   }
 
@@ -332,7 +433,7 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   startBoxSelect(): void {
     this.boxMode = true;
-    this.overlays.message.show('Box select: drag a rectangle');
+    this.overlays.message.show('Box select: drag a rectangle (Escape leaves)');
   }
 
   escape(): void {
@@ -390,6 +491,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.gizmo.dispose();
     this.latticeHelper.dispose();
     this.evalHelper.dispose();
+    this.influence.dispose();
     this.overlays.dispose();
     this.bound.dispose();
     this.viewStyle.dispose();

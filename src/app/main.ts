@@ -1,5 +1,6 @@
 import { Autosave, fromSavedState, toSavedState } from './autosave.js';
 import { Editor } from './editor.js';
+import { createEditorToolbar } from './ui/editorToolbar.js';
 import { Panel } from './ui/panel.js';
 
 function byId<T extends HTMLElement>(id: string): T {
@@ -17,7 +18,7 @@ async function main(): Promise<void> {
     installTestHook(editor);
   }
 
-  const autosave = new Autosave(() => (editor.doc ? toSavedState(editor.doc, editor.view) : null));
+  const autosave = new Autosave(() => (editor.doc ? toSavedState(editor.doc, editor.view, editor.persisted()) : null));
   const fileInput = byId<HTMLInputElement>('file-input');
   const latticeInput = byId<HTMLInputElement>('lattice-input');
 
@@ -32,16 +33,32 @@ async function main(): Promise<void> {
     await editor.importFile(file.name, bytes);
   };
 
-  const panel = new Panel(editor, {
+  const panel = new Panel(editor, { openImport: () => fileInput.click() },
+    { scroll: byId('panel-scroll'), cue: byId('scroll-cue') });
+  const toolbar = createEditorToolbar(byId('toolbar'), {
     openImport: () => fileInput.click(),
     openLoadLattice: () => latticeInput.click(),
-    newDocument: () => {
-      autosave.cancel();
-      void Autosave.clear().then(() => editor.reset()).then(() => editor.overlays.message.show('New: back to the default model'));
-    },
+    exportAs: (f) => editor.exportAs(f),
+    saveLattice: () => editor.saveLattice(),
+    newDocument: () => editor.newDocument(),
+    hasEdits: () => editor.hasEdits(),
+    undo: () => void editor.undo(),
+    redo: () => void editor.redo(),
+    undoLabel: () => editor.docs.history.undoLabel,
+    redoLabel: () => editor.docs.history.redoLabel,
+    selectAll: () => editor.selectAll(),
+    selectNone: () => editor.selectNone(),
+    boxMode: () => editor.boxMode,
+    setBoxMode: (on) => editor.setBoxMode(on),
+    gizmoMode: () => editor.gizmo.mode,
+    setGizmoMode: (m) => editor.setGizmoMode(m),
+    frame: () => editor.frame(),
+    toggleHelp: () => editor.toggleHelp(),
   });
-  editor.onChange = () => panel.refresh();
+  editor.onChange = () => { panel.refresh(); toolbar.refresh(); };
   editor.onCommit = () => autosave.schedule();
+  // the camera and the last edits are saved when the page goes away, not only after the debounce
+  window.addEventListener('pagehide', () => { autosave.cancel(); void autosave.saveNow(); });
 
   fileInput.addEventListener('change', () => {
     const file = fileInput.files?.[0];

@@ -58,8 +58,14 @@ export async function controller(page: Page, label: string, folder?: string): Pr
   return locator;
 }
 
-/** Clicks a lil-gui button (function controller). */
+/** Clicks a toolbar button or a lil-gui button (function controller) by its label. */
 export async function clickButton(page: Page, label: string, folder?: string): Promise<void> {
+  // the frequent actions (Undo, Export OBJ, Save lattice, ...) live on the toolbar, not in the panel
+  const onToolbar = page.locator('#toolbar').getByRole('button', { name: label, exact: true });
+  if (!folder && await onToolbar.count() === 1) {
+    await onToolbar.click();
+    return;
+  }
   await (await controller(page, label, folder)).locator('button, .lil-widget, .widget').first().click();
 }
 

@@ -103,6 +103,7 @@ async function parseByExtension(fileName: string, extension: ImportExtension, by
       rejectExternalResources(fileName, bytes);
       return parseGltf(bytes);
     case 'glb':
+      rejectTruncatedGlb(fileName, bytes);
       return parseGltf(bytes);
   }
 }
@@ -124,6 +125,31 @@ function parseGltf(data: ArrayBuffer | string): Promise<THREE.Group> {
       resolve(group);
     }, reject);
   });
+}
+
+/**
+ * A cut-off download or copy: the GLB header states the file's length and each chunk's, so say
+ * "truncated" (three's loader would report "Invalid typed array length: 1668").
+ */
+export function rejectTruncatedGlb(fileName: string, bytes: ArrayBuffer): void {
+  const size = bytes.byteLength;
+  const view = new DataView(bytes);
+  if (size < 12) throw new ModelImportError(fileName, `the GLB file is truncated: ${size} bytes, less than its 12-byte header`);
+  if (view.getUint32(0, true) !== 0x46546c67) {
+    throw new ModelImportError(fileName, 'not a GLB file (it does not start with "glTF"); a text glTF needs the .gltf extension');
+  }
+  const declared = view.getUint32(8, true);
+  if (declared > size) {
+    throw new ModelImportError(fileName, `the GLB file is truncated: its header says ${declared.toLocaleString('en-US')} bytes, the file has ${size.toLocaleString('en-US')}`);
+  }
+  for (let at = 12; at < Math.min(declared, size); ) {
+    if (at + 8 > size) throw new ModelImportError(fileName, `the GLB file is truncated inside a chunk header at byte ${at}`);
+    const end = at + 8 + view.getUint32(at, true);
+    if (end > size) {
+      throw new ModelImportError(fileName, `the GLB file is truncated: a chunk needs ${end.toLocaleString('en-US')} bytes, the file has ${size.toLocaleString('en-US')}`);
+    }
+    at = end;
+  }
 }
 
 /** One dropped .gltf cannot bring its .bin/.png neighbours: say so instead of a confusing fetch error. */

@@ -1,4 +1,6 @@
 import { clear, createStore, get, set, type UseStore } from 'idb-keyval';
+import type { PersistedHistory } from '../document/historyCodec.js';
+import type { CameraState } from '../viewport/viewport.js';
 
 /** Everything the editor needs to come back after a reload. */
 export interface SavedState {
@@ -8,6 +10,12 @@ export interface SavedState {
   lattice: string;
   settings: Record<string, unknown>;
   subdivision: number;
+  /** The undo history as diffs (document/historyCodec.ts); absent in records saved before it existed. */
+  history?: PersistedHistory;
+  /** Where the camera was. */
+  camera?: CameraState;
+  /** Imported files kept in the model list. */
+  imported?: { name: string; bytes: ArrayBuffer }[];
 }
 
 const DB_NAME = 'latticework';
@@ -64,6 +72,10 @@ export function stateProblem(value: unknown): string | undefined {
   if (!isRecord(value.settings)) return 'settings is not an object';
   const sub = value.subdivision;
   if (typeof sub !== 'number' || !Number.isInteger(sub) || sub < 0 || sub > 3) return `subdivision ${String(sub)} is not 0..3`;
+  // the optional parts are checked in depth where they are read (a bad history only loses the history)
+  if (value.history !== undefined && !isRecord(value.history)) return 'history is not an object';
+  if (value.camera !== undefined && !isRecord(value.camera)) return 'camera is not an object';
+  if (value.imported !== undefined && !Array.isArray(value.imported)) return 'imported is not an array';
   return undefined;
 }
 

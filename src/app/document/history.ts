@@ -56,6 +56,19 @@ export class History<T> {
     return this.undone[this.undone.length - 1]?.label;
   }
 
+  /** The steps, oldest first: `done` (undoable) and `undone` (redoable, the next redo last). Copies. */
+  steps(): { done: HistoryStep<T>[]; undone: HistoryStep<T>[] } {
+    return { done: [...this.done], undone: [...this.undone] };
+  }
+
+  /** Replaces all steps (a reload restoring its history); `done` beyond the limit drops the oldest. */
+  restore(done: readonly HistoryStep<T>[], undone: readonly HistoryStep<T>[]): void {
+    this.done.length = 0;
+    this.undone.length = 0;
+    this.done.push(...done.slice(Math.max(0, done.length - this.limit)));
+    this.undone.push(...undone);
+  }
+
   clear(): void {
     this.done.length = 0;
     this.undone.length = 0;

@@ -1,4 +1,8 @@
-/** The small `#stats` overlay: vertex count, ms per deformation update, fps. */
+/**
+ * The stats in the status bar (`#stats`), in a user's words: vertices, control points, frame time (the
+ * last deformation update plus the CPU part of drawing). The breakdown (meshes, update, render, fps) is
+ * the tooltip.
+ */
 export class StatsOverlay {
   readonly element: HTMLElement;
   vertices = 0;
@@ -33,15 +37,20 @@ export class StatsOverlay {
   }
 
   render(): void {
-    const parts = [
+    const frameMs = this.lastUpdateMs + this.renderMs;
+    const main = [
       `${this.vertices.toLocaleString('en-US')} vertices`,
-      `${this.meshes} mesh${this.meshes === 1 ? '' : 'es'}`,
       `${this.controlPoints} control points`,
-      `update ${this.lastUpdateMs.toFixed(2)} ms`,
-      `render ${this.renderMs.toFixed(1)} ms`,
+      `${frameMs < 10 ? frameMs.toFixed(1) : frameMs.toFixed(0)} ms per frame`,
+    ].join(' · ');
+    const details = [
+      `${this.meshes} mesh${this.meshes === 1 ? '' : 'es'}`,
+      `deformation update ${this.lastUpdateMs.toFixed(2)} ms (the core call, last edit)`,
+      `render ${this.renderMs.toFixed(1)} ms (CPU side of the last draw)`,
     ];
     // rendering is on demand: a rate only means something while frames are being drawn
-    if (this.fps >= 1 && performance.now() - this.since < 1500) parts.push(`${this.fps.toFixed(0)} fps`);
-    this.element.textContent = this.working ? `${this.working} · ${parts.join(' · ')}` : parts.join(' · ');
+    if (this.fps >= 1 && performance.now() - this.since < 1500) details.push(`${this.fps.toFixed(0)} frames per second`);
+    this.element.textContent = this.working ? `${this.working} · ${main}` : main;
+    this.element.title = details.join('\n');
   }
 }

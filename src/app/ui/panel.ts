@@ -1,41 +1,39 @@
 import GUI, { type Controller } from 'lil-gui';
 import { BASIS_KINDS, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../../core/index.js';
 import { BUILTIN_MODELS } from '../assets/builtinModels.js';
-import type { ExportFormat } from '../assets/exportModel.js';
-import { modelLabel, type FitSettings, type ModelRef } from '../document/document.js';
+import type { FitSettings } from '../document/document.js';
 import type { Axis } from '../latticeEdits.js';
-import type { GizmoMode } from '../tools/gizmo.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
+import { panelScrollCue } from './scrollCue.js';
+import { TIPS } from './tips.js';
 
-/** Page-level actions (file pickers, starting over) the page wires in. */
+/** Page-level actions (file pickers) the page wires in. */
 export interface PanelActions {
   openImport(): void;
-  openLoadLattice(): void;
-  newDocument(): void;
 }
 
 /** Everything the panel shows. */
 export interface PanelState {
-  model: { ref: ModelRef; subdivision: number } | null;
+  /** What the model dropdown shows: the on-screen model's entry (a built-in name or an imported file name). */
+  model: { entry: string; imported: boolean; subdivision: number } | null;
+  /** Imported files kept in the model list (until removed), in import order. */
+  importedModels: readonly string[];
   lattice: Lattice | null;
   /** Centroid of the selected points, null with none selected. */
   selectionCentroid: Vec3 | null;
   fit: Readonly<FitSettings>;
   restEdit: boolean;
-  gizmoMode: GizmoMode;
   boxMode: boolean;
   view: Readonly<ViewSettings>;
-  undoLabel: string | undefined;
-  redoLabel: string | undefined;
 }
 
 /** What the panel's controls do: the editor hands this in (the panel never sees the editor). */
 export interface PanelHost {
   state(): PanelState;
-  undo(): void;
-  redo(): void;
-  toggleHelp(): void;
-  setModel(name: string): void;
+  /** Shows a model-list entry: a built-in name or an imported file's name. */
+  pickModel(entry: string): void;
+  /** Takes an imported file off the model list. */
+  removeImportedModel(entry: string): void;
   setSubdivision(level: number): void;
   setCounts(counts: Vec3): void;
   setBasis(axis: Axis | 'all', basis: BasisKind): void;
@@ -43,21 +41,26 @@ export interface PanelHost {
   resetLattice(): void;
   refit(fit?: Partial<FitSettings>): void;
   setRestEdit(on: boolean): void;
-  setGizmoMode(mode: GizmoMode): void;
   setSelectionCentroid(target: Vec3): void;
-  selectAll(): void;
-  selectNone(): void;
   setBoxMode(on: boolean): void;
   selectRowOrPlane(kind: 'row' | 'plane', axis: Axis): void;
   setView(changes: Partial<ViewSettings>): void;
   frame(): void;
-  exportAs(format: ExportFormat): Promise<void>;
-  saveLattice(): void;
+  toggleHelp(): void;
 }
 
+/** A shown coordinate: 3 decimals, and never "-0.000" (a tiny negative rounds to plain 0). */
+export function displayCoordinate(v: number): number {
+  const r = Math.round(v * 1000) / 1000;
+  return r === 0 ? 0 : r;
+}
+
+const AXIS_LETTERS = ['i', 'j', 'k'] as const;
+
 /**
- * The lil-gui panel: folders Model, Lattice, Selection, View, File. Labels are plain words and stable
- * (browser tests click them by text). `refresh()` pulls every value back from the host's state.
+ * The lil-gui settings panel beside the canvas: folders Model, Lattice, Selection, View (the frequent
+ * actions are on the toolbar). Labels are plain words and stable (browser tests click them by text);
+ * lattice axes are always i/j/k, world axes x/y/z. `refresh()` pulls every value back from the host.
  */
 export class Panel {
   readonly gui: GUI;
@@ -67,103 +70,83 @@ export class Panel {
     nx: 4, ny: 4, nz: 4,
     basisX: 'bernstein' as BasisKind, basisY: 'bernstein' as BasisKind, basisZ: 'bernstein' as BasisKind,
     outside: 'keep' as OutsideMode, oriented: false, padding: 0.05, restEdit: false,
-    gizmo: 'translate' as GizmoMode, x: 0, y: 0, z: 0, mirror: false, mirrorAxis: 'x' as 'x' | 'y' | 'z', boxMode: false,
+    x: 0, y: 0, z: 0, mirror: false, mirrorAxis: 'x' as 'x' | 'y' | 'z', boxMode: false,
     wireframe: false, opacity: 1, volumeColors: false, evalPoints: false, evalSpans: 16, restGhost: false,
     latticeLines: true, pointSize: 11,
   };
   private readonly coords: Controller[] = [];
-  private readonly undoCtl: Controller;
-  private readonly redoCtl: Controller;
+  private readonly removeCtl: Controller;
   private modelCtl: Controller;
+  private modelListKey = '';
+  private readonly cue: { update(): void } | null;
 
-  private readonly onModelPick = (v: string) => {
-    if ((BUILTIN_MODELS as readonly string[]).includes(v)) this.host.setModel(v);
-  };
+  private readonly onModelPick = (v: string) => this.host.pickModel(v);
 
-  constructor(host: PanelHost, actions: PanelActions) {
+  /** `scroll` (with its `cue`) is the panel's own scrolling column; without one lil-gui places itself. */
+  constructor(host: PanelHost, actions: PanelActions, place?: { scroll: HTMLElement; cue: HTMLElement }) {
     this.host = host;
     const p = this.params;
-    const gui = new GUI({ title: 'latticework', width: 250 });
+    const gui = new GUI({ title: 'Settings', width: 262, ...(place ? { container: place.scroll } : {}) });
     gui.domElement.id = 'panel';
     this.gui = gui;
-    const fire = (fn: () => unknown) => () => void fn();
-
-    const top = {
-      Undo: () => host.undo(),
-      Redo: () => host.redo(),
-      help: () => host.toggleHelp(),
-    };
-    this.undoCtl = gui.add(top, 'Undo').name('Undo');
-    this.redoCtl = gui.add(top, 'Redo').name('Redo');
+    const tip = (c: Controller, text: string) => { c.domElement.title = text; return c; };
 
     // Model
     const fm = gui.addFolder('Model');
-    this.modelCtl = fm.add(p, 'model', [...BUILTIN_MODELS]).name('model').onChange(this.onModelPick);
-    fm.add({ imp: () => actions.openImport() }, 'imp').name('Import…');
-    fm.add(p, 'subdivision', 0, 3, 1).name('subdivision').onFinishChange((v: number) => host.setSubdivision(v));
+    this.modelCtl = tip(fm.add(p, 'model', [...BUILTIN_MODELS]).name('model').onChange(this.onModelPick), TIPS.model);
+    tip(fm.add({ imp: () => actions.openImport() }, 'imp').name('Import…'), TIPS.import);
+    this.removeCtl = tip(fm.add({ rm: () => host.removeImportedModel(p.model) }, 'rm').name('Remove from list'), TIPS.remove);
+    tip(fm.add(p, 'subdivision', 0, 3, 1).name('subdivision').onFinishChange((v: number) => host.setSubdivision(v)), TIPS.subdivision);
 
     // Lattice
     const fl = gui.addFolder('Lattice');
     const counts = () => host.setCounts([p.nx, p.ny, p.nz]);
-    fl.add(p, 'nx', 2, 16, 1).name('nx').onFinishChange(counts);
-    fl.add(p, 'ny', 2, 16, 1).name('ny').onFinishChange(counts);
-    fl.add(p, 'nz', 2, 16, 1).name('nz').onFinishChange(counts);
+    tip(fl.add(p, 'nx', 2, 16, 1).name('nx').onFinishChange(counts), TIPS.count('i', 'x'));
+    tip(fl.add(p, 'ny', 2, 16, 1).name('ny').onFinishChange(counts), TIPS.count('j', 'y'));
+    tip(fl.add(p, 'nz', 2, 16, 1).name('nz').onFinishChange(counts), TIPS.count('k', 'z'));
+    note(fl, TIPS.basesNote);
+    tip(fl.add({ local: () => host.setBasis('all', 'bspline') }, 'local').name('Use B-spline (local)'), TIPS.useBspline);
     const bases = [...BASIS_KINDS];
-    fl.add(p, 'basisX', bases).name('basis x').onChange((v: BasisKind) => host.setBasis(0, v));
-    fl.add(p, 'basisY', bases).name('basis y').onChange((v: BasisKind) => host.setBasis(1, v));
-    fl.add(p, 'basisZ', bases).name('basis z').onChange((v: BasisKind) => host.setBasis(2, v));
-    fl.add(p, 'outside', ['keep', 'extend']).name('outside').onChange((v: OutsideMode) => host.setOutside(v));
-    fl.add({ reset: () => host.resetLattice() }, 'reset').name('Reset');
-    fl.add({ refit: () => host.refit() }, 'refit').name('Re-fit');
-    fl.add(p, 'oriented').name('oriented fit').onChange((v: boolean) => host.refit({ oriented: v }));
-    fl.add(p, 'padding', 0, 0.5, 0.01).name('padding').onFinishChange((v: number) => host.refit({ padding: v }));
-    fl.add(p, 'restEdit').name('edit rest lattice').onChange((v: boolean) => host.setRestEdit(v));
+    tip(fl.add(p, 'basisX', bases).name('basis i').onChange((v: BasisKind) => host.setBasis(0, v)), TIPS.basis);
+    tip(fl.add(p, 'basisY', bases).name('basis j').onChange((v: BasisKind) => host.setBasis(1, v)), TIPS.basis);
+    tip(fl.add(p, 'basisZ', bases).name('basis k').onChange((v: BasisKind) => host.setBasis(2, v)), TIPS.basis);
+    tip(fl.add(p, 'outside', ['keep', 'extend']).name('outside').onChange((v: OutsideMode) => host.setOutside(v)), TIPS.outside);
+    tip(fl.add({ reset: () => host.resetLattice() }, 'reset').name('Reset'), TIPS.reset);
+    tip(fl.add({ refit: () => host.refit() }, 'refit').name('Re-fit'), TIPS.refit);
+    tip(fl.add(p, 'oriented').name('oriented fit').onChange((v: boolean) => host.refit({ oriented: v })), TIPS.oriented);
+    tip(fl.add(p, 'padding', 0, 0.5, 0.01).name('padding').onFinishChange((v: number) => host.refit({ padding: v })), TIPS.padding);
+    tip(fl.add(p, 'restEdit').name('edit rest lattice').onChange((v: boolean) => host.setRestEdit(v)), TIPS.restEdit);
 
     // Selection
     const fs = gui.addFolder('Selection');
-    fs.add(p, 'gizmo', ['translate', 'rotate', 'scale']).name('gizmo').onChange((v: GizmoMode) => host.setGizmoMode(v));
     for (const axis of ['x', 'y', 'z'] as const) {
-      this.coords.push(fs.add(p, axis).name(axis).decimals(3).onFinishChange(() => host.setSelectionCentroid([p.x, p.y, p.z])));
+      this.coords.push(tip(fs.add(p, axis).name(`centre ${axis}`).decimals(3)
+        .onFinishChange(() => host.setSelectionCentroid([p.x, p.y, p.z])), TIPS.centre));
     }
-    fs.add({ all: () => host.selectAll() }, 'all').name('Select all');
-    fs.add({ none: () => host.selectNone() }, 'none').name('Select none');
-    fs.add(p, 'boxMode').name('box select').onChange((v: boolean) => host.setBoxMode(v));
+    tip(fs.add(p, 'boxMode').name('box select (B)').onChange((v: boolean) => host.setBoxMode(v)), TIPS.boxMode);
     const rp = (kind: 'row' | 'plane', axis: Axis) => () => host.selectRowOrPlane(kind, axis);
-    fs.add({ f: rp('row', 0) }, 'f').name('Select row x');
-    fs.add({ f: rp('row', 1) }, 'f').name('Select row y');
-    fs.add({ f: rp('row', 2) }, 'f').name('Select row z');
-    fs.add({ f: rp('plane', 0) }, 'f').name('Select plane i');
-    fs.add({ f: rp('plane', 1) }, 'f').name('Select plane j');
-    fs.add({ f: rp('plane', 2) }, 'f').name('Select plane k');
-    fs.add(p, 'mirror').name('mirror').onChange((v: boolean) => host.setView({ mirror: v }));
-    fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => host.setView({ mirrorAxis: v }));
+    AXIS_LETTERS.forEach((l, a) => tip(fs.add({ f: rp('row', a as Axis) }, 'f').name(`Select row along ${l}`), TIPS.row(l)));
+    AXIS_LETTERS.forEach((l, a) => tip(fs.add({ f: rp('plane', a as Axis) }, 'f').name(`Select plane ${l}`), TIPS.plane(l)));
+    tip(fs.add(p, 'mirror').name('mirror (M)').onChange((v: boolean) => host.setView({ mirror: v })), TIPS.mirror);
+    tip(fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => host.setView({ mirrorAxis: v })), TIPS.mirrorAxis);
 
     // View
     const fv = gui.addFolder('View');
     fv.add(p, 'wireframe').name('wireframe').onChange((v: boolean) => host.setView({ wireframe: v }));
     fv.add(p, 'opacity', 0.1, 1, 0.05).name('opacity').onChange((v: number) => host.setView({ opacity: v }));
-    fv.add({ xray: () => host.setView({ opacity: host.state().view.opacity < 1 ? 1 : 0.35 }) }, 'xray').name('x-ray');
-    fv.add(p, 'volumeColors').name('volume colours').onChange((v: boolean) => host.setView({ volumeColors: v }));
-    fv.add(p, 'evalPoints').name('evaluation points').onChange((v: boolean) => host.setView({ evalPoints: v }));
-    fv.add(p, 'evalSpans', 1, 32, 1).name('eval spans').onFinishChange((v: number) => host.setView({ evalSpans: v }));
+    tip(fv.add({ xray: () => host.setView({ opacity: host.state().view.opacity < 1 ? 1 : 0.35 }) }, 'xray').name('x-ray'), TIPS.xray);
+    tip(fv.add(p, 'volumeColors').name('volume colours').onChange((v: boolean) => host.setView({ volumeColors: v })), TIPS.volumeColors);
+    tip(fv.add(p, 'evalPoints').name('evaluation points').onChange((v: boolean) => host.setView({ evalPoints: v })), TIPS.evalPoints);
+    tip(fv.add(p, 'evalSpans', 1, 32, 1).name('eval spans').onFinishChange((v: number) => host.setView({ evalSpans: v })), TIPS.evalSpans);
     fv.add(p, 'latticeLines').name('lattice lines').onChange((v: boolean) => host.setView({ latticeLines: v }));
-    fv.add(p, 'restGhost').name('rest lattice').onChange((v: boolean) => host.setView({ restGhost: v }));
+    tip(fv.add(p, 'restGhost').name('rest lattice').onChange((v: boolean) => host.setView({ restGhost: v })), TIPS.restGhost);
     fv.add(p, 'pointSize', 4, 24, 1).name('point size').onChange((v: number) => host.setView({ pointSize: v }));
-    fv.add({ frame: () => host.frame() }, 'frame').name('Frame model');
-    fv.add(top, 'help').name('Shortcuts (?)');
-
-    // File
-    const ff = gui.addFolder('File');
-    const exp = (f: ExportFormat) => fire(() => host.exportAs(f));
-    ff.add({ f: exp('obj') }, 'f').name('Export OBJ');
-    ff.add({ f: exp('stl') }, 'f').name('Export STL');
-    ff.add({ f: exp('ply') }, 'f').name('Export PLY');
-    ff.add({ f: exp('glb') }, 'f').name('Export GLB');
-    ff.add({ f: () => host.saveLattice() }, 'f').name('Save lattice');
-    ff.add({ f: () => actions.openLoadLattice() }, 'f').name('Load lattice…');
-    ff.add({ f: () => actions.newDocument() }, 'f').name('New');
+    tip(fv.add({ frame: () => host.frame() }, 'frame').name('Frame lattice (F)'), TIPS.frame);
+    fv.add({ help: () => host.toggleHelp() }, 'help').name('Shortcuts (?)');
 
     fv.close();
+    this.cue = place ? panelScrollCue(place.scroll, place.cue) : null;
+    gui.onOpenClose(() => this.cue?.update());
     this.refresh();
   }
 
@@ -171,42 +154,62 @@ export class Panel {
   refresh(): void {
     const e = this.host.state();
     const p = this.params;
+    const entries = [...BUILTIN_MODELS, ...e.importedModels];
+    if (e.model && !entries.includes(e.model.entry)) entries.push(e.model.entry);
+    const key = entries.join('\n');
+    if (key !== this.modelListKey) {
+      this.modelListKey = key;
+      const parent = this.modelCtl.parent;
+      const title = this.modelCtl.domElement.title;
+      const before = this.modelCtl.domElement.nextSibling;
+      // lil-gui's options() builds a new controller at the folder's end: put it back where it was
+      this.modelCtl = this.modelCtl.options(entries).name('model').onChange(this.onModelPick);
+      this.modelCtl.domElement.title = title;
+      parent.$children.insertBefore(this.modelCtl.domElement, before);
+    }
     if (e.model) {
-      const label = e.model.ref.kind === 'builtin' ? e.model.ref.name : modelLabel(e.model.ref);
-      if (e.model.ref.kind === 'file' && !(this.modelCtl as unknown as { _values: string[] })._values.includes(label)) {
-        const parent = this.modelCtl.parent;
-        this.modelCtl = this.modelCtl.options([...BUILTIN_MODELS, label]).name('model').onChange(this.onModelPick);
-        parent.$children.insertBefore(this.modelCtl.domElement, parent.$children.firstChild);
-      }
-      p.model = label;
+      p.model = e.model.entry;
       p.subdivision = e.model.subdivision;
     }
+    this.removeCtl.disable(!e.model?.imported);
     if (e.lattice) {
       [p.nx, p.ny, p.nz] = e.lattice.counts;
       [p.basisX, p.basisY, p.basisZ] = e.lattice.basis;
       p.outside = e.lattice.outside;
-      const c = e.selectionCentroid;
-      if (c) [p.x, p.y, p.z] = c;
-      for (const ctl of this.coords) ctl.disable(!c);
     }
+    const c = e.selectionCentroid;
+    if (c) [p.x, p.y, p.z] = c.map(displayCoordinate) as Vec3;
     p.oriented = e.fit.oriented;
     p.padding = e.fit.padding;
     p.restEdit = e.restEdit;
-    p.gizmo = e.gizmoMode;
     p.boxMode = e.boxMode;
     Object.assign(p, {
       mirror: e.view.mirror, mirrorAxis: e.view.mirrorAxis, wireframe: e.view.wireframe, opacity: e.view.opacity,
       volumeColors: e.view.volumeColors, evalPoints: e.view.evalPoints, evalSpans: e.view.evalSpans,
       restGhost: e.view.restGhost, latticeLines: e.view.latticeLines, pointSize: e.view.pointSize,
     });
-    this.undoCtl.disable(e.undoLabel === undefined);
-    this.redoCtl.disable(e.redoLabel === undefined);
-    this.undoCtl.domElement.title = e.undoLabel ? `Undo ${e.undoLabel}` : 'Nothing to undo';
-    this.redoCtl.domElement.title = e.redoLabel ? `Redo ${e.redoLabel}` : 'Nothing to redo';
-    for (const c of this.gui.controllersRecursive()) c.updateDisplay();
+    for (const ctl of this.gui.controllersRecursive()) ctl.updateDisplay();
+    for (const ctl of this.coords) {
+      ctl.disable(!c);
+      // nothing selected: an empty field, not the last selection's stale number
+      const input = (ctl as unknown as { $input?: HTMLInputElement }).$input;
+      if (input && !c) {
+        input.value = '';
+        input.placeholder = 'no selection';
+      }
+    }
+    this.cue?.update();
   }
 
   dispose(): void {
     this.gui.destroy();
   }
+}
+
+/** One line of explanation inside a folder (text only). */
+function note(folder: GUI, text: string): void {
+  const div = document.createElement('div');
+  div.className = 'lw-note';
+  div.textContent = text;
+  folder.$children.appendChild(div);
 }

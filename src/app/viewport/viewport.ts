@@ -2,8 +2,22 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { projectPoints } from '../tools/project.js';
 
-/** Width of the right-hand panel the view is offset for (so the panel never covers the model). */
-export const PANEL_WIDTH = 260;
+/** Where the camera looks from and how it projects: what a reload puts back. */
+export interface CameraState {
+  projection: 'perspective' | 'orthographic';
+  position: [number, number, number];
+  target: [number, number, number];
+  up: [number, number, number];
+  zoom: number;
+}
+
+/** The model's extent the floor grid goes under (its lowest point, its centre and size in x/z). */
+export interface GridPlacement {
+  minY: number;
+  centerX: number;
+  centerZ: number;
+  radius: number;
+}
 
 /** What the frame loop asks of the editor around each frame. */
 export interface FrameHooks {
@@ -15,8 +29,8 @@ export interface FrameHooks {
 
 /**
  * The canvas and what looks through it: renderer, scene with lights and grid, camera, orbit controls,
- * the on-demand frame loop, resize (the view is offset so the model centres left of the panel) and the
- * control points' screen positions for picking.
+ * the on-demand frame loop, resize (to its container: the panel and toolbar sit beside the canvas, never
+ * over it) and the control points' screen positions for picking.
  */
 export class Viewport {
   readonly renderer: THREE.WebGLRenderer;
@@ -27,6 +41,8 @@ export class Viewport {
   private readonly hooks: FrameHooks;
   private readonly window: Window;
   private readonly onResize = () => this.resize();
+  private readonly container: HTMLElement;
+  private readonly observer: ResizeObserver | null;
   private dirty = true;
   private running = false;
   private screenCache: Float32Array | null = null;
@@ -35,6 +51,7 @@ export class Viewport {
   constructor(container: HTMLElement, hooks: FrameHooks, win: Window = window) {
     this.hooks = hooks;
     this.window = win;
+    this.container = container;
     this.renderer = new THREE.WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(Math.min(win.devicePixelRatio || 1, 2));
     this.renderer.outputColorSpace = THREE.SRGBColorSpace;
@@ -55,6 +72,9 @@ export class Viewport {
     this.scene.add(this.grid);
     this.camera.position.set(3.5, 2.5, 4.5);
     win.addEventListener('resize', this.onResize);
+    // the toolbar wraps on narrow windows: the canvas area changes without a window resize
+    this.observer = typeof ResizeObserver === 'function' ? new ResizeObserver(this.onResize) : null;
+    this.observer?.observe(container);
     this.resize();
   }
 
@@ -108,15 +128,45 @@ export class Viewport {
   }
 
   resize(): void {
-    const w = Math.max(1, this.window.innerWidth);
-    const h = Math.max(1, this.window.innerHeight);
-    this.renderer.setSize(w, h);
-    const offset = w > 2.2 * PANEL_WIDTH ? PANEL_WIDTH : 0;
-    this.camera.aspect = (w + offset) / h;
-    // render the left part of a wider virtual view: the model centres in the space left of the panel
-    if (offset) this.camera.setViewOffset(w + offset, h, offset, 0, w, h);
-    else this.camera.clearViewOffset();
+    const w = Math.max(1, this.container.clientWidth || this.window.innerWidth);
+    const h = Math.max(1, this.container.clientHeight || this.window.innerHeight);
+    const size = this.renderer.getSize(new THREE.Vector2());
+    if (size.x !== w || size.y !== h) this.renderer.setSize(w, h);
+    this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  /** The camera as a reload should put it back. */
+  cameraState(): CameraState {
+    const c = this.camera;
+    const t = this.orbit?.target ?? new THREE.Vector3();
+    return {
+      projection: 'perspective',
+      position: [c.position.x, c.position.y, c.position.z],
+      target: [t.x, t.y, t.z],
+      up: [c.up.x, c.up.y, c.up.z],
+      zoom: c.zoom,
+    };
+  }
+
+  /** Puts a saved camera back (ignored when its numbers are not finite). */
+  setCameraState(s: CameraState): void {
+    const finite = [...s.position, ...s.target, ...s.up, s.zoom].every(Number.isFinite);
+    if (!finite || s.zoom <= 0) return;
+    this.camera.position.set(...s.position);
+    this.camera.up.set(...s.up);
+    this.camera.zoom = s.zoom;
+    this.orbit?.target.set(...s.target);
+    this.camera.updateProjectionMatrix();
+    this.orbit?.update();
+    this.requestRender();
+  }
+
+  /** Lays the floor grid under the model's lowest point (not the lattice's bottom face). */
+  placeGrid(p: GridPlacement): void {
+    this.grid.position.set(p.centerX, p.minY, p.centerZ);
+    this.grid.scale.setScalar(Math.max(p.radius, 1e-6) / 2);
     this.requestRender();
   }
 
@@ -137,6 +187,7 @@ export class Viewport {
     this.camera.far = r * 100;
     this.camera.updateProjectionMatrix();
     this.controls.update();
+    // the editor then puts the grid under the model (placeGrid); this is the fallback without one
     this.grid.position.set(sphere.center.x, box.min.y, sphere.center.z);
     this.grid.scale.setScalar(r / 2);
     this.requestRender();
@@ -159,6 +210,7 @@ export class Viewport {
   dispose(): void {
     this.running = false;
     this.window.removeEventListener('resize', this.onResize);
+    this.observer?.disconnect();
     this.orbit?.dispose();
     this.renderer.dispose();
     this.canvas.remove();
