@@ -36,6 +36,8 @@ export interface EditorElements {
 }
 
 const AXIS_INDEX = { x: 0, y: 1, z: 2 } as const;
+/** Points per axis "Use B-spline (local)" raises a lattice to. */
+const LOCAL_MIN_COUNT = 6;
 const GIZMO_VERB: Record<GizmoMode, string> = { translate: 'Move', rotate: 'Rotate', scale: 'Scale' };
 
 /**
@@ -424,6 +426,13 @@ export class Editor implements PanelHost, ShortcutTarget {
   setCounts(counts: Vec3): void { this.structure.setCounts(counts); }
   setBasis(axis: Axis | 'all', basis: BasisKind): void { this.structure.setBasis(axis, basis); }
   setOutside(outside: OutsideMode): void { this.structure.setOutside(outside); }
+
+  /** Local control a user can see: B-spline on every axis and at least 6 points per axis (4 B-spline points reach almost everywhere). */
+  useLocalBasis(): void {
+    this.structure.setBasis('all', 'bspline');
+    const c = this.lattice.counts;
+    if (c.some((n) => n < LOCAL_MIN_COUNT)) this.structure.setCounts(c.map((n) => Math.max(n, LOCAL_MIN_COUNT)) as Vec3);
+  }
   resetLattice(): void { this.structure.reset(); }
   refit(fit: Partial<FitSettings> = {}): void { this.structure.refit(fit); }
   loadLatticeText(fileName: string, text: string): void { this.structure.loadText(fileName, text); }

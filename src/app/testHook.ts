@@ -23,6 +23,9 @@ export interface LatticeworkHook {
   stats(): { lastUpdateMs: number; vertices: number };
   setModel(name: string, options?: { detail?: number }): Promise<void>;
   moveControlPoints(indices: number[], delta: [number, number, number]): number;
+  /** Editor chrome state the layout/persistence tests read. */
+  ui(): { boxMode: boolean; hover: number; influenceDots: number; undoLabel: string | undefined; redoLabel: string | undefined;
+    gridY: number; modelMinY: number; latticeMinY: number; camera: { position: number[]; target: number[] }; importedModels: string[] };
 }
 
 /** Puts the hook on `window.__latticework`. */
@@ -63,5 +66,20 @@ function createTestHook(editor: Editor): LatticeworkHook {
     stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
     setModel: (name, options) => editor.setModel(name, options ?? {}),
     moveControlPoints: (indices, delta) => editor.points.move(indices, delta),
+    ui: () => {
+      const deformed = editor.model?.deformer.deformedPositionsInRoot() ?? new Float32Array();
+      const points = editor.lattice.points;
+      let modelMinY = Infinity, latticeMinY = Infinity;
+      for (let i = 1; i < deformed.length; i += 3) modelMinY = Math.min(modelMinY, deformed[i]!);
+      for (let i = 1; i < points.length; i += 3) latticeMinY = Math.min(latticeMinY, points[i]!);
+      const cam = editor.viewport.cameraState();
+      const dots = editor.influence.visible ? editor.influence.geometry.getAttribute('position')?.count ?? 0 : 0;
+      return {
+        boxMode: editor.boxMode, hover: editor.picking.hover, influenceDots: dots,
+        undoLabel: editor.docs.history.undoLabel, redoLabel: editor.docs.history.redoLabel,
+        gridY: editor.viewport.grid.position.y, modelMinY, latticeMinY,
+        camera: { position: cam.position, target: cam.target }, importedModels: editor.importedModels.names,
+      };
+    },
   };
 }

@@ -37,3 +37,21 @@ describe('Autosave', () => {
     expect(saved).toHaveLength(1);
   });
 });
+
+describe('SavedState extras', () => {
+  it('history, camera and the imported-model list survive toSavedState -> fromSavedState (and stateProblem)', async () => {
+    const { fromSavedState } = await import('../../src/app/autosave.js');
+    const { stateProblem } = await vi.importActual<typeof import('../../src/app/assets/persistence.js')>('../../src/app/assets/persistence.js');
+    const bytes = new ArrayBuffer(8);
+    const doc = { model: { kind: 'file' as const, name: 'scene.glb', bytes }, lattice: 'L', subdivision: 0, fit: { oriented: false, padding: 0.05 } };
+    const camera = { projection: 'perspective' as const, position: [1, 2, 3] as [number, number, number], target: [0, 0.5, 0] as [number, number, number], up: [0, 1, 0] as [number, number, number], zoom: 1 };
+    const history = { version: 1 as const, done: [], undone: [] };
+    const state = toSavedState(doc, DEFAULT_VIEW, { history, camera, imported: [{ name: 'scene.glb', bytes }] });
+    expect(stateProblem(state)).toBeUndefined();
+    const back = fromSavedState(state);
+    expect(back.camera).toEqual(camera);
+    expect(back.history).toEqual(history);
+    expect(back.imported?.[0]?.bytes).toBe(bytes);
+    expect(stateProblem({ ...state, history: 'x' })).toMatch(/history/);
+  });
+});

@@ -138,6 +138,9 @@ export function rejectTruncatedGlb(fileName: string, bytes: ArrayBuffer): void {
   if (view.getUint32(0, true) !== 0x46546c67) {
     throw new ModelImportError(fileName, 'not a GLB file (it does not start with "glTF"); a text glTF needs the .gltf extension');
   }
+  const version = view.getUint32(4, true);
+  // junk after the magic is damage, not truncation: say so in the loader's words
+  if (version !== 2) throw new ModelImportError(fileName, `could not parse the GLB data (GLB version ${version}; only version 2 exists)`);
   const declared = view.getUint32(8, true);
   if (declared > size) {
     throw new ModelImportError(fileName, `the GLB file is truncated: its header says ${declared.toLocaleString('en-US')} bytes, the file has ${size.toLocaleString('en-US')}`);

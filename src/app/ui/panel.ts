@@ -37,6 +37,8 @@ export interface PanelHost {
   setSubdivision(level: number): void;
   setCounts(counts: Vec3): void;
   setBasis(axis: Axis | 'all', basis: BasisKind): void;
+  /** B-spline on every axis with enough points for local control to show. */
+  useLocalBasis(): void;
   setOutside(outside: OutsideMode): void;
   resetLattice(): void;
   refit(fit?: Partial<FitSettings>): void;
@@ -105,7 +107,7 @@ export class Panel {
     tip(fl.add(p, 'ny', 2, 16, 1).name('ny').onFinishChange(counts), TIPS.count('j', 'y'));
     tip(fl.add(p, 'nz', 2, 16, 1).name('nz').onFinishChange(counts), TIPS.count('k', 'z'));
     note(fl, TIPS.basesNote);
-    tip(fl.add({ local: () => host.setBasis('all', 'bspline') }, 'local').name('Use B-spline (local)'), TIPS.useBspline);
+    tip(fl.add({ local: () => host.useLocalBasis() }, 'local').name('Use B-spline (local)'), TIPS.useBspline);
     const bases = [...BASIS_KINDS];
     tip(fl.add(p, 'basisX', bases).name('basis i').onChange((v: BasisKind) => host.setBasis(0, v)), TIPS.basis);
     tip(fl.add(p, 'basisY', bases).name('basis j').onChange((v: BasisKind) => host.setBasis(1, v)), TIPS.basis);

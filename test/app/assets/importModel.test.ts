@@ -139,3 +139,16 @@ describe('importModelFile', () => {
     expect(e.message).toBe('bad-normals.obj: line 4: face refers to normal 5, but the file defines 0');
   });
 });
+
+describe('truncated GLB', () => {
+  it('says the file is truncated and names it (not "Invalid typed array length")', async () => {
+    installNodeShims();
+    const whole = fixture('two-meshes.glb');
+    for (const keep of [whole.byteLength - 1, Math.floor(whole.byteLength / 2), 20, 8]) {
+      const e = await importError('scene.glb', whole.slice(0, keep));
+      expect(e.message, `cut at ${keep} bytes`).toMatch(/^scene\.glb: the GLB file is truncated/);
+    }
+    // the whole file still imports
+    await expect(importModelFile('scene.glb', whole)).resolves.toBeTruthy();
+  });
+});
