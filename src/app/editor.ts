@@ -6,7 +6,6 @@ import type { ExportFormat } from './assets/exportModel.js';
 import type { SavedExtras } from './autosave.js';
 import { DEFAULT_FIT, DEFAULT_MODEL, sameModel, type EditorDocument, type FitSettings, type ModelRef } from './document/document.js';
 import { DocumentHistory } from './document/documentHistory.js';
-import { decodeHistory, encodeHistory } from './document/historyCodec.js';
 import { ImportedModels } from './document/importedModels.js';
 import { SceneLoader } from './document/sceneLoader.js';
 import { StructureEdits } from './document/structureEdits.js';
@@ -25,7 +24,7 @@ import { SelectionGizmo, type GizmoMode } from './tools/gizmo.js';
 import { Picking } from './tools/picking.js';
 import { RestLatticeEdit } from './tools/restLatticeEdit.js';
 import type { PanelHost, PanelState } from './ui/panel.js';
-import { Viewport } from './viewport/viewport.js';
+import { gridUnder, Viewport } from './viewport/viewport.js';
 import { DEFAULT_VIEW, type ViewSettings } from './viewStyle/viewSettings.js';
 import { ViewStyle } from './viewStyle/viewStyle.js';
 
@@ -88,6 +87,8 @@ export class Editor implements PanelHost, ShortcutTarget {
   set boxMode(on: boolean) {
     if (on === this.box) return;
     this.box = on;
+    // the "drag a rectangle" prompt goes with the mode it describes
+    if (!on && this.overlays.message.element.textContent?.startsWith('Box select')) this.overlays.message.clear();
     this.onChange();
   }
 
@@ -286,8 +287,7 @@ export class Editor implements PanelHost, ShortcutTarget {
         }
         if (restored.history && this.doc) {
           try {
-            const steps = decodeHistory(this.doc, restored.history);
-            this.docs.history.restore(steps.done, steps.undone);
+            this.docs.restorePersisted(restored.history);
           } catch (error) {
             console.warn('latticework: the saved undo history could not be read; starting without it', error);
           }
@@ -322,7 +322,7 @@ export class Editor implements PanelHost, ShortcutTarget {
   /** What the autosave stores beside the document: history (as diffs), camera, imported-model list. */
   persisted(): SavedExtras {
     return {
-      history: this.doc ? encodeHistory(this.doc, this.docs.history.steps()) : undefined,
+      history: this.docs.persisted(),
       camera: this.viewport.cameraState(),
       imported: this.importedModels.all,
     };
@@ -391,22 +391,14 @@ export class Editor implements PanelHost, ShortcutTarget {
     if (!lattice) return;
     this.viewport.frame(lattice.points, moveCamera);
     this.placeGrid();
+    if (moveCamera) this.onCommit(); // the camera is autosaved
     this.gizmo.controls.setSize(0.9);
   }
 
   /** The floor grid under the model's lowest point (a lattice over part of a model must not cut it). */
   private placeGrid(): void {
     const p = this.model?.deformer.deformedPositionsInRoot();
-    if (!p || p.length < 3) return;
-    let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxZ = -Infinity, maxY = -Infinity;
-    for (let i = 0; i < p.length; i += 3) {
-      const x = p[i]!, y = p[i + 1]!, z = p[i + 2]!;
-      if (x < minX) minX = x; if (x > maxX) maxX = x;
-      if (y < minY) minY = y; if (y > maxY) maxY = y;
-      if (z < minZ) minZ = z; if (z > maxZ) maxZ = z;
-    }
-    const radius = 0.5 * Math.hypot(maxX - minX, maxY - minY, maxZ - minZ);
-    this.viewport.placeGrid({ minY, centerX: (minX + maxX) / 2, centerZ: (minZ + maxZ) / 2, radius });
+    if (p && p.length >= 3) this.viewport.placeGrid(gridUnder(p));
   }
 
   // ---------------------------------------------------------------- the panel's host

@@ -128,6 +128,7 @@ describe('labels, messages, hover, grid', () => {
     await page.mouse.up();
     await until(`window.__latticework.selection().length > 0`);
     expect((await ui()).boxMode).toBe(false);
+    expect(await page.locator('#message').textContent(), 'the box prompt leaves with the mode').not.toMatch(/^Box select/);
     expect(await (await inputOf('box select (B)')).isChecked()).toBe(false);
     expect(await toolbarButton('Box select').getAttribute('aria-pressed')).toBe('false');
     await toolbarButton('Select none').click();
@@ -200,6 +201,12 @@ describe('never losing work', () => {
     const dialog = page.locator('dialog.confirm');
     await dialog.waitFor({ state: 'visible' });
     await screenshot(page, 'ew-new-confirm');
+    // keys belong to the dialog: A does not select all behind it, Ctrl+Z does not undo
+    const undoBefore = (await ui()).undoLabel;
+    await page.keyboard.press('a');
+    await page.keyboard.press('Control+z');
+    expect(await hook(page, 'selection')).toEqual([]);
+    expect((await ui()).undoLabel).toBe(undoBefore);
     await dialog.getByRole('button', { name: 'Cancel' }).click();
     await dialog.waitFor({ state: 'detached' });
     expect((await hook(page, 'modelInfo')).name).toBe('two-meshes.glb');

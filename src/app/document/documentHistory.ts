@@ -1,6 +1,7 @@
 import { errorText } from '../errorText.js';
 import { sameDocument, type EditorDocument } from './document.js';
 import { History } from './history.js';
+import { decodeHistory, encodeHistory, type PersistedHistory } from './historyCodec.js';
 
 /** What the document's history needs from the editor. */
 export interface DocumentHost {
@@ -57,6 +58,18 @@ export class DocumentHistory {
   restart(): void {
     this.history.clear();
     this.adopt();
+  }
+
+  /** The history as the autosave stores it (diffs against the current document); undefined before one. */
+  persisted(): PersistedHistory | undefined {
+    return this.current ? encodeHistory(this.current, this.history.steps()) : undefined;
+  }
+
+  /** Puts a saved history back over the current document (after a reload). Throws on a malformed record. */
+  restorePersisted(saved: PersistedHistory): void {
+    if (!this.current) throw new Error('no document to restore a history onto');
+    const steps = decodeHistory(this.current, saved);
+    this.history.restore(steps.done, steps.undone);
   }
 
   async step(direction: Direction): Promise<void> {

@@ -41,6 +41,8 @@ export class KeyboardShortcuts {
     this.target = target;
     this.listener = (e) => {
       const ke = e as KeyboardEvent;
+      // a modal dialog (the "New" confirmation) owns the keys: nothing changes behind it
+      if ((ke.target as Element | null)?.closest?.('dialog[open]')) return;
       const binding = keyBinding({
         key: ke.key, code: ke.code, ctrlKey: ke.ctrlKey, metaKey: ke.metaKey, shiftKey: ke.shiftKey, altKey: ke.altKey,
         target: ke.target as HTMLInputElement | null,

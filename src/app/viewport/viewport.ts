@@ -27,6 +27,21 @@ export interface FrameHooks {
   rendered(ms: number, now: number): void;
 }
 
+/** Where the grid goes under points (flat xyz): their lowest y, centred on them in x/z. */
+export function gridUnder(points: ArrayLike<number>): GridPlacement {
+  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  for (let i = 0; i + 2 < points.length; i += 3) {
+    const x = points[i]!, y = points[i + 1]!, z = points[i + 2]!;
+    if (x < minX) minX = x;
+    if (x > maxX) maxX = x;
+    if (y < minY) minY = y;
+    if (y > maxY) maxY = y;
+    if (z < minZ) minZ = z;
+    if (z > maxZ) maxZ = z;
+  }
+  return { minY, centerX: (minX + maxX) / 2, centerZ: (minZ + maxZ) / 2, radius: 0.5 * Math.hypot(maxX - minX, maxY - minY, maxZ - minZ) };
+}
+
 /**
  * The canvas and what looks through it: renderer, scene with lights and grid, camera, orbit controls,
  * the on-demand frame loop, resize (to its container: the panel and toolbar sit beside the canvas, never

@@ -82,3 +82,31 @@ describe('DocumentHistory', () => {
     expect(h.doc?.lattice).toBe('L1');
   });
 });
+
+describe('DocumentHistory persisted()/restorePersisted()', () => {
+  it('a history written and read back over the same document undoes to the same states', async () => {
+    const { DocumentHistory } = await import('../../../src/app/document/documentHistory.js');
+    let scene = { model: { kind: 'builtin' as const, name: 'teapot' }, lattice: 'a\nb\nc\n', subdivision: 0, fit: { oriented: false, padding: 0.05 } };
+    const host = {
+      capture: () => scene, show: async (d: typeof scene) => { scene = d; }, busy: () => false,
+      status: () => {}, error: () => {}, committed: () => {}, changed: () => {},
+    };
+    const a = new DocumentHistory(host);
+    a.adopt();
+    scene = { ...scene, lattice: 'a\nB\nc\n' };
+    a.commit('one');
+    scene = { ...scene, lattice: 'a\nB\nC\n' };
+    a.commit('two');
+    const saved = JSON.parse(JSON.stringify(a.persisted()));
+    const b = new DocumentHistory(host);
+    b.adopt();
+    b.restorePersisted(saved);
+    expect(b.history.undoLabel).toBe('two');
+    await b.step('undo');
+    expect(scene.lattice).toBe('a\nB\nc\n');
+    await b.step('undo');
+    expect(scene.lattice).toBe('a\nb\nc\n');
+    await b.step('redo');
+    expect(scene.lattice).toBe('a\nB\nc\n');
+  });
+});
