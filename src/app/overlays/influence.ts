@@ -6,6 +6,31 @@ export const INFLUENCE_MAX_VERTICES = 120_000;
 /** Weights below this fraction of the hovered point's largest weight are not drawn. */
 const MIN_FRACTION = 0.02;
 
+/**
+ * Control point `index`'s weight B_i(s)·B_j(t)·B_k(u) at each of the points whose lattice coordinates are
+ * `local` (3 per point), written into `out` (one per point). The deformation moves point v by
+ * Σ_index out[v]·(P_index − P⁰_index), so this is exactly how much of a drag of that point v follows.
+ */
+export function pointWeights(out: Float32Array, lattice: Lattice, index: number, local: ArrayLike<number>): Float32Array {
+  const target = lattice.ijk(index); // flat index (i·ny + j)·nz + k
+  const axes = [0, 1, 2].map((a) => new AxisBasis(lattice.basis[a]!, lattice.counts[a]!));
+  const m = Math.max(...axes.map((a) => a.m));
+  const idx = new Int32Array(m);
+  const w = new Float64Array(m);
+  for (let v = 0; v < out.length; v++) {
+    let product = 1;
+    for (let a = 0; a < 3 && product !== 0; a++) {
+      const basis = axes[a]!;
+      basis.eval(local[3 * v + a]!, idx, w, null);
+      let wa = 0;
+      for (let e = 0; e < basis.m; e++) if (idx[e] === target[a]) wa += w[e]!;
+      product *= wa;
+    }
+    out[v] = product;
+  }
+  return out;
+}
+
 /** What the overlay reads from the bound model. */
 export interface InfluenceSource {
   /** Rest positions in root space (the binding's input). */
@@ -46,26 +71,10 @@ export class InfluenceOverlay extends THREE.Points {
       this.visible = false;
       return 0;
     }
-    const [nx, ny] = lattice.counts;
-    const target = [index % nx, Math.floor(index / nx) % ny, Math.floor(index / (nx * ny))];
-    const axes = [0, 1, 2].map((a) => new AxisBasis(lattice.basis[a]!, lattice.counts[a]!));
-    const count = local.length / 3;
-    const weights = new Float32Array(count);
-    const idx = new Int32Array(16);
-    const w = new Float64Array(16);
+    const weights = pointWeights(new Float32Array(local.length / 3), lattice, index, local);
     let max = 0;
-    for (let v = 0; v < count; v++) {
-      let product = 1;
-      for (let a = 0; a < 3 && product > 0; a++) {
-        const basis = axes[a]!;
-        basis.eval(local[3 * v + a]!, idx, w, null);
-        let wa = 0;
-        for (let e = 0; e < basis.m; e++) if (idx[e] === target[a]) wa += w[e]!;
-        product *= wa;
-      }
-      weights[v] = product;
-      if (product > max) max = product;
-    }
+    for (let v = 0; v < weights.length; v++) if (weights[v]! > max) max = weights[v]!;
+    const count = weights.length;
     if (max <= 0) {
       this.visible = false;
       return 0;
