@@ -1,5 +1,6 @@
 export const SHORTCUTS: readonly [string, string][] = [
   ['Click a point', 'select it (Shift+click: add/remove)'],
+  ['Hover a point', 'dots show the vertices it moves (yellow = most)'],
   ['Drag a point', 'move the selection in the view plane'],
   ['Shift+drag / B then drag', 'box select (Shift adds to the selection)'],
   ['Left drag empty space', 'orbit · right drag: pan · wheel: zoom'],
