@@ -1,7 +1,7 @@
 import { errorText } from '../errorText.js';
 import { sameDocument, type EditorDocument } from './document.js';
 import { History } from './history.js';
-import { decodeHistory, encodeHistory, type PersistedHistory } from './historyCodec.js';
+import { HistoryCodec, type PersistedHistory } from './historyCodec.js';
 
 /** What the document's history needs from the editor. */
 export interface DocumentHost {
@@ -30,6 +30,8 @@ export class DocumentHistory {
   readonly history: History<EditorDocument>;
   private readonly host: DocumentHost;
   private current: EditorDocument | null = null;
+  /** Caches each step's diff between saves. */
+  private readonly codec = new HistoryCodec();
 
   constructor(host: DocumentHost, limit?: number) {
     this.host = host;
@@ -62,13 +64,13 @@ export class DocumentHistory {
 
   /** The history as the autosave stores it (diffs against the current document); undefined before one. */
   persisted(): PersistedHistory | undefined {
-    return this.current ? encodeHistory(this.current, this.history.steps()) : undefined;
+    return this.current ? this.codec.encode(this.current, this.history.steps()) : undefined;
   }
 
   /** Puts a saved history back over the current document (after a reload). Throws on a malformed record. */
   restorePersisted(saved: PersistedHistory): void {
     if (!this.current) throw new Error('no document to restore a history onto');
-    const steps = decodeHistory(this.current, saved);
+    const steps = this.codec.decode(this.current, saved);
     this.history.restore(steps.done, steps.undone);
   }
 

@@ -3,8 +3,8 @@ import type { EditorDocument, FitSettings, ModelRef } from './document.js';
 
 /**
  * The undo history as the autosave stores it: every document of every step as a diff against the one
- * before it in a fixed walk (the current document, then each step's before and after, oldest first), so
- * a step that moved three control points costs three lines of lattice text, not the whole lattice.
+ * before it in a fixed walk outwards from the current document (see HistoryCodec), so a step that moved
+ * three control points costs three lines of lattice text, not the whole lattice.
  *
  * The lattice text (core stringifyLattice) has one control point per line, so the diff is by line: a
  * structure change (counts, basis, frame) changes the line count and is stored whole. Model refs are
@@ -13,7 +13,7 @@ import type { EditorDocument, FitSettings, ModelRef } from './document.js';
  */
 export interface PersistedHistory {
   version: 1;
-  /** Steps oldest first; the last of `undone` is the next redo. */
+  /** Steps oldest first (as History keeps them); the last of `undone` is the next redo. */
   done: PersistedStep[];
   undone: PersistedStep[];
 }
@@ -64,49 +64,95 @@ function patchSize(p: DocumentPatch): number {
   return 'text' in l ? l.text.length : l.lines.reduce((n, [, t]) => n + t.length + 8, 0);
 }
 
+type Steps = { done: readonly HistoryStep<EditorDocument>[]; undone: readonly HistoryStep<EditorDocument>[] };
+
 /**
- * Encodes `steps` walking from `current`. Keeps the newest `done` steps that fit `budget` characters of
- * lattice text (all `undone` steps are kept first: they are what redo needs right now).
+ * Encodes and decodes the history. The walk starts at the current document and goes outwards: undone
+ * steps from the next redo on (before, then after), done steps from the newest (after, then before).
+ * Each document is diffed against the one before it in the walk, so the link between neighbouring steps
+ * (the same document, normally the same string) costs nothing and the diff inside a step — the only real
+ * work, a line split of the lattice text — is cached per step: a save after one more edit diffs one step.
  */
-export function encodeHistory(current: EditorDocument, steps: { done: readonly HistoryStep<EditorDocument>[]; undone: readonly HistoryStep<EditorDocument>[] },
-  budget = HISTORY_BUDGET_CHARS): PersistedHistory {
-  // the walk: current, undone steps in stored order, then done steps newest first (so the budget drops
-  // the oldest); decodeHistory walks the same way
-  let prev = current;
-  const enc = (d: EditorDocument): DocumentPatch => {
-    const patch = { model: d.model, subdivision: d.subdivision, fit: { ...d.fit }, lattice: diffLattice(prev.lattice, d.lattice) };
-    prev = d;
-    return patch;
-  };
-  const undone = steps.undone.map((s) => ({ label: s.label, before: enc(s.before), after: enc(s.after) }));
-  let used = undone.reduce((n, s) => n + patchSize(s.before) + patchSize(s.after), 0);
-  const doneNewestFirst: PersistedStep[] = [];
-  for (let i = steps.done.length - 1; i >= 0; i--) {
-    const s = steps.done[i]!;
-    const saved = prev;
-    const step = { label: s.label, before: enc(s.before), after: enc(s.after) };
-    used += patchSize(step.before) + patchSize(step.after);
-    if (used > budget) { prev = saved; break; }
-    doneNewestFirst.push(step);
+export class HistoryCodec {
+  private readonly inside = new WeakMap<HistoryStep<EditorDocument>, LatticePatch>();
+
+  /** Keeps the newest `done` steps that fit `budget` characters of lattice text (all `undone` steps first). */
+  encode(current: EditorDocument, steps: Steps, budget = HISTORY_BUDGET_CHARS): PersistedHistory {
+    let prev = current;
+    const patch = (d: EditorDocument, lattice: LatticePatch): DocumentPatch => ({ model: d.model, subdivision: d.subdivision, fit: { ...d.fit }, lattice });
+    const undone: PersistedStep[] = [];
+    let used = 0;
+    for (let i = steps.undone.length - 1; i >= 0; i--) {
+      const s = steps.undone[i]!;
+      const before = patch(s.before, diffLattice(prev.lattice, s.before.lattice));
+      const after = patch(s.after, this.cached(s, () => diffLattice(s.before.lattice, s.after.lattice)));
+      used += patchSize(before) + patchSize(after);
+      undone.unshift({ label: s.label, before, after });
+      prev = s.after;
+    }
+    prev = current;
+    const done: PersistedStep[] = [];
+    for (let i = steps.done.length - 1; i >= 0; i--) {
+      const s = steps.done[i]!;
+      const after = patch(s.after, diffLattice(prev.lattice, s.after.lattice));
+      const before = patch(s.before, this.cached(s, () => diffLattice(s.after.lattice, s.before.lattice)));
+      used += patchSize(before) + patchSize(after);
+      if (used > budget) break;
+      done.unshift({ label: s.label, before, after });
+      prev = s.before;
+    }
+    return { version: 1, done, undone };
   }
-  return { version: 1, done: doneNewestFirst.reverse(), undone };
+
+  /** The inverse of encode, given the same current document. Throws on a malformed record. */
+  decode(current: EditorDocument, h: PersistedHistory): { done: HistoryStep<EditorDocument>[]; undone: HistoryStep<EditorDocument>[] } {
+    if (h?.version !== 1 || !Array.isArray(h.done) || !Array.isArray(h.undone)) throw new TypeError('history: not a version 1 record');
+    const dec = (p: DocumentPatch, base: string): EditorDocument => {
+      if (typeof p?.model?.name !== 'string' || typeof p.subdivision !== 'number' || typeof p.fit?.padding !== 'number') {
+        throw new TypeError('history: a step is missing its model, subdivision or fit');
+      }
+      return { model: p.model, subdivision: p.subdivision, fit: { ...p.fit }, lattice: applyLatticePatch(base, p.lattice) };
+    };
+    let prev = current;
+    const undone: HistoryStep<EditorDocument>[] = [];
+    for (let i = h.undone.length - 1; i >= 0; i--) {
+      const s = h.undone[i]!;
+      const before = dec(s.before, prev.lattice);
+      const after = dec(s.after, before.lattice);
+      const step = { label: String(s.label), before, after };
+      this.inside.set(step, s.after.lattice); // the next save need not diff it again
+      undone.unshift(step);
+      prev = after;
+    }
+    prev = current;
+    const done: HistoryStep<EditorDocument>[] = [];
+    for (let i = h.done.length - 1; i >= 0; i--) {
+      const s = h.done[i]!;
+      const after = dec(s.after, prev.lattice);
+      const before = dec(s.before, after.lattice);
+      const step = { label: String(s.label), before, after };
+      this.inside.set(step, s.before.lattice);
+      done.unshift(step);
+      prev = before;
+    }
+    return { done, undone };
+  }
+
+  private cached(step: HistoryStep<EditorDocument>, make: () => LatticePatch): LatticePatch {
+    let p = this.inside.get(step);
+    if (!p) {
+      p = make();
+      this.inside.set(step, p);
+    }
+    return p;
+  }
 }
 
-/** The inverse of encodeHistory, given the same current document. Throws on a malformed record. */
+/** One-off encode (no cache between calls). */
+export function encodeHistory(current: EditorDocument, steps: Steps, budget = HISTORY_BUDGET_CHARS): PersistedHistory {
+  return new HistoryCodec().encode(current, steps, budget);
+}
+
 export function decodeHistory(current: EditorDocument, h: PersistedHistory): { done: HistoryStep<EditorDocument>[]; undone: HistoryStep<EditorDocument>[] } {
-  if (h.version !== 1 || !Array.isArray(h.done) || !Array.isArray(h.undone)) throw new TypeError('history: not a version 1 record');
-  let prev = current;
-  const dec = (p: DocumentPatch): EditorDocument => {
-    if (typeof p?.model?.name !== 'string' || typeof p.subdivision !== 'number' || typeof p.fit?.padding !== 'number') {
-      throw new TypeError('history: a step is missing its model, subdivision or fit');
-    }
-    const d: EditorDocument = { model: p.model, subdivision: p.subdivision, fit: { ...p.fit }, lattice: applyLatticePatch(prev.lattice, p.lattice) };
-    prev = d;
-    return d;
-  };
-  const step = (s: PersistedStep): HistoryStep<EditorDocument> => ({ label: String(s.label), before: dec(s.before), after: dec(s.after) });
-  const undone = h.undone.map(step);
-  // done was encoded newest first
-  const done = [...h.done].reverse().map(step).reverse();
-  return { done, undone };
+  return new HistoryCodec().decode(current, h);
 }

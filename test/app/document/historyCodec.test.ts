@@ -90,7 +90,7 @@ describe('history encode/decode', () => {
     const sizes: [number, number, number][] = [[4, 4, 4], [5, 4, 4], [6, 4, 4], [7, 4, 4], [8, 4, 4]];
     for (let i = 1; i < sizes.length; i++) h.record(`res ${i}`, doc(latticeText(sizes[i - 1]!, [])), doc(latticeText(sizes[i]!, [])));
     const current = doc(latticeText([8, 4, 4], []));
-    const budget = 2.5 * current.lattice.length;
+    const budget = 1.5 * current.lattice.length;
     const decoded = decodeHistory(current, encodeHistory(current, h.steps(), budget));
     expect(decoded.done.length).toBeGreaterThan(0);
     expect(decoded.done.length).toBeLessThan(4);
@@ -101,5 +101,26 @@ describe('history encode/decode', () => {
     const current = doc(latticeText([2, 2, 2], []));
     expect(() => decodeHistory(current, { version: 2 } as never)).toThrow(/version 1/);
     expect(() => decodeHistory(current, { version: 1, done: [{ label: 'x', before: {}, after: {} }], undone: [] } as never)).toThrow(/missing/);
+  });
+});
+
+describe('HistoryCodec cache', () => {
+  it('a second encode after one more step gives what a fresh codec gives', async () => {
+    const { HistoryCodec } = await import('../../../src/app/document/historyCodec.js');
+    const codec = new HistoryCodec();
+    const h = new History<EditorDocument>();
+    let prev = doc(latticeText([4, 4, 4], []));
+    const moves: [number, number][] = [];
+    for (let i = 0; i < 6; i++) {
+      moves.push([i * 7, 0.1]);
+      const next = doc(latticeText([4, 4, 4], moves));
+      h.record(`m${i}`, prev, next);
+      prev = next;
+      if (i === 3) codec.encode(prev, h.steps());
+    }
+    h.undo();
+    const current = h.steps().undone[0]!.before;
+    expect(codec.encode(current, h.steps())).toEqual(new HistoryCodec().encode(current, h.steps()));
+    expect(codec.decode(current, codec.encode(current, h.steps()))).toEqual(h.steps());
   });
 });
