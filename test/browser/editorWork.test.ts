@@ -131,6 +131,13 @@ describe('labels, messages, hover, grid', () => {
     expect(await page.locator('#message').textContent(), 'the box prompt leaves with the mode').not.toMatch(/^Box select/);
     expect(await (await inputOf('box select (B)')).isChecked()).toBe(false);
     expect(await toolbarButton('Box select').getAttribute('aria-pressed')).toBe('false');
+    // Escape leaves B mode, and the checkbox follows
+    await page.mouse.move(canvas.left + canvas.width / 2, canvas.top + canvas.height - 5);
+    await page.keyboard.press('b');
+    await until(`window.__latticework.ui().boxMode === true`);
+    await page.keyboard.press('Escape');
+    await until(`window.__latticework.ui().boxMode === false`);
+    expect(await (await inputOf('box select (B)')).isChecked()).toBe(false);
     await toolbarButton('Select none').click();
   });
 
