@@ -11,7 +11,11 @@ export function toSavedState(doc: EditorDocument, view: ViewSettings): SavedStat
     version: 1,
     model,
     lattice: doc.lattice,
-    settings: { view: { ...view }, fit: { ...doc.fit }, detail: doc.model.kind === 'builtin' ? doc.model.detail ?? 0 : 0 },
+    settings: {
+      view: { ...view }, fit: { ...doc.fit }, detail: doc.model.kind === 'builtin' ? doc.model.detail ?? 0 : 0,
+      // surface-tool pins ride in settings so older saved states (without them) load unchanged
+      ...(doc.pins && doc.pins.length > 0 ? { pins: [...doc.pins] } : {}),
+    },
     subdivision: doc.subdivision,
   };
 }
@@ -24,8 +28,11 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
   const model: ModelRef = state.model.kind === 'builtin'
     ? (detail ? { kind: 'builtin', name: state.model.name, detail } : { kind: 'builtin', name: state.model.name })
     : { kind: 'file', name: state.model.name, bytes: state.model.bytes };
+  const pins = Array.isArray(s.pins) && s.pins.every((v) => typeof v === 'number' && Number.isFinite(v)) && s.pins.length % 3 === 0
+    ? { pins: s.pins as number[] } : {};
   return {
     doc: {
+      ...pins,
       model,
       lattice: state.lattice,
       subdivision: Number.isInteger(state.subdivision) ? state.subdivision : 0,

@@ -20,6 +20,8 @@ import { Selection, rowsOrPlanesThrough } from './selection.js';
 import { SelectionGizmo, type GizmoMode } from './tools/gizmo.js';
 import { Picking } from './tools/picking.js';
 import { RestLatticeEdit } from './tools/restLatticeEdit.js';
+import { SurfaceRoom } from './tools/surfaceToolRoom.js';
+import { volumeText } from './volume/volumeReadout.js';
 import type { PanelHost, PanelState } from './ui/panel.js';
 import { Viewport } from './viewport/viewport.js';
 import { DEFAULT_VIEW, type ViewSettings } from './viewStyle/viewSettings.js';
@@ -55,6 +57,8 @@ export class Editor implements PanelHost, ShortcutTarget {
   readonly files: FileActions;
   readonly gizmo: SelectionGizmo;
   readonly picking: Picking;
+  /** The surface tool (D), pins, the volume readout and preserve volume. */
+  readonly surface: SurfaceRoom;
   /** The model in the scene and the lattice it is bound to. */
   readonly bound: BoundModel;
   fit: FitSettings = { ...DEFAULT_FIT };
@@ -72,6 +76,8 @@ export class Editor implements PanelHost, ShortcutTarget {
   private readonly loader: SceneLoader;
   private readonly restLattice: RestLatticeEdit;
   private readonly keyboard: KeyboardShortcuts;
+  /** Control points the running point edit wrote (preserve volume leaves them where the user put them). */
+  private readonly pointEditMoved = new Set<number>();
 
   constructor(elements: EditorElements, backend: DeformBackend = new CpuDeformBackend()) {
     this.backend = backend;
@@ -88,7 +94,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.viewStyle = new ViewStyle({ lattice: this.latticeHelper, evalPoints: this.evalHelper });
     this.bound = new BoundModel({
       scene,
-      restyle: () => this.applyView(),
+      restyle: (model) => { this.surface?.modelInstalled(model); this.applyView(); },
       deformed: (lattice, r) => {
         if (r && r.changed !== 0) {
           // nothing moved shows ~0 ms; keep the last real update
@@ -98,13 +104,14 @@ export class Editor implements PanelHost, ShortcutTarget {
         this.latticeHelper.update(lattice);
         if (this.view.evalPoints) this.evalHelper.update(lattice);
         this.placeGizmo();
+        this.surface?.deformed();
         this.viewport.requestRender();
       },
     });
     this.docs = new DocumentHistory({
       capture: () => this.captureDocument(),
-      show: (d) => this.loader.show(d),
-      busy: () => this.points.active || this.gizmo.dragging,
+      show: async (d) => { await this.loader.show(d); this.surface.showPins(d.pins); },
+      busy: () => this.points.active || this.gizmo.dragging || this.surface.tool.dragging,
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
       committed: () => this.committed(),
@@ -113,8 +120,15 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.points = new PointEditor({
       lattice: () => this.lattice,
       mirrorAxis: () => this.mirrorAxis,
-      moved: (indices) => { this.bound.moved(indices); this.viewport.requestRender(); },
+      moved: (indices) => {
+        this.bound.moved(indices);
+        for (const i of indices) this.pointEditMoved.add(i);
+        this.surface.afterPointEdit(indices, false);
+        this.viewport.requestRender();
+      },
       finish: (label) => {
+        this.surface.afterPointEdit([...this.pointEditMoved], true);
+        this.pointEditMoved.clear();
         const ms = this.bound.deformPending();
         this.docs.commit(label);
         return ms;
@@ -187,7 +201,23 @@ export class Editor implements PanelHost, ShortcutTarget {
       lattice: () => this.lattice,
       get boxMode() { return editor.boxMode; },
       set boxMode(v: boolean) { editor.boxMode = v; },
-      pickingEnabled: () => !this.restEdit && this.ready,
+      pickingEnabled: () => !this.restEdit && this.ready && !this.surface.surfaceMode,
+    });
+    this.surface = new SurfaceRoom({
+      scene, canvas, camera,
+      get controls() { return editor.viewport.controls; },
+      ready: () => this.ready && !this.restEdit,
+      model: () => this.model,
+      lattice: () => this.bound.latticeOrNull,
+      gizmoWantsPointer: () => this.gizmo.dragging || this.gizmo.hovering,
+      moved: (indices) => this.bound.moved(Array.from(indices)),
+      flush: () => { this.bound.deformPending(); },
+      commit: (label) => { this.bound.deformPending(); this.docs.commit(label); },
+      showVolume: (n) => { stats.volume = volumeText(n); stats.render(); },
+      requestRender: () => this.viewport.requestRender(),
+      status: (t) => this.overlays.message.show(t),
+      error: (t) => this.overlays.message.error(t),
+      changed: () => this.onChange(),
     });
     const orbit = this.viewport.addOrbitControls();
     this.gizmo.controls.addEventListener('change', () => this.viewport.requestRender());
@@ -214,13 +244,15 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   captureDocument(): EditorDocument {
     if (!this.model) throw new Error('no model');
-    return { model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit } };
+    const pins = this.surface.pins.count > 0 ? { pins: this.surface.pins.toArray() } : {};
+    return { model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit }, ...pins };
   }
 
   undo(): Promise<void> { return this.jobs.run(() => this.docs.step('undo')); }
   redo(): Promise<void> { return this.jobs.run(() => this.docs.step('redo')); }
 
   private committed(): void {
+    this.surface.keepVolume();
     this.onCommit();
     this.onChange();
   }
@@ -243,6 +275,7 @@ export class Editor implements PanelHost, ShortcutTarget {
           Object.assign(this.view, restored.view ?? {});
           this.fit = { ...restored.doc.fit };
           await this.loader.load(restored.doc.model, restored.doc.subdivision, restored.doc.lattice);
+          this.surface.showPins(restored.doc.pins);
           this.docs.adopt();
         } catch (error) {
           this.overlays.message.error(`Could not restore the saved session: ${errorText(error)}`);
@@ -263,6 +296,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       this.fit = { ...DEFAULT_FIT };
       this.restEdit = false;
       await this.loader.loadDefault();
+      this.surface.showPins([]);
       this.docs.restart();
       this.committed();
     });
@@ -337,10 +371,14 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   escape(): void {
     const help = this.overlays.help;
+    if (this.surface.tool.cancel()) return;
     if (help.visible) help.hide();
     else if (this.boxMode) this.boxMode = false;
     else this.selectNone();
   }
+
+  toggleSurfaceTool(): void { this.surface.toggle(); }
+  pinHovered(): void { this.surface.tool.pinHovered(); }
 
   toggleMirror(): void {
     this.setView({ mirror: !this.view.mirror });
@@ -386,6 +424,7 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   dispose(): void {
     this.keyboard.dispose();
+    this.surface.dispose();
     this.picking.dispose();
     this.gizmo.dispose();
     this.latticeHelper.dispose();

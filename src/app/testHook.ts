@@ -23,6 +23,21 @@ export interface LatticeworkHook {
   stats(): { lastUpdateMs: number; vertices: number };
   setModel(name: string, options?: { detail?: number }): Promise<void>;
   moveControlPoints(indices: number[], delta: [number, number, number]): number;
+  /** The surface tool (test/browser/surfaceTool.test.ts). */
+  surface(): SurfaceInfo;
+}
+
+export interface SurfaceInfo {
+  mode: boolean;
+  hoverMarker: boolean;
+  hover: { rest: number[]; deformed: number[] } | null;
+  /** Flat rest xyz per pin, and where the live lattice puts them. */
+  pins: number[];
+  pinsDeformed: number[];
+  lastDrag: { rest: number[]; target: number[]; solved: number[] } | null;
+  /** The volume readout computed now. */
+  volume: { volume: number; restVolume: number; closed: boolean; latticeRatio: number } | null;
+  statsText: string;
 }
 
 /** Puts the hook on `window.__latticework`. */
@@ -63,5 +78,21 @@ function createTestHook(editor: Editor): LatticeworkHook {
     stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
     setModel: (name, options) => editor.setModel(name, options ?? {}),
     moveControlPoints: (indices, delta) => editor.points.move(indices, delta),
+    surface: () => {
+      const s = editor.surface;
+      const pins = s.pins.toArray();
+      const pinsDeformed: number[] = [];
+      for (let i = 0; i < s.pins.count; i++) pinsDeformed.push(...editor.lattice.evaluate(s.pins.get(i)));
+      const d = s.tool.lastDrag;
+      const h = s.tool.hover;
+      return {
+        mode: s.surfaceMode, hoverMarker: s.markers.hoverVisible,
+        hover: h ? { rest: [...h.rest], deformed: [...h.deformed] } : null,
+        pins, pinsDeformed,
+        lastDrag: d ? { rest: [...d.rest], target: [...d.target], solved: [...editor.lattice.evaluate(d.rest)] } : null,
+        volume: s.readout.computeNow(),
+        statsText: editor.overlays.stats.element.textContent ?? '',
+      };
+    },
   };
 }

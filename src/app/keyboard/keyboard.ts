@@ -14,6 +14,8 @@ export interface ShortcutTarget {
   startBoxSelect(): void;
   toggleMirror(): void;
   frame(): void;
+  toggleSurfaceTool(): void;
+  pinHovered(): void;
 }
 
 /** One command per key action. */
@@ -24,6 +26,7 @@ function shortcutCommands(t: ShortcutTarget): Record<KeyAction, () => void> {
     gizmoTranslate: () => t.setGizmoMode('translate'), gizmoRotate: () => t.setGizmoMode('rotate'),
     gizmoScale: () => t.setGizmoMode('scale'), boxSelect: () => t.startBoxSelect(),
     toggleMirror: () => t.toggleMirror(), frame: () => t.frame(),
+    toggleSurfaceTool: () => t.toggleSurfaceTool(), pinHovered: () => t.pinHovered(),
   };
 }
 

@@ -1,7 +1,8 @@
 /** What a key press asks the editor to do. */
 export type KeyAction =
   | 'undo' | 'redo' | 'toggleHelp' | 'escape' | 'selectAll' | 'selectNone'
-  | 'gizmoTranslate' | 'gizmoRotate' | 'gizmoScale' | 'boxSelect' | 'toggleMirror' | 'frame';
+  | 'gizmoTranslate' | 'gizmoRotate' | 'gizmoScale' | 'boxSelect' | 'toggleMirror' | 'frame'
+  | 'toggleSurfaceTool' | 'pinHovered';
 
 /** The parts of a KeyboardEvent the mapping reads (so it is testable without a DOM). */
 export interface KeyPress {
@@ -24,6 +25,7 @@ export interface KeyBinding {
 const LETTERS: Readonly<Record<string, KeyAction>> = {
   a: 'selectAll', g: 'gizmoTranslate', w: 'gizmoTranslate', r: 'gizmoRotate', e: 'gizmoRotate',
   s: 'gizmoScale', b: 'boxSelect', m: 'toggleMirror', f: 'frame',
+  d: 'toggleSurfaceTool', p: 'pinHovered', // D: direct (surface) tool; P: pin the hovered surface point
 };
 
 function isTextField(t: KeyPress['target']): boolean {

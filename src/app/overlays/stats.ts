@@ -7,6 +7,8 @@ export class StatsOverlay {
   lastUpdateMs = 0;
   /** CPU time of the last renderer.render call (GPU work is asynchronous and not included). */
   renderMs = 0;
+  /** The volume line (surface tool room: volumeText), '' when unknown. */
+  volume = '';
   private frames = 0;
   private fps = 0;
   private since = 0;
@@ -40,6 +42,7 @@ export class StatsOverlay {
       `update ${this.lastUpdateMs.toFixed(2)} ms`,
       `render ${this.renderMs.toFixed(1)} ms`,
     ];
+    if (this.volume) parts.push(this.volume);
     // rendering is on demand: a rate only means something while frames are being drawn
     if (this.fps >= 1 && performance.now() - this.since < 1500) parts.push(`${this.fps.toFixed(0)} fps`);
     this.element.textContent = this.working ? `${this.working} · ${parts.join(' · ')}` : parts.join(' · ');

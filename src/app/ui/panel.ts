@@ -5,6 +5,8 @@ import type { ExportFormat } from '../assets/exportModel.js';
 import { modelLabel, type FitSettings, type ModelRef } from '../document/document.js';
 import type { Axis } from '../latticeEdits.js';
 import type { GizmoMode } from '../tools/gizmo.js';
+import { addSurfaceFolder } from '../tools/surfaceToolPanel.js';
+import type { SurfacePanelHost } from '../tools/surfaceToolRoom.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
 
 /** Page-level actions (file pickers, starting over) the page wires in. */
@@ -53,6 +55,8 @@ export interface PanelHost {
   frame(): void;
   exportAs(format: ExportFormat): Promise<void>;
   saveLattice(): void;
+  /** The surface tool's folder. */
+  readonly surface: SurfacePanelHost;
 }
 
 /**
@@ -75,6 +79,7 @@ export class Panel {
   private readonly undoCtl: Controller;
   private readonly redoCtl: Controller;
   private modelCtl: Controller;
+  private readonly refreshSurface: () => void;
 
   private readonly onModelPick = (v: string) => {
     if ((BUILTIN_MODELS as readonly string[]).includes(v)) this.host.setModel(v);
@@ -137,6 +142,8 @@ export class Panel {
     fs.add({ f: rp('plane', 2) }, 'f').name('Select plane k');
     fs.add(p, 'mirror').name('mirror').onChange((v: boolean) => host.setView({ mirror: v }));
     fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => host.setView({ mirrorAxis: v }));
+
+    this.refreshSurface = addSurfaceFolder(gui, host.surface);
 
     // View
     const fv = gui.addFolder('View');
@@ -203,6 +210,7 @@ export class Panel {
     this.redoCtl.disable(e.redoLabel === undefined);
     this.undoCtl.domElement.title = e.undoLabel ? `Undo ${e.undoLabel}` : 'Nothing to undo';
     this.redoCtl.domElement.title = e.redoLabel ? `Redo ${e.redoLabel}` : 'Nothing to redo';
+    this.refreshSurface();
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
   }
 

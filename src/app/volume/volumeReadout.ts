@@ -1,0 +1,84 @@
+import { latticeVolumeRatio, meshVolume, signedVolume, type Lattice } from '../../core/index.js';
+import type { ModelTriangles } from './modelTriangles.js';
+
+/** What the stats line shows about volume. */
+export interface VolumeNumbers {
+  /** Enclosed volume of the deformed model (NaN for an open mesh). */
+  volume: number;
+  /** Enclosed volume of the rest model (NaN for an open mesh). */
+  restVolume: number;
+  closed: boolean;
+  /** ∫ det J over the lattice box / box volume. */
+  latticeRatio: number;
+}
+
+/** "volume 1.234 (+0.56%) · lattice vol ×1.002", or "open mesh · lattice vol ×1.002". */
+export function volumeText(n: VolumeNumbers | null): string {
+  if (!n) return '';
+  const ratio = `lattice vol ×${n.latticeRatio.toFixed(3)}`;
+  if (!n.closed) return `open mesh · ${ratio}`;
+  const pct = n.restVolume !== 0 ? ((n.volume - n.restVolume) / Math.abs(n.restVolume)) * 100 : 0;
+  const sign = pct >= 0 ? '+' : '−';
+  return `volume ${n.volume.toPrecision(5)} (${sign}${Math.abs(pct).toFixed(2)}%) · ${ratio}`;
+}
+
+/**
+ * The volume readout, computed when the deformation settles rather than per frame (signedVolume is
+ * ~36 ms at 1M vertices): `changed()` after each deform schedules one computation `delay` ms later
+ * (throttled: further changes in that window ride along). Closedness is decided once per model.
+ */
+export class VolumeReadout {
+  private mesh: ModelTriangles | null = null;
+  private closed = false;
+  private restVolume = NaN;
+  private timer: ReturnType<typeof setTimeout> | undefined;
+  private last: VolumeNumbers | null = null;
+
+  constructor(
+    private readonly source: { deformed(): Float32Array | null; lattice(): Lattice | null },
+    private readonly show: (n: VolumeNumbers) => void,
+    private readonly delay = 200,
+  ) {}
+
+  /** A new model (or subdivision level): closedness and rest volume once. */
+  setMesh(mesh: ModelTriangles | null): void {
+    this.mesh = mesh;
+    if (!mesh) return;
+    const v = meshVolume(mesh.rest, mesh.index);
+    this.closed = v.closed;
+    this.restVolume = v.closed ? v.volume : NaN;
+    this.changed();
+  }
+
+  get numbers(): VolumeNumbers | null {
+    return this.last;
+  }
+
+  get isClosed(): boolean {
+    return this.closed;
+  }
+
+  changed(): void {
+    if (this.timer !== undefined) return;
+    this.timer = setTimeout(() => {
+      this.timer = undefined;
+      this.computeNow();
+    }, this.delay);
+  }
+
+  /** Computes and shows the numbers now (tests, the end of a preserve-volume drag). */
+  computeNow(): VolumeNumbers | null {
+    const lattice = this.source.lattice();
+    const deformed = this.source.deformed();
+    if (!this.mesh || !lattice || !deformed || deformed.length !== this.mesh.rest.length) return null;
+    const volume = this.closed ? signedVolume(deformed, this.mesh.index) : NaN;
+    this.last = { volume, restVolume: this.restVolume, closed: this.closed, latticeRatio: latticeVolumeRatio(lattice) };
+    this.show(this.last);
+    return this.last;
+  }
+
+  dispose(): void {
+    if (this.timer !== undefined) clearTimeout(this.timer);
+    this.timer = undefined;
+  }
+}
