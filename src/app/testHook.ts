@@ -1,4 +1,5 @@
 import type { Editor } from './editor.js';
+import { projectPoints } from './tools/project.js';
 
 declare global {
   interface Window {
@@ -25,6 +26,8 @@ export interface LatticeworkHook {
   moveControlPoints(indices: number[], delta: [number, number, number]): number;
   /** The surface tool (test/browser/surfaceTool.test.ts). */
   surface(): SurfaceInfo;
+  /** A world (= model root) point in page px. */
+  worldToScreen(p: [number, number, number]): [number, number];
 }
 
 export interface SurfaceInfo {
@@ -78,6 +81,11 @@ function createTestHook(editor: Editor): LatticeworkHook {
     stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
     setModel: (name, options) => editor.setModel(name, options ?? {}),
     moveControlPoints: (indices, delta) => editor.points.move(indices, delta),
+    worldToScreen: (p) => {
+      const r = editor.viewport.canvas.getBoundingClientRect();
+      const s = projectPoints(p, editor.viewport.camera, r.width, r.height);
+      return [r.left + window.scrollX + s[0]!, r.top + window.scrollY + s[1]!];
+    },
     surface: () => {
       const s = editor.surface;
       const pins = s.pins.toArray();

@@ -9,6 +9,13 @@ export interface ModelTriangles {
   /** Triangles over all meshes (a non-indexed mesh gets 0, 1, 2, ...). */
   readonly index: Uint32Array;
   readonly vertexCount: number;
+  /**
+   * `rest` snapped to a grid of 2^-20 of the model's size, for the volume code: the core welds vertices
+   * at EXACTLY equal positions, and three.js's own UV seams miss by rounding (SphereGeometry's seam has
+   * x = sin(2π) ≈ -2e-16 against 0), which would make a closed sphere "open". Moves a vertex by at most
+   * 5e-7 of the size, far below the readout's digits.
+   */
+  readonly weldedRest: Float32Array;
 }
 
 /**
@@ -30,7 +37,22 @@ export function modelTriangles(model: SceneModel): ModelTriangles {
     else for (let i = 0; i < n - (n % 3); i++) index[o++] = base + i;
     base += n;
   }
-  return { rest: model.deformer.restPositionsInRoot(), index, vertexCount: base };
+  const rest = model.deformer.restPositionsInRoot();
+  return { rest, index, vertexCount: base, weldedRest: snapToGrid(rest) };
+}
+
+/** Rounds every coordinate to a grid of 2^-20 of the bounding box diagonal. */
+export function snapToGrid(positions: Float32Array): Float32Array {
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < positions.length; i += 3) {
+    for (let a = 0; a < 3; a++) { const v = positions[i + a]!; if (v < lo[a]!) lo[a] = v; if (v > hi[a]!) hi[a] = v; }
+  }
+  const size = positions.length ? Math.hypot(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!) : 0;
+  const out = new Float32Array(positions.length);
+  if (!(size > 0)) { out.set(positions); return out; }
+  const q = size * 2 ** -20;
+  for (let i = 0; i < positions.length; i++) out[i] = Math.round(positions[i]! / q) * q;
+  return out;
 }
 
 function indexCount(g: THREE.BufferGeometry): number {

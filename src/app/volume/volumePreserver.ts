@@ -21,7 +21,7 @@ export class VolumePreserver {
 
   private keeperFor(mesh: ModelTriangles, lattice: Lattice): VolumeKeeper {
     if (!this.keeper || this.keptFor?.mesh !== mesh || this.keptFor.lattice !== lattice) {
-      this.keeper = new VolumeKeeper(lattice, mesh.rest, mesh.index); // FfdError for an open mesh
+      this.keeper = new VolumeKeeper(lattice, mesh.weldedRest, mesh.index); // FfdError for an open mesh
       this.keptFor = { mesh, lattice };
     }
     return this.keeper;

@@ -44,7 +44,7 @@ export class VolumeReadout {
   setMesh(mesh: ModelTriangles | null): void {
     this.mesh = mesh;
     if (!mesh) return;
-    const v = meshVolume(mesh.rest, mesh.index);
+    const v = meshVolume(mesh.weldedRest, mesh.index);
     this.closed = v.closed;
     this.restVolume = v.closed ? v.volume : NaN;
     this.changed();
