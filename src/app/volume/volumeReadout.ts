@@ -44,9 +44,9 @@ export class VolumeReadout {
   setMesh(mesh: ModelTriangles | null): void {
     this.mesh = mesh;
     if (!mesh) return;
-    const v = meshVolume(mesh.weldedRest, mesh.index);
-    this.closed = v.closed;
-    this.restVolume = v.closed ? v.volume : NaN;
+    // closedness on the welded copy; the volume on the same positions the deformed readout uses
+    this.closed = meshVolume(mesh.weldedRest, mesh.index).closed;
+    this.restVolume = this.closed ? signedVolume(mesh.rest, mesh.index) : NaN;
     this.changed();
   }
 

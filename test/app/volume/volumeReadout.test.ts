@@ -1,0 +1,48 @@
+import * as THREE from 'three';
+import { describe, expect, it, vi } from 'vitest';
+import { fitLattice, type Lattice } from '../../../src/core/index.js';
+import { snapToGrid, type ModelTriangles } from '../../../src/app/volume/modelTriangles.js';
+import { VolumeReadout, volumeText, type VolumeNumbers } from '../../../src/app/volume/volumeReadout.js';
+
+function sphereMesh(): ModelTriangles {
+  const g = new THREE.SphereGeometry(1, 32, 16);
+  const rest = new Float32Array(g.getAttribute('position').array as Float32Array);
+  return { rest, index: Uint32Array.from(g.index!.array), vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
+}
+
+describe('volumeText', () => {
+  it('shows the volume, its change from rest and the lattice ratio; "open mesh" when open', () => {
+    expect(volumeText({ volume: 1.1, restVolume: 1, closed: true, latticeRatio: 1.05 })).toBe('volume 1.1000 (+10.00%) · lattice vol ×1.050');
+    expect(volumeText({ volume: 0.5, restVolume: 1, closed: true, latticeRatio: 1 })).toContain('(−50.00%)');
+    expect(volumeText({ volume: NaN, restVolume: NaN, closed: false, latticeRatio: 1 })).toBe('open mesh · lattice vol ×1.000');
+    expect(volumeText(null)).toBe('');
+  });
+});
+
+describe('VolumeReadout', () => {
+  it('reads the rest volume under an undeformed lattice, and a scaled volume after an edit (throttled)', () => {
+    vi.useFakeTimers();
+    try {
+      const mesh = sphereMesh();
+      const lattice: Lattice = fitLattice(mesh.rest, { counts: [3, 3, 3] });
+      let deformed = new Float32Array(mesh.rest);
+      const shown: VolumeNumbers[] = [];
+      const r = new VolumeReadout({ deformed: () => deformed, lattice: () => lattice }, (n) => shown.push(n), 100);
+      r.setMesh(mesh);
+      expect(r.isClosed).toBe(true);
+      vi.advanceTimersByTime(150);
+      expect(shown).toHaveLength(1);
+      expect(shown[0]!.volume).toBeCloseTo(shown[0]!.restVolume, 6);
+      expect(shown[0]!.latticeRatio).toBeCloseTo(1, 9);
+      // a burst of changes computes once
+      deformed = deformed.map((v, i) => (i % 3 === 0 ? 2 * v : v));
+      r.changed(); r.changed(); r.changed();
+      vi.advanceTimersByTime(150);
+      expect(shown).toHaveLength(2);
+      expect(shown[1]!.volume / shown[1]!.restVolume).toBeCloseTo(2, 5);
+      r.dispose();
+    } finally {
+      vi.useRealTimers();
+    }
+  });
+});
