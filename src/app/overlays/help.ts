@@ -10,6 +10,8 @@ export const SHORTCUTS: readonly [string, string][] = [
   ['Alt+A or Escape', 'select none'],
   ['M', 'mirror on/off'],
   ['F', 'frame the lattice'],
+  ['D', 'surface tool: drag the model itself (Esc cancels a drag)'],
+  ['Alt+click or P', 'surface tool: pin the point under the cursor (Alt+click a pin removes it)'],
   ['Ctrl+Z', 'undo'],
   ['Ctrl+Shift+Z or Ctrl+Y', 'redo'],
   ['?', 'this help'],

@@ -12,6 +12,9 @@ import { VolumeReadout, type VolumeNumbers } from '../volume/volumeReadout.js';
 import { SurfacePicker } from './surfacePick.js';
 import { SurfaceTool, type SurfaceSettings } from './surfaceTool.js';
 
+/** Above this many vertices the BVH is built with a message first. */
+const BIG_MESH = 200_000;
+
 /** What the surface room needs from the editor. */
 export interface SurfaceRoomHost {
   readonly scene: THREE.Object3D;
@@ -82,7 +85,7 @@ export class SurfaceRoom implements SurfacePanelHost {
       active: () => room.mode && host.ready() && !!host.model(),
       gizmoWantsPointer: () => host.gizmoWantsPointer(),
       lattice: () => host.lattice()!,
-      picker: () => room.picker,
+      picker: () => room.pickerNow(),
       mesh: () => room.mesh,
       closed: () => room.readout.isClosed,
       moved: (i) => host.moved(i),
@@ -108,6 +111,14 @@ export class SurfaceRoom implements SurfacePanelHost {
     this.host.status(on
       ? 'Surface tool: drag the model itself · Alt+click or P pins a point · Esc cancels a drag · D leaves'
       : 'Back to control points');
+    if (on && !this.picker && this.mesh && this.mesh.vertexCount > BIG_MESH) {
+      // building the BVH blocks (~3 s at 1M vertices on a slow machine): say so and paint first
+      this.host.status(`Surface tool: indexing ${(this.mesh.index.length / 3).toLocaleString('en-US')} triangles for picking…`);
+      setTimeout(() => {
+        this.pickerNow();
+        if (this.mode) this.host.status('Surface tool ready: drag the model · Alt+click or P pins · Esc cancels · D leaves');
+      }, 50);
+    }
     this.host.changed();
   }
 
@@ -150,10 +161,6 @@ export class SurfaceRoom implements SurfacePanelHost {
     this.picker?.dispose();
     this.picker = null;
     this.mesh = model ? modelTriangles(model) : null;
-    if (model && this.mesh) {
-      const deformer = model.deformer;
-      this.picker = new SurfacePicker(this.mesh, () => deformer.deformedPositionsInRoot());
-    }
     this.readout.setMesh(this.mesh);
   }
 
@@ -192,6 +199,16 @@ export class SurfaceRoom implements SurfacePanelHost {
     } catch (error) {
       this.host.error(`Preserve volume: ${errorText(error)}`);
     }
+  }
+
+  /** The BVH, built on the first pick (about a second at 1M vertices: only for users of the tool). */
+  private pickerNow(): SurfacePicker | null {
+    const model = this.host.model();
+    if (!this.picker && this.mesh && model) {
+      const deformer = model.deformer;
+      this.picker = new SurfacePicker(this.mesh, () => deformer.deformedPositionsInRoot());
+    }
+    return this.picker;
   }
 
   private updateMarkers(): void {
