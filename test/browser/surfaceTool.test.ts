@@ -2,9 +2,10 @@
 // cursor, pins that hold, undo, Esc, preserve volume. One page, driven with the mouse and keyboard.
 import { describe, expect, it, vi } from 'vitest';
 import type { Page } from 'playwright-core';
-import { editorPerScenario, screenshot } from './harness.js';
+import { editorPerScenario, screenshot, waitForReady } from './harness.js';
 import { controller, hook, waitForModelChange } from './editorDriver.js';
 import { latticeScreenBox, sizeOf } from './measure.js';
+import { maxAbsDifference } from '../assets/pointSets.js';
 
 vi.setConfig({ testTimeout: 300_000, hookTimeout: 180_000 });
 
@@ -102,17 +103,19 @@ describe('surface tool', () => {
       await page.waitForFunction(() => (window as any).__latticework.surface().pins.length === 3, undefined, { polling: 50 });
 
       // Esc mid-drag puts the lattice back and records nothing
-      const beforeEsc = await hook(page, 'latticeJson');
+      const livePoints = () => page.evaluate(() => {
+        const w = (window as any).__latticework;
+        return JSON.stringify(Array.from({ length: w.controlPointCount() }, (_, i) => w.controlPoint(i)));
+      });
+      const beforeEsc = { doc: await hook(page, 'latticeJson'), live: await livePoints() };
       await drag(page, a, [a[0] + 50, a[1] + 30], false);
-      expect((await hook(page, 'expectedPositions'))).not.toEqual(await hook(page, 'deformedPositions').then(() => []));
+      expect(await livePoints(), 'mid-drag the lattice follows').not.toBe(beforeEsc.live);
       await page.keyboard.press('Escape');
       await page.mouse.up();
       await frames(page);
-      const afterEsc = await page.evaluate(() => {
-        const w = (window as any).__latticework;
-        return { doc: w.latticeJson(), live: JSON.stringify(w.controlPoint(0)) };
-      });
-      expect(afterEsc.doc).toBe(beforeEsc);
+      expect(await livePoints(), 'Esc puts it back').toBe(beforeEsc.live);
+      expect(await hook(page, 'latticeJson')).toBe(beforeEsc.doc);
+      expect(maxAbsDifference(await hook(page, 'deformedPositions'), await hook(page, 'expectedPositions')), 'the model follows back').toBeLessThan(1e-5 * size);
 
       // preserve volume: the readout stays within 1e-4 across a drag
       const checkbox = (await controller(page, 'preserve volume', 'Surface')).locator('input');
@@ -124,6 +127,36 @@ describe('surface tool', () => {
       expect(dist(s.lastDrag!.solved, s.lastDrag!.target), 'the drag still lands').toBeLessThan(1e-6 * size);
       expect(dist(s.pinsDeformed.slice(0, 3), s.pinsDeformed.slice(0, 3))).toBe(0);
       await screenshot(page, 'surface-04-preserved');
+
+      // P pins the hovered point; a falloff drag keeps both pins; pins come back after a reload
+      await checkbox.uncheck();
+      const c: [number, number] = [a[0] + 0.12 * box.width, a[1] + 0.1 * box.height];
+      await page.mouse.move(c[0], c[1]);
+      await frames(page);
+      expect((await hook(page, 'surface')).hover).not.toBeNull();
+      await page.keyboard.press('p');
+      s = await hook(page, 'surface');
+      expect(s.pins.length).toBe(6);
+      const freeSet = (await controller(page, 'free set', 'Surface')).locator('select');
+      await freeSet.selectOption('falloff radius');
+      const pinsBefore = s.pinsDeformed;
+      const pointsBefore = await livePoints();
+      await drag(page, a, [a[0] + 30, a[1] - 30]);
+      s = await hook(page, 'surface');
+      expect(dist(s.pinsDeformed, pinsBefore)).toBeLessThan(1e-6 * size);
+      expect(dist(s.pinsDeformed.slice(3), pinsBefore.slice(3))).toBeLessThan(1e-6 * size);
+      expect(dist(s.lastDrag!.solved, s.lastDrag!.target)).toBeLessThan(1e-6 * size);
+      const now = JSON.parse(await livePoints()) as number[][], was = JSON.parse(pointsBefore) as number[][];
+      const still = now.filter((p, i) => dist(p, was[i]!) === 0).length;
+      expect(still, 'a falloff drag leaves far control points alone').toBeGreaterThan(0);
+      await screenshot(page, 'surface-05-falloff');
+      const pinsSaved = s.pins;
+      await page.waitForTimeout(800); // autosave runs ~300 ms after the last change
+      await page.reload({ waitUntil: 'load' });
+      await waitForReady(page);
+      await page.waitForFunction((n) => (window as any).__latticework.surface().pins.length === n, pinsSaved.length, { polling: 100 });
+      expect((await hook(page, 'surface')).pins).toEqual(pinsSaved);
+      await screenshot(page, 'surface-06-reloaded');
     });
   });
 });
