@@ -127,6 +127,14 @@ describe('surface tool', () => {
       expect(dist(s.lastDrag!.solved, s.lastDrag!.target), 'the drag still lands').toBeLessThan(1e-6 * size);
       expect(dist(s.pinsDeformed.slice(0, 3), s.pinsDeformed.slice(0, 3))).toBe(0);
       await screenshot(page, 'surface-04-preserved');
+      // a control-point edit is corrected too (the moved point stays where it was put)
+      const v1 = (await hook(page, 'surface')).volume!.volume;
+      const top = (await hook(page, 'controlPointCount')) - 1;
+      const p0 = await hook(page, 'controlPoint', top);
+      await hook(page, 'moveControlPoints', [top], [0, 0.4, 0]);
+      const p1 = await hook(page, 'controlPoint', top);
+      expect(p1[1] - p0[1]).toBeCloseTo(0.4, 9);
+      expect(Math.abs((await hook(page, 'surface')).volume!.volume - v1) / v1, 'volume kept after a point move').toBeLessThanOrEqual(1e-4);
 
       // P pins the hovered point; a falloff drag keeps both pins; pins come back after a reload
       await checkbox.uncheck();
