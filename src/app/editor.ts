@@ -210,6 +210,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       model: () => this.model,
       lattice: () => this.bound.latticeOrNull,
       gizmoWantsPointer: () => this.gizmo.dragging || this.gizmo.hovering,
+      editing: () => this.points.active || this.gizmo.dragging || this.surface.tool.dragging,
       moved: (indices) => this.bound.moved(Array.from(indices)),
       flush: () => { this.bound.deformPending(); },
       commit: (label) => { this.bound.deformPending(); this.docs.commit(label); },

@@ -25,6 +25,8 @@ export interface SurfaceRoomHost {
   model(): SceneModel | null;
   lattice(): Lattice | null;
   gizmoWantsPointer(): boolean;
+  /** An edit (any drag) is running. */
+  editing(): boolean;
   /** Control points moved (through the bound model's edit path). */
   moved(indices: ArrayLike<number>): void;
   /** Deform what is pending now. */
@@ -73,7 +75,11 @@ export class SurfaceRoom implements SurfacePanelHost {
     this.host = host;
     host.scene.add(this.markers);
     this.readout = new VolumeReadout(
-      { deformed: () => host.model()?.deformer.deformedPositionsInRoot() ?? null, lattice: () => host.lattice() },
+      {
+        deformed: () => host.model()?.deformer.deformedPositionsInRoot() ?? null,
+        lattice: () => host.lattice(),
+        busy: () => host.editing(),
+      },
       (n) => host.showVolume(n),
     );
     // eslint-disable-next-line @typescript-eslint/no-this-alias

@@ -35,9 +35,15 @@ export class VolumeReadout {
   private last: VolumeNumbers | null = null;
 
   constructor(
-    private readonly source: { deformed(): Float32Array | null; lattice(): Lattice | null },
+    private readonly source: {
+      deformed(): Float32Array | null;
+      lattice(): Lattice | null;
+      /** An edit is running: above `liveLimit` vertices the readout waits for its end. */
+      busy?(): boolean;
+    },
     private readonly show: (n: VolumeNumbers) => void,
     private readonly delay = 200,
+    private readonly liveLimit = 200_000,
   ) {}
 
   /** A new model (or subdivision level): closedness and rest volume once. */
@@ -60,10 +66,16 @@ export class VolumeReadout {
 
   changed(): void {
     if (this.timer !== undefined) return;
-    this.timer = setTimeout(() => {
+    const tick = () => {
+      // big models: reading back and summing ~1M vertices mid-drag would cost the drag frames
+      if (this.source.busy?.() && (this.mesh?.vertexCount ?? 0) > this.liveLimit) {
+        this.timer = setTimeout(tick, this.delay);
+        return;
+      }
       this.timer = undefined;
       this.computeNow();
-    }, this.delay);
+    };
+    this.timer = setTimeout(tick, this.delay);
   }
 
   /** Computes and shows the numbers now (tests, the end of a preserve-volume drag). */

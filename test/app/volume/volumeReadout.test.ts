@@ -46,3 +46,27 @@ describe('VolumeReadout', () => {
     }
   });
 });
+
+describe('VolumeReadout on big models', () => {
+  it('waits for the running edit to end above the live limit', () => {
+    vi.useFakeTimers();
+    try {
+      const g = new THREE.SphereGeometry(1, 8, 4);
+      const rest = new Float32Array(g.getAttribute('position').array as Float32Array);
+      const mesh = { rest, index: Uint32Array.from(g.index!.array), vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
+      const lattice = fitLattice(rest, { counts: [2, 2, 2] });
+      let busy = true;
+      const shown: unknown[] = [];
+      const r = new VolumeReadout({ deformed: () => rest, lattice: () => lattice, busy: () => busy }, (n) => shown.push(n), 100, 10);
+      r.setMesh(mesh);
+      vi.advanceTimersByTime(1000);
+      expect(shown).toHaveLength(0);
+      busy = false;
+      vi.advanceTimersByTime(150);
+      expect(shown).toHaveLength(1);
+      r.dispose();
+    } finally {
+      vi.useRealTimers();
+    }
+  });
+});
