@@ -266,14 +266,6 @@ export class SurfaceTool {
     this.host.finish('Surface drag');
   }
 
-  /**
-   * Preserve volume after a control-point edit (the points in `moved` are the user's and stay):
-   * `begin` at the edit's start, then this; returns the points it moved.
-   */
-  get volume(): VolumePreserver {
-    return this.preserver;
-  }
-
   dispose(): void {
     this.host.canvas.removeEventListener('pointerdown', this.onDown);
     this.host.canvas.removeEventListener('pointermove', this.onMove);
