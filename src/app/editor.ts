@@ -23,6 +23,8 @@ import { Selection, rowsOrPlanesThrough } from './selection.js';
 import { SelectionGizmo, type GizmoMode } from './tools/gizmo.js';
 import { Picking } from './tools/picking.js';
 import { RestLatticeEdit } from './tools/restLatticeEdit.js';
+import { SurfaceRoom } from './tools/surfaceToolRoom.js';
+import { volumeText } from './volume/volumeReadout.js';
 import type { PanelHost, PanelState } from './ui/panel.js';
 import { gridUnder, Viewport } from './viewport/viewport.js';
 import { DEFAULT_VIEW, type ViewSettings } from './viewStyle/viewSettings.js';
@@ -60,6 +62,8 @@ export class Editor implements PanelHost, ShortcutTarget {
   readonly files: FileActions;
   readonly gizmo: SelectionGizmo;
   readonly picking: Picking;
+  /** The surface tool (D), pins, the volume readout and preserve volume. */
+  readonly surface: SurfaceRoom;
   /** The model in the scene and the lattice it is bound to. */
   readonly bound: BoundModel;
   /** Imported files the model list offers until removed (autosaved). */
@@ -81,6 +85,8 @@ export class Editor implements PanelHost, ShortcutTarget {
   private readonly loader: SceneLoader;
   private readonly restLattice: RestLatticeEdit;
   private readonly keyboard: KeyboardShortcuts;
+  /** Control points the running point edit wrote (preserve volume leaves them where the user put them). */
+  private readonly pointEditMoved = new Set<number>();
 
   /** B-key box mode: the next plain drag draws a rectangle (the panel's checkbox and toolbar show it). */
   get boxMode(): boolean { return this.box; }
@@ -111,7 +117,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.viewStyle = new ViewStyle({ lattice: this.latticeHelper, evalPoints: this.evalHelper });
     this.bound = new BoundModel({
       scene,
-      restyle: () => this.applyView(),
+      restyle: (model) => { this.surface?.modelInstalled(model); this.applyView(); },
       deformed: (lattice, r) => {
         if (r && r.changed !== 0) {
           // nothing moved shows ~0 ms; keep the last real update
@@ -124,13 +130,14 @@ export class Editor implements PanelHost, ShortcutTarget {
         const hover = (this.picking as Picking | undefined)?.hover ?? -1; // undefined during construction
         if (this.influence.visible || hover >= 0) this.influence.show(lattice, this.points.active ? -1 : hover);
         this.placeGizmo();
+        this.surface?.deformed();
         this.viewport.requestRender();
       },
     });
     this.docs = new DocumentHistory({
       capture: () => this.captureDocument(),
-      show: (d) => this.loader.show(d),
-      busy: () => this.points.active || this.gizmo.dragging,
+      show: async (d) => { await this.loader.show(d); this.surface.showPins(d.pins); },
+      busy: () => this.points.active || this.gizmo.dragging || this.surface.tool.dragging,
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
       committed: () => this.committed(),
@@ -139,8 +146,15 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.points = new PointEditor({
       lattice: () => this.lattice,
       mirrorAxis: () => this.mirrorAxis,
-      moved: (indices) => { this.bound.moved(indices); this.viewport.requestRender(); },
+      moved: (indices) => {
+        this.bound.moved(indices);
+        for (const i of indices) this.pointEditMoved.add(i);
+        this.surface.afterPointEdit(indices, false);
+        this.viewport.requestRender();
+      },
       finish: (label) => {
+        this.surface.afterPointEdit([...this.pointEditMoved], true);
+        this.pointEditMoved.clear();
         const ms = this.bound.deformPending();
         this.docs.commit(label);
         return ms;
@@ -219,7 +233,24 @@ export class Editor implements PanelHost, ShortcutTarget {
       lattice: () => this.lattice,
       get boxMode() { return editor.boxMode; },
       set boxMode(v: boolean) { editor.boxMode = v; },
-      pickingEnabled: () => !this.restEdit && this.ready,
+      pickingEnabled: () => !this.restEdit && this.ready && !this.surface.surfaceMode,
+    });
+    this.surface = new SurfaceRoom({
+      scene, canvas, camera,
+      get controls() { return editor.viewport.controls; },
+      ready: () => this.ready && !this.restEdit,
+      model: () => this.model,
+      lattice: () => this.bound.latticeOrNull,
+      gizmoWantsPointer: () => this.gizmo.dragging || this.gizmo.hovering,
+      editing: () => this.points.active || this.gizmo.dragging || this.surface.tool.dragging,
+      moved: (indices) => this.bound.moved(Array.from(indices)),
+      flush: () => { this.bound.deformPending(); },
+      commit: (label) => { this.bound.deformPending(); this.docs.commit(label); },
+      showVolume: (n) => { stats.volume = volumeText(n); stats.render(); },
+      requestRender: () => this.viewport.requestRender(),
+      status: (t) => this.overlays.message.show(t),
+      error: (t) => this.overlays.message.error(t),
+      changed: () => this.onChange(),
     });
     const orbit = this.viewport.addOrbitControls();
     // the camera is autosaved too (restored on reload)
@@ -250,13 +281,15 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   captureDocument(): EditorDocument {
     if (!this.model) throw new Error('no model');
-    return { model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit } };
+    const pins = this.surface.pins.count > 0 ? { pins: this.surface.pins.toArray() } : {};
+    return { model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit }, ...pins };
   }
 
   undo(): Promise<void> { return this.jobs.run(() => this.docs.step('undo')); }
   redo(): Promise<void> { return this.jobs.run(() => this.docs.step('redo')); }
 
   private committed(): void {
+    this.surface.keepVolume();
     this.onCommit();
     this.onChange();
   }
@@ -280,6 +313,7 @@ export class Editor implements PanelHost, ShortcutTarget {
           Object.assign(this.view, restored.view ?? {});
           this.fit = { ...restored.doc.fit };
           await this.loader.load(restored.doc.model, restored.doc.subdivision, restored.doc.lattice);
+          this.surface.showPins(restored.doc.pins);
           this.docs.adopt();
           if (restored.camera) this.viewport.setCameraState(restored.camera);
         } catch (error) {
@@ -308,6 +342,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       this.fit = { ...DEFAULT_FIT };
       if (this.restEdit) this.setRestEdit(false);
       this.applyView();
+      this.surface.showPins([]);
       await this.loader.switchModel(DEFAULT_MODEL, 'New');
       this.overlays.message.show('New: the default teapot (Ctrl+Z brings your work back)');
     });
@@ -439,10 +474,14 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   escape(): void {
     const help = this.overlays.help;
+    if (this.surface.tool.cancel()) return;
     if (help.visible) help.hide();
     else if (this.boxMode) this.boxMode = false;
     else this.selectNone();
   }
+
+  toggleSurfaceTool(): void { this.surface.toggle(); }
+  pinHovered(): void { this.surface.tool.pinHovered(); }
 
   toggleMirror(): void {
     this.setView({ mirror: !this.view.mirror });
@@ -488,6 +527,7 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   dispose(): void {
     this.keyboard.dispose();
+    this.surface.dispose();
     this.picking.dispose();
     this.gizmo.dispose();
     this.latticeHelper.dispose();

@@ -1,4 +1,5 @@
 import type { Editor } from './editor.js';
+import { projectPoints } from './tools/project.js';
 
 declare global {
   interface Window {
@@ -26,6 +27,23 @@ export interface LatticeworkHook {
   /** Editor chrome state the layout/persistence tests read. */
   ui(): { boxMode: boolean; hover: number; influenceDots: number; undoLabel: string | undefined; redoLabel: string | undefined;
     gridY: number; modelMinY: number; latticeMinY: number; camera: { position: number[]; target: number[] }; importedModels: string[] };
+  /** The surface tool (test/browser/surfaceTool.test.ts). */
+  surface(): SurfaceInfo;
+  /** A world (= model root) point in page px. */
+  worldToScreen(p: [number, number, number]): [number, number];
+}
+
+export interface SurfaceInfo {
+  mode: boolean;
+  hoverMarker: boolean;
+  hover: { rest: number[]; deformed: number[] } | null;
+  /** Flat rest xyz per pin, and where the live lattice puts them. */
+  pins: number[];
+  pinsDeformed: number[];
+  lastDrag: { rest: number[]; target: number[]; solved: number[] } | null;
+  /** The volume readout computed now. */
+  volume: { volume: number; restVolume: number; closed: boolean; latticeRatio: number } | null;
+  statsText: string;
 }
 
 /** Puts the hook on `window.__latticework`. */
@@ -79,6 +97,27 @@ function createTestHook(editor: Editor): LatticeworkHook {
         undoLabel: editor.docs.history.undoLabel, redoLabel: editor.docs.history.redoLabel,
         gridY: editor.viewport.grid.position.y, modelMinY, latticeMinY,
         camera: { position: cam.position, target: cam.target }, importedModels: editor.importedModels.names,
+      };
+    },
+    worldToScreen: (p) => {
+      const r = editor.viewport.canvas.getBoundingClientRect();
+      const s = projectPoints(p, editor.viewport.camera, r.width, r.height);
+      return [r.left + window.scrollX + s[0]!, r.top + window.scrollY + s[1]!];
+    },
+    surface: () => {
+      const s = editor.surface;
+      const pins = s.pins.toArray();
+      const pinsDeformed: number[] = [];
+      for (let i = 0; i < s.pins.count; i++) pinsDeformed.push(...editor.lattice.evaluate(s.pins.get(i)));
+      const d = s.tool.lastDrag;
+      const h = s.tool.hover;
+      return {
+        mode: s.surfaceMode, hoverMarker: s.markers.hoverVisible,
+        hover: h ? { rest: [...h.rest], deformed: [...h.deformed] } : null,
+        pins, pinsDeformed,
+        lastDrag: d ? { rest: [...d.rest], target: [...d.target], solved: [...editor.lattice.evaluate(d.rest)] } : null,
+        volume: s.readout.computeNow(),
+        statsText: editor.overlays.stats.element.textContent ?? '',
       };
     },
   };

@@ -11,6 +11,8 @@ export class StatsOverlay {
   lastUpdateMs = 0;
   /** CPU time of the last renderer.render call (GPU work is asynchronous and not included). */
   renderMs = 0;
+  /** The volume line (surface tool room: volumeText), '' when unknown. */
+  volume = '';
   private frames = 0;
   private fps = 0;
   private since = 0;
@@ -38,11 +40,13 @@ export class StatsOverlay {
 
   render(): void {
     const frameMs = this.lastUpdateMs + this.renderMs;
-    const main = [
+    const shown = [
       `${this.vertices.toLocaleString('en-US')} vertices`,
       `${this.controlPoints} control points`,
       `${frameMs < 10 ? frameMs.toFixed(1) : frameMs.toFixed(0)} ms per frame`,
-    ].join(' · ');
+    ];
+    if (this.volume) shown.push(this.volume);
+    const main = shown.join(' · ');
     const details = [
       `${this.meshes} mesh${this.meshes === 1 ? '' : 'es'}`,
       `deformation update ${this.lastUpdateMs.toFixed(2)} ms (the core call, last edit)`,

@@ -3,6 +3,8 @@ import { BASIS_KINDS, type BasisKind, type Lattice, type OutsideMode, type Vec3 
 import { BUILTIN_MODELS } from '../assets/builtinModels.js';
 import type { FitSettings } from '../document/document.js';
 import type { Axis } from '../latticeEdits.js';
+import { addSurfaceFolder } from '../tools/surfaceToolPanel.js';
+import type { SurfacePanelHost } from '../tools/surfaceToolRoom.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
 import { panelScrollCue } from './scrollCue.js';
 import { TIPS } from './tips.js';
@@ -49,6 +51,8 @@ export interface PanelHost {
   setView(changes: Partial<ViewSettings>): void;
   frame(): void;
   toggleHelp(): void;
+  /** The surface tool's folder. */
+  readonly surface: SurfacePanelHost;
 }
 
 /** A shown coordinate: 3 decimals, and never "-0.000" (a tiny negative rounds to plain 0). */
@@ -81,6 +85,7 @@ export class Panel {
   private modelCtl: Controller;
   private modelListKey = '';
   private readonly cue: { update(): void } | null;
+  private readonly refreshSurface: () => void;
 
   private readonly onModelPick = (v: string) => this.host.pickModel(v);
 
@@ -131,6 +136,8 @@ export class Panel {
     AXIS_LETTERS.forEach((l, a) => tip(fs.add({ f: rp('plane', a as Axis) }, 'f').name(`Select plane ${l}`), TIPS.plane(l)));
     tip(fs.add(p, 'mirror').name('mirror (M)').onChange((v: boolean) => host.setView({ mirror: v })), TIPS.mirror);
     tip(fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => host.setView({ mirrorAxis: v })), TIPS.mirrorAxis);
+
+    this.refreshSurface = addSurfaceFolder(gui, host.surface);
 
     // View
     const fv = gui.addFolder('View');
@@ -190,6 +197,7 @@ export class Panel {
       volumeColors: e.view.volumeColors, evalPoints: e.view.evalPoints, evalSpans: e.view.evalSpans,
       restGhost: e.view.restGhost, latticeLines: e.view.latticeLines, pointSize: e.view.pointSize,
     });
+    this.refreshSurface();
     for (const ctl of this.gui.controllersRecursive()) ctl.updateDisplay();
     for (const ctl of this.coords) {
       ctl.disable(!c);
