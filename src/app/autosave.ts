@@ -11,7 +11,10 @@ export function toSavedState(doc: EditorDocument, view: ViewSettings): SavedStat
     version: 1,
     model,
     lattice: doc.lattice,
-    settings: { view: { ...view }, fit: { ...doc.fit }, detail: doc.model.kind === 'builtin' ? doc.model.detail ?? 0 : 0 },
+    settings: {
+      view: { ...view }, fit: { ...doc.fit }, detail: doc.model.kind === 'builtin' ? doc.model.detail ?? 0 : 0,
+      ...(doc.locks ? { locks: doc.locks } : {}),
+    },
     subdivision: doc.subdivision,
   };
 }
@@ -33,6 +36,7 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
         oriented: typeof fitIn.oriented === 'boolean' ? fitIn.oriented : DEFAULT_FIT.oriented,
         padding: typeof fitIn.padding === 'number' ? fitIn.padding : DEFAULT_FIT.padding,
       },
+      ...(typeof s.locks === 'string' && s.locks ? { locks: s.locks } : {}),
     },
     view: (typeof s.view === 'object' && s.view !== null ? s.view : {}) as Partial<ViewSettings>,
   };

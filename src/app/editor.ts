@@ -15,6 +15,11 @@ import { centroid, type Axis } from './latticeEdits.js';
 import type { SceneModel } from './model.js';
 import { Overlays } from './overlays/overlays.js';
 import { PointEditor } from './pointEdit/pointEditor.js';
+import { TransformTools, latticeQuaternion } from './pointEdit/transformTools.js';
+import type { ModalKind } from './tools/modalState.js';
+import type { TransformPanelHost } from './pointEdit/transformPanel.js';
+import { effectiveRadius } from './pointEdit/transformSettings.js';
+import type { ViewName } from './viewport/views.js';
 import { BoundModel } from './scene/boundModel.js';
 import { Selection, rowsOrPlanesThrough } from './selection.js';
 import { SelectionGizmo, type GizmoMode } from './tools/gizmo.js';
@@ -55,6 +60,8 @@ export class Editor implements PanelHost, ShortcutTarget {
   readonly files: FileActions;
   readonly gizmo: SelectionGizmo;
   readonly picking: Picking;
+  /** Modal G/R/S, proportional editing, pivot, 3D cursor, locks, numpad views, axis widget. */
+  readonly transforms: TransformTools;
   /** The model in the scene and the lattice it is bound to. */
   readonly bound: BoundModel;
   fit: FitSettings = { ...DEFAULT_FIT };
@@ -79,7 +86,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     const stats = this.overlays.stats;
     this.viewport = new Viewport(elements.container, {
       beforeFrame: () => { if (this.bound.hasPending) this.bound.deformPending(); },
-      rendered: (ms, now) => { stats.renderMs = ms; stats.frame(now); },
+      rendered: (ms, now) => { stats.renderMs = ms; stats.frame(now); this.transforms.rendered(); },
     });
     const { scene, camera, canvas } = this.viewport;
     this.evalHelper = new EvaluationPointsHelper(16, backend);
@@ -103,8 +110,8 @@ export class Editor implements PanelHost, ShortcutTarget {
     });
     this.docs = new DocumentHistory({
       capture: () => this.captureDocument(),
-      show: (d) => this.loader.show(d),
-      busy: () => this.points.active || this.gizmo.dragging,
+      show: async (d) => { await this.loader.show(d); this.transforms.adoptLocks(d.locks); },
+      busy: () => this.points.active || this.gizmo.dragging || this.transforms.modal.active,
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
       committed: () => this.committed(),
@@ -113,6 +120,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.points = new PointEditor({
       lattice: () => this.lattice,
       mirrorAxis: () => this.mirrorAxis,
+      locks: () => this.transforms.locks,
       moved: (indices) => { this.bound.moved(indices); this.viewport.requestRender(); },
       finish: (label) => {
         const ms = this.bound.deformPending();
@@ -176,8 +184,9 @@ export class Editor implements PanelHost, ShortcutTarget {
     // Order matters: the gizmo's and the pointer tool's pointerdown run before OrbitControls' so they can
     // switch orbiting off for presses they own.
     this.gizmo = new SelectionGizmo(camera, canvas, scene, {
-      begin: () => { if (!this.restEdit) this.points.begin(this.selection.toArray()); },
-      change: (m) => (this.restEdit ? this.restLattice.preview(m) : this.points.preview(m.elements)),
+      begin: () => { if (!this.restEdit) this.points.begin(this.selection.toArray(), { weights: this.transforms.dragWeights(this.selection.toArray()) }); },
+      change: (m) => (this.restEdit ? this.restLattice.preview(m)
+        : this.points.preview(m.elements, this.transforms.pivot()?.individual ? this.transforms.pivot()!.point : null)),
       end: () => (this.restEdit ? this.restLattice.end() : this.points.end(`${GIZMO_VERB[this.gizmo.mode]} points`)),
     });
     // eslint-disable-next-line @typescript-eslint/no-this-alias
@@ -185,11 +194,24 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.picking = new Picking({
       viewport: this.viewport, selection: this.selection, gizmo: this.gizmo, points: this.points, latticeHelper: this.latticeHelper,
       lattice: () => this.lattice,
+      dragWeights: (sel) => this.transforms.dragWeights(sel),
       get boxMode() { return editor.boxMode; },
       set boxMode(v: boolean) { editor.boxMode = v; },
       pickingEnabled: () => !this.restEdit && this.ready,
     });
     const orbit = this.viewport.addOrbitControls();
+    // before the shortcuts: a running modal transform owns the keys
+    this.transforms = new TransformTools({
+      viewport: this.viewport, points: this.points,
+      lattice: () => this.bound.latticeOrNull, selection: () => this.selection.toArray(),
+      screenPoints: () => this.picking.screenPoints(), surface: () => this.model?.root ?? null,
+      busy: () => this.points.active || this.gizmo.dragging,
+      showLocks: (locks) => { this.latticeHelper.setLocks(locks); this.viewport.requestRender(); },
+      commit: (label) => this.docs.commit(label),
+      status: (t) => this.overlays.message.show(t),
+      changed: () => { this.placeGizmo(); this.onChange(); },
+    }, document.body);
+    this.viewport.onCameraSwitch = (camera) => { this.gizmo.controls.camera = camera; };
     this.gizmo.controls.addEventListener('change', () => this.viewport.requestRender());
     this.gizmo.controls.addEventListener('dragging-changed', (e) => {
       orbit.enabled = !(e as unknown as { value: boolean }).value;
@@ -214,7 +236,11 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   captureDocument(): EditorDocument {
     if (!this.model) throw new Error('no model');
-    return { model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit } };
+    const locks = this.transforms.locksText();
+    return {
+      model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit },
+      ...(locks ? { locks } : {}),
+    };
   }
 
   undo(): Promise<void> { return this.jobs.run(() => this.docs.step('undo')); }
@@ -243,6 +269,7 @@ export class Editor implements PanelHost, ShortcutTarget {
           Object.assign(this.view, restored.view ?? {});
           this.fit = { ...restored.doc.fit };
           await this.loader.load(restored.doc.model, restored.doc.subdivision, restored.doc.lattice);
+          this.transforms.adoptLocks(restored.doc.locks);
           this.docs.adopt();
         } catch (error) {
           this.overlays.message.error(`Could not restore the saved session: ${errorText(error)}`);
@@ -347,6 +374,25 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.overlays.message.show(`Mirror ${this.view.mirror ? 'on' : 'off'}`);
   }
 
+  transformPanel(): TransformPanelHost {
+    const t = this.transforms;
+    return {
+      settings: t.settings,
+      radius: () => (this.bound.latticeOrNull ? effectiveRadius(t.settings, this.lattice.frame) : 1),
+      settingsChanged: () => { this.placeGizmo(); this.viewport.requestRender(); this.onChange(); },
+      isLocked: (axis) => t.isLocked(axis),
+      setLock: (axis, on) => t.setLock(axis, on),
+      hasSelection: () => this.selection.size > 0,
+    };
+  }
+
+  startModal(kind: ModalKind): void { if (!this.restEdit && this.ready) this.transforms.startModal(kind); }
+  toggleProportional(): void { this.transforms.toggleProportional(); }
+  toggleLock(axis: Axis): void { this.transforms.setLock(axis); }
+  viewFrom(view: ViewName): void { this.transforms.viewFrom(view); }
+  toggleOrthographic(): void { this.transforms.toggleOrthographic(); }
+  frameSelected(): void { this.transforms.frameSelected(); }
+
   setSelectionCentroid(target: Vec3): void { this.points.moveCentroidTo(this.selection.toArray(), target); }
   selectAll(): void { this.selection.set(Array.from({ length: this.lattice.count }, (_, i) => i)); }
   selectNone(): void { this.selection.clear(); }
@@ -381,11 +427,15 @@ export class Editor implements PanelHost, ShortcutTarget {
     const lattice = this.bound.latticeOrNull;
     if (!lattice) return;
     const all = this.restEdit ? Array.from({ length: lattice.count }, (_, i) => i) : this.selection.toArray();
-    this.gizmo.place(centroid(lattice, all));
+    const local = this.transforms.settings.orientation === 'local';
+    this.gizmo.setSpace(local ? 'local' : 'world');
+    const pivot = this.restEdit || all.length === 0 ? centroid(lattice, all) : this.transforms.pivot()?.point ?? null;
+    this.gizmo.place(pivot, local ? latticeQuaternion(lattice) : undefined);
   }
 
   dispose(): void {
     this.keyboard.dispose();
+    this.transforms.dispose();
     this.picking.dispose();
     this.gizmo.dispose();
     this.latticeHelper.dispose();

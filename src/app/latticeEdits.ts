@@ -169,3 +169,53 @@ export function copyPoints(into: Lattice, from: Lattice): number[] {
   }
   return changed;
 }
+
+/**
+ * The general point transform (modal, gizmo, drag): sets each of `indices` from `start` (flat xyz of ALL
+ * points at the drag's start) to `start + w * (M(start) - start)`, w = `weights[idx]` (1 without weights;
+ * w = 1 writes M(start) exactly). With `individualPivot` (the shared pivot M was built about) each point
+ * instead gets the translation the pivot gets, i.e. M applied about the point itself: rotate/scale about
+ * each point's own position (a no-op for single points), grab unchanged. Mutates `lattice`; returns every
+ * index written (indices, then mirror counterparts).
+ */
+export function transformWeighted(
+  lattice: Lattice, indices: readonly number[], start: ArrayLike<number>, matrix: ArrayLike<number>,
+  options: { weights?: ArrayLike<number> | null; individualPivot?: Vec3 | null; mirrorAxis?: Axis | null } = {},
+): number[] {
+  const { weights = null, individualPivot = null, mirrorAxis = null } = options;
+  const src: number[] = [0, 0, 0];
+  const p: number[] = [0, 0, 0];
+  let tx = 0, ty = 0, tz = 0;
+  if (individualPivot) {
+    applyMatrixToPoint(matrix, individualPivot, p);
+    tx = p[0]! - individualPivot[0]; ty = p[1]! - individualPivot[1]; tz = p[2]! - individualPivot[2];
+  }
+  for (const idx of indices) {
+    src[0] = start[3 * idx]!;
+    src[1] = start[3 * idx + 1]!;
+    src[2] = start[3 * idx + 2]!;
+    if (individualPivot) { p[0] = src[0] + tx; p[1] = src[1] + ty; p[2] = src[2] + tz; }
+    else applyMatrixToPoint(matrix, src, p);
+    const w = weights ? weights[idx]! : 1;
+    if (w === 1) lattice.setPoint(idx, [p[0]!, p[1]!, p[2]!]);
+    else lattice.setPoint(idx, [src[0] + w * (p[0]! - src[0]), src[1] + w * (p[1]! - src[1]), src[2] + w * (p[2]! - src[2])]);
+  }
+  const mirrored = mirrorAxis === null ? [] : applyMirror(lattice, indices, mirrorAxis);
+  return [...indices, ...mirrored];
+}
+
+/** Largest coordinate difference between the lattice's points `indices` and `start` (flat xyz of all points). */
+export function maxChange(lattice: Lattice, indices: readonly number[], start: ArrayLike<number>): number {
+  let m = 0;
+  for (const i of indices) {
+    for (let c = 0; c < 3; c++) m = Math.max(m, Math.abs(lattice.points[3 * i + c]! - start[3 * i + c]!));
+  }
+  return m;
+}
+
+/** Rest positions of all points, flat xyz (proportional editing measures distances here). */
+export function restPositions(lattice: Lattice): Float64Array {
+  const out = new Float64Array(3 * lattice.count);
+  for (let i = 0; i < lattice.count; i++) out.set(lattice.restPoint(i), 3 * i);
+  return out;
+}

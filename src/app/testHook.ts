@@ -23,6 +23,12 @@ export interface LatticeworkHook {
   stats(): { lastUpdateMs: number; vertices: number };
   setModel(name: string, options?: { detail?: number }): Promise<void>;
   moveControlPoints(indices: number[], delta: [number, number, number]): number;
+  /** Camera pose: position, orbit target, unit view direction, whether orthographic. */
+  camera(): { position: number[]; target: number[]; direction: number[]; orthographic: boolean };
+  /** The axis locks as saved in the document ('' for none), and the 3D cursor. */
+  locks(): string;
+  cursor(): [number, number, number];
+  undoLabel(): string | undefined;
 }
 
 /** Puts the hook on `window.__latticework`. */
@@ -63,5 +69,14 @@ function createTestHook(editor: Editor): LatticeworkHook {
     stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
     setModel: (name, options) => editor.setModel(name, options ?? {}),
     moveControlPoints: (indices, delta) => editor.points.move(indices, delta),
+    camera: () => {
+      const c = editor.viewport.camera;
+      const t = editor.viewport.controls.target;
+      const d = c.getWorldDirection(t.clone());
+      return { position: c.position.toArray(), target: t.toArray(), direction: d.toArray(), orthographic: editor.viewport.isOrthographic };
+    },
+    locks: () => editor.transforms.locksText(),
+    cursor: () => editor.transforms.cursor.position,
+    undoLabel: () => editor.docs.history.undoLabel,
   };
 }

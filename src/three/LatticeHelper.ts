@@ -8,6 +8,8 @@ export interface LatticeHelperColors {
   selected: THREE.ColorRepresentation;
   line: THREE.ColorRepresentation;
   ghost: THREE.ColorRepresentation;
+  /** Points with a locked axis (and, mixed with `selected`, selected locked points). */
+  locked: THREE.ColorRepresentation;
 }
 
 const DEFAULT_COLORS: LatticeHelperColors = {
@@ -16,6 +18,7 @@ const DEFAULT_COLORS: LatticeHelperColors = {
   selected: 0xff8c1a,
   line: 0xa8c0e0,
   ghost: 0x7a8899,
+  locked: 0xa070ff,
 };
 
 /** Index pairs of the lattice edges (i, j, k neighbours), flat index (i*ny + j)*nz + k. */
@@ -47,6 +50,8 @@ export class LatticeHelper extends THREE.Group {
   private counts: [number, number, number] = [0, 0, 0];
   private selected = new Set<number>();
   private hover = -1;
+  private locks: Uint8Array | null = null;
+  private readonly lockedSelected: THREE.Color;
 
   constructor(colors: Partial<LatticeHelperColors> = {}, pointSize = 11) {
     super();
@@ -54,8 +59,9 @@ export class LatticeHelper extends THREE.Group {
     const c = { ...DEFAULT_COLORS, ...colors };
     this.colors = {
       point: new THREE.Color(c.point), hover: new THREE.Color(c.hover), selected: new THREE.Color(c.selected),
-      line: new THREE.Color(c.line), ghost: new THREE.Color(c.ghost),
+      line: new THREE.Color(c.line), ghost: new THREE.Color(c.ghost), locked: new THREE.Color(c.locked),
     };
+    this.lockedSelected = this.colors.selected.clone().lerp(this.colors.locked, 0.6);
     this.disc = createDiscTexture();
     const pointMaterial = new THREE.PointsMaterial({
       size: pointSize, sizeAttenuation: false, vertexColors: true, map: this.disc,
@@ -139,13 +145,22 @@ export class LatticeHelper extends THREE.Group {
     this.writeColors();
   }
 
+  /** Per-point axis locks (non-zero: some axis locked): such points draw violet (pink when selected). */
+  setLocks(locks: Uint8Array | null): void {
+    this.locks = locks;
+    this.writeColors();
+  }
+
   private writeColors(): void {
     const col = this.points.geometry.getAttribute('color') as THREE.BufferAttribute | undefined;
     if (!col) return;
     const arr = col.array as Float32Array;
     const n = col.count;
     for (let i = 0; i < n; i++) {
-      const c = i === this.hover ? this.colors.hover : this.selected.has(i) ? this.colors.selected : this.colors.point;
+      const locked = !!this.locks?.[i];
+      const c = i === this.hover ? this.colors.hover
+        : this.selected.has(i) ? (locked ? this.lockedSelected : this.colors.selected)
+          : locked ? this.colors.locked : this.colors.point;
       arr[3 * i] = c.r;
       arr[3 * i + 1] = c.g;
       arr[3 * i + 2] = c.b;

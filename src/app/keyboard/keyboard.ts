@@ -1,4 +1,6 @@
 import type { GizmoMode } from '../tools/gizmo.js';
+import type { ModalKind } from '../tools/modalState.js';
+import type { ViewName } from '../viewport/views.js';
 import { keyBinding, type KeyAction } from './keymap.js';
 
 /** The editor commands the shortcuts drive. */
@@ -14,6 +16,13 @@ export interface ShortcutTarget {
   startBoxSelect(): void;
   toggleMirror(): void;
   frame(): void;
+  /** Frames the selection (the lattice with none selected). */
+  frameSelected(): void;
+  startModal(kind: ModalKind): void;
+  toggleProportional(): void;
+  toggleLock(axis: 0 | 1 | 2): void;
+  viewFrom(view: ViewName): void;
+  toggleOrthographic(): void;
 }
 
 /** One command per key action. */
@@ -23,7 +32,13 @@ function shortcutCommands(t: ShortcutTarget): Record<KeyAction, () => void> {
     selectAll: () => t.selectAll(), selectNone: () => t.selectNone(),
     gizmoTranslate: () => t.setGizmoMode('translate'), gizmoRotate: () => t.setGizmoMode('rotate'),
     gizmoScale: () => t.setGizmoMode('scale'), boxSelect: () => t.startBoxSelect(),
-    toggleMirror: () => t.toggleMirror(), frame: () => t.frame(),
+    toggleMirror: () => t.toggleMirror(), frame: () => t.frame(), frameSelected: () => t.frameSelected(),
+    modalGrab: () => t.startModal('grab'), modalRotate: () => t.startModal('rotate'), modalScale: () => t.startModal('scale'),
+    toggleProportional: () => t.toggleProportional(),
+    lockX: () => t.toggleLock(0), lockY: () => t.toggleLock(1), lockZ: () => t.toggleLock(2),
+    viewFront: () => t.viewFrom('front'), viewBack: () => t.viewFrom('back'), viewRight: () => t.viewFrom('right'),
+    viewLeft: () => t.viewFrom('left'), viewTop: () => t.viewFrom('top'), viewBottom: () => t.viewFrom('bottom'),
+    toggleOrtho: () => t.toggleOrthographic(),
   };
 }
 

@@ -1,7 +1,9 @@
 /** What a key press asks the editor to do. */
 export type KeyAction =
   | 'undo' | 'redo' | 'toggleHelp' | 'escape' | 'selectAll' | 'selectNone'
-  | 'gizmoTranslate' | 'gizmoRotate' | 'gizmoScale' | 'boxSelect' | 'toggleMirror' | 'frame';
+  | 'gizmoTranslate' | 'gizmoRotate' | 'gizmoScale' | 'boxSelect' | 'toggleMirror' | 'frame'
+  | 'modalGrab' | 'modalRotate' | 'modalScale' | 'toggleProportional' | 'lockX' | 'lockY' | 'lockZ'
+  | 'viewFront' | 'viewBack' | 'viewRight' | 'viewLeft' | 'viewTop' | 'viewBottom' | 'toggleOrtho' | 'frameSelected';
 
 /** The parts of a KeyboardEvent the mapping reads (so it is testable without a DOM). */
 export interface KeyPress {
@@ -20,10 +22,23 @@ export interface KeyBinding {
   preventDefault: boolean;
 }
 
-/** Letter keys by physical position (Alt+A types 'å' on a Mac; layouts differ), like Blender's keymap. */
+/**
+ * Letter keys by physical position (Alt+A types 'å' on a Mac; layouts differ), like Blender's keymap.
+ * G / R / S are Blender's modal grab/rotate/scale; the gizmo modes sit on Maya's W / E with scale moved
+ * one key right to T (R is rotate).
+ */
 const LETTERS: Readonly<Record<string, KeyAction>> = {
-  a: 'selectAll', g: 'gizmoTranslate', w: 'gizmoTranslate', r: 'gizmoRotate', e: 'gizmoRotate',
-  s: 'gizmoScale', b: 'boxSelect', m: 'toggleMirror', f: 'frame',
+  a: 'selectAll', g: 'modalGrab', r: 'modalRotate', s: 'modalScale', w: 'gizmoTranslate', e: 'gizmoRotate',
+  t: 'gizmoScale', b: 'boxSelect', m: 'toggleMirror', f: 'frameSelected', o: 'toggleProportional',
+};
+
+/** Alt+X / Y / Z toggle the axis lock of the selected points. */
+const ALT_LETTERS: Readonly<Record<string, KeyAction>> = { a: 'selectNone', x: 'lockX', y: 'lockY', z: 'lockZ' };
+
+/** Numpad views (Blender): 1 front, 3 right, 7 top; Ctrl for the opposite side; 5 ortho; . frame selected. */
+const NUMPAD: Readonly<Record<string, [KeyAction, KeyAction]>> = {
+  Numpad1: ['viewFront', 'viewBack'], Numpad3: ['viewRight', 'viewLeft'], Numpad7: ['viewTop', 'viewBottom'],
+  Numpad5: ['toggleOrtho', 'toggleOrtho'], NumpadDecimal: ['frameSelected', 'frameSelected'],
 };
 
 function isTextField(t: KeyPress['target']): boolean {
@@ -40,13 +55,18 @@ export function keyBinding(e: KeyPress): KeyBinding | null {
   const ctrl = e.ctrlKey || e.metaKey;
   // a focused dropdown uses letters to pick options: only the Ctrl shortcuts and Escape reach the editor
   if (e.target?.tagName === 'SELECT' && !ctrl && key !== 'Escape') return null;
+  const pad = NUMPAD[e.code];
+  if (pad) return { action: pad[ctrl ? 1 : 0], preventDefault: true };
   if (ctrl && (key === 'z' || key === 'Z')) return { action: e.shiftKey ? 'redo' : 'undo', preventDefault: true };
   if (ctrl && (key === 'y' || key === 'Y')) return { action: 'redo', preventDefault: true };
   if (ctrl) return null;
   if (key === '?') return { action: 'toggleHelp', preventDefault: false };
   if (key === 'Escape') return { action: 'escape', preventDefault: false };
   const k = e.code.startsWith('Key') ? e.code.slice(3).toLowerCase() : key.toLowerCase();
-  if (e.altKey) return k === 'a' ? { action: 'selectNone', preventDefault: true } : null;
+  if (e.altKey) {
+    const alt = ALT_LETTERS[k];
+    return alt ? { action: alt, preventDefault: true } : null;
+  }
   const action = LETTERS[k];
   return action ? { action, preventDefault: false } : null;
 }

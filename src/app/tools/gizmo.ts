@@ -70,15 +70,36 @@ export class SelectionGizmo {
     this.controls.setMode(mode);
   }
 
-  /** Puts the pivot at `center` with no rotation/scale and shows the gizmo; null hides it. Ignored mid-drag. */
-  place(center: Vec3 | null): void {
+  /**
+   * The rotate and scale gizmos fill their middle with a handle (free rotation sphere, uniform scale
+   * cube) that would swallow every press on a selected point: while the pointer is on a control point
+   * (`onPoint`) those modes stand aside so the point drag wins. Translate keeps its small centre handle.
+   */
+  yieldToPoint(onPoint: boolean): void {
+    if (this.dragging) return;
+    const stand = onPoint && this.mode !== 'translate';
+    this.controls.enabled = !stand;
+    if (stand) this.controls.axis = null;
+  }
+
+  /** Gizmo axes: world, or lattice-local (the pivot turns with the lattice frame). */
+  setSpace(space: 'world' | 'local'): void {
+    this.controls.setSpace(space);
+  }
+
+  /**
+   * Puts the pivot at `center` with no scale, turned by `orientation` (identity for world axes), and
+   * shows the gizmo; null hides it. Ignored mid-drag.
+   */
+  place(center: Vec3 | null, orientation?: THREE.Quaternion): void {
     if (this.dragging) return;
     if (!center) {
       if (this.controls.object) this.controls.detach();
       return;
     }
     this.pivot.position.set(center[0], center[1], center[2]);
-    this.pivot.quaternion.identity();
+    if (orientation) this.pivot.quaternion.copy(orientation);
+    else this.pivot.quaternion.identity();
     this.pivot.scale.set(1, 1, 1);
     this.pivot.updateMatrixWorld(true);
     if (this.controls.object !== this.pivot) this.controls.attach(this.pivot);

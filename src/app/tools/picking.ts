@@ -11,8 +11,10 @@ import { PointerTool } from './pointerTool.js';
 export interface PickingHost {
   readonly viewport: Pick<Viewport, 'canvas' | 'camera' | 'controls' | 'requestRender' | 'screenPoints'>;
   readonly selection: Selection;
-  readonly gizmo: Pick<SelectionGizmo, 'dragging' | 'hovering'>;
+  readonly gizmo: Pick<SelectionGizmo, 'dragging' | 'hovering' | 'yieldToPoint'>;
   readonly points: Pick<PointEditor, 'begin' | 'preview' | 'end'>;
+  /** Proportional weights for a drag of `selection` (null when proportional editing is off). */
+  dragWeights?(selection: readonly number[]): Float32Array | null;
   readonly latticeHelper: Pick<LatticeHelper, 'setHighlight'>;
   lattice(): Lattice;
   /** B-key box mode: the next plain drag draws a rectangle. */
@@ -48,7 +50,7 @@ export class Picking {
       toggle: (i) => selection.toggle(i),
       clearSelection: () => selection.clear(),
       setHover: (i) => this.setHover(i),
-      dragBegin: () => points.begin(selection.toArray()),
+      dragBegin: () => points.begin(selection.toArray(), { weights: host.dragWeights?.(selection.toArray()) ?? null }),
       dragMove: (d) => points.preview(new THREE.Matrix4().makeTranslation(d.x, d.y, d.z).elements),
       dragEnd: () => points.end('Move points'),
     });
@@ -66,6 +68,7 @@ export class Picking {
   }
 
   setHover(i: number): void {
+    this.host.gizmo.yieldToPoint(i >= 0);
     if (i === this.hovered) return;
     this.hovered = i;
     this.host.latticeHelper.setHighlight(this.host.selection.toArray(), i);

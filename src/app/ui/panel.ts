@@ -4,6 +4,7 @@ import { BUILTIN_MODELS } from '../assets/builtinModels.js';
 import type { ExportFormat } from '../assets/exportModel.js';
 import { modelLabel, type FitSettings, type ModelRef } from '../document/document.js';
 import type { Axis } from '../latticeEdits.js';
+import { addTransformFolder, type TransformPanelHost } from '../pointEdit/transformPanel.js';
 import type { GizmoMode } from '../tools/gizmo.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
 
@@ -53,6 +54,8 @@ export interface PanelHost {
   frame(): void;
   exportAs(format: ExportFormat): Promise<void>;
   saveLattice(): void;
+  /** The Transform folder's host (proportional editing, pivot, locks). */
+  transformPanel?(): TransformPanelHost;
 }
 
 /**
@@ -62,6 +65,7 @@ export interface PanelHost {
 export class Panel {
   readonly gui: GUI;
   private readonly host: PanelHost;
+  private refreshTransform: () => void = () => {};
   private readonly params = {
     model: 'teapot', subdivision: 0,
     nx: 4, ny: 4, nz: 4,
@@ -138,6 +142,9 @@ export class Panel {
     fs.add(p, 'mirror').name('mirror').onChange((v: boolean) => host.setView({ mirror: v }));
     fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => host.setView({ mirrorAxis: v }));
 
+    const tp = host.transformPanel?.();
+    if (tp) this.refreshTransform = addTransformFolder(gui, tp);
+
     // View
     const fv = gui.addFolder('View');
     fv.add(p, 'wireframe').name('wireframe').onChange((v: boolean) => host.setView({ wireframe: v }));
@@ -203,6 +210,7 @@ export class Panel {
     this.redoCtl.disable(e.redoLabel === undefined);
     this.undoCtl.domElement.title = e.undoLabel ? `Undo ${e.undoLabel}` : 'Nothing to undo';
     this.redoCtl.domElement.title = e.redoLabel ? `Redo ${e.redoLabel}` : 'Nothing to redo';
+    this.refreshTransform();
     for (const c of this.gui.controllersRecursive()) c.updateDisplay();
   }
 

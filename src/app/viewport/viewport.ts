@@ -1,6 +1,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { projectPoints } from '../tools/project.js';
+import { orthoHalfHeight } from './views.js';
 
 /** Width of the right-hand panel the view is offset for (so the panel never covers the model). */
 export const PANEL_WIDTH = 260;
@@ -21,7 +22,13 @@ export interface FrameHooks {
 export class Viewport {
   readonly renderer: THREE.WebGLRenderer;
   readonly scene = new THREE.Scene();
-  readonly camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
+  readonly perspective = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
+  /** Used instead of `perspective` while the orthographic view (numpad 5) is on. */
+  readonly orthographic = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.01, 1000);
+  /** The camera the view renders through now (tools read it on every use). */
+  camera: THREE.PerspectiveCamera | THREE.OrthographicCamera = this.perspective;
+  /** Called after switching between perspective and orthographic (the gizmo holds a camera). */
+  onCameraSwitch: (camera: THREE.Camera) => void = () => {};
   readonly grid: THREE.GridHelper;
   private orbit: OrbitControls | null = null;
   private readonly hooks: FrameHooks;
@@ -112,11 +119,14 @@ export class Viewport {
     const h = Math.max(1, this.window.innerHeight);
     this.renderer.setSize(w, h);
     const offset = w > 2.2 * PANEL_WIDTH ? PANEL_WIDTH : 0;
-    this.camera.aspect = (w + offset) / h;
+    this.perspective.aspect = (w + offset) / h;
+    this.fitOrtho((w + offset) / h);
     // render the left part of a wider virtual view: the model centres in the space left of the panel
-    if (offset) this.camera.setViewOffset(w + offset, h, offset, 0, w, h);
-    else this.camera.clearViewOffset();
-    this.camera.updateProjectionMatrix();
+    for (const c of [this.perspective, this.orthographic]) {
+      if (offset) c.setViewOffset(w + offset, h, offset, 0, w, h);
+      else c.clearViewOffset();
+      c.updateProjectionMatrix();
+    }
     this.requestRender();
   }
 
@@ -128,18 +138,65 @@ export class Viewport {
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const r = Math.max(sphere.radius, 1e-6);
     if (moveCamera) {
-      const dist = r / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.05;
+      const dist = r / Math.sin(THREE.MathUtils.degToRad(this.perspective.fov / 2)) * 1.05;
       const dir = new THREE.Vector3(0.62, 0.45, 0.85).normalize();
       this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
       this.controls.target.copy(sphere.center);
     }
-    this.camera.near = r / 100;
-    this.camera.far = r * 100;
+    for (const c of [this.perspective, this.orthographic]) {
+      c.near = r / 100;
+      c.far = r * 100;
+    }
+    if (this.camera === this.orthographic) { this.orthographic.zoom = 1; this.fitOrtho(this.perspective.aspect); }
     this.camera.updateProjectionMatrix();
     this.controls.update();
     this.grid.position.set(sphere.center.x, box.min.y, sphere.center.z);
     this.grid.scale.setScalar(r / 2);
     this.requestRender();
+  }
+
+  get isOrthographic(): boolean {
+    return this.camera === this.orthographic;
+  }
+
+  /**
+   * Switches between the perspective and an orthographic camera of the same pose and on-screen scale at
+   * the orbit target (numpad 5). The orbit controls and `onCameraSwitch` get the new camera.
+   */
+  setOrthographic(on: boolean): void {
+    if (on === this.isOrthographic) return;
+    const from = this.camera;
+    const to = on ? this.orthographic : this.perspective;
+    to.position.copy(from.position);
+    to.quaternion.copy(from.quaternion);
+    to.up.copy(from.up);
+    if (on) {
+      this.orthographic.zoom = 1;
+      this.fitOrtho(this.perspective.aspect);
+    } else {
+      // keep the picture's scale: move the camera to the distance the ortho zoom showed
+      const target = this.controls.target;
+      const d = from.position.distanceTo(target) / this.orthographic.zoom;
+      const dir = new THREE.Vector3().subVectors(from.position, target).normalize();
+      to.position.copy(target).addScaledVector(dir, d);
+    }
+    to.updateProjectionMatrix();
+    to.updateMatrixWorld();
+    this.camera = to;
+    if (this.orbit) {
+      this.orbit.object = to;
+      this.orbit.update();
+    }
+    this.onCameraSwitch(to);
+    this.requestRender();
+  }
+
+  /** Sizes the orthographic frustum to what the perspective camera shows at the orbit target. */
+  private fitOrtho(aspect: number): void {
+    const d = this.orbit ? this.camera.position.distanceTo(this.orbit.target) : this.camera.position.length();
+    const hh = orthoHalfHeight(this.perspective.fov, d);
+    Object.assign(this.orthographic, { left: -hh * aspect, right: hh * aspect, top: hh, bottom: -hh });
+    this.orthographic.updateProjectionMatrix();
   }
 
   /**
@@ -149,7 +206,7 @@ export class Viewport {
   screenPoints(points: ArrayLike<number>, version: number): Float32Array {
     const w = this.canvas.clientWidth || this.window.innerWidth;
     const h = this.canvas.clientHeight || this.window.innerHeight;
-    const key = `${version}|${w}|${h}|${this.camera.matrixWorld.elements.join(',')}|${this.camera.projectionMatrix.elements[0]}`;
+    const key = `${version}|${w}|${h}|${this.camera.matrixWorld.elements.join(',')}|${this.camera.projectionMatrix.elements[0]}|${this.camera.projectionMatrix.elements[15]}`;
     if (this.screenCache && key === this.screenKey) return this.screenCache;
     this.screenCache = projectPoints(points, this.camera, w, h, this.screenCache ?? undefined);
     this.screenKey = key;

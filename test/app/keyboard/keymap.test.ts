@@ -9,14 +9,16 @@ function press(key: string, extra: Partial<KeyPress> = {}): KeyPress {
 describe('keyBinding', () => {
   it('maps the letter shortcuts by physical key', () => {
     expect(keyBinding(press('a'))?.action).toBe('selectAll');
-    expect(keyBinding(press('g'))?.action).toBe('gizmoTranslate');
+    expect(keyBinding(press('g'))?.action).toBe('modalGrab');
+    expect(keyBinding(press('r'))?.action).toBe('modalRotate');
+    expect(keyBinding(press('s'))?.action).toBe('modalScale');
     expect(keyBinding(press('w'))?.action).toBe('gizmoTranslate');
-    expect(keyBinding(press('r'))?.action).toBe('gizmoRotate');
     expect(keyBinding(press('e'))?.action).toBe('gizmoRotate');
-    expect(keyBinding(press('s'))?.action).toBe('gizmoScale');
+    expect(keyBinding(press('t'))?.action).toBe('gizmoScale');
+    expect(keyBinding(press('o'))?.action).toBe('toggleProportional');
     expect(keyBinding(press('b'))?.action).toBe('boxSelect');
     expect(keyBinding(press('m'))?.action).toBe('toggleMirror');
-    expect(keyBinding(press('F'))?.action).toBe('frame');
+    expect(keyBinding(press('F'))?.action).toBe('frameSelected');
     // another layout types another character on the same physical key
     expect(keyBinding({ ...press('a'), key: 'q' })?.action).toBe('selectAll');
     expect(keyBinding(press('x'))).toBeNull();
@@ -32,6 +34,25 @@ describe('keyBinding', () => {
   it('Alt+A (which types å on a Mac) selects none; other Alt keys are left alone', () => {
     expect(keyBinding({ ...press('a', { altKey: true }), key: 'å' })).toEqual({ action: 'selectNone', preventDefault: true });
     expect(keyBinding(press('g', { altKey: true }))).toBeNull();
+  });
+
+  it('Alt+X / Y / Z toggle the axis locks', () => {
+    expect(keyBinding(press('x', { altKey: true }))).toEqual({ action: 'lockX', preventDefault: true });
+    expect(keyBinding(press('y', { altKey: true }))?.action).toBe('lockY');
+    expect(keyBinding(press('z', { altKey: true }))?.action).toBe('lockZ');
+  });
+
+  it('numpad views by code (Ctrl: the opposite side), 5 ortho, . frame selected; the digit row is not a view', () => {
+    const pad = (code: string, ctrlKey = false) => keyBinding({ ...press('1'), code, ctrlKey });
+    expect(pad('Numpad1')).toEqual({ action: 'viewFront', preventDefault: true });
+    expect(pad('Numpad1', true)?.action).toBe('viewBack');
+    expect(pad('Numpad3')?.action).toBe('viewRight');
+    expect(pad('Numpad3', true)?.action).toBe('viewLeft');
+    expect(pad('Numpad7')?.action).toBe('viewTop');
+    expect(pad('Numpad7', true)?.action).toBe('viewBottom');
+    expect(pad('Numpad5')?.action).toBe('toggleOrtho');
+    expect(pad('NumpadDecimal')?.action).toBe('frameSelected');
+    expect(pad('Digit1')).toBeNull();
   });
 
   it('? and Escape', () => {
