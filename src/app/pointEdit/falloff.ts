@@ -27,8 +27,8 @@ export function falloffWeight(shape: FalloffShape, t: number): number {
  * points (rest space, so the weights do not change as the points move). Returns `out`.
  */
 export function proportionalWeights(
-  out: Float32Array, rest: ArrayLike<number>, selected: readonly number[], radius: number, shape: FalloffShape,
-): Float32Array {
+  out: Float64Array, rest: ArrayLike<number>, selected: readonly number[], radius: number, shape: FalloffShape,
+): Float64Array {
   const n = out.length;
   if (rest.length < 3 * n) throw new RangeError(`proportionalWeights: ${rest.length / 3} rest points for ${n} weights`);
   if (!(radius >= 0)) throw new RangeError(`proportionalWeights: radius ${radius} is not a non-negative number`);

@@ -17,7 +17,7 @@ export interface PointEditHost {
 
 export interface BeginOptions {
   /** Proportional editing: a weight per lattice point (falloff.ts); points with weight > 0 move too. */
-  weights?: Float32Array | null;
+  weights?: Float64Array | null;
 }
 
 /** A change smaller than this times the lattice size is float noise (a gizmo click), not an edit. */
@@ -36,7 +36,7 @@ export class PointEditor {
   private indices: number[] = [];
   /** The points given to begin plus the proportional neighbours. */
   private affected: number[] = [];
-  private weights: Float32Array | null = null;
+  private weights: Float64Array | null = null;
   /** All lattice points at begin (locks and cancel restore from here). */
   private start: Float64Array = new Float64Array(0);
   private written = new Uint8Array(0);
@@ -92,7 +92,7 @@ export class PointEditor {
    * Proportional radius or shape changed mid-drag: what the old weights moved goes back to its start, and
    * the next preview moves the points the new weights name.
    */
-  setWeights(weights: Float32Array | null): void {
+  setWeights(weights: Float64Array | null): void {
     if (!this.dragging) return;
     this.restore(this.touched());
     this.written.fill(0);

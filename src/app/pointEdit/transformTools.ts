@@ -103,16 +103,16 @@ export class TransformTools {
   }
 
   /** Falloff weights (per point) for `selection`, by rest-space distance; null when proportional is off. */
-  weights(selection: readonly number[], radius?: number): Float32Array {
+  weights(selection: readonly number[], radius?: number): Float64Array {
     const l = this.host.lattice()!;
     const key = `${l.counts.join()}|${JSON.stringify(l.frame)}`;
     if (!this.rest || this.rest.version !== key) this.rest = { version: key, positions: restPositions(l) };
     const r = radius ?? effectiveRadius(this.settings, l.frame);
-    return proportionalWeights(new Float32Array(l.count), this.rest.positions, selection, r, this.settings.falloff);
+    return proportionalWeights(new Float64Array(l.count), this.rest.positions, selection, r, this.settings.falloff);
   }
 
   /** Options for a gizmo or pointer drag's begin (proportional weights when on). */
-  dragWeights(selection: readonly number[]): Float32Array | null {
+  dragWeights(selection: readonly number[]): Float64Array | null {
     return this.proportional() ? this.weights(selection) : null;
   }
 

@@ -16,7 +16,7 @@ export interface ModalHost {
   localAxes(): [THREE.Vector3, THREE.Vector3, THREE.Vector3];
   /** Proportional editing: null when off, else the radius and the weights for `selection` at `radius`. */
   proportional(): { radius: number } | null;
-  weights(selection: readonly number[], radius: number): Float32Array;
+  weights(selection: readonly number[], radius: number): Float64Array;
   setRadius(radius: number): void;
   /** Another drag owns the points (gizmo, pointer drag). */
   busy(): boolean;

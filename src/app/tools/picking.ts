@@ -14,7 +14,7 @@ export interface PickingHost {
   readonly gizmo: Pick<SelectionGizmo, 'dragging' | 'hovering' | 'yieldToPoint'>;
   readonly points: Pick<PointEditor, 'begin' | 'preview' | 'end'>;
   /** Proportional weights for a drag of `selection` (null when proportional editing is off). */
-  dragWeights?(selection: readonly number[]): Float32Array | null;
+  dragWeights?(selection: readonly number[]): Float64Array | null;
   readonly latticeHelper: Pick<LatticeHelper, 'setHighlight'>;
   lattice(): Lattice;
   /** B-key box mode: the next plain drag draws a rectangle. */
@@ -67,8 +67,13 @@ export class Picking {
     return this.host.viewport.screenPoints(lattice.points, lattice.version);
   }
 
+  /**
+   * Highlights point `i` (-1: none). In rotate/scale gizmo modes a point under the pointer wins over the
+   * gizmo's middle handle; otherwise a gizmo handle under the pointer wins (no hover shown).
+   */
   setHover(i: number): void {
     this.host.gizmo.yieldToPoint(i >= 0);
+    if (this.host.gizmo.hovering || this.host.gizmo.dragging) i = -1;
     if (i === this.hovered) return;
     this.hovered = i;
     this.host.latticeHelper.setHighlight(this.host.selection.toArray(), i);

@@ -95,7 +95,8 @@ export class PointerTool {
   private move(e: PointerEvent): void {
     const [x, y] = this.local(e);
     if (this.state === 'idle' || this.state === 'empty') {
-      if (this.state === 'idle' && this.host.pickingEnabled() && !this.host.gizmoWantsPointer()) {
+      // the host decides whether a gizmo handle under the pointer wins over the point (Picking.setHover)
+      if (this.state === 'idle' && this.host.pickingEnabled()) {
         this.host.setHover(nearestPoint(this.host.screenPoints(), x, y, PICK_TOLERANCE));
       }
       if (this.state === 'empty' && Math.hypot(x - this.downX, y - this.downY) > CLICK_SLOP) this.moved = true;
