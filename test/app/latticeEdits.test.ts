@@ -2,9 +2,9 @@ import { describe, expect, it } from 'vitest';
 import { fitLattice, Lattice, type Vec3 } from '../../src/core/index.js';
 import {
   applyMirror, centroid, changeBasis, changeResolution, copyPoints, gatherPoints, mirrorPoint, moveControlPoints,
-  resetLattice, transformPoints, transformWholeLattice,
+  resetLattice, transformPoints, transformWeighted, transformWholeLattice,
 } from '../../src/app/latticeEdits.js';
-import { documentDiff, type EditorDocument } from '../../src/app/document/document.js';
+import { documentDiff, sameDocument, type EditorDocument } from '../../src/app/document/document.js';
 import { fromSavedState, toSavedState } from '../../src/app/autosave.js';
 import { DEFAULT_VIEW } from '../../src/app/viewStyle/viewSettings.js';
 
@@ -114,5 +114,32 @@ describe('document', () => {
     const back = fromSavedState(saved);
     expect(back.doc).toEqual(doc);
     expect(back.view).toEqual(DEFAULT_VIEW);
+  });
+
+  it('locks are part of the document (a lock is an undo step) and survive SavedState; older saves have none', () => {
+    const doc: EditorDocument = { model: { kind: 'builtin', name: 'teapot' }, lattice: '{}', subdivision: 0, fit: { oriented: false, padding: 0.05 } };
+    const locked = { ...doc, locks: '0100' };
+    expect(sameDocument(doc, locked)).toBe(false);
+    expect(sameDocument(doc, { ...doc, locks: '' })).toBe(true);
+    expect(fromSavedState(toSavedState(locked, DEFAULT_VIEW)).doc).toEqual(locked);
+    expect(fromSavedState(toSavedState(doc, DEFAULT_VIEW)).doc).toEqual(doc);
+    expect('locks' in fromSavedState(toSavedState(doc, DEFAULT_VIEW)).doc).toBe(false);
+  });
+});
+
+describe('transformWeighted', () => {
+  it('with no weights equals transformPoints (the slow plain path) and with weights lerps each point', () => {
+    const l = fitLattice([0, 0, 0, 1, 1, 1, 2, 0, 1]);
+    const a = l.clone(), b = l.clone();
+    const m = [0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0.1, 0.2, 0.3, 1];
+    const idx = [0, 5, 17];
+    transformPoints(a, idx, gatherPoints(l, idx), m, null);
+    transformWeighted(b, idx, Float64Array.from(l.points), m);
+    expect(Array.from(b.points)).toEqual(Array.from(a.points));
+    const w = new Float64Array(l.count).fill(0.5);
+    const c = l.clone();
+    transformWeighted(c, [5], Float64Array.from(l.points), m, { weights: w });
+    const full = a.getPoint(5), start = l.getPoint(5);
+    c.getPoint(5).forEach((v, k) => expect(v).toBeCloseTo(start[k]! + 0.5 * (full[k]! - start[k]!), 12));
   });
 });

@@ -203,6 +203,7 @@ describe('transforms the way artists know them', () => {
     expect(await hook(page, 'latticeJson'), 'a move along a locked axis changes nothing').toBe(json);
     await page.evaluate(() => (window as any).__latticework.moveControlPoints([(window as any).__latticework.selection()[0]], [0.25, 0, 0]));
     expect(await hook(page, 'latticeJson'), 'numeric entry respects the lock').toBe(json);
+    await selectNone(); // the gizmo would hide the point: show the lock colour unselected
     await screenshot(page, 'transforms-03-locked');
     await page.keyboard.press('Control+KeyZ');
     await page.waitForFunction(() => (window as any).__latticework.undoLabel() === 'Lock x', undefined, { polling: 50 });

@@ -81,3 +81,78 @@ describe('PointEditor', () => {
     expect(finished.length).toBe(2);
   });
 });
+
+describe('PointEditor: weights, pivots, locks, cancel, no-op', () => {
+  function withLocks(locks: Uint8Array | null) {
+    const lattice = new Lattice({ counts: [3, 3, 3], frame: { origin: [0, 0, 0], axes: [[2, 0, 0], [0, 2, 0], [0, 0, 2]] } });
+    const finished: string[] = [];
+    const moved: number[][] = [];
+    const editor = new PointEditor({
+      lattice: () => lattice, mirrorAxis: () => null, locks: () => locks,
+      moved: (i) => moved.push([...i]), finish: (label) => { finished.push(label); return 0; },
+    });
+    return { lattice, finished, moved, editor };
+  }
+  const t = (x: number, y: number, z: number) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, y, z, 1];
+
+  it('proportional weights move neighbours by w times the full displacement; weight 1 exactly', () => {
+    const { lattice, editor, moved } = withLocks(null);
+    const w = new Float64Array(lattice.count);
+    w[0] = 1; w[1] = 0.25;
+    const p0 = lattice.getPoint(0), p1 = lattice.getPoint(1), p2 = lattice.getPoint(2);
+    editor.begin([0], { weights: w });
+    editor.preview(t(0.5, 0, 0));
+    expect(lattice.getPoint(0)).toEqual([p0[0] + 0.5, p0[1], p0[2]]);
+    expect(lattice.getPoint(1)).toEqual([p1[0] + 0.125, p1[1], p1[2]]);
+    expect(lattice.getPoint(2)).toEqual(p2);
+    expect(moved.at(-1)).toEqual([0, 1]);
+    // a smaller radius mid-drag: the old neighbour goes back
+    editor.setWeights(null);
+    editor.preview(t(0.5, 0, 0));
+    expect(lattice.getPoint(1)).toEqual(p1);
+    editor.end('Grab');
+  });
+
+  it('individual pivots: each point gets the pivot translation, so rotate/scale about the pivot leave points put', () => {
+    const { lattice, editor } = withLocks(null);
+    const a = lattice.index(0, 0, 0), b = lattice.index(2, 2, 2);
+    const pa = lattice.getPoint(a), pb = lattice.getPoint(b);
+    const scale2about111 = [2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, -1, -1, -1, 1];
+    editor.begin([a, b]);
+    editor.preview(scale2about111, [1, 1, 1]);
+    expect(lattice.getPoint(a)).toEqual(pa);
+    expect(lattice.getPoint(b)).toEqual(pb);
+    editor.preview(t(0.5, 0, 0), [1, 1, 1]);
+    expect(lattice.getPoint(a)).toEqual([pa[0] + 0.5, pa[1], pa[2]]);
+    editor.cancel();
+  });
+
+  it('locked axes keep their start value through preview, move and mirror-free edits', () => {
+    const locks = new Uint8Array(27);
+    locks[13] = 1 | 4; // x and z of the centre point
+    const { lattice, editor } = withLocks(locks);
+    const p = lattice.getPoint(13);
+    editor.begin([13]);
+    editor.preview(t(0.3, 0.2, 0.1));
+    expect(lattice.getPoint(13)).toEqual([p[0], p[1] + 0.2, p[2]]);
+    editor.end('Move');
+    editor.move([13], [1, 1, 1]);
+    expect(lattice.getPoint(13)).toEqual([p[0], p[1] + 1.2, p[2]]);
+  });
+
+  it('cancel restores the exact start; a drag that changed only float noise restores it too', () => {
+    const { lattice, editor, finished } = withLocks(null);
+    const before = Float64Array.from(lattice.points);
+    editor.begin([4, 5]);
+    editor.preview(t(0.1, 0.2, 0.3));
+    editor.cancel();
+    expect(Array.from(lattice.points)).toEqual(Array.from(before));
+    expect(editor.active).toBe(false);
+    editor.begin([13]);
+    editor.preview([1 + 2e-9, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+    expect(lattice.points[39]).not.toBe(before[39]);
+    editor.end('Scale points');
+    expect(Array.from(lattice.points)).toEqual(Array.from(before));
+    expect(finished).toEqual(['Cancel', 'Scale points']); // the host's commit then records nothing (same document)
+  });
+});
