@@ -209,6 +209,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       showLocks: (locks) => { this.latticeHelper.setLocks(locks); this.viewport.requestRender(); },
       commit: (label) => this.docs.commit(label),
       status: (t) => this.overlays.message.show(t),
+      gizmoVisible: (on) => { this.gizmo.controls.getHelper().visible = on; },
       changed: () => { this.placeGizmo(); this.onChange(); },
     }, document.body);
     this.viewport.onCameraSwitch = (camera) => { this.gizmo.controls.camera = camera; };

@@ -30,6 +30,8 @@ export interface TransformToolsHost {
   /** Records one undo step (the locks are part of the document). */
   commit(label: string): void;
   status(text: string): void;
+  /** Shows or hides the gizmo (hidden while a modal transform runs). */
+  gizmoVisible(on: boolean): void;
   changed(): void;
 }
 
@@ -69,6 +71,7 @@ export class TransformTools {
       setRadius: (r) => { this.settings.radius = r; host.changed(); },
       busy: () => host.busy(),
       status: (t) => host.status(t),
+      activeChanged: (on) => host.gizmoVisible(!on),
       requestRender: () => vp.requestRender(),
     });
     this.cursor = new Cursor3D({

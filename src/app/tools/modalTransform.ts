@@ -21,6 +21,8 @@ export interface ModalHost {
   /** Another drag owns the points (gizmo, pointer drag). */
   busy(): boolean;
   status(text: string): void;
+  /** A transform started (true) or ended (false): the gizmo hides meanwhile, as in Blender. */
+  activeChanged(active: boolean): void;
   requestRender(): void;
 }
 
@@ -45,6 +47,8 @@ export class ModalTransform {
   private startMouse: [number, number] = [0, 0];
   private snap = false;
   private indices: number[] = [];
+  /** A right-click cancel: its contextmenu event must not open the browser menu. */
+  private justEnded = false;
   private readonly raycaster = new THREE.Raycaster();
   private readonly listeners: [EventTarget, string, (e: Event) => void, AddEventListenerOptions][];
 
@@ -79,8 +83,6 @@ export class ModalTransform {
     for (const [t, type, f, o] of this.listeners) t.addEventListener(type, f, o);
   }
 
-  private justEnded = false;
-
   get active(): boolean {
     return this.state !== null;
   }
@@ -100,6 +102,7 @@ export class ModalTransform {
     this.snap = false;
     const prop = h.proportional();
     h.points.begin(sel, { weights: prop ? h.weights(sel, prop.radius) : null });
+    h.activeChanged(true);
     this.update();
     return true;
   }
@@ -165,6 +168,7 @@ export class ModalTransform {
     this.circle.hidden = true;
     if (confirm) this.host.points.end(LABELS[kind]);
     else this.host.points.cancel();
+    this.host.activeChanged(false);
     this.host.status(confirm ? `${LABELS[kind]}: done` : `${LABELS[kind]}: cancelled`);
     this.host.requestRender();
   }
