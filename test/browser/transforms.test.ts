@@ -266,6 +266,27 @@ describe('transforms the way artists know them', () => {
     await selectNone();
   });
 
+  it('Ctrl while grabbing snaps to 0.1 steps; F frames the selected point (the orbit target moves onto it)', async () => {
+    const [i] = await outlyingPoints();
+    const [x, y] = await clickPoint(i!);
+    const before = await hook(page, 'controlPoint', i!);
+    await page.keyboard.press('KeyG');
+    await page.keyboard.press('KeyX');
+    await page.keyboard.down('Control');
+    await page.mouse.move(x + 37, y + 3, { steps: 3 });
+    const snapped = await hook(page, 'controlPoint', i!);
+    await page.keyboard.up('Control');
+    await page.keyboard.press('Escape');
+    const d = snapped[0] - before[0];
+    expect(Math.abs(d), 'the grab moved').toBeGreaterThan(0.05);
+    expect(Math.abs(d / 0.1 - Math.round(d / 0.1)), `${d} is a multiple of 0.1`).toBeLessThan(1e-9);
+    expect(await hook(page, 'controlPoint', i!)).toEqual(before);
+    await page.keyboard.press('KeyF');
+    const cam = await hook(page, 'camera');
+    cam.target.forEach((v, k) => expect(v).toBeCloseTo(before[k]!, 9));
+    await screenshot(page, 'transforms-07-framed');
+  });
+
   it('numpad 1 / Ctrl+1 / 3 / 7 give front / back / right / top views, 5 toggles ortho, the axis widget clicks to a view', async () => {
     const near = (v: number[], w: number[]) => v.every((x, k) => Math.abs(x - w[k]!) < 1e-3);
     await page.mouse.move(300, 400);

@@ -201,7 +201,7 @@ export class TransformTools {
     for (const i of indices) box.expandByPoint(v.fromArray(l.points, 3 * i));
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const size = Math.max(...l.frame.axes.map((a) => Math.hypot(a[0], a[1], a[2])));
-    const r = Math.max(sphere.radius, size * 0.15);
+    const r = Math.max(sphere.radius, size * 0.3); // a single point: show its neighbourhood, not a close-up
     const vp = this.host.viewport;
     const { camera, controls } = vp;
     const dir = new THREE.Vector3().subVectors(camera.position, controls.target).normalize();
