@@ -180,9 +180,14 @@ export function copyPoints(into: Lattice, from: Lattice): number[] {
  */
 export function transformWeighted(
   lattice: Lattice, indices: readonly number[], start: ArrayLike<number>, matrix: ArrayLike<number>,
-  options: { weights?: ArrayLike<number> | null; individualPivot?: Vec3 | null; mirrorAxis?: Axis | null } = {},
+  options: {
+    weights?: ArrayLike<number> | null; individualPivot?: Vec3 | null; mirrorAxis?: Axis | null;
+    /** The transform at strength w (Blender's proportional rotate/scale); without it, a blend of start and M(start). */
+    atWeight?: ((w: number) => ArrayLike<number>) | null;
+  } = {},
 ): number[] {
-  const { weights = null, individualPivot = null, mirrorAxis = null } = options;
+  const { weights = null, individualPivot = null, mirrorAxis = null, atWeight = null } = options;
+  const partial = new Map<number, ArrayLike<number>>();
   const src: number[] = [0, 0, 0];
   const p: number[] = [0, 0, 0];
   let tx = 0, ty = 0, tz = 0;
@@ -197,7 +202,12 @@ export function transformWeighted(
     if (individualPivot) { p[0] = src[0] + tx; p[1] = src[1] + ty; p[2] = src[2] + tz; }
     else applyMatrixToPoint(matrix, src, p);
     const w = weights ? weights[idx]! : 1;
-    if (w === 1) lattice.setPoint(idx, [p[0]!, p[1]!, p[2]!]);
+    if (w !== 1 && atWeight && !individualPivot) {
+      let m = partial.get(w);
+      if (!m) partial.set(w, m = atWeight(w));
+      applyMatrixToPoint(m, src, p);
+      lattice.setPoint(idx, [p[0]!, p[1]!, p[2]!]);
+    } else if (w === 1) lattice.setPoint(idx, [p[0]!, p[1]!, p[2]!]);
     else lattice.setPoint(idx, [src[0] + w * (p[0]! - src[0]), src[1] + w * (p[1]! - src[1]), src[2] + w * (p[2]! - src[2])]);
   }
   const mirrored = mirrorAxis === null ? [] : applyMirror(lattice, indices, mirrorAxis);

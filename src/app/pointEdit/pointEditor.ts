@@ -68,11 +68,13 @@ export class PointEditor {
   /**
    * `matrix` (column-major 4x4) maps the points' positions at begin to where they are now. With
    * `individualPivot` (the pivot the matrix is built about) each point is transformed about itself.
+   * `atWeight(w)` gives the transform at proportional strength w (modal rotate/scale: the angle or
+   * factor scaled, as Blender); without it neighbours blend start and fully transformed position.
    */
-  preview(matrix: ArrayLike<number>, individualPivot: Vec3 | null = null): void {
+  preview(matrix: ArrayLike<number>, individualPivot: Vec3 | null = null, atWeight: ((w: number) => ArrayLike<number>) | null = null): void {
     if (!this.dragging) return;
     const written = transformWeighted(this.host.lattice(), this.affected, this.start, matrix,
-      { weights: this.weights, individualPivot, mirrorAxis: this.host.mirrorAxis() });
+      { weights: this.weights, individualPivot, mirrorAxis: this.host.mirrorAxis(), atWeight });
     this.report(written);
   }
 

@@ -29,6 +29,8 @@ export interface ModalResult {
   matrix: THREE.Matrix4;
   /** The amount for the header line (delta, degrees or factor). */
   amount: string;
+  /** The transform at proportional strength w in [0, 1]. */
+  atWeight(w: number): THREE.Matrix4;
 }
 
 function round(v: number, step: number): number {
@@ -138,24 +140,29 @@ export function scaleMatrix(f: number, c: Constraint | null, axes: ModalInput['a
   return m;
 }
 
-/** The transform the modal state and mouse give: start positions -> now, about the pivot. */
+/**
+ * The transform the modal state and mouse give: start positions -> now, about the pivot. `atWeight(w)`
+ * is the same transform at strength w (proportional editing, as Blender: grab by w × the delta, rotate
+ * by w × the angle, scale by 1 + w × (factor − 1)); atWeight(1) equals `matrix`.
+ */
 export function modalMatrix(state: ModalState, input: ModalInput): ModalResult {
   const p = new THREE.Vector3(...input.pivot);
+  const aboutPivot = (linear: THREE.Matrix4) => new THREE.Matrix4().makeTranslation(p.x, p.y, p.z).multiply(linear)
+    .multiply(new THREE.Matrix4().makeTranslation(-p.x, -p.y, -p.z));
+  let atWeight: (w: number) => THREE.Matrix4;
+  let amount: string;
   if (state.kind === 'grab') {
     const d = grabDelta(state, input);
-    return { matrix: new THREE.Matrix4().makeTranslation(d.x, d.y, d.z), amount: `D ${fmt(d.x)} ${fmt(d.y)} ${fmt(d.z)} (${fmt(d.length())})` };
-  }
-  let linear: THREE.Matrix4;
-  let amount: string;
-  if (state.kind === 'rotate') {
+    atWeight = (w) => new THREE.Matrix4().makeTranslation(w * d.x, w * d.y, w * d.z);
+    amount = `D ${fmt(d.x)} ${fmt(d.y)} ${fmt(d.z)} (${fmt(d.length())})`;
+  } else if (state.kind === 'rotate') {
     const { axis, angle } = rotation(state, input);
-    linear = new THREE.Matrix4().makeRotationAxis(axis, angle);
+    atWeight = (w) => aboutPivot(new THREE.Matrix4().makeRotationAxis(axis, w * angle));
     amount = `${THREE.MathUtils.radToDeg(angle).toFixed(2)}°`;
   } else {
     const f = scaleFactor(state, input);
-    linear = scaleMatrix(f, state.constraint, input.axes);
+    atWeight = (w) => aboutPivot(scaleMatrix(1 + w * (f - 1), state.constraint, input.axes));
     amount = `×${fmt(f)}`;
   }
-  const m = new THREE.Matrix4().makeTranslation(p.x, p.y, p.z).multiply(linear).multiply(new THREE.Matrix4().makeTranslation(-p.x, -p.y, -p.z));
-  return { matrix: m, amount };
+  return { matrix: atWeight(1), amount, atWeight };
 }

@@ -210,8 +210,8 @@ export class ModalTransform {
       screen: this.mouse,
       snap: this.snap,
     };
-    const { matrix, amount } = modalMatrix(this.state, input);
-    this.host.points.preview(matrix.elements, this.pivot.individual ? this.pivot.point : null);
+    const { matrix, amount, atWeight } = modalMatrix(this.state, input);
+    this.host.points.preview(matrix.elements, this.pivot.individual ? this.pivot.point : null, (w) => atWeight(w).elements);
     const prop = this.host.proportional();
     this.header.textContent = modalHeader(this.state, amount, prop);
     this.header.hidden = false;

@@ -73,3 +73,18 @@ describe('modal transform maths', () => {
     expect(closestOnLine(ray, new THREE.Vector3(1, 1, 1), new THREE.Vector3(0, 0, 1), new THREE.Vector3()).toArray()).toEqual([1, 1, 1]);
   });
 });
+
+describe('proportional strength', () => {
+  it('atWeight scales the delta, the angle and the factor; atWeight(1) is the matrix, atWeight(0) the identity', () => {
+    const grab = modalMatrix(state('grab', { typed: '2' }), input([0, 0], [0, 0]));
+    expect(apply(grab.atWeight(0.25), [0, 0, 0])).toEqual([0.5, 0, 0]);
+    const rot = modalMatrix(state('rotate', { constraint: { axis: 2, plane: false, space: 'world' }, typed: '90' }), input([1, 0], [1, 0]));
+    const half = apply(rot.atWeight(0.5), [1, 0, 0]);
+    expect(half[0]).toBeCloseTo(Math.SQRT1_2, 12);
+    expect(half[1]).toBeCloseTo(Math.SQRT1_2, 12);
+    expect(rot.atWeight(1).elements).toEqual(rot.matrix.elements);
+    const sc = modalMatrix(state('scale', { typed: '3' }), input([1, 0], [1, 0]));
+    expect(apply(sc.atWeight(0.5), [1, 0, 0])).toEqual([2, 0, 0]);
+    expect(apply(sc.atWeight(0), [1, 2, 3])).toEqual([1, 2, 3]);
+  });
+});
