@@ -163,6 +163,12 @@ describe('transforms the way artists know them', () => {
     });
     expect(circle.hidden).toBe(false);
     expect(circle.width).toBeGreaterThan(10);
+    const radiusOf = async () => Number(/r=([0-9.]+)/.exec((await headerText()) ?? '')?.[1]);
+    const r0 = await radiusOf();
+    await page.keyboard.press('BracketRight');
+    expect(await radiusOf()).toBeCloseTo(r0 * 1.15, 2);
+    await page.mouse.wheel(0, 100); // wheel down: smaller (and no zoom)
+    expect(await radiusOf()).toBeCloseTo(r0, 2);
     await typeKeys(['KeyX', 'Digit0', 'Period', 'Digit5']);
     await screenshot(page, 'transforms-02-proportional');
     await page.keyboard.press('Enter');
@@ -319,6 +325,9 @@ describe('transforms the way artists know them', () => {
     await page.keyboard.press('Numpad5');
     expect((await hook(page, 'camera')).orthographic).toBe(false);
     await screenshot(page, 'transforms-06-right-persp');
+    await page.keyboard.press('Shift+Slash');
+    await screenshot(page, 'transforms-08-help');
+    await page.keyboard.press('Escape');
     expect(editor.errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
   });
 });

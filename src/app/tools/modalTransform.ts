@@ -1,6 +1,7 @@
 import * as THREE from 'three';
 import type { Vec3 } from '../../core/index.js';
 import type { PointEditor } from '../pointEdit/pointEditor.js';
+import { PANEL_WIDTH } from '../viewport/viewport.js';
 import { modalMatrix, type ModalInput } from './modalMath.js';
 import { modalHeader, modalKey, startModal, type ModalKind, type ModalState } from './modalState.js';
 
@@ -59,7 +60,9 @@ export class ModalTransform {
     this.header.setAttribute('role', 'status');
     this.header.hidden = true;
     Object.assign(this.header.style, {
-      position: 'fixed', top: '8px', left: '50%', transform: 'translateX(-60%)', maxWidth: '60vw', zIndex: '20',
+      // centred over the canvas area, below the status message, clear of the axis widget and the panel
+      position: 'fixed', top: '48px', left: `calc((100vw - ${PANEL_WIDTH}px) / 2)`, transform: 'translateX(-50%)',
+      maxWidth: `calc(100vw - ${PANEL_WIDTH}px - 240px)`, width: 'max-content', zIndex: '20',
       background: 'rgba(20,22,26,0.88)', color: '#e8ecf2', font: '12px/1.4 system-ui, sans-serif',
       padding: '4px 10px', borderRadius: '4px', pointerEvents: 'none',
     });
@@ -67,7 +70,7 @@ export class ModalTransform {
     this.circle.id = 'falloff-circle';
     this.circle.hidden = true;
     Object.assign(this.circle.style, {
-      position: 'fixed', border: '1px dashed rgba(255,255,255,0.8)', borderRadius: '50%', pointerEvents: 'none', zIndex: '15',
+      position: 'fixed', border: '1px dashed rgba(255,255,255,0.8)', borderRadius: '50%', pointerEvents: 'none', zIndex: '4',
     });
     document.body.append(this.header, this.circle);
     const opts = { capture: true, passive: false };

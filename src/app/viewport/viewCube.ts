@@ -40,7 +40,7 @@ export class ViewCube {
     el.height = SIZE * dpr;
     Object.assign(el.style, {
       position: 'fixed', top: '8px', right: `${PANEL_WIDTH + 12}px`, width: `${SIZE}px`, height: `${SIZE}px`,
-      zIndex: '10', cursor: 'pointer', borderRadius: '50%', background: 'rgba(255,255,255,0.06)',
+      zIndex: '4', cursor: 'pointer', borderRadius: '50%', background: 'rgba(255,255,255,0.06)',
     });
     el.addEventListener('click', (e) => this.click(e));
     parent.appendChild(el);
