@@ -296,6 +296,8 @@ describe('transforms the way artists know them', () => {
   it('numpad 1 / Ctrl+1 / 3 / 7 give front / back / right / top views, 5 toggles ortho, the axis widget clicks to a view', async () => {
     const near = (v: number[], w: number[]) => v.every((x, k) => Math.abs(x - w[k]!) < 1e-3);
     await page.mouse.move(300, 400);
+    await page.keyboard.press('KeyF'); // nothing selected: frames the whole lattice
+    expect(await page.locator('#message').textContent()).toMatch(/Framed the lattice/);
     await page.keyboard.press('Numpad1');
     expect(near((await hook(page, 'camera')).direction, [0, 0, -1])).toBe(true);
     await page.keyboard.press('Control+Numpad1');
@@ -325,6 +327,15 @@ describe('transforms the way artists know them', () => {
     await page.keyboard.press('Numpad5');
     expect((await hook(page, 'camera')).orthographic).toBe(false);
     await screenshot(page, 'transforms-06-right-persp');
+    // at 1024×640 the widget still sits left of the panel, inside the canvas
+    await page.setViewportSize({ width: 1024, height: 640 });
+    await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+    const small = await page.evaluate(() => document.getElementById('view-cube')!.getBoundingClientRect().toJSON());
+    const smallPanel = await panelBox(page);
+    expect(small.right).toBeLessThanOrEqual(smallPanel!.x);
+    expect(small.left).toBeGreaterThan(0);
+    await screenshot(page, 'transforms-09-1024');
+    await page.setViewportSize({ width: 1280, height: 800 });
     await page.keyboard.press('Shift+Slash');
     await screenshot(page, 'transforms-08-help');
     await page.keyboard.press('Escape');
