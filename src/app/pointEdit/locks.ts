@@ -1,6 +1,6 @@
 /**
  * Per-control-point axis locks: bit 1 = x, 2 = y, 4 = z (world axes). Locked coordinates keep their value
- * through every transform (modal, gizmo, drag, numeric, mirror, proportional). The serialised form is one
+ * through every transform (modal, gizmo, drag, numeric, mirror, proportional): PointEditor puts them back. The serialised form is one
  * digit 0..7 per point ('' when nothing is locked), saved in the document so locks are part of undo.
  */
 export type LockAxis = 0 | 1 | 2;
@@ -47,20 +47,4 @@ export function withLock(locks: Uint8Array, indices: readonly number[], axis: Lo
 export function allLocked(locks: Uint8Array, indices: readonly number[], axis: LockAxis): boolean {
   const bit = lockBit(axis);
   return indices.length > 0 && indices.every((i) => (locks[i]! & bit) !== 0);
-}
-
-/**
- * Puts the locked coordinates of `written` back to their values in `start` (flat xyz of all points).
- * Mutates `points` (flat xyz of all points). Returns `points`.
- */
-export function enforceLocks(points: Float64Array, start: ArrayLike<number>, locks: Uint8Array | null, written: readonly number[]): Float64Array {
-  if (!locks) return points;
-  for (const i of written) {
-    const l = locks[i]!;
-    if (!l) continue;
-    if (l & 1) points[3 * i] = start[3 * i]!;
-    if (l & 2) points[3 * i + 1] = start[3 * i + 1]!;
-    if (l & 4) points[3 * i + 2] = start[3 * i + 2]!;
-  }
-  return points;
 }

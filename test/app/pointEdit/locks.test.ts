@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { allLocked, decodeLocks, encodeLocks, enforceLocks, withLock } from '../../../src/app/pointEdit/locks.js';
+import { allLocked, decodeLocks, encodeLocks, withLock } from '../../../src/app/pointEdit/locks.js';
 
 describe('locks', () => {
   it('encode as one digit per point, nothing for no locks, and decode back', () => {
@@ -24,12 +24,5 @@ describe('locks', () => {
     expect(allLocked(a, [0, 1], 1)).toBe(false);
     expect(allLocked(a, [], 1)).toBe(false);
     expect(() => withLock(l, [3], 0, true)).toThrow(/out of range/);
-  });
-
-  it('enforceLocks puts the locked coordinates of written points back', () => {
-    const start = [0, 0, 0, 1, 1, 1];
-    const pts = Float64Array.from([5, 5, 5, 6, 6, 6]);
-    enforceLocks(pts, start, Uint8Array.from([1, 6]), [0, 1]);
-    expect(Array.from(pts)).toEqual([0, 5, 5, 6, 1, 1]);
   });
 });
