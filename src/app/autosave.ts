@@ -25,6 +25,7 @@ export function toSavedState(doc: EditorDocument, view: ViewSettings, extras: Sa
       view: { ...view }, fit: { ...doc.fit }, detail: doc.model.kind === 'builtin' ? doc.model.detail ?? 0 : 0,
       // surface-tool pins ride in settings so older saved states (without them) load unchanged
       ...(doc.pins && doc.pins.length > 0 ? { pins: [...doc.pins] } : {}),
+      ...(doc.locks ? { locks: doc.locks } : {}),
     },
     subdivision: doc.subdivision,
     ...(extras.history ? { history: extras.history } : {}),
@@ -53,6 +54,7 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
         oriented: typeof fitIn.oriented === 'boolean' ? fitIn.oriented : DEFAULT_FIT.oriented,
         padding: typeof fitIn.padding === 'number' ? fitIn.padding : DEFAULT_FIT.padding,
       },
+      ...(typeof s.locks === 'string' && s.locks ? { locks: s.locks } : {}),
     },
     view: (typeof s.view === 'object' && s.view !== null ? s.view : {}) as Partial<ViewSettings>,
     ...(state.history ? { history: state.history } : {}),

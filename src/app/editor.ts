@@ -18,6 +18,11 @@ import type { SceneModel } from './model.js';
 import { InfluenceOverlay } from './overlays/influence.js';
 import { Overlays } from './overlays/overlays.js';
 import { PointEditor } from './pointEdit/pointEditor.js';
+import { TransformTools, latticeQuaternion } from './pointEdit/transformTools.js';
+import type { ModalKind } from './tools/modalState.js';
+import type { TransformPanelHost } from './pointEdit/transformPanel.js';
+import { effectiveRadius } from './pointEdit/transformSettings.js';
+import type { ViewName } from './viewport/views.js';
 import { BoundModel } from './scene/boundModel.js';
 import { Selection, rowsOrPlanesThrough } from './selection.js';
 import { SelectionGizmo, type GizmoMode } from './tools/gizmo.js';
@@ -64,6 +69,8 @@ export class Editor implements PanelHost, ShortcutTarget {
   readonly picking: Picking;
   /** The surface tool (D), pins, the volume readout and preserve volume. */
   readonly surface: SurfaceRoom;
+  /** Modal G/R/S, proportional editing, pivot, 3D cursor, locks, numpad views, axis widget. */
+  readonly transforms: TransformTools;
   /** The model in the scene and the lattice it is bound to. */
   readonly bound: BoundModel;
   /** Imported files the model list offers until removed (autosaved). */
@@ -104,7 +111,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     const stats = this.overlays.stats;
     this.viewport = new Viewport(elements.container, {
       beforeFrame: () => { if (this.bound.hasPending) this.bound.deformPending(); },
-      rendered: (ms, now) => { stats.renderMs = ms; stats.frame(now); },
+      rendered: (ms, now) => { stats.renderMs = ms; stats.frame(now); this.transforms.rendered(); },
     });
     const { scene, camera, canvas } = this.viewport;
     this.evalHelper = new EvaluationPointsHelper(16, backend);
@@ -136,8 +143,8 @@ export class Editor implements PanelHost, ShortcutTarget {
     });
     this.docs = new DocumentHistory({
       capture: () => this.captureDocument(),
-      show: async (d) => { await this.loader.show(d); this.surface.showPins(d.pins); },
-      busy: () => this.points.active || this.gizmo.dragging || this.surface.tool.dragging,
+      show: async (d) => { await this.loader.show(d); this.surface.showPins(d.pins); this.transforms.adoptLocks(d.locks); },
+      busy: () => this.points.active || this.gizmo.dragging || this.surface.tool.dragging || this.transforms.modal.active,
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
       committed: () => this.committed(),
@@ -146,6 +153,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.points = new PointEditor({
       lattice: () => this.lattice,
       mirrorAxis: () => this.mirrorAxis,
+      locks: () => this.transforms.locks,
       moved: (indices) => {
         this.bound.moved(indices);
         for (const i of indices) this.pointEditMoved.add(i);
@@ -216,8 +224,9 @@ export class Editor implements PanelHost, ShortcutTarget {
     // Order matters: the gizmo's and the pointer tool's pointerdown run before OrbitControls' so they can
     // switch orbiting off for presses they own.
     this.gizmo = new SelectionGizmo(camera, canvas, scene, {
-      begin: () => { if (!this.restEdit) this.points.begin(this.selection.toArray()); },
-      change: (m) => (this.restEdit ? this.restLattice.preview(m) : this.points.preview(m.elements)),
+      begin: () => { if (!this.restEdit) this.points.begin(this.selection.toArray(), { weights: this.transforms.dragWeights(this.selection.toArray()) }); },
+      change: (m) => (this.restEdit ? this.restLattice.preview(m)
+        : this.points.preview(m.elements, this.transforms.pivot()?.individual ? this.transforms.pivot()!.point : null)),
       end: () => (this.restEdit ? this.restLattice.end() : this.points.end(`${GIZMO_VERB[this.gizmo.mode]} points`)),
     });
     // eslint-disable-next-line @typescript-eslint/no-this-alias
@@ -231,6 +240,7 @@ export class Editor implements PanelHost, ShortcutTarget {
         },
       },
       lattice: () => this.lattice,
+      dragWeights: (sel) => this.transforms.dragWeights(sel),
       get boxMode() { return editor.boxMode; },
       set boxMode(v: boolean) { editor.boxMode = v; },
       pickingEnabled: () => !this.restEdit && this.ready && !this.surface.surfaceMode,
@@ -257,6 +267,19 @@ export class Editor implements PanelHost, ShortcutTarget {
     orbit.addEventListener('end', () => this.onCommit());
     // the pointer left the canvas (onto the panel, out of the window): nothing is hovered any more
     canvas.addEventListener('pointerleave', () => { if (!this.points.active) this.picking.setHover(-1); });
+    // before the shortcuts: a running modal transform owns the keys
+    this.transforms = new TransformTools({
+      viewport: this.viewport, points: this.points,
+      lattice: () => this.bound.latticeOrNull, selection: () => this.selection.toArray(),
+      screenPoints: () => this.picking.screenPoints(), surface: () => this.model?.root ?? null,
+      busy: () => this.points.active || this.gizmo.dragging,
+      showLocks: (locks) => { this.latticeHelper.setLocks(locks); this.viewport.requestRender(); },
+      commit: (label) => this.docs.commit(label),
+      status: (t) => this.overlays.message.show(t),
+      gizmoVisible: (on) => { this.gizmo.controls.getHelper().visible = on; },
+      changed: () => { this.placeGizmo(); this.onChange(); },
+    }, canvas.parentElement ?? document.body);
+    this.viewport.onCameraSwitch = (camera) => { this.gizmo.controls.camera = camera; };
     this.gizmo.controls.addEventListener('change', () => this.viewport.requestRender());
     this.gizmo.controls.addEventListener('dragging-changed', (e) => {
       orbit.enabled = !(e as unknown as { value: boolean }).value;
@@ -282,7 +305,11 @@ export class Editor implements PanelHost, ShortcutTarget {
   captureDocument(): EditorDocument {
     if (!this.model) throw new Error('no model');
     const pins = this.surface.pins.count > 0 ? { pins: this.surface.pins.toArray() } : {};
-    return { model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit }, ...pins };
+    const locks = this.transforms.locksText();
+    return {
+      model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit },
+      ...pins, ...(locks ? { locks } : {}),
+    };
   }
 
   undo(): Promise<void> { return this.jobs.run(() => this.docs.step('undo')); }
@@ -314,6 +341,7 @@ export class Editor implements PanelHost, ShortcutTarget {
           this.fit = { ...restored.doc.fit };
           await this.loader.load(restored.doc.model, restored.doc.subdivision, restored.doc.lattice);
           this.surface.showPins(restored.doc.pins);
+          this.transforms.adoptLocks(restored.doc.locks);
           this.docs.adopt();
           if (restored.camera) this.viewport.setCameraState(restored.camera);
         } catch (error) {
@@ -488,6 +516,25 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.overlays.message.show(`Mirror ${this.view.mirror ? 'on' : 'off'}`);
   }
 
+  transformPanel(): TransformPanelHost {
+    const t = this.transforms;
+    return {
+      settings: t.settings,
+      radius: () => (this.bound.latticeOrNull ? effectiveRadius(t.settings, this.lattice.frame) : 1),
+      settingsChanged: () => { this.placeGizmo(); this.viewport.requestRender(); this.onChange(); },
+      isLocked: (axis) => t.isLocked(axis),
+      setLock: (axis, on) => t.setLock(axis, on),
+      hasSelection: () => this.selection.size > 0,
+    };
+  }
+
+  startModal(kind: ModalKind): void { if (!this.restEdit && this.ready) this.transforms.startModal(kind); }
+  toggleProportional(): void { this.transforms.toggleProportional(); }
+  toggleLock(axis: Axis): void { this.transforms.setLock(axis); }
+  viewFrom(view: ViewName): void { this.transforms.viewFrom(view); }
+  toggleOrthographic(): void { this.transforms.toggleOrthographic(); }
+  frameSelected(): void { this.transforms.frameSelected(); }
+
   setSelectionCentroid(target: Vec3): void { this.points.moveCentroidTo(this.selection.toArray(), target); }
   selectAll(): void { this.selection.set(Array.from({ length: this.lattice.count }, (_, i) => i)); }
   selectNone(): void { this.selection.clear(); }
@@ -522,12 +569,16 @@ export class Editor implements PanelHost, ShortcutTarget {
     const lattice = this.bound.latticeOrNull;
     if (!lattice) return;
     const all = this.restEdit ? Array.from({ length: lattice.count }, (_, i) => i) : this.selection.toArray();
-    this.gizmo.place(centroid(lattice, all));
+    const local = this.transforms.settings.orientation === 'local';
+    this.gizmo.setSpace(local ? 'local' : 'world');
+    const pivot = this.restEdit || all.length === 0 ? centroid(lattice, all) : this.transforms.pivot()?.point ?? null;
+    this.gizmo.place(pivot, local ? latticeQuaternion(lattice) : undefined);
   }
 
   dispose(): void {
     this.keyboard.dispose();
     this.surface.dispose();
+    this.transforms.dispose();
     this.picking.dispose();
     this.gizmo.dispose();
     this.latticeHelper.dispose();

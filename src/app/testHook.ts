@@ -27,6 +27,12 @@ export interface LatticeworkHook {
   /** Editor chrome state the layout/persistence tests read. */
   ui(): { boxMode: boolean; hover: number; influenceDots: number; undoLabel: string | undefined; redoLabel: string | undefined;
     gridY: number; modelMinY: number; latticeMinY: number; camera: { position: number[]; target: number[] }; importedModels: string[] };
+  /** Camera pose: position, orbit target, unit view direction, whether orthographic. */
+  camera(): { position: number[]; target: number[]; direction: number[]; orthographic: boolean };
+  /** The axis locks as saved in the document ('' for none), and the 3D cursor. */
+  locks(): string;
+  cursor(): [number, number, number];
+  undoLabel(): string | undefined;
   /** The surface tool (test/browser/surfaceTool.test.ts). */
   surface(): SurfaceInfo;
   /** A world (= model root) point in page px. */
@@ -120,5 +126,14 @@ function createTestHook(editor: Editor): LatticeworkHook {
         statsText: editor.overlays.stats.element.textContent ?? '',
       };
     },
+    camera: () => {
+      const c = editor.viewport.camera;
+      const t = editor.viewport.controls.target;
+      const d = c.getWorldDirection(t.clone());
+      return { position: c.position.toArray(), target: t.toArray(), direction: d.toArray(), orthographic: editor.viewport.isOrthographic };
+    },
+    locks: () => editor.transforms.locksText(),
+    cursor: () => editor.transforms.cursor.position,
+    undoLabel: () => editor.docs.history.undoLabel,
   };
 }

@@ -23,6 +23,8 @@ export interface EditorDocument {
   fit: FitSettings;
   /** Surface-tool pins: flat xyz per pin, REST space of the model root (absent: none). */
   pins?: readonly number[];
+  /** Per-point axis locks (pointEdit/locks.ts: one digit per point); absent when nothing is locked. */
+  locks?: string;
 }
 
 export const DEFAULT_MODEL: ModelRef = { kind: 'builtin', name: 'teapot' };
@@ -39,7 +41,8 @@ export function sameModel(a: ModelRef, b: ModelRef): boolean {
 /** Whether two snapshots describe the same document (one undo step needs them to differ). */
 export function sameDocument(a: EditorDocument, b: EditorDocument): boolean {
   return a.lattice === b.lattice && a.subdivision === b.subdivision && sameModel(a.model, b.model)
-    && a.fit.oriented === b.fit.oriented && a.fit.padding === b.fit.padding && samePins(a.pins, b.pins);
+    && a.fit.oriented === b.fit.oriented && a.fit.padding === b.fit.padding && samePins(a.pins, b.pins)
+    && (a.locks ?? '') === (b.locks ?? '');
 }
 
 export function samePins(a: readonly number[] | undefined, b: readonly number[] | undefined): boolean {

@@ -5,6 +5,7 @@ import type { FitSettings } from '../document/document.js';
 import type { Axis } from '../latticeEdits.js';
 import { addSurfaceFolder } from '../tools/surfaceToolPanel.js';
 import type { SurfacePanelHost } from '../tools/surfaceToolRoom.js';
+import { addTransformFolder, type TransformPanelHost } from '../pointEdit/transformPanel.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
 import { panelScrollCue } from './scrollCue.js';
 import { TIPS } from './tips.js';
@@ -53,6 +54,8 @@ export interface PanelHost {
   toggleHelp(): void;
   /** The surface tool's folder. */
   readonly surface: SurfacePanelHost;
+  /** The Transform folder's host (proportional editing, pivot, locks). */
+  transformPanel?(): TransformPanelHost;
 }
 
 /** A shown coordinate: 3 decimals, and never "-0.000" (a tiny negative rounds to plain 0). */
@@ -71,6 +74,7 @@ const AXIS_LETTERS = ['i', 'j', 'k'] as const;
 export class Panel {
   readonly gui: GUI;
   private readonly host: PanelHost;
+  private refreshTransform: () => void = () => {};
   private readonly params = {
     model: 'teapot', subdivision: 0,
     nx: 4, ny: 4, nz: 4,
@@ -139,6 +143,9 @@ export class Panel {
 
     this.refreshSurface = addSurfaceFolder(gui, host.surface);
 
+    const tp = host.transformPanel?.();
+    if (tp) this.refreshTransform = addTransformFolder(gui, tp);
+
     // View
     const fv = gui.addFolder('View');
     fv.add(p, 'wireframe').name('wireframe').onChange((v: boolean) => host.setView({ wireframe: v }));
@@ -198,6 +205,7 @@ export class Panel {
       restGhost: e.view.restGhost, latticeLines: e.view.latticeLines, pointSize: e.view.pointSize,
     });
     this.refreshSurface();
+    this.refreshTransform();
     for (const ctl of this.gui.controllersRecursive()) ctl.updateDisplay();
     for (const ctl of this.coords) {
       ctl.disable(!c);
