@@ -13,6 +13,7 @@ export function toSavedState(doc: EditorDocument, view: ViewSettings): SavedStat
     lattice: doc.lattice,
     settings: { view: { ...view }, fit: { ...doc.fit }, detail: doc.model.kind === 'builtin' ? doc.model.detail ?? 0 : 0 },
     subdivision: doc.subdivision,
+    ...(doc.animation !== undefined ? { animation: doc.animation } : {}),
   };
 }
 
@@ -33,6 +34,8 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
         oriented: typeof fitIn.oriented === 'boolean' ? fitIn.oriented : DEFAULT_FIT.oriented,
         padding: typeof fitIn.padding === 'number' ? fitIn.padding : DEFAULT_FIT.padding,
       },
+      // saved before the timeline existed: no animation
+      ...(typeof state.animation === 'string' ? { animation: state.animation } : {}),
     },
     view: (typeof s.view === 'object' && s.view !== null ? s.view : {}) as Partial<ViewSettings>,
   };

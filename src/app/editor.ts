@@ -1,16 +1,18 @@
-import { stringifyLattice, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../core/index.js';
+import { poseAt, stringifyLattice, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../core/index.js';
 import { CpuDeformBackend, type DeformBackend } from '../three/DeformBackend.js';
 import { EvaluationPointsHelper } from '../three/EvaluationPointsHelper.js';
 import { LatticeHelper } from '../three/LatticeHelper.js';
 import type { ExportFormat } from './assets/exportModel.js';
-import { DEFAULT_FIT, type EditorDocument, type FitSettings, type ModelRef } from './document/document.js';
+import { DEFAULT_FIT, sameModel, type EditorDocument, type FitSettings, type ModelRef } from './document/document.js';
 import { DocumentHistory } from './document/documentHistory.js';
 import { SceneLoader } from './document/sceneLoader.js';
 import { StructureEdits } from './document/structureEdits.js';
 import { errorText } from './errorText.js';
+import { AnimationFiles } from './files/animationFiles.js';
 import { FileActions } from './files/fileActions.js';
 import { JobQueue } from './jobs/jobQueue.js';
 import { KeyboardShortcuts, type ShortcutTarget } from './keyboard/keyboard.js';
+import type { TimelineKeyAction } from './keyboard/keymap.js';
 import { centroid, type Axis } from './latticeEdits.js';
 import type { SceneModel } from './model.js';
 import { Overlays } from './overlays/overlays.js';
@@ -20,6 +22,9 @@ import { Selection, rowsOrPlanesThrough } from './selection.js';
 import { SelectionGizmo, type GizmoMode } from './tools/gizmo.js';
 import { Picking } from './tools/picking.js';
 import { RestLatticeEdit } from './tools/restLatticeEdit.js';
+import { OnionSkin } from './timeline/onionSkin.js';
+import { Timeline } from './timeline/timeline.js';
+import { TimelineStrip, type TimelineStripHost } from './timeline/timelineStrip.js';
 import type { PanelHost, PanelState } from './ui/panel.js';
 import { Viewport } from './viewport/viewport.js';
 import { DEFAULT_VIEW, type ViewSettings } from './viewStyle/viewSettings.js';
@@ -41,7 +46,7 @@ const GIZMO_VERB: Record<GizmoMode, string> = { translate: 'Move', rotate: 'Rota
  * tell the deformer which points moved -> commit a document snapshot (one history step per action).
  * It is also the panel's host (PanelHost) and what the test hook reads.
  */
-export class Editor implements PanelHost, ShortcutTarget {
+export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
   readonly backend: DeformBackend;
   readonly viewport: Viewport;
   readonly overlays: Overlays;
@@ -57,6 +62,12 @@ export class Editor implements PanelHost, ShortcutTarget {
   readonly picking: Picking;
   /** The model in the scene and the lattice it is bound to. */
   readonly bound: BoundModel;
+  /** The animation and its playhead (the strip under the view drives it). */
+  readonly timeline: Timeline;
+  readonly timelineStrip: TimelineStrip;
+  readonly onionSkin: OnionSkin;
+  readonly animationFiles: AnimationFiles;
+  private allPoints: number[] = [];
   fit: FitSettings = { ...DEFAULT_FIT };
   ready = false;
   boxMode = false;
@@ -78,7 +89,11 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.overlays = new Overlays({ message: elements.message, stats: elements.stats, helpParent: document.body });
     const stats = this.overlays.stats;
     this.viewport = new Viewport(elements.container, {
-      beforeFrame: () => { if (this.bound.hasPending) this.bound.deformPending(); },
+      beforeFrame: () => {
+        // playback: only the lattice changes per frame (applyPoseAt, then all points to the deformer)
+        this.timeline.tick(performance.now());
+        if (this.bound.hasPending) this.bound.deformPending();
+      },
       rendered: (ms, now) => { stats.renderMs = ms; stats.frame(now); },
     });
     const { scene, camera, canvas } = this.viewport;
@@ -103,7 +118,10 @@ export class Editor implements PanelHost, ShortcutTarget {
     });
     this.docs = new DocumentHistory({
       capture: () => this.captureDocument(),
-      show: (d) => this.loader.show(d),
+      show: async (d) => {
+        await this.loader.show(d);
+        this.timeline.adoptText(d.animation);
+      },
       busy: () => this.points.active || this.gizmo.dragging,
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
@@ -115,6 +133,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       mirrorAxis: () => this.mirrorAxis,
       moved: (indices) => { this.bound.moved(indices); this.viewport.requestRender(); },
       finish: (label) => {
+        this.timeline.edited(); // on a key: that key; between keys: auto-key or "not keyed"
         const ms = this.bound.deformPending();
         this.docs.commit(label);
         return ms;
@@ -139,6 +158,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     });
     const replace = (lattice: Lattice, label: string) => {
       this.loader.installLattice(lattice, false);
+      this.timeline.follow(lattice); // keys resampled / reshaped with the lattice
       this.docs.commit(label);
     };
     this.restLattice = new RestLatticeEdit({
@@ -172,6 +192,32 @@ export class Editor implements PanelHost, ShortcutTarget {
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
     });
+
+    this.timeline = new Timeline({
+      lattice: () => this.bound.latticeOrNull,
+      posed: () => {
+        const n = this.lattice.count;
+        if (this.allPoints.length !== n) this.allPoints = Array.from({ length: n }, (_, i) => i);
+        this.bound.moved(this.allPoints);
+        this.viewport.requestRender();
+      },
+      commit: (label) => this.docs.commit(label),
+      status: (t) => this.overlays.message.show(t),
+      error: (t) => this.overlays.message.error(t),
+      changed: () => this.timelineChanged(),
+    });
+    this.onionSkin = new OnionSkin(scene);
+    this.animationFiles = new AnimationFiles({
+      model: () => this.model,
+      animation: () => this.timeline.animation,
+      withOwnLooks: async (work) => {
+        if (this.model) this.viewStyle.restoreOwnLooks(this.model);
+        try { return await work(); } finally { this.applyView(); }
+      },
+      status: (t) => this.overlays.message.show(t),
+      error: (t) => this.overlays.message.error(t),
+    });
+    this.timelineStrip = new TimelineStrip(this);
 
     // Order matters: the gizmo's and the pointer tool's pointerdown run before OrbitControls' so they can
     // switch orbiting off for presses they own.
@@ -214,7 +260,58 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   captureDocument(): EditorDocument {
     if (!this.model) throw new Error('no model');
-    return { model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit } };
+    // the animation belongs to the lattice of one model: another model starts without one
+    const shown = this.docs.doc;
+    if (shown && !sameModel(shown.model, this.model.ref)) this.timeline.clear();
+    else this.timeline.follow(this.lattice);
+    const animation = this.timeline.documentText();
+    return {
+      model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit },
+      ...(animation !== undefined ? { animation } : {}),
+    };
+  }
+
+  // ---------------------------------------------------------------- timeline
+
+  timelineKey(action: TimelineKeyAction): void {
+    if (!this.ready || !this.model) return;
+    const t = this.timeline;
+    if (action === 'playPause') t.togglePlay();
+    else if (action === 'stepBack') t.step(-1);
+    else if (action === 'stepForward') t.step(1);
+    else if (action === 'setKey') t.setKey();
+    else t.deleteKey();
+  }
+
+  setOnion(on: boolean): void {
+    this.timeline.onion = on;
+    this.timelineChanged();
+  }
+
+  saveAnimation(): void { this.animationFiles.save(); }
+  exportAnimatedGlb(): void { void this.animationFiles.exportGlb(); }
+
+  /** Loads an animation file: its lattice shape replaces the lattice (one undo step), at its first key. */
+  loadAnimationText(fileName: string, text: string): void {
+    const animation = this.animationFiles.parse(fileName, text);
+    if (!animation) return;
+    void this.jobs.run(async () => {
+      try {
+        this.timeline.load(animation);
+        this.loader.installLattice(poseAt(animation, animation.keys[0]!.time), true);
+        this.docs.commit('Load animation');
+        this.overlays.message.show(`Loaded ${fileName}: ${animation.keys.length} key${animation.keys.length === 1 ? '' : 's'}`);
+      } catch (error) {
+        this.overlays.message.error(`${fileName}: ${errorText(error)}`);
+      }
+      this.timelineChanged();
+    });
+  }
+
+  private timelineChanged(): void {
+    const t = this.timeline;
+    if (this.onionSkin?.update(t.animation, t.time, t.onion)) this.viewport.requestRender();
+    this.timelineStrip?.refresh();
   }
 
   undo(): Promise<void> { return this.jobs.run(() => this.docs.step('undo')); }
@@ -240,6 +337,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     await this.jobs.run(async () => {
       if (restored) {
         try {
+          this.timeline.adoptText(restored.doc.animation);
           Object.assign(this.view, restored.view ?? {});
           this.fit = { ...restored.doc.fit };
           await this.loader.load(restored.doc.model, restored.doc.subdivision, restored.doc.lattice);
@@ -262,6 +360,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       Object.assign(this.view, DEFAULT_VIEW);
       this.fit = { ...DEFAULT_FIT };
       this.restEdit = false;
+      this.timeline.clear();
       await this.loader.loadDefault();
       this.docs.restart();
       this.committed();
@@ -386,6 +485,8 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   dispose(): void {
     this.keyboard.dispose();
+    this.timelineStrip.dispose();
+    this.onionSkin.dispose();
     this.picking.dispose();
     this.gizmo.dispose();
     this.latticeHelper.dispose();

@@ -1,3 +1,4 @@
+import { poseAt } from '../core/index.js';
 import type { Editor } from './editor.js';
 
 declare global {
@@ -23,6 +24,25 @@ export interface LatticeworkHook {
   stats(): { lastUpdateMs: number; vertices: number };
   setModel(name: string, options?: { detail?: number }): Promise<void>;
   moveControlPoints(indices: number[], delta: [number, number, number]): number;
+  /** The timeline (browser tests drive it with the mouse and keys; this only reads). */
+  timeline: TimelineProbe;
+}
+
+export interface TimelineProbe {
+  keyTimes(): number[];
+  time(): number;
+  playing(): boolean;
+  interpolation(): string;
+  /** The live lattice's control points, flat xyz. */
+  latticePoints(): number[];
+  /** The core's poseAt(animation, t) control points, flat xyz (empty without an animation). */
+  poseAt(t: number): number[];
+  /** Page x of time t on the track, and the track's middle y. */
+  trackPoint(t: number): [number, number];
+  onionVisible(): number;
+  documentHasAnimation(): boolean;
+  /** Loads GLB bytes with three's GLTFLoader: morph targets per mesh, animations and their tracks. */
+  gltfInfo(bytes: number[]): Promise<{ meshes: number; morphTargets: number[]; targetNames: string[]; animations: { name: string; tracks: number; duration: number }[] }>;
 }
 
 /** Puts the hook on `window.__latticework`. */
@@ -63,5 +83,35 @@ function createTestHook(editor: Editor): LatticeworkHook {
     stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
     setModel: (name, options) => editor.setModel(name, options ?? {}),
     moveControlPoints: (indices, delta) => editor.points.move(indices, delta),
+    timeline: {
+      keyTimes: () => editor.timeline.animation?.keys.map((k) => k.time) ?? [],
+      time: () => editor.timeline.time,
+      playing: () => editor.timeline.playing,
+      interpolation: () => editor.timeline.animation?.interpolation ?? '',
+      latticePoints: () => Array.from(editor.lattice.points),
+      poseAt: (t) => (editor.timeline.animation ? Array.from(poseAt(editor.timeline.animation, t).points) : []),
+      trackPoint: (t) => {
+        const track = editor.timelineStrip.element.querySelector('.tl-track')!.getBoundingClientRect();
+        return [editor.timelineStrip.timeToClientX(t), track.top + track.height / 2];
+      },
+      onionVisible: () => editor.onionSkin.visibleKeys,
+      documentHasAnimation: () => editor.doc?.animation !== undefined,
+      gltfInfo: async (bytes) => {
+        const { GLTFLoader } = await import('three/addons/loaders/GLTFLoader.js');
+        const gltf = await new GLTFLoader().parseAsync(new Uint8Array(bytes).buffer, '');
+        const morphTargets: number[] = [];
+        let targetNames: string[] = [];
+        gltf.scene.traverse((o) => {
+          const m = o as import('three').Mesh;
+          if (!m.isMesh) return;
+          morphTargets.push(m.geometry.morphAttributes.position?.length ?? 0);
+          if (m.morphTargetDictionary) targetNames = Object.keys(m.morphTargetDictionary);
+        });
+        return {
+          meshes: morphTargets.length, morphTargets, targetNames,
+          animations: gltf.animations.map((a) => ({ name: a.name, tracks: a.tracks.length, duration: a.duration })),
+        };
+      },
+    },
   };
 }

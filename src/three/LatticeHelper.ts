@@ -78,6 +78,14 @@ export class LatticeHelper extends THREE.Group {
     this.add(this.ghost, this.lines, this.points);
   }
 
+  /** A thin translucent copy (onion skin): lines only, at `opacity`, drawn under the live lattice. */
+  ghostStyle(opacity: number): void {
+    this.points.visible = false;
+    const lines = this.lines.material as THREE.LineBasicMaterial;
+    lines.opacity = opacity;
+    this.lines.renderOrder = 999;
+  }
+
   set pointSize(px: number) {
     (this.points.material as THREE.PointsMaterial).size = px;
   }

@@ -8,6 +8,8 @@ export interface SavedState {
   lattice: string;
   settings: Record<string, unknown>;
   subdivision: number;
+  /** The timeline's animation file text; absent in states saved before the timeline (still valid). */
+  animation?: string;
 }
 
 const DB_NAME = 'latticework';
@@ -61,6 +63,7 @@ export function stateProblem(value: unknown): string | undefined {
     return `model.kind ${JSON.stringify(model.kind)} is neither 'builtin' nor 'file'`;
   }
   if (typeof value.lattice !== 'string') return 'lattice is not a string';
+  if (value.animation !== undefined && typeof value.animation !== 'string') return 'animation is not a string';
   if (!isRecord(value.settings)) return 'settings is not an object';
   const sub = value.subdivision;
   if (typeof sub !== 'number' || !Number.isInteger(sub) || sub < 0 || sub > 3) return `subdivision ${String(sub)} is not 0..3`;

@@ -21,6 +21,11 @@ export interface EditorDocument {
   /** Loop subdivision level 0..3 applied to the rest geometry before binding. */
   subdivision: number;
   fit: FitSettings;
+  /**
+   * The timeline's animation (core stringifyAnimation text, keys of the lattice's shape); absent until
+   * the first key. Optional so documents and autosaves from before the timeline still load.
+   */
+  animation?: string;
 }
 
 export const DEFAULT_MODEL: ModelRef = { kind: 'builtin', name: 'teapot' };
@@ -37,7 +42,7 @@ export function sameModel(a: ModelRef, b: ModelRef): boolean {
 /** Whether two snapshots describe the same document (one undo step needs them to differ). */
 export function sameDocument(a: EditorDocument, b: EditorDocument): boolean {
   return a.lattice === b.lattice && a.subdivision === b.subdivision && sameModel(a.model, b.model)
-    && a.fit.oriented === b.fit.oriented && a.fit.padding === b.fit.padding;
+    && a.fit.oriented === b.fit.oriented && a.fit.padding === b.fit.padding && a.animation === b.animation;
 }
 
 /** What must be rebuilt to go from document a to document b. */

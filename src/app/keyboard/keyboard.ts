@@ -1,5 +1,5 @@
 import type { GizmoMode } from '../tools/gizmo.js';
-import { keyBinding, type KeyAction } from './keymap.js';
+import { keyBinding, type KeyAction, type TimelineKeyAction } from './keymap.js';
 
 /** The editor commands the shortcuts drive. */
 export interface ShortcutTarget {
@@ -14,6 +14,7 @@ export interface ShortcutTarget {
   startBoxSelect(): void;
   toggleMirror(): void;
   frame(): void;
+  timelineKey(action: TimelineKeyAction): void;
 }
 
 /** One command per key action. */
@@ -24,6 +25,9 @@ function shortcutCommands(t: ShortcutTarget): Record<KeyAction, () => void> {
     gizmoTranslate: () => t.setGizmoMode('translate'), gizmoRotate: () => t.setGizmoMode('rotate'),
     gizmoScale: () => t.setGizmoMode('scale'), boxSelect: () => t.startBoxSelect(),
     toggleMirror: () => t.toggleMirror(), frame: () => t.frame(),
+    playPause: () => t.timelineKey('playPause'), stepBack: () => t.timelineKey('stepBack'),
+    stepForward: () => t.timelineKey('stepForward'), setKey: () => t.timelineKey('setKey'),
+    deleteKey: () => t.timelineKey('deleteKey'),
   };
 }
 

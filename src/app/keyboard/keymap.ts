@@ -1,7 +1,11 @@
 /** What a key press asks the editor to do. */
 export type KeyAction =
   | 'undo' | 'redo' | 'toggleHelp' | 'escape' | 'selectAll' | 'selectNone'
-  | 'gizmoTranslate' | 'gizmoRotate' | 'gizmoScale' | 'boxSelect' | 'toggleMirror' | 'frame';
+  | 'gizmoTranslate' | 'gizmoRotate' | 'gizmoScale' | 'boxSelect' | 'toggleMirror' | 'frame'
+  | TimelineKeyAction;
+
+/** The timeline's keys (Blender's): Space play/pause, ←/→ a frame, K or I set key, Alt+K or Delete delete it. */
+export type TimelineKeyAction = 'playPause' | 'stepBack' | 'stepForward' | 'setKey' | 'deleteKey';
 
 /** The parts of a KeyboardEvent the mapping reads (so it is testable without a DOM). */
 export interface KeyPress {
@@ -23,7 +27,12 @@ export interface KeyBinding {
 /** Letter keys by physical position (Alt+A types 'å' on a Mac; layouts differ), like Blender's keymap. */
 const LETTERS: Readonly<Record<string, KeyAction>> = {
   a: 'selectAll', g: 'gizmoTranslate', w: 'gizmoTranslate', r: 'gizmoRotate', e: 'gizmoRotate',
-  s: 'gizmoScale', b: 'boxSelect', m: 'toggleMirror', f: 'frame',
+  s: 'gizmoScale', b: 'boxSelect', m: 'toggleMirror', f: 'frame', k: 'setKey', i: 'setKey',
+};
+
+/** Named keys (KeyboardEvent.key) without modifiers; Space and arrows must not scroll or press a button. */
+const NAMED: Readonly<Record<string, KeyAction>> = {
+  ' ': 'playPause', ArrowLeft: 'stepBack', ArrowRight: 'stepForward', Delete: 'deleteKey',
 };
 
 function isTextField(t: KeyPress['target']): boolean {
@@ -46,7 +55,12 @@ export function keyBinding(e: KeyPress): KeyBinding | null {
   if (key === '?') return { action: 'toggleHelp', preventDefault: false };
   if (key === 'Escape') return { action: 'escape', preventDefault: false };
   const k = e.code.startsWith('Key') ? e.code.slice(3).toLowerCase() : key.toLowerCase();
-  if (e.altKey) return k === 'a' ? { action: 'selectNone', preventDefault: true } : null;
+  if (e.altKey) {
+    if (k === 'a') return { action: 'selectNone', preventDefault: true };
+    return k === 'k' ? { action: 'deleteKey', preventDefault: true } : null;
+  }
+  const named = NAMED[key];
+  if (named) return { action: named, preventDefault: true };
   const action = LETTERS[k];
   return action ? { action, preventDefault: false } : null;
 }

@@ -108,8 +108,10 @@ export class Viewport {
   }
 
   resize(): void {
-    const w = Math.max(1, this.window.innerWidth);
-    const h = Math.max(1, this.window.innerHeight);
+    // the container's size: the page may keep strips (the timeline) outside the view
+    const box = this.canvas.parentElement;
+    const w = Math.max(1, box?.clientWidth || this.window.innerWidth);
+    const h = Math.max(1, box?.clientHeight || this.window.innerHeight);
     this.renderer.setSize(w, h);
     const offset = w > 2.2 * PANEL_WIDTH ? PANEL_WIDTH : 0;
     this.camera.aspect = (w + offset) / h;

@@ -1,0 +1,70 @@
+import { parseAnimation, stringifyAnimation, type LatticeAnimation } from '../../core/index.js';
+import { EDITOR_MAX_COUNT } from '../document/structureEdits.js';
+import { modelLabel } from '../document/document.js';
+import { errorText } from '../errorText.js';
+import type { SceneModel } from '../model.js';
+import { download } from './download.js';
+
+/** What the animation files need from the editor. */
+export interface AnimationFileHost {
+  model(): SceneModel | null;
+  animation(): LatticeAnimation | null;
+  /** Runs `work` with the model's own materials (no x-ray, no volume colours). */
+  withOwnLooks<T>(work: () => Promise<T>): Promise<T>;
+  status(text: string): void;
+  error(text: string): void;
+}
+
+/** Save the animation file, export the animated GLB; parse a loaded file (the editor installs it). */
+export class AnimationFiles {
+  private readonly host: AnimationFileHost;
+
+  constructor(host: AnimationFileHost) {
+    this.host = host;
+  }
+
+  save(): void {
+    const a = this.host.animation();
+    if (!a) {
+      this.host.status('No animation yet: set a key (K) first');
+      return;
+    }
+    download(new Blob([stringifyAnimation(a)], { type: 'application/json' }), 'animation.json');
+    this.host.status('Saved animation.json');
+  }
+
+  /** The animation in `text`, or null after reporting the parser's message (which names the field). */
+  parse(fileName: string, text: string): LatticeAnimation | null {
+    try {
+      const a = parseAnimation(text, fileName);
+      const big = a.shape.counts.findIndex((n) => n > EDITOR_MAX_COUNT);
+      if (big >= 0) throw new Error(`${fileName}: counts[${big}] is ${a.shape.counts[big]}; the editor edits up to ${EDITOR_MAX_COUNT} control points per axis`);
+      return a;
+    } catch (error) {
+      const m = errorText(error);
+      this.host.error(m.includes(fileName) ? m : `${fileName}: ${m}`);
+      return null;
+    }
+  }
+
+  async exportGlb(): Promise<void> {
+    const model = this.host.model();
+    const a = this.host.animation();
+    if (!model) return;
+    if (!a) {
+      this.host.status('No animation yet: set keys (K) first; Export GLB in the File folder writes the current pose');
+      return;
+    }
+    const name = `${modelLabel(model.ref)}-animated.glb`;
+    try {
+      const { exportAnimatedGlb } = await import('./animatedExport.js');
+      const out = await this.host.withOwnLooks(() => exportAnimatedGlb(model, a));
+      download(new Blob([out.bytes as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' }), name);
+      const sparse = out.report.sparseAccessors ? `, ${out.report.sparseAccessors} sparse` : '';
+      this.host.status(`Exported ${name}: ${a.keys.length} morph target${a.keys.length === 1 ? '' : 's'} on ${out.report.primitives} primitive${out.report.primitives === 1 ? '' : 's'}${sparse}`
+        + (out.warnings.length ? ` (${out.warnings.length} warning${out.warnings.length === 1 ? '' : 's'}: ${out.warnings[0]})` : ''));
+    } catch (error) {
+      this.host.error(`Export GLB (animated) failed: ${errorText(error)}`);
+    }
+  }
+}
