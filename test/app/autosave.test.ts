@@ -37,3 +37,20 @@ describe('Autosave', () => {
     expect(saved).toHaveLength(1);
   });
 });
+
+describe('saved documents with the timeline', async () => {
+  const { fromSavedState } = await import('../../src/app/autosave.js');
+  const { stateProblem } = await vi.importActual<typeof import('../../src/app/assets/persistence.js')>('../../src/app/assets/persistence.js');
+  const doc = { model: { kind: 'builtin' as const, name: 'teapot' }, lattice: 'L', subdivision: 0, fit: { oriented: false, padding: 0.05 } };
+
+  it('carries the animation text both ways; an autosave from before the timeline loads without one', () => {
+    const state = toSavedState({ ...doc, animation: 'A' }, DEFAULT_VIEW);
+    expect(state.animation).toBe('A');
+    expect(fromSavedState(state).doc.animation).toBe('A');
+    const old = toSavedState(doc, DEFAULT_VIEW);
+    expect('animation' in old).toBe(false);
+    expect(stateProblem(old)).toBeUndefined();
+    expect(fromSavedState(old).doc.animation).toBeUndefined();
+    expect(stateProblem({ ...old, animation: 3 })).toMatch(/animation/);
+  });
+});

@@ -24,7 +24,7 @@ export class OnionSkin {
   constructor(scene: THREE.Object3D) {
     for (const h of [this.prev, this.next]) {
       h.name = 'OnionSkin';
-      h.ghostStyle(0.35);
+      h.ghostStyle(0.6);
       h.visible = false;
       scene.add(h);
     }

@@ -161,10 +161,12 @@ export class TimelineStrip {
     const fps = this.host.timeline.fps;
     const ticks: HTMLElement[] = [];
     // a label every second, a small tick every 5 frames when there is room for them
-    const frameStep = width / (end * fps) * 5 >= 8 ? 5 : fps;
-    for (let f = 0; f <= end * fps + 1e-9; f += frameStep) {
-      const second = Math.abs(f / fps - Math.round(f / fps)) < 1e-9;
-      const tick = el('div', { className: second ? 'tl-tick major' : 'tl-tick' }, second ? `${Math.round(f / fps)}s` : '');
+    const small = (width / (end * fps)) * 5 >= 8;
+    const frames = Math.round(end * fps);
+    for (let f = 0; f <= frames; f++) {
+      const second = f === 0 || Math.floor(f / fps) !== Math.floor((f - 1) / fps); // the first frame of each second
+      if (!second && !(small && f % 5 === 0)) continue;
+      const tick = el('div', { className: second ? 'tl-tick major' : 'tl-tick' }, second ? `${Math.floor(f / fps)}s` : '');
       tick.style.left = `${PAD + timeToX(f / fps, width, end)}px`;
       ticks.push(tick);
     }

@@ -53,3 +53,21 @@ describe('keyBinding', () => {
     expect(keyBinding(press('z', { ctrlKey: true, target: select }))?.action).toBe('undo');
   });
 });
+
+describe('timeline keys', () => {
+  it('Space plays, arrows step, K and I key, Alt+K and Delete delete; all keep the browser out', () => {
+    expect(keyBinding(press(' '))).toEqual({ action: 'playPause', preventDefault: true });
+    expect(keyBinding(press('ArrowLeft'))?.action).toBe('stepBack');
+    expect(keyBinding(press('ArrowRight'))?.action).toBe('stepForward');
+    expect(keyBinding(press('k'))?.action).toBe('setKey');
+    expect(keyBinding(press('i'))?.action).toBe('setKey');
+    expect(keyBinding(press('k', { altKey: true }))).toEqual({ action: 'deleteKey', preventDefault: true });
+    expect(keyBinding(press('Delete'))?.action).toBe('deleteKey');
+  });
+
+  it('leaves them to text fields and dropdowns', () => {
+    expect(keyBinding(press(' ', { target: { tagName: 'INPUT', type: 'number' } }))).toBeNull();
+    expect(keyBinding(press('ArrowLeft', { target: { tagName: 'INPUT', type: 'text' } }))).toBeNull();
+    expect(keyBinding(press('ArrowLeft', { target: { tagName: 'SELECT' } }))).toBeNull();
+  });
+});
