@@ -1,14 +1,14 @@
-import { poseAt, stringifyLattice, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../core/index.js';
+import { stringifyLattice, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../core/index.js';
 import { CpuDeformBackend, type DeformBackend } from '../three/DeformBackend.js';
 import { EvaluationPointsHelper } from '../three/EvaluationPointsHelper.js';
 import { LatticeHelper } from '../three/LatticeHelper.js';
+import { AnimationRoom } from './animation/animationRoom.js';
 import type { ExportFormat } from './assets/exportModel.js';
 import { DEFAULT_FIT, sameModel, type EditorDocument, type FitSettings, type ModelRef } from './document/document.js';
 import { DocumentHistory } from './document/documentHistory.js';
 import { SceneLoader } from './document/sceneLoader.js';
 import { StructureEdits } from './document/structureEdits.js';
 import { errorText } from './errorText.js';
-import { AnimationFiles } from './files/animationFiles.js';
 import { FileActions } from './files/fileActions.js';
 import { JobQueue } from './jobs/jobQueue.js';
 import { KeyboardShortcuts, type ShortcutTarget } from './keyboard/keyboard.js';
@@ -22,9 +22,6 @@ import { Selection, rowsOrPlanesThrough } from './selection.js';
 import { SelectionGizmo, type GizmoMode } from './tools/gizmo.js';
 import { Picking } from './tools/picking.js';
 import { RestLatticeEdit } from './tools/restLatticeEdit.js';
-import { OnionSkin } from './timeline/onionSkin.js';
-import { Timeline } from './timeline/timeline.js';
-import { TimelineStrip, type TimelineStripHost } from './timeline/timelineStrip.js';
 import type { PanelHost, PanelState } from './ui/panel.js';
 import { Viewport } from './viewport/viewport.js';
 import { DEFAULT_VIEW, type ViewSettings } from './viewStyle/viewSettings.js';
@@ -46,7 +43,7 @@ const GIZMO_VERB: Record<GizmoMode, string> = { translate: 'Move', rotate: 'Rota
  * tell the deformer which points moved -> commit a document snapshot (one history step per action).
  * It is also the panel's host (PanelHost) and what the test hook reads.
  */
-export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
+export class Editor implements PanelHost, ShortcutTarget {
   readonly backend: DeformBackend;
   readonly viewport: Viewport;
   readonly overlays: Overlays;
@@ -62,11 +59,8 @@ export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
   readonly picking: Picking;
   /** The model in the scene and the lattice it is bound to. */
   readonly bound: BoundModel;
-  /** The animation and its playhead (the strip under the view drives it). */
-  readonly timeline: Timeline;
-  readonly timelineStrip: TimelineStrip;
-  readonly onionSkin: OnionSkin;
-  readonly animationFiles: AnimationFiles;
+  /** The timeline: the animation, its playhead, the strip under the view, onion skin, animation files. */
+  readonly animation: AnimationRoom;
   private allPoints: number[] = [];
   fit: FitSettings = { ...DEFAULT_FIT };
   ready = false;
@@ -91,7 +85,7 @@ export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
     this.viewport = new Viewport(elements.container, {
       beforeFrame: () => {
         // playback: only the lattice changes per frame (applyPoseAt, then all points to the deformer)
-        this.timeline.tick(performance.now());
+        this.animation.timeline.tick(performance.now());
         if (this.bound.hasPending) this.bound.deformPending();
       },
       rendered: (ms, now) => { stats.renderMs = ms; stats.frame(now); },
@@ -120,7 +114,7 @@ export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
       capture: () => this.captureDocument(),
       show: async (d) => {
         await this.loader.show(d);
-        this.timeline.adoptText(d.animation);
+        this.animation.timeline.adoptText(d.animation);
       },
       busy: () => this.points.active || this.gizmo.dragging,
       status: (t) => this.overlays.message.show(t),
@@ -133,7 +127,7 @@ export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
       mirrorAxis: () => this.mirrorAxis,
       moved: (indices) => { this.bound.moved(indices); this.viewport.requestRender(); },
       finish: (label) => {
-        this.timeline.edited(); // on a key: that key; between keys: auto-key or "not keyed"
+        this.animation.timeline.edited(); // on a key: that key; between keys: auto-key or "not keyed"
         const ms = this.bound.deformPending();
         this.docs.commit(label);
         return ms;
@@ -158,7 +152,7 @@ export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
     });
     const replace = (lattice: Lattice, label: string) => {
       this.loader.installLattice(lattice, false);
-      this.timeline.follow(lattice); // keys resampled / reshaped with the lattice
+      this.animation.timeline.follow(lattice); // keys resampled / reshaped with the lattice
       this.docs.commit(label);
     };
     this.restLattice = new RestLatticeEdit({
@@ -193,31 +187,28 @@ export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
       error: (t) => this.overlays.message.error(t),
     });
 
-    this.timeline = new Timeline({
+    this.animation = new AnimationRoom({
+      scene,
+      model: () => this.model,
       lattice: () => this.bound.latticeOrNull,
-      posed: () => {
+      posedAll: () => {
         const n = this.lattice.count;
         if (this.allPoints.length !== n) this.allPoints = Array.from({ length: n }, (_, i) => i);
         this.bound.moved(this.allPoints);
         this.viewport.requestRender();
       },
       commit: (label) => this.docs.commit(label),
-      status: (t) => this.overlays.message.show(t),
-      error: (t) => this.overlays.message.error(t),
-      changed: () => this.timelineChanged(),
-    });
-    this.onionSkin = new OnionSkin(scene);
-    this.animationFiles = new AnimationFiles({
-      model: () => this.model,
-      animation: () => this.timeline.animation,
+      installLattice: (lattice) => this.loader.installLattice(lattice, true),
+      run: (job) => this.jobs.run(job),
       withOwnLooks: async (work) => {
         if (this.model) this.viewStyle.restoreOwnLooks(this.model);
         try { return await work(); } finally { this.applyView(); }
       },
+      requestRender: () => this.viewport.requestRender(),
+      ready: () => this.ready && !!this.model,
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
     });
-    this.timelineStrip = new TimelineStrip(this);
 
     // Order matters: the gizmo's and the pointer tool's pointerdown run before OrbitControls' so they can
     // switch orbiting off for presses they own.
@@ -262,57 +253,17 @@ export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
     if (!this.model) throw new Error('no model');
     // the animation belongs to the lattice of one model: another model starts without one
     const shown = this.docs.doc;
-    if (shown && !sameModel(shown.model, this.model.ref)) this.timeline.clear();
-    else this.timeline.follow(this.lattice);
-    const animation = this.timeline.documentText();
+    if (shown && !sameModel(shown.model, this.model.ref)) this.animation.timeline.clear();
+    else this.animation.timeline.follow(this.lattice);
+    const animation = this.animation.timeline.documentText();
     return {
       model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit },
       ...(animation !== undefined ? { animation } : {}),
     };
   }
 
-  // ---------------------------------------------------------------- timeline
-
-  timelineKey(action: TimelineKeyAction): void {
-    if (!this.ready || !this.model) return;
-    const t = this.timeline;
-    if (action === 'playPause') t.togglePlay();
-    else if (action === 'stepBack') t.step(-1);
-    else if (action === 'stepForward') t.step(1);
-    else if (action === 'setKey') t.setKey();
-    else t.deleteKey();
-  }
-
-  setOnion(on: boolean): void {
-    this.timeline.onion = on;
-    this.timelineChanged();
-  }
-
-  saveAnimation(): void { this.animationFiles.save(); }
-  exportAnimatedGlb(): void { void this.animationFiles.exportGlb(); }
-
-  /** Loads an animation file: its lattice shape replaces the lattice (one undo step), at its first key. */
-  loadAnimationText(fileName: string, text: string): void {
-    const animation = this.animationFiles.parse(fileName, text);
-    if (!animation) return;
-    void this.jobs.run(async () => {
-      try {
-        this.timeline.load(animation);
-        this.loader.installLattice(poseAt(animation, animation.keys[0]!.time), true);
-        this.docs.commit('Load animation');
-        this.overlays.message.show(`Loaded ${fileName}: ${animation.keys.length} key${animation.keys.length === 1 ? '' : 's'}`);
-      } catch (error) {
-        this.overlays.message.error(`${fileName}: ${errorText(error)}`);
-      }
-      this.timelineChanged();
-    });
-  }
-
-  private timelineChanged(): void {
-    const t = this.timeline;
-    if (this.onionSkin?.update(t.animation, t.time, t.onion)) this.viewport.requestRender();
-    this.timelineStrip?.refresh();
-  }
+  /** Space, ←/→, K/I, Alt+K/Delete (the timeline's keys). */
+  timelineKey(action: TimelineKeyAction): void { this.animation.key(action); }
 
   undo(): Promise<void> { return this.jobs.run(() => this.docs.step('undo')); }
   redo(): Promise<void> { return this.jobs.run(() => this.docs.step('redo')); }
@@ -337,7 +288,7 @@ export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
     await this.jobs.run(async () => {
       if (restored) {
         try {
-          this.timeline.adoptText(restored.doc.animation);
+          this.animation.timeline.adoptText(restored.doc.animation);
           Object.assign(this.view, restored.view ?? {});
           this.fit = { ...restored.doc.fit };
           await this.loader.load(restored.doc.model, restored.doc.subdivision, restored.doc.lattice);
@@ -360,7 +311,7 @@ export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
       Object.assign(this.view, DEFAULT_VIEW);
       this.fit = { ...DEFAULT_FIT };
       this.restEdit = false;
-      this.timeline.clear();
+      this.animation.timeline.clear();
       await this.loader.loadDefault();
       this.docs.restart();
       this.committed();
@@ -485,8 +436,7 @@ export class Editor implements PanelHost, ShortcutTarget, TimelineStripHost {
 
   dispose(): void {
     this.keyboard.dispose();
-    this.timelineStrip.dispose();
-    this.onionSkin.dispose();
+    this.animation.dispose();
     this.picking.dispose();
     this.gizmo.dispose();
     this.latticeHelper.dispose();

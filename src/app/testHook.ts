@@ -84,17 +84,17 @@ function createTestHook(editor: Editor): LatticeworkHook {
     setModel: (name, options) => editor.setModel(name, options ?? {}),
     moveControlPoints: (indices, delta) => editor.points.move(indices, delta),
     timeline: {
-      keyTimes: () => editor.timeline.animation?.keys.map((k) => k.time) ?? [],
-      time: () => editor.timeline.time,
-      playing: () => editor.timeline.playing,
-      interpolation: () => editor.timeline.animation?.interpolation ?? '',
+      keyTimes: () => editor.animation.timeline.animation?.keys.map((k) => k.time) ?? [],
+      time: () => editor.animation.timeline.time,
+      playing: () => editor.animation.timeline.playing,
+      interpolation: () => editor.animation.timeline.animation?.interpolation ?? '',
       latticePoints: () => Array.from(editor.lattice.points),
-      poseAt: (t) => (editor.timeline.animation ? Array.from(poseAt(editor.timeline.animation, t).points) : []),
+      poseAt: (t) => (editor.animation.timeline.animation ? Array.from(poseAt(editor.animation.timeline.animation, t).points) : []),
       trackPoint: (t) => {
-        const track = editor.timelineStrip.element.querySelector('.tl-track')!.getBoundingClientRect();
-        return [editor.timelineStrip.timeToClientX(t), track.top + track.height / 2];
+        const track = editor.animation.strip.element.querySelector('.tl-track')!.getBoundingClientRect();
+        return [editor.animation.strip.timeToClientX(t), track.top + track.height / 2];
       },
-      onionVisible: () => editor.onionSkin.visibleKeys,
+      onionVisible: () => editor.animation.onionSkin.visibleKeys,
       documentHasAnimation: () => editor.doc?.animation !== undefined,
       gltfInfo: async (bytes) => {
         const { GLTFLoader } = await import('three/addons/loaders/GLTFLoader.js');
