@@ -206,6 +206,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       },
       requestRender: () => this.viewport.requestRender(),
       ready: () => this.ready && !!this.model,
+      busy: () => this.points.active || this.gizmo.dragging,
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
     });

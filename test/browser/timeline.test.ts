@@ -1,10 +1,12 @@
 // The timeline strip driven as a person drives it: keys with K, poses by dragging control points,
 // scrubbing and dragging keys with the mouse, Space / arrows, Delete key, undo, reload, animated GLB export.
 import { readFile } from 'node:fs/promises';
+import { createRequire } from 'node:module';
+import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Download, Page } from 'playwright-core';
-import { screenshot, startEditorHarness, waitForReady, READY_TIMEOUT, STEP_TIMEOUT, type EditorHarness, type EditorPage } from './harness.js';
-import { hook, typeInto, waitForMessage } from './editorDriver.js';
+import { FIXTURES, screenshot, startEditorHarness, waitForReady, READY_TIMEOUT, STEP_TIMEOUT, type EditorHarness, type EditorPage } from './harness.js';
+import { hook, typeInto, waitForMessage, waitForModelChange } from './editorDriver.js';
 
 vi.setConfig({ testTimeout: 240_000, hookTimeout: 180_000 });
 
@@ -45,6 +47,17 @@ function expectNoOverlap(l: Awaited<ReturnType<typeof layout>>): void {
   expect(l.canvas.bottom, 'the canvas ends above the timeline').toBeLessThanOrEqual(l.timeline.top + 0.5);
   expect(l.panel.bottom, 'the panel ends above the timeline').toBeLessThanOrEqual(l.timeline.top + 0.5);
   expect(l.canvas.width).toBeCloseTo(l.w, 0);
+}
+
+const validator = createRequire(import.meta.url)('gltf-validator') as { validateBytes(data: Uint8Array, options?: object): Promise<{ issues: { numErrors: number; messages: { code: string; message: string }[] } }> };
+
+/** Clicks the strip's animated export and returns the GLB bytes. */
+async function exportAnimated(page: Page): Promise<{ name: string; bytes: Buffer }> {
+  const [file]: [Download, void] = await Promise.all([
+    page.waitForEvent('download', { timeout: STEP_TIMEOUT * 2 }),
+    page.click('#timeline button[data-action="export"]'),
+  ]);
+  return { name: file.suggestedFilename(), bytes: await readFile(await file.path()) };
 }
 
 const maxDiff = (a: number[], b: number[]) => a.reduce((m, v, i) => Math.max(m, Math.abs(v - b[i]!)), a.length === b.length ? 0 : Infinity);
@@ -157,12 +170,10 @@ describe('timeline', () => {
   });
 
   it('exports an animated GLB that GLTFLoader loads with one morph target per key', async () => {
-    const [file]: [Download, void] = await Promise.all([
-      page.waitForEvent('download', { timeout: STEP_TIMEOUT * 2 }),
-      page.click('#timeline button[data-action="export"]'),
-    ]);
-    expect(file.suggestedFilename()).toMatch(/-animated\.glb$/);
-    const bytes = await readFile(await file.path());
+    const { name, bytes } = await exportAnimated(page);
+    expect(name).toMatch(/-animated\.glb$/);
+    const report = await validator.validateBytes(new Uint8Array(bytes), { maxIssues: 20 });
+    expect(report.issues.numErrors, JSON.stringify(report.issues.messages)).toBe(0);
     const info = await probe(page, 'gltfInfo', [...bytes]);
     const keys = (await probe(page, 'keyTimes')).length;
     expect(info.meshes).toBeGreaterThan(0);
@@ -203,6 +214,27 @@ describe('timeline', () => {
     const right = await page.evaluate(() => Math.max(...[...document.querySelectorAll('#timeline .tl-bar > *:not([hidden])')].map((e) => e.getBoundingClientRect().right)));
     expect(right).toBeLessThanOrEqual(l.w);
     await screenshot(page, 'timeline-04-onion-1024');
+  });
+
+  it('an imported GLB starts without an animation and exports through its own bytes with one target per key', async () => {
+    const before = await hook(page, 'modelInfo');
+    await page.setInputFiles('#file-input', join(FIXTURES, 'two-meshes.glb'));
+    await waitForModelChange(page, before);
+    expect(await probe(page, 'keyTimes')).toEqual([]);
+    await page.keyboard.press('k');
+    await clickTrack(page, 0.5);
+    await dragPoint(page, 63, 50, -40);
+    await page.keyboard.press('k');
+    expect(await probe(page, 'keyTimes')).toEqual([0, 0.5]);
+    const { name, bytes } = await exportAnimated(page);
+    expect(name).toBe('two-meshes-animated.glb');
+    const report = await validator.validateBytes(new Uint8Array(bytes), { maxIssues: 20 });
+    expect(report.issues.numErrors, JSON.stringify(report.issues.messages)).toBe(0);
+    const info = await probe(page, 'gltfInfo', [...bytes]);
+    expect(info.meshes).toBe(2);
+    expect(info.morphTargets).toEqual([2, 2]);
+    expect(info.animations[0]!.duration).toBeCloseTo(0.5, 5);
+    await screenshot(page, 'timeline-05-imported-glb');
     expect(editor.errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
   });
 });

@@ -24,6 +24,8 @@ export interface AnimationHost {
   requestRender(): void;
   /** False before the first model is in: keys do nothing. */
   ready(): boolean;
+  /** A point or gizmo drag is running. */
+  busy(): boolean;
   status(text: string): void;
   error(text: string): void;
 }
@@ -49,6 +51,7 @@ export class AnimationRoom implements TimelineStripHost {
       status: (t) => host.status(t),
       error: (t) => host.error(t),
       changed: () => this.changed(),
+      busy: () => host.busy(),
     });
     this.onionSkin = new OnionSkin(host.scene);
     this.files = new AnimationFiles({

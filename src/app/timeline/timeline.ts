@@ -18,6 +18,8 @@ export interface TimelineHost {
   error(text: string): void;
   /** Something the strip shows changed (time, keys, play state, toggles). */
   changed(): void;
+  /** True mid-drag: playback holds still so the drag is not overwritten. */
+  busy(): boolean;
 }
 
 /**
@@ -204,6 +206,10 @@ export class Timeline {
   tick(now: number): void {
     const range = playRange(this.current);
     if (!this.playing || !range) return;
+    if (this.host.busy()) {
+      this.lastTick = 0; // resume from here after the drag, without a jump
+      return;
+    }
     if (this.lastTick > 0) {
       this.frameMs = now - this.lastTick;
       this.time = advance(this.time, this.frameMs / 1000, range);
@@ -219,7 +225,13 @@ export class Timeline {
   edited(): void {
     const lattice = this.host.lattice();
     if (!lattice || !this.current) return;
+    if (this.playing) {
+      // an edit during playback stops it where it is (pause() would pose over the edit)
+      this.playing = false;
+      this.frameMs = 0;
+    }
     const t = snapToFrame(this.time, this.fps);
+    this.time = t;
     const what = editDisposition(this.current, t, this.autoKey);
     if (what === 'key' || what === 'autokey') {
       this.replace(setKey(this.current, t, lattice));

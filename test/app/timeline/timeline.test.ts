@@ -12,6 +12,7 @@ function setup() {
     status: (t) => log.status.push(t),
     error: (t) => log.errors.push(t),
     changed: () => {},
+    busy: () => false,
   });
   const nudge = (i: number, dy: number) => {
     const [x, y, z] = live.lattice.getPoint(i);
