@@ -235,6 +235,36 @@ describe('timeline', () => {
     expect(info.morphTargets).toEqual([2, 2]);
     expect(info.animations[0]!.duration).toBeCloseTo(0.5, 5);
     await screenshot(page, 'timeline-05-imported-glb');
+  });
+
+  it('Save anim writes the animation file; Load anim puts it back exactly; a broken file is refused naming the field', async () => {
+    const [file]: [Download, void] = await Promise.all([
+      page.waitForEvent('download', { timeout: STEP_TIMEOUT }),
+      page.click('#timeline button[data-action="save"]'),
+    ]);
+    expect(file.suggestedFilename()).toBe('animation.json');
+    const text = await readFile(await file.path(), 'utf8');
+    const saved = JSON.parse(text) as { format: string; keys: { time: number; points: number[][] }[] };
+    expect(saved.format).toBe('latticework/animation');
+    expect(saved.keys.map((k) => k.time)).toEqual([0, 0.5]);
+
+    await typeInto(page, 'nx', '5', 'Lattice');
+    await page.waitForFunction(() => (window as unknown as { __latticework: { controlPointCount(): number } }).__latticework.controlPointCount() === 80,
+      undefined, { timeout: STEP_TIMEOUT });
+    const input = page.locator('#timeline input[type="file"]');
+    await input.setInputFiles({ name: 'animation.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+    await waitForMessage(page, /Loaded animation\.json: 2 keys/);
+    expect(await hook(page, 'controlPointCount')).toBe(64);
+    expect(await probe(page, 'keyTimes')).toEqual([0, 0.5]);
+    expect(maxDiff(await probe(page, 'poseAt', 0.5), saved.keys[1]!.points.flat())).toBeLessThan(1e-12);
+
+    const broken = JSON.parse(text) as { keys: { time: unknown }[] };
+    broken.keys[1]!.time = 'soon';
+    await input.setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(broken)) });
+    const m = await waitForMessage(page, /broken\.json/);
+    expect(m.isError).toBe(true);
+    expect(m.text).toMatch(/keys\[1\]\.time/);
+    expect(await probe(page, 'keyTimes')).toEqual([0, 0.5]);
     expect(editor.errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
   });
 });
