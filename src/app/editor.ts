@@ -152,7 +152,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     });
     const replace = (lattice: Lattice, label: string) => {
       this.loader.installLattice(lattice, false);
-      this.animation.timeline.follow(lattice); // keys resampled / reshaped with the lattice
+      this.animation.timeline.structureEdited(lattice); // keys resampled / reshaped, or the edit keyed
       this.docs.commit(label);
     };
     this.restLattice = new RestLatticeEdit({

@@ -1,5 +1,5 @@
 import {
-  applyPoseAt, createAnimation, deleteKey, keyIndexAt, moveKey, parseAnimation, setKey, stringifyAnimation,
+  applyPoseAt, createAnimation, deleteKey, keyIndexAt, moveKey, parseAnimation, setKey, shapeKey, stringifyAnimation,
   withFps, withInterpolation, type Interpolation, type Lattice, type LatticeAnimation,
 } from '../../core/index.js';
 import { adaptAnimation } from '../animation/adaptAnimation.js';
@@ -79,6 +79,15 @@ export class Timeline {
   /** Keeps the keys on the live lattice's shape after a structure edit (resample / reshape). */
   follow(lattice: Lattice): void {
     if (this.current) this.replace(adaptAnimation(this.current, lattice));
+  }
+
+  /**
+   * A structure edit replaced the lattice: another shape carries the keys over (follow); the same
+   * shape (Reset, a loaded lattice of this shape) is an edit of the points like any other.
+   */
+  structureEdited(lattice: Lattice): void {
+    if (this.current && shapeKey(this.current.shape) === shapeKey(lattice)) this.edited();
+    else this.follow(lattice);
   }
 
   /** No animation (a new model, New). */

@@ -138,4 +138,14 @@ describe('Timeline', () => {
     expect(timeline.animation!.shape.counts).toEqual([3, 2, 2]);
     expect(timeline.animation!.keys[1]!.points).toHaveLength(3 * 12);
   });
+
+  it('a same-shape replacement (Reset) on a key resets that key; another shape is followed', () => {
+    const { live, timeline, nudge } = setup();
+    nudge(2, 0.3);
+    timeline.setKey();
+    const rest = live.lattice.with({ points: new Lattice({ frame: live.lattice.frame, counts: [2, 2, 2] }).points });
+    live.lattice = rest;
+    timeline.structureEdited(rest);
+    expect(Array.from(timeline.animation!.keys[0]!.points)).toEqual(Array.from(rest.points));
+  });
 });
