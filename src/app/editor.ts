@@ -86,6 +86,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       beforeFrame: () => {
         // playback: only the lattice changes per frame (applyPoseAt, then all points to the deformer)
         this.animation.timeline.tick(performance.now());
+        stats.frameMs = this.animation.timeline.frameMs;
         if (this.bound.hasPending) this.bound.deformPending();
       },
       rendered: (ms, now) => { stats.renderMs = ms; stats.frame(now); },

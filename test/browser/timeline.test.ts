@@ -122,6 +122,7 @@ describe('timeline', () => {
     await page.waitForFunction((t0) => Math.abs((window as unknown as { __latticework: { timeline: Probe } }).__latticework.timeline.time() - t0) > 0.05,
       before, { timeout: STEP_TIMEOUT, polling: 50 });
     await page.waitForFunction(() => /ms\/frame/.test(document.querySelector('#timeline .tl-frame-ms')?.textContent ?? ''), undefined, { timeout: STEP_TIMEOUT });
+    await page.waitForFunction(() => /frame \d+\.\d ms/.test(document.querySelector('#stats')?.textContent ?? ''), undefined, { timeout: STEP_TIMEOUT });
     await screenshot(page, 'timeline-03-playing');
     await page.keyboard.press('Space');
     expect(await probe(page, 'playing')).toBe(false);

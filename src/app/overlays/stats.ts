@@ -7,6 +7,8 @@ export class StatsOverlay {
   lastUpdateMs = 0;
   /** CPU time of the last renderer.render call (GPU work is asynchronous and not included). */
   renderMs = 0;
+  /** Time between the last two played timeline frames (0 when not playing). */
+  frameMs = 0;
   private frames = 0;
   private fps = 0;
   private since = 0;
@@ -42,6 +44,7 @@ export class StatsOverlay {
     ];
     // rendering is on demand: a rate only means something while frames are being drawn
     if (this.fps >= 1 && performance.now() - this.since < 1500) parts.push(`${this.fps.toFixed(0)} fps`);
+    if (this.frameMs > 0) parts.push(`frame ${this.frameMs.toFixed(1)} ms`);
     this.element.textContent = this.working ? `${this.working} · ${parts.join(' · ')}` : parts.join(' · ');
   }
 }
