@@ -166,7 +166,7 @@ export class TimelineStrip {
     for (let f = 0; f <= frames; f++) {
       const second = f === 0 || Math.floor(f / fps) !== Math.floor((f - 1) / fps); // the first frame of each second
       if (!second && !(small && f % 5 === 0)) continue;
-      const tick = el('div', { className: second ? 'tl-tick major' : 'tl-tick' }, second ? `${Math.floor(f / fps)}s` : '');
+      const tick = el('div', { className: second ? 'tl-tick major' : 'tl-tick' }, second && f < frames ? `${Math.floor(f / fps)}s` : '' /* the end's label would be cut */);
       tick.style.left = `${PAD + timeToX(f / fps, width, end)}px`;
       ticks.push(tick);
     }
