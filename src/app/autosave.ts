@@ -31,6 +31,7 @@ export function toSavedState(doc: EditorDocument, view: ViewSettings, extras: Sa
     ...(extras.history ? { history: extras.history } : {}),
     ...(extras.camera ? { camera: { ...extras.camera } } : {}),
     ...(extras.imported ? { imported: extras.imported.map((m) => ({ name: m.name, bytes: m.bytes })) } : {}),
+    ...(doc.animation !== undefined ? { animation: doc.animation } : {}),
   };
 }
 
@@ -55,6 +56,8 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
         padding: typeof fitIn.padding === 'number' ? fitIn.padding : DEFAULT_FIT.padding,
       },
       ...(typeof s.locks === 'string' && s.locks ? { locks: s.locks } : {}),
+      // saved before the timeline existed: no animation
+      ...(typeof state.animation === 'string' ? { animation: state.animation } : {}),
     },
     view: (typeof s.view === 'object' && s.view !== null ? s.view : {}) as Partial<ViewSettings>,
     ...(state.history ? { history: state.history } : {}),

@@ -2,6 +2,7 @@ import { stringifyLattice, type BasisKind, type Lattice, type OutsideMode, type 
 import { CpuDeformBackend, type DeformBackend } from '../three/DeformBackend.js';
 import { EvaluationPointsHelper } from '../three/EvaluationPointsHelper.js';
 import { LatticeHelper } from '../three/LatticeHelper.js';
+import { AnimationRoom } from './animation/animationRoom.js';
 import type { ExportFormat } from './assets/exportModel.js';
 import type { SavedExtras } from './autosave.js';
 import { DEFAULT_FIT, DEFAULT_MODEL, sameModel, type EditorDocument, type FitSettings, type ModelRef } from './document/document.js';
@@ -13,6 +14,7 @@ import { errorText } from './errorText.js';
 import { FileActions } from './files/fileActions.js';
 import { JobQueue } from './jobs/jobQueue.js';
 import { KeyboardShortcuts, type ShortcutTarget } from './keyboard/keyboard.js';
+import type { TimelineKeyAction } from './keyboard/keymap.js';
 import { centroid, type Axis } from './latticeEdits.js';
 import type { SceneModel } from './model.js';
 import { InfluenceOverlay } from './overlays/influence.js';
@@ -77,6 +79,9 @@ export class Editor implements PanelHost, ShortcutTarget {
   readonly importedModels = new ImportedModels();
   /** Hovering a point shows the vertices it moves. */
   readonly influence: InfluenceOverlay;
+  /** The timeline: the animation, its playhead, the strip under the view, onion skin, animation files. */
+  readonly animation: AnimationRoom;
+  private allPoints: number[] = [];
   fit: FitSettings = { ...DEFAULT_FIT };
   ready = false;
   private box = false;
@@ -110,7 +115,12 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.overlays = new Overlays({ message: elements.message, stats: elements.stats, helpParent: document.body });
     const stats = this.overlays.stats;
     this.viewport = new Viewport(elements.container, {
-      beforeFrame: () => { if (this.bound.hasPending) this.bound.deformPending(); },
+      beforeFrame: () => {
+        // playback: only the lattice changes per frame (applyPoseAt, then all points to the deformer)
+        this.animation.timeline.tick(performance.now());
+        stats.frameMs = this.animation.timeline.frameMs;
+        if (this.bound.hasPending) this.bound.deformPending();
+      },
       rendered: (ms, now) => { stats.renderMs = ms; stats.frame(now); this.transforms.rendered(); },
     });
     const { scene, camera, canvas } = this.viewport;
@@ -143,7 +153,12 @@ export class Editor implements PanelHost, ShortcutTarget {
     });
     this.docs = new DocumentHistory({
       capture: () => this.captureDocument(),
-      show: async (d) => { await this.loader.show(d); this.surface.showPins(d.pins); this.transforms.adoptLocks(d.locks); },
+      show: async (d) => {
+        await this.loader.show(d);
+        this.surface.showPins(d.pins);
+        this.transforms.adoptLocks(d.locks);
+        this.animation.timeline.adoptText(d.animation);
+      },
       busy: () => this.points.active || this.gizmo.dragging || this.surface.tool.dragging || this.transforms.modal.active,
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
@@ -163,6 +178,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       finish: (label) => {
         this.surface.afterPointEdit([...this.pointEditMoved], true);
         this.pointEditMoved.clear();
+        this.animation.timeline.edited(); // on a key: that key; between keys: auto-key or "not keyed"
         const ms = this.bound.deformPending();
         this.docs.commit(label);
         return ms;
@@ -187,6 +203,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     });
     const replace = (lattice: Lattice, label: string) => {
       this.loader.installLattice(lattice, false);
+      this.animation.timeline.structureEdited(lattice); // keys resampled / reshaped, or the edit keyed
       this.docs.commit(label);
     };
     this.restLattice = new RestLatticeEdit({
@@ -217,6 +234,30 @@ export class Editor implements PanelHost, ShortcutTarget {
         if (this.model) this.viewStyle.restoreOwnLooks(this.model);
         try { return await work(); } finally { this.applyView(); }
       },
+      status: (t) => this.overlays.message.show(t),
+      error: (t) => this.overlays.message.error(t),
+    });
+
+    this.animation = new AnimationRoom({
+      scene,
+      model: () => this.model,
+      lattice: () => this.bound.latticeOrNull,
+      posedAll: () => {
+        const n = this.lattice.count;
+        if (this.allPoints.length !== n) this.allPoints = Array.from({ length: n }, (_, i) => i);
+        this.bound.moved(this.allPoints);
+        this.viewport.requestRender();
+      },
+      commit: (label) => this.docs.commit(label),
+      installLattice: (lattice) => this.loader.installLattice(lattice, true),
+      run: (job) => this.jobs.run(job),
+      withOwnLooks: async (work) => {
+        if (this.model) this.viewStyle.restoreOwnLooks(this.model);
+        try { return await work(); } finally { this.applyView(); }
+      },
+      requestRender: () => this.viewport.requestRender(),
+      ready: () => this.ready && !!this.model,
+      busy: () => this.points.active || this.gizmo.dragging,
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
     });
@@ -304,13 +345,21 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   captureDocument(): EditorDocument {
     if (!this.model) throw new Error('no model');
+    // the animation belongs to the lattice of one model: another model starts without one
+    const shown = this.docs.doc;
+    if (shown && !sameModel(shown.model, this.model.ref)) this.animation.timeline.clear();
+    else this.animation.timeline.follow(this.lattice);
+    const animation = this.animation.timeline.documentText();
     const pins = this.surface.pins.count > 0 ? { pins: this.surface.pins.toArray() } : {};
     const locks = this.transforms.locksText();
     return {
       model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit },
-      ...pins, ...(locks ? { locks } : {}),
+      ...pins, ...(locks ? { locks } : {}), ...(animation !== undefined ? { animation } : {}),
     };
   }
+
+  /** Space, ←/→, K/I, Alt+K/Delete (the timeline's keys). */
+  timelineKey(action: TimelineKeyAction): void { this.animation.key(action); }
 
   undo(): Promise<void> { return this.jobs.run(() => this.docs.step('undo')); }
   redo(): Promise<void> { return this.jobs.run(() => this.docs.step('redo')); }
@@ -337,6 +386,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       if (restored) {
         this.importedModels.replaceAll(restored.imported ?? []);
         try {
+          this.animation.timeline.adoptText(restored.doc.animation);
           Object.assign(this.view, restored.view ?? {});
           this.fit = { ...restored.doc.fit };
           await this.loader.load(restored.doc.model, restored.doc.subdivision, restored.doc.lattice);
@@ -371,6 +421,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       if (this.restEdit) this.setRestEdit(false);
       this.applyView();
       this.surface.showPins([]);
+      this.animation.timeline.clear();
       await this.loader.switchModel(DEFAULT_MODEL, 'New');
       this.overlays.message.show('New: the default teapot (Ctrl+Z brings your work back)');
     });
@@ -579,6 +630,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.keyboard.dispose();
     this.surface.dispose();
     this.transforms.dispose();
+    this.animation.dispose();
     this.picking.dispose();
     this.gizmo.dispose();
     this.latticeHelper.dispose();

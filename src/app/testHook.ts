@@ -1,3 +1,4 @@
+import { poseAt } from '../core/index.js';
 import type { Editor } from './editor.js';
 import { projectPoints } from './tools/project.js';
 
@@ -33,6 +34,8 @@ export interface LatticeworkHook {
   locks(): string;
   cursor(): [number, number, number];
   undoLabel(): string | undefined;
+  /** The timeline (browser tests drive it with the mouse and keys; this only reads). */
+  timeline: TimelineProbe;
   /** The surface tool (test/browser/surfaceTool.test.ts). */
   surface(): SurfaceInfo;
   /** A world (= model root) point in page px. */
@@ -50,6 +53,23 @@ export interface SurfaceInfo {
   /** The volume readout computed now. */
   volume: { volume: number; restVolume: number; closed: boolean; latticeRatio: number } | null;
   statsText: string;
+}
+
+export interface TimelineProbe {
+  keyTimes(): number[];
+  time(): number;
+  playing(): boolean;
+  interpolation(): string;
+  /** The live lattice's control points, flat xyz. */
+  latticePoints(): number[];
+  /** The core's poseAt(animation, t) control points, flat xyz (empty without an animation). */
+  poseAt(t: number): number[];
+  /** Page x of time t on the track, and the track's middle y. */
+  trackPoint(t: number): [number, number];
+  onionVisible(): number;
+  documentHasAnimation(): boolean;
+  /** Loads GLB bytes with three's GLTFLoader: morph targets per mesh, animations and their tracks. */
+  gltfInfo(bytes: number[]): Promise<{ meshes: number; morphTargets: number[]; targetNames: string[]; animations: { name: string; tracks: number; duration: number }[] }>;
 }
 
 /** Puts the hook on `window.__latticework`. */
@@ -135,5 +155,35 @@ function createTestHook(editor: Editor): LatticeworkHook {
     locks: () => editor.transforms.locksText(),
     cursor: () => editor.transforms.cursor.position,
     undoLabel: () => editor.docs.history.undoLabel,
+    timeline: {
+      keyTimes: () => editor.animation.timeline.animation?.keys.map((k) => k.time) ?? [],
+      time: () => editor.animation.timeline.time,
+      playing: () => editor.animation.timeline.playing,
+      interpolation: () => editor.animation.timeline.animation?.interpolation ?? '',
+      latticePoints: () => Array.from(editor.lattice.points),
+      poseAt: (t) => (editor.animation.timeline.animation ? Array.from(poseAt(editor.animation.timeline.animation, t).points) : []),
+      trackPoint: (t) => {
+        const track = editor.animation.strip.element.querySelector('.tl-track')!.getBoundingClientRect();
+        return [editor.animation.strip.timeToClientX(t), track.top + track.height / 2];
+      },
+      onionVisible: () => editor.animation.onionSkin.visibleKeys,
+      documentHasAnimation: () => editor.doc?.animation !== undefined,
+      gltfInfo: async (bytes) => {
+        const { GLTFLoader } = await import('three/addons/loaders/GLTFLoader.js');
+        const gltf = await new GLTFLoader().parseAsync(new Uint8Array(bytes).buffer, '');
+        const morphTargets: number[] = [];
+        let targetNames: string[] = [];
+        gltf.scene.traverse((o) => {
+          const m = o as import('three').Mesh;
+          if (!m.isMesh) return;
+          morphTargets.push(m.geometry.morphAttributes.position?.length ?? 0);
+          if (m.morphTargetDictionary) targetNames = Object.keys(m.morphTargetDictionary);
+        });
+        return {
+          meshes: morphTargets.length, morphTargets, targetNames,
+          animations: gltf.animations.map((a) => ({ name: a.name, tracks: a.tracks.length, duration: a.duration })),
+        };
+      },
+    },
   };
 }

@@ -25,6 +25,11 @@ export interface EditorDocument {
   pins?: readonly number[];
   /** Per-point axis locks (pointEdit/locks.ts: one digit per point); absent when nothing is locked. */
   locks?: string;
+  /**
+   * The timeline's animation (core stringifyAnimation text, keys of the lattice's shape); absent until
+   * the first key. Optional so documents and autosaves from before the timeline still load.
+   */
+  animation?: string;
 }
 
 export const DEFAULT_MODEL: ModelRef = { kind: 'builtin', name: 'teapot' };
@@ -42,7 +47,7 @@ export function sameModel(a: ModelRef, b: ModelRef): boolean {
 export function sameDocument(a: EditorDocument, b: EditorDocument): boolean {
   return a.lattice === b.lattice && a.subdivision === b.subdivision && sameModel(a.model, b.model)
     && a.fit.oriented === b.fit.oriented && a.fit.padding === b.fit.padding && samePins(a.pins, b.pins)
-    && (a.locks ?? '') === (b.locks ?? '');
+    && (a.locks ?? '') === (b.locks ?? '') && a.animation === b.animation;
 }
 
 export function samePins(a: readonly number[] | undefined, b: readonly number[] | undefined): boolean {

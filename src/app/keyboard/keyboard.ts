@@ -1,7 +1,7 @@
 import type { GizmoMode } from '../tools/gizmo.js';
 import type { ModalKind } from '../tools/modalState.js';
 import type { ViewName } from '../viewport/views.js';
-import { keyBinding, type KeyAction } from './keymap.js';
+import { keyBinding, type KeyAction, type TimelineKeyAction } from './keymap.js';
 
 /** The editor commands the shortcuts drive. */
 export interface ShortcutTarget {
@@ -25,6 +25,7 @@ export interface ShortcutTarget {
   toggleLock(axis: 0 | 1 | 2): void;
   viewFrom(view: ViewName): void;
   toggleOrthographic(): void;
+  timelineKey(action: TimelineKeyAction): void;
 }
 
 /** One command per key action. */
@@ -42,6 +43,9 @@ function shortcutCommands(t: ShortcutTarget): Record<KeyAction, () => void> {
     viewLeft: () => t.viewFrom('left'), viewTop: () => t.viewFrom('top'), viewBottom: () => t.viewFrom('bottom'),
     toggleOrtho: () => t.toggleOrthographic(),
     toggleSurfaceTool: () => t.toggleSurfaceTool(), pinHovered: () => t.pinHovered(),
+    playPause: () => t.timelineKey('playPause'), stepBack: () => t.timelineKey('stepBack'),
+    stepForward: () => t.timelineKey('stepForward'), setKey: () => t.timelineKey('setKey'),
+    deleteKey: () => t.timelineKey('deleteKey'),
   };
 }
 

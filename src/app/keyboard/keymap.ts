@@ -4,7 +4,12 @@ export type KeyAction =
   | 'gizmoTranslate' | 'gizmoRotate' | 'gizmoScale' | 'boxSelect' | 'toggleMirror' | 'frame'
   | 'toggleSurfaceTool' | 'pinHovered'
   | 'modalGrab' | 'modalRotate' | 'modalScale' | 'toggleProportional' | 'lockX' | 'lockY' | 'lockZ'
-  | 'viewFront' | 'viewBack' | 'viewRight' | 'viewLeft' | 'viewTop' | 'viewBottom' | 'toggleOrtho' | 'frameSelected';
+  | 'viewFront' | 'viewBack' | 'viewRight' | 'viewLeft' | 'viewTop' | 'viewBottom' | 'toggleOrtho' | 'frameSelected'
+
+  | TimelineKeyAction;
+
+/** The timeline's keys (Blender's): Space play/pause, ←/→ a frame, K or I set key, Alt+K or Delete delete it. */
+export type TimelineKeyAction = 'playPause' | 'stepBack' | 'stepForward' | 'setKey' | 'deleteKey';
 
 /** The parts of a KeyboardEvent the mapping reads (so it is testable without a DOM). */
 export interface KeyPress {
@@ -32,6 +37,7 @@ const LETTERS: Readonly<Record<string, KeyAction>> = {
   a: 'selectAll', g: 'modalGrab', r: 'modalRotate', s: 'modalScale', w: 'gizmoTranslate', e: 'gizmoRotate',
   t: 'gizmoScale', b: 'boxSelect', m: 'toggleMirror', f: 'frameSelected', o: 'toggleProportional',
   d: 'toggleSurfaceTool', p: 'pinHovered', // D: direct (surface) tool; P: pin the hovered surface point
+  k: 'setKey', i: 'setKey', // timeline: key the lattice at the playhead
 };
 
 /** Alt+X / Y / Z toggle the axis lock of the selected points. */
@@ -41,6 +47,11 @@ const ALT_LETTERS: Readonly<Record<string, KeyAction>> = { a: 'selectNone', x: '
 const NUMPAD: Readonly<Record<string, [KeyAction, KeyAction]>> = {
   Numpad1: ['viewFront', 'viewBack'], Numpad3: ['viewRight', 'viewLeft'], Numpad7: ['viewTop', 'viewBottom'],
   Numpad5: ['toggleOrtho', 'toggleOrtho'], NumpadDecimal: ['frameSelected', 'frameSelected'],
+};
+
+/** Named keys (KeyboardEvent.key) without modifiers; Space and arrows must not scroll or press a button. */
+const NAMED: Readonly<Record<string, KeyAction>> = {
+  ' ': 'playPause', ArrowLeft: 'stepBack', ArrowRight: 'stepForward', Delete: 'deleteKey',
 };
 
 function isTextField(t: KeyPress['target']): boolean {
@@ -67,8 +78,11 @@ export function keyBinding(e: KeyPress): KeyBinding | null {
   const k = e.code.startsWith('Key') ? e.code.slice(3).toLowerCase() : key.toLowerCase();
   if (e.altKey) {
     const alt = ALT_LETTERS[k];
-    return alt ? { action: alt, preventDefault: true } : null;
+    if (alt) return { action: alt, preventDefault: true };
+    return k === 'k' ? { action: 'deleteKey', preventDefault: true } : null;
   }
+  const named = NAMED[key];
+  if (named) return { action: named, preventDefault: true };
   const action = LETTERS[k];
   return action ? { action, preventDefault: false } : null;
 }

@@ -13,6 +13,8 @@ export class StatsOverlay {
   renderMs = 0;
   /** The volume line (surface tool room: volumeText), '' when unknown. */
   volume = '';
+  /** Time between the last two played timeline frames (0 when not playing). */
+  frameMs = 0;
   private frames = 0;
   private fps = 0;
   private since = 0;
@@ -54,6 +56,7 @@ export class StatsOverlay {
     ];
     // rendering is on demand: a rate only means something while frames are being drawn
     if (this.fps >= 1 && performance.now() - this.since < 1500) details.push(`${this.fps.toFixed(0)} frames per second`);
+    if (this.frameMs > 0) details.push(`timeline frame ${this.frameMs.toFixed(1)} ms`);
     this.element.textContent = this.working ? `${this.working} · ${main}` : main;
     this.element.title = details.join('\n');
   }
