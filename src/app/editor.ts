@@ -407,6 +407,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       }
       if (!this.model) await this.loader.loadDefault();
       this.viewport.renderNow();
+      this.transforms.rendered(); // the axis widget follows the first frame too
       this.viewport.start();
       this.ready = true;
       this.onChange();
