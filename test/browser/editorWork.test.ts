@@ -108,7 +108,7 @@ describe('labels, messages, hover, grid', () => {
     await until(`window.__latticework.selection().length === 0`);
     expect(await (await inputOf('centre y')).inputValue(), 'no stale value after select none').toBe('');
     const stats = page.locator('#stats');
-    expect(await stats.textContent()).toMatch(/^[\d,]+ vertices · \d+ control points · [\d.]+ ms per frame$/);
+    expect(await stats.textContent()).toMatch(/^[\d,]+ vertices · \d+ control points · [\d.]+ ms per frame( · (open mesh|volume .+))?( · lattice vol ×[\d.]+)?$/);
     expect(await stats.getAttribute('title')).toMatch(/render .* ms/);
   });
 

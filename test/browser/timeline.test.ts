@@ -37,7 +37,7 @@ async function dragPoint(page: Page, index: number, dx: number, dy: number): Pro
 async function layout(page: Page): Promise<{ canvas: DOMRect; timeline: DOMRect; panel: DOMRect; w: number; h: number }> {
   return page.evaluate(() => {
     const r = (sel: string) => document.querySelector(sel)!.getBoundingClientRect().toJSON() as DOMRect;
-    return { canvas: r('#viewport'), timeline: r('#timeline'), panel: r('#panel'), w: innerWidth, h: innerHeight };
+    return { canvas: r('#viewport'), timeline: r('#timeline'), panel: r('#side'), w: innerWidth, h: innerHeight };
   });
 }
 
@@ -46,7 +46,8 @@ function expectNoOverlap(l: Awaited<ReturnType<typeof layout>>): void {
   expect(l.timeline.height).toBeGreaterThan(40);
   expect(l.canvas.bottom, 'the canvas ends above the timeline').toBeLessThanOrEqual(l.timeline.top + 0.5);
   expect(l.panel.bottom, 'the panel ends above the timeline').toBeLessThanOrEqual(l.timeline.top + 0.5);
-  expect(l.canvas.width).toBeCloseTo(l.w, 0);
+  expect(l.canvas.right, 'the canvas ends left of the panel column').toBeLessThanOrEqual(l.panel.left + 0.5);
+  expect(l.canvas.width).toBeGreaterThan(l.w / 2);
 }
 
 const validator = createRequire(import.meta.url)('gltf-validator') as { validateBytes(data: Uint8Array, options?: object): Promise<{ issues: { numErrors: number; messages: { code: string; message: string }[] } }> };

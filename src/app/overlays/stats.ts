@@ -48,6 +48,7 @@ export class StatsOverlay {
       `${frameMs < 10 ? frameMs.toFixed(1) : frameMs.toFixed(0)} ms per frame`,
     ];
     if (this.volume) shown.push(this.volume);
+    if (this.frameMs > 0) shown.push(`playing: frame ${this.frameMs.toFixed(1)} ms`);
     const main = shown.join(' · ');
     const details = [
       `${this.meshes} mesh${this.meshes === 1 ? '' : 'es'}`,
@@ -56,7 +57,6 @@ export class StatsOverlay {
     ];
     // rendering is on demand: a rate only means something while frames are being drawn
     if (this.fps >= 1 && performance.now() - this.since < 1500) details.push(`${this.fps.toFixed(0)} frames per second`);
-    if (this.frameMs > 0) details.push(`timeline frame ${this.frameMs.toFixed(1)} ms`);
     this.element.textContent = this.working ? `${this.working} · ${main}` : main;
     this.element.title = details.join('\n');
   }
