@@ -16,6 +16,12 @@ export interface ShaderDeformation {
   attach(mesh: THREE.Mesh, toRoot?: THREE.Matrix4 | null): void;
   /** Puts the mesh's own materials, shadow materials and bounds back. */
   detach(mesh: THREE.Mesh): void;
+  /**
+   * The patched copy of `source` that draws this binding's deformation (the same object on every call;
+   * `source` itself for materials that cannot be patched). For whoever sets the mesh's material after
+   * attach (the editor's view style: x-ray, wireframe, the volume-colour material).
+   */
+  material(source: THREE.Material): THREE.Material;
   /** Volume colours from det J in the shader, in place of vertex colours (as volumeColors.ts). */
   setVolumeColors(on: boolean, range?: number): void;
 }
@@ -40,6 +46,11 @@ export interface DeformBinding {
 
 export interface DeformBackend {
   readonly name: string;
+  /**
+   * True when its bindings deform in the vertex shader (they have `shader`): the mesh then keeps its rest
+   * positions, and CPU positions come only from `evaluate` into separate buffers (ObjectDeformer).
+   */
+  readonly inShader?: boolean;
   bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>): DeformBinding;
 }
 

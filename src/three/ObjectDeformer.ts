@@ -1,6 +1,6 @@
 import * as THREE from 'three';
 import type { DeformTarget, Lattice } from '../core/index.js';
-import { CpuDeformBackend, type DeformBackend, type DeformBinding } from './DeformBackend.js';
+import { CpuDeformBackend, type DeformBackend, type DeformBinding, type ShaderDeformation } from './DeformBackend.js';
 import { volumeColors } from './volumeColors.js';
 
 /** Name of the det J colour attribute, so it is never mistaken for the model's own colours. */
@@ -19,7 +19,15 @@ interface BoundMesh {
   restPositions: Float32Array; // root space
   restNormals: Float32Array | null; // root space
   binding: DeformBinding | null;
-  target: DeformTarget; // root space buffers (the attribute arrays themselves when toRoot is null)
+  /**
+   * Root space buffers the core writes. CPU backend: the attribute arrays themselves when toRoot is null.
+   * Shader backend: separate buffers (made on first settle), never the attributes, which keep the rest shape.
+   */
+  target: DeformTarget;
+  /** Shader backend: the settled CPU shape in mesh space, for exports (the target itself when toRoot is null). */
+  local: DeformTarget | null;
+  /** Shader backend: attributes attach added (the local coordinates): left out of exports. */
+  added: string[];
   detJ: Float32Array;
   /** The model's own vertex colours (or null), put back whenever the volume colours are off. */
   ownColor: THREE.BufferAttribute | THREE.InterleavedBufferAttribute | null;
@@ -35,6 +43,9 @@ export interface DeformResult {
   /** control points that changed (max over meshes), or -1 for a full evaluation. */
   changed: number;
 }
+
+/** What a shader binding's update/sync get as their target: they do not write it. */
+const EMPTY_TARGET: DeformTarget = Object.freeze({ positions: new Float32Array(0) });
 
 function isIdentity(m: THREE.Matrix4): boolean {
   const e = m.elements;
@@ -74,8 +85,12 @@ export function collectMeshes(root: THREE.Object3D): THREE.Mesh[] {
  * taken into root space through its matrices (relative to root); deformed positions and normals are written
  * back into the mesh's own local space, so hierarchy, transforms and materials stay as they are.
  *
- * The geometry's current position/normal attributes are taken as the REST shape at construction; afterwards
- * they hold the deformed shape. Geometries shared between meshes are cloned so each can deform on its own.
+ * The geometry's current position/normal attributes are taken as the REST shape at construction. With a CPU
+ * backend they hold the deformed shape afterwards. With a backend that deforms in the vertex shader
+ * (`backend.inShader`, GpuDeformBackend) they keep the rest shape: drags only send the lattice to the GPU,
+ * and the CPU shape (for exports, `deformedPositionsInRoot`, anything that reads vertices) is evaluated by the
+ * core on demand, at most once per edit (`settle`), into buffers of its own. Geometries shared between
+ * meshes are cloned so each can deform on its own.
  */
 export class ObjectDeformer {
   readonly root: THREE.Object3D;
@@ -83,11 +98,20 @@ export class ObjectDeformer {
   private readonly meshes: BoundMesh[] = [];
   private colorsOn = false;
   private colorRange = 1;
+  /** The lattice last told (bind/deform/update), and (shader backend) whether the CPU shape lags behind it. */
+  private told: Lattice | null = null;
+  private stale = true;
+  /** Shader backend: patched copy -> the material it was made from (exports write the latter). */
+  private readonly sources = new WeakMap<THREE.Material, THREE.Material>();
   readonly vertexCount: number;
+  /** True when the backend deforms in the vertex shader (see the class comment). */
+  readonly inShader: boolean;
 
   constructor(root: THREE.Object3D, backend: DeformBackend = new CpuDeformBackend()) {
     this.root = root;
     this.backend = backend;
+    const inShader = backend.inShader === true;
+    this.inShader = inShader;
     root.updateMatrixWorld(true);
     const rootInv = root.matrixWorld.clone().invert();
     const seen = new Set<THREE.BufferGeometry>();
@@ -99,14 +123,19 @@ export class ObjectDeformer {
       const pos = ensureFloat32(geometry, 'position')!;
       if (!geometry.getAttribute('normal')) geometry.computeVertexNormals();
       const nor = ensureFloat32(geometry, 'normal');
-      // rewritten on every edit: hint the driver (takes effect before the first upload)
-      pos.setUsage(THREE.DynamicDrawUsage);
-      nor?.setUsage(THREE.DynamicDrawUsage);
+      if (!inShader) {
+        // rewritten on every edit: hint the driver (takes effect before the first upload)
+        pos.setUsage(THREE.DynamicDrawUsage);
+        nor?.setUsage(THREE.DynamicDrawUsage);
+      }
       const count = pos.count;
       const rel = new THREE.Matrix4().multiplyMatrices(rootInv, mesh.matrixWorld);
       const identity = isIdentity(rel);
-      const restPositions = new Float32Array(pos.array as Float32Array);
-      const restNormals = nor ? new Float32Array(nor.array as Float32Array) : null;
+      // the shader path never writes the attributes: the rest shape in root space can be the attribute's own
+      // array (24 bytes a vertex less at 10M vertices: 240 MB)
+      const share = inShader && identity;
+      const restPositions = share ? (pos.array as Float32Array) : new Float32Array(pos.array as Float32Array);
+      const restNormals = nor ? (share ? (nor.array as Float32Array) : new Float32Array(nor.array as Float32Array)) : null;
       let toLocal: THREE.Matrix4 | null = null;
       let normalToLocal: THREE.Matrix3 | null = null;
       if (!identity) {
@@ -123,16 +152,19 @@ export class ObjectDeformer {
         toLocal = rel.clone().invert();
         normalToLocal = new THREE.Matrix3().setFromMatrix4(rel).transpose();
       }
-      const target: DeformTarget = identity
-        ? { positions: pos.array as Float32Array, normals: nor ? (nor.array as Float32Array) : undefined }
-        : { positions: new Float32Array(3 * count), normals: nor ? new Float32Array(3 * count) : undefined };
-      const detJ = new Float32Array(count);
+      const target: DeformTarget = inShader
+        ? { positions: new Float32Array(0) } // allocated on first settle
+        : identity
+          ? { positions: pos.array as Float32Array, normals: nor ? (nor.array as Float32Array) : undefined }
+          : { positions: new Float32Array(3 * count), normals: nor ? new Float32Array(3 * count) : undefined };
+      const detJ = new Float32Array(inShader ? 0 : count); // the shader computes its own det J
       const color = geometry.getAttribute('color');
       const ownColor = color && color.name !== VOLUME_COLOR_NAME ? color : null;
-      mesh.frustumCulled = false; // bounds change with every edit; skip recomputing them
+      // bounds change with every edit: skip recomputing them (the shader binding keeps them right instead)
+      if (!inShader) mesh.frustumCulled = false;
       this.meshes.push({
         mesh, geometry, count, toRoot: identity ? null : rel, toLocal, normalToLocal,
-        restPositions, restNormals, binding: null, target, detJ, ownColor, volumeColor: null,
+        restPositions, restNormals, binding: null, target, local: null, added: [], detJ, ownColor, volumeColor: null,
       });
       total += count;
     }
@@ -148,7 +180,60 @@ export class ObjectDeformer {
     for (const m of this.meshes) {
       m.binding?.dispose();
       m.binding = this.backend.bind(lattice, m.restPositions, m.restNormals ?? undefined);
+      if (this.inShader) {
+        const shader = this.shaderOf(m);
+        const own = m.mesh.material;
+        const before = new Set(Object.keys(m.geometry.attributes));
+        shader.attach(m.mesh, m.toRoot);
+        m.added = Object.keys(m.geometry.attributes).filter((name) => !before.has(name));
+        this.materialFor(m.mesh, own); // records the copies attach made
+        shader.setVolumeColors(this.colorsOn, this.colorRange);
+      }
     }
+    this.told = lattice;
+    this.stale = true;
+  }
+
+  /**
+   * What `mesh` should draw `material` (or an array of them) as: itself with a CPU backend, the binding's
+   * patched copy with a shader backend. Whoever sets mesh.material after bind (the view style) goes
+   * through here, or the mesh would draw its rest shape.
+   */
+  materialFor<M extends THREE.Material | THREE.Material[]>(mesh: THREE.Mesh, material: M): M {
+    if (!this.inShader) return material;
+    const m = this.meshes.find((x) => x.mesh === mesh);
+    if (!m?.binding) return material;
+    const shader = this.shaderOf(m);
+    const copy = (x: THREE.Material) => {
+      const c = shader.material(x);
+      if (c !== x) this.sources.set(c, x);
+      return c;
+    };
+    return (Array.isArray(material) ? material.map(copy) : copy(material)) as M;
+  }
+
+  /**
+   * Shader backend: evaluates the CPU shape (positions and normals, mesh and root space) by the core for the
+   * lattice last told, unless it is already up to date; the edit path only marks it out of date, so this runs
+   * at most once per edit and only when something reads vertices. Returns the ms spent (0 when nothing to do,
+   * and always with a CPU backend, whose attributes are the CPU shape).
+   */
+  settle(): number {
+    if (!this.inShader || !this.stale || !this.told) return 0;
+    const t0 = performance.now();
+    for (const m of this.meshes) {
+      if (!m.binding) throw new Error('ObjectDeformer.settle before bind()');
+      if (m.target.positions.length !== 3 * m.count) {
+        m.target = { positions: new Float32Array(3 * m.count), normals: m.restNormals ? new Float32Array(3 * m.count) : undefined };
+        m.local = m.toLocal
+          ? { positions: new Float32Array(3 * m.count), normals: m.restNormals ? new Float32Array(3 * m.count) : undefined }
+          : m.target;
+      }
+      m.binding.evaluate(this.told, m.target);
+      if (m.toLocal) this.writeLocal(m, m.target, m.local!.positions as Float32Array, m.local!.normals as Float32Array | undefined);
+    }
+    this.stale = false;
+    return performance.now() - t0;
   }
 
   /** Rest positions of all meshes in root space, concatenated in traversal order. */
@@ -167,13 +252,19 @@ export class ObjectDeformer {
     return this.meshes.map((m) => m.restPositions);
   }
 
-  /** Deformed positions of all meshes in root space, read back from the geometry attributes. */
+  /**
+   * Deformed positions of all meshes in root space: read back from the geometry attributes (CPU backend),
+   * or the settled CPU shape (shader backend).
+   */
   deformedPositionsInRoot(): Float32Array {
     const out = new Float32Array(3 * this.vertexCount);
     const v = new THREE.Vector3();
     let o = 0;
+    this.settle();
     for (const m of this.meshes) {
-      const arr = (m.geometry.getAttribute('position') as THREE.BufferAttribute).array as Float32Array;
+      // what the mesh holds (the settled shape's mesh-space buffer with a shader backend), through toRoot
+      const arr = this.inShader ? (m.local!.positions as Float32Array)
+        : (m.geometry.getAttribute('position') as THREE.BufferAttribute).array as Float32Array;
       if (!m.toRoot) out.set(arr, o);
       else for (let i = 0; i < m.count; i++) v.fromArray(arr, 3 * i).applyMatrix4(m.toRoot).toArray(out, o + 3 * i);
       o += 3 * m.count;
@@ -185,19 +276,58 @@ export class ObjectDeformer {
   setVolumeColors(on: boolean, range = 1): void {
     this.colorsOn = on;
     this.colorRange = range;
+    if (this.inShader) {
+      // det J and its colour come from the shader: no attribute, no vertexColors flag needed
+      for (const m of this.meshes) if (m.binding) this.shaderOf(m).setVolumeColors(on, range);
+      return;
+    }
     for (const m of this.meshes) {
       m.target.detJ = on ? m.detJ : undefined;
       if (!on) this.showOwnColors(m);
     }
   }
 
-  /** Runs `work` (an export) with the model's own vertex colours in place of the volume colours. */
-  async withOwnColors<T>(work: () => Promise<T>): Promise<T> {
+  /**
+   * Runs `work` (an export) with the geometries holding what an exporter should read: the model's own vertex
+   * colours in place of the volume colours, and a full core evaluation of the lattice last told. With a CPU
+   * backend that is one full evaluation into the attributes (drag steps update incrementally, which rounds
+   * differently in the last bit); with a shader backend the settled CPU shape is swapped in for the rest
+   * attributes and put back afterwards. So an export depends on the lattice only, not on the edits that
+   * led to it, and both backends write the same bytes.
+   */
+  async withExportGeometry<T>(work: () => Promise<T>): Promise<T> {
+    if (!this.inShader && this.told) this.deform(this.told, true);
     for (const m of this.meshes) this.showOwnColors(m);
+    const swapped: { geometry: THREE.BufferGeometry; name: string; attribute: THREE.BufferAttribute | THREE.InterleavedBufferAttribute }[] = [];
+    const drawn: { mesh: THREE.Mesh; material: THREE.Material | THREE.Material[] }[] = [];
+    if (this.inShader) {
+      this.settle();
+      const source = (x: THREE.Material) => this.sources.get(x) ?? x;
+      for (const m of this.meshes) {
+        // the materials the patched copies were made from: what the CPU backend's meshes hold
+        drawn.push({ mesh: m.mesh, material: m.mesh.material });
+        m.mesh.material = Array.isArray(m.mesh.material) ? m.mesh.material.map(source) : source(m.mesh.material);
+        for (const name of m.added) {
+          const attribute = m.geometry.getAttribute(name);
+          if (!attribute) continue;
+          swapped.push({ geometry: m.geometry, name, attribute });
+          m.geometry.deleteAttribute(name);
+        }
+        if (!m.local) continue;
+        for (const [name, array] of [['position', m.local.positions], ['normal', m.local.normals]] as const) {
+          const attribute = m.geometry.getAttribute(name);
+          if (!attribute || !array) continue;
+          swapped.push({ geometry: m.geometry, name, attribute });
+          m.geometry.setAttribute(name, new THREE.BufferAttribute(array as Float32Array, 3));
+        }
+      }
+    }
     try {
       return await work();
     } finally {
-      if (this.colorsOn) for (const m of this.meshes) if (m.volumeColor) m.geometry.setAttribute('color', m.volumeColor);
+      for (const s of swapped) s.geometry.setAttribute(s.name, s.attribute);
+      for (const d of drawn) d.mesh.material = d.material;
+      if (this.colorsOn && !this.inShader) for (const m of this.meshes) if (m.volumeColor) m.geometry.setAttribute('color', m.volumeColor);
     }
   }
 
@@ -211,7 +341,11 @@ export class ObjectDeformer {
    * otherwise the core's sync finds what moved (diffing every control point) and decides.
    */
   deform(lattice: Lattice, full = false): DeformResult {
-    return this.run(full ? -1 : 0, (b, target) => {
+    if (this.inShader) {
+      // the GPU needs only the lattice (sync: the texels that differ); the CPU shape waits for settle()
+      return this.runInShader(full ? -1 : 0, lattice, (b) => b.sync(lattice, EMPTY_TARGET));
+    }
+    return this.run(full ? -1 : 0, lattice, (b, target) => {
       if (full) { b.evaluate(lattice, target); return -1; }
       return b.sync(lattice, target);
     });
@@ -223,18 +357,53 @@ export class ObjectDeformer {
    */
   update(lattice: Lattice, changed: ArrayLike<number>): DeformResult {
     if (changed.length === 0) return { coreMs: 0, writeMs: 0, changed: 0 };
-    return this.run(changed.length, (b, target) => {
+    if (this.inShader) {
+      return this.runInShader(changed.length, lattice, (b) => { b.update(lattice, changed, EMPTY_TARGET); return changed.length; });
+    }
+    return this.run(changed.length, lattice, (b, target) => {
       b.update(lattice, changed, target);
       return changed.length;
     });
   }
 
+  /** Shader backend: one step per binding (only the lattice goes to the GPU); the CPU shape is now out of date. */
+  private runInShader(initial: number, lattice: Lattice, step: (binding: DeformBinding) => number): DeformResult {
+    const t0 = performance.now();
+    let changed = initial;
+    for (const m of this.meshes) {
+      if (!m.binding) throw new Error('ObjectDeformer.deform before bind()');
+      const n = step(m.binding);
+      if (initial >= 0) changed = Math.max(changed, n);
+    }
+    this.told = lattice;
+    this.stale = true;
+    return { coreMs: performance.now() - t0, writeMs: 0, changed };
+  }
+
+  private shaderOf(m: BoundMesh): ShaderDeformation {
+    const shader = m.binding?.shader;
+    if (!shader) throw new Error(`backend '${this.backend.name}' says inShader but its binding has no shader hook`);
+    return shader;
+  }
+
+  /** Root-space positions/normals of `src` into mesh space (normals by the transpose of the 3x3, renormalised). */
+  private writeLocal(m: BoundMesh, src: DeformTarget, dst: Float32Array, dstNormals: Float32Array | undefined): void {
+    if (!m.toLocal) return;
+    const v = new THREE.Vector3();
+    const sp = src.positions;
+    for (let i = 0; i < m.count; i++) v.fromArray(sp, 3 * i).applyMatrix4(m.toLocal).toArray(dst, 3 * i);
+    if (dstNormals && src.normals && m.normalToLocal) {
+      const sn = src.normals;
+      for (let i = 0; i < m.count; i++) v.fromArray(sn, 3 * i).applyMatrix3(m.normalToLocal).normalize().toArray(dstNormals, 3 * i);
+    }
+  }
+
   /** Runs the core step on every mesh, then writes back into mesh-local attributes and colours. */
-  private run(initial: number, core: (binding: DeformBinding, target: DeformTarget) => number): DeformResult {
+  private run(initial: number, lattice: Lattice, core: (binding: DeformBinding, target: DeformTarget) => number): DeformResult {
+    this.told = lattice;
     let coreMs = 0;
     let writeMs = 0;
     let changed = initial;
-    const v = new THREE.Vector3();
     for (const m of this.meshes) {
       if (!m.binding) throw new Error('ObjectDeformer.deform before bind()');
       const t0 = performance.now();
@@ -243,18 +412,7 @@ export class ObjectDeformer {
       coreMs += t1 - t0;
       const pos = m.geometry.getAttribute('position') as THREE.BufferAttribute;
       const nor = m.geometry.getAttribute('normal') as THREE.BufferAttribute | undefined;
-      if (m.toLocal) {
-        const src = m.target.positions;
-        const dst = pos.array as Float32Array;
-        for (let i = 0; i < m.count; i++) v.fromArray(src, 3 * i).applyMatrix4(m.toLocal).toArray(dst, 3 * i);
-        if (nor && m.target.normals && m.normalToLocal) {
-          const sn = m.target.normals;
-          const dn = nor.array as Float32Array;
-          for (let i = 0; i < m.count; i++) {
-            v.fromArray(sn, 3 * i).applyMatrix3(m.normalToLocal).normalize().toArray(dn, 3 * i);
-          }
-        }
-      }
+      this.writeLocal(m, m.target, pos.array as Float32Array, nor ? (nor.array as Float32Array) : undefined);
       pos.needsUpdate = true;
       if (nor) nor.needsUpdate = true;
       if (this.colorsOn) {

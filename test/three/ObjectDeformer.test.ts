@@ -192,7 +192,7 @@ describe('ObjectDeformer volume colours', () => {
     const shown = geometry.getAttribute('color');
     expect(shown).not.toBe(own);
     expect(Array.from(shown.array as Float32Array).some((c) => Math.abs(c - 0.25) > 0.05)).toBe(true);
-    const during = await d.withOwnColors(async () => geometry.getAttribute('color'));
+    const during = await d.withExportGeometry(async () => geometry.getAttribute('color'));
     expect(during).toBe(own);
     expect(geometry.getAttribute('color')).toBe(shown); // back to the volume colours after the export
     d.setVolumeColors(false);

@@ -31,7 +31,7 @@ export async function exportSceneModel(model: SceneModel, latticeText: string, f
     const blob = await exportImportedFile(model.ref, latticeText, format);
     if (blob) return blob;
   }
-  return model.deformer.withOwnColors(() => exportModel(model.root, format));
+  return model.deformer.withExportGeometry(() => exportModel(model.root, format));
 }
 
 /**

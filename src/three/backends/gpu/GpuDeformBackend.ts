@@ -66,6 +66,8 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
   private toLocal: THREE.Matrix4 | null = null;
   private cpu: FfdBinding | null = null;
   private readonly meshes = new Map<THREE.Mesh, AttachedMesh>();
+  /** Patched copies by source material (attach's and material()'s), disposed on detach. */
+  private readonly copies = new Map<THREE.Material, THREE.Material>();
   private disposed = false;
 
   constructor(lattice: Lattice, restPositions: ArrayLike<number>, restNormals: ArrayLike<number> | undefined) {
@@ -128,12 +130,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     if (this.toLocal) this.uniforms.ffdToLocal.value.setFromMatrix4(this.toLocal); else this.uniforms.ffdToLocal.value.identity();
     geometry.setAttribute(LOCAL_ATTRIBUTE, new THREE.BufferAttribute(this.local, 3));
     const patched: THREE.Material[] = [];
-    const patch = (m: THREE.Material): THREE.Material => {
-      if (!canPatch(m)) return m; // drawn undeformed: a raw shader has none of three's chunks to hook
-      const p = patchMaterial(m, this.glsl, this.key, this.uniforms, 'surface');
-      patched.push(p);
-      return p;
-    };
+    const patch = (m: THREE.Material): THREE.Material => this.material(m);
     const shadows = shadowMaterials(this.glsl, this.key, this.uniforms);
     patched.push(shadows.depth, shadows.distance);
     this.meshes.set(mesh, {
@@ -152,6 +149,10 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     const saved = this.meshes.get(mesh);
     if (!saved) return;
     this.meshes.delete(mesh);
+    if (this.meshes.size === 0) {
+      for (const m of this.copies.values()) m.dispose();
+      this.copies.clear();
+    }
     mesh.material = saved.material;
     mesh.customDepthMaterial = saved.customDepthMaterial;
     mesh.customDistanceMaterial = saved.customDistanceMaterial;
@@ -160,6 +161,21 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     mesh.geometry.deleteAttribute(LOCAL_ATTRIBUTE);
     mesh.geometry.computeBoundingBox();
     mesh.geometry.computeBoundingSphere();
+  }
+
+  /**
+   * The patched copy of `source` this binding draws with (made on first request, the same object after;
+   * disposed when the last mesh is detached). `source` itself when it cannot be patched (drawn undeformed).
+   */
+  material(source: THREE.Material): THREE.Material {
+    this.live();
+    if (!canPatch(source)) return source; // a raw shader has none of three's chunks to hook
+    let copy = this.copies.get(source);
+    if (!copy) {
+      copy = patchMaterial(source, this.glsl, this.key, this.uniforms, 'surface');
+      this.copies.set(source, copy);
+    }
+    return copy;
   }
 
   setVolumeColors(on: boolean, range = 1): void {
@@ -174,6 +190,8 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
 
   dispose(): void {
     for (const mesh of [...this.meshes.keys()]) this.detach(mesh);
+    for (const m of this.copies.values()) m.dispose();
+    this.copies.clear();
     this.displacements.dispose();
     this.cpu = null;
     this.disposed = true;
@@ -209,6 +227,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
  */
 export class GpuDeformBackend implements DeformBackend {
   readonly name = 'gpu';
+  readonly inShader = true;
 
   bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>): GpuDeformBinding {
     if (lattice.counts.some((n) => n > MAX_COUNT)) throw new FfdError(`counts: at most ${MAX_COUNT} per axis`);
