@@ -1,5 +1,5 @@
 import { stringifyLattice, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../core/index.js';
-import { CpuDeformBackend, type DeformBackend } from '../three/DeformBackend.js';
+import type { DeformBackend } from '../three/DeformBackend.js';
 import { EvaluationPointsHelper } from '../three/EvaluationPointsHelper.js';
 import { LatticeHelper } from '../three/LatticeHelper.js';
 import type { ExportFormat } from './assets/exportModel.js';
@@ -15,6 +15,7 @@ import { centroid, type Axis } from './latticeEdits.js';
 import type { SceneModel } from './model.js';
 import { Overlays } from './overlays/overlays.js';
 import { PointEditor } from './pointEdit/pointEditor.js';
+import { chooseBackend, type BackendName, type BackendRequest } from './scene/backendChoice.js';
 import { BoundModel } from './scene/boundModel.js';
 import { Selection, rowsOrPlanesThrough } from './selection.js';
 import { SelectionGizmo, type GizmoMode } from './tools/gizmo.js';
@@ -42,7 +43,8 @@ const GIZMO_VERB: Record<GizmoMode, string> = { translate: 'Move', rotate: 'Rota
  * It is also the panel's host (PanelHost) and what the test hook reads.
  */
 export class Editor implements PanelHost, ShortcutTarget {
-  readonly backend: DeformBackend;
+  /** The model's deformation backend (GPU by default where the renderer can run it; `setBackend`). */
+  backend: DeformBackend;
   readonly viewport: Viewport;
   readonly overlays: Overlays;
   readonly latticeHelper = new LatticeHelper();
@@ -73,8 +75,7 @@ export class Editor implements PanelHost, ShortcutTarget {
   private readonly restLattice: RestLatticeEdit;
   private readonly keyboard: KeyboardShortcuts;
 
-  constructor(elements: EditorElements, backend: DeformBackend = new CpuDeformBackend()) {
-    this.backend = backend;
+  constructor(elements: EditorElements, backend: DeformBackend | BackendRequest = 'auto') {
     this.overlays = new Overlays({ message: elements.message, stats: elements.stats, helpParent: document.body });
     const stats = this.overlays.stats;
     this.viewport = new Viewport(elements.container, {
@@ -82,7 +83,12 @@ export class Editor implements PanelHost, ShortcutTarget {
       rendered: (ms, now) => { stats.renderMs = ms; stats.frame(now); },
     });
     const { scene, camera, canvas } = this.viewport;
-    this.evalHelper = new EvaluationPointsHelper(16, backend);
+    const choice = typeof backend === 'string' ? chooseBackend(backend, this.viewport.renderer) : null;
+    this.backend = choice ? choice.backend : (backend as DeformBackend);
+    if (choice?.fallback) this.overlays.message.show(choice.fallback);
+    stats.backend = this.backend.name;
+    // the evaluation points read their positions back every update: always the CPU backend
+    this.evalHelper = new EvaluationPointsHelper(16);
     this.evalHelper.visible = false;
     scene.add(this.latticeHelper, this.evalHelper);
     this.viewStyle = new ViewStyle({ lattice: this.latticeHelper, evalPoints: this.evalHelper });
@@ -120,9 +126,11 @@ export class Editor implements PanelHost, ShortcutTarget {
         return ms;
       },
     });
+    // eslint-disable-next-line @typescript-eslint/no-this-alias
+    const editor = this;
     this.loader = new SceneLoader({
       bound: this.bound,
-      backend,
+      get backend() { return editor.backend; },
       docs: this.docs,
       fit: () => this.fit,
       setFit: (f) => { this.fit = f; },
@@ -180,8 +188,6 @@ export class Editor implements PanelHost, ShortcutTarget {
       change: (m) => (this.restEdit ? this.restLattice.preview(m) : this.points.preview(m.elements)),
       end: () => (this.restEdit ? this.restLattice.end() : this.points.end(`${GIZMO_VERB[this.gizmo.mode]} points`)),
     });
-    // eslint-disable-next-line @typescript-eslint/no-this-alias
-    const editor = this;
     this.picking = new Picking({
       viewport: this.viewport, selection: this.selection, gizmo: this.gizmo, points: this.points, latticeHelper: this.latticeHelper,
       lattice: () => this.lattice,
@@ -316,6 +322,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       selectionCentroid: this.bound.latticeOrNull ? centroid(this.lattice, this.selection.toArray()) : null,
       fit: this.fit, restEdit: this.restEdit, gizmoMode: this.gizmo.mode, boxMode: this.boxMode, view: this.view,
       undoLabel: this.docs.history.undoLabel, redoLabel: this.docs.history.redoLabel,
+      backend: this.backend.name === 'gpu' ? 'gpu' : 'cpu',
     };
   }
 
@@ -329,6 +336,23 @@ export class Editor implements PanelHost, ShortcutTarget {
   exportAs(format: ExportFormat): Promise<void> { return this.files.exportAs(format); }
   saveLattice(): void { this.files.saveLattice(); }
   setBoxMode(on: boolean): void { this.boxMode = on; }
+
+  /** Moves the model to the CPU or GPU deformation backend (not undoable: the shape is the same). */
+  setBackend(name: BackendName): Promise<void> {
+    return this.jobs.run(async () => {
+      if (name === this.backend.name) return;
+      const choice = chooseBackend(name, this.viewport.renderer);
+      if (choice.fallback) this.overlays.message.error(choice.fallback);
+      if (choice.name === this.backend.name) { this.onChange(); return; }
+      await this.overlays.working(`Switching to the ${choice.name.toUpperCase()} backend…`, () => {
+        this.backend = choice.backend;
+        this.overlays.stats.backend = choice.name;
+        this.bound.switchBackend(choice.backend);
+      });
+      this.overlays.message.show(`Deforming on the ${choice.name.toUpperCase()}`);
+      this.onChange();
+    });
+  }
 
   startBoxSelect(): void {
     this.boxMode = true;

@@ -1,5 +1,6 @@
 import { Autosave, fromSavedState, toSavedState } from './autosave.js';
 import { Editor } from './editor.js';
+import { backendRequestFrom } from './scene/backendChoice.js';
 import { Panel } from './ui/panel.js';
 
 function byId<T extends HTMLElement>(id: string): T {
@@ -9,7 +10,8 @@ function byId<T extends HTMLElement>(id: string): T {
 }
 
 async function main(): Promise<void> {
-  const editor = new Editor({ container: byId('app'), message: byId('message'), stats: byId('stats') });
+  // ?backend=cpu|gpu; by default the GPU where the renderer can deform in the vertex shader
+  const editor = new Editor({ container: byId('app'), message: byId('message'), stats: byId('stats') }, backendRequestFrom(window.location.search));
   // window.__latticework (browser tests, the drag benchmark): its own chunk, fetched only when the page
   // is opened with ?testHook, so the production bundle never carries it
   if (new URLSearchParams(window.location.search).has('testHook')) {

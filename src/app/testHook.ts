@@ -23,6 +23,11 @@ export interface LatticeworkHook {
   stats(): { lastUpdateMs: number; vertices: number };
   setModel(name: string, options?: { detail?: number }): Promise<void>;
   moveControlPoints(indices: number[], delta: [number, number, number]): number;
+  /** The deformation backend in use ('gpu' / 'cpu') and switching it (as the panel's `backend`). */
+  backend(): string;
+  setBackend(name: 'cpu' | 'gpu'): Promise<void>;
+  /** Main-thread ms of the last drawn frame: bringing edits in (beforeFrame) and renderer.render. */
+  frameTiming(): { beforeFrameMs: number; renderMs: number; frames: number };
 }
 
 /** Puts the hook on `window.__latticework`. */
@@ -63,5 +68,8 @@ function createTestHook(editor: Editor): LatticeworkHook {
     stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
     setModel: (name, options) => editor.setModel(name, options ?? {}),
     moveControlPoints: (indices, delta) => editor.points.move(indices, delta),
+    backend: () => editor.backend.name,
+    setBackend: (name) => editor.setBackend(name),
+    frameTiming: () => ({ ...editor.viewport.timing }),
   };
 }

@@ -4,6 +4,8 @@ export class StatsOverlay {
   vertices = 0;
   meshes = 0;
   controlPoints = 0;
+  /** The deformation backend's name ('gpu' / 'cpu'). */
+  backend = '';
   lastUpdateMs = 0;
   /** CPU time of the last renderer.render call (GPU work is asynchronous and not included). */
   renderMs = 0;
@@ -37,6 +39,7 @@ export class StatsOverlay {
       `${this.vertices.toLocaleString('en-US')} vertices`,
       `${this.meshes} mesh${this.meshes === 1 ? '' : 'es'}`,
       `${this.controlPoints} control points`,
+      ...(this.backend ? [`${this.backend.toUpperCase()} deform`] : []),
       `update ${this.lastUpdateMs.toFixed(2)} ms`,
       `render ${this.renderMs.toFixed(1)} ms`,
     ];

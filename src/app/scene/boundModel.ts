@@ -1,7 +1,8 @@
 import type * as THREE from 'three';
 import type { Lattice } from '../../core/index.js';
+import type { DeformBackend } from '../../three/DeformBackend.js';
 import type { DeformResult } from '../../three/ObjectDeformer.js';
-import { disposeSceneModel, type SceneModel } from '../model.js';
+import { applySubdivision, disposeSceneModel, type SceneModel } from '../model.js';
 import { PendingChanges } from '../pointEdit/pendingChanges.js';
 
 /** What the bound model tells the rest of the editor. */
@@ -60,6 +61,18 @@ export class BoundModel {
     this.scenemodel?.deformer.bind(lattice);
     this.host.restyle(this.scenemodel, lattice);
     this.deformAll();
+  }
+
+  /**
+   * Puts the model on another deformation backend: a fresh deformer over its rest geometry (the CPU backend
+   * leaves the deformed shape in the attributes, so the old geometry cannot serve as rest), bound to the live
+   * lattice and evaluated.
+   */
+  switchBackend(backend: DeformBackend): void {
+    const model = this.scenemodel;
+    if (!model || !this.current) return;
+    applySubdivision(model, model.subdivision, backend);
+    this.rebind(this.current);
   }
 
   /** These control points moved: the deformer is told on the next `deformPending`. */

@@ -4,6 +4,7 @@ import { BUILTIN_MODELS } from '../assets/builtinModels.js';
 import type { ExportFormat } from '../assets/exportModel.js';
 import { modelLabel, type FitSettings, type ModelRef } from '../document/document.js';
 import type { Axis } from '../latticeEdits.js';
+import { BACKEND_NAMES, type BackendName } from '../scene/backendChoice.js';
 import type { GizmoMode } from '../tools/gizmo.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
 
@@ -27,6 +28,8 @@ export interface PanelState {
   view: Readonly<ViewSettings>;
   undoLabel: string | undefined;
   redoLabel: string | undefined;
+  /** The deformation backend in use. */
+  backend: BackendName;
 }
 
 /** What the panel's controls do: the editor hands this in (the panel never sees the editor). */
@@ -53,6 +56,7 @@ export interface PanelHost {
   frame(): void;
   exportAs(format: ExportFormat): Promise<void>;
   saveLattice(): void;
+  setBackend(name: BackendName): void;
 }
 
 /**
@@ -69,7 +73,7 @@ export class Panel {
     outside: 'keep' as OutsideMode, oriented: false, padding: 0.05, restEdit: false,
     gizmo: 'translate' as GizmoMode, x: 0, y: 0, z: 0, mirror: false, mirrorAxis: 'x' as 'x' | 'y' | 'z', boxMode: false,
     wireframe: false, opacity: 1, volumeColors: false, evalPoints: false, evalSpans: 16, restGhost: false,
-    latticeLines: true, pointSize: 11,
+    latticeLines: true, pointSize: 11, backend: 'gpu' as BackendName,
   };
   private readonly coords: Controller[] = [];
   private readonly undoCtl: Controller;
@@ -149,6 +153,7 @@ export class Panel {
     fv.add(p, 'latticeLines').name('lattice lines').onChange((v: boolean) => host.setView({ latticeLines: v }));
     fv.add(p, 'restGhost').name('rest lattice').onChange((v: boolean) => host.setView({ restGhost: v }));
     fv.add(p, 'pointSize', 4, 24, 1).name('point size').onChange((v: number) => host.setView({ pointSize: v }));
+    fv.add(p, 'backend', [...BACKEND_NAMES]).name('backend').onChange((v: BackendName) => host.setBackend(v));
     fv.add({ frame: () => host.frame() }, 'frame').name('Frame model');
     fv.add(top, 'help').name('Shortcuts (?)');
 
@@ -198,6 +203,7 @@ export class Panel {
       mirror: e.view.mirror, mirrorAxis: e.view.mirrorAxis, wireframe: e.view.wireframe, opacity: e.view.opacity,
       volumeColors: e.view.volumeColors, evalPoints: e.view.evalPoints, evalSpans: e.view.evalSpans,
       restGhost: e.view.restGhost, latticeLines: e.view.latticeLines, pointSize: e.view.pointSize,
+      backend: e.backend,
     });
     this.undoCtl.disable(e.undoLabel === undefined);
     this.redoCtl.disable(e.redoLabel === undefined);

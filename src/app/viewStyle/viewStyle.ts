@@ -34,9 +34,11 @@ export class ViewStyle {
     const v = this.settings;
     if (model) {
       model.deformer.setVolumeColors(v.volumeColors, VOLUME_COLOR_RANGE);
-      const touch = (m: THREE.Material) => {
-        const mat = m as THREE.MeshStandardMaterial;
-        const own = this.ownLook(mat);
+      // `shown` is what the mesh draws: the material itself, or (GPU backend) its patched copy, which is
+      // styled from the source material's own look
+      const touch = (shown: THREE.Material, source: THREE.Material) => {
+        const mat = shown as THREE.MeshStandardMaterial;
+        const own = this.ownLook(source);
         if ('wireframe' in mat) mat.wireframe = own.wireframe || v.wireframe;
         const transparent = own.transparent || v.opacity < 1;
         if (mat.transparent !== transparent) mat.needsUpdate = true;
@@ -44,10 +46,17 @@ export class ViewStyle {
         mat.transparent = transparent;
         mat.depthWrite = v.opacity < 1 ? false : own.depthWrite;
       };
-      touch(this.volumeMaterial);
+      touch(this.volumeMaterial, this.volumeMaterial);
       for (const [mesh, original] of model.materials) {
-        for (const m of Array.isArray(original) ? original : [original]) touch(m);
-        mesh.material = v.volumeColors ? this.volumeMaterial : original;
+        const sources = Array.isArray(original) ? original : [original];
+        for (const m of sources) touch(m, m);
+        const source = v.volumeColors ? this.volumeMaterial : original;
+        const shown = model.deformer.materialFor(mesh, source);
+        if (shown !== source) {
+          const from = Array.isArray(source) ? source : [source];
+          (Array.isArray(shown) ? shown : [shown]).forEach((m, i) => touch(m, from[i]!));
+        }
+        mesh.material = shown;
       }
     }
     const { lattice: lh, evalPoints: eh } = this.helpers;

@@ -23,6 +23,8 @@ export class Viewport {
   readonly scene = new THREE.Scene();
   readonly camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
   readonly grid: THREE.GridHelper;
+  /** Main-thread ms of the last drawn frame (beforeFrame: edits into the scene; render: renderer.render), and frames drawn. */
+  readonly timing = { beforeFrameMs: 0, renderMs: 0, frames: 0 };
   private orbit: OrbitControls | null = null;
   private readonly hooks: FrameHooks;
   private readonly window: Window;
@@ -84,12 +86,17 @@ export class Viewport {
     this.running = true;
     const loop = (now: number) => {
       if (!this.running) return;
+      const t0 = performance.now();
       this.hooks.beforeFrame();
       if (this.dirty) {
         this.dirty = false;
-        const t0 = performance.now();
+        const t1 = performance.now();
         this.renderer.render(this.scene, this.camera);
-        this.hooks.rendered(performance.now() - t0, now);
+        const t2 = performance.now();
+        this.timing.beforeFrameMs = t1 - t0;
+        this.timing.renderMs = t2 - t1;
+        this.timing.frames++;
+        this.hooks.rendered(t2 - t1, now);
       }
       requestAnimationFrame(loop);
     };
