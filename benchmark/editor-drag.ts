@@ -1,20 +1,26 @@
-// Editor drag benchmark (not a test): a 1M-vertex sphere in Chromium, one control point dragged in ~30
-// steps, per-step deformation time (positions + normals) as measured inside the page.
-//   npm run bench:editor            (builds dist-app with `vite build` first if it is missing)
-//   npm run bench:editor -- --build  (always rebuild)   --vertices N   --steps N
+// Editor drag benchmark (not a test): a big sphere in Chromium (SwiftShader), one control point dragged by
+// the real gizmo, on the GPU and the CPU deformation backends in the same run.
+//   npm run bench:editor                                  both backends, 1M and 10M vertices
+//   npm run bench:editor -- --backend gpu --vertices 1000000,10000000 --steps 20 --build
+// Per drag step it reports the JS main-thread time from the pointer event to the draw call issued: the
+// pointermove handlers (window capture -> window bubble) plus the next frame's work (bringing the edit in +
+// renderer.render). The wall time from the mouse move to the next frame is SwiftShader rasterising on the
+// CPU and is reported apart. Memory: the V8 heap (CDP Runtime.getHeapUsage) at each phase end, and the peak
+// RSS (VmHWM) of the page's renderer process and of the GPU process (SwiftShader keeps GPU buffers there).
 import { execFileSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { chromium, type Page } from 'playwright-core';
+import { chromium, type Browser, type Page } from 'playwright-core';
 import { CHROMIUM, CHROMIUM_ARGS, DIST_APP, REPO_ROOT, VIEWPORT, editorUrl, waitForReady } from '../test/browser/harness.js';
 import { serveStatic } from '../test/browser/staticServer.js';
 import { hook } from '../test/browser/editorDriver.js';
 
 type Vec3 = [number, number, number];
+type Backend = 'gpu' | 'cpu';
 
-function option(name: string, fallback: number): number {
+function option(name: string): string | undefined {
   const i = process.argv.indexOf(`--${name}`);
-  return i >= 0 ? Number(process.argv[i + 1]) : fallback;
+  return i >= 0 ? process.argv[i + 1] : undefined;
 }
 
 function summary(samples: number[]): { median: number; p95: number; max: number; n: number } {
@@ -23,65 +29,137 @@ function summary(samples: number[]): { median: number; p95: number; max: number;
   return { median: at(0.5), p95: at(0.95), max: s.at(-1) ?? NaN, n: s.length };
 }
 
+const MB = 1024 * 1024;
+
+/** Peak RSS (VmHWM, bytes) of this process's descendants whose command line has `--type=<type>`. */
+function peakRss(type: string): number {
+  const children = new Map<number, number[]>();
+  const cmd = new Map<number, string>();
+  const hwm = new Map<number, number>();
+  for (const name of readdirSync('/proc')) {
+    const pid = Number(name);
+    if (!Number.isInteger(pid)) continue;
+    try {
+      const status = readFileSync(`/proc/${pid}/status`, 'utf8');
+      const ppid = Number(/PPid:\s+(\d+)/.exec(status)?.[1]);
+      hwm.set(pid, Number(/VmHWM:\s+(\d+) kB/.exec(status)?.[1] ?? 0) * 1024);
+      cmd.set(pid, readFileSync(`/proc/${pid}/cmdline`, 'utf8'));
+      children.set(ppid, [...(children.get(ppid) ?? []), pid]);
+    } catch { /* gone */ }
+  }
+  let peak = 0;
+  const walk = (pid: number) => {
+    for (const c of children.get(pid) ?? []) {
+      if (cmd.get(c)?.includes(`--type=${type}`)) peak = Math.max(peak, hwm.get(c) ?? 0);
+      walk(c);
+    }
+  };
+  walk(process.pid);
+  return peak;
+}
+
+interface Run {
+  backend: Backend; vertices: number; loadS: number; steps: number[]; handlers: number[]; edits: number[]; renders: number[]; walls: number[];
+  settleMs: number; heapMB: number; heapPeakMB: number; rendererPeakMB: number; gpuProcessPeakMB: number; active: string;
+}
+
+async function heapMB(page: Page): Promise<number> {
+  const cdp = await page.context().newCDPSession(page);
+  const usage = await cdp.send('Runtime.getHeapUsage') as { usedSize: number; backingStorageSize?: number };
+  await cdp.detach();
+  return (usage.usedSize + (usage.backingStorageSize ?? 0)) / MB;
+}
+
+async function runOne(browser: Browser, url: string, backend: Backend, vertices: number, steps: number): Promise<Run | undefined> {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  try {
+    const page = await context.newPage();
+    page.setDefaultTimeout(600_000);
+    await page.goto(`${editorUrl(url)}&backend=${backend}`);
+    await waitForReady(page);
+    const active = await hook(page, 'backend');
+    const t0 = Date.now();
+    await hook(page, 'setModel', 'sphere', { detail: vertices });
+    await waitForReady(page);
+    const loadS = (Date.now() - t0) / 1000;
+    const heaps = [await heapMB(page)];
+    const info = await hook(page, 'modelInfo');
+    console.log(`  ${backend}: ${info.vertices.toLocaleString('en-US')} vertices loaded and bound in ${loadS.toFixed(1)} s (backend ${active}); dragging…`);
+    const drag = await dragGizmoStepwise(page, steps);
+    heaps.push(await heapMB(page));
+    const settleMs = await hook(page, 'settle'); // the CPU shape once, as an export at edit end does
+    heaps.push(await heapMB(page));
+    if (!drag) return undefined;
+    return {
+      backend, vertices: info.vertices, loadS, ...drag, settleMs, heapMB: heaps[0]!, heapPeakMB: Math.max(...heaps),
+      rendererPeakMB: peakRss('renderer') / MB, gpuProcessPeakMB: peakRss('gpu-process') / MB, active,
+    };
+  } finally {
+    await context.close();
+  }
+}
+
 async function main(): Promise<void> {
-  const vertices = option('vertices', 1_000_000);
-  const steps = option('steps', 30);
+  const backends = (option('backend') ?? 'gpu,cpu').split(',') as Backend[];
+  const sizes = (option('vertices') ?? '1000000,10000000').split(',').map(Number);
+  const stepsOption = option('steps');
   if (process.argv.includes('--build') || !existsSync(join(DIST_APP, 'index.html'))) {
     console.log('building dist-app (vite build)…');
     execFileSync('npx', ['vite', 'build', '--logLevel', 'warn'], { cwd: REPO_ROOT, stdio: 'inherit' });
   }
   const server = await serveStatic(DIST_APP);
-  const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS });
+  const runs: Run[] = [];
+  let version = '';
   try {
-    const page: Page = await browser.newPage({ viewport: VIEWPORT });
-    page.setDefaultTimeout(300_000);
-    await page.goto(editorUrl(server.url));
-    await waitForReady(page);
-    const loadStart = Date.now();
-    console.log(`loading a ${vertices.toLocaleString('en-US')}-vertex sphere…`);
-    await hook(page, 'setModel', 'sphere', { detail: vertices });
-    await waitForReady(page);
-    const loadSeconds = (Date.now() - loadStart) / 1000;
-    const info = await hook(page, 'modelInfo');
-
-    console.log(`loaded in ${loadSeconds.toFixed(1)} s; dragging on the gizmo…`);
-    // Real mouse on the gizmo arrow: each step is one pointer move, deformed on the next frame.
-    const gizmo = await dragGizmoStepwise(page, steps);
-    // The hook: each call deforms synchronously and returns the core ms.
-    console.log(gizmo ? `gizmo: ${gizmo.updateMs.length} steps` : 'gizmo handle not grabbed');
-    const direct: number[] = [];
-    for (let s = 0; s < steps; s++) direct.push(await hook(page, 'moveControlPoints', [21], [0.01, 0.005, -0.004]));
-
-    const rows = [
-      ['gizmo drag (stats().lastUpdateMs)', gizmo ? summary(gizmo.updateMs) : undefined],
-      ['gizmo drag (move → next frame, wall)', gizmo ? summary(gizmo.frameMs) : undefined],
-      ['moveControlPoints (return value)', summary(direct)],
-    ] as const;
-    console.log(`\nlatticework editor drag — ${info.vertices.toLocaleString('en-US')} vertices, ${info.meshes} mesh(es), ` +
-      `model load ${loadSeconds.toFixed(1)} s, Chromium ${browser.version()} (SwiftShader)\n`);
-    console.log('| path | steps | median ms | p95 ms | max ms |');
-    console.log('|---|---:|---:|---:|---:|');
-    for (const [label, s] of rows) {
-      if (!s) console.log(`| ${label} | gizmo handle not grabbed | | | |`);
-      else console.log(`| ${label} | ${s.n} | ${s.median.toFixed(2)} | ${s.p95.toFixed(2)} | ${s.max.toFixed(2)} |`);
+    for (const vertices of sizes) {
+      for (const backend of backends) {
+        // a browser per run: peak RSS per process is per run, and one run's memory never burdens the next
+        const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: [...CHROMIUM_ARGS, '--js-flags=--max-old-space-size=8192'] });
+        version = browser.version();
+        try {
+          const steps = stepsOption ? Number(stepsOption) : vertices > 2_000_000 ? 6 : 20;
+          const run = await runOne(browser, server.url, backend, vertices, steps);
+          if (run) runs.push(run); else console.log(`  ${backend} ${vertices}: gizmo handle not grabbed`);
+        } finally {
+          await browser.close();
+        }
+      }
     }
   } finally {
-    await browser.close();
     await server.close();
+  }
+  const f = (x: number, d = 2) => x.toFixed(d);
+  console.log(`\nlatticework editor drag — sphere, 4×4×4 Bernstein, one point dragged by the gizmo; Chromium ${version} (SwiftShader)\n`);
+  console.log('| backend | vertices | steps | JS per step median / p95 / max ms | handlers / edit into scene / renderer.render ms (medians) | SwiftShader frame wall median ms | load+bind s | CPU shape at edit end ms |');
+  console.log('|---|---:|---:|---:|---:|---:|---:|---:|');
+  for (const r of runs) {
+    const s = summary(r.steps);
+    console.log(`| ${r.active} | ${r.vertices.toLocaleString('en-US')} | ${s.n} | ${f(s.median)} / ${f(s.p95)} / ${f(s.max)} | ${f(summary(r.handlers).median)} / ${f(summary(r.edits).median)} / ${f(summary(r.renders).median)} | ${f(summary(r.walls).median, 0)} | ${f(r.loadS, 1)} | ${f(r.settleMs, 0)} |`);
+  }
+  console.log('\n| backend | vertices | V8 heap after load MB | V8 heap peak (phase ends) MB | renderer peak RSS MB | GPU process peak RSS MB |');
+  console.log('|---|---:|---:|---:|---:|---:|');
+  for (const r of runs) {
+    console.log(`| ${r.active} | ${r.vertices.toLocaleString('en-US')} | ${f(r.heapMB, 0)} | ${f(r.heapPeakMB, 0)} | ${f(r.rendererPeakMB, 0)} | ${f(r.gpuProcessPeakMB, 0)} |`);
   }
 }
 
 /**
- * Selects an outer control point, presses on its gizmo's Y (vertical-ish) arrow and moves the mouse in
- * `steps` increments, waiting after each for the point to move and a frame to be drawn. Returns
- * per-step stats().lastUpdateMs and move-to-frame wall ms, or undefined when the handle was not grabbed.
+ * Selects the top corner control point, presses on its gizmo's Y arrow and moves the mouse in `steps`
+ * increments; after each, waits for the point to move and the frame that brings the edit in to be drawn.
+ * Per step: JS ms = pointermove handlers + that frame's main-thread work; wall ms = move -> frame drawn.
  */
-async function dragGizmoStepwise(page: Page, steps: number): Promise<{ updateMs: number[]; frameMs: number[] } | undefined> {
+async function dragGizmoStepwise(page: Page, steps: number): Promise<{ steps: number[]; handlers: number[]; edits: number[]; renders: number[]; walls: number[] } | undefined> {
   const counts = JSON.parse(await hook(page, 'latticeJson')).counts as Vec3;
   const index = (counts[0] - 1) * counts[1] * counts[2] + (counts[1] - 1) * counts[2] + (counts[2] - 1); // top corner
   const [x, y] = await hook(page, 'controlPointToScreen', index);
   await page.mouse.click(x, y);
   if (!(await hook(page, 'selection')).includes(index)) return undefined;
+  await page.evaluate(() => {
+    const probe = { t0: 0, handlerMs: 0 };
+    (window as any).__dragProbe = probe;
+    window.addEventListener('pointermove', () => { probe.t0 = performance.now(); }, { capture: true });
+    window.addEventListener('pointermove', () => { probe.handlerMs = performance.now() - probe.t0; });
+  });
   const below = index - counts[2]; // j - 1: the -y neighbour gives the screen direction of +y
   const [bx, by] = await hook(page, 'controlPointToScreen', below);
   const length = Math.hypot(x - bx, y - by) || 1;
@@ -91,25 +169,29 @@ async function dragGizmoStepwise(page: Page, steps: number): Promise<{ updateMs:
     const start: [number, number] = [x + dir[0] * along, y + dir[1] * along];
     await page.mouse.move(start[0], start[1]);
     await page.mouse.down();
-    const updateMs: number[] = [];
-    const frameMs: number[] = [];
+    const out = { steps: [] as number[], handlers: [] as number[], edits: [] as number[], renders: [] as number[], walls: [] as number[] };
     let previous = await hook(page, 'controlPoint', index);
     for (let s = 1; s <= steps; s++) {
+      const framesBefore = (await hook(page, 'frameTiming')).frames;
       const t0 = Date.now();
       await page.mouse.move(start[0] + dir[0] * 3 * s, start[1] + dir[1] * 3 * s);
-      const moved = await page.waitForFunction(([i, old]) => {
-        const p = (window as any).__latticework.controlPoint(i) as number[];
-        return p.some((v, c) => v !== old[c]);
-      }, [index, previous] as const, { timeout: s === 1 ? 5_000 : 120_000, polling: 'raf' }).then(() => true, () => false);
+      const moved = await page.waitForFunction(([i, old, f]) => {
+        const api = (window as any).__latticework;
+        const p = api.controlPoint(i) as number[];
+        return p.some((v, c) => v !== old[c]) && api.frameTiming().frames > f;
+      }, [index, previous, framesBefore] as const, { timeout: s === 1 ? 5_000 : 600_000, polling: 'raf' }).then(() => true, () => false);
       if (!moved) break;
-      // The rAF loop deforms and renders in the same frame; one more frame guarantees both happened.
-      await page.evaluate(() => new Promise<void>((ok) => requestAnimationFrame(() => ok())));
-      frameMs.push(Date.now() - t0);
-      updateMs.push((await hook(page, 'stats')).lastUpdateMs);
+      out.walls.push(Date.now() - t0);
+      const timing = await hook(page, 'frameTiming');
+      const handlerMs = await page.evaluate(() => (window as any).__dragProbe.handlerMs as number);
+      out.handlers.push(handlerMs);
+      out.edits.push(timing.beforeFrameMs);
+      out.renders.push(timing.renderMs);
+      out.steps.push(handlerMs + timing.beforeFrameMs + timing.renderMs);
       previous = await hook(page, 'controlPoint', index);
     }
     await page.mouse.up();
-    if (updateMs.length > 0) return { updateMs, frameMs };
+    if (out.steps.length > 0) return out;
   }
   return undefined;
 }

@@ -28,6 +28,8 @@ export interface LatticeworkHook {
   setBackend(name: 'cpu' | 'gpu'): Promise<void>;
   /** Main-thread ms of the last drawn frame: bringing edits in (beforeFrame) and renderer.render. */
   frameTiming(): { beforeFrameMs: number; renderMs: number; frames: number };
+  /** Brings the CPU shape up to date (what an export does first; the GPU backend evaluates on the CPU here). Returns ms. */
+  settle(): number;
 }
 
 /** Puts the hook on `window.__latticework`. */
@@ -71,5 +73,6 @@ function createTestHook(editor: Editor): LatticeworkHook {
     backend: () => editor.backend.name,
     setBackend: (name) => editor.setBackend(name),
     frameTiming: () => ({ ...editor.viewport.timing }),
+    settle: () => editor.model?.deformer.settle() ?? 0,
   };
 }
