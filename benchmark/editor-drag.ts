@@ -117,7 +117,8 @@ async function main(): Promise<void> {
         const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: [...CHROMIUM_ARGS, '--js-flags=--max-old-space-size=8192'] });
         version = browser.version();
         try {
-          const steps = stepsOption ? Number(stepsOption) : vertices > 2_000_000 ? 6 : 20;
+          // SwiftShader shades every vertex of every frame on the CPU (seconds a frame at 1M on the GPU path): few steps
+          const steps = stepsOption ? Number(stepsOption) : vertices > 2_000_000 ? 3 : 8;
           const run = await runOne(browser, server.url, backend, vertices, steps);
           if (run) runs.push(run); else console.log(`  ${backend} ${vertices}: gizmo handle not grabbed`);
         } finally {

@@ -68,16 +68,25 @@ export class ViewStyle {
     if (v.evalPoints && lattice) eh.update(lattice);
   }
 
-  /** Puts every model material back to its own look (for exports; `apply` re-applies the view). */
+  /**
+   * Puts every model material back to its own look (for exports; `apply` re-applies the view). On the GPU
+   * backend the mesh keeps drawing the patched copy (given the own look too), so a frame drawn meanwhile
+   * still shows the deformed shape; the deformer hands the exporters the sources.
+   */
   restoreOwnLooks(model: SceneModel): void {
+    const restore = (shown: THREE.Material, source: THREE.Material) => {
+      const mat = shown as THREE.MeshStandardMaterial;
+      const own = this.ownLook(source);
+      if (mat.transparent !== own.transparent) mat.needsUpdate = true;
+      mat.opacity = own.opacity; mat.transparent = own.transparent; mat.depthWrite = own.depthWrite;
+      if ('wireframe' in mat) mat.wireframe = own.wireframe;
+    };
     for (const [mesh, original] of model.materials) {
-      for (const m of Array.isArray(original) ? original : [original]) {
-        const mat = m as THREE.MeshStandardMaterial;
-        const own = this.ownLook(mat);
-        mat.opacity = own.opacity; mat.transparent = own.transparent; mat.depthWrite = own.depthWrite;
-        if ('wireframe' in mat) mat.wireframe = own.wireframe;
-      }
-      mesh.material = original;
+      const sources = Array.isArray(original) ? original : [original];
+      for (const m of sources) restore(m, m);
+      const shown = model.deformer.materialFor(mesh, original);
+      if (shown !== original) (Array.isArray(shown) ? shown : [shown]).forEach((m, i) => restore(m, sources[i]!));
+      mesh.material = shown;
     }
   }
 
