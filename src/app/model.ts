@@ -64,13 +64,37 @@ export function applySubdivision(model: SceneModel, level: number, backend: Defo
   const old = new Set<THREE.BufferGeometry>();
   for (const { mesh, rest } of model.sources) {
     if (mesh.geometry !== rest) old.add(mesh.geometry);
-    mesh.geometry = level > 0 ? subdivideGeometry(rest, level) : rest.clone();
+    mesh.geometry = level > 0 ? subdivideGeometry(rest, level) : backend.inShader ? sharingArrays(rest) : rest.clone();
   }
   for (const g of old) g.dispose();
   model.subdivision = level;
   model.deformer?.dispose();
   model.deformer = new ObjectDeformer(model.root, backend);
   return model.deformer;
+}
+
+/**
+ * A geometry over the same vertex arrays as `rest` (new attribute objects, so GL buffers and added
+ * attributes stay its own): a shader backend never writes the attributes, so the live mesh need not copy
+ * the rest source (56 bytes a vertex less for a position/normal/uv/index mesh). Falls back to a clone for
+ * interleaved or morphed geometry.
+ */
+function sharingArrays(rest: THREE.BufferGeometry): THREE.BufferGeometry {
+  const attributes = Object.entries(rest.attributes);
+  if (Object.keys(rest.morphAttributes).length > 0 || attributes.some(([, a]) => !(a instanceof THREE.BufferAttribute))) return rest.clone();
+  const g = new THREE.BufferGeometry();
+  g.name = rest.name;
+  const share = (a: THREE.BufferAttribute) => {
+    const copy = new THREE.BufferAttribute(a.array, a.itemSize, a.normalized);
+    copy.name = a.name;
+    return copy;
+  };
+  for (const [name, a] of attributes) g.setAttribute(name, share(a as THREE.BufferAttribute));
+  if (rest.index) g.setIndex(share(rest.index));
+  for (const group of rest.groups) g.addGroup(group.start, group.count, group.materialIndex);
+  g.setDrawRange(rest.drawRange.start, rest.drawRange.count);
+  g.userData = JSON.parse(JSON.stringify(rest.userData)); // as BufferGeometry.copy does
+  return g;
 }
 
 /**
