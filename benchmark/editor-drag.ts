@@ -5,7 +5,8 @@
 // Per drag step it reports the JS main-thread time from the pointer event to the draw call issued: the
 // pointermove handlers (window capture -> window bubble) plus the next frame's work (bringing the edit in +
 // renderer.render). The wall time from the mouse move to the next frame is SwiftShader rasterising on the
-// CPU and is reported apart. Memory: the V8 heap (CDP Runtime.getHeapUsage) at each phase end, and the peak
+// CPU and is reported apart. Memory: the retained V8 heap (CDP Runtime.getHeapUsage after a forced GC) at
+// each phase end, and the peak
 // RSS (VmHWM) of the page's renderer process and of the GPU process (SwiftShader keeps GPU buffers there).
 import { execFileSync } from 'node:child_process';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
@@ -65,6 +66,7 @@ interface Run {
 
 async function heapMB(page: Page): Promise<number> {
   const cdp = await page.context().newCDPSession(page);
+  await cdp.send('HeapProfiler.collectGarbage'); // what is retained, not garbage not yet collected
   const usage = await cdp.send('Runtime.getHeapUsage') as { usedSize: number; backingStorageSize?: number };
   await cdp.detach();
   return (usage.usedSize + (usage.backingStorageSize ?? 0)) / MB;
@@ -137,7 +139,7 @@ async function main(): Promise<void> {
     const s = summary(r.steps);
     console.log(`| ${r.active} | ${r.vertices.toLocaleString('en-US')} | ${s.n} | ${f(s.median)} / ${f(s.p95)} / ${f(s.max)} | ${f(summary(r.handlers).median)} / ${f(summary(r.edits).median)} / ${f(summary(r.renders).median)} | ${f(summary(r.walls).median, 0)} | ${f(r.loadS, 1)} | ${f(r.settleMs, 0)} |`);
   }
-  console.log('\n| backend | vertices | V8 heap after load MB | V8 heap peak (phase ends) MB | renderer peak RSS MB | GPU process peak RSS MB |');
+  console.log('\n| backend | vertices | V8 heap after load MB | V8 heap max of phase ends MB | renderer peak RSS MB | GPU process peak RSS MB |');
   console.log('|---|---:|---:|---:|---:|---:|');
   for (const r of runs) {
     console.log(`| ${r.active} | ${r.vertices.toLocaleString('en-US')} | ${f(r.heapMB, 0)} | ${f(r.heapPeakMB, 0)} | ${f(r.rendererPeakMB, 0)} | ${f(r.gpuProcessPeakMB, 0)} |`);
