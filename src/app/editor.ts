@@ -1,5 +1,5 @@
 import { stringifyLattice, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../core/index.js';
-import { CpuDeformBackend, type DeformBackend } from '../three/DeformBackend.js';
+import type { DeformBackend } from '../three/DeformBackend.js';
 import { EvaluationPointsHelper } from '../three/EvaluationPointsHelper.js';
 import { LatticeHelper } from '../three/LatticeHelper.js';
 import { AnimationRoom } from './animation/animationRoom.js';
@@ -25,6 +25,7 @@ import type { ModalKind } from './tools/modalState.js';
 import type { TransformPanelHost } from './pointEdit/transformPanel.js';
 import { effectiveRadius } from './pointEdit/transformSettings.js';
 import type { ViewName } from './viewport/views.js';
+import { chooseBackend, type BackendName, type BackendRequest } from './scene/backendChoice.js';
 import { BoundModel } from './scene/boundModel.js';
 import { Selection, rowsOrPlanesThrough } from './selection.js';
 import { SelectionGizmo, type GizmoMode } from './tools/gizmo.js';
@@ -56,7 +57,8 @@ const GIZMO_VERB: Record<GizmoMode, string> = { translate: 'Move', rotate: 'Rota
  * It is also the panel's host (PanelHost) and what the test hook reads.
  */
 export class Editor implements PanelHost, ShortcutTarget {
-  readonly backend: DeformBackend;
+  /** The model's deformation backend (GPU by default where the renderer can run it; `setBackend`). */
+  backend: DeformBackend;
   readonly viewport: Viewport;
   readonly overlays: Overlays;
   readonly latticeHelper = new LatticeHelper();
@@ -110,8 +112,7 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.onChange();
   }
 
-  constructor(elements: EditorElements, backend: DeformBackend = new CpuDeformBackend()) {
-    this.backend = backend;
+  constructor(elements: EditorElements, backend: DeformBackend | BackendRequest = 'auto') {
     this.overlays = new Overlays({ message: elements.message, stats: elements.stats, helpParent: document.body });
     const stats = this.overlays.stats;
     this.viewport = new Viewport(elements.container, {
@@ -124,7 +125,12 @@ export class Editor implements PanelHost, ShortcutTarget {
       rendered: (ms, now) => { stats.renderMs = ms; stats.frame(now); this.transforms.rendered(); },
     });
     const { scene, camera, canvas } = this.viewport;
-    this.evalHelper = new EvaluationPointsHelper(16, backend);
+    const choice = typeof backend === 'string' ? chooseBackend(backend, this.viewport.renderer) : null;
+    this.backend = choice ? choice.backend : (backend as DeformBackend);
+    if (choice?.fallback) this.overlays.message.show(choice.fallback);
+    stats.backend = this.backend.name;
+    // the evaluation points read their positions back every update: always the CPU backend
+    this.evalHelper = new EvaluationPointsHelper(16);
     this.evalHelper.visible = false;
     this.influence = new InfluenceOverlay({
       rest: () => this.model?.deformer.restPositionsInRoot() ?? null,
@@ -184,9 +190,11 @@ export class Editor implements PanelHost, ShortcutTarget {
         return ms;
       },
     });
+    // eslint-disable-next-line @typescript-eslint/no-this-alias
+    const editor = this;
     this.loader = new SceneLoader({
       bound: this.bound,
-      backend,
+      get backend() { return editor.backend; },
       docs: this.docs,
       fit: () => this.fit,
       setFit: (f) => { this.fit = f; },
@@ -270,8 +278,6 @@ export class Editor implements PanelHost, ShortcutTarget {
         : this.points.preview(m.elements, this.transforms.pivot()?.individual ? this.transforms.pivot()!.point : null)),
       end: () => (this.restEdit ? this.restLattice.end() : this.points.end(`${GIZMO_VERB[this.gizmo.mode]} points`)),
     });
-    // eslint-disable-next-line @typescript-eslint/no-this-alias
-    const editor = this;
     this.picking = new Picking({
       viewport: this.viewport, selection: this.selection, gizmo: this.gizmo, points: this.points,
       latticeHelper: {
@@ -526,6 +532,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       lattice: this.bound.latticeOrNull,
       selectionCentroid: this.bound.latticeOrNull ? centroid(this.lattice, this.selection.toArray()) : null,
       fit: this.fit, restEdit: this.restEdit, boxMode: this.boxMode, view: this.view,
+      backend: this.backend.name === 'gpu' ? 'gpu' : 'cpu',
     };
   }
 
@@ -546,6 +553,23 @@ export class Editor implements PanelHost, ShortcutTarget {
   exportAs(format: ExportFormat): Promise<void> { return this.files.exportAs(format); }
   saveLattice(): void { this.files.saveLattice(); }
   setBoxMode(on: boolean): void { this.boxMode = on; }
+
+  /** Moves the model to the CPU or GPU deformation backend (not undoable: the shape is the same). */
+  setBackend(name: BackendName): Promise<void> {
+    return this.jobs.run(async () => {
+      if (name === this.backend.name) return;
+      const choice = chooseBackend(name, this.viewport.renderer);
+      if (choice.fallback) this.overlays.message.error(choice.fallback);
+      if (choice.name === this.backend.name) { this.onChange(); return; }
+      await this.overlays.working(`Switching to the ${choice.name.toUpperCase()} backend…`, () => {
+        this.backend = choice.backend;
+        this.overlays.stats.backend = choice.name;
+        this.bound.switchBackend(choice.backend);
+      });
+      this.overlays.message.show(`Deforming on the ${choice.name.toUpperCase()}`);
+      this.onChange();
+    });
+  }
 
   startBoxSelect(): void {
     this.boxMode = true;

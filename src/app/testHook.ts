@@ -34,6 +34,13 @@ export interface LatticeworkHook {
   locks(): string;
   cursor(): [number, number, number];
   undoLabel(): string | undefined;
+  /** The deformation backend in use ('gpu' / 'cpu') and switching it (as the panel's `backend`). */
+  backend(): string;
+  setBackend(name: 'cpu' | 'gpu'): Promise<void>;
+  /** Main-thread ms of the last drawn frame: bringing edits in (beforeFrame) and renderer.render. */
+  frameTiming(): { beforeFrameMs: number; renderMs: number; frames: number };
+  /** Brings the CPU shape up to date (what an export does first; the GPU backend evaluates on the CPU here). Returns ms. */
+  settle(): number;
   /** The timeline (browser tests drive it with the mouse and keys; this only reads). */
   timeline: TimelineProbe;
   /** The surface tool (test/browser/surfaceTool.test.ts). */
@@ -185,5 +192,9 @@ function createTestHook(editor: Editor): LatticeworkHook {
         };
       },
     },
+    backend: () => editor.backend.name,
+    setBackend: (name) => editor.setBackend(name),
+    frameTiming: () => ({ ...editor.viewport.timing }),
+    settle: () => editor.model?.deformer.settle() ?? 0,
   };
 }

@@ -8,6 +8,8 @@ export class StatsOverlay {
   vertices = 0;
   meshes = 0;
   controlPoints = 0;
+  /** The deformation backend's name ('gpu' / 'cpu'). */
+  backend = '';
   lastUpdateMs = 0;
   /** CPU time of the last renderer.render call (GPU work is asynchronous and not included). */
   renderMs = 0;
@@ -46,6 +48,7 @@ export class StatsOverlay {
       `${this.vertices.toLocaleString('en-US')} vertices`,
       `${this.controlPoints} control points`,
       `${frameMs < 10 ? frameMs.toFixed(1) : frameMs.toFixed(0)} ms per frame`,
+      ...(this.backend ? [`${this.backend.toUpperCase()} deform`] : []),
     ];
     if (this.volume) shown.push(this.volume);
     if (this.frameMs > 0) shown.push(`playing: frame ${this.frameMs.toFixed(1)} ms`);

@@ -6,6 +6,7 @@ import type { Axis } from '../latticeEdits.js';
 import { addSurfaceFolder } from '../tools/surfaceToolPanel.js';
 import type { SurfacePanelHost } from '../tools/surfaceToolRoom.js';
 import { addTransformFolder, type TransformPanelHost } from '../pointEdit/transformPanel.js';
+import { BACKEND_NAMES, type BackendName } from '../scene/backendChoice.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
 import { panelScrollCue } from './scrollCue.js';
 import { TIPS } from './tips.js';
@@ -28,6 +29,8 @@ export interface PanelState {
   restEdit: boolean;
   boxMode: boolean;
   view: Readonly<ViewSettings>;
+  /** The deformation backend in use. */
+  backend: BackendName;
 }
 
 /** What the panel's controls do: the editor hands this in (the panel never sees the editor). */
@@ -56,6 +59,7 @@ export interface PanelHost {
   readonly surface: SurfacePanelHost;
   /** The Transform folder's host (proportional editing, pivot, locks). */
   transformPanel?(): TransformPanelHost;
+  setBackend(name: BackendName): void;
 }
 
 /** A shown coordinate: 3 decimals, and never "-0.000" (a tiny negative rounds to plain 0). */
@@ -82,7 +86,7 @@ export class Panel {
     outside: 'keep' as OutsideMode, oriented: false, padding: 0.05, restEdit: false,
     x: 0, y: 0, z: 0, mirror: false, mirrorAxis: 'x' as 'x' | 'y' | 'z', boxMode: false,
     wireframe: false, opacity: 1, volumeColors: false, evalPoints: false, evalSpans: 16, restGhost: false,
-    latticeLines: true, pointSize: 11,
+    latticeLines: true, pointSize: 11, backend: 'gpu' as BackendName,
   };
   private readonly coords: Controller[] = [];
   private readonly removeCtl: Controller;
@@ -157,6 +161,7 @@ export class Panel {
     fv.add(p, 'latticeLines').name('lattice lines').onChange((v: boolean) => host.setView({ latticeLines: v }));
     tip(fv.add(p, 'restGhost').name('rest lattice').onChange((v: boolean) => host.setView({ restGhost: v })), TIPS.restGhost);
     fv.add(p, 'pointSize', 4, 24, 1).name('point size').onChange((v: number) => host.setView({ pointSize: v }));
+    fv.add(p, 'backend', [...BACKEND_NAMES]).name('backend').onChange((v: BackendName) => host.setBackend(v));
     tip(fv.add({ frame: () => host.frame() }, 'frame').name('Frame lattice (F)'), TIPS.frame);
     fv.add({ help: () => host.toggleHelp() }, 'help').name('Shortcuts (?)');
 
@@ -203,6 +208,7 @@ export class Panel {
       mirror: e.view.mirror, mirrorAxis: e.view.mirrorAxis, wireframe: e.view.wireframe, opacity: e.view.opacity,
       volumeColors: e.view.volumeColors, evalPoints: e.view.evalPoints, evalSpans: e.view.evalSpans,
       restGhost: e.view.restGhost, latticeLines: e.view.latticeLines, pointSize: e.view.pointSize,
+      backend: e.backend,
     });
     this.refreshSurface();
     this.refreshTransform();

@@ -59,6 +59,8 @@ export class Viewport {
   /** Called after switching between perspective and orthographic (the gizmo holds a camera). */
   onCameraSwitch: (camera: THREE.Camera) => void = () => {};
   readonly grid: THREE.GridHelper;
+  /** Main-thread ms of the last drawn frame (beforeFrame: edits into the scene; render: renderer.render), and frames drawn. */
+  readonly timing = { beforeFrameMs: 0, renderMs: 0, frames: 0 };
   private orbit: OrbitControls | null = null;
   private readonly hooks: FrameHooks;
   private readonly window: Window;
@@ -126,12 +128,17 @@ export class Viewport {
     this.running = true;
     const loop = (now: number) => {
       if (!this.running) return;
+      const t0 = performance.now();
       this.hooks.beforeFrame();
       if (this.dirty) {
         this.dirty = false;
-        const t0 = performance.now();
+        const t1 = performance.now();
         this.renderer.render(this.scene, this.camera);
-        this.hooks.rendered(performance.now() - t0, now);
+        const t2 = performance.now();
+        this.timing.beforeFrameMs = t1 - t0;
+        this.timing.renderMs = t2 - t1;
+        this.timing.frames++;
+        this.hooks.rendered(t2 - t1, now);
       }
       requestAnimationFrame(loop);
     };
