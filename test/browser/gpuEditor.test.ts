@@ -23,11 +23,11 @@ async function openFresh(page: Page, query: string): Promise<{ page: Page; close
   return { page: fresh, close: () => context.close() };
 }
 
-/** The canvas only: the panel, the stats line (it names the backend) and the status line hidden. */
+/** The canvas only: the panel column, the status bar (it names the backend) and the messages hidden. */
 async function viewOnly(page: Page, name: string): Promise<Image> {
-  await page.addStyleTag({ content: '#panel, #stats, #message { visibility: hidden !important; }' });
+  await page.addStyleTag({ content: '#side, #statusbar, #message { visibility: hidden !important; }' });
   const image = decodePng(await screenshot(page, name));
-  await page.addStyleTag({ content: '#panel, #stats { visibility: visible !important; }' });
+  await page.addStyleTag({ content: '#side, #statusbar { visibility: visible !important; }' });
   return image;
 }
 
@@ -133,14 +133,14 @@ describe('editor on the GPU backend (SwiftShader)', () => {
   it('?backend=cpu starts on the CPU; exports after the same edits are byte-identical on both backends', async () => {
     await withEditor(async ({ page }) => {
       await sameEdits(page);
-      const gpuFiles = [await download(page, 'Export OBJ', 'File'), await download(page, 'Export GLB', 'File')];
+      const gpuFiles = [await download(page, 'Export OBJ'), await download(page, 'Export GLB')];
       const cpuPage = await openFresh(page, 'backend=cpu');
       let cpuFiles: { name: string; bytes: Buffer }[];
       try {
         expect(await hook(cpuPage.page, 'backend')).toBe('cpu');
         expect(await cpuPage.page.locator('#stats').textContent()).toMatch(/CPU deform/);
         await sameEdits(cpuPage.page);
-        cpuFiles = [await download(cpuPage.page, 'Export OBJ', 'File'), await download(cpuPage.page, 'Export GLB', 'File')];
+        cpuFiles = [await download(cpuPage.page, 'Export OBJ'), await download(cpuPage.page, 'Export GLB')];
       } finally {
         await cpuPage.close();
       }
