@@ -1,41 +1,46 @@
-import { stringifyLattice, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../core/index.js';
+import { type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../core/index.js';
 import type { DeformBackend } from '../three/DeformBackend.js';
 import { EvaluationPointsHelper } from '../three/EvaluationPointsHelper.js';
 import { LatticeHelper } from '../three/LatticeHelper.js';
 import { AnimationRoom } from './animation/animationRoom.js';
 import type { ExportFormat } from './assets/exportModel.js';
 import type { SavedExtras } from './autosave.js';
-import { DEFAULT_FIT, DEFAULT_MODEL, sameModel, type EditorDocument, type FitSettings, type ModelRef } from './document/document.js';
-import { DocumentHistory } from './document/documentHistory.js';
+import { DEFAULT_FIT, type EditorDocument, type FitSettings } from './document/document.js';
+import type { DocumentHistory } from './document/documentHistory.js';
 import { ImportedModels } from './document/importedModels.js';
-import { SceneLoader } from './document/sceneLoader.js';
-import { StructureEdits } from './document/structureEdits.js';
-import { errorText } from './errorText.js';
+import { useLocalBasis } from './document/localBasis.js';
+import type { SceneLoader } from './document/sceneLoader.js';
+import type { Session, RestoredSession } from './document/session.js';
+import { createDocumentRooms } from './document/documentRooms.js';
+import { captureDocument } from './document/captureDocument.js';
+import type { StructureEdits } from './document/structureEdits.js';
 import { FileActions } from './files/fileActions.js';
 import { JobQueue } from './jobs/jobQueue.js';
-import { KeyboardShortcuts, type ShortcutTarget } from './keyboard/keyboard.js';
-import type { TimelineKeyAction } from './keyboard/keymap.js';
+import { editorShortcuts } from './keyboard/editorShortcuts.js';
+import { KeyboardShortcuts } from './keyboard/keyboard.js';
 import { centroid, type Axis } from './latticeEdits.js';
 import type { SceneModel } from './model.js';
 import { InfluenceOverlay } from './overlays/influence.js';
 import { Overlays } from './overlays/overlays.js';
+import { showSizes } from './overlays/showSizes.js';
 import { PointEditor } from './pointEdit/pointEditor.js';
-import { TransformTools, latticeQuaternion } from './pointEdit/transformTools.js';
-import type { ModalKind } from './tools/modalState.js';
+import { TransformTools } from './pointEdit/transformTools.js';
+import { transformPanelHost } from './pointEdit/transformPanelHost.js';
+import { placeGizmo } from './tools/placeGizmo.js';
 import type { TransformPanelHost } from './pointEdit/transformPanel.js';
-import { effectiveRadius } from './pointEdit/transformSettings.js';
-import type { ViewName } from './viewport/views.js';
-import { chooseBackend, type BackendName, type BackendRequest } from './scene/backendChoice.js';
+import type { BackendName, BackendRequest } from './scene/backendChoice.js';
+import { BackendSwitch } from './scene/backendSwitch.js';
 import { BoundModel } from './scene/boundModel.js';
 import { Selection, rowsOrPlanesThrough } from './selection.js';
 import { SelectionGizmo, type GizmoMode } from './tools/gizmo.js';
+import { coupleGizmo, gizmoEdits } from './tools/gizmoEdits.js';
 import { Picking } from './tools/picking.js';
 import { RestLatticeEdit } from './tools/restLatticeEdit.js';
 import { SurfaceRoom } from './tools/surfaceToolRoom.js';
 import { volumeText } from './volume/volumeReadout.js';
 import type { PanelHost, PanelState } from './ui/panel.js';
 import { gridUnder, Viewport } from './viewport/viewport.js';
-import { DEFAULT_VIEW, type ViewSettings } from './viewStyle/viewSettings.js';
+import type { ViewSettings } from './viewStyle/viewSettings.js';
 import { ViewStyle } from './viewStyle/viewStyle.js';
 
 export interface EditorElements {
@@ -45,20 +50,20 @@ export interface EditorElements {
 }
 
 const AXIS_INDEX = { x: 0, y: 1, z: 2 } as const;
-/** Points per axis "Use B-spline (local)" raises a lattice to. */
-const LOCAL_MIN_COUNT = 6;
-const GIZMO_VERB: Record<GizmoMode, string> = { translate: 'Move', rotate: 'Rotate', scale: 'Scale' };
 
 /**
  * The composition root: makes the rooms (viewport, overlays, document history, point editing, structure
  * edits, view style, files, keyboard, tools), hands each the narrow interface it needs, and owns the live
  * state they share: the model, the lattice, the selection. Every edit goes: mutate the live lattice ->
  * tell the deformer which points moved -> commit a document snapshot (one history step per action).
- * It is also the panel's host (PanelHost) and what the test hook reads.
+ * It is also the panel's host (PanelHost) and what the test hook reads; the keyboard gets a ShortcutTarget
+ * from editorShortcuts(). Room wiring that is more than a line lives beside its room (createDocumentRooms,
+ * BackendSwitch, gizmoEdits, ...), each handed a narrow host, never the Editor.
  */
-export class Editor implements PanelHost, ShortcutTarget {
+export class Editor implements PanelHost {
   /** The model's deformation backend (GPU by default where the renderer can run it; `setBackend`). */
-  backend: DeformBackend;
+  get backend(): DeformBackend { return this.backends.backend; }
+  private readonly backends: BackendSwitch;
   readonly viewport: Viewport;
   readonly overlays: Overlays;
   readonly latticeHelper = new LatticeHelper();
@@ -97,6 +102,8 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   private readonly jobs = new JobQueue();
   private readonly loader: SceneLoader;
+  /** Start-up, restore, New, the model list, subdivision, the autosave's extras. */
+  private readonly session: Session;
   private readonly restLattice: RestLatticeEdit;
   private readonly keyboard: KeyboardShortcuts;
   /** Control points the running point edit wrote (preserve volume leaves them where the user put them). */
@@ -113,6 +120,8 @@ export class Editor implements PanelHost, ShortcutTarget {
   }
 
   constructor(elements: EditorElements, backend: DeformBackend | BackendRequest = 'auto') {
+    // eslint-disable-next-line @typescript-eslint/no-this-alias
+    const editor = this;
     this.overlays = new Overlays({ message: elements.message, stats: elements.stats, helpParent: document.body });
     const stats = this.overlays.stats;
     this.viewport = new Viewport(elements.container, {
@@ -125,10 +134,11 @@ export class Editor implements PanelHost, ShortcutTarget {
       rendered: (ms, now) => { stats.renderMs = ms; stats.frame(now); this.transforms.rendered(); },
     });
     const { scene, camera, canvas } = this.viewport;
-    const choice = typeof backend === 'string' ? chooseBackend(backend, this.viewport.renderer) : null;
-    this.backend = choice ? choice.backend : (backend as DeformBackend);
-    if (choice?.fallback) this.overlays.message.show(choice.fallback);
-    stats.backend = this.backend.name;
+    this.backends = new BackendSwitch({
+      renderer: this.viewport.renderer, get bound() { return editor.bound; }, stats,
+      run: (job) => this.jobs.run(job), working: (text, job) => this.overlays.working(text, job),
+      status: (t) => this.overlays.message.show(t), error: (t) => this.overlays.message.error(t), changed: () => this.onChange(),
+    }, backend);
     // the evaluation points read their positions back every update: always the CPU backend
     this.evalHelper = new EvaluationPointsHelper(16);
     this.evalHelper.visible = false;
@@ -157,20 +167,40 @@ export class Editor implements PanelHost, ShortcutTarget {
         this.viewport.requestRender();
       },
     });
-    this.docs = new DocumentHistory({
-      capture: () => this.captureDocument(),
-      show: async (d) => {
-        await this.loader.show(d);
-        this.surface.showPins(d.pins);
-        this.transforms.adoptLocks(d.locks);
-        this.animation.timeline.adoptText(d.animation);
-      },
+    const rooms = createDocumentRooms({
+      bound: this.bound, get backend() { return editor.backend; }, jobs: this.jobs, importedModels: this.importedModels,
+      viewport: this.viewport, selection: this.selection, get timeline() { return editor.animation.timeline; },
+      fit: () => this.fit, setFit: (f) => { this.fit = f; }, view: () => this.view,
+      capture: () => captureDocument({
+        model: this.model, lattice: () => this.lattice, fit: this.fit, shown: this.docs.doc, timeline: this.animation.timeline,
+        pins: this.surface.pins, locksText: () => this.transforms.locksText(),
+      }),
       busy: () => this.points.active || this.gizmo.dragging || this.surface.tool.dragging || this.transforms.modal.active,
+      adoptExtras: (d) => { this.surface.showPins(d.pins); this.transforms.adoptLocks(d.locks); },
+      resetForNew: () => {
+        if (this.restEdit) this.setRestEdit(false);
+        this.applyView();
+        this.surface.showPins([]);
+        this.animation.timeline.clear();
+      },
+      started: () => {
+        this.viewport.renderNow();
+        this.transforms.rendered(); // the axis widget follows the first frame too
+        this.viewport.start();
+        this.ready = true;
+        this.onChange();
+      },
+      working: (text, job) => this.overlays.working(text, job),
+      progress: (t) => stats.setWorking(t),
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
+      frame: (moveCamera) => this.frame(moveCamera),
+      sizesChanged: () => showSizes(stats, this.model, this.bound.latticeOrNull),
       committed: () => this.committed(),
       changed: () => this.onChange(),
     });
+    ({ docs: this.docs, loader: this.loader, structure: this.structure, session: this.session } = rooms);
+    const replace = rooms.replace;
     this.points = new PointEditor({
       lattice: () => this.lattice,
       mirrorAxis: () => this.mirrorAxis,
@@ -190,30 +220,6 @@ export class Editor implements PanelHost, ShortcutTarget {
         return ms;
       },
     });
-    // eslint-disable-next-line @typescript-eslint/no-this-alias
-    const editor = this;
-    this.loader = new SceneLoader({
-      bound: this.bound,
-      get backend() { return editor.backend; },
-      docs: this.docs,
-      fit: () => this.fit,
-      setFit: (f) => { this.fit = f; },
-      working: (text, job) => this.overlays.working(text, job),
-      progress: (t) => stats.setWorking(t),
-      status: (t) => this.overlays.message.show(t),
-      error: (t) => this.overlays.message.error(t),
-      clearSelection: () => this.selection.clear(),
-      clampSelection: (n) => this.selection.clamp(n),
-      frame: (moveCamera) => this.frame(moveCamera),
-      sizesChanged: () => this.updateStats(),
-      committed: () => this.committed(),
-      changed: () => this.onChange(),
-    });
-    const replace = (lattice: Lattice, label: string) => {
-      this.loader.installLattice(lattice, false);
-      this.animation.timeline.structureEdited(lattice); // keys resampled / reshaped, or the edit keyed
-      this.docs.commit(label);
-    };
     this.restLattice = new RestLatticeEdit({
       helpers: () => [this.latticeHelper, this.evalHelper],
       lattice: () => this.lattice,
@@ -221,27 +227,10 @@ export class Editor implements PanelHost, ShortcutTarget {
       refused: (m) => { this.overlays.message.error(m); this.bound.deformPending(); },
       requestRender: () => this.viewport.requestRender(),
     });
-    this.structure = new StructureEdits({
-      lattice: () => this.lattice,
-      vertexCount: () => this.model?.deformer.vertexCount ?? 0,
-      restPositions: () => this.model?.deformer.restPositionsInRoot() ?? null,
-      fit: () => this.fit,
-      setFit: (f) => { this.fit = f; },
-      replace,
-      run: (job) => this.jobs.run(job),
-      working: (text, job) => this.overlays.working(text, job),
-      status: (t) => this.overlays.message.show(t),
-      error: (t) => this.overlays.message.error(t),
-      changed: () => this.onChange(),
-      frame: () => this.frame(false),
-    });
     this.files = new FileActions({
       model: () => this.model,
       lattice: () => this.lattice,
-      withOwnLooks: async (work) => {
-        if (this.model) this.viewStyle.restoreOwnLooks(this.model);
-        try { return await work(); } finally { this.applyView(); }
-      },
+      withOwnLooks: (work) => this.withOwnLooks(work),
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
     });
@@ -259,10 +248,7 @@ export class Editor implements PanelHost, ShortcutTarget {
       commit: (label) => this.docs.commit(label),
       installLattice: (lattice) => this.loader.installLattice(lattice, true),
       run: (job) => this.jobs.run(job),
-      withOwnLooks: async (work) => {
-        if (this.model) this.viewStyle.restoreOwnLooks(this.model);
-        try { return await work(); } finally { this.applyView(); }
-      },
+      withOwnLooks: (work) => this.withOwnLooks(work),
       requestRender: () => this.viewport.requestRender(),
       ready: () => this.ready && !!this.model,
       busy: () => this.points.active || this.gizmo.dragging,
@@ -272,12 +258,10 @@ export class Editor implements PanelHost, ShortcutTarget {
 
     // Order matters: the gizmo's and the pointer tool's pointerdown run before OrbitControls' so they can
     // switch orbiting off for presses they own.
-    this.gizmo = new SelectionGizmo(camera, canvas, scene, {
-      begin: () => { if (!this.restEdit) this.points.begin(this.selection.toArray(), { weights: this.transforms.dragWeights(this.selection.toArray()) }); },
-      change: (m) => (this.restEdit ? this.restLattice.preview(m)
-        : this.points.preview(m.elements, this.transforms.pivot()?.individual ? this.transforms.pivot()!.point : null)),
-      end: () => (this.restEdit ? this.restLattice.end() : this.points.end(`${GIZMO_VERB[this.gizmo.mode]} points`)),
-    });
+    this.gizmo = new SelectionGizmo(camera, canvas, scene, gizmoEdits({
+      restEdit: () => this.restEdit, selection: () => this.selection.toArray(), mode: () => this.gizmo.mode,
+      points: this.points, restLattice: this.restLattice, transforms: () => this.transforms,
+    }));
     this.picking = new Picking({
       viewport: this.viewport, selection: this.selection, gizmo: this.gizmo, points: this.points,
       latticeHelper: {
@@ -326,18 +310,23 @@ export class Editor implements PanelHost, ShortcutTarget {
       gizmoVisible: (on) => { this.gizmo.controls.getHelper().visible = on; },
       changed: () => { this.placeGizmo(); this.onChange(); },
     }, canvas.parentElement ?? document.body);
-    this.viewport.onCameraSwitch = (camera) => { this.gizmo.controls.camera = camera; };
-    this.gizmo.controls.addEventListener('change', () => this.viewport.requestRender());
-    this.gizmo.controls.addEventListener('dragging-changed', (e) => {
-      orbit.enabled = !(e as unknown as { value: boolean }).value;
-    });
+    coupleGizmo(this.gizmo, this.viewport, orbit);
     this.selection.onChange(() => {
       this.latticeHelper.setHighlight(this.selection.toArray(), this.picking.hover);
       this.placeGizmo();
       this.viewport.requestRender();
       this.onChange();
     });
-    this.keyboard = new KeyboardShortcuts(window, this);
+    this.keyboard = new KeyboardShortcuts(window, editorShortcuts({
+      undo: () => void this.undo(), redo: () => void this.redo(), toggleHelp: () => this.toggleHelp(),
+      selectAll: () => this.selectAll(), selectNone: () => this.selectNone(),
+      setGizmoMode: (mode) => this.setGizmoMode(mode), frame: () => this.frame(),
+      get boxMode() { return editor.boxMode; }, set boxMode(on: boolean) { editor.boxMode = on; },
+      mirror: () => this.view.mirror, setMirror: (on) => this.setView({ mirror: on }),
+      canStartModal: () => !this.restEdit && this.ready,
+      help: this.overlays.help, message: this.overlays.message,
+      surface: this.surface, transforms: this.transforms, animation: this.animation,
+    }));
   }
 
   get model(): SceneModel | null { return this.bound.model; }
@@ -349,24 +338,6 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   // ---------------------------------------------------------------- document
 
-  captureDocument(): EditorDocument {
-    if (!this.model) throw new Error('no model');
-    // the animation belongs to the lattice of one model: another model starts without one
-    const shown = this.docs.doc;
-    if (shown && !sameModel(shown.model, this.model.ref)) this.animation.timeline.clear();
-    else this.animation.timeline.follow(this.lattice);
-    const animation = this.animation.timeline.documentText();
-    const pins = this.surface.pins.count > 0 ? { pins: this.surface.pins.toArray() } : {};
-    const locks = this.transforms.locksText();
-    return {
-      model: this.model.ref, lattice: stringifyLattice(this.lattice), subdivision: this.model.subdivision, fit: { ...this.fit },
-      ...pins, ...(locks ? { locks } : {}), ...(animation !== undefined ? { animation } : {}),
-    };
-  }
-
-  /** Space, ←/→, K/I, Alt+K/Delete (the timeline's keys). */
-  timelineKey(action: TimelineKeyAction): void { this.animation.key(action); }
-
   undo(): Promise<void> { return this.jobs.run(() => this.docs.step('undo')); }
   redo(): Promise<void> { return this.jobs.run(() => this.docs.step('redo')); }
 
@@ -376,121 +347,25 @@ export class Editor implements PanelHost, ShortcutTarget {
     this.onChange();
   }
 
-  private updateStats(): void {
-    const stats = this.overlays.stats;
-    stats.vertices = this.model?.deformer.vertexCount ?? 0;
-    stats.meshes = this.model?.deformer.meshCount ?? 0;
-    stats.controlPoints = this.bound.latticeOrNull?.count ?? 0;
-    stats.render();
-  }
-
   // ---------------------------------------------------------------- models (one job at a time)
 
-  /** Loads the default (or a restored) document at start-up. */
-  async init(restored?: { doc: EditorDocument; view?: Partial<ViewSettings> } & SavedExtras): Promise<void> {
-    await this.jobs.run(async () => {
-      if (restored) {
-        this.importedModels.replaceAll(restored.imported ?? []);
-        try {
-          this.animation.timeline.adoptText(restored.doc.animation);
-          Object.assign(this.view, restored.view ?? {});
-          this.fit = { ...restored.doc.fit };
-          await this.loader.load(restored.doc.model, restored.doc.subdivision, restored.doc.lattice);
-          this.surface.showPins(restored.doc.pins);
-          this.transforms.adoptLocks(restored.doc.locks);
-          this.docs.adopt();
-          if (restored.camera) this.viewport.setCameraState(restored.camera);
-        } catch (error) {
-          this.overlays.message.error(`Could not restore the saved session: ${errorText(error)}`);
-        }
-        if (restored.history && this.doc) {
-          try {
-            this.docs.restorePersisted(restored.history);
-          } catch (error) {
-            console.warn('latticework: the saved undo history could not be read; starting without it', error);
-          }
-        }
-      }
-      if (!this.model) await this.loader.loadDefault();
-      this.viewport.renderNow();
-      this.transforms.rendered(); // the axis widget follows the first frame too
-      this.viewport.start();
-      this.ready = true;
-      this.onChange();
-    });
-  }
-
-  /** Back to the default model, fit and view: one undo step ("New"), so Ctrl+Z brings the work back. */
-  newDocument(): Promise<void> {
-    return this.jobs.run(async () => {
-      Object.assign(this.view, DEFAULT_VIEW);
-      this.fit = { ...DEFAULT_FIT };
-      if (this.restEdit) this.setRestEdit(false);
-      this.applyView();
-      this.surface.showPins([]);
-      this.animation.timeline.clear();
-      await this.loader.switchModel(DEFAULT_MODEL, 'New');
-      this.overlays.message.show('New: the default teapot (Ctrl+Z brings your work back)');
-    });
-  }
-
-  /** Whether there is work a "New" would replace: undoable steps, or another model than the default. */
-  hasEdits(): boolean {
-    const ref = this.model?.ref;
-    return this.docs.history.canUndo || (!!ref && !sameModel(ref, DEFAULT_MODEL));
-  }
-
-  /** What the autosave stores beside the document: history (as diffs), camera, imported-model list. */
-  persisted(): SavedExtras {
-    return {
-      history: this.docs.persisted(),
-      camera: this.viewport.cameraState(),
-      imported: this.importedModels.all,
-    };
-  }
-
-  /** Switches to a built-in model (one undo step); the new model gets a fitted 4x4x4 lattice. */
-  setModel(name: string, options: { detail?: number } = {}): Promise<void> {
-    const ref: ModelRef = options.detail ? { kind: 'builtin', name, detail: options.detail } : { kind: 'builtin', name };
-    return this.jobs.run(() => this.loader.switchModel(ref, 'Switch model'));
-  }
-
-  /** Imports a file (one undo step). Errors name the file; the current model and edits stay untouched. */
-  importFile(name: string, bytes: ArrayBuffer): Promise<void> {
-    return this.jobs.run(async () => {
-      await this.loader.switchModel({ kind: 'file', name, bytes }, 'Import model');
-      const ref = this.model?.ref;
-      if (ref?.kind === 'file' && ref.bytes === bytes) {
-        this.importedModels.add(name, bytes);
-        this.committed();
-      }
-    });
-  }
-
-  /** Shows a model-list entry (a built-in or a kept import) as one undo step; nothing when it is on screen. */
-  pickModel(entry: string): void {
-    const ref = this.model?.ref;
-    if (ref && ref.name === entry) return;
-    const file = this.importedModels.get(entry);
-    if (file) void this.jobs.run(() => this.loader.switchModel({ kind: 'file', name: file.name, bytes: file.bytes }, 'Switch model'));
-    else void this.setModel(entry);
-  }
-
-  /** Takes an imported file off the model list; if it is on screen, the default model replaces it (undoable). */
-  removeImportedModel(entry: string): void {
-    if (!this.importedModels.remove(entry)) return;
-    if (this.model?.ref.kind === 'file' && this.model.ref.name === entry) {
-      void this.jobs.run(() => this.loader.switchModel(DEFAULT_MODEL, 'Remove model'));
-    }
-    this.overlays.message.show(`Removed ${entry} from the model list`);
-    this.committed();
-  }
-
-  setSubdivision(level: number): Promise<void> {
-    return this.jobs.run(() => this.loader.setSubdivision(level));
-  }
+  init(restored?: RestoredSession): Promise<void> { return this.session.init(restored); }
+  newDocument(): Promise<void> { return this.session.newDocument(); }
+  hasEdits(): boolean { return this.session.hasEdits(); }
+  persisted(): SavedExtras { return this.session.persisted(); }
+  setModel(name: string, options: { detail?: number } = {}): Promise<void> { return this.session.setModel(name, options); }
+  importFile(name: string, bytes: ArrayBuffer): Promise<void> { return this.session.importFile(name, bytes); }
+  pickModel(entry: string): void { this.session.pickModel(entry); }
+  removeImportedModel(entry: string): void { this.session.removeImportedModel(entry); }
+  setSubdivision(level: number): Promise<void> { return this.session.setSubdivision(level); }
 
   // ---------------------------------------------------------------- view
+
+  /** Runs `work` (an export) with each material's own look, then puts the view style back. */
+  private async withOwnLooks<T>(work: () => Promise<T>): Promise<T> {
+    if (this.model) this.viewStyle.restoreOwnLooks(this.model);
+    try { return await work(); } finally { this.applyView(); }
+  }
 
   applyView(): void {
     this.viewStyle.apply(this.model, this.bound.latticeOrNull);
@@ -541,12 +416,7 @@ export class Editor implements PanelHost, ShortcutTarget {
   setBasis(axis: Axis | 'all', basis: BasisKind): void { this.structure.setBasis(axis, basis); }
   setOutside(outside: OutsideMode): void { this.structure.setOutside(outside); }
 
-  /** Local control a user can see: B-spline on every axis and at least 6 points per axis (4 B-spline points reach almost everywhere). */
-  useLocalBasis(): void {
-    this.structure.setBasis('all', 'bspline');
-    const c = this.lattice.counts;
-    if (c.some((n) => n < LOCAL_MIN_COUNT)) this.structure.setCounts(c.map((n) => Math.max(n, LOCAL_MIN_COUNT)) as Vec3);
-  }
+  useLocalBasis(): void { useLocalBasis(this.structure, () => this.lattice.counts); }
   resetLattice(): void { this.structure.reset(); }
   refit(fit: Partial<FitSettings> = {}): void { this.structure.refit(fit); }
   loadLatticeText(fileName: string, text: string): void { this.structure.loadText(fileName, text); }
@@ -555,61 +425,12 @@ export class Editor implements PanelHost, ShortcutTarget {
   setBoxMode(on: boolean): void { this.boxMode = on; }
 
   /** Moves the model to the CPU or GPU deformation backend (not undoable: the shape is the same). */
-  setBackend(name: BackendName): Promise<void> {
-    return this.jobs.run(async () => {
-      if (name === this.backend.name) return;
-      const choice = chooseBackend(name, this.viewport.renderer);
-      if (choice.fallback) this.overlays.message.error(choice.fallback);
-      if (choice.name === this.backend.name) { this.onChange(); return; }
-      await this.overlays.working(`Switching to the ${choice.name.toUpperCase()} backend…`, () => {
-        this.backend = choice.backend;
-        this.overlays.stats.backend = choice.name;
-        this.bound.switchBackend(choice.backend);
-      });
-      this.overlays.message.show(`Deforming on the ${choice.name.toUpperCase()}`);
-      this.onChange();
-    });
-  }
-
-  startBoxSelect(): void {
-    this.boxMode = true;
-    this.overlays.message.show('Box select: drag a rectangle (Escape leaves)');
-  }
-
-  escape(): void {
-    const help = this.overlays.help;
-    if (this.surface.tool.cancel()) return;
-    if (help.visible) help.hide();
-    else if (this.boxMode) this.boxMode = false;
-    else this.selectNone();
-  }
-
-  toggleSurfaceTool(): void { this.surface.toggle(); }
-  pinHovered(): void { this.surface.tool.pinHovered(); }
-
-  toggleMirror(): void {
-    this.setView({ mirror: !this.view.mirror });
-    this.overlays.message.show(`Mirror ${this.view.mirror ? 'on' : 'off'}`);
-  }
+  setBackend(name: BackendName): Promise<void> { return this.backends.switchTo(name); }
 
   transformPanel(): TransformPanelHost {
-    const t = this.transforms;
-    return {
-      settings: t.settings,
-      radius: () => (this.bound.latticeOrNull ? effectiveRadius(t.settings, this.lattice.frame) : 1),
-      settingsChanged: () => { this.placeGizmo(); this.viewport.requestRender(); this.onChange(); },
-      isLocked: (axis) => t.isLocked(axis),
-      setLock: (axis, on) => t.setLock(axis, on),
-      hasSelection: () => this.selection.size > 0,
-    };
+    return transformPanelHost(this.transforms, () => this.bound.latticeOrNull, () => this.selection.size > 0,
+      () => { this.placeGizmo(); this.viewport.requestRender(); this.onChange(); });
   }
-
-  startModal(kind: ModalKind): void { if (!this.restEdit && this.ready) this.transforms.startModal(kind); }
-  toggleProportional(): void { this.transforms.toggleProportional(); }
-  toggleLock(axis: Axis): void { this.transforms.setLock(axis); }
-  viewFrom(view: ViewName): void { this.transforms.viewFrom(view); }
-  toggleOrthographic(): void { this.transforms.toggleOrthographic(); }
-  frameSelected(): void { this.transforms.frameSelected(); }
 
   setSelectionCentroid(target: Vec3): void { this.points.moveCentroidTo(this.selection.toArray(), target); }
   selectAll(): void { this.selection.set(Array.from({ length: this.lattice.count }, (_, i) => i)); }
@@ -643,12 +464,7 @@ export class Editor implements PanelHost, ShortcutTarget {
 
   private placeGizmo(): void {
     const lattice = this.bound.latticeOrNull;
-    if (!lattice) return;
-    const all = this.restEdit ? Array.from({ length: lattice.count }, (_, i) => i) : this.selection.toArray();
-    const local = this.transforms.settings.orientation === 'local';
-    this.gizmo.setSpace(local ? 'local' : 'world');
-    const pivot = this.restEdit || all.length === 0 ? centroid(lattice, all) : this.transforms.pivot()?.point ?? null;
-    this.gizmo.place(pivot, local ? latticeQuaternion(lattice) : undefined);
+    if (lattice) placeGizmo(this.gizmo, lattice, this.selection.toArray(), this.restEdit, this.transforms);
   }
 
   dispose(): void {

@@ -1,0 +1,22 @@
+import type { Lattice } from '../../core/index.js';
+import { centroid } from '../latticeEdits.js';
+import { latticeQuaternion, type TransformTools } from '../pointEdit/transformTools.js';
+import type { SelectionGizmo } from './gizmo.js';
+
+/**
+ * Puts the gizmo on the pivot of `selection` (the whole lattice's centroid when editing the rest lattice,
+ * the centroid with nothing selected), in world or lattice axes as the orientation setting says.
+ */
+export function placeGizmo(
+  gizmo: Pick<SelectionGizmo, 'setSpace' | 'place'>,
+  lattice: Lattice,
+  selection: readonly number[],
+  restEdit: boolean,
+  transforms: Pick<TransformTools, 'settings' | 'pivot'>,
+): void {
+  const all = restEdit ? Array.from({ length: lattice.count }, (_, i) => i) : selection;
+  const local = transforms.settings.orientation === 'local';
+  gizmo.setSpace(local ? 'local' : 'world');
+  const pivot = restEdit || all.length === 0 ? centroid(lattice, all) : transforms.pivot()?.point ?? null;
+  gizmo.place(pivot, local ? latticeQuaternion(lattice) : undefined);
+}
