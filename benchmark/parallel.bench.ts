@@ -9,6 +9,7 @@ import { availableParallelism, loadavg } from 'node:os';
 import { parseArgs } from 'node:util';
 import { Worker } from 'node:worker_threads';
 import { FfdBinding, fitLattice, type BasisKind, type DeformTarget, type Lattice } from '../src/core/index.js';
+import { displaceAll, makePoints } from './pointCloud.js';
 import { ParallelBinding, ParallelEvaluator, sharedFloat32, sharedFloat64 } from '../src/node/index.js';
 
 interface Row { case: string; threads: number; points: number; wall_ms: number; cpu_ms: number; mpoints_per_s: number; speedup: number; note: string }
@@ -19,25 +20,6 @@ const cores = availableParallelism();
 const threadCounts = (values.threads ?? Array.from({ length: cores }, (_, i) => i + 1).join(',')).split(',').map(Number);
 const repeats = values.repeats ? Number(values.repeats) : values.quick ? 3 : 7;
 const only = values.cases?.split(',');
-
-function makePoints(n: number): { positions: Float64Array; normals: Float64Array } {
-  const positions = sharedFloat64(3 * n), normals = sharedFloat64(3 * n);
-  let seed = 12345;
-  const random = () => ((seed = (seed * 1103515245 + 12345) & 0x7fffffff) / 0x7fffffff);
-  for (let p = 0; p < n; p++) {
-    const z = 2 * random() - 1, a = 2 * Math.PI * random(), r = Math.sqrt(1 - z * z), k = 0.5 + 0.5 * random();
-    normals.set([r * Math.cos(a), r * Math.sin(a), z], 3 * p);
-    positions.set([k * r * Math.cos(a), k * r * Math.sin(a), k * z], 3 * p);
-  }
-  return { positions, normals };
-}
-
-function displaceAll(l: Lattice): void {
-  for (let q = 0; q < l.count; q++) {
-    const p = l.getPoint(q);
-    l.setPoint(q, [p[0] + 0.1 * Math.sin(q), p[1] + 0.1 * Math.cos(3 * q), p[2] + 0.05 * Math.sin(7 * q)]);
-  }
-}
 
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
@@ -110,7 +92,7 @@ const cases: Array<[string, BasisKind, number, boolean, boolean]> = [
   ['full-bspline-10-f64', 'bspline', 10, false, true],
 ];
 for (const n of sizes) {
-  const { positions, normals } = makePoints(n);
+  const { positions, normals } = makePoints(n, sharedFloat64);
   for (const [name, basis, count, withNormals, float64] of cases) {
     if (only && !only.includes(name)) continue;
     const l = fitLattice(positions, { counts: [count, count, count], basis });

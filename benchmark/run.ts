@@ -3,6 +3,7 @@
 import { writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { FfdBinding, fitLattice, type BasisKind, type DeformTarget, type Lattice } from '../src/core/index.js';
+import { displaceAll, makePoints } from './pointCloud.js';
 import { seedEvalWorld } from './seedReference.js';
 
 interface Row { case: string; points: number; ms: number; mpoints_per_s: number; wall_ms: number; reference_ms: number; ratio: number; note: string }
@@ -10,26 +11,6 @@ interface Row { case: string; points: number; ms: number; mpoints_per_s: number;
 const { values } = parseArgs({ options: { json: { type: 'string' }, sizes: { type: 'string' }, quick: { type: 'boolean' } } });
 const sizes = (values.sizes ?? '100000,1000000').split(',').map(Number);
 const repeats = values.quick ? 2 : 5;
-
-/** Points on a sphere shell and inside it, so every lattice cell is populated. */
-function makePoints(n: number): { positions: Float64Array; normals: Float64Array } {
-  const positions = new Float64Array(3 * n), normals = new Float64Array(3 * n);
-  let seed = 12345;
-  const random = () => ((seed = (seed * 1103515245 + 12345) & 0x7fffffff) / 0x7fffffff);
-  for (let p = 0; p < n; p++) {
-    const z = 2 * random() - 1, a = 2 * Math.PI * random(), r = Math.sqrt(1 - z * z), k = 0.5 + 0.5 * random();
-    normals.set([r * Math.cos(a), r * Math.sin(a), z], 3 * p);
-    positions.set([k * r * Math.cos(a), k * r * Math.sin(a), k * z], 3 * p);
-  }
-  return { positions, normals };
-}
-
-function displaceAll(l: Lattice): void {
-  for (let q = 0; q < l.count; q++) {
-    const p = l.getPoint(q);
-    l.setPoint(q, [p[0] + 0.1 * Math.sin(q), p[1] + 0.1 * Math.cos(3 * q), p[2] + 0.05 * Math.sin(7 * q)]);
-  }
-}
 
 function median(xs: number[]): number {
   const s = [...xs].sort((a, b) => a - b);

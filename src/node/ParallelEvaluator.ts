@@ -4,7 +4,7 @@
 import { availableParallelism } from 'node:os';
 import { Piscina } from 'piscina';
 import { FfdBinding, FfdError, type DeformTarget, type Lattice } from '../core/index.js';
-import { checkTarget, latticeOptionsOf, splitIntoChunks, type ChunkTask } from '../parallel/chunkTask.js';
+import { checkInputs, checkFinitePositions, latticeOptionsOf, splitIntoChunks, type ChunkTask } from '../parallel/chunkTask.js';
 import { copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
 import { workerScript } from './workerScript.js';
 
@@ -45,19 +45,13 @@ export class ParallelEvaluator {
    * copied into shared memory once (inputs) and back once (outputs).
    */
   async evaluate(lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget): Promise<void> {
-    if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
-    const count = positions.length / 3;
-    if (normals && normals.length !== positions.length) throw new FfdError(`normals: expected ${positions.length} numbers, got ${normals.length}`);
-    checkTarget(count, !!normals, target);
+    const count = checkInputs(positions, normals, target);
     const chunks = splitIntoChunks(count, this.threads, this.chunkSize);
     if (this.threads === 1 || chunks.length < 2) {
       FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target);
       return;
     }
-    for (let i = 0; i < positions.length; i++) {
-      // the same refusal one binding gives, before any worker starts
-      if (!Number.isFinite(positions[i])) throw new FfdError(`positions: point ${Math.floor(i / 3)} has a non-finite coordinate`);
-    }
+    checkFinitePositions(positions); // the same refusal one binding gives, before any worker starts
     const shared = sharedTargetFor(target);
     const base = { lattice: latticeOptionsOf(lattice), positions: sharedCopy(positions), normals: normals && sharedCopy(normals), target: shared };
     const pool = this.ensurePool();

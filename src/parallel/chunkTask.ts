@@ -71,3 +71,22 @@ export function checkTarget(count: number, hasNormals: boolean, target: DeformTa
   }
   if (target.detJ && target.detJ.length !== count) throw new FfdError(`target.detJ: expected ${count} numbers, got ${target.detJ.length}`);
 }
+
+/**
+ * The checks a single binding makes, done before any worker starts (the same FfdError messages):
+ * positions in triples, normals matching, the target's sizes. Returns the point count.
+ */
+export function checkInputs(positions: ArrayLike<number>, normals: ArrayLike<number> | undefined, target: DeformTarget): number {
+  if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
+  const count = positions.length / 3;
+  if (normals && normals.length !== positions.length) throw new FfdError(`normals: expected ${positions.length} numbers, got ${normals.length}`);
+  checkTarget(count, !!normals, target);
+  return count;
+}
+
+/** The binding's refusal of non-finite coordinates, before the points are split among workers. */
+export function checkFinitePositions(positions: ArrayLike<number>): void {
+  for (let i = 0; i < positions.length; i++) {
+    if (!Number.isFinite(positions[i])) throw new FfdError(`positions: point ${Math.floor(i / 3)} has a non-finite coordinate`);
+  }
+}

@@ -5,7 +5,7 @@
 // transferred back. Bit-identical to one FfdBinding either way.
 import * as Comlink from 'comlink';
 import { FfdBinding, FfdError, type DeformTarget, type Lattice } from '../core/index.js';
-import { checkTarget, latticeOptionsOf, splitIntoChunks, type ChunkTask } from '../parallel/chunkTask.js';
+import { checkInputs, checkFinitePositions, latticeOptionsOf, splitIntoChunks, type ChunkTask } from '../parallel/chunkTask.js';
 import { canShareMemory, copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
 import type { EvaluateWorkerApi } from './evaluateWorker.js';
 
@@ -41,18 +41,13 @@ export class WebParallelEvaluator {
 
   /** As FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target), on the workers. */
   async evaluate(lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget): Promise<void> {
-    if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
-    const count = positions.length / 3;
-    if (normals && normals.length !== positions.length) throw new FfdError(`normals: expected ${positions.length} numbers, got ${normals.length}`);
-    checkTarget(count, !!normals, target);
+    const count = checkInputs(positions, normals, target);
     const chunks = splitIntoChunks(count, this.threads, this.chunkSize);
     if (this.threads === 1 || chunks.length < 2) {
       FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target);
       return;
     }
-    for (let i = 0; i < positions.length; i++) {
-      if (!Number.isFinite(positions[i])) throw new FfdError(`positions: point ${Math.floor(i / 3)} has a non-finite coordinate`);
-    }
+    checkFinitePositions(positions); // the same refusal one binding gives, before any worker starts
     const options = latticeOptionsOf(lattice);
     const workers = this.ready();
     let next = 0;
