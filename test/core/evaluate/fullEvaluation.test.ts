@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { FfdBinding, type BasisKind, type OutsideMode } from '../../../src/core/index.js';
+import { FfdBinding, type BasisKind, type Lattice, type OutsideMode } from '../../../src/core/index.js';
 import { PointRows } from '../../../src/core/evaluate/pointRows.js';
 import { ReferenceTensorKernels } from '../../../src/core/wasm/contractReference.js';
 import { ALL_BASES, maxAbsDiff, plain, pointsAround, randomLattice, rng } from '../helpers.js';
@@ -33,6 +33,22 @@ function f32Error(f32: ArrayLike<number>, f64: ArrayLike<number>, disp: Float64A
   return worst;
 }
 
+/**
+ * Float32 normals against float64 ones, point by point: the float32 rounding of G = ∂D/∂(s,t,u) (a few
+ * 1e-7 relative) reaches the unit normal amplified by |J|³/|det J| (cof(J)·n can be that much shorter than
+ * |J|²·|n|), so the bound scales with that conditioning: 4e-6 of it, 2e-5 for a well-conditioned J.
+ */
+function expectNormalsWithinConditioning(l: Lattice, pts: Float64Array, got: Float32Array, want: Float64Array): void {
+  for (let p = 0; p < pts.length / 3; p++) {
+    const J = l.jacobian([pts[3 * p]!, pts[3 * p + 1]!, pts[3 * p + 2]!]);
+    const frob = Math.hypot(...J);
+    const det = J[0]! * (J[4]! * J[8]! - J[5]! * J[7]!) - J[1]! * (J[3]! * J[8]! - J[5]! * J[6]!) + J[2]! * (J[3]! * J[7]! - J[4]! * J[6]!);
+    const conditioning = Math.max(frob ** 3 / Math.abs(det), 5.2);
+    const error = Math.max(Math.abs(got[3 * p]! - want[3 * p]!), Math.abs(got[3 * p + 1]! - want[3 * p + 1]!), Math.abs(got[3 * p + 2]! - want[3 * p + 2]!));
+    if (!(error < 4e-6 * conditioning)) expect(error, `normal of point ${p} (conditioning ${conditioning.toFixed(1)})`).toBeLessThan(4e-6 * conditioning);
+  }
+}
+
 describe('full evaluation with the points kept in the kernel', () => {
   it('float32 targets (float32 contraction) agree with float64 targets to float32 rounding, for every basis mix, keep and extend, wasm and twin', () => {
     fc.assert(fc.property(fc.integer(), countsArb, axesArb, outsideArb, fc.integer({ min: 1, max: 2500 }), (seed, counts, basis, outside, n) => {
@@ -59,7 +75,7 @@ describe('full evaluation with the points kept in the kernel', () => {
         expect(f32Error(full.positions, t64.positions, disp)).toBeLessThanOrEqual(1);
         // normals and det J from the float32 derivative contraction: float32 rounding of G = ∂D/∂(s,t,u)
         // (a few 1e-7 relative), amplified by the normal's 1/|cof(J)·n|
-        expect(maxAbsDiff(full.normals, t64.normals)).toBeLessThan(2e-5); // worst seen over 400 random cases: 3.6e-6
+        expectNormalsWithinConditioning(l, pts, full.normals, t64.normals);
         expect(maxAbsDiff(full.detJ, t64.detJ)).toBeLessThan(1e-5 * Math.max(1, ...t64.detJ.map(Math.abs)));
         // float64 targets through the twin / a binding that did float32 first
         const again = { positions: new Float64Array(3 * n) };
