@@ -12,8 +12,9 @@ export function falloffWeight(shape: FalloffShape, t: number): number {
   if (t <= 0) return 1;
   const x = 1 - t;
   switch (shape) {
-    case 'smooth': return 3 * x * x - 2 * x * x * x;
-    case 'sphere': return Math.sqrt(2 * x - x * x);
+    // 3x² − 2x³ can round past 1 just inside the selection (x = 1 − 3e-16): clamp, weights stay in [0, 1]
+    case 'smooth': return Math.min(1, 3 * x * x - 2 * x * x * x);
+    case 'sphere': return Math.min(1, Math.sqrt(2 * x - x * x));
     case 'root': return Math.sqrt(x);
     case 'sharp': return x * x;
     case 'linear': return x;

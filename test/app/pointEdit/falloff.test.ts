@@ -25,6 +25,10 @@ describe('falloffWeight', () => {
     expect(falloffWeight('linear', 0.25)).toBe(0.75);
   });
 
+  it('stays at most 1 just inside the selection (3x² − 2x³ rounds past 1 at x = 1 − 3e-16)', () => {
+    for (const shape of FALLOFF_SHAPES) expect(falloffWeight(shape, 2.775557561562892e-16)).toBeLessThanOrEqual(1);
+  });
+
   it('is in [0, 1] and never increases with distance', () => {
     fc.assert(fc.property(fc.constantFrom(...FALLOFF_SHAPES), fc.double({ min: 0, max: 1.5, noNaN: true }), fc.double({ min: 0, max: 1.5, noNaN: true }), (shape, a, b) => {
       const [near, far] = a <= b ? [a, b] : [b, a];
