@@ -1,6 +1,6 @@
 // patchNumberSpans (textPatch.ts) over bytes instead of a string, for files too big for one
 // JavaScript string (V8 caps strings near 512 MB): the result is built as one byte array.
-import type { NumberSpans } from './textPatch.js';
+import { nextChangedSet, type NumberSpans } from './textPatch.js';
 
 /**
  * `bytes` with every changed value's span replaced by its formatted text (ASCII), every other
@@ -21,12 +21,7 @@ export function patchNumberSpanBytes(bytes: Uint8Array, sets: readonly NumberSpa
     return out;
   };
   for (;;) {
-    let pick = -1;
-    for (let s = 0; s < sets.length; s++) {
-      const set = sets[s];
-      while (cursor[s] < set.values.length && Object.is(set.values[cursor[s]], set.rest[cursor[s]])) cursor[s]++;
-      if (cursor[s] < set.values.length && (pick < 0 || set.starts[cursor[s]] < sets[pick].starts[cursor[pick]])) pick = s;
-    }
+    const pick = nextChangedSet(sets, cursor);
     if (pick < 0) break;
     const set = sets[pick], i = cursor[pick]++;
     const text = set.format(set.values[i], i);

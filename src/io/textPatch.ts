@@ -37,6 +37,20 @@ export interface NumberSpans {
 }
 
 /**
+ * The set whose next changed value comes first in the text (-1 when none is left); `cursor[s]`
+ * is moved past set s's unchanged values, which keep their original spelling.
+ */
+export function nextChangedSet(sets: readonly NumberSpans[], cursor: number[]): number {
+  let pick = -1;
+  for (let s = 0; s < sets.length; s++) {
+    const set = sets[s];
+    while (cursor[s] < set.values.length && Object.is(set.values[cursor[s]], set.rest[cursor[s]])) cursor[s]++;
+    if (cursor[s] < set.values.length && (pick < 0 || set.starts[cursor[s]] < sets[pick].starts[cursor[pick]])) pick = s;
+  }
+  return pick;
+}
+
+/**
  * patchNumbers over several span sets whose spans interleave in the text (OBJ `v` and `vn`
  * lines, PLY x y z and nx ny nz tokens): patches are applied in text order across the sets.
  */
@@ -46,13 +60,7 @@ export function patchNumberSpans(text: string, sets: readonly NumberSpans[]): st
   let copied = 0;
   let patched = false;
   for (;;) {
-    let pick = -1;
-    for (let s = 0; s < sets.length; s++) {
-      const set = sets[s];
-      // Skip this set's unchanged values: they keep their original spelling.
-      while (cursor[s] < set.values.length && Object.is(set.values[cursor[s]], set.rest[cursor[s]])) cursor[s]++;
-      if (cursor[s] < set.values.length && (pick < 0 || set.starts[cursor[s]] < sets[pick].starts[cursor[pick]])) pick = s;
-    }
+    const pick = nextChangedSet(sets, cursor);
     if (pick < 0) break;
     const set = sets[pick], i = cursor[pick]++;
     parts.push(text.slice(copied, set.starts[i]), set.format(set.values[i], i));

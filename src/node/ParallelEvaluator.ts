@@ -3,8 +3,8 @@
 // SharedArrayBuffer, so results need no copy back when the caller's target is shared.
 import { availableParallelism } from 'node:os';
 import { Piscina } from 'piscina';
-import { FfdBinding, FfdError, type DeformTarget, type Lattice } from '../core/index.js';
-import { checkInputs, checkFinitePositions, latticeOptionsOf, splitIntoChunks, type ChunkTask } from '../parallel/chunkTask.js';
+import { FfdError, type DeformTarget, type Lattice } from '../core/index.js';
+import { chunksOrEvaluateHere, latticeOptionsOf, type ChunkTask } from '../parallel/chunkTask.js';
 import { copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
 import { workerScript } from './workerScript.js';
 
@@ -45,13 +45,8 @@ export class ParallelEvaluator {
    * copied into shared memory once (inputs) and back once (outputs).
    */
   async evaluate(lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget): Promise<void> {
-    const count = checkInputs(positions, normals, target);
-    const chunks = splitIntoChunks(count, this.threads, this.chunkSize);
-    if (this.threads === 1 || chunks.length < 2) {
-      FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target);
-      return;
-    }
-    checkFinitePositions(positions); // the same refusal one binding gives, before any worker starts
+    const chunks = chunksOrEvaluateHere(lattice, positions, normals, target, this.threads, this.chunkSize);
+    if (!chunks) return;
     const shared = sharedTargetFor(target);
     const base = { lattice: latticeOptionsOf(lattice), positions: sharedCopy(positions), normals: normals && sharedCopy(normals), target: shared };
     const pool = this.ensurePool();

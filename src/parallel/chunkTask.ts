@@ -90,3 +90,19 @@ export function checkFinitePositions(positions: ArrayLike<number>): void {
     if (!Number.isFinite(positions[i])) throw new FfdError(`positions: point ${Math.floor(i / 3)} has a non-finite coordinate`);
   }
 }
+
+/**
+ * The chunks to hand to workers, or null after evaluating on the calling thread (one thread, or too
+ * few points for two chunks): the start both parallel evaluators share, inputs checked first.
+ */
+export function chunksOrEvaluateHere(lattice: Lattice, positions: Float32Array | Float64Array, normals: Float32Array | Float64Array | undefined,
+  target: DeformTarget, threads: number, chunkSize: number | undefined): Array<[number, number]> | null {
+  const count = checkInputs(positions, normals, target);
+  const chunks = splitIntoChunks(count, threads, chunkSize);
+  if (threads === 1 || chunks.length < 2) {
+    FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target);
+    return null;
+  }
+  checkFinitePositions(positions); // the same refusal one binding gives, before any worker starts
+  return chunks;
+}

@@ -4,8 +4,8 @@
 // into SharedArrayBuffer views without a copy; elsewhere each chunk is copied in and its result
 // transferred back. Bit-identical to one FfdBinding either way.
 import * as Comlink from 'comlink';
-import { FfdBinding, FfdError, type DeformTarget, type Lattice } from '../core/index.js';
-import { checkInputs, checkFinitePositions, latticeOptionsOf, splitIntoChunks, type ChunkTask } from '../parallel/chunkTask.js';
+import { FfdError, type DeformTarget, type Lattice } from '../core/index.js';
+import { chunksOrEvaluateHere, latticeOptionsOf, type ChunkTask } from '../parallel/chunkTask.js';
 import { canShareMemory, copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
 import type { EvaluateWorkerApi } from './evaluateWorker.js';
 
@@ -41,13 +41,8 @@ export class WebParallelEvaluator {
 
   /** As FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target), on the workers. */
   async evaluate(lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget): Promise<void> {
-    const count = checkInputs(positions, normals, target);
-    const chunks = splitIntoChunks(count, this.threads, this.chunkSize);
-    if (this.threads === 1 || chunks.length < 2) {
-      FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target);
-      return;
-    }
-    checkFinitePositions(positions); // the same refusal one binding gives, before any worker starts
+    const chunks = chunksOrEvaluateHere(lattice, positions, normals, target, this.threads, this.chunkSize);
+    if (!chunks) return;
     const options = latticeOptionsOf(lattice);
     const workers = this.ready();
     let next = 0;
