@@ -1,12 +1,13 @@
 import * as THREE from 'three';
 import { createBuiltinModel, BUILTIN_MODELS, type BuiltinModelName } from './assets/builtinModels.js';
-import { importModelFile } from './assets/importModel.js';
+import { ImportCancelled, importModelFile } from './assets/importModel.js';
 import { subdivideGeometry } from './assets/subdivide.js';
 import { collectMeshes, ObjectDeformer } from '../three/ObjectDeformer.js';
 import type { DeformBackend } from '../three/DeformBackend.js';
 import { fitLattice, parseLattice, type Lattice } from '../core/index.js';
 import { DEFAULT_COUNTS, type FitSettings, type ModelRef } from './document/document.js';
 import { nextFrame } from './jobs/nextFrame.js';
+import { yieldToBrowser } from './jobs/pause.js';
 
 /**
  * A model in the scene: `root` is an identity-transform group (the model root space the lattice lives in);
@@ -28,12 +29,12 @@ function isBuiltinName(name: string): name is BuiltinModelName {
 }
 
 /** Loads the three.js group for a model reference (throws ModelImportError for bad files). */
-export async function loadModelContent(ref: ModelRef, onProgress?: (f: number) => void): Promise<THREE.Object3D> {
+export async function loadModelContent(ref: ModelRef, onProgress?: (f: number) => void, signal?: AbortSignal): Promise<THREE.Object3D> {
   if (ref.kind === 'builtin') {
     if (!isBuiltinName(ref.name)) throw new Error(`unknown built-in model "${ref.name}"`);
     return createBuiltinModel(ref.name, ref.detail ? { detail: ref.detail } : {});
   }
-  return importModelFile(ref.name, ref.bytes, onProgress);
+  return importModelFile(ref.name, ref.bytes, onProgress, { signal });
 }
 
 /** Wraps loaded content into a SceneModel with the given subdivision level (the deformer is not bound yet). */
@@ -103,16 +104,29 @@ function sharingArrays(rest: THREE.BufferGeometry): THREE.BufferGeometry {
   return g;
 }
 
+/** How far a load is: `fraction` 0..1 of the whole job where known (file imports). */
+export type LoadProgress = (text: string, fraction?: number) => void;
+
 /**
  * Loads a model, subdivides it and binds it to its lattice (`latticeText`, or a fresh fit with `fit`)
  * without touching the scene, so a failure leaves the current model as it was. `status` shows progress;
- * a frame is painted before each blocking step.
+ * the browser gets a turn between the steps (a file's parsing runs in a worker, see importModelFile).
+ * Aborting `signal` rejects with ImportCancelled at the next step, everything made so far disposed.
  */
 export async function prepareSceneModel(
   ref: ModelRef, subdivision: number, latticeText: string | null, fit: FitSettings, backend: DeformBackend,
-  status: (text: string) => void,
+  status: LoadProgress, signal?: AbortSignal,
 ): Promise<{ model: SceneModel; lattice: Lattice }> {
-  const content = await loadModelContent(ref, (f) => status(`Loading ${ref.name}… ${Math.round(f * 100)}%`));
+  const step = async (): Promise<void> => {
+    await yieldToBrowser();
+    if (signal?.aborted) throw new ImportCancelled();
+  };
+  // the file's parse is most of an import; binding the rest
+  const content = await loadModelContent(ref, (f) => status(`Loading ${ref.name}… ${Math.round(f * 100)}%`, 0.8 * f), signal);
+  if (signal?.aborted) {
+    disposeContent(content);
+    throw new ImportCancelled();
+  }
   if (subdivision > 0) {
     status('Subdividing…');
     await nextFrame();
@@ -120,17 +134,30 @@ export async function prepareSceneModel(
   const model = createSceneModel(ref, content, subdivision, backend);
   try {
     if (model.deformer.vertexCount === 0) throw new Error(`${ref.name}: the model has no vertices`);
+    const vertices = model.deformer.vertexCount.toLocaleString('en-US');
+    status(`Fitting the lattice to ${vertices} vertices…`, 0.85);
+    await step();
     const lattice = latticeText !== null
       ? parseLattice(latticeText)
       : fitLattice(model.deformer.restPositionsInRoot(), { counts: [...DEFAULT_COUNTS], padding: fit.padding, oriented: fit.oriented });
-    status(`Binding ${model.deformer.vertexCount.toLocaleString('en-US')} vertices…`);
-    await nextFrame();
+    status(`Binding ${vertices} vertices…`, 0.9);
+    await step();
     model.deformer.bind(lattice);
+    await step();
     return { model, lattice };
   } catch (error) {
     disposeSceneModel(model);
     throw error;
   }
+}
+
+function disposeContent(content: THREE.Object3D): void {
+  content.traverse((o) => {
+    const mesh = o as THREE.Mesh;
+    if (!mesh.isMesh) return;
+    mesh.geometry.dispose();
+    for (const m of Array.isArray(mesh.material) ? mesh.material : [mesh.material]) m.dispose();
+  });
 }
 
 export function disposeSceneModel(model: SceneModel): void {

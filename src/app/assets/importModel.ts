@@ -1,232 +1,66 @@
-import * as THREE from 'three';
-import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
-import { STLLoader } from 'three/addons/loaders/STLLoader.js';
-import { PLYLoader } from 'three/addons/loaders/PLYLoader.js';
-import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
-import { FfdError } from '../../core/index.js';
-import { meshFormatOf, SURFACE_EXTENSIONS, SURFACE_FORMATS, type MeshFormat } from '../../io/meshFormat.js';
+import type * as THREE from 'three';
+import { importInWorker } from './import/importInWorker.js';
+import { describe, ImportCancelled, ModelImportError } from './import/modelImportError.js';
+import { checkReadableByIo, disposeTree, extensionOf, finishMeshes, isGltf, parseModelBytes, rejectEarly } from './import/parseModel.js';
+import { sceneFromArrays } from './import/sceneArrays.js';
+import { pauseEvery } from '../jobs/pause.js';
 
-/** A model file that could not be turned into a usable Group; the message starts with the file name. */
-export class ModelImportError extends Error {
-  readonly fileName: string;
-  constructor(fileName: string, problem: string, options?: { cause?: unknown }) {
-    super(`${fileName}: ${problem}`, options);
-    this.name = 'ModelImportError';
-    this.fileName = fileName;
-  }
+export { IMPORT_EXTENSIONS } from './import/parseModel.js';
+export { rejectTruncatedGlb } from './import/parseModel.js';
+export { ImportCancelled, ModelImportError };
+
+export interface ImportOptions {
+  /** Aborting stops the import (ImportCancelled); nothing it made is left behind. */
+  signal?: AbortSignal;
+  /** Force the single-thread path (Node, tests); the default uses a worker wherever `Worker` exists. */
+  synchronous?: boolean;
 }
-
-/** What the editor imports: src/io's surface formats, the list `ffd` uses too (without the dots). */
-export const IMPORT_EXTENSIONS: readonly string[] = SURFACE_EXTENSIONS.map((e) => e.slice(1));
-type ImportExtension = Exclude<MeshFormat, 'xyz'>;
 
 /**
  * Parse one dropped/picked file into a Group of meshes (materials, hierarchy and node transforms kept).
  * Every mesh has normals. Anything that is not a usable triangle mesh is rejected with a ModelImportError;
  * on failure all parsed geometry is disposed, so no half-loaded model escapes.
+ *
+ * Where: OBJ, STL and PLY are parsed, checked, given normals and checked against src/io in a Web Worker;
+ * the page only wraps the arrays that come back. glTF/GLB keep three's GLTFLoader on the page (its
+ * textures need the page's image decoding), its checks in slices that yield, while src/io's read of the
+ * same bytes runs in a worker beside it.
  */
 export async function importModelFile(
   fileName: string,
   bytes: ArrayBuffer,
   onProgress?: (fraction: number) => void,
+  options: ImportOptions = {},
 ): Promise<THREE.Group> {
-  const extension = extensionOf(fileName);
-  if (!extension) {
-    throw new ModelImportError(fileName, `unsupported file type (expected ${IMPORT_EXTENSIONS.map((e) => '.' + e).join(', ')})`);
-  }
-  if (bytes.byteLength === 0) throw new ModelImportError(fileName, 'the file is empty');
+  const extension = rejectEarly(fileName, extensionOf(fileName), bytes);
+  const { signal } = options;
   onProgress?.(0);
-
+  const useWorker = !options.synchronous && typeof Worker !== 'undefined';
   let root: THREE.Group;
-  try {
-    root = await parseByExtension(fileName, extension, bytes);
-  } catch (error) {
-    if (error instanceof ModelImportError) throw error;
-    throw new ModelImportError(fileName, `could not parse the ${extension.toUpperCase()} data (${describe(error)})`, { cause: error });
-  }
-  onProgress?.(0.8);
-
-  try {
-    keepOnlyMeshes(root);
-    validateMeshes(fileName, root);
-    ensureNormals(root);
-    // Exports of an imported file go through src/io (as `ffd deform` does): it must read the file too.
-    await checkReadableByIo(fileName, extension, bytes);
-  } catch (error) {
-    disposeTree(root);
-    throw error;
+  if (useWorker && !isGltf(extension)) {
+    const scene = await importInWorker({ fileName, extension, bytes, mode: 'parse' }, (f) => onProgress?.(f), signal);
+    root = sceneFromArrays(scene!);
+  } else {
+    const check = useWorker
+      ? importInWorker({ fileName, extension, bytes, mode: 'check' }, () => undefined, signal)
+      : null;
+    check?.catch(() => undefined); // awaited below; a failure must not go unhandled meanwhile
+    root = await parseModelBytes(fileName, extension, bytes);
+    onProgress?.(0.5);
+    const pause = pauseEvery(20, signal, () => new ImportCancelled());
+    try {
+      await finishMeshes(fileName, root, pause);
+      onProgress?.(0.7);
+      if (check) await check;
+      else await checkReadableByIo(fileName, extension, bytes);
+      if (signal?.aborted) throw new ImportCancelled();
+    } catch (error) {
+      disposeTree(root);
+      if (error instanceof ImportCancelled || error instanceof ModelImportError) throw error;
+      throw new ModelImportError(fileName, describe(error), { cause: error });
+    }
   }
   root.name = root.name || fileName;
   onProgress?.(1);
   return root;
-}
-
-function extensionOf(fileName: string): ImportExtension | undefined {
-  let format: MeshFormat;
-  try {
-    format = meshFormatOf(fileName);
-  } catch {
-    return undefined;
-  }
-  return SURFACE_FORMATS.includes(format) ? (format as ImportExtension) : undefined;
-}
-
-async function checkReadableByIo(fileName: string, format: ImportExtension, bytes: ArrayBuffer): Promise<void> {
-  try {
-    // loaded on first use: gltf-transform is ~200 kB the editor's first paint does not need
-    const { readMeshBytes } = await import('../../io/meshBytes.js');
-    await readMeshBytes(format, new Uint8Array(bytes));
-  } catch (error) {
-    // FfdError/MeshFormatError messages name the place ("line 12: ..."); gltf-transform's are plain
-    const problem = error instanceof FfdError ? error.message : `could not read the ${format.toUpperCase()} data (${describe(error)})`;
-    throw new ModelImportError(fileName, problem, { cause: error });
-  }
-}
-
-async function parseByExtension(fileName: string, extension: ImportExtension, bytes: ArrayBuffer): Promise<THREE.Group> {
-  switch (extension) {
-    case 'obj':
-      return new OBJLoader().parse(new TextDecoder().decode(bytes));
-    case 'stl':
-      return singleMesh(fileName, new STLLoader().parse(bytes), new THREE.MeshStandardMaterial({ color: 0xb0b8c0 }));
-    case 'ply': {
-      const geometry = new PLYLoader().parse(bytes);
-      // PLYLoader only sets an index when the file has faces: without one it is a point cloud.
-      if (!geometry.index && (geometry.getAttribute('position')?.count ?? 0) > 0) {
-        geometry.dispose();
-        throw new ModelImportError(fileName, 'the PLY file has vertices but no faces (a point cloud, not a mesh)');
-      }
-      const material = new THREE.MeshStandardMaterial({ color: 0xb0b8c0, vertexColors: Boolean(geometry.getAttribute('color')) });
-      return singleMesh(fileName, geometry, material);
-    }
-    case 'gltf':
-      rejectExternalResources(fileName, bytes);
-      return parseGltf(bytes);
-    case 'glb':
-      rejectTruncatedGlb(fileName, bytes);
-      return parseGltf(bytes);
-  }
-}
-
-function singleMesh(fileName: string, geometry: THREE.BufferGeometry, material: THREE.Material): THREE.Group {
-  const group = new THREE.Group();
-  const mesh = new THREE.Mesh(geometry, material);
-  mesh.name = fileName.replace(/\.[^.]+$/, '');
-  group.add(mesh);
-  return group;
-}
-
-function parseGltf(data: ArrayBuffer | string): Promise<THREE.Group> {
-  return new Promise((resolve, reject) => {
-    new GLTFLoader().parse(data, '', (gltf) => {
-      const group = new THREE.Group();
-      // A file may hold several scenes; the default one (gltf.scene) is what viewers show.
-      group.add(gltf.scene);
-      resolve(group);
-    }, reject);
-  });
-}
-
-/**
- * A cut-off download or copy: the GLB header states the file's length and each chunk's, so say
- * "truncated" (three's loader would report "Invalid typed array length: 1668").
- */
-export function rejectTruncatedGlb(fileName: string, bytes: ArrayBuffer): void {
-  const size = bytes.byteLength;
-  const view = new DataView(bytes);
-  if (size < 12) throw new ModelImportError(fileName, `the GLB file is truncated: ${size} bytes, less than its 12-byte header`);
-  if (view.getUint32(0, true) !== 0x46546c67) {
-    throw new ModelImportError(fileName, 'not a GLB file (it does not start with "glTF"); a text glTF needs the .gltf extension');
-  }
-  const version = view.getUint32(4, true);
-  // junk after the magic is damage, not truncation: say so in the loader's words
-  if (version !== 2) throw new ModelImportError(fileName, `could not parse the GLB data (GLB version ${version}; only version 2 exists)`);
-  const declared = view.getUint32(8, true);
-  if (declared > size) {
-    throw new ModelImportError(fileName, `the GLB file is truncated: its header says ${declared.toLocaleString('en-US')} bytes, the file has ${size.toLocaleString('en-US')}`);
-  }
-  for (let at = 12; at < Math.min(declared, size); ) {
-    if (at + 8 > size) throw new ModelImportError(fileName, `the GLB file is truncated inside a chunk header at byte ${at}`);
-    const end = at + 8 + view.getUint32(at, true);
-    if (end > size) {
-      throw new ModelImportError(fileName, `the GLB file is truncated: a chunk needs ${end.toLocaleString('en-US')} bytes, the file has ${size.toLocaleString('en-US')}`);
-    }
-    at = end;
-  }
-}
-
-/** One dropped .gltf cannot bring its .bin/.png neighbours: say so instead of a confusing fetch error. */
-function rejectExternalResources(fileName: string, bytes: ArrayBuffer): void {
-  let json: { buffers?: { uri?: string }[]; images?: { uri?: string }[] };
-  try {
-    json = JSON.parse(new TextDecoder().decode(bytes));
-  } catch (error) {
-    throw new ModelImportError(fileName, `not valid glTF JSON (${describe(error)})`, { cause: error });
-  }
-  const external = [...(json?.buffers ?? []), ...(json?.images ?? [])]
-    .map((r) => r?.uri)
-    .filter((uri): uri is string => typeof uri === 'string' && !uri.startsWith('data:'));
-  if (external.length > 0) {
-    throw new ModelImportError(fileName,
-      `references external file${external.length > 1 ? 's' : ''} ${external.map((u) => `'${u}'`).join(', ')}, ` +
-      'which cannot be loaded from a single dropped file; export it as .glb or with embedded data');
-  }
-}
-
-/** Points and lines (OBJ 'p'/'l' records, glTF point primitives) are not deformable surfaces here. */
-function keepOnlyMeshes(root: THREE.Object3D): void {
-  const strays: THREE.Object3D[] = [];
-  root.traverse((o) => {
-    if ((o as THREE.Points).isPoints || (o as THREE.Line).isLine) strays.push(o);
-  });
-  for (const o of strays) {
-    (o as THREE.Points).geometry?.dispose();
-    o.removeFromParent();
-  }
-}
-
-function meshesOf(root: THREE.Object3D): THREE.Mesh[] {
-  const meshes: THREE.Mesh[] = [];
-  root.traverse((o) => { if ((o as THREE.Mesh).isMesh) meshes.push(o as THREE.Mesh); });
-  return meshes;
-}
-
-function validateMeshes(fileName: string, root: THREE.Object3D): void {
-  const meshes = meshesOf(root);
-  if (meshes.length === 0) throw new ModelImportError(fileName, 'contains no mesh');
-  let vertices = 0;
-  let bad = 0;
-  for (const mesh of meshes) {
-    const position = mesh.geometry.getAttribute('position');
-    if (!position) continue;
-    vertices += position.count;
-    for (let i = 0; i < position.count; i++) {
-      if (!Number.isFinite(position.getX(i)) || !Number.isFinite(position.getY(i)) || !Number.isFinite(position.getZ(i))) bad++;
-    }
-  }
-  if (vertices === 0) throw new ModelImportError(fileName, 'contains no vertices (empty or unreadable mesh data)');
-  if (bad > 0) {
-    throw new ModelImportError(fileName, `${bad} of ${vertices} vertices have non-finite (NaN/Infinity) positions; the file is corrupt`);
-  }
-}
-
-function ensureNormals(root: THREE.Object3D): void {
-  for (const mesh of meshesOf(root)) {
-    const geometry = mesh.geometry;
-    if (!geometry.getAttribute('normal')) geometry.computeVertexNormals();
-    geometry.computeBoundingBox();
-    geometry.computeBoundingSphere();
-  }
-}
-
-function disposeTree(root: THREE.Object3D): void {
-  for (const mesh of meshesOf(root)) {
-    mesh.geometry.dispose();
-    for (const m of Array.isArray(mesh.material) ? mesh.material : [mesh.material]) m.dispose();
-  }
-  root.clear();
-}
-
-function describe(error: unknown): string {
-  return error instanceof Error ? error.message : String(error);
 }

@@ -2,11 +2,13 @@ import type * as THREE from 'three';
 import { parseLattice, type Lattice } from '../../core/index.js';
 import type { DeformBackend } from '../../three/DeformBackend.js';
 import { latticeStructureKey } from '../../three/latticeKey.js';
+import { ImportCancelled } from '../assets/importModel.js';
 import { showSubdivisionProgress } from '../assets/subdivision/progressPanel.js';
+import { showProgressBox } from '../jobs/progressBox.js';
 import { SubdivisionCancelled, subdivideSourcesInWorker } from '../assets/subdivision/subdivideInWorker.js';
 import { errorText } from '../errorText.js';
 import { copyPoints } from '../latticeEdits.js';
-import { applySubdivision, prepareSceneModel, type SceneModel } from '../model.js';
+import { applySubdivision, disposeSceneModel, prepareSceneModel, type SceneModel } from '../model.js';
 import type { BoundModel } from '../scene/boundModel.js';
 import { DEFAULT_MODEL, documentDiff, sameModel, type EditorDocument, type FitSettings, type ModelRef } from './document.js';
 import type { DocumentHistory } from './documentHistory.js';
@@ -47,16 +49,54 @@ export class SceneLoader {
     this.host = host;
   }
 
-  /** Loads `ref` (subdivided, bound to `latticeText` or a fresh fit) into the scene. Throws; scene untouched. */
-  async load(ref: ModelRef, subdivision: number, latticeText: string | null): Promise<SceneModel> {
+  /**
+   * Loads `ref` (subdivided, bound to `latticeText` or a fresh fit) into the scene. Throws; scene untouched.
+   * A file shows the progress box; with `cancellable` its Cancel (or Escape) rejects with ImportCancelled
+   * up to the moment the model goes in, leaving model, lattice, history and list as they were.
+   */
+  async load(ref: ModelRef, subdivision: number, latticeText: string | null, cancellable = false): Promise<SceneModel> {
     const h = this.host;
-    const { model, lattice } = await h.working(`Loading ${ref.name}…`,
-      () => prepareSceneModel(ref, subdivision, latticeText, h.fit(), h.backend, (t) => h.progress(t)));
+    const prepare = (status: (text: string, fraction?: number) => void, signal?: AbortSignal) =>
+      prepareSceneModel(ref, subdivision, latticeText, h.fit(), h.backend, status, signal);
+    if (ref.kind !== 'file') {
+      const { model, lattice } = await h.working(`Loading ${ref.name}…`, () => prepare((t) => h.progress(t)));
+      this.installModel(model, lattice);
+      return model;
+    }
+    const box = showProgressBox({
+      id: 'import-progress', label: `Importing ${ref.name}`, barLabel: 'Import progress',
+      cancelTitle: 'Stop importing and keep the model as it was',
+    });
+    const cancel = box.element.querySelector('button')!;
+    cancel.disabled = !cancellable;
+    let last = 0;
+    const status = (text: string, fraction?: number): void => {
+      last = fraction ?? last;
+      box.set(text, last);
+    };
+    try {
+      status(`Loading ${ref.name}… 0%`, 0);
+      const { model, lattice } = await prepare(status, cancellable ? box.signal : undefined);
+      if (box.signal.aborted && cancellable) {
+        disposeSceneModel(model);
+        throw new ImportCancelled();
+      }
+      // from here on the model goes in: too late to cancel
+      cancel.disabled = true;
+      status(`Showing ${ref.name}…`, 1);
+      this.installModel(model, lattice);
+      return model;
+    } finally {
+      box.close();
+    }
+  }
+
+  private installModel(model: SceneModel, lattice: Lattice): void {
+    const h = this.host;
     h.clearSelection();
     h.bound.install(model, lattice);
     h.sizesChanged();
     h.frame(true);
-    return model;
   }
 
   /** The default model with a fitted lattice, taken as the document (no history step). */
@@ -80,10 +120,14 @@ export class SceneLoader {
   /** Switches to another model as one undo step named `label`; errors name the model, scene untouched. */
   async switchModel(ref: ModelRef, label: string): Promise<void> {
     try {
-      const model = await this.load(ref, 0, null);
+      const model = await this.load(ref, 0, null, true);
       this.host.docs.commit(label);
       this.host.status(`${label}: ${ref.name} (${model.deformer.vertexCount.toLocaleString('en-US')} vertices)`);
     } catch (error) {
+      if (error instanceof ImportCancelled) {
+        this.host.status(`${label} cancelled: the model is as it was`);
+        return;
+      }
       const m = errorText(error);
       this.host.error(m.startsWith(ref.name) ? m : `${ref.name}: ${m}`);
     }
