@@ -8,6 +8,7 @@ import { fitLattice, parseLattice, type Lattice } from '../core/index.js';
 import { DEFAULT_COUNTS, type FitSettings, type ModelRef } from './document/document.js';
 import { nextFrame } from './jobs/nextFrame.js';
 import { yieldToBrowser } from './jobs/pause.js';
+import { settleOffThread } from './jobs/settleOffThread.js';
 
 /**
  * A model in the scene: `root` is an identity-transform group (the model root space the lattice lives in);
@@ -144,6 +145,9 @@ export async function prepareSceneModel(
     await step();
     model.deformer.bind(lattice);
     await step();
+    // the GPU backend's CPU shape (grid, volume, exports read it) on workers rather than at the first read here
+    await settleOffThread(model.deformer);
+    if (signal?.aborted) throw new ImportCancelled();
     return { model, lattice };
   } catch (error) {
     disposeSceneModel(model);

@@ -101,6 +101,8 @@ export class ObjectDeformer {
   /** The lattice last told (bind/deform/update), and (shader backend) whether the CPU shape lags behind it. */
   private told: Lattice | null = null;
   private stale = true;
+  /** Bumped whenever the lattice told changes (bind, a step that moved something): settleWith's guard. */
+  private version = 0;
   /** Shader backend: patched copy -> the material it was made from (exports write the latter). */
   private readonly sources = new WeakMap<THREE.Material, THREE.Material>();
   readonly vertexCount: number;
@@ -192,6 +194,7 @@ export class ObjectDeformer {
     }
     this.told = lattice;
     this.stale = true;
+    this.version++;
   }
 
   /**
@@ -234,6 +237,29 @@ export class ObjectDeformer {
     }
     this.stale = false;
     return performance.now() - t0;
+  }
+
+  /**
+   * `settle` with the full evaluation done by `evaluate` (the same numbers: e.g. the core on Web Workers,
+   * latticework/web's WebParallelEvaluator), so a big model's first CPU shape does not block the page.
+   * If the lattice moves while it runs, the shape stays out of date (the next `settle` redoes it).
+   */
+  async settleWith(evaluate: (lattice: Lattice, positions: Float32Array, normals: Float32Array | undefined, target: DeformTarget) => Promise<void>): Promise<void> {
+    if (!this.inShader || !this.stale || !this.told) return;
+    const lattice = this.told;
+    const version = this.version;
+    for (const m of this.meshes) {
+      if (m.target.positions.length !== 3 * m.count) {
+        m.target = { positions: new Float32Array(3 * m.count), normals: m.restNormals ? new Float32Array(3 * m.count) : undefined };
+        m.local = m.toLocal
+          ? { positions: new Float32Array(3 * m.count), normals: m.restNormals ? new Float32Array(3 * m.count) : undefined }
+          : m.target;
+      }
+      await evaluate(lattice, m.restPositions, m.restNormals ?? undefined, m.target);
+      if (this.version !== version) return;
+      if (m.toLocal) this.writeLocal(m, m.target, m.local!.positions as Float32Array, m.local!.normals as Float32Array | undefined);
+    }
+    if (this.version === version && this.meshes.length > 0) this.stale = false;
   }
 
   /** Rest positions of all meshes in root space, concatenated in traversal order. */
@@ -370,13 +396,19 @@ export class ObjectDeformer {
   private runInShader(initial: number, lattice: Lattice, step: (binding: DeformBinding) => number): DeformResult {
     const t0 = performance.now();
     let changed = initial;
+    let moved = false;
     for (const m of this.meshes) {
       if (!m.binding) throw new Error('ObjectDeformer.deform before bind()');
       const n = step(m.binding);
       if (initial >= 0) changed = Math.max(changed, n);
+      if (n > 0) moved = true;
     }
     this.told = lattice;
-    this.stale = true;
+    // a sync that found nothing to send leaves the settled CPU shape right (the first deform after bind)
+    if (moved) {
+      this.stale = true;
+      this.version++;
+    }
     return { coreMs: performance.now() - t0, writeMs: 0, changed };
   }
 

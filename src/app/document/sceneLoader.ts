@@ -4,6 +4,7 @@ import type { DeformBackend } from '../../three/DeformBackend.js';
 import { latticeStructureKey } from '../../three/latticeKey.js';
 import { ImportCancelled } from '../assets/importModel.js';
 import { showSubdivisionProgress } from '../assets/subdivision/progressPanel.js';
+import { yieldToBrowser } from '../jobs/pause.js';
 import { showProgressBox } from '../jobs/progressBox.js';
 import { SubdivisionCancelled, subdivideSourcesInWorker } from '../assets/subdivision/subdivideInWorker.js';
 import { errorText } from '../errorText.js';
@@ -60,7 +61,7 @@ export class SceneLoader {
       prepareSceneModel(ref, subdivision, latticeText, h.fit(), h.backend, status, signal);
     if (ref.kind !== 'file') {
       const { model, lattice } = await h.working(`Loading ${ref.name}…`, () => prepare((t) => h.progress(t)));
-      this.installModel(model, lattice);
+      await this.installModel(model, lattice);
       return model;
     }
     const box = showProgressBox({
@@ -84,17 +85,19 @@ export class SceneLoader {
       // from here on the model goes in: too late to cancel
       cancel.disabled = true;
       status(`Showing ${ref.name}…`, 1);
-      this.installModel(model, lattice);
+      await this.installModel(model, lattice, true);
       return model;
     } finally {
       box.close();
     }
   }
 
-  private installModel(model: SceneModel, lattice: Lattice): void {
+  /** Puts the prepared model in; `inSteps`: framing it (the grid reads the deformed shape) is a task of its own. */
+  private async installModel(model: SceneModel, lattice: Lattice, inSteps = false): Promise<void> {
     const h = this.host;
     h.clearSelection();
     h.bound.install(model, lattice);
+    if (inSteps) await yieldToBrowser();
     h.sizesChanged();
     h.frame(true);
   }
@@ -139,9 +142,11 @@ export class SceneLoader {
     if (!model || model.subdivision === level) return;
     try {
       const ready = await subdivideWithProgress(model, level);
-      await h.working(`Subdividing (level ${level})…`, () => {
+      await h.working(`Subdividing (level ${level})…`, async () => {
+        // the arrays came from the worker: wrapping them is cheap; binding and restyling get a task each
         applySubdivision(model, level, h.backend, ready);
-        h.bound.rebind(h.bound.lattice);
+        await yieldToBrowser();
+        await h.bound.rebindInSteps(h.bound.lattice, yieldToBrowser);
         h.sizesChanged();
       });
       h.docs.commit('Subdivision');

@@ -3,6 +3,7 @@ import type { Lattice } from '../../core/index.js';
 import type { DeformBackend } from '../../three/DeformBackend.js';
 import type { DeformResult } from '../../three/ObjectDeformer.js';
 import { applySubdivision, disposeSceneModel, type SceneModel } from '../model.js';
+import { settleOffThread } from '../jobs/settleOffThread.js';
 import { PendingChanges } from '../pointEdit/pendingChanges.js';
 
 /** What the bound model tells the rest of the editor. */
@@ -60,6 +61,20 @@ export class BoundModel {
     this.current = lattice;
     this.scenemodel?.deformer.bind(lattice);
     this.host.restyle(this.scenemodel, lattice);
+    this.deformAll();
+  }
+
+  /**
+   * `rebind` with the browser getting a turn between binding, restyling (the surface tool's triangles) and
+   * the first evaluation, so a big model's rebind is several tasks instead of one.
+   */
+  async rebindInSteps(lattice: Lattice, pause: () => Promise<void>): Promise<void> {
+    this.current = lattice;
+    this.scenemodel?.deformer.bind(lattice);
+    await pause();
+    if (this.scenemodel) await settleOffThread(this.scenemodel.deformer);
+    this.host.restyle(this.scenemodel, lattice);
+    await pause();
     this.deformAll();
   }
 

@@ -1,4 +1,5 @@
 import { latticeVolumeRatio, meshVolume, signedVolume, type Lattice } from '../../core/index.js';
+import type { ClosednessReply, ClosednessRequest } from './closednessWorker.js';
 import type { ModelTriangles } from './modelTriangles.js';
 
 /** What the stats line shows about volume. */
@@ -33,6 +34,8 @@ export class VolumeReadout {
   private restVolume = NaN;
   private timer: ReturnType<typeof setTimeout> | undefined;
   private last: VolumeNumbers | null = null;
+  /** The closedness worker of the current mesh while it runs (big meshes). */
+  private worker: Worker | null = null;
 
   constructor(
     private readonly source: {
@@ -44,12 +47,37 @@ export class VolumeReadout {
     private readonly show: (n: VolumeNumbers) => void,
     private readonly delay = 200,
     private readonly liveLimit = 200_000,
+    private readonly workerLimit = 100_000,
   ) {}
 
-  /** A new model (or subdivision level): closedness and rest volume once. */
+  /**
+   * A new model (or subdivision level): closedness and rest volume once. Above `workerLimit` vertices
+   * (where Workers exist) they are decided in a worker, so a big import does not block the page; until
+   * the answer comes the mesh counts as open (no volume shown, preserve volume unavailable).
+   */
   setMesh(mesh: ModelTriangles | null): void {
     this.mesh = mesh;
+    this.worker?.terminate();
+    this.worker = null;
     if (!mesh) return;
+    if (mesh.vertexCount > this.workerLimit && typeof Worker !== 'undefined') {
+      this.closed = false;
+      this.restVolume = NaN;
+      const worker = new Worker(new URL('./closednessWorker.ts', import.meta.url), { type: 'module', name: 'volume-closedness' });
+      this.worker = worker;
+      worker.onmessage = (event: MessageEvent<ClosednessReply>) => {
+        worker.terminate();
+        if (this.worker !== worker || this.mesh !== mesh) return;
+        this.worker = null;
+        this.closed = event.data.closed;
+        this.restVolume = event.data.restVolume;
+        this.changed();
+      };
+      const request: ClosednessRequest = { weldedRest: mesh.weldedRest, rest: mesh.rest, index: mesh.index };
+      worker.postMessage(request);
+      this.changed();
+      return;
+    }
     // closedness on the welded copy; the volume on the same positions the deformed readout uses
     this.closed = meshVolume(mesh.weldedRest, mesh.index).closed;
     this.restVolume = this.closed ? signedVolume(mesh.rest, mesh.index) : NaN;
@@ -90,6 +118,8 @@ export class VolumeReadout {
   }
 
   dispose(): void {
+    this.worker?.terminate();
+    this.worker = null;
     if (this.timer !== undefined) clearTimeout(this.timer);
     this.timer = undefined;
   }
