@@ -25,8 +25,9 @@ export function gridSphere(rings: number, segments: number): GridSphere {
     for (let s = 0; s < segments; s++) {
       const a = r * segments + s, b = r * segments + ((s + 1) % segments);
       const c = a + segments, d = b + segments;
-      index[k++] = a; index[k++] = c; index[k++] = b;
-      index[k++] = b; index[k++] = c; index[k++] = d;
+      // counter-clockwise seen from outside: outward faces, a positive volume
+      index[k++] = a; index[k++] = b; index[k++] = c;
+      index[k++] = b; index[k++] = d; index[k++] = c;
     }
   }
   return { positions, normals, index, vertices, triangles };
