@@ -9,6 +9,7 @@ import { DEFAULT_COUNTS, type FitSettings, type ModelRef } from './document/docu
 import { nextFrame } from './jobs/nextFrame.js';
 import { yieldToBrowser } from './jobs/pause.js';
 import { settleOffThread } from './jobs/settleOffThread.js';
+import { PREPARE_IN_WORKER_VERTICES, prepareInWorker } from './scene/prepare/prepareInWorker.js';
 
 /**
  * A model in the scene: `root` is an identity-transform group (the model root space the lattice lives in);
@@ -138,12 +139,21 @@ export async function prepareSceneModel(
     const vertices = model.deformer.vertexCount.toLocaleString('en-US');
     status(`Fitting the lattice to ${vertices} vertices…`, 0.85);
     await step();
-    const lattice = latticeText !== null
-      ? parseLattice(latticeText)
-      : fitLattice(model.deformer.restPositionsInRoot(), { counts: [...DEFAULT_COUNTS], padding: fit.padding, oriented: fit.oriented });
-    status(`Binding ${vertices} vertices…`, 0.9);
-    await step();
-    model.deformer.bind(lattice);
+    const fitOptions = { counts: [...DEFAULT_COUNTS] as [number, number, number], padding: fit.padding, oriented: fit.oriented };
+    let lattice: Lattice;
+    if (model.deformer.vertexCount >= PREPARE_IN_WORKER_VERTICES && typeof Worker !== 'undefined') {
+      // fit and the GPU backend's local coordinates in a worker; the page's bind only wraps them
+      const prepared = await prepareInWorker(model.deformer, latticeText ?? fitOptions, signal, () => new ImportCancelled());
+      lattice = prepared.lattice;
+      status(`Binding ${vertices} vertices…`, 0.9);
+      await step();
+      model.deformer.bind(lattice, prepared.hints);
+    } else {
+      lattice = latticeText !== null ? parseLattice(latticeText) : fitLattice(model.deformer.restPositionsInRoot(), fitOptions);
+      status(`Binding ${vertices} vertices…`, 0.9);
+      await step();
+      model.deformer.bind(lattice);
+    }
     await step();
     // the GPU backend's CPU shape (grid, volume, exports read it) on workers rather than at the first read here
     await settleOffThread(model.deformer);

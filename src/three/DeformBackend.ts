@@ -44,6 +44,12 @@ export interface DeformBinding {
   readonly shader?: ShaderDeformation;
 }
 
+/** Work done ahead (e.g. in a worker) that a backend may take instead of computing it in `bind`. */
+export interface BindHints {
+  /** GPU backend: `encodeLocalCoordinates` of the rest points for this lattice (3 floats a point). */
+  local?: Float32Array;
+}
+
 export interface DeformBackend {
   readonly name: string;
   /**
@@ -51,7 +57,7 @@ export interface DeformBackend {
    * positions, and CPU positions come only from `evaluate` into separate buffers (ObjectDeformer).
    */
   readonly inShader?: boolean;
-  bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>): DeformBinding;
+  bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, hints?: BindHints): DeformBinding;
 }
 
 class CpuDeformBinding implements DeformBinding {

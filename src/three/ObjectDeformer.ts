@@ -1,6 +1,6 @@
 import * as THREE from 'three';
 import type { DeformTarget, Lattice } from '../core/index.js';
-import { CpuDeformBackend, type DeformBackend, type DeformBinding, type ShaderDeformation } from './DeformBackend.js';
+import { CpuDeformBackend, type BindHints, type DeformBackend, type DeformBinding, type ShaderDeformation } from './DeformBackend.js';
 import { volumeColors } from './volumeColors.js';
 
 /** Name of the det J colour attribute, so it is never mistaken for the model's own colours. */
@@ -177,11 +177,14 @@ export class ObjectDeformer {
     return this.meshes.length;
   }
 
-  /** (Re)binds every mesh to this lattice; needed whenever the lattice's frame, counts, bases or outside change. */
-  bind(lattice: Lattice): void {
-    for (const m of this.meshes) {
+  /**
+   * (Re)binds every mesh to this lattice; needed whenever the lattice's frame, counts, bases or outside change.
+   * `hints[i]`: work done ahead for mesh i (restPositionArrays order), passed to the backend.
+   */
+  bind(lattice: Lattice, hints?: readonly (BindHints | undefined)[]): void {
+    for (const [i, m] of this.meshes.entries()) {
       m.binding?.dispose();
-      m.binding = this.backend.bind(lattice, m.restPositions, m.restNormals ?? undefined);
+      m.binding = this.backend.bind(lattice, m.restPositions, m.restNormals ?? undefined, hints?.[i]);
       if (this.inShader) {
         const shader = this.shaderOf(m);
         const own = m.mesh.material;

@@ -28,29 +28,37 @@ interface Profile { nodes: ProfileNode[]; startTime: number; endTime: number; sa
 
 export interface Profiler { stop(): Promise<Profile>; offset: number }
 
-/** The CDP sampling profiler (1 ms interval); `offset` maps profile µs to performance.now() ms. */
+/**
+ * The CDP sampling profiler (1 ms interval). `offset` is the page's performance.now() when a 30 ms busy
+ * loop named __calibrate began; `attribute` finds that loop's first sample to map profile time to page time.
+ */
 export async function startProfiler(page: Page): Promise<Profiler & { session: CDPSession }> {
   const session = await page.context().newCDPSession(page);
   await session.send('Profiler.enable');
   await session.send('Profiler.setSamplingInterval', { interval: 1000 });
-  const before = await pageNow(page);
   await session.send('Profiler.start');
-  const after = await pageNow(page);
-  const p = { session, offset: (before + after) / 2, stop: async () => (await session.send('Profiler.stop')).profile as Profile };
-  return p;
+  const offset = await page.evaluate(() => (function __calibrate() {
+    const t = performance.now();
+    while (performance.now() - t < 30) { /* busy: samples to find */ }
+    return t;
+  })());
+  return { session, offset, stop: async () => (await session.send('Profiler.stop')).profile as Profile };
 }
 
-/** For each long task: the functions with most time inside it (inclusive), as "name file:line ms". */
-export function attribute(profile: Profile, pageStartMs: number, tasks: LongTask[], top = 8): string[] {
+/** For each long task: the functions with most time inside it (self and inclusive), as "name file:line ms". */
+export function attribute(profile: Profile, calibratedAt: number, tasks: LongTask[], top = 8): string[] {
   const parent = new Map<number, number>();
   const byId = new Map<number, ProfileNode>();
   for (const n of profile.nodes) {
     byId.set(n.id, n);
     for (const c of n.children ?? []) parent.set(c, n.id);
   }
-  const times: number[] = [];
+  const raw: number[] = [];
   let t = profile.startTime;
-  for (const d of profile.timeDeltas) { t += d; times.push(pageStartMs + (t - profile.startTime) / 1000); }
+  for (const d of profile.timeDeltas) { t += d; raw.push(t); }
+  const first = profile.samples.findIndex((id) => byId.get(id)?.callFrame.functionName === '__calibrate');
+  const zero = first >= 0 ? raw[first] : profile.startTime;
+  const times = raw.map((x) => calibratedAt + (x - zero) / 1000);
   const label = (n: ProfileNode) => {
     const file = n.callFrame.url.replace(/^.*\//, '').replace(/\?.*$/, '');
     return `${n.callFrame.functionName || '(anon)'} ${file}:${n.callFrame.lineNumber + 1}`;

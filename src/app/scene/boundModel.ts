@@ -1,10 +1,11 @@
 import type * as THREE from 'three';
-import type { Lattice } from '../../core/index.js';
+import { stringifyLattice, type Lattice } from '../../core/index.js';
 import type { DeformBackend } from '../../three/DeformBackend.js';
 import type { DeformResult } from '../../three/ObjectDeformer.js';
 import { applySubdivision, disposeSceneModel, type SceneModel } from '../model.js';
 import { settleOffThread } from '../jobs/settleOffThread.js';
 import { PendingChanges } from '../pointEdit/pendingChanges.js';
+import { PREPARE_IN_WORKER_VERTICES, prepareInWorker } from './prepare/prepareInWorker.js';
 
 /** What the bound model tells the rest of the editor. */
 export interface BoundModelHost {
@@ -70,7 +71,13 @@ export class BoundModel {
    */
   async rebindInSteps(lattice: Lattice, pause: () => Promise<void>): Promise<void> {
     this.current = lattice;
-    this.scenemodel?.deformer.bind(lattice);
+    const deformer = this.scenemodel?.deformer;
+    if (deformer && deformer.vertexCount >= PREPARE_IN_WORKER_VERTICES && typeof Worker !== 'undefined') {
+      // the GPU backend's local coordinates in a worker (against this lattice's exact JSON round trip)
+      const { hints } = await prepareInWorker(deformer, stringifyLattice(lattice), undefined, () => new Error('cancelled'));
+      await pause();
+      deformer.bind(lattice, hints);
+    } else deformer?.bind(lattice);
     await pause();
     if (this.scenemodel) await settleOffThread(this.scenemodel.deformer);
     this.host.restyle(this.scenemodel, lattice);

@@ -1,6 +1,9 @@
 import * as THREE from 'three';
 import { collectMeshes } from '../../three/ObjectDeformer.js';
 import type { SceneModel } from '../model.js';
+import { snapToGrid } from './snapToGrid.js';
+
+export { snapToGrid };
 
 /** The model as one triangle list in root space: the deformer's vertex order, every mesh's index offset. */
 export interface ModelTriangles {
@@ -33,26 +36,18 @@ export function modelTriangles(model: SceneModel): ModelTriangles {
     const g = m.geometry;
     const n = g.getAttribute('position').count;
     const idx = g.index;
-    if (idx) for (let i = 0; i < idx.count; i++) index[o++] = base + idx.getX(i);
+    // straight over the array (indices are never normalised or interleaved)
+    if (idx) {
+      const a = idx.array;
+      for (let i = 0; i < idx.count - (idx.count % 3); i++) index[o++] = base + a[i]!;
+    }
     else for (let i = 0; i < n - (n % 3); i++) index[o++] = base + i;
     base += n;
   }
   const rest = model.deformer.restPositionsInRoot();
-  return { rest, index, vertexCount: base, weldedRest: snapToGrid(rest) };
-}
-
-/** Rounds every coordinate to a grid of 2^-20 of the bounding box diagonal. */
-export function snapToGrid(positions: Float32Array): Float32Array {
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < positions.length; i += 3) {
-    for (let a = 0; a < 3; a++) { const v = positions[i + a]!; if (v < lo[a]!) lo[a] = v; if (v > hi[a]!) hi[a] = v; }
-  }
-  const size = positions.length ? Math.hypot(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!) : 0;
-  const out = new Float32Array(positions.length);
-  if (!(size > 0)) { out.set(positions); return out; }
-  const q = size * 2 ** -20;
-  for (let i = 0; i < positions.length; i++) out[i] = Math.round(positions[i]! / q) * q;
-  return out;
+  // snapped on first use: the closedness worker snaps its own copy, so a big model's install skips it
+  let welded: Float32Array | undefined;
+  return { rest, index, vertexCount: base, get weldedRest() { return welded ??= snapToGrid(rest); } };
 }
 
 function indexCount(g: THREE.BufferGeometry): number {

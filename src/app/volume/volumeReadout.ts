@@ -73,7 +73,7 @@ export class VolumeReadout {
         this.restVolume = event.data.restVolume;
         this.changed();
       };
-      const request: ClosednessRequest = { weldedRest: mesh.weldedRest, rest: mesh.rest, index: mesh.index };
+      const request: ClosednessRequest = { rest: mesh.rest, index: mesh.index };
       worker.postMessage(request);
       this.changed();
       return;

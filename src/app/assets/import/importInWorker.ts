@@ -3,8 +3,8 @@ import type { ImportReply, ImportRequest } from './protocol.js';
 import type { SceneArrays } from './sceneArrays.js';
 
 /**
- * Runs one import request in a module worker. The bytes are copied into it (the caller's ArrayBuffer is
- * the document's and stays usable). Progress is the worker's fraction 0..1; aborting `signal` terminates
+ * Runs one import request in a module worker. A copy of the bytes is transferred to it (the caller's
+ * ArrayBuffer is the document's and stays usable). Progress is the worker's fraction 0..1; aborting `signal` terminates
  * the worker at once and rejects with ImportCancelled. Worker errors come back as ModelImportError with
  * the same text as on the page.
  */
@@ -39,7 +39,8 @@ export function importInWorker(request: ImportRequest, onProgress: (fraction: nu
       finish();
       reject(new Error(`import worker failed: ${event.message || 'could not start'}`));
     };
-    // structured clone copies the bytes (no transfer: the document keeps its ArrayBuffer)
-    worker.postMessage(request);
+    // one copy, transferred (the document keeps its ArrayBuffer; cloning it in postMessage cost far more)
+    const bytes = request.bytes.slice(0);
+    worker.postMessage({ ...request, bytes }, [bytes]);
   });
 }

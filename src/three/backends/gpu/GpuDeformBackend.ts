@@ -1,6 +1,6 @@
 import * as THREE from 'three';
 import { dualRows, FfdBinding, FfdError, MAX_COUNT, type DeformTarget, type Lattice, type Vec3 } from '../../../core/index.js';
-import type { DeformBackend, DeformBinding, ShaderDeformation } from '../../DeformBackend.js';
+import type { BindHints, DeformBackend, DeformBinding, ShaderDeformation } from '../../DeformBackend.js';
 import { latticeStructureKey } from '../../latticeKey.js';
 import { deformationGlsl, shapeKey, shapeOf, type GpuLatticeShape } from './deformGlsl.js';
 import { deformedBox, pointsBox } from './deformedBounds.js';
@@ -70,7 +70,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
   private readonly copies = new Map<THREE.Material, THREE.Material>();
   private disposed = false;
 
-  constructor(lattice: Lattice, restPositions: ArrayLike<number>, restNormals: ArrayLike<number> | undefined) {
+  constructor(lattice: Lattice, restPositions: ArrayLike<number>, restNormals: ArrayLike<number> | undefined, hints?: BindHints) {
     if (restPositions.length % 3 !== 0) throw new FfdError(`positions: length ${restPositions.length} is not a multiple of 3`);
     if (restNormals && restNormals.length !== restPositions.length) throw new FfdError(`normals: expected ${restPositions.length} numbers, got ${restNormals.length}`);
     this.count = restPositions.length / 3;
@@ -80,7 +80,8 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     this.structure = latticeStructureKey(lattice);
     this.rest = restPositions;
     this.restNormals = restNormals;
-    this.local = encodeLocalCoordinates(new Float32Array(restPositions.length), lattice, restPositions);
+    if (hints?.local && hints.local.length !== restPositions.length) throw new FfdError(`hints.local: expected ${restPositions.length} floats, got ${hints.local.length}`);
+    this.local = hints?.local ?? encodeLocalCoordinates(new Float32Array(restPositions.length), lattice, restPositions);
     pointsBox(this.restBox, restPositions);
     this.displacements = new DisplacementTexture(lattice.frame, lattice.counts);
     const m = dualRows(lattice.frame);
@@ -229,9 +230,10 @@ export class GpuDeformBackend implements DeformBackend {
   readonly name = 'gpu';
   readonly inShader = true;
 
-  bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>): GpuDeformBinding {
+  /** `hints.local`: the encoded local coordinates computed ahead (a worker), taken instead of encoding here. */
+  bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, hints?: BindHints): GpuDeformBinding {
     if (lattice.counts.some((n) => n > MAX_COUNT)) throw new FfdError(`counts: at most ${MAX_COUNT} per axis`);
-    return new GpuDeformBinding(lattice, restPositions, restNormals);
+    return new GpuDeformBinding(lattice, restPositions, restNormals, hints);
   }
 }
 
