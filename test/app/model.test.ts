@@ -42,3 +42,21 @@ describe('SceneModel', () => {
     expect(new THREE.Group()).toBeTruthy();
   });
 });
+
+describe('prepareSceneModel and Cancel', () => {
+  it('rejects with ImportCancelled when the signal is aborted, leaving nothing bound', async () => {
+    const { prepareSceneModel } = await import('../../src/app/model.js');
+    const { ImportCancelled } = await import('../../src/app/assets/importModel.js');
+    const controller = new AbortController();
+    const texts: string[] = [];
+    const status = (t: string) => {
+      texts.push(t);
+      // abort at the first bind step: the model was made, so it must be disposed, not returned
+      if (t.startsWith('Fitting')) controller.abort();
+    };
+    await expect(prepareSceneModel({ kind: 'builtin', name: 'box' }, 0, null, { padding: 0.05, oriented: false }, new CpuDeformBackend(), status, controller.signal))
+      .rejects.toBeInstanceOf(ImportCancelled);
+    expect(texts.some((t) => t.startsWith('Fitting'))).toBe(true);
+    expect(texts.some((t) => t.startsWith('Binding'))).toBe(false);
+  });
+});

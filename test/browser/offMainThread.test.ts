@@ -135,23 +135,40 @@ describe('big models stay off the main thread', () => {
     });
   });
 
-  it('Cancel (button, then Escape) leaves model, lattice, history and model list as they were', async () => {
+  it('Cancel (button, Escape, and during the bind) leaves model, lattice, history and model list as they were', async () => {
     await withEditor(async ({ page }) => {
       await hook(page, 'moveControlPoints', [5], [0.1, 0.2, 0]); // an edit, so there is history to keep
       const before = await documentState(page);
-      for (const how of ['button', 'Escape'] as const) {
-        await dropFile(page, `cancel-${how}.ply`, binaryPly(BIG));
+      for (const how of ['button', 'Escape', 'Escape while binding'] as const) {
+        if (how === 'Escape while binding') {
+          // pressed from inside the page the moment the box says the bind began (no polling race)
+          await page.evaluate(() => {
+            const seen = new MutationObserver(() => {
+              const text = document.querySelector('#import-progress span')?.textContent ?? '';
+              if (!/^(Fitting|Binding)/.test(text)) return;
+              seen.disconnect();
+              (window as unknown as { __cancelledAt: string }).__cancelledAt = text;
+              window.dispatchEvent(new KeyboardEvent('keydown', { key: 'Escape', code: 'Escape', bubbles: true }));
+            });
+            seen.observe(document.body, { childList: true, subtree: true, characterData: true });
+          });
+        }
+        await dropFile(page, `cancel-${how.replace(/ /g, '-')}.ply`, binaryPly(BIG));
         const box = page.locator('#import-progress');
-        await box.waitFor({ state: 'visible' });
         if (how === 'button') {
+          await box.waitFor({ state: 'visible' });
           await screenshot(page, 'offthread-import-progress');
           await box.getByRole('button', { name: 'Cancel' }).click();
-        } else await page.keyboard.press('Escape');
+        } else if (how === 'Escape') {
+          await box.waitFor({ state: 'visible' });
+          await page.keyboard.press('Escape');
+        }
         await waitForMessage(page, /Import model cancelled: the model is as it was/);
         await box.waitFor({ state: 'detached' });
         await page.waitForTimeout(300);
         expect(await documentState(page), `after Cancel by ${how}`).toEqual(before);
       }
+      expect(await page.evaluate(() => (window as unknown as { __cancelledAt: string }).__cancelledAt)).toMatch(/^(Fitting|Binding) .*300,000 vertices/);
     });
   });
 
