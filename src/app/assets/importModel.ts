@@ -1,7 +1,9 @@
 import type * as THREE from 'three';
 import { importInWorker } from './import/importInWorker.js';
 import { describe, ImportCancelled, ModelImportError } from './import/modelImportError.js';
-import { checkReadableByIo, disposeTree, extensionOf, finishMeshes, isGltf, parseModelBytes, rejectEarly } from './import/parseModel.js';
+import {
+  checkReadableByIo, disposeTree, extensionOf, finishMeshes, gltfParsesInWorker, isGltf, parseModelBytes, rejectEarly,
+} from './import/parseModel.js';
 import { sceneFromArrays } from './import/sceneArrays.js';
 import { pauseEvery } from '../jobs/pause.js';
 
@@ -21,10 +23,11 @@ export interface ImportOptions {
  * Every mesh has normals. Anything that is not a usable triangle mesh is rejected with a ModelImportError;
  * on failure all parsed geometry is disposed, so no half-loaded model escapes.
  *
- * Where: OBJ, STL and PLY are parsed, checked, given normals and checked against src/io in a Web Worker;
- * the page only wraps the arrays that come back. glTF/GLB keep three's GLTFLoader on the page (its
- * textures need the page's image decoding), its checks in slices that yield, while src/io's read of the
- * same bytes runs in a worker beside it.
+ * Where: OBJ, STL, PLY and plain glTF/GLB (no textures, skins, morph targets, cameras or lights:
+ * gltfParsesInWorker) are parsed, checked, given normals and checked against src/io in a Web Worker; the
+ * page only wraps the arrays that come back. Other glTF/GLB keep three's GLTFLoader on the page (textures
+ * need the page's image decoding), its checks in slices that yield, while src/io's read of the same bytes
+ * runs in a worker beside it.
  */
 export async function importModelFile(
   fileName: string,
@@ -37,7 +40,7 @@ export async function importModelFile(
   onProgress?.(0);
   const useWorker = !options.synchronous && typeof Worker !== 'undefined';
   let root: THREE.Group;
-  if (useWorker && !isGltf(extension)) {
+  if (useWorker && (!isGltf(extension) || gltfParsesInWorker(extension, bytes))) {
     const scene = await importInWorker({ fileName, extension, bytes, mode: 'parse' }, (f) => onProgress?.(f), signal);
     root = sceneFromArrays(scene!);
   } else {

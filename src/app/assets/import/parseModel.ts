@@ -35,6 +35,33 @@ export function isGltf(extension: ImportExtension): extension is 'gltf' | 'glb' 
   return extension === 'gltf' || extension === 'glb';
 }
 
+/**
+ * Whether GLTFLoader can parse this glTF/GLB in a worker with nothing lost in sceneArrays: no images or
+ * textures (they decode with the page's image machinery), no skins, morph targets, cameras or lights (the
+ * hand-off carries meshes, groups and plain nodes), no compression extensions (decoders live on the page).
+ * Reads only the JSON (a GLB's first chunk).
+ */
+export function gltfParsesInWorker(extension: 'gltf' | 'glb', bytes: ArrayBuffer): boolean {
+  let json: {
+    images?: unknown[]; textures?: unknown[]; skins?: unknown[]; cameras?: unknown[]; extensionsUsed?: string[];
+    meshes?: { primitives?: { targets?: unknown[] }[] }[];
+  };
+  try {
+    if (extension === 'glb') {
+      const view = new DataView(bytes);
+      const length = view.getUint32(12, true);
+      if (view.getUint32(16, true) !== 0x4e4f534a) return false; // the first chunk must be JSON
+      json = JSON.parse(new TextDecoder().decode(new Uint8Array(bytes, 20, length)));
+    } else json = JSON.parse(new TextDecoder().decode(bytes));
+  } catch {
+    return false; // the page's loader says what is wrong
+  }
+  const none = (x: unknown[] | undefined) => !x || x.length === 0;
+  return none(json.images) && none(json.textures) && none(json.skins) && none(json.cameras)
+    && none(json.extensionsUsed?.filter((e) => e !== 'KHR_materials_emissive_strength' && e !== 'KHR_mesh_quantization'))
+    && (json.meshes ?? []).every((m) => (m.primitives ?? []).every((p) => none(p.targets)));
+}
+
 /** Parses the bytes into a Group (loader errors become "could not parse the X data (...)"). */
 export async function parseModelBytes(fileName: string, extension: ImportExtension, bytes: ArrayBuffer): Promise<THREE.Group> {
   try {

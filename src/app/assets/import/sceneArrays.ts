@@ -78,10 +78,10 @@ function geometryToData(geometry: THREE.BufferGeometry): GeometryData {
     if (a instanceof THREE.BufferAttribute) {
       attributes.push({ name, array: a.array as AttributeData['array'], itemSize: a.itemSize, normalized: a.normalized });
     } else {
-      // interleaved: unpack (getComponent undoes no normalisation, so the flag stays)
+      // interleaved: unpack as float32 (getComponent undoes the normalisation, so the copy is not normalised)
       const out = new Float32Array(a.count * a.itemSize);
       for (let i = 0; i < a.count; i++) for (let c = 0; c < a.itemSize; c++) out[i * a.itemSize + c] = a.getComponent(i, c);
-      attributes.push({ name, array: out, itemSize: a.itemSize, normalized: a.normalized });
+      attributes.push({ name, array: out, itemSize: a.itemSize, normalized: false });
     }
   }
   if (!geometry.boundingBox) geometry.computeBoundingBox();

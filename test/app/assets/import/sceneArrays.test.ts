@@ -64,3 +64,33 @@ describe('sceneToArrays / sceneFromArrays', () => {
     expect((b!.material as THREE.Material[])[0]).toBe(a!.material);
   });
 });
+
+describe('interleaved attributes', () => {
+  it('unpack to float32 values (normalisation undone), so values read the same', () => {
+    const data = new THREE.InterleavedBuffer(new Uint8Array([0, 255, 128, 9, 64, 32, 16, 8]), 4);
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array([0, 0, 0, 1, 0, 0]), 3));
+    g.setAttribute('color', new THREE.InterleavedBufferAttribute(data, 3, 0, true));
+    const root = new THREE.Group();
+    root.add(new THREE.Mesh(g, new THREE.MeshStandardMaterial({ vertexColors: true })));
+    const back = sceneFromArrays(sceneToArrays(root));
+    const color = (back.children[0] as THREE.Mesh).geometry.getAttribute('color');
+    expect(color.array).toBeInstanceOf(Float32Array);
+    expect(color.normalized).toBe(false);
+    const own = g.getAttribute('color');
+    expect([color.getX(1), color.getY(1), color.getZ(1)]).toEqual([own.getX(1), own.getY(1), own.getZ(1)].map(Math.fround));
+  });
+});
+
+describe('gltfParsesInWorker', () => {
+  it('takes a plain GLB, and leaves textured, morphing or unreadable ones to the page', async () => {
+    const { gltfParsesInWorker } = await import('../../../../src/app/assets/import/parseModel.js');
+    expect(gltfParsesInWorker('glb', fixture('two-meshes.glb'))).toBe(true);
+    const gltf = (json: object) => new TextEncoder().encode(JSON.stringify(json)).buffer as ArrayBuffer;
+    expect(gltfParsesInWorker('gltf', gltf({ asset: { version: '2.0' }, meshes: [{ primitives: [{}] }] }))).toBe(true);
+    expect(gltfParsesInWorker('gltf', gltf({ asset: { version: '2.0' }, images: [{ uri: 'data:' }] }))).toBe(false);
+    expect(gltfParsesInWorker('gltf', gltf({ asset: { version: '2.0' }, meshes: [{ primitives: [{ targets: [{}] }] }] }))).toBe(false);
+    expect(gltfParsesInWorker('gltf', gltf({ asset: { version: '2.0' }, extensionsUsed: ['KHR_lights_punctual'] }))).toBe(false);
+    expect(gltfParsesInWorker('gltf', new TextEncoder().encode('{ not json').buffer as ArrayBuffer)).toBe(false);
+  });
+});
