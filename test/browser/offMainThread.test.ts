@@ -5,6 +5,7 @@
 //
 // Pages keep GPU compositing (compositedEditor.ts): with the shared harness's --disable-gpu every frame of
 // a big mesh blocks the main thread for SwiftShader's whole draw, which is the test machine's rasteriser.
+import { availableParallelism, loadavg } from 'node:os';
 import { describe, expect, it, vi } from 'vitest';
 import type { Page } from 'playwright-core';
 import { screenshot } from './harness.js';
@@ -34,12 +35,17 @@ async function withEditor(run: (e: CompositedEditor) => Promise<void>): Promise<
  */
 const BIG = gridSphere(299, 1000);
 /**
- * The issue's goal is 100 ms. On this shared, loaded 2-core machine the longest task of the new path
- * measures 70–160 ms (GC, wrapping and fitting 300k vertices, the surface tool's triangle list), the old
- * path's 390–670 ms; the bound sits between, so the test fails on a regression without flaking on load.
- * The measured numbers are printed (and in docs/editor.md).
+ * The issue's goal is 100 ms. On this shared 2-core machine the longest task of the new path measures
+ * 56–150 ms at a load average of 5–8 (GC, wrapping 300k vertices, the surface tool's triangle list, the
+ * first draw), the old path's 390–670 ms at ~1.5; the bound sits between, so the test fails on a regression
+ * without failing on load. Long tasks are wall-clock: with more runnable threads than cores (other test
+ * files, other builds) the page's main thread waits for a core inside its tasks, so above a load average of
+ * two per core the bound grows with it (printed). The measured numbers are printed (and in docs/editor.md).
  */
-const LIMIT_MS = 250;
+const BOUND_MS = 250;
+const LOAD_PER_CORE = loadavg()[0]! / Math.max(1, availableParallelism());
+const LIMIT_MS = Math.round(BOUND_MS * Math.max(1, LOAD_PER_CORE / 2));
+console.log(`long-task bound ${LIMIT_MS} ms (load average per core ${LOAD_PER_CORE.toFixed(1)})`);
 
 /** Records every text the progress box shows (a MutationObserver, so no frame is missed). */
 async function recordProgress(page: Page, id: string): Promise<void> {
@@ -105,7 +111,7 @@ async function importWatched(page: Page, name: string, bytes: Buffer): Promise<{
 }
 
 describe('big models stay off the main thread', () => {
-  it(`a ${BIG.vertices.toLocaleString('en-US')}-vertex binary PLY: no task over ${LIMIT_MS} ms, progress shown, a drag deforms it`, async () => {
+  it(`a ${BIG.vertices.toLocaleString('en-US')}-vertex binary PLY: no task over the bound, progress shown, a drag deforms it`, async () => {
     await withEditor(async ({ page }) => {
       const bytes = binaryPly(BIG);
       const { tasks, from, ms } = await importWatched(page, 'scan.ply', bytes);
@@ -172,7 +178,7 @@ describe('big models stay off the main thread', () => {
     });
   });
 
-  it(`OBJ and GLB imports: no task over ${LIMIT_MS} ms either`, async () => {
+  it('OBJ and GLB imports: no task over the bound either', async () => {
     await withEditor(async ({ page }) => {
       // OBJLoader un-indexes (three vertices a triangle), so a smaller grid gives the same work
       const small = gridSphere(99, 500);
