@@ -2,14 +2,19 @@ import { clearState, loadState, saveState, type SavedState } from './assets/pers
 import { DEFAULT_FIT, type EditorDocument, type ModelRef } from './document/document.js';
 import type { PersistedHistory } from './document/historyCodec.js';
 import type { ImportedModel } from './document/importedModels.js';
+import { toolSettingsFrom, toolSettingsRecord, type ToolSettings } from './pointEdit/toolSettings.js';
 import type { CameraState } from './viewport/viewport.js';
 import type { ViewSettings } from './viewStyle/viewSettings.js';
 
-/** What is saved beside the document: the undo history (as diffs), the camera, the imported-model list. */
+/**
+ * What is saved beside the document: the undo history (as diffs), the camera, the imported-model list,
+ * the tool settings (proportional editing, pivot, 3D cursor, gizmo axes and mode; not undo steps).
+ */
 export interface SavedExtras {
   history?: PersistedHistory;
   camera?: CameraState;
   imported?: readonly ImportedModel[];
+  tools?: ToolSettings;
 }
 
 /** Turns the document + view settings (+ extras) into the colleague's SavedState shape. */
@@ -26,6 +31,8 @@ export function toSavedState(doc: EditorDocument, view: ViewSettings, extras: Sa
       // surface-tool pins ride in settings so older saved states (without them) load unchanged
       ...(doc.pins && doc.pins.length > 0 ? { pins: [...doc.pins] } : {}),
       ...(doc.locks ? { locks: doc.locks } : {}),
+      // tool settings ride in settings too: older saved states lack them and load with the defaults
+      ...(extras.tools ? { tools: toolSettingsRecord(extras.tools) } : {}),
     },
     subdivision: doc.subdivision,
     ...(extras.history ? { history: extras.history } : {}),
@@ -63,6 +70,8 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
     ...(state.history ? { history: state.history } : {}),
     ...(state.camera ? { camera: state.camera } : {}),
     ...(state.imported ? { imported: state.imported } : {}),
+    // validated field by field: a bad value falls back to its default, never breaks the load
+    ...(s.tools !== undefined ? { tools: toolSettingsFrom(s.tools) } : {}),
   };
 }
 

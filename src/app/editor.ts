@@ -5,6 +5,7 @@ import { LatticeHelper } from '../three/LatticeHelper.js';
 import { AnimationRoom } from './animation/animationRoom.js';
 import type { ExportFormat } from './assets/exportModel.js';
 import type { SavedExtras } from './autosave.js';
+import type { ToolSettings } from './pointEdit/toolSettings.js';
 import { DEFAULT_FIT, type EditorDocument, type FitSettings } from './document/document.js';
 import type { DocumentHistory } from './document/documentHistory.js';
 import { ImportedModels } from './document/importedModels.js';
@@ -309,6 +310,7 @@ export class Editor implements PanelHost {
       status: (t) => this.overlays.message.show(t),
       gizmoVisible: (on) => { this.gizmo.controls.getHelper().visible = on; },
       changed: () => { this.placeGizmo(); this.onChange(); },
+      settingsChanged: () => this.onCommit(), // the tool settings are autosaved
     }, canvas.parentElement ?? document.body);
     coupleGizmo(this.gizmo, this.viewport, orbit);
     this.selection.onChange(() => {
@@ -429,7 +431,18 @@ export class Editor implements PanelHost {
 
   transformPanel(): TransformPanelHost {
     return transformPanelHost(this.transforms, () => this.bound.latticeOrNull, () => this.selection.size > 0,
-      () => { this.placeGizmo(); this.viewport.requestRender(); this.onChange(); });
+      () => { this.placeGizmo(); this.viewport.requestRender(); this.onChange(); this.onCommit(); });
+  }
+
+  /** The tool settings the autosave keeps (transform settings, 3D cursor, gizmo mode). */
+  toolSettings(): ToolSettings {
+    return { transform: this.transforms.settings, cursor: this.transforms.cursor.position, gizmoMode: this.gizmo.mode };
+  }
+
+  /** Restored tool settings (a reload): the panel and the toolbar show them on the next refresh. */
+  adoptToolSettings(tools: ToolSettings): void {
+    this.gizmo.setMode(tools.gizmoMode);
+    this.transforms.adoptSettings(tools.transform, tools.cursor);
   }
 
   setSelectionCentroid(target: Vec3): void { this.points.moveCentroidTo(this.selection.toArray(), target); }
@@ -447,6 +460,7 @@ export class Editor implements PanelHost {
     this.gizmo.setMode(mode);
     this.viewport.requestRender();
     this.onChange();
+    this.onCommit(); // a tool setting: autosaved, not an undo step
   }
 
   setRestEdit(on: boolean): void {

@@ -20,7 +20,8 @@ async function main(): Promise<void> {
     installTestHook(editor);
   }
 
-  const autosave = new Autosave(() => (editor.doc ? toSavedState(editor.doc, editor.view, editor.persisted()) : null));
+  const autosave = new Autosave(() => (editor.doc
+    ? toSavedState(editor.doc, editor.view, { ...editor.persisted(), tools: editor.toolSettings() }) : null));
   const fileInput = byId<HTMLInputElement>('file-input');
   const latticeInput = byId<HTMLInputElement>('lattice-input');
 
@@ -102,8 +103,11 @@ async function main(): Promise<void> {
   });
 
   const saved = await Autosave.load();
-  await editor.init(saved ? fromSavedState(saved) : undefined);
+  const restored = saved ? fromSavedState(saved) : undefined;
+  await editor.init(restored);
+  if (restored?.tools) editor.adoptToolSettings(restored.tools);
   panel.refresh();
+  toolbar.refresh();
 }
 
 main().catch((error) => {

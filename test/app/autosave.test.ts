@@ -72,3 +72,26 @@ describe('saved documents with the timeline', async () => {
     expect(stateProblem({ ...old, animation: 3 })).toMatch(/animation/);
   });
 });
+
+describe('tool settings in the saved state', () => {
+  const doc = {
+    model: { kind: 'builtin' as const, name: 'teapot' }, lattice: 'L', subdivision: 0, fit: { oriented: false, padding: 0.05 },
+  };
+  it('ride in settings.tools and come back; a state without them restores none (the defaults stay)', async () => {
+    const { fromSavedState } = await import('../../src/app/autosave.js');
+    const tools = {
+      transform: { proportional: true, falloff: 'sphere' as const, radius: 0.4, pivot: 'individual' as const, orientation: 'local' as const },
+      cursor: [1, 2, 3] as [number, number, number], gizmoMode: 'rotate' as const,
+    };
+    const state = toSavedState(doc, DEFAULT_VIEW, { tools });
+    expect(state.settings.tools).toEqual(tools);
+    expect(fromSavedState(structuredClone(state)).tools).toEqual(tools);
+    expect(fromSavedState(toSavedState(doc, DEFAULT_VIEW)).tools).toBeUndefined();
+    // a bad value never breaks the load: the document still comes back, the bad field defaults
+    const broken = { ...state, settings: { ...state.settings, tools: { transform: { pivot: 42 }, gizmoMode: 'rotate' } } };
+    const back = fromSavedState(broken);
+    expect(back.doc.lattice).toBe('L');
+    expect(back.tools?.transform.pivot).toBe('median');
+    expect(back.tools?.gizmoMode).toBe('rotate');
+  });
+});

@@ -7,7 +7,7 @@ export const PIVOT_MODES = ['median', 'individual', 'cursor'] as const;
 export type PivotMode = (typeof PIVOT_MODES)[number];
 export type Orientation = 'world' | 'local';
 
-/** How transforms behave: not part of the document (like Blender's tool settings), kept per session. */
+/** How transforms behave: not part of the document nor undo steps (Blender's tool settings); autosaved (toolSettings.ts). */
 export interface TransformSettings {
   /** Proportional editing (soft selection), Blender's O. */
   proportional: boolean;

@@ -33,6 +33,8 @@ export interface TransformToolsHost {
   /** Shows or hides the gizmo (hidden while a modal transform runs). */
   gizmoVisible(on: boolean): void;
   changed(): void;
+  /** A tool setting changed (proportional, radius, 3D cursor): autosaved, never an undo step. */
+  settingsChanged(): void;
 }
 
 const AXIS_NAMES = ['x', 'y', 'z'];
@@ -68,7 +70,7 @@ export class TransformTools {
       },
       proportional: () => this.proportional(),
       weights: (sel, radius) => this.weights(sel, radius),
-      setRadius: (r) => { this.settings.radius = r; host.changed(); },
+      setRadius: (r) => { this.settings.radius = r; host.changed(); host.settingsChanged(); },
       busy: () => host.busy(),
       status: (t) => host.status(t),
       activeChanged: (on) => host.gizmoVisible(!on),
@@ -85,6 +87,7 @@ export class TransformTools {
         host.status(`3D cursor on ${on} (${p.map((v) => v.toFixed(3)).join(', ')})`);
         vp.requestRender();
         host.changed();
+        host.settingsChanged();
       },
     }, vp.scene);
     this.viewCube = new ViewCube(widgetParent, { viewFrom: (v) => this.viewFrom(v), toggleOrthographic: () => this.toggleOrthographic() });
@@ -126,6 +129,15 @@ export class TransformTools {
   toggleProportional(): void {
     this.settings.proportional = !this.settings.proportional;
     this.host.status(`Proportional editing ${this.settings.proportional ? 'on' : 'off'} (${this.settings.falloff})`);
+    this.host.changed();
+    this.host.settingsChanged();
+  }
+
+  /** Takes restored tool settings (a reload): the transform settings and the 3D cursor's place. */
+  adoptSettings(settings: TransformSettings, cursor: Vec3): void {
+    Object.assign(this.settings, settings);
+    this.cursor.set(cursor);
+    this.host.viewport.requestRender();
     this.host.changed();
   }
 
