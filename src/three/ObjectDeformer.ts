@@ -293,15 +293,36 @@ export class ObjectDeformer {
    * backend that is one full evaluation into the attributes (drag steps update incrementally, which rounds
    * differently in the last bit); with a shader backend the settled CPU shape is swapped in for the rest
    * attributes and put back afterwards. So an export depends on the lattice only, not on the edits that
-   * led to it, and both backends write the same bytes.
+   * led to it, and both backends write the same bytes. `evaluated` (one root-space target per mesh, the
+   * lattice last told, evaluated elsewhere from `exportInputs`, e.g. in a worker) replaces that evaluation:
+   * it is swapped in for the work and nothing long runs here.
    */
-  async withExportGeometry<T>(work: () => Promise<T>): Promise<T> {
-    if (!this.inShader && this.told) this.deform(this.told, true);
+  async withExportGeometry<T>(work: () => Promise<T>, evaluated?: readonly DeformTarget[]): Promise<T> {
+    if (evaluated && evaluated.length !== this.meshes.length) {
+      throw new RangeError(`withExportGeometry: ${evaluated.length} evaluated targets for ${this.meshes.length} meshes`);
+    }
+    if (!evaluated && !this.inShader && this.told) this.deform(this.told, true);
     for (const m of this.meshes) this.showOwnColors(m);
     const swapped: { geometry: THREE.BufferGeometry; name: string; attribute: THREE.BufferAttribute | THREE.InterleavedBufferAttribute }[] = [];
     const drawn: { mesh: THREE.Mesh; material: THREE.Material | THREE.Material[] }[] = [];
+    if (evaluated) {
+      // a full evaluation made elsewhere (a worker, exportInputs): swapped in for the work, put back after
+      this.meshes.forEach((m, i) => {
+        const e = evaluated[i]!;
+        const local = m.toLocal
+          ? { positions: new Float32Array(3 * m.count), normals: e.normals && m.restNormals ? new Float32Array(3 * m.count) : undefined }
+          : e;
+        if (m.toLocal) this.writeLocal(m, e, local.positions as Float32Array, local.normals as Float32Array | undefined);
+        for (const [name, array] of [['position', local.positions], ['normal', local.normals]] as const) {
+          const attribute = m.geometry.getAttribute(name);
+          if (!attribute || !array) continue;
+          swapped.push({ geometry: m.geometry, name, attribute });
+          m.geometry.setAttribute(name, new THREE.BufferAttribute(array as Float32Array, 3));
+        }
+      });
+    }
     if (this.inShader) {
-      this.settle();
+      if (!evaluated) this.settle();
       const source = (x: THREE.Material) => this.sources.get(x) ?? x;
       for (const m of this.meshes) {
         // the materials the patched copies were made from: what the CPU backend's meshes hold
@@ -313,7 +334,7 @@ export class ObjectDeformer {
           swapped.push({ geometry: m.geometry, name, attribute });
           m.geometry.deleteAttribute(name);
         }
-        if (!m.local) continue;
+        if (!m.local || evaluated) continue;
         for (const [name, array] of [['position', m.local.positions], ['normal', m.local.normals]] as const) {
           const attribute = m.geometry.getAttribute(name);
           if (!attribute || !array) continue;
@@ -329,6 +350,15 @@ export class ObjectDeformer {
       for (const d of drawn) d.mesh.material = d.material;
       if (this.colorsOn && !this.inShader) for (const m of this.meshes) if (m.volumeColor) m.geometry.setAttribute('color', m.volumeColor);
     }
+  }
+
+  /**
+   * What a full evaluation for an export needs, to run it elsewhere (a worker): the lattice last told and
+   * each mesh's rest positions and normals in root space (the arrays themselves: read, do not write).
+   * Evaluate each with FfdBinding into root-space targets and hand them to `withExportGeometry`.
+   */
+  exportInputs(): { lattice: Lattice | null; meshes: { positions: Float32Array; normals: Float32Array | null }[] } {
+    return { lattice: this.told, meshes: this.meshes.map((m) => ({ positions: m.restPositions, normals: m.restNormals })) };
   }
 
   private showOwnColors(m: BoundMesh): void {
