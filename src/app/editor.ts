@@ -232,6 +232,7 @@ export class Editor implements PanelHost {
       model: () => this.model,
       lattice: () => this.lattice,
       withOwnLooks: (work) => this.withOwnLooks(work),
+      ownLook: (m) => ({ ...this.viewStyle.ownLook(m) }),
       status: (t) => this.overlays.message.show(t),
       error: (t) => this.overlays.message.error(t),
     });

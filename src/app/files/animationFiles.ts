@@ -3,6 +3,8 @@ import { EDITOR_MAX_COUNT } from '../document/structureEdits.js';
 import { modelLabel } from '../document/document.js';
 import { errorText } from '../errorText.js';
 import type { SceneModel } from '../model.js';
+import { ExportCancelled } from '../assets/export/exportWorkerClient.js';
+import { showProgressBox } from '../ui/progressBox.js';
 import { download } from './download.js';
 
 /** What the animation files need from the editor. */
@@ -56,15 +58,27 @@ export class AnimationFiles {
       return;
     }
     const name = `${modelLabel(model.ref)}-animated.glb`;
+    const box = showProgressBox({ id: 'export-progress', label: `Exporting ${name}`, barLabel: 'Export progress', cancelTitle: 'Stop the export: nothing is downloaded' });
+    box.update(`Exporting ${name}: baking ${a.keys.length} key${a.keys.length === 1 ? '' : 's'}…`, null);
     try {
-      const { exportAnimatedGlb } = await import('./animatedExport.js');
-      const out = await this.host.withOwnLooks(() => exportAnimatedGlb(model, a));
-      download(new Blob([out.bytes as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' }), name);
+      // in the export worker where there is one (the page stays responsive); else here, the same bytes
+      const { exportAnimatedOffThread } = await import('../assets/export/animatedOffThread.js');
+      const out = await exportAnimatedOffThread(model, a, (work) => this.host.withOwnLooks(work), box.signal)
+        ?? await this.host.withOwnLooks(async () => {
+          const { exportAnimatedGlb } = await import('./animatedExport.js');
+          const glb = await exportAnimatedGlb(model, a);
+          return { ...glb, blob: new Blob([glb.bytes as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' }) };
+        });
+      if (box.signal.aborted) throw new ExportCancelled();
+      download(out.blob, name);
       const sparse = out.report.sparseAccessors ? `, ${out.report.sparseAccessors} sparse` : '';
       this.host.status(`Exported ${name}: ${a.keys.length} morph target${a.keys.length === 1 ? '' : 's'} on ${out.report.primitives} primitive${out.report.primitives === 1 ? '' : 's'}${sparse}`
         + (out.warnings.length ? ` (${out.warnings.length} warning${out.warnings.length === 1 ? '' : 's'}: ${out.warnings[0]})` : ''));
     } catch (error) {
-      this.host.error(`Export GLB (animated) failed: ${errorText(error)}`);
+      if (error instanceof ExportCancelled) this.host.status('Export GLB (animated) cancelled');
+      else this.host.error(`Export GLB (animated) failed: ${errorText(error)}`);
+    } finally {
+      box.close();
     }
   }
 }

@@ -1,8 +1,11 @@
+import type * as THREE from 'three';
 import { stringifyLattice, type Lattice } from '../../core/index.js';
 import { exportSceneModel, type ExportFormat } from '../assets/exportModel.js';
+import { ExportCancelled, exportOffThread, type ExportProgress } from '../assets/export/exportOffThread.js';
 import { modelLabel } from '../document/document.js';
 import { errorText } from '../errorText.js';
 import type { SceneModel } from '../model.js';
+import { showProgressBox } from '../ui/progressBox.js';
 import { download } from './download.js';
 
 /** What saving files needs from the editor. */
@@ -11,6 +14,8 @@ export interface FileHost {
   lattice(): Lattice;
   /** Runs `work` with the model's materials as the model brought them (no x-ray, no wireframe). */
   withOwnLooks<T>(work: () => Promise<T>): Promise<T>;
+  /** A material's own look (the values the view style overrides), for exports that only read it. */
+  ownLook(material: THREE.Material): Record<string, unknown>;
   status(text: string): void;
   error(text: string): void;
 }
@@ -18,21 +23,43 @@ export interface FileHost {
 /** Export the deformed model, save the lattice: files the user downloads. */
 export class FileActions {
   private readonly host: FileHost;
+  private exporting = false;
 
   constructor(host: FileHost) {
     this.host = host;
   }
 
+  /**
+   * Exports the deformed model as `format` and downloads it. The long work runs in a worker behind a
+   * progress box with Cancel (no download, nothing else changed); the page stays responsive meanwhile.
+   */
   async exportAs(format: ExportFormat): Promise<void> {
     const model = this.host.model();
     if (!model) return;
+    if (this.exporting) { this.host.status('An export is running (Cancel it first)'); return; }
     const name = `${modelLabel(model.ref)}-deformed.${format}`;
+    const latticeText = stringifyLattice(this.host.lattice());
+    const box = showProgressBox({
+      id: 'export-progress', label: `Exporting ${name}`, barLabel: 'Export progress', cancelTitle: 'Stop the export: nothing is downloaded',
+    });
+    const upper = format.toUpperCase();
+    const show = (p: ExportProgress): void => box.update(p.stage === 'evaluating'
+      ? `Exporting ${upper}: deforming ${Math.round((p.fraction ?? 0) * 100)}%…` : `Exporting ${upper}: writing ${name}…`, p.fraction);
+    show({ stage: 'writing', fraction: null });
+    this.exporting = true;
     try {
-      const blob = await this.host.withOwnLooks(() => exportSceneModel(model, stringifyLattice(this.host.lattice()), format));
+      const blob = await exportOffThread(model, latticeText, format, { signal: box.signal, onProgress: show, ownLook: (m) => this.host.ownLook(m) })
+        // no worker, or a textured glTF (images stay on the page): the same steps here
+        ?? await this.host.withOwnLooks(() => exportSceneModel(model, latticeText, format));
+      if (box.signal.aborted) throw new ExportCancelled();
       download(blob, name);
       this.host.status(`Exported ${name}`);
     } catch (error) {
-      this.host.error(`Export ${format.toUpperCase()} failed: ${errorText(error)}`);
+      if (error instanceof ExportCancelled) this.host.status(`Export ${upper} cancelled`);
+      else this.host.error(`Export ${upper} failed: ${errorText(error)}`);
+    } finally {
+      this.exporting = false;
+      box.close();
     }
   }
 

@@ -94,8 +94,8 @@ export class ViewStyle {
     this.volumeMaterial.dispose();
   }
 
-  /** A material's own opacity/transparency/wireframe, as it came with the model. */
-  private ownLook(mat: THREE.Material & { wireframe?: boolean }): MaterialLook {
+  /** A material's own opacity/transparency/wireframe, as it came with the model (exports read it). */
+  ownLook(mat: THREE.Material & { wireframe?: boolean }): MaterialLook {
     let look = this.looks.get(mat);
     if (!look) {
       look = { opacity: mat.opacity, transparent: mat.transparent, depthWrite: mat.depthWrite, wireframe: mat.wireframe ?? false };

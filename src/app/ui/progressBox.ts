@@ -1,0 +1,61 @@
+/**
+ * A small "Working… [progress] Cancel" box at the top-left of the view, under the message line, while a worker job runs
+ * (subdivision, export). `signal` aborts when the person presses Cancel (or Escape while the box has
+ * focus); `update` sets the text and the bar (a null fraction: a running bar of unknown length);
+ * `close` removes the box.
+ */
+export interface ProgressBox {
+  readonly signal: AbortSignal;
+  readonly element: HTMLElement;
+  update(text: string, fraction: number | null): void;
+  close(): void;
+}
+
+export interface ProgressBoxOptions {
+  /** The box's element id (tests find it by this). */
+  id: string;
+  /** What the box is for (its accessible name). */
+  label: string;
+  /** The bar's accessible name. */
+  barLabel: string;
+  /** The Cancel button's tooltip: what cancelling keeps. */
+  cancelTitle: string;
+}
+
+export function showProgressBox(options: ProgressBoxOptions, parent: HTMLElement = document.body): ProgressBox {
+  const controller = new AbortController();
+  const box = document.createElement('div');
+  box.id = options.id;
+  box.setAttribute('role', 'group');
+  box.setAttribute('aria-label', options.label);
+  Object.assign(box.style, {
+    position: 'fixed', left: '8px', top: '84px', zIndex: '20', display: 'flex', alignItems: 'center', gap: '8px',
+    padding: '6px 10px', background: 'rgba(20, 22, 26, 0.85)', borderRadius: '4px', font: '12px system-ui, sans-serif',
+    color: '#eee',
+  });
+  const text = document.createElement('span');
+  text.setAttribute('aria-live', 'polite');
+  const bar = document.createElement('progress');
+  bar.max = 1;
+  bar.style.width = '140px';
+  bar.setAttribute('aria-label', options.barLabel);
+  const cancel = document.createElement('button');
+  cancel.type = 'button';
+  cancel.textContent = 'Cancel';
+  cancel.title = options.cancelTitle;
+  cancel.addEventListener('click', () => controller.abort());
+  box.addEventListener('keydown', (e) => { if (e.key === 'Escape') controller.abort(); });
+  box.append(text, bar, cancel);
+  parent.append(box);
+  const update = (label: string, fraction: number | null): void => {
+    text.textContent = label;
+    if (fraction === null) {
+      bar.removeAttribute('value'); // indeterminate: the browser animates it
+      delete box.dataset.percent;
+    } else {
+      bar.value = fraction;
+      box.dataset.percent = String(Math.round(fraction * 100));
+    }
+  };
+  return { signal: controller.signal, element: box, update, close: () => box.remove() };
+}
