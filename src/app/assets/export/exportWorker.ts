@@ -2,13 +2,13 @@
 // page terminates it to cancel): a full evaluation of the model's meshes (progress per chunk), then the
 // three.js exporter over the rebuilt mesh-only tree; or, for an imported file in its own format, the
 // src/io path (deformMeshBytes). Arrays are transferred back; files come back as Blobs.
-import * as THREE from 'three';
 import { parseAnimation, parseLattice } from '../../../core/index.js';
 import { evaluateMeshes } from './evaluateMeshes.js';
 import { meshFormatOf } from '../../../io/meshFormat.js';
 import type { ExportReply, ExportRequest } from './protocol.js';
 import { rebuildScene } from './sceneArrays.js';
 import { writeModel } from './writeModel.js';
+import { writeRestGlb } from './restGlb.js';
 import { MIME_TYPES } from './formats.js';
 
 /** The worker's global scope, typed narrowly (the project's lib is DOM, not webworker). */
@@ -44,16 +44,7 @@ async function handle(request: ExportRequest): Promise<void> {
       return;
     }
     case 'animated': {
-      let bytes: Uint8Array;
-      if ('scene' in request.source) {
-        const root = rebuildScene(request.source.scene);
-        const geometries = new Set<THREE.BufferGeometry>();
-        root.traverse((o) => { if ((o as THREE.Mesh).isMesh) geometries.add((o as THREE.Mesh).geometry); });
-        for (const g of geometries) g.computeVertexNormals(); // as restCopy(model, true) on the page
-        bytes = await writeModel(root, 'glb');
-      } else {
-        bytes = new Uint8Array(request.source.bytes);
-      }
+      const bytes = 'scene' in request.source ? await writeRestGlb(request.source.scene) : new Uint8Array(request.source.bytes);
       const { bakeAnimatedGlb } = await import('../../files/animatedExport.js');
       const out = await bakeAnimatedGlb(bytes, parseAnimation(request.animation, 'animation'));
       post({ type: 'baked', blob: new Blob([out.bytes as Uint8Array<ArrayBuffer>], { type: MIME_TYPES.glb }), report: out.report, warnings: out.warnings });

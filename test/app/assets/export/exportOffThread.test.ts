@@ -18,6 +18,10 @@ import { CpuDeformBackend } from '../../../../src/three/DeformBackend.js';
 import { deformMeshBytes } from '../../../../src/io/meshBytes.js';
 import { meshFormatOf } from '../../../../src/io/meshFormat.js';
 import { installNodeShims } from '../../../assets/nodeShims.js';
+import { createAnimation, parseAnimation, stringifyAnimation } from '../../../../src/core/index.js';
+import { bakeAnimatedGlb, exportAnimatedGlb, restCopy } from '../../../../src/app/files/animatedExport.js';
+import { describeScene } from '../../../../src/app/assets/export/sceneArrays.js';
+import { writeRestGlb } from '../../../../src/app/assets/export/restGlb.js';
 
 installNodeShims();
 
@@ -154,6 +158,19 @@ describe('exportOffThread writes what exportSceneModel writes', () => {
   it('without Worker (Node) it declines, so the caller exports on its thread', async () => {
     const model = createSceneModel({ kind: 'builtin', name: 'teapot' }, createBuiltinModel('teapot'), 0, new CpuDeformBackend());
     expect(await exportOffThread(model, stringifyLattice(bent(model)), 'stl')).toBeNull();
+    disposeSceneModel(model);
+  });
+
+  it('the animated GLB: the worker\'s steps (rest meshes described, normals computed there, baked from the animation text) write the same bytes', async () => {
+    const model = createSceneModel({ kind: 'builtin', name: 'busy' }, busyContent(), 0, new CpuDeformBackend());
+    const lattice = bent(model);
+    const rest = fitLattice(model.deformer.restPositionsInRoot(), { counts: [4, 4, 4], padding: 0.05 });
+    const animation = createAnimation({ lattice, keys: [{ time: 0, points: rest.points }, { time: 1, points: lattice.points, name: 'bend' }] });
+    const on = await exportAnimatedGlb(model, animation);
+    const scene = structuredClone(describeScene(restCopy(model, false)));
+    const off = await bakeAnimatedGlb(await writeRestGlb(scene), parseAnimation(stringifyAnimation(animation), 'animation'));
+    expect(off.report).toEqual(on.report);
+    expect(off.bytes).toEqual(on.bytes);
     disposeSceneModel(model);
   });
 });
