@@ -1,6 +1,5 @@
 // Picks a mesh format by file extension (case-insensitive) and parses the self-contained ones.
 import { MeshFormatError } from './formatError.js';
-import { bytesToLatin1, latin1ToBytes } from './latin1.js';
 import type { EncodableMeshDocument } from './meshDocument.js';
 import { parseObj } from './obj.js';
 import { parsePly } from './ply.js';
@@ -48,12 +47,8 @@ export function parseMeshBytes(format: ByteMeshFormat, bytes: Uint8Array): Encod
   switch (format) {
     case 'stl': return parseStl(bytes);
     case 'ply': return parsePly(bytes);
-    case 'obj': return parseObj(bytes); // bytes, not a string: OBJ files can pass the string size limit
-    case 'xyz': return textDocument(parseXyz(bytesToLatin1(bytes)));
+    // bytes, not a string: OBJ and XYZ files can pass the string size limit
+    case 'obj': return parseObj(bytes);
+    case 'xyz': return parseXyz(bytes);
   }
-}
-
-/** Text documents were parsed from the latin1 view of the bytes, so they encode back the same way. */
-function textDocument<T extends { write(): string } & Omit<EncodableMeshDocument, 'encode'>>(document: T): T & EncodableMeshDocument {
-  return Object.assign(document, { encode: () => latin1ToBytes(document.write()) });
 }
