@@ -92,16 +92,23 @@ describe('export never freezes the editor', () => {
     const downloads: Download[] = [];
     const onDownload = (d: Download) => downloads.push(d);
     page.on('download', onDownload);
+    // hold the worker's script while Cancel is pressed, so the export cannot finish first
+    let release: () => void = () => {};
+    const held = new Promise<void>((ok) => { release = ok; });
+    let asked = false;
+    await page.route(/exportWorker-[^/]*\.js$/, async (route) => { asked = true; await held; await route.continue().catch(() => {}); /* the page may have dropped it */ });
     try {
       await page.locator('#toolbar').getByRole('button', { name: 'Export GLB', exact: true }).click();
       const box = page.locator('#export-progress');
       await box.waitFor({ state: 'visible' });
       expect(await box.getAttribute('aria-label')).toBe('Exporting big-grid-deformed.glb');
-      await screenshot(page, 'export-progress');
       await box.getByRole('button', { name: 'Cancel' }).click();
       await box.waitFor({ state: 'detached' });
       const message = await waitForMessage(page, /cancelled/);
       expect(message).toEqual({ text: 'Export GLB cancelled', isError: false });
+      expect(asked, 'the export asked for its worker').toBe(true);
+      release();
+      await page.unroute(/exportWorker-[^/]*\.js$/);
       // the next export runs (so a late download from the cancelled one would have arrived by now)
       const next = await download(page, 'Export STL');
       expect(next.name).toBe('big-grid-deformed.stl');
@@ -111,7 +118,18 @@ describe('export never freezes the editor', () => {
       expect(await hook(page, 'modelInfo')).toEqual(info);
       expect(editor.errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
     } finally {
+      release();
       page.off('download', onDownload);
     }
+  });
+
+  it('the progress box while an export runs (screenshot: deforming n%, then writing)', async () => {
+    await page.locator('#toolbar').getByRole('button', { name: 'Export GLB', exact: true }).click();
+    const box = page.locator('#export-progress');
+    await page.waitForFunction(() => Number(document.getElementById('export-progress')?.dataset.percent ?? 0) > 0
+      || /writing/.test(document.getElementById('export-progress')?.textContent ?? ''), undefined, { polling: 20 });
+    await screenshot(page, 'export-progress');
+    await box.waitFor({ state: 'detached' });
+    await waitForMessage(page, /Exported big-grid-deformed\.glb/);
   });
 });

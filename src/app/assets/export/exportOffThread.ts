@@ -4,7 +4,8 @@ import type { SceneModel } from '../../model.js';
 import { ownFormatExport } from '../exportModel.js';
 import { ExportCancelled, ExportWorkerClient } from './exportWorkerClient.js';
 import type { ExportFormat } from './formats.js';
-import { describeScene, hasTexture, sceneTransferables } from './sceneArrays.js';
+import { describeScene, hasTexture, sceneTransferables, type TypedArray } from './sceneArrays.js';
+import { copyInSlices } from './sliceCopy.js';
 import { meshOnlyCopy } from './writeModel.js';
 
 export { ExportCancelled };
@@ -49,11 +50,14 @@ export async function exportOffThread(model: SceneModel, latticeText: string, fo
     }
     stage = 'evaluating';
     job.onProgress?.({ stage, fraction: 0 });
-    const targets = await client.evaluate({
-      type: 'evaluate',
-      lattice: latticeOptionsOf(inputs.lattice!),
-      meshes: inputs.meshes.map((m) => ({ positions: m.positions.slice(), normals: m.normals?.slice() ?? null })),
-    });
+    // the rest arrays stay the deformer's: copies go, a slice per task (a 500k-vertex mesh is 12 MB)
+    const meshes = [];
+    for (const m of inputs.meshes) meshes.push({ positions: await copyInSlices(m.positions), normals: m.normals ? await copyInSlices(m.normals) : null });
+    const evaluating = client.evaluate({ type: 'evaluate', lattice: latticeOptionsOf(inputs.lattice!), meshes });
+    evaluating.catch(() => {}); // observed below; a cancel meanwhile is not an unhandled rejection
+    // meanwhile, the arrays the evaluation does not change (indices, uvs), also a slice per task
+    const copies = await staticCopies(model.root);
+    const targets = await evaluating;
     if (job.signal?.aborted) throw new ExportCancelled();
     // the exporters read the model's own materials, whatever the view shows (volume colours, x-ray)
     const materialOf = (mesh: THREE.Mesh) => model.materials.get(mesh) ?? mesh.material;
@@ -63,7 +67,7 @@ export async function exportOffThread(model: SceneModel, latticeText: string, fo
       if (!copy) throw new Error(`nothing to export: '${model.root.name || 'model'}' contains no mesh`);
       // the evaluated arrays are this export's own: they cross to the worker without a copy
       const owned = new Set(targets.flatMap((t) => [t.positions.buffer, t.normals?.buffer]).filter((b) => b !== undefined));
-      return describeScene(copy, job.ownLook, owned);
+      return describeScene(copy, job.ownLook, owned, copies);
     }, targets);
     stage = 'writing';
     job.onProgress?.({ stage, fraction: null });
@@ -71,4 +75,20 @@ export async function exportOffThread(model: SceneModel, latticeText: string, fo
   } finally {
     client.close();
   }
+}
+
+/** Copies of each mesh's index and uv arrays (unchanged by the deformation), made a slice per task. */
+async function staticCopies(root: THREE.Object3D): Promise<Map<ArrayLike<number>, TypedArray>> {
+  const copies = new Map<ArrayLike<number>, TypedArray>();
+  const arrays: TypedArray[] = [];
+  root.traverse((o) => {
+    const g = (o as THREE.Mesh).isMesh ? (o as THREE.Mesh).geometry : null;
+    if (!g) return;
+    if (g.index) arrays.push(g.index.array as TypedArray);
+    for (const [name, a] of Object.entries(g.attributes)) {
+      if (/^uv\d*$/.test(name) && !(a as THREE.InterleavedBufferAttribute).isInterleavedBufferAttribute) arrays.push(a.array as TypedArray);
+    }
+  });
+  for (const a of arrays) if (!copies.has(a)) copies.set(a, await copyInSlices(a));
+  return copies;
 }

@@ -6,7 +6,7 @@
 // material used twice is described once), so GLTFExporter writes the same accessors and materials.
 import * as THREE from 'three';
 
-type TypedArray = Float32Array | Float64Array | Int8Array | Int16Array | Int32Array | Uint8Array | Uint16Array | Uint32Array | Uint8ClampedArray;
+export type TypedArray = Float32Array | Float64Array | Int8Array | Int16Array | Int32Array | Uint8Array | Uint16Array | Uint32Array | Uint8ClampedArray;
 
 export interface AttributeArrays { array: TypedArray; itemSize: number; normalized: boolean; name: string }
 
@@ -57,10 +57,11 @@ const SKIPPED = new Set(['id', 'version', '_listeners', 'defines', 'uniforms', '
  * Describes the mesh-only tree `root` (meshOnlyCopy). `ownLook` gives values that replace a material's
  * own in the copy (the model's own look under the editor's x-ray or wireframe); only properties the
  * material has are replaced. Every array is a copy, so the description can be transferred, except
- * those whose buffer is in `owned` (the caller's own, to be transferred as they are: no copy).
+ * those whose buffer is in `owned` (the caller's own, to be transferred as they are: no copy) and those
+ * in `copies` (source array -> a copy the caller made beforehand, a slice per task: see sliceCopy.ts).
  */
 export function describeScene(root: THREE.Object3D, ownLook?: (material: THREE.Material) => Record<string, unknown>,
-  owned: ReadonlySet<ArrayBufferLike> = new Set()): SceneArrays {
+  owned: ReadonlySet<ArrayBufferLike> = new Set(), copies: ReadonlyMap<ArrayLike<number>, TypedArray> = new Map()): SceneArrays {
   const scene: SceneArrays = { root: undefined as never, geometries: [], materials: [], attributes: [] };
   const geometryIds = new Map<THREE.BufferGeometry, number>();
   const attributeIds = new Map<THREE.BufferAttribute | THREE.InterleavedBufferAttribute, number>();
@@ -68,7 +69,7 @@ export function describeScene(root: THREE.Object3D, ownLook?: (material: THREE.M
   const attributeId = (a: THREE.BufferAttribute | THREE.InterleavedBufferAttribute): number => {
     let id = attributeIds.get(a);
     if (id === undefined) {
-      id = scene.attributes.push(attributeArrays(a, owned)) - 1;
+      id = scene.attributes.push(attributeArrays(a, owned, copies)) - 1;
       attributeIds.set(a, id);
     }
     return id;
@@ -168,7 +169,8 @@ export function rebuildScene(scene: SceneArrays): THREE.Object3D {
   return root;
 }
 
-function attributeArrays(a: THREE.BufferAttribute | THREE.InterleavedBufferAttribute, owned: ReadonlySet<ArrayBufferLike>): AttributeArrays {
+function attributeArrays(a: THREE.BufferAttribute | THREE.InterleavedBufferAttribute, owned: ReadonlySet<ArrayBufferLike>,
+  copies: ReadonlyMap<ArrayLike<number>, TypedArray>): AttributeArrays {
   if ((a as THREE.InterleavedBufferAttribute).isInterleavedBufferAttribute) {
     // de-interleaved: the exporters read components one by one, so they write the same values
     const src = a as THREE.InterleavedBufferAttribute;
@@ -179,7 +181,7 @@ function attributeArrays(a: THREE.BufferAttribute | THREE.InterleavedBufferAttri
   }
   const b = a as THREE.BufferAttribute;
   const array = b.array as TypedArray;
-  return { array: owned.has(array.buffer) ? array : array.slice(), itemSize: b.itemSize, normalized: b.normalized, name: b.name };
+  return { array: owned.has(array.buffer) ? array : copies.get(array) ?? array.slice(), itemSize: b.itemSize, normalized: b.normalized, name: b.name };
 }
 
 function materialArrays(m: THREE.Material): MaterialArrays {
