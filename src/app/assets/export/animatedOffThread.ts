@@ -4,6 +4,7 @@ import type { MorphTargetReport } from '../../../io/morphTargets.js';
 import type { SceneModel } from '../../model.js';
 import { ExportWorkerClient } from './exportWorkerClient.js';
 import { describeScene, sceneTransferables } from './sceneArrays.js';
+import { copyInSlices } from './sliceCopy.js';
 
 export interface AnimatedExport { blob: Blob; report: MorphTargetReport; warnings: string[] }
 
@@ -22,7 +23,7 @@ export async function exportAnimatedOffThread(model: SceneModel, animation: Latt
     const own = ownGltfBytes(model);
     const text = stringifyAnimation(animation);
     if (own) {
-      const bytes = own.slice().buffer as ArrayBuffer; // the document keeps its own
+      const bytes = (await copyInSlices(own)).buffer as ArrayBuffer; // the document keeps its own
       return await client.bake({ type: 'animated', source: { bytes }, animation: text }, [bytes]);
     }
     const scene = await describe(async () => describeScene(restCopy(model, false)));

@@ -45,7 +45,8 @@ export async function exportOffThread(model: SceneModel, latticeText: string, fo
   try {
     if (own && model.ref.kind === 'file') {
       job.onProgress?.({ stage, fraction: null });
-      const bytes = model.ref.bytes.slice(0); // the document keeps its own: a copy is transferred
+      // the document keeps its own: a copy is transferred, made a slice per task
+      const bytes = (await copyInSlices(new Uint8Array(model.ref.bytes))).buffer as ArrayBuffer;
       return await client.write({ type: 'imported', name: model.ref.name, bytes, lattice: latticeText, format }, [bytes]);
     }
     stage = 'evaluating';
