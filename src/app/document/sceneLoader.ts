@@ -5,7 +5,7 @@ import { latticeStructureKey } from '../../three/latticeKey.js';
 import { ImportCancelled } from '../assets/importModel.js';
 import { showSubdivisionProgress } from '../assets/subdivision/progressPanel.js';
 import { yieldToBrowser } from '../jobs/pause.js';
-import { showProgressBox } from '../jobs/progressBox.js';
+import { showProgressBox } from '../ui/progressBox.js';
 import { SubdivisionCancelled, subdivideSourcesInWorker } from '../assets/subdivision/subdivideInWorker.js';
 import { errorText } from '../errorText.js';
 import { copyPoints } from '../latticeEdits.js';
@@ -73,7 +73,7 @@ export class SceneLoader {
     let last = 0;
     const status = (text: string, fraction?: number): void => {
       last = fraction ?? last;
-      box.set(text, last);
+      box.update(text, last);
     };
     try {
       status(`Loading ${ref.name}… 0%`, 0);

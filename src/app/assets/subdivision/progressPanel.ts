@@ -1,9 +1,10 @@
-import { showProgressBox } from '../../jobs/progressBox.js';
+import { showProgressBox } from '../../ui/progressBox.js';
 import type { SubdivisionProgress } from './types.js';
 
 /**
- * A small "Subdividing… [progress] Cancel" box over the top-left of the view while a worker job runs.
- * `signal` aborts when the person presses Cancel (or Escape); `close` removes it.
+ * A small "Subdividing… [progress] Cancel" box over the top-left of the view while a worker job runs
+ * (ui/progressBox.ts). `signal` aborts when the person presses Cancel (or Escape while the box has
+ * focus); `close` removes it.
  */
 export interface ProgressPanel {
   readonly signal: AbortSignal;
@@ -15,11 +16,11 @@ export interface ProgressPanel {
 export function showSubdivisionProgress(level: number, parent: HTMLElement = document.body): ProgressPanel {
   const box = showProgressBox({
     id: 'subdivision-progress', label: `Subdividing to level ${level}`, barLabel: 'Subdivision progress',
-    cancelTitle: 'Stop subdividing and keep the model as it was', parent,
-  });
+    cancelTitle: 'Stop subdividing and keep the model as it was',
+  }, parent);
   const update = (p: SubdivisionProgress): void => {
     const percent = Math.round(p.fraction * 100);
-    box.set(p.level <= level ? `Subdividing: level ${Math.max(1, p.level)} of ${level}… ${percent}%` : `Subdividing: finishing… ${percent}%`, p.fraction);
+    box.update(p.level <= level ? `Subdividing: level ${Math.max(1, p.level)} of ${level}… ${percent}%` : `Subdividing: finishing… ${percent}%`, p.fraction);
   };
   update({ fraction: 0, level: 0 });
   return { signal: box.signal, element: box.element, update, close: box.close };

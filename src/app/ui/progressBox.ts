@@ -1,28 +1,28 @@
 /**
- * The small "<what>… [bar] Cancel" box over the top-left of the view while long work runs (subdivision,
- * import, binding). `signal` aborts when the person presses Cancel or Escape (anywhere on the page while
- * the box is up); `close` removes it and its key listener.
+ * The small "<what>… [bar] Cancel" box at the top-left of the view, under the message line, while long
+ * work runs (subdivision, import, binding, export). `signal` aborts when the person presses Cancel or
+ * Escape (anywhere on the page while the box is up); `update` sets the text and the bar (a null
+ * fraction: a running bar of unknown length); `close` removes the box and its key listener.
  */
 export interface ProgressBox {
   readonly signal: AbortSignal;
   readonly element: HTMLElement;
-  /** Shows `text` and the bar at `fraction` (0..1; the box's data-percent follows). */
-  set(text: string, fraction: number): void;
+  update(text: string, fraction: number | null): void;
   close(): void;
 }
 
 export interface ProgressBoxOptions {
+  /** The box's element id (tests find it by this). */
   id: string;
-  /** The box's accessible name ("Importing scan.ply"). */
+  /** What the box is for (its accessible name: "Importing scan.ply"). */
   label: string;
   /** The bar's accessible name. */
   barLabel: string;
-  /** The Cancel button's tooltip. */
+  /** The Cancel button's tooltip: what cancelling keeps. */
   cancelTitle: string;
-  parent?: HTMLElement;
 }
 
-export function showProgressBox(options: ProgressBoxOptions): ProgressBox {
+export function showProgressBox(options: ProgressBoxOptions, parent: HTMLElement = document.body): ProgressBox {
   const controller = new AbortController();
   const box = document.createElement('div');
   box.id = options.id;
@@ -30,7 +30,7 @@ export function showProgressBox(options: ProgressBoxOptions): ProgressBox {
   box.setAttribute('role', 'group');
   box.setAttribute('aria-label', options.label);
   Object.assign(box.style, {
-    position: 'fixed', left: '8px', top: '48px', zIndex: '20', display: 'flex', alignItems: 'center', gap: '8px',
+    position: 'fixed', left: '8px', top: '84px', zIndex: '20', display: 'flex', alignItems: 'center', gap: '8px',
     padding: '6px 10px', background: 'rgba(20, 22, 26, 0.85)', borderRadius: '4px', font: '12px system-ui, sans-serif',
     color: '#eee',
   });
@@ -38,7 +38,6 @@ export function showProgressBox(options: ProgressBoxOptions): ProgressBox {
   text.setAttribute('role', 'status');
   const bar = document.createElement('progress');
   bar.max = 1;
-  bar.value = 0;
   bar.style.width = '140px';
   bar.setAttribute('aria-label', options.barLabel);
   const cancel = document.createElement('button');
@@ -54,17 +53,22 @@ export function showProgressBox(options: ProgressBoxOptions): ProgressBox {
   };
   window.addEventListener('keydown', onKey, true);
   box.append(text, bar, cancel);
-  (options.parent ?? document.body).append(box);
-  const set = (label: string, fraction: number): void => {
-    const f = Math.min(1, Math.max(0, fraction));
+  parent.append(box);
+  const update = (label: string, fraction: number | null): void => {
     text.textContent = label;
-    bar.value = f;
-    box.dataset.percent = String(Math.round(f * 100));
+    if (fraction === null) {
+      bar.removeAttribute('value'); // indeterminate: the browser animates it
+      delete box.dataset.percent;
+    } else {
+      const f = Math.min(1, Math.max(0, fraction));
+      bar.value = f;
+      box.dataset.percent = String(Math.round(f * 100));
+    }
   };
   return {
     signal: controller.signal,
     element: box,
-    set,
+    update,
     close: () => {
       window.removeEventListener('keydown', onKey, true);
       box.remove();
