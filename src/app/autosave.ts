@@ -1,4 +1,4 @@
-import { clearState, loadState, saveState, type SavedState } from './assets/persistence.js';
+import { StateStore, type SavedState } from './assets/persistence.js';
 import { DEFAULT_FIT, type EditorDocument, type ModelRef } from './document/document.js';
 import type { PersistedHistory } from './document/historyCodec.js';
 import type { ImportedModel } from './document/importedModels.js';
@@ -80,6 +80,8 @@ export class Autosave {
   private timer: ReturnType<typeof setTimeout> | undefined;
   private warned = false;
   private readonly get: () => SavedState | null;
+  /** Imported files' bytes are written once, not with every save (persistence.ts). */
+  private readonly states = new StateStore();
   readonly delay: number;
   enabled = true;
   /** Resolves when the last scheduled save finished (tests, "New"). */
@@ -103,7 +105,7 @@ export class Autosave {
     const state = this.get();
     if (!state) return;
     try {
-      await saveState(state);
+      await this.states.save(state);
     } catch (error) {
       if (!this.warned) console.warn('latticework: autosave failed', error);
       this.warned = true;
@@ -115,11 +117,12 @@ export class Autosave {
     this.timer = undefined;
   }
 
-  static load(): Promise<SavedState | undefined> {
-    return loadState().catch(() => undefined);
+  /** The saved state (undefined when none or unusable); its file bytes count as already written. */
+  load(): Promise<SavedState | undefined> {
+    return this.states.load().catch(() => undefined);
   }
 
-  static clear(): Promise<void> {
-    return clearState().catch(() => undefined);
+  clear(): Promise<void> {
+    return this.states.clear().catch(() => undefined);
   }
 }

@@ -102,7 +102,7 @@ async function main(): Promise<void> {
     }
   });
 
-  const saved = await Autosave.load();
+  const saved = await autosave.load();
   const restored = saved ? fromSavedState(saved) : undefined;
   await editor.init(restored);
   if (restored?.tools) editor.adoptToolSettings(restored.tools);

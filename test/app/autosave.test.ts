@@ -2,9 +2,11 @@ import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 
 const saved: unknown[] = [];
 vi.mock('../../src/app/assets/persistence.js', () => ({
-  saveState: async (s: unknown) => { saved.push(s); },
-  loadState: async () => saved.at(-1),
-  clearState: async () => { saved.length = 0; },
+  StateStore: class {
+    async save(s: unknown) { saved.push(s); }
+    async load() { return saved.at(-1); }
+    async clear() { saved.length = 0; }
+  },
 }));
 
 const { Autosave, toSavedState } = await import('../../src/app/autosave.js');

@@ -1,4 +1,4 @@
-import { clear, createStore, get, set, type UseStore } from 'idb-keyval';
+import { clear, createStore, delMany, get, keys, set, type UseStore } from 'idb-keyval';
 import type { PersistedHistory } from '../document/historyCodec.js';
 import type { CameraState } from '../viewport/viewport.js';
 
@@ -23,6 +23,8 @@ export interface SavedState {
 const DB_NAME = 'latticework';
 const STORE_NAME = 'latticework';
 const STATE_KEY = 'editor-state';
+/** Keys of file records: each imported file's bytes, written once and referenced by the state record. */
+const FILE_PREFIX = 'file:';
 
 // Opened per call: createStore opens IndexedDB immediately, so a module-level store would break imports
 // in environments without IndexedDB; idb-keyval keeps this cheap.
@@ -30,32 +32,106 @@ function store(): UseStore {
   return createStore(DB_NAME, STORE_NAME);
 }
 
-export async function saveState(state: SavedState): Promise<void> {
-  const problem = stateProblem(state);
-  if (problem) throw new TypeError(`refusing to save an invalid editor state: ${problem}`);
-  await set(STATE_KEY, state, store());
+/** A file as the state record holds it: its name and the key of its bytes' own record. */
+interface StoredFile { name: string; file: string }
+
+/**
+ * The editor's saved state in IndexedDB. The state record is small (lattice, settings, history); each
+ * imported file's bytes live in a record of their own, written once when the file first appears and
+ * shared by every later save, so an autosave after an edit does not clone a 40 MB file on the main
+ * thread again. File records no state refers to are deleted after each save.
+ */
+export class StateStore {
+  /** File bytes already in the database (saved or loaded by this store), by the ArrayBuffer itself. */
+  private readonly written = new WeakMap<ArrayBuffer, string>();
+
+  async save(state: SavedState): Promise<void> {
+    const problem = stateProblem(state);
+    if (problem) throw new TypeError(`refusing to save an invalid editor state: ${problem}`);
+    const db = store();
+    const model = state.model.kind === 'file'
+      ? { kind: 'file' as const, ...(await this.fileRecord(state.model, db)) }
+      : state.model;
+    const imported = state.imported
+      ? await Promise.all(state.imported.map((f) => this.fileRecord(f, db)))
+      : undefined;
+    await set(STATE_KEY, { ...state, model, ...(imported ? { imported } : {}) }, db);
+    const referenced = new Set([...(model.kind === 'file' ? [model.file] : []), ...(imported ?? []).map((f) => f.file)]);
+    const stale = (await keys(db)).filter((k) => typeof k === 'string' && k.startsWith(FILE_PREFIX) && !referenced.has(k));
+    if (stale.length > 0) await delMany(stale, db);
+  }
+
+  /** The saved state, or undefined when there is none or the stored record is unusable (with a warning). */
+  async load(): Promise<SavedState | undefined> {
+    let value: unknown;
+    try {
+      value = await this.resolveFiles(await get(STATE_KEY, store()));
+    } catch (error) {
+      console.warn('latticework: could not read the saved editor state', error);
+      return undefined;
+    }
+    if (value === undefined) return undefined;
+    const problem = stateProblem(value);
+    if (problem) {
+      console.warn(`latticework: ignoring the saved editor state (${problem})`);
+      return undefined;
+    }
+    return value as SavedState;
+  }
+
+  async clear(): Promise<void> {
+    await clear(store());
+  }
+
+  private async fileRecord(file: { name: string; bytes: ArrayBuffer }, db: UseStore): Promise<StoredFile> {
+    let key = this.written.get(file.bytes);
+    if (!key) {
+      key = `${FILE_PREFIX}${randomId()}`;
+      // a Blob is stored by reference: IndexedDB does not serialise its bytes on this thread
+      await set(key, typeof Blob === 'undefined' ? file.bytes : new Blob([file.bytes]), db);
+      this.written.set(file.bytes, key);
+    }
+    return { name: file.name, file: key };
+  }
+
+  /** The stored record with its file references replaced by the bytes (records from before them pass as they are). */
+  private async resolveFiles(record: unknown): Promise<unknown> {
+    if (!isRecord(record)) return record;
+    const db = store();
+    const bytesOf = async (f: unknown): Promise<unknown> => {
+      if (!isRecord(f) || typeof f.file !== 'string') return f;
+      const stored: unknown = await get(f.file, db);
+      const bytes = isArrayBuffer(stored) ? stored
+        : stored instanceof Blob || Object.prototype.toString.call(stored) === '[object Blob]' ? await (stored as Blob).arrayBuffer()
+        : undefined;
+      if (!bytes) throw new Error(`the saved file '${String(f.name)}' is missing from the database`);
+      this.written.set(bytes, f.file);
+      const { file: _key, ...rest } = f;
+      return { ...rest, bytes };
+    };
+    const model = await bytesOf(record.model);
+    const imported = Array.isArray(record.imported) ? await Promise.all(record.imported.map(bytesOf)) : record.imported;
+    return { ...record, model, ...(imported !== undefined ? { imported } : {}) };
+  }
 }
 
-/** The saved state, or undefined when there is none or the stored record is unusable (with a warning). */
-export async function loadState(): Promise<SavedState | undefined> {
-  let value: unknown;
-  try {
-    value = await get(STATE_KEY, store());
-  } catch (error) {
-    console.warn('latticework: could not read the saved editor state', error);
-    return undefined;
-  }
-  if (value === undefined) return undefined;
-  const problem = stateProblem(value);
-  if (problem) {
-    console.warn(`latticework: ignoring the saved editor state (${problem})`);
-    return undefined;
-  }
-  return value as SavedState;
+function randomId(): string {
+  return typeof crypto !== 'undefined' && typeof crypto.randomUUID === 'function'
+    ? crypto.randomUUID()
+    : `${Date.now().toString(36)}-${Math.random().toString(36).slice(2)}`;
 }
 
-export async function clearState(): Promise<void> {
-  await clear(store());
+/** One-off saves and loads (each with a fresh StateStore: its file records are written anew). */
+export function saveState(state: SavedState): Promise<void> {
+  return new StateStore().save(state);
+}
+
+export function loadState(): Promise<SavedState | undefined> {
+  return new StateStore().load();
+}
+
+export function clearState(): Promise<void> {
+  return new StateStore().clear();
 }
 
 /** Why `value` is not a SavedState, or undefined when it is one. */
