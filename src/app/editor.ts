@@ -396,8 +396,8 @@ export class Editor implements PanelHost {
 
   /** The floor grid under the model's lowest point (a lattice over part of a model must not cut it). */
   private placeGrid(): void {
-    const p = this.model?.deformer.deformedPositionsInRoot();
-    if (p && p.length >= 3) this.viewport.placeGrid(gridUnder(p));
+    const bounds = this.model?.deformer.deformedBoundsInRoot();
+    if (bounds && bounds[0]! <= bounds[3]!) this.viewport.placeGrid(gridUnder(bounds));
   }
 
   // ---------------------------------------------------------------- the panel's host

@@ -301,6 +301,37 @@ export class ObjectDeformer {
     return out;
   }
 
+  /**
+   * The deformed shape's axis-aligned bounds in root space, [minX, minY, minZ, maxX, maxY, maxZ], scanned
+   * where the positions are (no root-space copy of them, unlike deformedPositionsInRoot). Empty: ±Infinity.
+   */
+  deformedBoundsInRoot(out: number[] = new Array<number>(6)): number[] {
+    this.settle();
+    out[0] = out[1] = out[2] = Infinity;
+    out[3] = out[4] = out[5] = -Infinity;
+    for (const m of this.meshes) {
+      const a = this.inShader ? (m.local!.positions as Float32Array)
+        : (m.geometry.getAttribute('position') as THREE.BufferAttribute).array as Float32Array;
+      const e = m.toRoot?.elements; // affine: no perspective divide
+      for (let i = 0; i < 3 * m.count; i += 3) {
+        let x = a[i]!, y = a[i + 1]!, z = a[i + 2]!;
+        if (e) {
+          const px = x, py = y, pz = z;
+          x = e[0]! * px + e[4]! * py + e[8]! * pz + e[12]!;
+          y = e[1]! * px + e[5]! * py + e[9]! * pz + e[13]!;
+          z = e[2]! * px + e[6]! * py + e[10]! * pz + e[14]!;
+        }
+        if (x < out[0]!) out[0] = x;
+        if (y < out[1]!) out[1] = y;
+        if (z < out[2]!) out[2] = z;
+        if (x > out[3]!) out[3] = x;
+        if (y > out[4]!) out[4] = y;
+        if (z > out[5]!) out[5] = z;
+      }
+    }
+    return out;
+  }
+
   /** Turns the det J colour attribute on or off (the caller chooses materials that show vertex colours). */
   setVolumeColors(on: boolean, range = 1): void {
     this.colorsOn = on;

@@ -42,6 +42,35 @@ describe('ObjectDeformer', () => {
     for (let i = 0; i < n.count; i += 17) expect(Math.hypot(n.getX(i), n.getY(i), n.getZ(i))).toBeCloseTo(1, 5);
   });
 
+  it('deformedBoundsInRoot is the min/max of deformedPositionsInRoot, through a transformed child, on both backends', async () => {
+    const { GpuDeformBackend } = await import('../../src/three/backends/gpu/GpuDeformBackend.js');
+    for (const backend of [undefined, new GpuDeformBackend()]) {
+      const root = new THREE.Group();
+      const mesh = new THREE.Mesh(new THREE.TorusKnotGeometry(1, 0.3, 48, 8));
+      mesh.position.set(0.5, -0.25, 0.1);
+      mesh.rotation.set(0.3, 0.7, -0.2);
+      mesh.scale.set(1.5, 0.5, 1);
+      root.add(mesh);
+      root.updateMatrixWorld(true);
+      const d = new ObjectDeformer(root, backend);
+      const lattice = fitLattice(d.restPositionsInRoot(), { counts: [4, 4, 4] });
+      d.bind(lattice);
+      d.deform(lattice, true);
+      moveControlPoints(lattice, [lattice.index(0, 0, 0), lattice.index(3, 1, 2)], [0.1, -0.8, 0.3]);
+      d.deform(lattice);
+      const p = d.deformedPositionsInRoot();
+      const want = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];
+      for (let i = 0; i < p.length; i += 3) {
+        for (let a = 0; a < 3; a++) {
+          want[a] = Math.min(want[a]!, p[i + a]!);
+          want[3 + a] = Math.max(want[3 + a]!, p[i + a]!);
+        }
+      }
+      // deformedPositionsInRoot rounds each coordinate to float32 once more
+      expectClose(d.deformedBoundsInRoot(), want, 1e-6);
+    }
+  });
+
   it('update(changed) gives what deform() gives without diffing; an empty list does nothing', () => {
     const make = () => {
       const root = new THREE.Group();

@@ -28,18 +28,9 @@ export interface FrameHooks {
   rendered(ms: number, now: number): void;
 }
 
-/** Where the grid goes under points (flat xyz): their lowest y, centred on them in x/z. */
-export function gridUnder(points: ArrayLike<number>): GridPlacement {
-  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
-  for (let i = 0; i + 2 < points.length; i += 3) {
-    const x = points[i]!, y = points[i + 1]!, z = points[i + 2]!;
-    if (x < minX) minX = x;
-    if (x > maxX) maxX = x;
-    if (y < minY) minY = y;
-    if (y > maxY) maxY = y;
-    if (z < minZ) minZ = z;
-    if (z > maxZ) maxZ = z;
-  }
+/** Where the grid goes under a shape with these bounds ([minX, minY, minZ, maxX, maxY, maxZ]): its lowest y, centred in x/z. */
+export function gridUnder(bounds: ArrayLike<number>): GridPlacement {
+  const [minX, minY, minZ, maxX, maxY, maxZ] = [bounds[0]!, bounds[1]!, bounds[2]!, bounds[3]!, bounds[4]!, bounds[5]!];
   return { minY, centerX: (minX + maxX) / 2, centerZ: (minZ + maxZ) / 2, radius: 0.5 * Math.hypot(maxX - minX, maxY - minY, maxZ - minZ) };
 }
 
