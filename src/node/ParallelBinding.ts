@@ -2,7 +2,7 @@
 // keeping its chunk's FfdBinding (and kernel) between calls, results written into shared memory.
 // Each thread is a one-worker piscina pool, so a chunk always goes back to the worker that holds it.
 import { Piscina } from 'piscina';
-import { FfdError, type DeformTarget, type Lattice } from '../core/index.js';
+import { FfdError, shapeKey, type DeformTarget, type Lattice } from '../core/index.js';
 import { checkTarget, latticeOptionsOf } from '../parallel/chunkTask.js';
 import { copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
 import type { BindingTask } from './bindingWorker.js';
@@ -14,13 +14,16 @@ export class ParallelBinding {
   readonly threads: number;
   private readonly pools: Piscina[];
   private readonly hasNormals: boolean;
+  /** The bound lattice's shape: checked here, so the workers get only the control points. */
+  private readonly key: string;
   private disposed = false;
 
-  private constructor(count: number, pools: Piscina[], hasNormals: boolean) {
+  private constructor(count: number, pools: Piscina[], hasNormals: boolean, key: string) {
     this.count = count;
     this.threads = pools.length;
     this.pools = pools;
     this.hasNormals = hasNormals;
+    this.key = key;
   }
 
   /**
@@ -39,7 +42,7 @@ export class ParallelBinding {
     const parts = Math.max(1, Math.min(threads, count));
     const { filename, execArgv } = workerScript('bindingWorker');
     const pools = Array.from({ length: parts }, () => new Piscina({ filename, execArgv, minThreads: 1, maxThreads: 1, idleTimeout: Number.POSITIVE_INFINITY, atomics: 'disabled' }));
-    const binding = new ParallelBinding(count, pools, !!normals);
+    const binding = new ParallelBinding(count, pools, !!normals, shapeKey(lattice));
     const options_ = latticeOptionsOf(lattice), sharedPositions = sharedCopy(positions), sharedNormals = normals && sharedCopy(normals);
     try {
       await Promise.all(pools.map((pool, c) => pool.run({
@@ -55,10 +58,12 @@ export class ParallelBinding {
   /** Full evaluation into `target` (shared arrays are written in place; others get one copy back). */
   async evaluate(lattice: Lattice, target: DeformTarget): Promise<void> {
     if (this.disposed) throw new FfdError('ParallelBinding: evaluate after dispose');
+    // the same refusal and message as FfdBinding.evaluate, before any worker is asked
+    if (shapeKey(lattice) !== this.key) throw new FfdError('binding: the lattice frame, counts, bases or outside mode changed since bind; bind again');
     checkTarget(this.count, this.hasNormals, target);
     const shared = sharedTargetFor(target);
-    const options = latticeOptionsOf(lattice);
-    await Promise.all(this.pools.map((pool, c) => pool.run({ op: 'evaluate', id: c, lattice: options, target: shared } satisfies BindingTask)));
+    const points = Float64Array.from(lattice.points);
+    await Promise.all(this.pools.map((pool, c) => pool.run({ op: 'evaluate', id: c, points, target: shared } satisfies BindingTask)));
     copyBack(shared, target);
   }
 
