@@ -5,12 +5,15 @@
 //   NAME-bind-tN     bind + evaluate, what `ffd deform` does once per file: FfdBinding.bind + evaluate
 //                    (t1) against ParallelEvaluator.evaluate (tN, a warm pool).
 import { writeFileSync } from 'node:fs';
+import { setFlagsFromString } from 'node:v8';
+import { runInNewContext } from 'node:vm';
 import { availableParallelism, loadavg } from 'node:os';
 import { parseArgs } from 'node:util';
 import { Worker } from 'node:worker_threads';
 import { FfdBinding, fitLattice, type BasisKind, type DeformTarget, type Lattice } from '../src/core/index.js';
 import { displaceAll, makePoints } from './pointCloud.js';
 import { ParallelBinding, ParallelEvaluator, sharedFloat32, sharedFloat64 } from '../src/node/index.js';
+import { busiest, threadTimes } from './threadTimes.js';
 
 interface Row { case: string; threads: number; points: number; wall_ms: number; cpu_ms: number; mpoints_per_s: number; speedup: number; note: string }
 
@@ -21,28 +24,53 @@ const threadCounts = (values.threads ?? Array.from({ length: cores }, (_, i) => 
 const repeats = values.repeats ? Number(values.repeats) : values.quick ? 3 : 7;
 const only = values.cases?.split(',');
 
+// A full collection before the timed runs: each case's setup (point clouds, bindings: hundreds of MB)
+// leaves garbage whose concurrent marking would otherwise run on V8's helper threads during the
+// first timed runs, taking a core from the workers of an N-thread row while a one-thread row has
+// the idle core to spare.
+setFlagsFromString('--expose-gc');
+const collectGarbage = runInNewContext('gc') as () => void;
+const WARM_ROUNDS = 3;
+
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-type Timing = { wall: number; cpu: number };
+/** Wall and process CPU ms; `threads`: the busiest threads' CPU ms (as many as the row has workers) and the rest of the process's threads. */
+type Timing = { wall: number; cpu: number; threads?: { top: number[]; rest: number } };
 
 /**
  * Median wall and process CPU time (all threads: process.cpuUsage counts the workers too), in ms, of
  * each runner; the runners take turns, run by run, so a one-thread and an N-thread row see the same
  * load on a shared machine.
  */
-async function timeTogether(runners: Array<() => unknown>): Promise<Timing[]> {
+async function timeTogether(runners: Array<() => unknown>, workers: number[] = runners.map(() => 1)): Promise<Timing[]> {
   for (const run of runners) await run(); // warm-up: JIT, pool start, first touch
+  collectGarbage();
+  // V8's helper threads keep sweeping/marking for the next few runs after a collection (5–15 ms of CPU
+  // each, measured): let them finish before the timed runs, in which they would share the cores
+  for (let w = 0; w < WARM_ROUNDS; w++) for (const run of runners) await run();
   const wall = runners.map((): number[] => []), cpu = runners.map((): number[] => []);
+  const tops = runners.map((): number[][] => []), rests = runners.map((): number[] => []);
   for (let r = 0; r < repeats; r++) {
     for (let i = 0; i < runners.length; i++) {
-      const c0 = process.cpuUsage(), t0 = performance.now();
+      const th0 = threadTimes(), c0 = process.cpuUsage(), t0 = performance.now();
       await runners[i]();
       wall[i].push(performance.now() - t0);
-      const c = process.cpuUsage(c0);
+      const c = process.cpuUsage(c0), th = busiest(th0, threadTimes(), workers[i]);
       cpu[i].push((c.user + c.system) / 1000);
+      tops[i].push(th.top); rests[i].push(th.rest);
     }
   }
-  return runners.map((_, i) => ({ wall: median(wall[i]), cpu: median(cpu[i]) }));
+  return runners.map((_, i) => ({
+    wall: median(wall[i]), cpu: median(cpu[i]),
+    threads: tops[i][0]?.length ? { top: tops[i][0].map((_, k) => median(tops[i].map((t) => t[k] ?? 0))), rest: median(rests[i]) } : undefined,
+  }));
+}
+
+/** ", busiest threads 19.4 + 19.2 ms CPU (t1/2 = 18.4), rest 0.6": where a tN row's CPU went, against an even share of t1's. */
+function threadNote(t: Timing, one: Timing): string {
+  if (!t.threads) return '';
+  const n = t.threads.top.length;
+  return `; busiest threads ${t.threads.top.map((x) => x.toFixed(1)).join(' + ')} ms CPU (t1/${n} = ${(one.cpu / n).toFixed(1)}), rest ${t.threads.rest.toFixed(1)}`;
 }
 
 /** Fixed integer work in a worker (no memory traffic): the control rows. */
@@ -103,9 +131,10 @@ for (const n of sizes) {
     const what = `${basis} ${count}³${withNormals ? ', + normals' : ''}, ${float64 ? 'float64' : 'float32'} output`;
     const bound = FfdBinding.bind(l, positions, rest);
     const parallel = await Promise.all([...pools.keys()].map((threads) => ParallelBinding.bind(l, positions, rest, { threads })));
-    const [one, ...many] = await timeTogether([() => bound.evaluate(l, target), ...parallel.map((p) => () => p.evaluate(l, target))]);
+    const [one, ...many] = await timeTogether([() => bound.evaluate(l, target), ...parallel.map((p) => () => p.evaluate(l, target))],
+      [1, ...parallel.map((p) => p.threads)]);
     record(name, 1, n, one, one.wall, `${what}; FfdBinding.evaluate, main thread`);
-    many.forEach((t, i) => record(name, parallel[i].threads, n, t, one.wall, `ParallelBinding.evaluate, ${parallel[i].threads} workers`));
+    many.forEach((t, i) => record(name, parallel[i].threads, n, t, one.wall, `ParallelBinding.evaluate, ${parallel[i].threads} workers${threadNote(t, one)}`));
     await Promise.all(parallel.map((p) => p.dispose()));
     const evaluators = [...pools.values()];
     const [oneBind, ...manyBind] = await timeTogether([
