@@ -1,6 +1,6 @@
 // ParallelBinding: bound once on worker threads, evaluated after edits, bit-identical to FfdBinding.
 import { describe, expect, it } from 'vitest';
-import { FfdBinding, type BasisKind, type OutsideMode } from '../../src/core/index.js';
+import { FfdBinding, FfdError, Lattice, type BasisKind, type OutsideMode } from '../../src/core/index.js';
 import { ParallelBinding, sharedFloat32 } from '../../src/node/index.js';
 import { pointsAround, randomLattice, rng } from '../core/helpers.js';
 
@@ -44,6 +44,12 @@ describe('ParallelBinding', () => {
     try {
       const other = randomLattice(random, [5, 4, 4], ['bernstein', 'bernstein', 'bernstein'], 'keep');
       await expect(parallel.evaluate(other, { positions: new Float64Array(300) })).rejects.toThrow(/bind again/);
+      // same counts, another frame or basis: the owner's shape check (the workers get only the points)
+      const f = lattice.frame;
+      const moved = new Lattice({ frame: { origin: [f.origin[0] + 1, f.origin[1], f.origin[2]], axes: f.axes }, counts: [4, 4, 4], basis: 'bernstein' });
+      const rebased = new Lattice({ frame: f, counts: [4, 4, 4], basis: 'bspline' });
+      await expect(parallel.evaluate(moved, { positions: new Float64Array(300) })).rejects.toThrow(FfdError);
+      await expect(parallel.evaluate(rebased, { positions: new Float64Array(300) })).rejects.toThrow(/frame, counts, bases or outside mode/);
       await expect(parallel.evaluate(lattice, { positions: new Float64Array(300), normals: new Float64Array(300) })).rejects.toThrow(/rest normals/);
     } finally {
       await parallel.dispose();
