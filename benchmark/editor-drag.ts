@@ -2,6 +2,10 @@
 // the real gizmo, on the GPU and the CPU deformation backends in the same run.
 //   npm run bench:editor                                  both backends, 1M and 10M vertices
 //   npm run bench:editor -- --backend gpu --vertices 1000000,10000000 --steps 20 --build
+//   --dist DIR[,DIR]  serve other builds of the editor (e.g. a copy of dist-app from before a change, then
+//                     dist-app): each size and backend runs on each build in turn, in the same run
+//   --profile FILE    record a CDP CPU profile of the drag steps (FILE.cpuprofile, for DevTools) and print
+//                     where the main thread's time went (build with `--minify false` for readable names)
 // Per drag step it reports the JS main-thread time from the pointer event to the draw call issued: the
 // pointermove handlers (window capture -> window bubble) plus the next frame's work (bringing the edit in +
 // renderer.render). The wall time from the mouse move to the next frame is SwiftShader rasterising on the
@@ -9,8 +13,10 @@
 // each phase end, and the peak
 // RSS (VmHWM) of the page's renderer process and of the GPU process (SwiftShader keeps GPU buffers there).
 import { execFileSync } from 'node:child_process';
-import { existsSync, readdirSync, readFileSync } from 'node:fs';
-import { join } from 'node:path';
+import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join, resolve } from 'node:path';
+import type { CDPSession } from 'playwright-core';
+import { printProfile, type CpuProfile } from './profileSummary.js';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { CHROMIUM, CHROMIUM_ARGS, DIST_APP, REPO_ROOT, VIEWPORT, editorUrl, waitForReady } from '../test/browser/harness.js';
 import { serveStatic } from '../test/browser/staticServer.js';
@@ -60,8 +66,15 @@ function peakRss(type: string): number {
 }
 
 interface Run {
-  backend: Backend; vertices: number; loadS: number; steps: number[]; handlers: number[]; edits: number[]; renders: number[]; walls: number[];
+  backend: Backend; vertices: number; loadS: number; steps: number[]; handlers: number[]; edits: number[]; renders: number[]; walls: number[]; drawCalls: number[];
   settleMs: number; heapMB: number; heapPeakMB: number; rendererPeakMB: number; gpuProcessPeakMB: number; active: string;
+}
+
+const f = (x: number, d = 2) => x.toFixed(d);
+
+function stepRow(r: Run): string {
+  const s = summary(r.steps);
+  return `| ${r.active} | ${r.vertices.toLocaleString('en-US')} | ${s.n} | ${f(s.median)} / ${f(s.p95)} / ${f(s.max)} | ${f(summary(r.handlers).median)} / ${f(summary(r.edits).median)} / ${f(summary(r.renders).median)} | ${f(summary(r.drawCalls).median, 0)} | ${f(summary(r.walls).median, 0)} | ${f(r.loadS, 1)} | ${f(r.settleMs, 0)} |`;
 }
 
 async function heapMB(page: Page): Promise<number> {
@@ -82,12 +95,29 @@ async function runOne(browser: Browser, url: string, backend: Backend, vertices:
     const active = await hook(page, 'backend');
     const t0 = Date.now();
     await hook(page, 'setModel', 'sphere', { detail: vertices });
-    await waitForReady(page);
+    // a 10M-vertex model takes longer to build and bind than the tests' ready timeout on a loaded machine
+    await page.waitForFunction(() => (window as { __latticework?: { ready?: boolean } }).__latticework?.ready === true,
+      undefined, { timeout: 900_000, polling: 250 });
     const loadS = (Date.now() - t0) / 1000;
     const heaps = [await heapMB(page)];
     const info = await hook(page, 'modelInfo');
     console.log(`  ${backend}: ${info.vertices.toLocaleString('en-US')} vertices loaded and bound in ${loadS.toFixed(1)} s (backend ${active}); dragging…`);
-    const drag = await dragGizmoStepwise(page, steps);
+    const profileFile = option('profile');
+    let cdp: CDPSession | undefined;
+    if (profileFile) {
+      cdp = await page.context().newCDPSession(page);
+      await cdp.send('Profiler.enable');
+      await cdp.send('Profiler.setSamplingInterval', { interval: 50 }); // µs: a 1 ms step gets ~20 samples
+    }
+    const drag = await dragGizmoStepwise(page, steps, cdp);
+    if (cdp && profileFile) {
+      const file = `${profileFile}-${backend}-${vertices}.cpuprofile`;
+      const { profile } = await cdp.send('Profiler.stop') as { profile: CpuProfile };
+      writeFileSync(file, JSON.stringify(profile));
+      printProfile(profile, drag?.steps.length ?? 0);
+      console.log(`  profile: ${file}`);
+      await cdp.detach();
+    }
     heaps.push(await heapMB(page));
     const settleMs = await hook(page, 'settle'); // the CPU shape once, as an export at edit end does
     heaps.push(await heapMB(page));
@@ -109,12 +139,14 @@ async function main(): Promise<void> {
     console.log('building dist-app (vite build)…');
     execFileSync('npx', ['vite', 'build', '--logLevel', 'warn'], { cwd: REPO_ROOT, stdio: 'inherit' });
   }
-  const server = await serveStatic(DIST_APP);
+  const dists = (option('dist') ?? DIST_APP).split(',').map((d) => resolve(d));
+  const servers = await Promise.all(dists.map((d) => serveStatic(d)));
+  const label = (i: number) => (dists.length > 1 ? ` (${dists[i]!.split('/').pop()})` : '');
   const runs: Run[] = [];
   let version = '';
   try {
     for (const vertices of sizes) {
-      for (const backend of backends) {
+      for (const backend of backends) for (const [d, server] of servers.entries()) {
         // a browser per run: peak RSS per process is per run, and one run's memory never burdens the next
         const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: [...CHROMIUM_ARGS, '--js-flags=--max-old-space-size=8192'] });
         version = browser.version();
@@ -122,22 +154,23 @@ async function main(): Promise<void> {
           // SwiftShader shades every vertex of every frame on the CPU (seconds a frame at 1M on the GPU path): few steps
           const steps = stepsOption ? Number(stepsOption) : vertices > 2_000_000 ? 3 : 8;
           const run = await runOne(browser, server.url, backend, vertices, steps);
-          if (run) runs.push(run); else console.log(`  ${backend} ${vertices}: gizmo handle not grabbed`);
+          if (run) {
+            runs.push({ ...run, active: run.active + label(d) });
+            console.log(`  ${stepRow(runs.at(-1)!)}`); // as it comes: a later run may not finish
+          } else console.log(`  ${backend} ${vertices}: gizmo handle not grabbed`);
         } finally {
           await browser.close();
         }
       }
     }
   } finally {
-    await server.close();
+    for (const server of servers) await server.close();
   }
-  const f = (x: number, d = 2) => x.toFixed(d);
   console.log(`\nlatticework editor drag — sphere, 4×4×4 Bernstein, one point dragged by the gizmo; Chromium ${version} (SwiftShader)\n`);
-  console.log('| backend | vertices | steps | JS per step median / p95 / max ms | handlers / edit into scene / renderer.render ms (medians) | SwiftShader frame wall median ms | load+bind s | CPU shape at edit end ms |');
-  console.log('|---|---:|---:|---:|---:|---:|---:|---:|');
+  console.log('| backend | vertices | steps | JS per step median / p95 / max ms | handlers / edit into scene / renderer.render ms (medians) | draw calls | SwiftShader frame wall median ms | load+bind s | CPU shape at edit end ms |');
+  console.log('|---|---:|---:|---:|---:|---:|---:|---:|---:|');
   for (const r of runs) {
-    const s = summary(r.steps);
-    console.log(`| ${r.active} | ${r.vertices.toLocaleString('en-US')} | ${s.n} | ${f(s.median)} / ${f(s.p95)} / ${f(s.max)} | ${f(summary(r.handlers).median)} / ${f(summary(r.edits).median)} / ${f(summary(r.renders).median)} | ${f(summary(r.walls).median, 0)} | ${f(r.loadS, 1)} | ${f(r.settleMs, 0)} |`);
+    console.log(stepRow(r));
   }
   console.log('\n| backend | vertices | V8 heap after load MB | V8 heap max of phase ends MB | renderer peak RSS MB | GPU process peak RSS MB |');
   console.log('|---|---:|---:|---:|---:|---:|');
@@ -151,7 +184,7 @@ async function main(): Promise<void> {
  * increments; after each, waits for the point to move and the frame that brings the edit in to be drawn.
  * Per step: JS ms = pointermove handlers + that frame's main-thread work; wall ms = move -> frame drawn.
  */
-async function dragGizmoStepwise(page: Page, steps: number): Promise<{ steps: number[]; handlers: number[]; edits: number[]; renders: number[]; walls: number[] } | undefined> {
+async function dragGizmoStepwise(page: Page, steps: number, profiler?: CDPSession): Promise<{ steps: number[]; handlers: number[]; edits: number[]; renders: number[]; walls: number[]; drawCalls: number[] } | undefined> {
   const counts = JSON.parse(await hook(page, 'latticeJson')).counts as Vec3;
   const index = (counts[0] - 1) * counts[1] * counts[2] + (counts[1] - 1) * counts[2] + (counts[2] - 1); // top corner
   const [x, y] = await hook(page, 'controlPointToScreen', index);
@@ -172,7 +205,9 @@ async function dragGizmoStepwise(page: Page, steps: number): Promise<{ steps: nu
     const start: [number, number] = [x + dir[0] * along, y + dir[1] * along];
     await page.mouse.move(start[0], start[1]);
     await page.mouse.down();
-    const out = { steps: [] as number[], handlers: [] as number[], edits: [] as number[], renders: [] as number[], walls: [] as number[] };
+    // profile the steps only (the press selects the handle and starts the drag)
+    if (profiler) await profiler.send('Profiler.start');
+    const out = { steps: [] as number[], handlers: [] as number[], edits: [] as number[], renders: [] as number[], walls: [] as number[], drawCalls: [] as number[] };
     let previous = await hook(page, 'controlPoint', index);
     for (let s = 1; s <= steps; s++) {
       const framesBefore = (await hook(page, 'frameTiming')).frames;
@@ -190,11 +225,13 @@ async function dragGizmoStepwise(page: Page, steps: number): Promise<{ steps: nu
       out.handlers.push(handlerMs);
       out.edits.push(timing.beforeFrameMs);
       out.renders.push(timing.renderMs);
+      out.drawCalls.push(timing.drawCalls ?? NaN);
       out.steps.push(handlerMs + timing.beforeFrameMs + timing.renderMs);
       previous = await hook(page, 'controlPoint', index);
     }
     await page.mouse.up();
     if (out.steps.length > 0) return out;
+    if (profiler) await profiler.send('Profiler.stop');
   }
   return undefined;
 }

@@ -38,7 +38,9 @@ export interface LatticeworkHook {
   backend(): string;
   setBackend(name: 'cpu' | 'gpu'): Promise<void>;
   /** Main-thread ms of the last drawn frame: bringing edits in (beforeFrame) and renderer.render. */
-  frameTiming(): { beforeFrameMs: number; renderMs: number; frames: number };
+  frameTiming(): { beforeFrameMs: number; renderMs: number; drawCalls: number; frames: number };
+  /** Handles of the gizmo's current mode in the scene (a drag shows only the dragged one). */
+  gizmoHandles(): number;
   /** Brings the CPU shape up to date (what an export does first; the GPU backend evaluates on the CPU here). Returns ms. */
   settle(): number;
   /** The timeline (browser tests drive it with the mouse and keys; this only reads). */
@@ -195,6 +197,7 @@ function createTestHook(editor: Editor): LatticeworkHook {
     backend: () => editor.backend.name,
     setBackend: (name) => editor.setBackend(name),
     frameTiming: () => ({ ...editor.viewport.timing }),
+    gizmoHandles: () => editor.gizmo.handleCount(),
     settle: () => editor.model?.deformer.settle() ?? 0,
   };
 }

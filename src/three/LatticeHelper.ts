@@ -52,6 +52,8 @@ export class LatticeHelper extends THREE.Group {
   private hover = -1;
   private locks: Uint8Array | null = null;
   private readonly lockedSelected: THREE.Color;
+  /** The frame (origin, then the axes) the ghost was written for: it is the rest grid's only input. */
+  private readonly ghostFrame = new Float64Array(12).fill(NaN);
 
   constructor(colors: Partial<LatticeHelperColors> = {}, pointSize = 11) {
     super();
@@ -130,11 +132,14 @@ export class LatticeHelper extends THREE.Group {
       this.ghost.geometry = gg;
       this.selected = new Set([...this.selected].filter((i) => i < n));
       if (this.hover >= n) this.hover = -1;
+      this.ghostFrame.fill(NaN);
       this.writeColors();
     }
     const pos = this.points.geometry.getAttribute('position') as THREE.BufferAttribute;
     (pos.array as Float32Array).set(lattice.points);
     pos.needsUpdate = true;
+    // a drag moves points, not the rest grid: rewrite the ghost only when the frame changed
+    if (!this.frameChanged(lattice)) return;
     const ghostPos = this.ghost.geometry.getAttribute('position') as THREE.BufferAttribute;
     const g = ghostPos.array as Float32Array;
     for (let i = 0; i < n; i++) {
@@ -144,6 +149,20 @@ export class LatticeHelper extends THREE.Group {
       g[3 * i + 2] = p[2];
     }
     ghostPos.needsUpdate = true;
+  }
+
+  /** Whether `lattice`'s frame differs from the one the ghost shows (and remembers it). */
+  private frameChanged(lattice: Lattice): boolean {
+    const { origin, axes } = lattice.frame;
+    const f = this.ghostFrame;
+    let changed = false;
+    for (let c = 0; c < 3; c++) {
+      if (f[c] !== origin[c]) { f[c] = origin[c]; changed = true; }
+      for (let a = 0; a < 3; a++) {
+        if (f[3 + 3 * a + c] !== axes[a][c]) { f[3 + 3 * a + c] = axes[a][c]; changed = true; }
+      }
+    }
+    return changed;
   }
 
   /** Sets which points show as selected and which one as hovered (-1 for none). */

@@ -1,3 +1,6 @@
+/** How often the text may change while only its timings do (ms). */
+const REFRESH_MS = 250;
+
 /**
  * The stats in the status bar (`#stats`), in a user's words: vertices, control points, frame time (the
  * last deformation update plus the CPU part of drawing). The breakdown (meshes, update, render, fps) is
@@ -21,6 +24,12 @@ export class StatsOverlay {
   private fps = 0;
   private since = 0;
   private working = '';
+  /** What the text showed last, less its timings, and when it was written (see render). */
+  private shownKey = '';
+  private shownAt = -Infinity;
+  private trailing: ReturnType<typeof setTimeout> | null = null;
+  private verticesText = '';
+  private verticesFor = -1;
 
   constructor(element: HTMLElement) {
     this.element = element;
@@ -42,10 +51,37 @@ export class StatsOverlay {
     }
   }
 
+  /**
+   * Writes the text. A drag calls this every step; when only the timings changed since a write less than
+   * REFRESH_MS ago, the write waits for the end of that interval (one trailing write), so the DOM changes
+   * a few times a second, not per step. Any other change (counts, backend, volume, progress) shows at once.
+   */
   render(): void {
+    const key = this.key();
+    const now = performance.now();
+    if (key === this.shownKey && now - this.shownAt < REFRESH_MS) {
+      this.trailing ??= setTimeout(() => { this.trailing = null; this.write(); }, REFRESH_MS - (now - this.shownAt));
+      return;
+    }
+    this.write();
+  }
+
+  /** Everything the text shows but the timings. */
+  private key(): string {
+    return `${this.vertices}|${this.controlPoints}|${this.backend}|${this.volume}|${this.frameMs > 0}|${this.working}|${this.meshes}`;
+  }
+
+  private write(): void {
+    if (this.trailing !== null) { clearTimeout(this.trailing); this.trailing = null; }
+    this.shownKey = this.key();
+    this.shownAt = performance.now();
+    if (this.verticesFor !== this.vertices) {
+      this.verticesFor = this.vertices;
+      this.verticesText = this.vertices.toLocaleString('en-US');
+    }
     const frameMs = this.lastUpdateMs + this.renderMs;
     const shown = [
-      `${this.vertices.toLocaleString('en-US')} vertices`,
+      `${this.verticesText} vertices`,
       `${this.controlPoints} control points`,
       `${frameMs < 10 ? frameMs.toFixed(1) : frameMs.toFixed(0)} ms per frame`,
       ...(this.backend ? [`${this.backend.toUpperCase()} deform`] : []),

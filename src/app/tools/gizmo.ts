@@ -1,6 +1,7 @@
 import * as THREE from 'three';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import type { Vec3 } from '../../core/index.js';
+import { GizmoTrim, type TransformControlsParts } from './gizmoTrim.js';
 
 export type GizmoMode = 'translate' | 'rotate' | 'scale';
 
@@ -25,6 +26,8 @@ export class SelectionGizmo {
   private readonly startInverse = new THREE.Matrix4();
   private readonly current = new THREE.Matrix4();
   private active = false;
+  /** Only the current mode's groups in the scene; while a handle is dragged, only that handle and the drag lines. */
+  private readonly trim: GizmoTrim;
 
   constructor(camera: THREE.Camera, dom: HTMLElement, scene: THREE.Scene, callbacks: GizmoCallbacks) {
     this.pivot.name = 'gizmo pivot';
@@ -34,6 +37,15 @@ export class SelectionGizmo {
     this.controls.setSize(0.9);
     this.helper = this.controls.getHelper();
     scene.add(this.helper);
+    this.trim = new GizmoTrim(this.controls as unknown as TransformControlsParts, this.controls.mode);
+    this.controls.addEventListener('mode-changed', () => {
+      this.trim.showMode(this.controls.mode);
+      this.helper.updateMatrixWorld(); // the new mode's pick shapes are where the handles are before the next frame
+    });
+    this.controls.addEventListener('dragging-changed', (e) => {
+      if ((e as unknown as { value: boolean }).value) this.trim.begin(this.controls.mode, this.controls.axis);
+      else this.trim.end();
+    });
     this.controls.addEventListener('mouseDown', () => {
       this.pivot.updateMatrixWorld(true);
       this.startInverse.copy(this.pivot.matrixWorld).invert();
@@ -105,7 +117,13 @@ export class SelectionGizmo {
     if (this.controls.object !== this.pivot) this.controls.attach(this.pivot);
   }
 
+  /** Gizmo handles in the scene now, per the current mode (the drag trims them; the test hook reads this). */
+  handleCount(): number {
+    return this.trim.handleCount(this.controls.mode);
+  }
+
   dispose(): void {
+    this.trim.end();
     this.controls.detach();
     this.controls.dispose();
     this.helper.removeFromParent();

@@ -42,6 +42,7 @@ export class Picking {
       screenPoints: () => this.screenPoints(),
       pointWorld: (i) => new THREE.Vector3().fromArray(host.lattice().points, 3 * i),
       gizmoWantsPointer: () => gizmo.dragging || gizmo.hovering,
+      gizmoDragging: () => gizmo.dragging,
       get boxMode() { return host.boxMode; },
       set boxMode(v: boolean) { host.boxMode = v; },
       pickingEnabled: () => host.pickingEnabled(),

@@ -11,6 +11,8 @@ export interface PointerToolHost {
   pointWorld(index: number): THREE.Vector3;
   /** Whether a press now belongs to the gizmo. */
   gizmoWantsPointer(): boolean;
+  /** A gizmo handle is being dragged (nothing is hovered then: no picking per pointer move). */
+  gizmoDragging(): boolean;
   /** B-key box mode: the next plain drag draws a rectangle. */
   boxMode: boolean;
   /** Points can be picked at all (false in rest-lattice edit mode). */
@@ -93,6 +95,8 @@ export class PointerTool {
   }
 
   private move(e: PointerEvent): void {
+    // a gizmo drag owns the pointer: no hover to pick, and no layout read (getBoundingClientRect) per step
+    if (this.state === 'idle' && this.host.gizmoDragging()) return;
     const [x, y] = this.local(e);
     if (this.state === 'idle' || this.state === 'empty') {
       // the host decides whether a gizmo handle under the pointer wins over the point (Picking.setHover)

@@ -9,6 +9,8 @@ export interface ViewCubeHost {
 
 const SIZE = 96; // CSS px
 const BUBBLE = 9;
+/** The rotation part of a column-major Matrix4. */
+const ROTATION = [0, 1, 2, 4, 5, 6, 8, 9, 10];
 const AXES: { view: ViewName; dir: [number, number, number]; color: string; label: string }[] = [
   { view: 'right', dir: [1, 0, 0], color: '#e5484d', label: 'X' },
   { view: 'top', dir: [0, 1, 0], color: '#46a758', label: 'Y' },
@@ -28,6 +30,10 @@ export class ViewCube {
   private readonly host: ViewCubeHost;
   private readonly projected: { x: number; y: number; depth: number }[] = AXES.map(() => ({ x: 0, y: 0, depth: 0 }));
   private ortho = false;
+  /** The camera rotation (matrixWorld's 3×3 entries, by index) last drawn; empty before the first draw. */
+  private readonly drawnFor: number[] = [];
+  private readonly inverse = new THREE.Matrix4();
+  private readonly scratch = new THREE.Vector3();
 
   constructor(parent: HTMLElement, host: ViewCubeHost) {
     this.host = host;
@@ -46,11 +52,19 @@ export class ViewCube {
     this.element = el;
   }
 
-  /** Redraws for `camera`'s orientation. */
+  /**
+   * Redraws for `camera`'s orientation. Called after every render; it draws only when the camera turned
+   * or the projection switched (a drag renders every step with the camera still).
+   */
   update(camera: THREE.Camera, orthographic: boolean): void {
+    const e = camera.matrixWorld.elements;
+    const drawn = this.drawnFor;
+    let same = orthographic === this.ortho && drawn[0] !== undefined;
+    for (const i of ROTATION) if (drawn[i] !== e[i]) { same = false; drawn[i] = e[i]!; }
+    if (same) return;
     this.ortho = orthographic;
-    const inv = new THREE.Matrix4().extractRotation(camera.matrixWorld).invert();
-    const v = new THREE.Vector3();
+    const inv = this.inverse.extractRotation(camera.matrixWorld).invert();
+    const v = this.scratch;
     const r = SIZE / 2 - BUBBLE - 2;
     AXES.forEach((a, i) => {
       v.set(...a.dir).applyMatrix4(inv);

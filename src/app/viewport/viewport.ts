@@ -59,8 +59,11 @@ export class Viewport {
   /** Called after switching between perspective and orthographic (the gizmo holds a camera). */
   onCameraSwitch: (camera: THREE.Camera) => void = () => {};
   readonly grid: THREE.GridHelper;
-  /** Main-thread ms of the last drawn frame (beforeFrame: edits into the scene; render: renderer.render), and frames drawn. */
-  readonly timing = { beforeFrameMs: 0, renderMs: 0, frames: 0 };
+  /**
+   * Main-thread ms of the last drawn frame (beforeFrame: edits into the scene; render: renderer.render),
+   * its draw calls, and frames drawn.
+   */
+  readonly timing = { beforeFrameMs: 0, renderMs: 0, drawCalls: 0, frames: 0 };
   private orbit: OrbitControls | null = null;
   private readonly hooks: FrameHooks;
   private readonly window: Window;
@@ -79,6 +82,13 @@ export class Viewport {
     this.renderer = new THREE.WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(Math.min(win.devicePixelRatio || 1, 2));
     this.renderer.outputColorSpace = THREE.SRGBColorSpace;
+    // three.js reads these three (gl.getParameter, a synchronous round trip to the GPU process) before
+    // its first texture sub-upload unless its state cache holds them: the first drag step of the GPU
+    // backend stalled ~50 ms on a busy SwiftShader. Setting the GL defaults through the cache avoids it.
+    const gl = this.renderer.getContext();
+    if (typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext) {
+      for (const name of [gl.UNPACK_ROW_LENGTH, gl.UNPACK_SKIP_PIXELS, gl.UNPACK_SKIP_ROWS]) this.renderer.state.pixelStorei(name, 0);
+    }
     const canvas = this.renderer.domElement;
     canvas.id = 'viewport';
     canvas.tabIndex = 0;
@@ -137,6 +147,7 @@ export class Viewport {
         const t2 = performance.now();
         this.timing.beforeFrameMs = t1 - t0;
         this.timing.renderMs = t2 - t1;
+        this.timing.drawCalls = this.renderer.info.render.calls;
         this.timing.frames++;
         this.hooks.rendered(t2 - t1, now);
       }
