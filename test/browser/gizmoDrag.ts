@@ -28,7 +28,11 @@ export interface GizmoDragResult {
  * from neighbouring control points (the rest lattice is axis-aligned). Returns undefined when no press
  * on the handle moved the point.
  */
-export async function dragGizmoAxis(page: Page, index: number, pixels: number): Promise<GizmoDragResult | undefined> {
+export async function dragGizmoAxis(
+  page: Page, index: number, pixels: number,
+  /** Called with the button still down after each try's moves (the try's number, from 1). */
+  whileDown?: (attempt: number) => Promise<void>,
+): Promise<GizmoDragResult | undefined> {
   const counts = JSON.parse(await hook(page, 'latticeJson')).counts as Vec3;
   const canvas = await page.locator('canvas').first().boundingBox();
   if (!canvas) throw new Error('no canvas on the page');
@@ -45,6 +49,7 @@ export async function dragGizmoAxis(page: Page, index: number, pixels: number): 
     await page.mouse.move(grab[0], grab[1], { steps: 3 });
     await page.mouse.down();
     await page.mouse.move(grab[0] + dir[0] * pixels, grab[1] + dir[1] * pixels, { steps: 12 });
+    await whileDown?.(attempt + 1);
     await page.mouse.up();
     const after = await hook(page, 'controlPoint', index);
     const moved = Math.hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]);

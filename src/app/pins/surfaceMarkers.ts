@@ -14,6 +14,7 @@ function markerPoints(capacity: number, color: number, size: number, texture: TH
   });
   const points = new THREE.Points(geometry, material);
   points.frustumCulled = false;
+  points.visible = false; // shown once it has a point
   points.renderOrder = 1000; // on top of the model, like the control points
   return points;
 }
@@ -41,6 +42,7 @@ export class SurfaceMarkers extends THREE.Group {
     const g = this.hoverPoint.geometry;
     if (p) (g.getAttribute('position') as THREE.BufferAttribute).set(p).needsUpdate = true;
     g.setDrawRange(0, p ? 1 : 0);
+    this.hoverPoint.visible = p !== null; // three.js would still issue an empty draw call each frame
   }
 
   get hoverVisible(): boolean {
@@ -50,6 +52,9 @@ export class SurfaceMarkers extends THREE.Group {
   /** Puts the pin markers where the lattice takes the pins now. */
   updatePins(pins: PinSet, lattice: Lattice): void {
     const n = Math.min(pins.count, MAX_PINS);
+    this.pinPoints.visible = n > 0;
+    // no pins (the usual case, every drag step): no buffer upload, no empty draw call
+    if (n === 0 && this.pinWorld.length === 0) return;
     const attr = this.pinPoints.geometry.getAttribute('position') as THREE.BufferAttribute;
     const arr = attr.array as Float32Array;
     this.pinWorld = new Float32Array(3 * n);

@@ -104,6 +104,11 @@ export class Viewport {
     this.grid = new THREE.GridHelper(10, 20, 0x555b66, 0x474c55);
     this.grid.name = 'grid';
     this.scene.add(this.grid);
+    // static: their matrices are composed when they are placed, not every frame (placeGrid, frame)
+    for (const o of [hemi, key, rim, this.grid]) {
+      o.updateMatrix();
+      o.matrixAutoUpdate = false;
+    }
     this.camera.position.set(3.5, 2.5, 4.5);
     win.addEventListener('resize', this.onResize);
     // the toolbar wraps on narrow windows: the canvas area changes without a window resize
@@ -212,6 +217,7 @@ export class Viewport {
   placeGrid(p: GridPlacement): void {
     this.grid.position.set(p.centerX, p.minY, p.centerZ);
     this.grid.scale.setScalar(Math.max(p.radius, 1e-6) / 2);
+    this.grid.updateMatrix();
     this.requestRender();
   }
 
@@ -238,6 +244,7 @@ export class Viewport {
     // the editor then puts the grid under the model (placeGrid); this is the fallback without one
     this.grid.position.set(sphere.center.x, box.min.y, sphere.center.z);
     this.grid.scale.setScalar(r / 2);
+    this.grid.updateMatrix();
     this.requestRender();
   }
 
