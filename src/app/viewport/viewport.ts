@@ -50,8 +50,11 @@ export class Viewport {
   /** Called after switching between perspective and orthographic (the gizmo holds a camera). */
   onCameraSwitch: (camera: THREE.Camera) => void = () => {};
   readonly grid: THREE.GridHelper;
-  /** Main-thread ms of the last drawn frame (beforeFrame: edits into the scene; render: renderer.render), and frames drawn. */
-  readonly timing = { beforeFrameMs: 0, renderMs: 0, frames: 0 };
+  /**
+   * Main-thread ms of the last drawn frame (beforeFrame: edits into the scene; render: renderer.render),
+   * its draw calls, and frames drawn.
+   */
+  readonly timing = { beforeFrameMs: 0, renderMs: 0, drawCalls: 0, frames: 0 };
   private orbit: OrbitControls | null = null;
   private readonly hooks: FrameHooks;
   private readonly window: Window;
@@ -70,6 +73,13 @@ export class Viewport {
     this.renderer = new THREE.WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(Math.min(win.devicePixelRatio || 1, 2));
     this.renderer.outputColorSpace = THREE.SRGBColorSpace;
+    // three.js reads these three (gl.getParameter, a synchronous round trip to the GPU process) before
+    // its first texture sub-upload unless its state cache holds them: the first drag step of the GPU
+    // backend stalled ~50 ms on a busy SwiftShader. Setting the GL defaults through the cache avoids it.
+    const gl = this.renderer.getContext();
+    if (typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext) {
+      for (const name of [gl.UNPACK_ROW_LENGTH, gl.UNPACK_SKIP_PIXELS, gl.UNPACK_SKIP_ROWS]) this.renderer.state.pixelStorei(name, 0);
+    }
     const canvas = this.renderer.domElement;
     canvas.id = 'viewport';
     canvas.tabIndex = 0;
@@ -85,6 +95,11 @@ export class Viewport {
     this.grid = new THREE.GridHelper(10, 20, 0x555b66, 0x474c55);
     this.grid.name = 'grid';
     this.scene.add(this.grid);
+    // static: their matrices are composed when they are placed, not every frame (placeGrid, frame)
+    for (const o of [hemi, key, rim, this.grid]) {
+      o.updateMatrix();
+      o.matrixAutoUpdate = false;
+    }
     this.camera.position.set(3.5, 2.5, 4.5);
     win.addEventListener('resize', this.onResize);
     // the toolbar wraps on narrow windows: the canvas area changes without a window resize
@@ -128,6 +143,7 @@ export class Viewport {
         const t2 = performance.now();
         this.timing.beforeFrameMs = t1 - t0;
         this.timing.renderMs = t2 - t1;
+        this.timing.drawCalls = this.renderer.info.render.calls;
         this.timing.frames++;
         this.hooks.rendered(t2 - t1, now);
       }
@@ -192,6 +208,7 @@ export class Viewport {
   placeGrid(p: GridPlacement): void {
     this.grid.position.set(p.centerX, p.minY, p.centerZ);
     this.grid.scale.setScalar(Math.max(p.radius, 1e-6) / 2);
+    this.grid.updateMatrix();
     this.requestRender();
   }
 
@@ -218,6 +235,7 @@ export class Viewport {
     // the editor then puts the grid under the model (placeGrid); this is the fallback without one
     this.grid.position.set(sphere.center.x, box.min.y, sphere.center.z);
     this.grid.scale.setScalar(r / 2);
+    this.grid.updateMatrix();
     this.requestRender();
   }
 
