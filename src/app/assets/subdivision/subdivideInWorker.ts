@@ -3,6 +3,7 @@ import { geometryFromArrays, geometryToSubdivisionMesh } from './geometryAdapter
 import { toGeometryArrays, transferablesOf, type AttributeLayout, type GeometryArrays } from './geometryArrays.js';
 import { loopSubdivide } from './loopSubdivide.js';
 import type { SubdivisionReply, SubdivisionRequest } from './protocol.js';
+import { runWorkerJob } from '../../jobs/workerJob.js';
 import {
   MAX_SUBDIVISION_LEVEL, SubdivisionCancelled, type SubdivisionMesh, type SubdivisionProgress, type SubdivisionSettings,
 } from './types.js';
@@ -61,34 +62,19 @@ export async function subdivideGeometriesInWorker(geometries: readonly THREE.Buf
 
 function runInWorker(mesh: SubdivisionMesh, layout: AttributeLayout[], level: number, settings: SubdivisionSettings,
   onProgress: (p: SubdivisionProgress) => void, signal: AbortSignal | undefined): Promise<GeometryArrays> {
-  return new Promise((resolve, reject) => {
-    const worker = new Worker(new URL('./subdivisionWorker.ts', import.meta.url), { type: 'module', name: 'loop-subdivision' });
-    const finish = (): void => {
-      worker.terminate();
-      signal?.removeEventListener('abort', onAbort);
-    };
-    const onAbort = (): void => {
-      finish();
-      reject(new SubdivisionCancelled());
-    };
-    signal?.addEventListener('abort', onAbort, { once: true });
-    worker.onmessage = (event: MessageEvent<SubdivisionReply>) => {
-      const reply = event.data;
-      if (reply.type === 'progress') onProgress(reply.progress);
-      else if (reply.type === 'done') {
-        finish();
-        resolve(reply.geometry);
-      } else {
-        finish();
-        reject(new Error(reply.message));
-      }
-    };
-    worker.onerror = (event) => {
-      finish();
-      reject(new Error(`subdivision worker failed: ${event.message || 'could not start'}`));
-    };
-    const request: SubdivisionRequest = { mesh, layout, level, settings };
-    worker.postMessage(request, transferablesOf([mesh.positions, mesh.index, mesh.attributes, mesh.hardEdges, mesh.normals]));
+  const request: SubdivisionRequest = { mesh, layout, level, settings };
+  return runWorkerJob<SubdivisionReply, GeometryArrays>({
+    start: () => new Worker(new URL('./subdivisionWorker.ts', import.meta.url), { type: 'module', name: 'loop-subdivision' }),
+    request,
+    transfer: transferablesOf([mesh.positions, mesh.index, mesh.attributes, mesh.hardEdges, mesh.normals]),
+    signal,
+    cancelled: () => new SubdivisionCancelled(),
+    what: 'subdivision',
+    onReply: (reply) => {
+      if (reply.type === 'progress') { onProgress(reply.progress); return undefined; }
+      if (reply.type === 'done') return { value: reply.geometry };
+      return { error: new Error(reply.message) };
+    },
   });
 }
 

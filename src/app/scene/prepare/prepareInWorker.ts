@@ -1,3 +1,4 @@
+import { runWorkerJob } from '../../jobs/workerJob.js';
 import { parseLattice, type Lattice } from '../../../core/index.js';
 import type { BindHints } from '../../../three/DeformBackend.js';
 import type { ObjectDeformer } from '../../../three/ObjectDeformer.js';
@@ -15,35 +16,19 @@ export interface Prepared { lattice: Lattice; hints: (BindHints | undefined)[] |
  */
 export function prepareInWorker(deformer: ObjectDeformer, lattice: PrepareRequest['lattice'], signal: AbortSignal | undefined,
   cancelled: () => Error): Promise<Prepared> {
-  return new Promise((resolve, reject) => {
-    if (signal?.aborted) {
-      reject(cancelled());
-      return;
-    }
-    const worker = new Worker(new URL('./prepareWorker.ts', import.meta.url), { type: 'module', name: 'bind-prepare' });
-    const finish = (): void => {
-      worker.terminate();
-      signal?.removeEventListener('abort', onAbort);
-    };
-    const onAbort = (): void => {
-      finish();
-      reject(cancelled());
-    };
-    signal?.addEventListener('abort', onAbort, { once: true });
-    worker.onmessage = (event: MessageEvent<PrepareReply>) => {
-      finish();
-      const reply = event.data;
-      if (reply.type === 'error') reject(new Error(reply.message));
-      else resolve({ lattice: parseLattice(reply.lattice), hints: reply.local?.map((local) => ({ local })) });
-    };
-    worker.onerror = (event) => {
-      finish();
-      reject(new Error(`bind worker failed: ${event.message || 'could not start'}`));
-    };
-    const positions = deformer.restPositionsInRoot(); // a fresh copy: transferred
-    const request: PrepareRequest = {
-      positions, meshVertices: deformer.restPositionArrays().map((a) => a.length / 3), lattice, encode: deformer.inShader,
-    };
-    worker.postMessage(request, [positions.buffer]);
+  const positions = deformer.restPositionsInRoot(); // a fresh copy: transferred
+  const request: PrepareRequest = {
+    positions, meshVertices: deformer.restPositionArrays().map((a) => a.length / 3), lattice, encode: deformer.inShader,
+  };
+  return runWorkerJob<PrepareReply, Prepared>({
+    start: () => new Worker(new URL('./prepareWorker.ts', import.meta.url), { type: 'module', name: 'bind-prepare' }),
+    request,
+    transfer: [positions.buffer],
+    signal,
+    cancelled,
+    what: 'bind',
+    onReply: (reply) => reply.type === 'error'
+      ? { error: new Error(reply.message) }
+      : { value: { lattice: parseLattice(reply.lattice), hints: reply.local?.map((local) => ({ local })) } },
   });
 }
