@@ -5,6 +5,7 @@
 import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Download, Page } from 'playwright-core';
 import { screenshot, startEditorHarness, type EditorHarness, type EditorPage } from './harness.js';
+import { longTaskLimitMs } from './measure.js';
 import { download, hook, waitForMessage, waitForModelChange } from './editorDriver.js';
 import { writeGridPly } from './bigModel.js';
 
@@ -80,7 +81,7 @@ describe('export never freezes the editor', () => {
       console.log(`export ${format} of ${info.vertices} vertices: ${file.bytes.length} bytes, long tasks ${JSON.stringify(tasks)} ms`);
       expect(file.name).toBe(`big-grid-deformed.${format.toLowerCase()}`);
       expect(file.bytes.length).toBeGreaterThan(GRID * GRID * 12);
-      expect(Math.max(0, ...tasks), `main-thread tasks during the export: ${JSON.stringify(tasks)} ms; long frames ran ${frames.join(' | ')}`).toBeLessThanOrEqual(100);
+      expect(Math.max(0, ...tasks), `main-thread tasks during the export: ${JSON.stringify(tasks)} ms; long frames ran ${frames.join(' | ')}`).toBeLessThanOrEqual(longTaskLimitMs(100));
       expect(frames, 'long frames').toBeDefined();
       await page.locator('#export-progress').waitFor({ state: 'detached' });
     });

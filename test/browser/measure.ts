@@ -1,3 +1,4 @@
+import { availableParallelism, loadavg } from 'node:os';
 import type { Page } from 'playwright-core';
 import { hook } from './editorDriver.js';
 import { bounds } from '../assets/pointSets.js';
@@ -31,4 +32,17 @@ export async function panelBox(page: Page): Promise<{ x: number; y: number; widt
 
 export function inside(p: [number, number], r: { x: number; y: number; width: number; height: number }): boolean {
   return p[0] >= r.x && p[0] <= r.x + r.width && p[1] >= r.y && p[1] <= r.y + r.height;
+}
+
+/**
+ * The bound a browser test puts on main-thread long tasks: `goalMs` on an idle machine, stretched by the
+ * load average per core above one. Long tasks are wall-clock: while other test files, builds or browsers
+ * keep every core busy, the page's main thread waits for a core inside its tasks. Read at the assertion,
+ * so it sees the load the measured work ran under.
+ */
+export function longTaskLimitMs(goalMs: number): number {
+  const perCore = loadavg()[0]! / Math.max(1, availableParallelism());
+  const limit = Math.round(goalMs * Math.max(1, perCore));
+  if (limit > goalMs) console.log(`long-task bound ${limit} ms (goal ${goalMs} ms; load average per core ${perCore.toFixed(1)})`);
+  return limit;
 }

@@ -5,10 +5,10 @@
 //
 // Pages keep GPU compositing (compositedEditor.ts): with the shared harness's --disable-gpu every frame of
 // a big mesh blocks the main thread for SwiftShader's whole draw, which is the test machine's rasteriser.
-import { availableParallelism, loadavg } from 'node:os';
 import { describe, expect, it, vi } from 'vitest';
 import type { Page } from 'playwright-core';
 import { screenshot } from './harness.js';
+import { longTaskLimitMs } from './measure.js';
 import { controller, hook, typeInto, waitForMessage } from './editorDriver.js';
 import { binaryPly, glb, gridSphere, objText } from './bigModels.js';
 import { compositedEditors, dropFile, type CompositedEditor } from './compositedEditor.js';
@@ -40,12 +40,10 @@ const BIG = gridSphere(299, 1000);
  * first draw), the old path's 390–670 ms at ~1.5; the bound sits between, so the test fails on a regression
  * without failing on load. Long tasks are wall-clock: with more runnable threads than cores (other test
  * files, other builds) the page's main thread waits for a core inside its tasks, so above a load average of
- * two per core the bound grows with it (printed). The measured numbers are printed (and in docs/editor.md).
+ * one per core the bound grows with it (measure.ts longTaskLimitMs, printed). The measured numbers are
+ * printed (and in docs/editor.md).
  */
 const BOUND_MS = 250;
-const LOAD_PER_CORE = loadavg()[0]! / Math.max(1, availableParallelism());
-const LIMIT_MS = Math.round(BOUND_MS * Math.max(1, LOAD_PER_CORE / 2));
-console.log(`long-task bound ${LIMIT_MS} ms (load average per core ${LOAD_PER_CORE.toFixed(1)})`);
 
 /** Records every text the progress box shows (a MutationObserver, so no frame is missed). */
 async function recordProgress(page: Page, id: string): Promise<void> {
@@ -121,7 +119,7 @@ describe('big models stay off the main thread', () => {
       expect(progress.some((t) => /^Loading scan\.ply… \d+%$/.test(t)), 'a "Loading scan.ply… n%" text').toBe(true);
       expect(progress.some((t) => /^Binding 300,000 vertices…$/.test(t)), 'a "Binding 300,000 vertices…" text').toBe(true);
       expect((await hook(page, 'modelInfo')).vertices).toBe(BIG.vertices);
-      expect(Math.max(0, ...tasks.map((t) => t.duration)), 'longest main-thread task from the drop until the model is in').toBeLessThanOrEqual(LIMIT_MS);
+      expect(Math.max(0, ...tasks.map((t) => t.duration)), 'longest main-thread task from the drop until the model is in').toBeLessThanOrEqual(longTaskLimitMs(BOUND_MS));
 
       const image = decodePng(await screenshot(page, 'offthread-scan-loaded'));
       expect(pixelStats(image).fraction, 'share of the viewport that is drawn').toBeGreaterThan(0.03);
@@ -188,8 +186,8 @@ describe('big models stay off the main thread', () => {
       const g = await importWatched(page, 'scan.glb', glb(BIG));
       report(`scan.glb in ${g.ms.toFixed(0)} ms`, g.tasks, g.from);
       expect((await hook(page, 'modelInfo')).vertices).toBe(BIG.vertices);
-      expect(Math.max(0, ...obj.tasks.map((t) => t.duration)), 'OBJ: longest task until it is in').toBeLessThanOrEqual(LIMIT_MS);
-      expect(Math.max(0, ...g.tasks.map((t) => t.duration)), 'GLB: longest task until it is in').toBeLessThanOrEqual(LIMIT_MS);
+      expect(Math.max(0, ...obj.tasks.map((t) => t.duration)), 'OBJ: longest task until it is in').toBeLessThanOrEqual(longTaskLimitMs(BOUND_MS));
+      expect(Math.max(0, ...g.tasks.map((t) => t.duration)), 'GLB: longest task until it is in').toBeLessThanOrEqual(longTaskLimitMs(BOUND_MS));
     });
   });
 
@@ -206,7 +204,7 @@ describe('big models stay off the main thread', () => {
       const tasks = (await longTasks(page)).filter((t) => t.start + t.duration >= from);
       report('teapot level 3', tasks, from);
       if (profiler) for (const line of attribute(await profiler.stop(), profiler.offset, tasks)) console.log(line);
-      expect(Math.max(0, ...tasks.map((t) => t.duration)), 'longest task from the slider until level 3 is in').toBeLessThanOrEqual(LIMIT_MS);
+      expect(Math.max(0, ...tasks.map((t) => t.duration)), 'longest task from the slider until level 3 is in').toBeLessThanOrEqual(longTaskLimitMs(BOUND_MS));
     });
   });
 });

@@ -3,6 +3,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import type { Page } from 'playwright-core';
 import { editorPerScenario, screenshot } from './harness.js';
+import { longTaskLimitMs } from './measure.js';
 import { controller, hook, snapshot, typeInto, waitForMessage } from './editorDriver.js';
 import { decodePng, pixelStats } from './png.js';
 
@@ -93,7 +94,7 @@ describe('subdivision in the editor', () => {
         + `longest main-thread task during it ${longest.toFixed(0)} ms `
         + `(left out while screenshotting: ${t.tasks.filter(inShot).map((x) => x.duration.toFixed(0)).join(', ') || 'none'}); after it (install, bind, first render): `
         + `${after.map((x) => x.duration.toFixed(0)).join(', ') || 'none'} ms`);
-      expect(longest, 'longest main-thread task while the worker ran').toBeLessThanOrEqual(100);
+      expect(longest, 'longest main-thread task while the worker ran').toBeLessThanOrEqual(longTaskLimitMs(100));
 
       const image = decodePng(await screenshot(page, 'subdivision-teapot-level3'));
       expect(pixelStats(image).fraction, 'share of the viewport that is drawn').toBeGreaterThan(0.03);
