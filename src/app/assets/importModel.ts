@@ -1,10 +1,10 @@
-import type * as THREE from 'three';
+import * as THREE from 'three';
 import { importInWorker } from './import/importInWorker.js';
 import { describe, ImportCancelled, ModelImportError } from './import/modelImportError.js';
 import {
   checkReadableByIo, disposeTree, extensionOf, finishMeshes, gltfParsesInWorker, isGltf, parseModelBytes, rejectEarly,
 } from './import/parseModel.js';
-import { sceneFromArrays } from './import/sceneArrays.js';
+import { rebuildScene } from './sceneArrays.js';
 import { pauseEvery } from '../jobs/pause.js';
 
 export { IMPORT_EXTENSIONS } from './import/parseModel.js';
@@ -42,7 +42,7 @@ export async function importModelFile(
   let root: THREE.Group;
   if (useWorker && (!isGltf(extension) || gltfParsesInWorker(extension, bytes))) {
     const scene = await importInWorker({ fileName, extension, bytes, mode: 'parse' }, (f) => onProgress?.(f), signal);
-    root = sceneFromArrays(scene!);
+    root = asGroup(rebuildScene(scene!));
   } else {
     const check = useWorker
       ? importInWorker({ fileName, extension, bytes, mode: 'check' }, () => undefined, signal)
@@ -66,4 +66,12 @@ export async function importModelFile(
   root.name = root.name || fileName;
   onProgress?.(1);
   return root;
+}
+
+/** The rebuilt tree as the Group importModelFile returns (the parse's root is one; else wrapped). */
+function asGroup(root: THREE.Object3D): THREE.Group {
+  if ((root as THREE.Group).isGroup) return root as THREE.Group;
+  const group = new THREE.Group();
+  group.add(root);
+  return group;
 }

@@ -3,7 +3,7 @@ import { stringifyAnimation } from '../../../core/index.js';
 import type { MorphTargetReport } from '../../../io/morphTargets.js';
 import type { SceneModel } from '../../model.js';
 import { ExportWorkerClient } from './exportWorkerClient.js';
-import { describeScene, sceneTransferables } from './sceneArrays.js';
+import { describeScene, sceneTransferables } from '../sceneArrays.js';
 import { copyInSlices } from './sliceCopy.js';
 
 export interface AnimatedExport { blob: Blob; report: MorphTargetReport; warnings: string[] }

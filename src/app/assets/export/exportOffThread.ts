@@ -4,7 +4,7 @@ import type { SceneModel } from '../../model.js';
 import { ownFormatExport } from '../exportModel.js';
 import { ExportCancelled, ExportWorkerClient } from './exportWorkerClient.js';
 import type { ExportFormat } from './formats.js';
-import { describeScene, hasTexture, sceneTransferables, type TypedArray } from './sceneArrays.js';
+import { describeScene, hasTexture, sceneTransferables, type TypedArray } from '../sceneArrays.js';
 import { copyInSlices } from './sliceCopy.js';
 import { meshOnlyCopy } from './writeModel.js';
 
@@ -68,7 +68,7 @@ export async function exportOffThread(model: SceneModel, latticeText: string, fo
       if (!copy) throw new Error(`nothing to export: '${model.root.name || 'model'}' contains no mesh`);
       // the evaluated arrays are this export's own: they cross to the worker without a copy
       const owned = new Set(targets.flatMap((t) => [t.positions.buffer, t.normals?.buffer]).filter((b) => b !== undefined));
-      return describeScene(copy, job.ownLook, owned, copies);
+      return describeScene(copy, { ownLook: job.ownLook, owned, copies });
     }, targets);
     stage = 'writing';
     job.onProgress?.({ stage, fraction: null });

@@ -6,7 +6,7 @@ import { parseAnimation, parseLattice } from '../../../core/index.js';
 import { evaluateMeshes } from './evaluateMeshes.js';
 import { meshFormatOf } from '../../../io/meshFormat.js';
 import type { ExportReply, ExportRequest } from './protocol.js';
-import { rebuildScene } from './sceneArrays.js';
+import { rebuildScene } from '../sceneArrays.js';
 import { writeModel } from './writeModel.js';
 import { writeRestGlb } from './restGlb.js';
 import { MIME_TYPES } from './formats.js';

@@ -1,7 +1,7 @@
 import type { DeformTarget, LatticeOptions } from '../../../core/index.js';
 import type { MorphTargetReport } from '../../../io/morphTargets.js';
 import type { ExportFormat } from './formats.js';
-import type { SceneArrays } from './sceneArrays.js';
+import type { SceneArrays } from '../sceneArrays.js';
 
 /** Messages between the page and the export worker (typed arrays transferred, not copied). */
 export type ExportRequest =

@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { rebuildScene, type SceneArrays } from './sceneArrays.js';
+import { rebuildScene, type SceneArrays } from '../sceneArrays.js';
 import { writeModel } from './writeModel.js';
 
 /**

@@ -1,6 +1,6 @@
 import { ImportCancelled, ModelImportError } from './modelImportError.js';
 import type { ImportReply, ImportRequest } from './protocol.js';
-import type { SceneArrays } from './sceneArrays.js';
+import type { SceneArrays } from '../sceneArrays.js';
 
 /**
  * Runs one import request in a module worker. A copy of the bytes is transferred to it (the caller's

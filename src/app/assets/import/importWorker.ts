@@ -4,7 +4,7 @@
 import { ModelImportError } from './modelImportError.js';
 import { checkReadableByIo, finishMeshes, parseModelBytes } from './parseModel.js';
 import type { ImportReply, ImportRequest } from './protocol.js';
-import { sceneBuffers, sceneToArrays } from './sceneArrays.js';
+import { describeScene, sceneTransferables } from '../sceneArrays.js';
 
 /** The worker's global scope, typed narrowly (the project's lib is DOM, as in subdivisionWorker.ts). */
 interface WorkerScope {
@@ -30,8 +30,10 @@ scope.onmessage = async (event: MessageEvent<ImportRequest>) => {
     post({ type: 'progress', fraction: 0.65 });
     await checkReadableByIo(fileName, extension, bytes);
     post({ type: 'progress', fraction: 0.9 });
-    const scene = sceneToArrays(root);
-    post({ type: 'done', scene }, sceneBuffers(scene));
+    // the parse is this worker's own: its arrays cross as they are; bounds go along so the page need not
+    // compute them; interleaved glTF attributes cross as plain float32 arrays for the editor
+    const scene = describeScene(root, { owned: 'all', bounds: true, interleavedAsFloat32: true });
+    post({ type: 'done', scene }, sceneTransferables(scene));
   } catch (error) {
     post(error instanceof ModelImportError
       ? { type: 'error', message: error.message, problem: error.problem }

@@ -1,5 +1,5 @@
 import type { ImportExtension } from './parseModel.js';
-import type { SceneArrays } from './sceneArrays.js';
+import type { SceneArrays } from '../sceneArrays.js';
 
 /**
  * Messages between the page and the import worker. `parse`: the whole pipeline (OBJ, STL, PLY), the

@@ -9,7 +9,7 @@ import { fitLattice, parseLattice, stringifyLattice, type Lattice } from '../../
 import { EXPORT_FORMATS, exportSceneModel, type ExportFormat } from '../../../../src/app/assets/exportModel.js';
 import { ExportCancelled, exportOffThread, type ExportProgress, type ExportRunner } from '../../../../src/app/assets/export/exportOffThread.js';
 import { evaluateMeshes } from '../../../../src/app/assets/export/evaluateMeshes.js';
-import { rebuildScene } from '../../../../src/app/assets/export/sceneArrays.js';
+import { describeScene, rebuildScene } from '../../../../src/app/assets/sceneArrays.js';
 import { writeModel } from '../../../../src/app/assets/export/writeModel.js';
 import { createBuiltinModel } from '../../../../src/app/assets/builtinModels.js';
 import { importModelFile } from '../../../../src/app/assets/importModel.js';
@@ -20,7 +20,6 @@ import { meshFormatOf } from '../../../../src/io/meshFormat.js';
 import { installNodeShims } from '../../../assets/nodeShims.js';
 import { createAnimation, parseAnimation, stringifyAnimation } from '../../../../src/core/index.js';
 import { bakeAnimatedGlb, exportAnimatedGlb, restCopy } from '../../../../src/app/files/animatedExport.js';
-import { describeScene } from '../../../../src/app/assets/export/sceneArrays.js';
 import { writeRestGlb } from '../../../../src/app/assets/export/restGlb.js';
 
 installNodeShims();

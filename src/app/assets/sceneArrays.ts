@@ -1,9 +1,12 @@
-// A mesh-only three.js tree as plain data (typed arrays, numbers, strings) for the export worker, and
-// the tree rebuilt from it there. What the exporters read survives exactly: node names, transforms
-// (the same position/quaternion/scale numbers compose the same matrices), visibility, every attribute
-// (array type, item size, normalized, name), index, groups, morph targets, geometry and material
-// userData, and each material's own properties. Sharing survives too (one geometry, attribute or
-// material used twice is described once), so GLTFExporter writes the same accessors and materials.
+// A tree of meshes as plain data (typed arrays, numbers, strings) that crosses postMessage, and the tree
+// rebuilt from it. Both workers use it: the import worker describes what three's loaders parsed and the
+// page rebuilds it (no per-vertex work there); the page describes the export's mesh-only tree and the
+// export worker rebuilds it for three's exporters. What they read survives exactly: node kinds, names,
+// transforms (the same position/quaternion/scale numbers compose the same matrices), visibility and
+// userData, every attribute (array type, item size, normalized, name), index, groups, morph targets,
+// geometry and material userData, each material's own properties, and (on request) geometry bounds.
+// Sharing survives too (one geometry, attribute or material used twice is described once), so
+// GLTFExporter writes the same accessors and materials and the editor sees the same sharing.
 import * as THREE from 'three';
 
 export type TypedArray = Float32Array | Float64Array | Int8Array | Int16Array | Int32Array | Uint8Array | Uint16Array | Uint32Array | Uint8ClampedArray;
@@ -19,6 +22,10 @@ export interface GeometryArrays {
   index: number | null;
   groups: { start: number; count: number; materialIndex?: number }[];
   userData: unknown;
+  /** min xyz, max xyz; only with DescribeOptions.bounds */
+  box?: [number, number, number, number, number, number];
+  /** center xyz, radius; only with DescribeOptions.bounds */
+  sphere?: [number, number, number, number];
 }
 
 export interface MaterialArrays {
@@ -29,16 +36,19 @@ export interface MaterialArrays {
   colors: Record<string, [number, number, number]>;
   vectors: Record<string, [number, number]>;
   eulers: Record<string, [number, number, number, THREE.EulerOrder]>;
-  /** Names of properties holding a texture (set to null in the copy: the worker cannot carry images). */
+  /** Names of properties holding a texture (set to null in the copy: the arrays cannot carry images). */
   textures: string[];
 }
 
 export interface NodeArrays {
   name: string;
+  /** Group, Mesh or a plain Object3D (glTF nodes without a mesh). */
+  kind: 'group' | 'mesh' | 'object';
   position: [number, number, number];
   quaternion: [number, number, number, number];
   scale: [number, number, number];
   visible: boolean;
+  userData: unknown;
   children: NodeArrays[];
   mesh?: { geometry: number; material: number | number[] };
 }
@@ -50,18 +60,33 @@ export interface SceneArrays {
   attributes: AttributeArrays[];
 }
 
+export interface DescribeOptions {
+  /**
+   * Values that replace a material's own in the description (the model's own look under the editor's
+   * x-ray or wireframe); only properties the material has are replaced.
+   */
+  ownLook?: (material: THREE.Material) => Record<string, unknown>;
+  /**
+   * Buffers whose arrays go in as they are (the caller's own, to be transferred: no copy); 'all' for a
+   * tree that is all the caller's (the import worker's parse). Every other array is copied.
+   */
+  owned?: ReadonlySet<ArrayBufferLike> | 'all';
+  /** Source array -> a copy the caller made beforehand (a slice per task: see export/sliceCopy.ts). */
+  copies?: ReadonlyMap<ArrayLike<number>, TypedArray>;
+  /** Carry each geometry's bounding box and sphere (computed where missing), so the receiver need not. */
+  bounds?: boolean;
+  /**
+   * Interleaved attributes unpacked as float32 values, normalisation undone (the import: the editor
+   * deforms and reads plain float arrays). Default: de-interleaved in their own array type and flag.
+   */
+  interleavedAsFloat32?: boolean;
+}
+
 /** Material fields never copied: identity and bookkeeping (id is read-only; listeners belong to the page). */
 const SKIPPED = new Set(['id', 'version', '_listeners', 'defines', 'uniforms', 'clippingPlanes']);
 
-/**
- * Describes the mesh-only tree `root` (meshOnlyCopy). `ownLook` gives values that replace a material's
- * own in the copy (the model's own look under the editor's x-ray or wireframe); only properties the
- * material has are replaced. Every array is a copy, so the description can be transferred, except
- * those whose buffer is in `owned` (the caller's own, to be transferred as they are: no copy) and those
- * in `copies` (source array -> a copy the caller made beforehand, a slice per task: see sliceCopy.ts).
- */
-export function describeScene(root: THREE.Object3D, ownLook?: (material: THREE.Material) => Record<string, unknown>,
-  owned: ReadonlySet<ArrayBufferLike> = new Set(), copies: ReadonlyMap<ArrayLike<number>, TypedArray> = new Map()): SceneArrays {
+/** Describes the tree under `root` (see the file comment and DescribeOptions). */
+export function describeScene(root: THREE.Object3D, options: DescribeOptions = {}): SceneArrays {
   const scene: SceneArrays = { root: undefined as never, geometries: [], materials: [], attributes: [] };
   const geometryIds = new Map<THREE.BufferGeometry, number>();
   const attributeIds = new Map<THREE.BufferAttribute | THREE.InterleavedBufferAttribute, number>();
@@ -69,7 +94,7 @@ export function describeScene(root: THREE.Object3D, ownLook?: (material: THREE.M
   const attributeId = (a: THREE.BufferAttribute | THREE.InterleavedBufferAttribute): number => {
     let id = attributeIds.get(a);
     if (id === undefined) {
-      id = scene.attributes.push(attributeArrays(a, owned, copies)) - 1;
+      id = scene.attributes.push(attributeArrays(a, options)) - 1;
       attributeIds.set(a, id);
     }
     return id;
@@ -79,7 +104,7 @@ export function describeScene(root: THREE.Object3D, ownLook?: (material: THREE.M
     if (id === undefined) {
       const morph: Record<string, number[]> = {};
       for (const [name, list] of Object.entries(g.morphAttributes)) morph[name] = list.map(attributeId);
-      id = scene.geometries.push({
+      const d: GeometryArrays = {
         name: g.name,
         attributes: Object.fromEntries(Object.entries(g.attributes).map(([name, a]) => [name, attributeId(a)])),
         morphAttributes: morph,
@@ -87,7 +112,15 @@ export function describeScene(root: THREE.Object3D, ownLook?: (material: THREE.M
         index: g.index ? attributeId(g.index) : null,
         groups: g.groups.map((x) => ({ ...x })),
         userData: plainCopy(g.userData),
-      }) - 1;
+      };
+      if (options.bounds) {
+        if (!g.boundingBox) g.computeBoundingBox();
+        if (!g.boundingSphere) g.computeBoundingSphere();
+        const b = g.boundingBox!, s = g.boundingSphere!;
+        d.box = [b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z];
+        d.sphere = [s.center.x, s.center.y, s.center.z, s.radius];
+      }
+      id = scene.geometries.push(d) - 1;
       geometryIds.set(g, id);
     }
     return id;
@@ -96,22 +129,24 @@ export function describeScene(root: THREE.Object3D, ownLook?: (material: THREE.M
     let id = materialIds.get(m);
     if (id === undefined) {
       const d = materialArrays(m);
-      for (const [key, value] of Object.entries(ownLook?.(m) ?? {})) if (key in m) d.values[key] = value;
+      for (const [key, value] of Object.entries(options.ownLook?.(m) ?? {})) if (key in m) d.values[key] = value;
       id = scene.materials.push(d) - 1;
       materialIds.set(m, id);
     }
     return id;
   };
   const node = (o: THREE.Object3D): NodeArrays => {
+    const mesh = o as THREE.Mesh;
     const n: NodeArrays = {
       name: o.name,
+      kind: mesh.isMesh ? 'mesh' : (o as THREE.Group).isGroup ? 'group' : 'object',
       position: o.position.toArray() as NodeArrays['position'],
       quaternion: o.quaternion.toArray() as NodeArrays['quaternion'],
       scale: o.scale.toArray() as NodeArrays['scale'],
       visible: o.visible,
+      userData: plainCopy(o.userData),
       children: o.children.map(node),
     };
-    const mesh = o as THREE.Mesh;
     if (mesh.isMesh) {
       const material = mesh.material;
       n.mesh = { geometry: geometryId(mesh.geometry), material: Array.isArray(material) ? material.map(materialId) : materialId(material) };
@@ -122,17 +157,19 @@ export function describeScene(root: THREE.Object3D, ownLook?: (material: THREE.M
   return scene;
 }
 
-/** The buffers of `scene` (each once), for postMessage's transfer list. */
+/** The buffers of `scene` (each once), for postMessage's transfer list (shared memory is not transferred). */
 export function sceneTransferables(scene: SceneArrays): ArrayBuffer[] {
-  return [...new Set(scene.attributes.map((a) => a.array.buffer as ArrayBuffer))];
+  const out = new Set<ArrayBuffer>();
+  for (const a of scene.attributes) if (a.array.buffer instanceof ArrayBuffer) out.add(a.array.buffer);
+  return [...out];
 }
 
-/** Whether a material holds a texture (GLTFExporter would write its image; the worker cannot carry it). */
+/** Whether a material holds a texture (GLTFExporter would write its image; the arrays cannot carry it). */
 export function hasTexture(material: THREE.Material): boolean {
   return Object.values(material).some((v) => (v as THREE.Texture | null)?.isTexture === true);
 }
 
-/** The tree `describeScene` described, rebuilt (in the worker), world matrices updated. */
+/** The tree `describeScene` described, rebuilt (wrapping the arrays, no per-vertex work), world matrices updated. */
 export function rebuildScene(scene: SceneArrays): THREE.Object3D {
   const attributes = scene.attributes.map((a) => {
     const attribute = new THREE.BufferAttribute(a.array, a.itemSize, a.normalized);
@@ -149,18 +186,21 @@ export function rebuildScene(scene: SceneArrays): THREE.Object3D {
     if (d.index !== null) g.setIndex(attributes[d.index]!);
     for (const x of d.groups) g.addGroup(x.start, x.count, x.materialIndex);
     g.userData = d.userData as Record<string, unknown>;
+    if (d.box) g.boundingBox = new THREE.Box3(new THREE.Vector3(d.box[0], d.box[1], d.box[2]), new THREE.Vector3(d.box[3], d.box[4], d.box[5]));
+    if (d.sphere) g.boundingSphere = new THREE.Sphere(new THREE.Vector3(d.sphere[0], d.sphere[1], d.sphere[2]), d.sphere[3]);
     return g;
   });
   const materials = scene.materials.map(rebuildMaterial);
   const node = (n: NodeArrays): THREE.Object3D => {
     const o = n.mesh
       ? new THREE.Mesh(geometries[n.mesh.geometry], Array.isArray(n.mesh.material) ? n.mesh.material.map((i) => materials[i]!) : materials[n.mesh.material])
-      : new THREE.Group();
+      : n.kind === 'object' ? new THREE.Object3D() : new THREE.Group();
     o.name = n.name;
     o.position.fromArray(n.position);
     o.quaternion.fromArray(n.quaternion);
     o.scale.fromArray(n.scale);
     o.visible = n.visible;
+    o.userData = n.userData as Record<string, unknown>;
     for (const c of n.children) o.add(node(c));
     return o;
   };
@@ -169,19 +209,29 @@ export function rebuildScene(scene: SceneArrays): THREE.Object3D {
   return root;
 }
 
-function attributeArrays(a: THREE.BufferAttribute | THREE.InterleavedBufferAttribute, owned: ReadonlySet<ArrayBufferLike>,
-  copies: ReadonlyMap<ArrayLike<number>, TypedArray>): AttributeArrays {
+function attributeArrays(a: THREE.BufferAttribute | THREE.InterleavedBufferAttribute, options: DescribeOptions): AttributeArrays {
   if ((a as THREE.InterleavedBufferAttribute).isInterleavedBufferAttribute) {
-    // de-interleaved: the exporters read components one by one, so they write the same values
     const src = a as THREE.InterleavedBufferAttribute;
+    const n = src.count, size = src.itemSize;
+    if (options.interleavedAsFloat32) {
+      // getComponent undoes the normalisation, so the copy is not normalised
+      const out = new Float32Array(n * size);
+      for (let i = 0; i < n; i++) for (let c = 0; c < size; c++) out[i * size + c] = src.getComponent(i, c);
+      return { array: out, itemSize: size, normalized: false, name: src.name };
+    }
+    // de-interleaved, the stored values as they are (the exporters read components one by one, so
+    // they write the same values); not getComponent, which would denormalise into an integer array
     const Ctor = src.array.constructor as new (n: number) => TypedArray;
-    const out = new Ctor(src.count * src.itemSize);
-    for (let i = 0; i < src.count; i++) for (let c = 0; c < src.itemSize; c++) out[i * src.itemSize + c] = src.getComponent(i, c);
-    return { array: out, itemSize: src.itemSize, normalized: src.normalized, name: src.name };
+    const out = new Ctor(n * size);
+    const { array, stride } = src.data;
+    for (let i = 0; i < n; i++) for (let c = 0; c < size; c++) out[i * size + c] = array[i * stride + src.offset + c]!;
+    return { array: out, itemSize: size, normalized: src.normalized, name: src.name };
   }
   const b = a as THREE.BufferAttribute;
   const array = b.array as TypedArray;
-  return { array: owned.has(array.buffer) ? array : copies.get(array) ?? array.slice(), itemSize: b.itemSize, normalized: b.normalized, name: b.name };
+  const { owned = new Set(), copies } = options;
+  const own = owned === 'all' || owned.has(array.buffer);
+  return { array: own ? array : copies?.get(array) ?? array.slice(), itemSize: b.itemSize, normalized: b.normalized, name: b.name };
 }
 
 function materialArrays(m: THREE.Material): MaterialArrays {
@@ -211,7 +261,7 @@ function materialArrays(m: THREE.Material): MaterialArrays {
 
 function rebuildMaterial(d: MaterialArrays): THREE.Material {
   const Ctor = (THREE as unknown as Record<string, unknown>)[d.type];
-  if (typeof Ctor !== 'function') throw new Error(`export: cannot rebuild a material of type '${d.type}'`);
+  if (typeof Ctor !== 'function') throw new Error(`sceneArrays: cannot rebuild a material of type '${d.type}'`);
   const m = new (Ctor as new () => THREE.Material)() as unknown as Record<string, unknown>;
   for (const [key, value] of Object.entries(d.values)) m[key] = value;
   for (const [key, [r, g, b]] of Object.entries(d.colors)) {
