@@ -35,15 +35,14 @@ async function withEditor(run: (e: CompositedEditor) => Promise<void>): Promise<
  */
 const BIG = gridSphere(299, 1000);
 /**
- * The issue's goal is 100 ms. On this shared 2-core machine the longest task of the new path measures
- * 56–150 ms at a load average of 5–8 (GC, wrapping 300k vertices, the surface tool's triangle list, the
- * first draw), the old path's 390–670 ms at ~1.5; the bound sits between, so the test fails on a regression
- * without failing on load. Long tasks are wall-clock: with more runnable threads than cores (other test
- * files, other builds) the page's main thread waits for a core inside its tasks, so above a load average of
- * one per core the bound grows with it (measure.ts longTaskLimitMs, printed). The measured numbers are
- * printed (and in docs/editor.md).
+ * The issue's bound: no main-thread task over 100 ms. The old path spent 390–1230 ms in single tasks on
+ * these files; the new one's longest task measured 54–73 ms at a load average of 1.2–1.4 per core (none over
+ * 50 ms for the PLY and the level-3 install), 56–150 ms at 2.5–6 per core. Long tasks are wall-clock: with
+ * more runnable threads than cores (other test files, other builds) the page's main thread waits for a core
+ * inside its tasks, so above a load average of one per core the bound grows with it (measure.ts
+ * longTaskLimitMs, printed). The measured numbers are printed (and in docs/editor.md).
  */
-const BOUND_MS = 250;
+const BOUND_MS = 100;
 
 /** Records every text the progress box shows (a MutationObserver, so no frame is missed). */
 async function recordProgress(page: Page, id: string): Promise<void> {
