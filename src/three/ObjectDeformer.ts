@@ -2,38 +2,10 @@ import * as THREE from 'three';
 import type { DeformTarget, Lattice } from '../core/index.js';
 import { CpuDeformBackend, type BindHints, type DeformBackend, type DeformBinding, type ShaderDeformation } from './DeformBackend.js';
 import { volumeColors } from './volumeColors.js';
+import { collectMeshes, ensureFloat32, isIdentity, type BoundMesh } from './boundMesh.js';
 
 /** Name of the det J colour attribute, so it is never mistaken for the model's own colours. */
 const VOLUME_COLOR_NAME = 'latticework:volume';
-
-/** One mesh of the model, bound to the lattice in the model root's space. */
-interface BoundMesh {
-  mesh: THREE.Mesh;
-  geometry: THREE.BufferGeometry;
-  count: number;
-  /** mesh local -> root space; null when it is the identity (then the core writes straight into the attributes). */
-  toRoot: THREE.Matrix4 | null;
-  toLocal: THREE.Matrix4 | null;
-  /** normals root -> local: the transpose of toRoot's 3x3 (inverse of the normal matrix). */
-  normalToLocal: THREE.Matrix3 | null;
-  restPositions: Float32Array; // root space
-  restNormals: Float32Array | null; // root space
-  binding: DeformBinding | null;
-  /**
-   * Root space buffers the core writes. CPU backend: the attribute arrays themselves when toRoot is null.
-   * Shader backend: separate buffers (made on first settle), never the attributes, which keep the rest shape.
-   */
-  target: DeformTarget;
-  /** Shader backend: the settled CPU shape in mesh space, for exports (the target itself when toRoot is null). */
-  local: DeformTarget | null;
-  /** Shader backend: attributes attach added (the local coordinates): left out of exports. */
-  added: string[];
-  detJ: Float32Array;
-  /** The model's own vertex colours (or null), put back whenever the volume colours are off. */
-  ownColor: THREE.BufferAttribute | THREE.InterleavedBufferAttribute | null;
-  /** The det J colours, shown in place of ownColor while volume colours are on. */
-  volumeColor: THREE.BufferAttribute | null;
-}
 
 export interface DeformResult {
   /** ms spent in the core (binding.sync / evaluate), summed over meshes. */
@@ -46,39 +18,6 @@ export interface DeformResult {
 
 /** What a shader binding's update/sync get as their target: they do not write it. */
 const EMPTY_TARGET: DeformTarget = Object.freeze({ positions: new Float32Array(0) });
-
-function isIdentity(m: THREE.Matrix4): boolean {
-  const e = m.elements;
-  const id = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
-  for (let i = 0; i < 16; i++) if (Math.abs(e[i]! - id[i]!) > 1e-12) return false;
-  return true;
-}
-
-/** Makes sure the attribute is a plain (non-interleaved, non-normalized) Float32 BufferAttribute. */
-function ensureFloat32(geometry: THREE.BufferGeometry, name: string): THREE.BufferAttribute | null {
-  const attr = geometry.getAttribute(name) as THREE.BufferAttribute | THREE.InterleavedBufferAttribute | undefined;
-  if (!attr) return null;
-  if (attr instanceof THREE.BufferAttribute && attr.array instanceof Float32Array && !attr.normalized) return attr;
-  const n = attr.count;
-  const size = attr.itemSize;
-  const out = new Float32Array(n * size);
-  for (let i = 0; i < n; i++) {
-    for (let c = 0; c < size; c++) out[i * size + c] = attr.getComponent(i, c);
-  }
-  const fresh = new THREE.BufferAttribute(out, size);
-  geometry.setAttribute(name, fresh);
-  return fresh;
-}
-
-/** Collects the meshes of a model in traversal order. */
-export function collectMeshes(root: THREE.Object3D): THREE.Mesh[] {
-  const meshes: THREE.Mesh[] = [];
-  root.traverse((o) => {
-    const m = o as THREE.Mesh;
-    if (m.isMesh && m.geometry && m.geometry.getAttribute('position')) meshes.push(m);
-  });
-  return meshes;
-}
 
 /**
  * Binds every mesh under `root` to one lattice that lives in root's space. Each mesh's rest positions are

@@ -1,5 +1,6 @@
 export { CpuDeformBackend, type DeformBackend, type DeformBinding } from './DeformBackend.js';
-export { ObjectDeformer, collectMeshes, type DeformResult } from './ObjectDeformer.js';
+export { ObjectDeformer, type DeformResult } from './ObjectDeformer.js';
+export { collectMeshes } from './boundMesh.js';
 export { LatticeHelper, latticeEdges, type LatticeHelperColors } from './LatticeHelper.js';
 export { EvaluationPointsHelper } from './EvaluationPointsHelper.js';
 export { volumeColor, volumeColors } from './volumeColors.js';

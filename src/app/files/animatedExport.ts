@@ -10,7 +10,7 @@ import type { LatticeAnimation } from '../../core/index.js';
 import { encodeGlb, gltfIO } from '../../io/meshBytes.js';
 import { bakeMorphAnimation } from '../../io/morphBake.js';
 import type { MorphTargetReport } from '../../io/morphTargets.js';
-import { collectMeshes } from '../../three/ObjectDeformer.js';
+import { collectMeshes } from '../../three/boundMesh.js';
 import type { SceneModel } from '../model.js';
 
 export interface AnimatedGlb {

@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { collectMeshes } from '../../three/ObjectDeformer.js';
+import { collectMeshes } from '../../three/boundMesh.js';
 import type { SceneModel } from '../model.js';
 import { snapToGrid } from './snapToGrid.js';
 
