@@ -230,9 +230,7 @@ export class ObjectDeformer {
     let o = 0;
     this.settle();
     for (const m of this.meshes) {
-      // what the mesh holds (the settled shape's mesh-space buffer with a shader backend), through toRoot
-      const arr = this.inShader ? (m.local!.positions as Float32Array)
-        : (m.geometry.getAttribute('position') as THREE.BufferAttribute).array as Float32Array;
+      const arr = this.shownPositions(m);
       if (!m.toRoot) out.set(arr, o);
       else for (let i = 0; i < m.count; i++) v.fromArray(arr, 3 * i).applyMatrix4(m.toRoot).toArray(out, o + 3 * i);
       o += 3 * m.count;
@@ -249,8 +247,7 @@ export class ObjectDeformer {
     out[0] = out[1] = out[2] = Infinity;
     out[3] = out[4] = out[5] = -Infinity;
     for (const m of this.meshes) {
-      const a = this.inShader ? (m.local!.positions as Float32Array)
-        : (m.geometry.getAttribute('position') as THREE.BufferAttribute).array as Float32Array;
+      const a = this.shownPositions(m);
       const e = m.toRoot?.elements; // affine: no perspective divide
       for (let i = 0; i < 3 * m.count; i += 3) {
         let x = a[i]!, y = a[i + 1]!, z = a[i + 2]!;
@@ -269,6 +266,12 @@ export class ObjectDeformer {
       }
     }
     return out;
+  }
+
+  /** The deformed shape in mesh space as the mesh holds it: the settled CPU copy with a shader backend. */
+  private shownPositions(m: BoundMesh): Float32Array {
+    return this.inShader ? (m.local!.positions as Float32Array)
+      : (m.geometry.getAttribute('position') as THREE.BufferAttribute).array as Float32Array;
   }
 
   /** Turns the det J colour attribute on or off (the caller chooses materials that show vertex colours). */
