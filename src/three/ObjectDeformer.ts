@@ -157,6 +157,11 @@ export class ObjectDeformer {
     return (Array.isArray(material) ? material.map(copy) : copy(material)) as M;
   }
 
+  /** Whether the CPU shape is up to date (always with a CPU backend): reading it now costs no evaluation. */
+  get cpuShapeCurrent(): boolean {
+    return !this.inShader || !this.stale || !this.told;
+  }
+
   /**
    * Shader backend: evaluates the CPU shape (positions and normals, mesh and root space) by the core for the
    * lattice last told, unless it is already up to date; the edit path only marks it out of date, so this runs

@@ -79,6 +79,7 @@ export class SurfaceRoom implements SurfacePanelHost {
         deformed: () => host.model()?.deformer.deformedPositionsInRoot() ?? null,
         lattice: () => host.lattice(),
         busy: () => host.editing(),
+        deformedAtHand: () => host.model()?.deformer.cpuShapeCurrent ?? true,
       },
       (n) => host.showVolume(n),
     );

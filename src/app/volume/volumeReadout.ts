@@ -26,7 +26,8 @@ export function volumeText(n: VolumeNumbers | null): string {
 /**
  * The volume readout, computed when the deformation settles rather than per frame (signedVolume is
  * ~36 ms at 1M vertices): `changed()` after each deform schedules one computation `delay` ms later
- * (throttled: further changes in that window ride along). Closedness is decided once per model.
+ * (throttled: further changes in that window ride along). During an edit it updates live only where
+ * that is cheap: the CPU backend's shape, at most `liveLimit` vertices. Closedness is decided once per model.
  */
 export class VolumeReadout {
   private mesh: ModelTriangles | null = null;
@@ -41,8 +42,13 @@ export class VolumeReadout {
     private readonly source: {
       deformed(): Float32Array | null;
       lattice(): Lattice | null;
-      /** An edit is running: above `liveLimit` vertices the readout waits for its end. */
+      /** An edit is running: above `liveLimit` vertices, or when `deformed()` would evaluate, the readout waits for its end. */
       busy?(): boolean;
+      /**
+       * Whether `deformed()` is at hand (the CPU backend's live shape) rather than a full evaluation by the
+       * core (the GPU backend's CPU shape, out of date while the vertex shader deforms): absent = at hand.
+       */
+      deformedAtHand?(): boolean;
     },
     private readonly show: (n: VolumeNumbers) => void,
     private readonly delay = 200,
@@ -95,8 +101,10 @@ export class VolumeReadout {
   changed(): void {
     if (this.timer !== undefined) return;
     const tick = () => {
-      // big models: reading back and summing ~1M vertices mid-drag would cost the drag frames
-      if (this.source.busy?.() && (this.mesh?.vertexCount ?? 0) > this.liveLimit) {
+      // mid-edit, only a sum over a live CPU shape of a modest model: evaluating the shape on the CPU (the
+      // GPU backend: ~20 ms at 100k vertices) or summing ~1M vertices would cost the drag frames
+      const costly = (this.mesh?.vertexCount ?? 0) > this.liveLimit || this.source.deformedAtHand?.() === false;
+      if (this.source.busy?.() && costly) {
         this.timer = setTimeout(tick, this.delay);
         return;
       }

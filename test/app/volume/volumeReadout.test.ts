@@ -69,4 +69,38 @@ describe('VolumeReadout on big models', () => {
       vi.useRealTimers();
     }
   });
+
+  it('waits for the edit to end when reading the shape would evaluate it (GPU backend), live otherwise', () => {
+    vi.useFakeTimers();
+    try {
+      const g = new THREE.SphereGeometry(1, 8, 4);
+      const rest = new Float32Array(g.getAttribute('position').array as Float32Array);
+      const mesh = { rest, index: Uint32Array.from(g.index!.array), vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
+      const lattice = fitLattice(rest, { counts: [2, 2, 2] });
+      let busy = true;
+      let atHand = false;
+      let reads = 0;
+      const shown: unknown[] = [];
+      const deformed = () => { reads++; return rest; };
+      // a small model (under the live limit of 1000 vertices)
+      const r = new VolumeReadout({ deformed, lattice: () => lattice, busy: () => busy, deformedAtHand: () => atHand }, (n) => shown.push(n), 100, 1000);
+      r.setMesh(mesh);
+      vi.advanceTimersByTime(1000);
+      expect(shown).toHaveLength(0);
+      expect(reads).toBe(0); // the shape was never asked for mid-edit
+      atHand = true; // the CPU backend: the live shape costs nothing to read
+      vi.advanceTimersByTime(150);
+      expect(shown).toHaveLength(1);
+      r.changed();
+      atHand = false;
+      vi.advanceTimersByTime(500);
+      expect(shown).toHaveLength(1);
+      busy = false;
+      vi.advanceTimersByTime(150);
+      expect(shown).toHaveLength(2);
+      r.dispose();
+    } finally {
+      vi.useRealTimers();
+    }
+  });
 });
