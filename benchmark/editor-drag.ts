@@ -4,6 +4,11 @@
 //   npm run bench:editor -- --backend gpu --vertices 1000000,10000000 --steps 20 --build
 //   --dist DIR[,DIR]  serve other builds of the editor (e.g. a copy of dist-app from before a change, then
 //                     dist-app): each size and backend runs on each build in turn, in the same run
+//   --warm N          first drag a small sphere (20k vertices) N steps in the same page, untimed (default
+//                     200; 0 = measure the page's first drag): V8 optimizes a function only after it has run
+//                     many times, and a few steps a few seconds apart (SwiftShader's frames at 1M) would
+//                     otherwise time three.js's render loop in the interpreter, which no session that has
+//                     orbited or dragged for a second does
 //   --profile FILE    record a CDP CPU profile of the drag steps (FILE.cpuprofile, for DevTools) and print
 //                     where the main thread's time went (build with `--minify false` for readable names)
 // Per drag step it reports the JS main-thread time from the pointer event to the draw call issued: the
@@ -85,7 +90,10 @@ async function heapMB(page: Page): Promise<number> {
   return (usage.usedSize + (usage.backingStorageSize ?? 0)) / MB;
 }
 
-async function runOne(browser: Browser, url: string, backend: Backend, vertices: number, steps: number): Promise<Run | undefined> {
+/** Vertices of the sphere the warm-up drags: small, so its frames take milliseconds in SwiftShader. */
+const WARM_MODEL_VERTICES = 20_000;
+
+async function runOne(browser: Browser, url: string, backend: Backend, vertices: number, steps: number, warm: number): Promise<Run | undefined> {
   const context = await browser.newContext({ viewport: VIEWPORT });
   try {
     const page = await context.newPage();
@@ -93,6 +101,10 @@ async function runOne(browser: Browser, url: string, backend: Backend, vertices:
     await page.goto(`${editorUrl(url)}&backend=${backend}`);
     await waitForReady(page);
     const active = await hook(page, 'backend');
+    if (warm > 0) {
+      await hook(page, 'setModel', 'sphere', { detail: WARM_MODEL_VERTICES });
+      if (!(await dragGizmoStepwise(page, warm, undefined, 1))) console.log(`  ${backend}: the warm-up drag found no gizmo handle`);
+    }
     const t0 = Date.now();
     await hook(page, 'setModel', 'sphere', { detail: vertices });
     // a 10M-vertex model takes longer to build and bind than the tests' ready timeout on a loaded machine
@@ -101,7 +113,8 @@ async function runOne(browser: Browser, url: string, backend: Backend, vertices:
     const loadS = (Date.now() - t0) / 1000;
     const heaps = [await heapMB(page)];
     const info = await hook(page, 'modelInfo');
-    console.log(`  ${backend}: ${info.vertices.toLocaleString('en-US')} vertices loaded and bound in ${loadS.toFixed(1)} s (backend ${active}); dragging…`);
+    const isolated = await page.evaluate(() => globalThis.crossOriginIsolated);
+    console.log(`  ${backend}: ${info.vertices.toLocaleString('en-US')} vertices loaded and bound in ${loadS.toFixed(1)} s (backend ${active}, cross-origin isolated: ${isolated}); dragging…`);
     const profileFile = option('profile');
     let cdp: CDPSession | undefined;
     if (profileFile) {
@@ -135,12 +148,14 @@ async function main(): Promise<void> {
   const backends = (option('backend') ?? 'gpu,cpu').split(',') as Backend[];
   const sizes = (option('vertices') ?? '1000000,10000000').split(',').map(Number);
   const stepsOption = option('steps');
+  const warm = Number(option('warm') ?? 200);
   if (process.argv.includes('--build') || !existsSync(join(DIST_APP, 'index.html'))) {
     console.log('building dist-app (vite build)…');
     execFileSync('npx', ['vite', 'build', '--logLevel', 'warn'], { cwd: REPO_ROOT, stdio: 'inherit' });
   }
   const dists = (option('dist') ?? DIST_APP).split(',').map((d) => resolve(d));
-  const servers = await Promise.all(dists.map((d) => serveStatic(d)));
+  // cross-origin isolated, as `npm start` serves the editor: performance.now() then counts in 5 µs, not 100 µs
+  const servers = await Promise.all(dists.map((d) => serveStatic(d, { isolated: true })));
   const label = (i: number) => (dists.length > 1 ? ` (${dists[i]!.split('/').pop()})` : '');
   const runs: Run[] = [];
   let version = '';
@@ -153,7 +168,7 @@ async function main(): Promise<void> {
         try {
           // SwiftShader shades every vertex of every frame on the CPU (seconds a frame at 1M on the GPU path): few steps
           const steps = stepsOption ? Number(stepsOption) : vertices > 2_000_000 ? 3 : 8;
-          const run = await runOne(browser, server.url, backend, vertices, steps);
+          const run = await runOne(browser, server.url, backend, vertices, steps, warm);
           if (run) {
             runs.push({ ...run, active: run.active + label(d) });
             console.log(`  ${stepRow(runs.at(-1)!)}`); // as it comes: a later run may not finish
@@ -166,7 +181,7 @@ async function main(): Promise<void> {
   } finally {
     for (const server of servers) await server.close();
   }
-  console.log(`\nlatticework editor drag — sphere, 4×4×4 Bernstein, one point dragged by the gizmo; Chromium ${version} (SwiftShader)\n`);
+  console.log(`\nlatticework editor drag — sphere, 4×4×4 Bernstein, one point dragged by the gizmo; Chromium ${version} (SwiftShader); ${warm > 0 ? `after a ${warm}-step warm-up drag on a ${WARM_MODEL_VERTICES.toLocaleString('en-US')}-vertex sphere` : 'the page\'s first drag (no warm-up)'}\n`);
   console.log('| backend | vertices | steps | JS per step median / p95 / max ms | handlers / edit into scene / renderer.render ms (medians) | draw calls | SwiftShader frame wall median ms | load+bind s | CPU shape at edit end ms |');
   console.log('|---|---:|---:|---:|---:|---:|---:|---:|---:|');
   for (const r of runs) {
@@ -184,13 +199,14 @@ async function main(): Promise<void> {
  * increments; after each, waits for the point to move and the frame that brings the edit in to be drawn.
  * Per step: JS ms = pointermove handlers + that frame's main-thread work; wall ms = move -> frame drawn.
  */
-async function dragGizmoStepwise(page: Page, steps: number, profiler?: CDPSession): Promise<{ steps: number[]; handlers: number[]; edits: number[]; renders: number[]; walls: number[]; drawCalls: number[] } | undefined> {
+async function dragGizmoStepwise(page: Page, steps: number, profiler?: CDPSession, stepPx = 3): Promise<{ steps: number[]; handlers: number[]; edits: number[]; renders: number[]; walls: number[]; drawCalls: number[] } | undefined> {
   const counts = JSON.parse(await hook(page, 'latticeJson')).counts as Vec3;
   const index = (counts[0] - 1) * counts[1] * counts[2] + (counts[1] - 1) * counts[2] + (counts[2] - 1); // top corner
   const [x, y] = await hook(page, 'controlPointToScreen', index);
   await page.mouse.click(x, y);
   if (!(await hook(page, 'selection')).includes(index)) return undefined;
   await page.evaluate(() => {
+    if ((window as any).__dragProbe) return; // installed by the warm-up drag
     const probe = { t0: 0, handlerMs: 0 };
     (window as any).__dragProbe = probe;
     window.addEventListener('pointermove', () => { probe.t0 = performance.now(); }, { capture: true });
@@ -212,7 +228,7 @@ async function dragGizmoStepwise(page: Page, steps: number, profiler?: CDPSessio
     for (let s = 1; s <= steps; s++) {
       const framesBefore = (await hook(page, 'frameTiming')).frames;
       const t0 = Date.now();
-      await page.mouse.move(start[0] + dir[0] * 3 * s, start[1] + dir[1] * 3 * s);
+      await page.mouse.move(start[0] + dir[0] * stepPx * s, start[1] + dir[1] * stepPx * s);
       const moved = await page.waitForFunction(([i, old, f]) => {
         const api = (window as any).__latticework;
         const p = api.controlPoint(i) as number[];

@@ -11,8 +11,16 @@ const MIME: Record<string, string> = {
 
 export interface StaticServer { url: string; close(): Promise<void> }
 
-/** Serves a built folder (dist-app) on a free 127.0.0.1 port; unknown paths fall back to index.html. */
-export async function serveStatic(root: string): Promise<StaticServer> {
+/** The headers `npm start` and `vite preview` send (vite.config.ts): SharedArrayBuffer, and 5 µs timers. */
+const ISOLATION = { 'cross-origin-opener-policy': 'same-origin', 'cross-origin-embedder-policy': 'require-corp' };
+
+/**
+ * Serves a built folder (dist-app) on a free 127.0.0.1 port; unknown paths fall back to index.html.
+ * `isolated`: send the cross-origin isolation headers, as the editor's own servers do (the tests mostly
+ * run without them, which is the editor's single-threaded fallback).
+ */
+export async function serveStatic(root: string, options: { isolated?: boolean } = {}): Promise<StaticServer> {
+  const extra = options.isolated ? ISOLATION : {};
   const base = resolve(root);
   const server: Server = createServer(async (request, response) => {
     const path = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
@@ -28,7 +36,7 @@ export async function serveStatic(root: string): Promise<StaticServer> {
     }
     try {
       const body = await readFile(file);
-      response.writeHead(200, { 'content-type': MIME[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
+      response.writeHead(200, { 'content-type': MIME[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store', ...extra });
       response.end(body);
     } catch {
       response.writeHead(404).end('not found');
