@@ -39,8 +39,10 @@ export interface LatticeworkHook {
   setBackend(name: 'cpu' | 'gpu'): Promise<void>;
   /** Main-thread ms of the last drawn frame: bringing edits in (beforeFrame) and renderer.render. */
   frameTiming(): { beforeFrameMs: number; renderMs: number; drawCalls: number; frames: number };
-  /** Handles of the gizmo's current mode in the scene (a drag shows only the dragged one). */
+  /** Handles of the gizmo's current mode drawn now (none during a drag). */
   gizmoHandles(): number;
+  /** The constraint axes a gizmo drag draws in the gizmo's place ('Y', 'XY'; '' when none). */
+  dragAxes(): string;
   /** Brings the CPU shape up to date (what an export does first; the GPU backend evaluates on the CPU here). Returns ms. */
   settle(): number;
   /** The timeline (browser tests drive it with the mouse and keys; this only reads). */
@@ -198,6 +200,7 @@ function createTestHook(editor: Editor): LatticeworkHook {
     setBackend: (name) => editor.setBackend(name),
     frameTiming: () => ({ ...editor.viewport.timing }),
     gizmoHandles: () => editor.gizmo.handleCount(),
+    dragAxes: () => editor.gizmo.dragAxes.axes,
     settle: () => editor.model?.deformer.settle() ?? 0,
   };
 }

@@ -69,19 +69,23 @@ describe('editor interaction', () => {
       const before = await snapshot(page);
       const handles = await hook(page, 'gizmoHandles');
       const midDrag: number[] = [];
+      const midDragAxes: string[] = [];
       const drag = await dragGizmoAxis(page, index, 70, async (attempt) => {
         // wait for the frame after the last move, so the screenshot shows the drag as the user sees it
         await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
         midDrag[attempt] = await hook(page, 'gizmoHandles');
+        midDragAxes[attempt] = await hook(page, 'dragAxes');
         await screenshot(page, '03-gizmo-drag-held');
       });
       await screenshot(page, '03-gizmo-drag');
       expect(drag, 'no press on a gizmo translate arrow moved the selected point').toBeDefined();
-      // while dragged the gizmo shows only the dragged arrow (Blender hides its gizmo while transforming);
-      // after the release every handle is back
-      expect(midDrag[drag!.attempts]).toBeGreaterThan(0);
-      expect(midDrag[drag!.attempts]).toBeLessThan(handles);
+      // while dragged the gizmo is out of the frame and the dragged axis is drawn as a line (as Blender
+      // does); after the release every handle is back and the line gone
+      expect(handles).toBeGreaterThan(0);
+      expect(midDrag[drag!.attempts]).toBe(0);
+      expect(midDragAxes[drag!.attempts]).toBe('XYZ'[drag!.axis]);
       expect(await hook(page, 'gizmoHandles')).toBe(handles);
+      expect(await hook(page, 'dragAxes')).toBe('');
       const moved = drag!.after.map((v, c) => v - drag!.before[c]);
       // A translate-arrow drag moves along that one world axis only.
       moved.forEach((d, c) => { if (c !== drag!.axis) expect(Math.abs(d)).toBeLessThan(1e-9); });

@@ -33,19 +33,32 @@ export class Cursor3D {
   constructor(host: CursorHost, scene: THREE.Scene) {
     this.host = host;
     this.object.name = '3D cursor';
-    const ringPts: THREE.Vector3[] = [];
-    for (let i = 0; i <= 32; i++) ringPts.push(new THREE.Vector3(Math.cos((i / 32) * 2 * Math.PI), Math.sin((i / 32) * 2 * Math.PI), 0));
-    const ring = new THREE.Line(new THREE.BufferGeometry().setFromPoints(ringPts),
-      new THREE.LineDashedMaterial({ color: 0xff3333, dashSize: 0.4, gapSize: 0.4, depthTest: false, transparent: true }));
-    ring.computeLineDistances();
-    const cross = new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints([
-      new THREE.Vector3(-1.6, 0, 0), new THREE.Vector3(-0.5, 0, 0), new THREE.Vector3(0.5, 0, 0), new THREE.Vector3(1.6, 0, 0),
-      new THREE.Vector3(0, -1.6, 0), new THREE.Vector3(0, -0.5, 0), new THREE.Vector3(0, 0.5, 0), new THREE.Vector3(0, 1.6, 0),
-    ]), new THREE.LineBasicMaterial({ color: 0x222222, depthTest: false, transparent: true }));
-    for (const o of [ring, cross]) { o.renderOrder = 1003; o.frustumCulled = false; }
-    this.object.add(ring, cross);
+    // one draw call: the ring in 16 red and white dashes (Blender's cursor) and the dark cross, as segments
+    const points: number[] = [];
+    const colours: number[] = [];
+    const segment = (a: number[], b: number[], colour: number) => {
+      points.push(...a, ...b);
+      const c = new THREE.Color(colour);
+      colours.push(c.r, c.g, c.b, c.r, c.g, c.b);
+    };
+    const SIDES = 32;
+    for (let i = 0; i < SIDES; i++) {
+      const a0 = (i / SIDES) * 2 * Math.PI, a1 = ((i + 1) / SIDES) * 2 * Math.PI;
+      segment([Math.cos(a0), Math.sin(a0), 0], [Math.cos(a1), Math.sin(a1), 0], Math.floor(i / 2) % 2 === 0 ? 0xff3333 : 0xffffff);
+    }
+    for (const [a, b] of [[-1.6, -0.5], [0.5, 1.6]]) {
+      segment([a!, 0, 0], [b!, 0, 0], 0x222222);
+      segment([0, a!, 0], [0, b!, 0], 0x222222);
+    }
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
+    geometry.setAttribute('color', new THREE.Float32BufferAttribute(colours, 3));
+    const lines = new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ vertexColors: true, depthTest: false, transparent: true }));
+    lines.renderOrder = 1003;
+    lines.frustumCulled = false;
+    this.object.add(lines);
     // constant screen size: scale with the distance to the camera before each render
-    ring.onBeforeRender = (_r, _s, camera) => this.fitToScreen(camera);
+    lines.onBeforeRender = (_r, _s, camera) => this.fitToScreen(camera);
     scene.add(this.object);
     this.onDown = (e) => this.down(e);
     this.onContext = (e) => { if (this.swallowMenu) { e.preventDefault(); this.swallowMenu = false; } };
