@@ -103,4 +103,59 @@ describe('VolumeReadout on big models', () => {
       vi.useRealTimers();
     }
   });
+
+  it('after an edit, settles the shape off the main thread first and reads it once it is current', async () => {
+    vi.useFakeTimers();
+    try {
+      const g = new THREE.SphereGeometry(1, 8, 4);
+      const rest = new Float32Array(g.getAttribute('position').array as Float32Array);
+      const mesh = { rest, index: Uint32Array.from(g.index!.array), vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
+      const lattice = fitLattice(rest, { counts: [2, 2, 2] });
+      let current = false;
+      let readWhileStale = 0;
+      let finish: () => void = () => {};
+      const settles: Promise<void>[] = [];
+      const shown: unknown[] = [];
+      const r = new VolumeReadout({
+        deformed: () => { if (!current) readWhileStale++; return rest; },
+        lattice: () => lattice,
+        busy: () => false,
+        deformedAtHand: () => current,
+        settle: () => { const p = new Promise<void>((done) => { finish = () => { current = true; done(); }; }); settles.push(p); return p; },
+      }, (n) => shown.push(n), 100, 1000);
+      r.setMesh(mesh);
+      vi.advanceTimersByTime(150);
+      expect(settles).toHaveLength(1); // asked to settle, not read
+      expect(shown).toHaveLength(0);
+      finish();
+      await settles[0];
+      await Promise.resolve();
+      expect(shown).toHaveLength(1);
+      expect(readWhileStale).toBe(0); // the shape was read only once current
+
+      // the lattice moves during the settle: that settle's result is not read; the edit's own tick comes
+      current = false;
+      r.changed();
+      vi.advanceTimersByTime(150);
+      expect(settles).toHaveLength(2);
+      const moved = finish;
+      current = false;
+      r.changed(); // the edit's deform
+      moved();
+      current = false; // the move left it stale again
+      await settles[1];
+      await Promise.resolve();
+      expect(shown).toHaveLength(1);
+      vi.advanceTimersByTime(150);
+      expect(settles).toHaveLength(3);
+      finish();
+      await settles[2];
+      await Promise.resolve();
+      expect(shown).toHaveLength(2);
+      expect(readWhileStale).toBe(0);
+      r.dispose();
+    } finally {
+      vi.useRealTimers();
+    }
+  });
 });
