@@ -43,6 +43,8 @@ export interface LatticeworkHook {
   gizmoHandles(): number;
   /** The constraint axes a gizmo drag draws in the gizmo's place ('Y', 'XY'; '' when none). */
   dragAxes(): string;
+  /** The GPU backend's CPU-shape evaluations so far (the core's, on the page or on workers). */
+  cpuShapeEvaluations(): number;
   /** Brings the CPU shape up to date (what an export does first; the GPU backend evaluates on the CPU here). Returns ms. */
   settle(): number;
   /** The timeline (browser tests drive it with the mouse and keys; this only reads). */
@@ -202,5 +204,6 @@ function createTestHook(editor: Editor): LatticeworkHook {
     gizmoHandles: () => editor.gizmo.handleCount(),
     dragAxes: () => editor.gizmo.dragAxes.axes,
     settle: () => editor.model?.deformer.settle() ?? 0,
+    cpuShapeEvaluations: () => editor.model?.deformer.cpuShapeEvaluations ?? 0,
   };
 }

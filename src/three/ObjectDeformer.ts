@@ -40,6 +40,8 @@ export class ObjectDeformer {
   /** The lattice last told (bind/deform/update), and (shader backend) whether the CPU shape lags behind it. */
   private told: Lattice | null = null;
   private stale = true;
+  /** Shader backend: CPU shapes evaluated so far (settle, settleWith), for the checks that none runs mid-drag. */
+  cpuShapeEvaluations = 0;
   /** Bumped whenever the lattice told changes (bind, a step that moved something): settleWith's guard. */
   private version = 0;
   /** Shader backend: patched copy -> the material it was made from (exports write the latter). */
@@ -171,6 +173,7 @@ export class ObjectDeformer {
   settle(): number {
     if (!this.inShader || !this.stale || !this.told) return 0;
     const t0 = performance.now();
+    this.cpuShapeEvaluations++;
     for (const m of this.meshes) {
       if (!m.binding) throw new Error('ObjectDeformer.settle before bind()');
       if (m.target.positions.length !== 3 * m.count) {
@@ -195,6 +198,7 @@ export class ObjectDeformer {
     if (!this.inShader || !this.stale || !this.told) return;
     const lattice = this.told;
     const version = this.version;
+    this.cpuShapeEvaluations++;
     for (const m of this.meshes) {
       if (m.target.positions.length !== 3 * m.count) {
         m.target = { positions: new Float32Array(3 * m.count), normals: m.restNormals ? new Float32Array(3 * m.count) : undefined };

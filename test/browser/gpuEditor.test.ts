@@ -110,6 +110,30 @@ describe('editor on the GPU backend (SwiftShader)', () => {
     });
   });
 
+  it('a GPU drag evaluates no CPU shape until it ends, however long it is held; the readout reads one after', async () => {
+    await withEditor(async ({ page }) => {
+      expect(await hook(page, 'backend')).toBe('gpu');
+      const index = await topPoint(page);
+      const [x, y] = await hook(page, 'controlPointToScreen', index);
+      await page.mouse.click(x, y);
+      await page.waitForFunction((i) => (window as any).__latticework.selection().includes(i), index, { polling: 50 });
+      await page.waitForTimeout(600); // the readout of the click's state has run
+      const before = await hook(page, 'cpuShapeEvaluations');
+      const during: number[] = [];
+      const drag = await dragGizmoAxis(page, index, 120, async () => {
+        // held for three of the volume readout's 200 ms ticks, after twelve steps
+        await page.waitForTimeout(700);
+        during.push(await hook(page, 'cpuShapeEvaluations'));
+      });
+      expect(drag, 'no press on a gizmo arrow moved the point').toBeDefined();
+      expect(during.at(-1), 'CPU shapes evaluated during the drag').toBe(before);
+      // after the release the readout reads the shape once
+      await page.waitForFunction((n) => (window as any).__latticework.cpuShapeEvaluations() > n, before, { timeout: 10_000, polling: 50 });
+      await page.waitForTimeout(600);
+      expect(await hook(page, 'cpuShapeEvaluations')).toBe(before + 1);
+    });
+  });
+
   it('x-ray, wireframe and volume colours restyle the GPU backend\'s patched materials like the CPU ones', async () => {
     await withEditor(async ({ page }) => {
       await sameEdits(page);
