@@ -40,6 +40,8 @@ export class ObjectDeformer {
   /** The lattice last told (bind/deform/update), and (shader backend) whether the CPU shape lags behind it. */
   private told: Lattice | null = null;
   private stale = true;
+  /** The settleWith running now, if any. */
+  private settling: Promise<void> | null = null;
   /** Shader backend: CPU shapes evaluated so far (settle, settleWith), for the checks that none runs mid-drag. */
   cpuShapeEvaluations = 0;
   /** Bumped whenever the lattice told changes (bind, a step that moved something): settleWith's guard. */
@@ -192,9 +194,15 @@ export class ObjectDeformer {
   /**
    * `settle` with the full evaluation done by `evaluate` (the same numbers: e.g. the core on Web Workers,
    * latticework/web's WebParallelEvaluator), so a big model's first CPU shape does not block the page.
-   * If the lattice moves while it runs, the shape stays out of date (the next `settle` redoes it).
+   * If the lattice moves while it runs, the shape stays out of date (the next `settle` redoes it). A call
+   * while one runs waits for that one instead of evaluating again beside it.
    */
-  async settleWith(evaluate: (lattice: Lattice, positions: Float32Array, normals: Float32Array | undefined, target: DeformTarget) => Promise<void>): Promise<void> {
+  settleWith(evaluate: (lattice: Lattice, positions: Float32Array, normals: Float32Array | undefined, target: DeformTarget) => Promise<void>): Promise<void> {
+    this.settling ??= this.evaluateWith(evaluate).finally(() => { this.settling = null; });
+    return this.settling;
+  }
+
+  private async evaluateWith(evaluate: (lattice: Lattice, positions: Float32Array, normals: Float32Array | undefined, target: DeformTarget) => Promise<void>): Promise<void> {
     if (!this.inShader || !this.stale || !this.told) return;
     const lattice = this.told;
     const version = this.version;

@@ -60,6 +60,27 @@ describe('ObjectDeformer.settleWith', () => {
   });
 });
 
+describe('ObjectDeformer.settleWith, asked twice', () => {
+  it('a second call while one runs waits for it and evaluates nothing more', async () => {
+    const d = new ObjectDeformer(group(), new GpuDeformBackend());
+    const lattice = fitLattice(d.restPositionsInRoot(), { counts: [3, 3, 3] });
+    moveControlPoints(lattice, [4], [0.1, 0.2, 0]);
+    d.bind(lattice);
+    let calls = 0;
+    const counted = (l: Lattice, p: Float32Array, n: Float32Array | undefined, t: DeformTarget) => { calls++; return coreEvaluate(l, p, n, t); };
+    const first = d.settleWith(counted);
+    const second = d.settleWith(counted);
+    expect(second).toBe(first);
+    await Promise.all([first, second]);
+    expect(calls).toBe(2); // one per mesh of the group, once
+    expect(d.cpuShapeCurrent).toBe(true);
+    expect(d.cpuShapeEvaluations).toBe(1);
+    // once it has ended, a new call may evaluate again (here nothing is out of date, so nothing runs)
+    await d.settleWith(counted);
+    expect(calls).toBe(2);
+  });
+});
+
 describe('BindHints.local', () => {
   it('the GPU binding takes precomputed local coordinates as they are, and checks their length', () => {
     const d = new ObjectDeformer(group(), new GpuDeformBackend());

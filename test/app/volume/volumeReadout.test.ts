@@ -4,8 +4,8 @@ import { fitLattice, type Lattice } from '../../../src/core/index.js';
 import { snapToGrid, type ModelTriangles } from '../../../src/app/volume/modelTriangles.js';
 import { VolumeReadout, volumeText, type VolumeNumbers } from '../../../src/app/volume/volumeReadout.js';
 
-function sphereMesh(): ModelTriangles {
-  const g = new THREE.SphereGeometry(1, 32, 16);
+function sphereMesh(widthSegments = 32, heightSegments = 16): ModelTriangles {
+  const g = new THREE.SphereGeometry(1, widthSegments, heightSegments);
   const rest = new Float32Array(g.getAttribute('position').array as Float32Array);
   return { rest, index: Uint32Array.from(g.index!.array), vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
 }
@@ -51,9 +51,8 @@ describe('VolumeReadout on big models', () => {
   it('waits for the running edit to end above the live limit', () => {
     vi.useFakeTimers();
     try {
-      const g = new THREE.SphereGeometry(1, 8, 4);
-      const rest = new Float32Array(g.getAttribute('position').array as Float32Array);
-      const mesh = { rest, index: Uint32Array.from(g.index!.array), vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
+      const mesh = sphereMesh(8, 4);
+      const rest = mesh.rest;
       const lattice = fitLattice(rest, { counts: [2, 2, 2] });
       let busy = true;
       const shown: unknown[] = [];
@@ -73,9 +72,8 @@ describe('VolumeReadout on big models', () => {
   it('waits for the edit to end when reading the shape would evaluate it (GPU backend), live otherwise', () => {
     vi.useFakeTimers();
     try {
-      const g = new THREE.SphereGeometry(1, 8, 4);
-      const rest = new Float32Array(g.getAttribute('position').array as Float32Array);
-      const mesh = { rest, index: Uint32Array.from(g.index!.array), vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
+      const mesh = sphereMesh(8, 4);
+      const rest = mesh.rest;
       const lattice = fitLattice(rest, { counts: [2, 2, 2] });
       let busy = true;
       let atHand = false;
@@ -107,9 +105,8 @@ describe('VolumeReadout on big models', () => {
   it('after an edit, settles the shape off the main thread first and reads it once it is current', async () => {
     vi.useFakeTimers();
     try {
-      const g = new THREE.SphereGeometry(1, 8, 4);
-      const rest = new Float32Array(g.getAttribute('position').array as Float32Array);
-      const mesh = { rest, index: Uint32Array.from(g.index!.array), vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
+      const mesh = sphereMesh(8, 4);
+      const rest = mesh.rest;
       const lattice = fitLattice(rest, { counts: [2, 2, 2] });
       let current = false;
       let readWhileStale = 0;
