@@ -3,7 +3,6 @@ import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { Lattice } from '../../core/index.js';
 import { sameModel, type ModelRef } from '../document/document.js';
 import { errorText } from '../errorText.js';
-import { settleOffThread } from '../jobs/settleOffThread.js';
 import type { SceneModel } from '../model.js';
 import { PinSet } from '../pins/pinSet.js';
 import { SurfaceMarkers } from '../pins/surfaceMarkers.js';
@@ -81,7 +80,6 @@ export class SurfaceRoom implements SurfacePanelHost {
         lattice: () => host.lattice(),
         busy: () => host.editing(),
         deformedAtHand: () => host.model()?.deformer.cpuShapeCurrent ?? true,
-        settle: async () => { const model = host.model(); if (model) await settleOffThread(model.deformer); },
       },
       (n) => host.showVolume(n),
     );

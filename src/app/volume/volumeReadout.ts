@@ -49,11 +49,6 @@ export class VolumeReadout {
        * core (the GPU backend's CPU shape, out of date while the vertex shader deforms): absent = at hand.
        */
       deformedAtHand?(): boolean;
-      /**
-       * Brings the shape `deformed()` reads up to date off the main thread (the GPU backend's CPU shape of a
-       * big model on Web Workers), so the readout after an edit does not end in one long evaluation here.
-       */
-      settle?(): Promise<void>;
     },
     private readonly show: (n: VolumeNumbers) => void,
     private readonly delay = 200,
@@ -114,26 +109,9 @@ export class VolumeReadout {
         return;
       }
       this.timer = undefined;
-      if (this.source.settle && this.source.deformedAtHand?.() === false) void this.computeSettled();
-      else this.computeNow();
+      this.computeNow();
     };
     this.timer = setTimeout(tick, this.delay);
-  }
-
-  /**
-   * The shape settled off the main thread first, then the numbers. If the lattice moved meanwhile,
-   * nothing is computed here: that edit's own `changed()` has scheduled the next tick.
-   */
-  private async computeSettled(): Promise<void> {
-    const mesh = this.mesh;
-    try {
-      await this.source.settle!();
-    } catch {
-      // the workers failed (or are unavailable): the readout then settles on this thread, as before
-    }
-    if (this.mesh !== mesh) return; // another model came in
-    if (this.timer !== undefined) return; // the lattice moved again: its own tick comes
-    this.computeNow(); // settled (where the workers could not, or for a small model, this settles here)
   }
 
   /** Computes and shows the numbers now (tests, the end of a preserve-volume drag). */
