@@ -50,7 +50,7 @@ function fail(source: string | undefined, message: string): never {
  * A value for a message. JSON.parse reads a number beyond float64 (1e400) as ±Infinity, which
  * JSON.stringify would show as null: say what it was instead.
  */
-function shown(x: unknown): string {
+export function shown(x: unknown): string {
   if (typeof x === 'number' && Number.isNaN(x)) return 'NaN';
   if (typeof x === 'number' && !Number.isFinite(x)) return `a ${x < 0 ? 'negative ' : ''}number out of float64 range (beyond ±1.7976931348623157e308)`;
   return JSON.stringify(x) ?? String(x);

@@ -1,6 +1,7 @@
 // The animation document: poses of one lattice shape on a timeline, one interpolation for all.
 import { FfdError } from '../errors.js';
 import { Lattice } from '../lattice.js';
+import { shown } from '../latticeJson.js';
 
 /**
  * How poses blend between keys. Each maps one-to-one onto a glTF animation sampler:
@@ -43,6 +44,40 @@ export function restShape(lattice: Lattice): Lattice {
   return new Lattice({ frame: lattice.frame, counts: lattice.counts, basis: lattice.basis, outside: lattice.outside });
 }
 
+/** The checks on one key that need no pass over its points: time, order, name, point count. */
+function checkKey(key: { time: number; points: ArrayLike<number>; name?: string }, i: number, previous: { time: number } | undefined, shape: Lattice): void {
+  if (typeof key !== 'object' || key === null) throw new FfdError(`keys[${i}]: expected an object { time, points }`);
+  // glTF animation time starts at 0, and a key before it could not be exported
+  if (typeof key.time !== 'number' || !Number.isFinite(key.time) || key.time < 0) {
+    throw new FfdError(`keys[${i}].time: expected a finite number of seconds ≥ 0, got ${shown(key.time)}`);
+  }
+  if (previous && !(key.time > previous.time)) {
+    throw new FfdError(`keys[${i}].time: keys must be in strictly increasing time (${key.time} follows ${previous.time})`);
+  }
+  if (key.name !== undefined && typeof key.name !== 'string') throw new FfdError(`keys[${i}].name: expected a string`);
+  if (!key.points || key.points.length !== shape.points.length) {
+    throw new FfdError(`keys[${i}].points: counts ${shape.counts.join('×')} need ${shape.count} control points, got ${key.points ? key.points.length / 3 : 0}`);
+  }
+}
+
+function checkKeyList(keys: unknown): void {
+  if (!Array.isArray(keys) || keys.length === 0) throw new FfdError('keys: expected at least one key');
+}
+
+/**
+ * The checks evaluation needs, without a pass over the points (so playback can afford them every
+ * frame): a shape, at least one key, times finite, ≥ 0 and increasing, each key of the shape's size.
+ * The exported type allows a hand-made object that breaks these; this turns that into an FfdError.
+ */
+export function checkAnimation(animation: LatticeAnimation): void {
+  if (typeof animation !== 'object' || animation === null || !(animation.shape instanceof Lattice)) {
+    throw new FfdError('animation: expected a LatticeAnimation (createAnimation / parseAnimation) with a shape lattice');
+  }
+  const keys = animation.keys;
+  checkKeyList(keys);
+  for (let i = 0; i < keys.length; i++) checkKey(keys[i], i, keys[i - 1], animation.shape);
+}
+
 /** Builds and validates an animation (copies the key points). Errors name the field. */
 export function createAnimation(options: AnimationOptions): LatticeAnimation {
   const shape = restShape(options.lattice);
@@ -51,20 +86,10 @@ export function createAnimation(options: AnimationOptions): LatticeAnimation {
     throw new FfdError(`interpolation: expected ${INTERPOLATIONS.map((i) => `"${i}"`).join(', ')}, got ${JSON.stringify(interpolation)}`);
   }
   const fps = options.fps ?? 24;
-  if (typeof fps !== 'number' || !Number.isFinite(fps) || fps <= 0) throw new FfdError(`fps: expected a positive number, got ${JSON.stringify(fps)}`);
-  if (!Array.isArray(options.keys) || options.keys.length === 0) throw new FfdError('keys: expected at least one key');
+  if (typeof fps !== 'number' || !Number.isFinite(fps) || fps <= 0) throw new FfdError(`fps: expected a positive number, got ${shown(fps)}`);
+  checkKeyList(options.keys);
   const keys = options.keys.map((key, i) => {
-    // glTF animation time starts at 0, and a key before it could not be exported
-    if (typeof key.time !== 'number' || !Number.isFinite(key.time) || key.time < 0) {
-      throw new FfdError(`keys[${i}].time: expected a finite number of seconds ≥ 0, got ${JSON.stringify(key.time)}`);
-    }
-    if (i > 0 && !(key.time > options.keys[i - 1].time)) {
-      throw new FfdError(`keys[${i}].time: keys must be in strictly increasing time (${key.time} follows ${options.keys[i - 1].time})`);
-    }
-    if (key.name !== undefined && typeof key.name !== 'string') throw new FfdError(`keys[${i}].name: expected a string`);
-    if (!key.points || key.points.length !== shape.points.length) {
-      throw new FfdError(`keys[${i}].points: counts ${shape.counts.join('×')} need ${shape.count} control points, got ${key.points ? key.points.length / 3 : 0}`);
-    }
+    checkKey(key, i, options.keys[i - 1], shape);
     const points = Float64Array.from(key.points);
     for (let c = 0; c < points.length; c++) {
       if (!Number.isFinite(points[c])) throw new FfdError(`keys[${i}].points[${Math.floor(c / 3)}]: control point has a non-finite coordinate`);
@@ -72,6 +97,15 @@ export function createAnimation(options: AnimationOptions): LatticeAnimation {
     return key.name === undefined ? { time: key.time, points } : { time: key.time, points, name: key.name };
   });
   return { shape, interpolation, fps, keys };
+}
+
+/**
+ * Every rule createAnimation checks, on an animation that may be hand-made (the exporters'
+ * boundary: a file is written once, so a full pass over the points is cheap there).
+ */
+export function validateAnimation(animation: LatticeAnimation): LatticeAnimation {
+  checkAnimation(animation);
+  return createAnimation({ lattice: animation.shape, interpolation: animation.interpolation, fps: animation.fps, keys: animation.keys });
 }
 
 /** Key `index` as a lattice (a new one; edit it and put it back with setKey). */

@@ -2,7 +2,7 @@
 // Validation reuses the lattice file's reader: each key is checked as a lattice file of the shared
 // header and its own points, and the field in any error is renamed to where it sits here.
 import { FfdError } from '../errors.js';
-import { latticeFromJson, latticeToJson, LATTICE_FORMAT, type LatticeJson } from '../latticeJson.js';
+import { latticeFromJson, latticeToJson, LATTICE_FORMAT, shown, type LatticeJson } from '../latticeJson.js';
 import type { Vec3 } from '../types.js';
 import { createAnimation, INTERPOLATIONS, type Interpolation, type LatticeAnimation } from './animation.js';
 
@@ -53,7 +53,7 @@ export function animationFromJson(value: unknown, source?: string): LatticeAnima
   if (typeof value !== 'object' || value === null || Array.isArray(value)) fail(source, 'expected a JSON object');
   const v = value as Record<string, unknown>;
   if (v.format !== ANIMATION_FORMAT) fail(source, `format: expected "${ANIMATION_FORMAT}", got ${JSON.stringify(v.format)}`);
-  if (v.version !== ANIMATION_VERSION) fail(source, `version: this reader knows version ${ANIMATION_VERSION}, got ${JSON.stringify(v.version)}`);
+  if (v.version !== ANIMATION_VERSION) fail(source, `version: this reader knows version ${ANIMATION_VERSION}, got ${shown(v.version)}`);
   if ('points' in v) fail(source, 'points: an animation file has "keys" (each with its own points), not "points"');
   if (!Array.isArray(v.keys) || v.keys.length === 0) fail(source, 'keys: expected an array of at least one { "time", "points" }');
   const { keys: _keys, interpolation: _i, fps: _f, ...header } = v;
@@ -71,16 +71,16 @@ export function animationFromJson(value: unknown, source?: string): LatticeAnima
   if (!INTERPOLATIONS.includes(v.interpolation as Interpolation)) {
     fail(source, `interpolation: expected ${INTERPOLATIONS.map((i) => `"${i}"`).join(', ')}, got ${JSON.stringify(v.interpolation)}`);
   }
-  if (typeof v.fps !== 'number' || !Number.isFinite(v.fps) || v.fps <= 0) fail(source, `fps: expected a positive number, got ${JSON.stringify(v.fps)}`);
+  if (typeof v.fps !== 'number' || !Number.isFinite(v.fps) || v.fps <= 0) fail(source, `fps: expected a positive number, got ${shown(v.fps)}`);
   const keys = v.keys.map((key: unknown, i: number) => {
     const field = `keys[${i}]`;
     if (typeof key !== 'object' || key === null || Array.isArray(key)) fail(source, `${field}: expected an object { "time", "points" }`);
     const k = key as Record<string, unknown>;
-    if (typeof k.time !== 'number' || !Number.isFinite(k.time) || k.time < 0) fail(source, `${field}.time: expected a finite number of seconds ≥ 0, got ${JSON.stringify(k.time)}`);
+    if (typeof k.time !== 'number' || !Number.isFinite(k.time) || k.time < 0) fail(source, `${field}.time: expected a finite number of seconds ≥ 0, got ${shown(k.time)}`);
     if (i > 0 && !(k.time > (v.keys as { time: number }[])[i - 1].time)) {
       fail(source, `${field}.time: keys must be in strictly increasing time (${k.time} follows ${(v.keys as { time: number }[])[i - 1].time})`);
     }
-    if (k.name !== undefined && typeof k.name !== 'string') fail(source, `${field}.name: expected a string, got ${JSON.stringify(k.name)}`);
+    if (k.name !== undefined && typeof k.name !== 'string') fail(source, `${field}.name: expected a string, got ${shown(k.name)}`);
     const points = (i === 0 ? first : asLattice(k.points, `${field}.points`)).points;
     return k.name === undefined ? { time: k.time, points } : { time: k.time, points, name: k.name as string };
   });

@@ -1,5 +1,5 @@
 // Motion: lattice poses on a timeline (the animation document, its file, evaluation and key edits).
-export { createAnimation, keyLattice, keyName, animationRange, restShape, INTERPOLATIONS } from './animation.js';
+export { createAnimation, checkAnimation, validateAnimation, keyLattice, keyName, animationRange, restShape, INTERPOLATIONS } from './animation.js';
 export type { Interpolation, AnimationKey, LatticeAnimation, AnimationOptions } from './animation.js';
 export { keyWeights, keyTangent } from './keyWeights.js';
 export { poseAt, posePointsAt, applyPoseAt } from './poseAt.js';

@@ -12,7 +12,8 @@
 //   tangent vectors of keyTangents() (glTF tangents are per second and scaled by the segment length
 //   in the spec's formula, as here). Two keys give the straight line.
 // Before the first key and after the last the pose is clamped (as glTF samplers are).
-import type { LatticeAnimation } from './animation.js';
+import { FfdError } from '../errors.js';
+import { checkAnimation, type LatticeAnimation } from './animation.js';
 
 /** Index k of the segment [tₖ, tₖ₊₁) holding t, for t strictly inside the key range. */
 function segmentOf(times: readonly { time: number }[], t: number): number {
@@ -29,7 +30,9 @@ function segmentOf(times: readonly { time: number }[], t: number): number {
  * A single key has a zero tangent.
  */
 export function keyTangent(out: Float64Array, animation: LatticeAnimation, k: number): Float64Array {
+  checkAnimation(animation);
   const keys = animation.keys, n = keys.length;
+  if (!Number.isInteger(k) || k < 0 || k >= n) throw new FfdError(`key index ${k} is out of range 0..${n - 1}`);
   out.fill(0, 0, n);
   if (n < 2) return out;
   const a = Math.max(0, k - 1), b = Math.min(n - 1, k + 1);
@@ -41,9 +44,12 @@ export function keyTangent(out: Float64Array, animation: LatticeAnimation, k: nu
 
 /** Writes the coefficient cᵢ(t) of every key into `out` (length ≥ key count); no allocation. */
 export function keyWeights(out: Float64Array, animation: LatticeAnimation, t: number): Float64Array {
+  checkAnimation(animation);
+  // NaN would fail every comparison below and silently give the first key
+  if (typeof t !== 'number' || !Number.isFinite(t)) throw new FfdError(`time: expected a finite number of seconds, got ${String(t)}`);
   const keys = animation.keys, n = keys.length;
   out.fill(0, 0, n);
-  if (n === 1 || !(t > keys[0].time)) { out[0] = 1; return out; } // NaN clamps to the first key too
+  if (n === 1 || t <= keys[0].time) { out[0] = 1; return out; }
   if (t >= keys[n - 1].time) { out[n - 1] = 1; return out; }
   const k = segmentOf(keys, t);
   const t0 = keys[k].time, t1 = keys[k + 1].time, dt = t1 - t0;
