@@ -8,8 +8,8 @@
 // Bases with negative weights (Catmull–Rom) cannot be skin weights: refused. Points a `keep` lattice
 // leaves alone are bound to a static root joint. Each mesh must be shown by exactly one node.
 import type { Accessor, Document, Node } from '@gltf-transform/core';
-import { AxisBasis, FfdError, keyTangent, worldToLocal, type LatticeAnimation, type Vec3 } from '../core/index.js';
-import { float32AtOrBelow } from './morphAnimation.js';
+import { AxisBasis, FfdError, keyTangent, validateAnimation, worldToLocal, type LatticeAnimation, type Vec3 } from '../core/index.js';
+import { gltfKeyTimes } from './morphAnimation.js';
 
 export interface LatticeSkinOptions {
   /** Joints per vertex: 4 (JOINTS_0) or 8 (JOINTS_0 + JOINTS_1). Default 8. */
@@ -26,6 +26,8 @@ export interface LatticeSkinReport {
 const INSIDE = 1e-9;
 
 export function addLatticeSkin(document: Document, animation: LatticeAnimation, options: LatticeSkinOptions = {}): LatticeSkinReport {
+  validateAnimation(animation);
+  gltfKeyTimes(animation); // keys float32 cannot tell apart: refused before anything is added
   const influences = options.influences ?? 8;
   const shape = animation.shape;
   if (shape.basis.includes('catmull-rom')) throw new FfdError('basis: catmull-rom weights can be negative, which skin weights cannot be; use the morph-target export');
@@ -126,7 +128,7 @@ function addJointAnimation(document: Document, animation: LatticeAnimation, join
   const interpolation = k === 1 ? 'STEP' : ({ linear: 'LINEAR', step: 'STEP', smooth: 'CUBICSPLINE' } as const)[animation.interpolation];
   const cubic = interpolation === 'CUBICSPLINE';
   const input = document.createAccessor('times').setType('SCALAR').setBuffer(buffer)
-    .setArray(Float32Array.from(keys, (key) => float32AtOrBelow(key.time)));
+    .setArray(gltfKeyTimes(animation));
   const gltfAnimation = document.createAnimation('lattice skin');
   const tangents = keys.map((_, i) => keyTangent(new Float64Array(k), animation, i));
   joints.forEach((joint, q) => {

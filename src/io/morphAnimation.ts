@@ -2,8 +2,14 @@
 // weight vector eₖ, so the sampler's own interpolation gives keyWeights(t) (see core keyWeights.ts):
 // linear → LINEAR, step → STEP, smooth → CUBICSPLINE with the Catmull–Rom tangents of keyTangent()
 // as in- and out-tangents. A single key is a one-keyframe STEP (a constant).
+//
+// The output accessor is keys × keys numbers (× 3 for CUBICSPLINE) but nearly all zeros: one 1 per
+// keyframe, and at most two nonzero coefficients per tangent. It is written as a sparse accessor
+// (glTF allows sparse animation outputs; three.js's GLTFLoader and the Khronos validator read it),
+// so the file holds a few numbers per key. Memory while baking and in the player is still the dense
+// size, which MAX_MORPH_KEYS bounds.
 import type { Animation, Document } from '@gltf-transform/core';
-import { keyTangent, type LatticeAnimation } from '../core/index.js';
+import { FfdError, keyTangent, validateAnimation, type LatticeAnimation } from '../core/index.js';
 
 export interface MorphAnimationOptions {
   name?: string;
@@ -22,15 +28,52 @@ export function float32AtOrBelow(t: number): number {
   return bits[0];
 }
 
+/**
+ * The most keys a morph-target bake takes: each key is a morph target on every primitive (GPUs
+ * hold targets as texture layers, 256 to 2048 of them), and the dense weights are 3·keys² float32
+ * (12.6 MB at this bound).
+ */
+export const MAX_MORPH_KEYS = 1024;
+
+/**
+ * The keyframe times as glTF stores them (float32, rounded down). Keys that float32 cannot tell
+ * apart (0 and 1e-50; 1 and 1.0000000001) would give a non-increasing sampler input, which glTF
+ * forbids: refused, naming both keys.
+ */
+export function gltfKeyTimes(animation: LatticeAnimation): Float32Array {
+  const keys = animation.keys;
+  const times = Float32Array.from(keys, (k) => float32AtOrBelow(k.time));
+  for (let i = 1; i < times.length; i++) {
+    if (!(times[i] > times[i - 1])) {
+      throw new FfdError(`keys[${i - 1}].time ${keys[i - 1].time} and keys[${i}].time ${keys[i].time} are the same glTF time (float32 ${times[i]}): move them further apart`);
+    }
+  }
+  return times;
+}
+
+/**
+ * What a morph bake needs of an animation, checked before anything is added to the document: a
+ * valid animation (it may be hand-made), at most MAX_MORPH_KEYS keys, times float32 keeps apart.
+ */
+export function checkMorphAnimation(animation: LatticeAnimation): void {
+  validateAnimation(animation);
+  const n = animation.keys.length;
+  if (n > MAX_MORPH_KEYS) {
+    throw new FfdError(`keys: ${n} keys; a morph-target bake takes at most ${MAX_MORPH_KEYS} (one morph target per key); use fewer keys, or ffd bake --frames`);
+  }
+  gltfKeyTimes(animation);
+}
+
 const SAMPLER = { linear: 'LINEAR', step: 'STEP', smooth: 'CUBICSPLINE' } as const;
 
 /** Adds an animation driving the weights of every node whose mesh has the animation's targets. */
 export function addMorphAnimation(document: Document, animation: LatticeAnimation, options: MorphAnimationOptions = {}): Animation {
+  checkMorphAnimation(animation);
   const root = document.getRoot();
   const buffer = root.listBuffers()[0] ?? document.createBuffer();
   const n = animation.keys.length;
   const interpolation = n === 1 ? 'STEP' : SAMPLER[animation.interpolation];
-  const times = Float32Array.from(animation.keys, (k) => float32AtOrBelow(k.time));
+  const times = gltfKeyTimes(animation);
   const cubic = interpolation === 'CUBICSPLINE';
   const values = new Float32Array((cubic ? 3 : 1) * n * n);
   const tangent = new Float64Array(n);
@@ -46,7 +89,10 @@ export function addMorphAnimation(document: Document, animation: LatticeAnimatio
     }
   }
   const input = document.createAccessor('times').setType('SCALAR').setArray(times).setBuffer(buffer);
-  const output = document.createAccessor('weights').setType('SCALAR').setArray(values).setBuffer(buffer);
+  let nonzero = 0;
+  for (let e = 0; e < values.length; e++) if (values[e] !== 0) nonzero++;
+  // sparse only where it is smaller (not for one key, nor for two smooth ones)
+  const output = document.createAccessor('weights').setType('SCALAR').setArray(values).setBuffer(buffer).setSparse(2 * nonzero < values.length);
   const sampler = document.createAnimationSampler().setInput(input).setOutput(output).setInterpolation(interpolation);
   const gltfAnimation = document.createAnimation(options.name ?? 'lattice').addSampler(sampler);
   for (const node of root.listNodes()) {

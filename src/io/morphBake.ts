@@ -2,7 +2,7 @@
 // animation that plays them (morphAnimation.ts).
 import type { Document } from '@gltf-transform/core';
 import type { LatticeAnimation } from '../core/index.js';
-import { addMorphAnimation } from './morphAnimation.js';
+import { addMorphAnimation, checkMorphAnimation } from './morphAnimation.js';
 import { addMorphTargets, type MorphTargetOptions, type MorphTargetReport } from './morphTargets.js';
 
 export interface MorphBakeOptions extends MorphTargetOptions {
@@ -11,6 +11,7 @@ export interface MorphBakeOptions extends MorphTargetOptions {
 }
 
 export function bakeMorphAnimation(document: Document, animation: LatticeAnimation, options: MorphBakeOptions = {}): MorphTargetReport {
+  checkMorphAnimation(animation); // before the targets, so a refused animation leaves the document alone
   const report = addMorphTargets(document, animation, options);
   const gltfAnimation = addMorphAnimation(document, animation, { name: options.animationName });
   if (gltfAnimation.listChannels().length === 0) report.warnings.push('no node shows a mesh with the morph targets: the animation has no channel');

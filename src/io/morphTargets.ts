@@ -11,6 +11,7 @@ import type { Accessor, Document, Primitive } from '@gltf-transform/core';
 import { FfdBinding, keyLattice, keyName, type LatticeAnimation } from '../core/index.js';
 import { MeshFormatError } from './formatError.js';
 import { gltfMeshDocument } from './gltf.js';
+import { checkMorphAnimation } from './morphAnimation.js';
 
 export interface MorphTargetOptions {
   /**
@@ -41,6 +42,7 @@ interface AttributeRun {
 
 /** Adds one morph target per key to every primitive of `document` (in place). */
 export function addMorphTargets(document: Document, animation: LatticeAnimation, options: MorphTargetOptions = {}): MorphTargetReport {
+  checkMorphAnimation(animation);
   const sparseBelow = options.sparseBelow ?? 1 / 3;
   const root = document.getRoot();
   const primitives: Primitive[] = [];

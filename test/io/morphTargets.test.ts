@@ -67,7 +67,10 @@ describe('GLB export with morph targets', () => {
     expect((await validateGlb(a.bytes)).numErrors).toBe(0);
     expect(a.bytes.length).toBeLessThan(b.bytes.length * 0.6);
     const json = JSON.parse(new TextDecoder().decode(a.bytes.subarray(20, 20 + new DataView(a.bytes.buffer, a.bytes.byteOffset).getUint32(12, true))));
-    expect(json.accessors.filter((x: { sparse?: unknown }) => x.sparse)).toHaveLength(6);
+    // the six targets, and the weights channel (sparse since one-hot keyframes are mostly zeros)
+    expect(json.accessors.filter((x: { sparse?: unknown; type: string }) => x.sparse && x.type === 'VEC3')).toHaveLength(6);
+    expect(json.accessors.filter((x: { sparse?: unknown }) => x.sparse)).toHaveLength(7);
+    expect(json.accessors[json.animations[0].samplers[0].output].sparse).toBeDefined();
     // the same targets either way, once read back (a sparse accessor reads as the full array)
     const ta = a.doc.getRoot().listMeshes()[0].listPrimitives()[0].listTargets();
     const tb = b.doc.getRoot().listMeshes()[0].listPrimitives()[0].listTargets();

@@ -78,34 +78,48 @@ export function checkAnimation(animation: LatticeAnimation): void {
   for (let i = 0; i < keys.length; i++) checkKey(keys[i], i, keys[i - 1], animation.shape);
 }
 
+function checkInterpolation(interpolation: Interpolation): void {
+  if (!INTERPOLATIONS.includes(interpolation)) {
+    throw new FfdError(`interpolation: expected ${INTERPOLATIONS.map((i) => `"${i}"`).join(', ')}, got ${JSON.stringify(interpolation)}`);
+  }
+}
+
+function checkFps(fps: number): void {
+  if (typeof fps !== 'number' || !Number.isFinite(fps) || fps <= 0) throw new FfdError(`fps: expected a positive number, got ${shown(fps)}`);
+}
+
+function checkFinitePoints(points: ArrayLike<number>, i: number): void {
+  for (let c = 0; c < points.length; c++) {
+    if (!Number.isFinite(points[c])) throw new FfdError(`keys[${i}].points[${Math.floor(c / 3)}]: control point has a non-finite coordinate`);
+  }
+}
+
 /** Builds and validates an animation (copies the key points). Errors name the field. */
 export function createAnimation(options: AnimationOptions): LatticeAnimation {
   const shape = restShape(options.lattice);
   const interpolation = options.interpolation ?? 'linear';
-  if (!INTERPOLATIONS.includes(interpolation)) {
-    throw new FfdError(`interpolation: expected ${INTERPOLATIONS.map((i) => `"${i}"`).join(', ')}, got ${JSON.stringify(interpolation)}`);
-  }
+  checkInterpolation(interpolation);
   const fps = options.fps ?? 24;
-  if (typeof fps !== 'number' || !Number.isFinite(fps) || fps <= 0) throw new FfdError(`fps: expected a positive number, got ${shown(fps)}`);
+  checkFps(fps);
   checkKeyList(options.keys);
   const keys = options.keys.map((key, i) => {
     checkKey(key, i, options.keys[i - 1], shape);
     const points = Float64Array.from(key.points);
-    for (let c = 0; c < points.length; c++) {
-      if (!Number.isFinite(points[c])) throw new FfdError(`keys[${i}].points[${Math.floor(c / 3)}]: control point has a non-finite coordinate`);
-    }
+    checkFinitePoints(points, i);
     return key.name === undefined ? { time: key.time, points } : { time: key.time, points, name: key.name };
   });
   return { shape, interpolation, fps, keys };
 }
 
 /**
- * Every rule createAnimation checks, on an animation that may be hand-made (the exporters'
- * boundary: a file is written once, so a full pass over the points is cheap there).
+ * Every rule createAnimation checks, on an animation that may be hand-made, without copying it
+ * (the exporters' boundary: a file is written once, so one pass over the points is cheap there).
  */
-export function validateAnimation(animation: LatticeAnimation): LatticeAnimation {
+export function validateAnimation(animation: LatticeAnimation): void {
   checkAnimation(animation);
-  return createAnimation({ lattice: animation.shape, interpolation: animation.interpolation, fps: animation.fps, keys: animation.keys });
+  checkInterpolation(animation.interpolation);
+  checkFps(animation.fps);
+  animation.keys.forEach((key, i) => checkFinitePoints(key.points, i));
 }
 
 /** Key `index` as a lattice (a new one; edit it and put it back with setKey). */
