@@ -1,7 +1,7 @@
 import { NodeIO } from '@gltf-transform/core';
 import { execFile } from 'node:child_process';
 import { existsSync } from 'node:fs';
-import { readdir, readFile, writeFile } from 'node:fs/promises';
+import { link, readdir, readFile, symlink, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { promisify } from 'node:util';
@@ -92,6 +92,65 @@ describe('ffd bake', () => {
     const run = await runCli(['bake', '-a', join(dir, 'A.json'), join(dir, 'tet.obj'), '--frames', '2', '-o', join(dir, 'f%d.obj')]);
     expect(run.code).toBe(1);
     expect(run.stderr).toBe(`ffd: ${join(dir, 'A.json')}: keys[2].time: keys must be in strictly increasing time (1.5 follows 2)\n`);
+  }));
+
+  it('--frames refuses a pattern that names the input (directly, through a link or a hard link): nothing written', () => withTempDir(async (dir) => {
+    const animation = stringifyAnimation(tetAnimation());
+    await writeFile(join(dir, 'A.json'), animation);
+    await writeFile(join(dir, 'frame_0000.obj'), OBJ);
+    const direct = await runCli(['bake', '-a', join(dir, 'A.json'), join(dir, 'frame_0000.obj'), '--frames', '3', '-o', join(dir, 'frame_%04d.obj')]);
+    expect(direct).toEqual({ code: 2, stdout: '', stderr: `ffd: --out ${join(dir, 'frame_%04d.obj')}: frame 0 (${join(dir, 'frame_0000.obj')}) is ${join(dir, 'frame_0000.obj')}, which this command reads; write the frames elsewhere\n` });
+    await symlink(join(dir, 'frame_0000.obj'), join(dir, 'g_2.obj'));
+    await link(join(dir, 'frame_0000.obj'), join(dir, 'h_1.obj'));
+    for (const [pattern, frame] of [['g_%d.obj', 2], ['h_%d.obj', 1]] as const) {
+      const run = await runCli(['bake', '-a', join(dir, 'A.json'), join(dir, 'frame_0000.obj'), '--frames', '3', '-o', join(dir, pattern)]);
+      expect(run.code).toBe(2);
+      expect(run.stderr).toMatch(new RegExp(`: frame ${frame} \\(.*\\) is .*frame_0000\\.obj, which this command reads`));
+    }
+    expect(await readFile(join(dir, 'frame_0000.obj'), 'latin1')).toBe(OBJ);
+    expect((await readdir(dir)).sort()).toEqual(['A.json', 'frame_0000.obj', 'g_2.obj', 'h_1.obj']);
+  }));
+
+  it('--frames on glTF reads the input once: every frame is `ffd deform` of the input, also one back at rest after one that moved', () => withTempDir(async (dir) => {
+    const doc = sphereDocument(6, 8);
+    const motion = randomMotion(readGltfPositions(doc), 3, 'linear', 2);
+    const rest = motion.shape.points;
+    const animation = createAnimation({ lattice: motion.shape, interpolation: 'linear', keys: [
+      { time: 0, points: rest }, { time: 1, points: motion.keys[1].points }, { time: 2, points: rest },
+    ] });
+    await writeFile(join(dir, 'ball.glb'), await new NodeIO().writeBinary(doc));
+    await writeFile(join(dir, 'A.json'), stringifyAnimation(animation));
+    expect(await runCli(['bake', '-a', join(dir, 'A.json'), join(dir, 'ball.glb'), '--frames', '5', '-o', join(dir, 'f%d.glb')])).toEqual({ code: 0, stdout: '', stderr: '' });
+    for (let f = 0; f < 5; f++) {
+      await writeFile(join(dir, 'L.json'), stringifyLattice(poseAt(animation, f / 2)));
+      expect((await runCli(['deform', '-l', join(dir, 'L.json'), join(dir, 'ball.glb'), '-o', join(dir, 'deformed.glb')])).code).toBe(0);
+      expect(Buffer.compare(await readFile(join(dir, `f${f}.glb`)), await readFile(join(dir, 'deformed.glb')))).toBe(0);
+    }
+    expect(Buffer.compare(await readFile(join(dir, 'f4.glb')), await readFile(join(dir, 'f0.glb')))).toBe(0);
+  }));
+
+  it('--frames bounds the frame-number field width up front (one short line, nothing read or written)', () => withTempDir(async (dir) => {
+    await writeFile(join(dir, 'tet.obj'), OBJ);
+    const run = await runCli(['bake', '-a', join(dir, 'missing.json'), join(dir, 'tet.obj'), '--frames', '3', '-o', join(dir, 'frame_%99999d.obj')]);
+    expect(run).toEqual({ code: 2, stdout: '', stderr: `ffd: --out ${join(dir, 'frame_%99999d.obj')}: the frame-number field's width is 99999; at most 16\n` });
+    expect(await readdir(dir)).toEqual(['tet.obj']);
+    expect((await runCli(['bake', '-a', join(dir, 'missing.json'), join(dir, 'tet.obj'), '--frames', '3', '-o', join(dir, 'f%016d.obj')])).stderr).toMatch(/missing\.json: cannot read/);
+  }));
+
+  it.each([
+    ['key times float32 cannot tell apart', [0, 1, 1.0000000001], /A\.json: keys\[1\]\.time 1 and keys\[2\]\.time 1\.0000000001 are the same glTF time \(float32 1\): move them further apart\n$/],
+    ['more keys than a morph bake takes', Array.from({ length: 1025 }, (_, i) => i), /A\.json: keys: 1025 keys; a morph-target bake takes at most 1024 \(one morph target per key\); use fewer keys, or ffd bake --frames\n$/],
+  ])('morph bake: %s is exit 1 naming the animation file, nothing written', (_, times, message) => withTempDir(async (dir) => {
+    const doc = sphereDocument(4, 6);
+    const motion = randomMotion(readGltfPositions(doc), 1, 'linear');
+    const animation = createAnimation({ lattice: motion.shape, keys: times.map((time) => ({ time, points: motion.keys[0].points })) });
+    await writeFile(join(dir, 'ball.glb'), await new NodeIO().writeBinary(doc));
+    await writeFile(join(dir, 'A.json'), stringifyAnimation(animation));
+    const run = await runCli(['bake', '-a', join(dir, 'A.json'), join(dir, 'ball.glb'), '-o', join(dir, 'out.glb')]);
+    expect(run.code).toBe(1);
+    expect(run.stderr).toMatch(message);
+    expect(run.stderr.split('\n')).toHaveLength(2);
+    expect((await readdir(dir)).sort()).toEqual(['A.json', 'ball.glb']);
   }));
 
   const title = built ? 'runs as a real process through bin/ffd.js' : 'runs as a real process (SKIPPED: dist/ is absent; run npm run build:lib)';
