@@ -6,10 +6,10 @@
 // box origin, edges S, T, U = R·(Lx,0,0), R·(0,Ly,0), R·(0,0,Lz), P − P⁰ = mu_x·S + mu_y·T + mu_z·U.
 // Where PyGeM would fail (or write a default file for a missing one), this names the line and key.
 import { FfdError } from '../errors.js';
-import { Lattice } from '../lattice.js';
+import type { Lattice } from '../lattice.js';
 import { MAX_COUNT, MIN_COUNT, type Vec3 } from '../types.js';
-import { rotationFromAngles } from './boxRotation.js';
 import { entryLines, entryValue, lookup, parseIni, type IniEntry, type IniFile, type IniSection } from './iniFile.js';
+import { latticeFromPrm, type PrmParams } from './prmParams.js';
 import { pythonFloat, pythonInt } from './pythonNumbers.js';
 
 export const PRM_BOX_SECTION = 'Box info';
@@ -31,24 +31,12 @@ export function parsePrm(text: string, source?: string): Lattice {
   const weights = section(ini, PRM_WEIGHTS_SECTION, fail);
   const mu = AXES.map((a) => rows(ini, weights, a, counts, fail));
 
-  const r = rotationFromAngles(angles);
-  const axes = [0, 1, 2].map((c) => [r[c] * lengths[c], r[3 + c] * lengths[c], r[6 + c] * lengths[c]]) as [Vec3, Vec3, Vec3];
-  let lattice: Lattice;
   try {
-    lattice = new Lattice({ frame: { origin, axes }, counts, basis: 'bernstein', outside: 'keep' });
+    return latticeFromPrm({ counts, lengths, origin, angles, mu: mu as PrmParams['mu'] });
   } catch (error) {
-    if (error instanceof FfdError) fail(box.line, `[${PRM_BOX_SECTION}]: ${error.message}`);
+    if (error instanceof FfdError) fail(weights.line, error.message);
     throw error;
   }
-  const points = lattice.points.slice();
-  for (let q = 0; q < lattice.count; q++) {
-    for (let c = 0; c < 3; c++) points[3 * q + c] += mu[0][q] * axes[0][c] + mu[1][q] * axes[1][c] + mu[2][q] * axes[2][c];
-  }
-  for (let q = 0; q < points.length; q++) {
-    if (!Number.isFinite(points[q])) fail(weights.line, `control point ${lattice.ijk(Math.floor(q / 3)).join(' ')} moves beyond float64's range`);
-  }
-  lattice.setPoints(points);
-  return lattice;
 }
 
 type Fail = (line: number | undefined, message: string) => never;

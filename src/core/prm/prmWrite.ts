@@ -3,10 +3,8 @@
 // A .prm holds a Bernstein lattice on a rotated box whose outside stays still; anything else is
 // refused, naming what would be lost.
 import { FfdError } from '../errors.js';
-import { dualRows } from '../frame.js';
 import type { Lattice } from '../lattice.js';
-import type { Vec3 } from '../types.js';
-import { anglesFromRotation } from './boxRotation.js';
+import { prmFromLattice, tidyPrm } from './prmParams.js';
 import { PRM_BOX_SECTION, PRM_WEIGHTS_SECTION } from './prmRead.js';
 
 /** Edges within this cosine of a right angle count as a box (fitted boxes are within 4e-16). */
@@ -38,25 +36,7 @@ export function prmLosses(lattice: Lattice): string[] {
 export function stringifyPrm(lattice: Lattice): string {
   const losses = prmLosses(lattice);
   if (losses.length > 0) throw new FfdError(`a PyGeM .prm cannot hold this lattice: it would lose ${losses.join(', ')}`);
-  const { origin, axes } = lattice.frame;
-  const lengths = axes.map((v) => Math.hypot(v[0], v[1], v[2])) as Vec3;
-  // R's columns are the unit edges; a mirrored frame (left-handed) is a rotation with a negative z length.
-  const r = new Float64Array(9);
-  for (let c = 0; c < 3; c++) for (let row = 0; row < 3; row++) r[3 * row + c] = axes[c][row] / lengths[c];
-  const det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) + r[2] * (r[3] * r[7] - r[4] * r[6]);
-  if (det < 0) {
-    lengths[2] = -lengths[2];
-    for (let row = 0; row < 3; row++) r[3 * row + 2] = -r[3 * row + 2];
-  }
-  const angles = anglesFromRotation(r);
-  // mu: the displacement in the frame's own coordinates (its dual basis), i.e. over each edge.
-  const dual = dualRows(lattice.frame);
-  const d = lattice.displacements();
-  const mu = [0, 1, 2].map((a) => {
-    const out = new Float64Array(lattice.count);
-    for (let q = 0; q < lattice.count; q++) out[q] = dual[3 * a] * d[3 * q] + dual[3 * a + 1] * d[3 * q + 1] + dual[3 * a + 2] * d[3 * q + 2];
-    return out;
-  });
+  const { lengths, origin, angles, mu } = tidyPrm(lattice, prmFromLattice(lattice));
   const [nx, ny, nz] = lattice.counts;
   const out: string[] = [
     '# PyGeM FFD parameters (pygem.FFD.read_parameters reads this file), written by latticework.',
@@ -80,7 +60,7 @@ export function stringifyPrm(lattice: Lattice): string {
     '# the box length on that axis. A missing row is 0.',
   ];
   AXES.forEach((a, axis) => {
-    out.push('', `# parameter ${a}: displacements along the box's ${a} axis over box length ${a}.`);
+    out.push('', `# parameter ${a}, displacements along the box's ${a} axis over box length ${a}.`);
     const key = `parameter ${a}:`;
     let q = 0;
     for (let i = 0; i < nx; i++) for (let j = 0; j < ny; j++) for (let k = 0; k < nz; k++) {

@@ -3,7 +3,7 @@
 import type { Vec3 } from '../../../src/core/index.js';
 import { pygemRotation, type PrmRow, type PygemParams } from './pygemReference.js';
 
-function random(seed: number): () => number {
+export function random(seed: number): () => number {
   let a = seed >>> 0;
   return () => {
     a = (a + 0x6d2b79f5) >>> 0;

@@ -26,7 +26,7 @@ function multiply(a: M3, b: M3): M3 {
 
 /** angles2matrix(z, y, x): the product Rx·Ry·Rz of the non-zero rotations, (Rx·Ry)·Rz as numpy reduces it. */
 export function pygemRotation(degrees: Vec3): M3 {
-  const [x, y, z] = degrees.map((d) => (d * Math.PI) / 180);
+  const [x, y, z] = degrees.map((d) => d * (Math.PI / 180)); // numpy.radians
   const factors: M3[] = [];
   if (x) factors.push([[1, 0, 0], [0, Math.cos(x), -Math.sin(x)], [0, Math.sin(x), Math.cos(x)]]);
   if (y) factors.push([[Math.cos(y), 0, Math.sin(y)], [0, 1, 0], [-Math.sin(y), 0, Math.cos(y)]]);
