@@ -1,8 +1,8 @@
-// ffd fit IN --counts 4,4,4 [--basis ...] [--outside keep|extend] [--padding 0.05] [--oriented] --out L.json
-import { fitLattice, stringifyLattice, type BasisKind, type OutsideMode, type Vec3 } from '../core/index.js';
-import { blamingFile, writeOutputFile } from './cliFiles.js';
+// ffd fit IN --counts 4,4,4 [--basis ...] [--outside keep|extend] [--padding 0.05] [--oriented] --out L.json|L.prm
+import { fitLattice, type BasisKind, type OutsideMode, type Vec3 } from '../core/index.js';
+import { blamingFile } from './cliFiles.js';
 import type { CliOutput } from './cliOutput.js';
-import { checkLatticeOut, formatOfArgument } from './commandInputs.js';
+import { checkLatticeOut, formatOfArgument, writeLattice } from './commandInputs.js';
 import { loadPositions } from './meshFiles.js';
 
 export interface FitOptions {
@@ -26,5 +26,5 @@ export async function runFit(input: string, options: FitOptions, output: CliOutp
     padding: options.padding,
     oriented: options.oriented ?? false,
   }));
-  await writeOutputFile(options.out, stringifyLattice(lattice));
+  await writeLattice(options.out, lattice);
 }

@@ -2,11 +2,11 @@
 // Landmark morphing: the lattice that moves each source point to its target (minimum-norm change of
 // the control points, Hsu et al. 1992), pins held; prints the residual.
 import { InvalidArgumentError } from 'commander';
-import { DirectManipulation, FfdError, stringifyLattice, VolumeKeeper, type Lattice } from '../core/index.js';
-import { blamingFile, readInputFile, writeOutputFile } from './cliFiles.js';
+import { DirectManipulation, FfdError, VolumeKeeper, type Lattice } from '../core/index.js';
+import { blamingFile, readInputFile } from './cliFiles.js';
 import { InputError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
-import { formatOfArgument, readLattice } from './commandInputs.js';
+import { formatOfArgument, readLattice, writeLattice } from './commandInputs.js';
 import { loadMesh } from './meshFiles.js';
 import { meshTriangles } from './meshTriangles.js';
 import { parsePointPairs, type PointPair } from './pointPairs.js';
@@ -40,7 +40,7 @@ export async function runMatch(options: MatchOptions, output: CliOutput): Promis
     const fix = keeper.correct(lattice, session.system);
     output.stdout(`volume ${fmt(fix.volume)} (kept from ${fmt(keeper.targetVolume)}: relative change ${fmt(fix.relativeError)})\n`);
   }
-  await writeOutputFile(options.out, stringifyLattice(lattice));
+  await writeLattice(options.out, lattice);
 }
 
 async function volumeKeeper(lattice: Lattice, path: string, format: Parameters<typeof loadMesh>[1]): Promise<VolumeKeeper> {

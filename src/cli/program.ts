@@ -3,6 +3,7 @@ import { Command, Option } from 'commander';
 import { BASIS_KINDS, MAX_COUNT, MIN_COUNT } from '../core/index.js';
 import { MESH_EXTENSIONS } from '../io/meshFormat.js';
 import { defineBakeCommand } from './bakeCommand.js';
+import { runConvert } from './convertCommand.js';
 import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
 import { availableParallelism } from 'node:os';
@@ -13,6 +14,7 @@ import { runResample } from './resampleCommand.js';
 
 const MESHES = MESH_EXTENSIONS.join(' ');
 const COUNTS_HELP = `control points per axis, nx,ny,nz or one n for all (${MIN_COUNT}..${MAX_COUNT})`;
+const LATTICE_FILE = 'lattice file: latticework JSON, or PyGeM\'s .prm by its extension';
 const BASIS_HELP = `basis for all axes, or three comma-separated (${BASIS_KINDS.join(', ')})`;
 
 export function buildProgram(version: string, output: CliOutput): Command {
@@ -27,38 +29,44 @@ export function buildProgram(version: string, output: CliOutput): Command {
   configure(program.command('deform'), 'ffd deform', output)
     .description(`Deform a mesh with a lattice, keeping everything else in the file.\nFormats: ${MESHES}; the output is written in the input's format (.gltf and .glb convert).`)
     .argument('<input>', 'mesh or point file to deform')
-    .requiredOption('-l, --lattice <file>', 'lattice JSON (latticework/lattice)')
+    .requiredOption('-l, --lattice <file>', LATTICE_FILE)
     .requiredOption('-o, --out <file>', 'where to write the deformed file: same format as the input (.gltf <-> .glb allowed); may be the input')
     .option('-t, --threads <n>', `worker threads for the evaluation, same result bit for bit (default: the machine's cores, ${availableParallelism()} here; 1: no workers)`, parseThreads, availableParallelism())
     .action((input: string, options) => runDeform(input, options, output));
 
   configure(program.command('fit'), 'ffd fit', output)
-    .description('Fit a rest lattice around a mesh or point set and write it as JSON.')
+    .description('Fit a rest lattice around a mesh or point set and write it (JSON, or PyGeM .prm).')
     .argument('<input>', `mesh or point file (${MESHES})`)
     .option('-c, --counts <counts>', COUNTS_HELP, parseCounts, [4, 4, 4])
     .option('-b, --basis <basis>', BASIS_HELP, parseBasis)
     .addOption(new Option('--outside <mode>', 'points outside the lattice: keep them still, or extend the deformation').choices(['keep', 'extend']))
     .option('--padding <fraction>', 'margin on every side, as a fraction of the bounding-box diagonal (default 0.05)', parsePadding)
     .option('--oriented', 'align the lattice with the principal axes of the points instead of the world axes')
-    .requiredOption('-o, --out <file>', 'where to write the lattice JSON (must end in .json)')
+    .requiredOption('-o, --out <file>', 'where to write the lattice: .json, or .prm for PyGeM')
     .action((input: string, options) => runFit(input, options, output));
 
   configure(program.command('resample'), 'ffd resample', output)
     .description('Change a lattice\'s resolution (and basis) keeping its deformation.')
-    .requiredOption('-l, --lattice <file>', 'lattice JSON to resample')
+    .requiredOption('-l, --lattice <file>', `${LATTICE_FILE}, to resample`)
     .requiredOption('-c, --counts <counts>', COUNTS_HELP, parseCounts)
     .option('-b, --basis <basis>', `${BASIS_HELP}; default: the lattice's own`, parseBasis)
-    .requiredOption('-o, --out <file>', 'where to write the new lattice JSON (must end in .json; may be the input)')
+    .requiredOption('-o, --out <file>', 'where to write the new lattice: .json, or .prm for PyGeM (may be the input)')
     .action((options) => runResample(options));
+
+  configure(program.command('convert'), 'ffd convert', output)
+    .description('Convert a lattice between latticework JSON and PyGeM\'s FFD parameter file (.prm), either way.\nA .prm holds a Bernstein lattice on a rotated box with points outside kept; anything else is refused.')
+    .requiredOption('-l, --lattice <file>', LATTICE_FILE)
+    .requiredOption('-o, --out <file>', 'where to write it: .json or .prm (not the input)')
+    .action((options) => runConvert(options));
 
   defineBakeCommand(configure(program.command('bake'), 'ffd bake', output), output);
   configure(program.command('match'), 'ffd match', output)
     .description('Write the lattice that moves each source point to its target (landmark morphing), pins held; prints the residual.\nPairs file: one "x y z x\' y\' z\' [weight]" a line, "x y z" alone pins, # comments.')
-    .requiredOption('-l, --lattice <file>', 'lattice JSON to start from')
+    .requiredOption('-l, --lattice <file>', `${LATTICE_FILE}, to start from`)
     .requiredOption('-p, --pairs <file>', 'point pairs, one a line')
     .option('--preserve-volume <mesh>', 'keep the enclosed volume of this closed mesh (.obj or .stl) as the input lattice deforms it')
     .option('--damping <lambda>', 'Tikhonov damping for ill-conditioned pairs (default 0: the exact minimum-norm answer)', parseDamping)
-    .requiredOption('-o, --out <file>', 'where to write the new lattice JSON')
+    .requiredOption('-o, --out <file>', 'where to write the new lattice: .prm for PyGeM, else JSON')
     .action((options) => runMatch(options, output));
 
   return program;

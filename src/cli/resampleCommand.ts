@@ -1,7 +1,7 @@
 // ffd resample --lattice L.json --counts 6,6,6 [--basis ...] --out L2.json
-import { resampleLattice, stringifyLattice, type BasisKind, type Vec3 } from '../core/index.js';
-import { blamingFile, writeOutputFile } from './cliFiles.js';
-import { checkLatticeOut, readLattice } from './commandInputs.js';
+import { resampleLattice, type BasisKind, type Vec3 } from '../core/index.js';
+import { blamingFile } from './cliFiles.js';
+import { checkLatticeOut, readLattice, writeLattice } from './commandInputs.js';
 
 export interface ResampleOptions {
   lattice: string;
@@ -14,5 +14,5 @@ export async function runResample(options: ResampleOptions): Promise<void> {
   checkLatticeOut(options.out, 'ffd resample');
   const lattice = await readLattice(options.lattice);
   const resampled = await blamingFile(options.lattice, () => resampleLattice(lattice, options.counts, options.basis));
-  await writeOutputFile(options.out, stringifyLattice(resampled));
+  await writeLattice(options.out, resampled);
 }
