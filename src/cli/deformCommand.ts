@@ -3,6 +3,7 @@ import { InvalidArgumentError } from 'commander';
 import { meshFormatFamily } from '../io/meshFormat.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
+import { oneLine } from './messageLine.js';
 import { blamingFile } from './cliFiles.js';
 import { formatOfArgument, readLattice } from './commandInputs.js';
 import { deformMesh, deformMeshWith } from '../io/deformMesh.js';
@@ -35,7 +36,7 @@ export async function runDeform(input: string, options: DeformOptions, output: C
   }
   const lattice = await readLattice(options.lattice);
   const mesh = await loadMesh(input, inFormat);
-  for (const warning of mesh.warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
+  for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   // read -> deform -> write; a deformation that would overflow float64 names the input's vertex
   await blamingFile(input, () => deform(lattice, mesh.document, options.threads));
   await mesh.write(options.out, outFormat);

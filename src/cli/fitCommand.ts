@@ -2,6 +2,7 @@
 import { fitLattice, stringifyLattice, type BasisKind, type OutsideMode, type Vec3 } from '../core/index.js';
 import { blamingFile, writeOutputFile } from './cliFiles.js';
 import type { CliOutput } from './cliOutput.js';
+import { oneLine } from './messageLine.js';
 import { checkLatticeOut, formatOfArgument } from './commandInputs.js';
 import { loadPositions } from './meshFiles.js';
 
@@ -18,7 +19,7 @@ export async function runFit(input: string, options: FitOptions, output: CliOutp
   const format = formatOfArgument(input);
   checkLatticeOut(options.out, 'ffd fit');
   const { positions, warnings } = await loadPositions(input, format);
-  for (const warning of warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
+  for (const warning of warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   const lattice = await blamingFile(input, () => fitLattice(positions, {
     counts: options.counts,
     basis: options.basis,

@@ -5,6 +5,7 @@ import { readFileSync } from 'node:fs';
 import { FfdError } from '../core/index.js';
 import { InputError, UsageError } from './cliErrors.js';
 import { processOutput, type CliOutput } from './cliOutput.js';
+import { oneLine } from './messageLine.js';
 import { buildProgram } from './program.js';
 
 export const EXIT_OK = 0;
@@ -32,22 +33,18 @@ function report(error: unknown, output: CliOutput): number {
     return error.exitCode === 0 ? EXIT_OK : EXIT_USAGE;
   }
   if (error instanceof UsageError) {
-    output.stderr(`ffd: ${error.message}\n`);
+    output.stderr(`${oneLine(`ffd: ${error.message}`)}\n`);
     return EXIT_USAGE;
   }
   if (error instanceof InputError || error instanceof FfdError) {
-    output.stderr(`ffd: ${oneLine(error.message)}\n`);
+    output.stderr(`${oneLine(`ffd: ${error.message}`)}\n`);
     return EXIT_INPUT;
   }
   // A bug, not a bad input: still one line, the stack only on request.
   const detail = error instanceof Error ? error.message : String(error);
-  output.stderr(`ffd: internal error: ${oneLine(detail)}${process.env.FFD_DEBUG ? '' : ' (FFD_DEBUG=1 shows the stack)'}\n`);
+  output.stderr(`${oneLine(`ffd: internal error: ${detail}${process.env.FFD_DEBUG ? '' : ' (FFD_DEBUG=1 shows the stack)'}`)}\n`);
   if (process.env.FFD_DEBUG && error instanceof Error && error.stack) output.stderr(`${error.stack}\n`);
   return EXIT_INPUT;
-}
-
-function oneLine(text: string): string {
-  return text.replace(/\s*\n\s*/g, ' ');
 }
 
 function packageVersion(): string {

@@ -5,6 +5,7 @@ import { MESH_EXTENSIONS } from '../io/meshFormat.js';
 import { defineBakeCommand } from './bakeCommand.js';
 import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
+import { oneLine } from './messageLine.js';
 import { availableParallelism } from 'node:os';
 import { parseThreads, runDeform } from './deformCommand.js';
 import { runFit } from './fitCommand.js';
@@ -76,8 +77,7 @@ function configure(command: Command, name: string, output: CliOutput): Command {
       writeOut: (text) => output.stdout(text),
       writeErr: (text) => output.stderr(text),
       outputError: (text, write) => {
-        const problem = text.trim().replace(/^error: /, '').replace(/\s*\n\s*/g, ' ');
-        write(`${name}: ${problem} (see '${name} --help')\n`);
+        write(`${oneLine(`${name}: ${text.trim().replace(/^error: /, '')} (see '${name} --help')`)}\n`);
       },
     });
 }
