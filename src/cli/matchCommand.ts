@@ -33,7 +33,7 @@ export async function runMatch(options: MatchOptions, output: CliOutput): Promis
   const keeper = options.preserveVolume !== undefined && volumeFormat ? await volumeKeeper(lattice, options.preserveVolume, volumeFormat) : null;
   const session = withLines(options.pairs, pairs, () => new DirectManipulation(lattice, pairs.map((p) => ({ point: p.source, pinned: p.target === null, weight: p.weight })), { damping: options.damping ?? 0 }));
   const targets = pairs.flatMap((p) => p.target ?? []);
-  const result = session.solve(targets);
+  const result = withLines(options.pairs, pairs, () => session.solve(targets));
   const pinned = pairs.filter((p) => p.target === null).length;
   output.stdout(`matched ${pairs.length} point${pairs.length === 1 ? '' : 's'} (${pinned} pinned) moving ${result.changed.length} of ${lattice.count} control points: residual max ${fmt(result.residualMax)}, rms ${fmt(result.residualRms)}${result.rank < pairs.length ? ` (rank ${result.rank}: some constraints are dependent or too many, least-squares fit)` : ''}\n`);
   if (keeper) {

@@ -83,6 +83,9 @@ describe('ffd match', () => {
     ['1 1 1 2 2 x\n', /^ffd: pairs\.txt: line 1: "x" is not a finite number$/],
     ['1 1 1 2 2 2 -1\n', /^ffd: pairs\.txt: line 1: the weight must be positive, got -1$/],
     ['1 1 1\n\n50 0 0 1 1 1\n', /^ffd: pairs\.txt: line 3: point \(50, 0, 0\) is outside the lattice, which has outside "keep"/],
+    // finite, but no float64 control points reach it
+    ['1 1 1\n0.5 0.5 0.5 0.5 0.6 0.5\n# far\n1 0.5 2 1e308 0.5 2\n', /^ffd: pairs\.txt: line 4: the target \(1e\+308, 0\.5, 2\) is too far from where the lattice puts the point: the control points that would move it there are beyond float64's range$/],
+    ['1 1 1 -1.7e308 1 1\n', /^ffd: pairs\.txt: line 1: the target \(-1\.7e\+308, 1, 1\) is too far from where the lattice puts the point: the control points that would move it there are beyond float64's range$/],
   ])('bad pairs file %j exits 1 with one line naming the file and line', (text, pattern) => withTempDir(async (dir) => {
     const L = await fitted(dir);
     await writeFile(join(dir, 'pairs.txt'), text);

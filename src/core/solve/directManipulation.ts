@@ -129,8 +129,25 @@ export class DirectManipulation {
       const q = free.indices[active[a]];
       next[3 * q] += dp[3 * a]; next[3 * q + 1] += dp[3 * a + 1]; next[3 * q + 2] += dp[3 * a + 2];
     }
+    for (let i = 0; i < next.length; i++) if (!Number.isFinite(next[i])) this.refuseOverflow(targets);
     this.lattice.setPoints(next);
     return { changed: this.changed, ...this.residual(), rank: sys.rank };
+  }
+
+  /**
+   * Finite targets whose control points float64 cannot hold (a target at 1e308 on a unit lattice):
+   * names the constraint that asks for the largest move, the one that overflows first.
+   */
+  private refuseOverflow(targets: ArrayLike<number>): never {
+    const dx = this.deltaX;
+    let worst = 0, size = -1;
+    for (let c = 0; c < this.constraintCount; c++) {
+      const move = Math.max(Math.abs(dx[3 * c]), Math.abs(dx[3 * c + 1]), Math.abs(dx[3 * c + 2]));
+      if (!(move <= size)) { worst = c; size = move; }
+    }
+    const p = this.dragged.indexOf(worst);
+    const target = [0, 1, 2].map((a) => (p >= 0 ? targets[3 * p + a] : this.pinTargets[3 * worst + a]));
+    throw new FfdError(`constraint ${worst}: the target (${target.join(', ')}) is too far from where the lattice puts the point: the control points that would move it there are beyond float64's range`);
   }
 
   /** Puts the lattice back as it was at the drag start. */

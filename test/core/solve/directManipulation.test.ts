@@ -273,3 +273,14 @@ describe('direct manipulation: bad input', () => {
     expect(() => new DirectManipulation(lattice, [{ point: [0, NaN, 0] }])).toThrow(/finite/);
   });
 });
+
+describe('direct manipulation: targets float64 cannot reach', () => {
+  it('a finite target whose control points overflow names its constraint and leaves the lattice as it was', () => {
+    const lattice = new Lattice({ frame: { origin: [0, 0, 0], axes: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] }, counts: [3, 3, 3], basis: 'bspline' });
+    const before = Float64Array.from(lattice.points);
+    const session = new DirectManipulation(lattice, [{ point: [0.5, 0.5, 0.5], pinned: true }, { point: [0.2, 0.3, 0.4] }, { point: [0.7, 0.6, 0.5] }]);
+    expect(() => session.solve([0.2, 0.3, 0.5, 1e308, 0.6, 0.5])).toThrow(new FfdError(
+      'constraint 2: the target (1e+308, 0.6, 0.5) is too far from where the lattice puts the point: the control points that would move it there are beyond float64\'s range'));
+    expect(lattice.points).toEqual(before);
+  });
+});
