@@ -4,9 +4,11 @@
 //   a dangling link is an error;
 // - an existing read-only file (no write permission bit, or not writable by us) is not replaced;
 // - a directory is not replaced;
-// - an existing file keeps its exact permission bits.
+// - an existing file keeps its exact permission bits;
+// - a file the running command read is not replaced (commandFiles.ts).
 import { constants } from 'node:fs';
 import { access, lstat, realpath, stat } from 'node:fs/promises';
+import { commandFiles } from './commandFiles.js';
 import { NODE_WRITE_FS, OutputSet, type WriteFs } from './outputSet.js';
 
 /** Where an output path really writes, and the mode to give the new file (undefined: a new file). */
@@ -33,6 +35,7 @@ export async function outputTarget(path: string): Promise<OutputTarget> {
     });
   }
   const info = await stat(target);
+  await commandFiles()?.checkOutput(path, await realpath(target));
   if (info.isDirectory()) throw fsProblem('EISDIR', 'is a directory');
   if (!info.isFile()) throw fsProblem('ENOTFILE', 'not a regular file');
   const writable = (info.mode & 0o222) !== 0 && await access(target, constants.W_OK).then(() => true, () => false);

@@ -2,13 +2,16 @@
 import { FfdError } from '../core/index.js';
 import { writeFileAtomic } from './atomicWrite.js';
 import { readWholeFile } from './chunkedRead.js';
+import { commandFiles } from './commandFiles.js';
 import type { WriteFs } from './outputSet.js';
 import { describeFsError, InputError } from './cliErrors.js';
 
-/** Reads a file's bytes; fs failures become InputError naming the file. */
+/** Reads a file's bytes (recorded as read, see commandFiles.ts); fs failures become InputError naming the file. */
 export async function readInputFile(path: string): Promise<Uint8Array> {
   try {
-    return await readWholeFile(path);
+    const bytes = await readWholeFile(path);
+    await commandFiles()?.recordRead(path);
+    return bytes;
   } catch (error) {
     if ((error as NodeJS.ErrnoException).code === 'ETOOBIG') throw new InputError(path, `cannot read: ${(error as Error).message}`);
     const problem = describeFsError(error);

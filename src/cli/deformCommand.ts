@@ -5,6 +5,7 @@ import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
 import { blamingFile } from './cliFiles.js';
+import { commandFiles } from './commandFiles.js';
 import { formatOfArgument, readLattice } from './commandInputs.js';
 import { deformMesh, deformMeshWith } from '../io/deformMesh.js';
 import { ParallelEvaluator } from '../node/ParallelEvaluator.js';
@@ -34,6 +35,7 @@ export async function runDeform(input: string, options: DeformOptions, output: C
   if (meshFormatFamily(inFormat) !== meshFormatFamily(outFormat)) {
     throw new UsageError(`--out ${options.out}: cannot write a .${inFormat} input as .${outFormat}; use the input's format`);
   }
+  commandFiles()?.mayReplace(input); // OUT may be IN: deform updates it in place
   const lattice = await readLattice(options.lattice);
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);

@@ -12,6 +12,7 @@ import {
 } from '../io/gltfJson.js';
 import { blamingFile, readInputFile } from './cliFiles.js';
 import { describeFsError, InputError } from './cliErrors.js';
+import { commandFiles } from './commandFiles.js';
 
 export interface GltfInput {
   readonly document: Document;
@@ -55,6 +56,7 @@ export async function readGltfFile(path: string, io: NodeIO): Promise<GltfInput>
       throw new InputError(path, `${where}: cannot read: ${describeFsError(error) ?? (error as Error).message}`);
     }
     files.add(real);
+    await commandFiles()?.recordRead(real, `${resource.path} (referenced by ${path})`);
   }
   await blamingFile(path, () => checkDeclaredSizes(json, bufferLengths(json, data, bin)));
   const document = await blamingFile(path, async () => {

@@ -5,6 +5,7 @@ import { readFileSync } from 'node:fs';
 import { FfdError } from '../core/index.js';
 import { InputError, UsageError } from './cliErrors.js';
 import { processOutput, type CliOutput } from './cliOutput.js';
+import { withCommandFiles } from './commandFiles.js';
 import { oneLine } from './messageLine.js';
 import { buildProgram } from './program.js';
 
@@ -20,7 +21,7 @@ export async function main(argv: string[], output: CliOutput = processOutput()):
     return EXIT_USAGE;
   }
   try {
-    await program.parseAsync(argv, { from: 'user' });
+    await withCommandFiles(() => program.parseAsync(argv, { from: 'user' }));
     return EXIT_OK;
   } catch (error) {
     return report(error, output);

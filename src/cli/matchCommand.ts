@@ -6,7 +6,8 @@ import { DirectManipulation, FfdError, stringifyLattice, VolumeKeeper, type Latt
 import { blamingFile, readInputFile, writeOutputFile } from './cliFiles.js';
 import { InputError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
-import { formatOfArgument, readLattice } from './commandInputs.js';
+import { commandFiles } from './commandFiles.js';
+import { checkLatticeOut, formatOfArgument, readLattice } from './commandInputs.js';
 import { loadMesh } from './meshFiles.js';
 import { meshTriangles } from './meshTriangles.js';
 import { parsePointPairs, type PointPair } from './pointPairs.js';
@@ -27,7 +28,9 @@ export function parseDamping(text: string): number {
 }
 
 export async function runMatch(options: MatchOptions, output: CliOutput): Promise<void> {
+  checkLatticeOut(options.out, 'ffd match');
   const volumeFormat = options.preserveVolume === undefined ? null : formatOfArgument(options.preserveVolume);
+  commandFiles()?.mayReplace(options.lattice);
   const lattice = await readLattice(options.lattice);
   const pairs = parsePointPairs(new TextDecoder().decode(await readInputFile(options.pairs)), options.pairs);
   const keeper = options.preserveVolume !== undefined && volumeFormat ? await volumeKeeper(lattice, options.preserveVolume, volumeFormat) : null;

@@ -59,7 +59,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .requiredOption('-p, --pairs <file>', 'point pairs, one a line')
     .option('--preserve-volume <mesh>', 'keep the enclosed volume of this closed mesh (.obj or .stl) as the input lattice deforms it')
     .option('--damping <lambda>', 'Tikhonov damping for ill-conditioned pairs (default 0: the exact minimum-norm answer)', parseDamping)
-    .requiredOption('-o, --out <file>', 'where to write the new lattice JSON')
+    .requiredOption('-o, --out <file>', 'where to write the new lattice JSON (must end in .json; may be the input lattice)')
     .action((options) => runMatch(options, output));
 
   return program;

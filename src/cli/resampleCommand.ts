@@ -1,6 +1,7 @@
 // ffd resample --lattice L.json --counts 6,6,6 [--basis ...] --out L2.json
 import { resampleLattice, stringifyLattice, type BasisKind, type Vec3 } from '../core/index.js';
 import { blamingFile, writeOutputFile } from './cliFiles.js';
+import { commandFiles } from './commandFiles.js';
 import { checkLatticeOut, readLattice } from './commandInputs.js';
 
 export interface ResampleOptions {
@@ -12,6 +13,7 @@ export interface ResampleOptions {
 
 export async function runResample(options: ResampleOptions): Promise<void> {
   checkLatticeOut(options.out, 'ffd resample');
+  commandFiles()?.mayReplace(options.lattice);
   const lattice = await readLattice(options.lattice);
   const resampled = await blamingFile(options.lattice, () => resampleLattice(lattice, options.counts, options.basis));
   await writeOutputFile(options.out, stringifyLattice(resampled));
