@@ -1,5 +1,5 @@
 // ffd deform --lattice L.json IN --out OUT [--threads N]
-import { InvalidArgumentError } from 'commander';
+import { availableParallelism } from 'node:os';
 import { meshFormatFamily } from '../io/meshFormat.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
@@ -9,6 +9,7 @@ import { commandFiles } from './commandFiles.js';
 import { formatOfArgument, readLattice } from './commandInputs.js';
 import { deformMesh, deformMeshWith } from '../io/deformMesh.js';
 import { ParallelEvaluator } from '../node/ParallelEvaluator.js';
+import { WorkerPoolError } from '../node/workerPool.js';
 import { loadMesh } from './meshFiles.js';
 import type { Lattice } from '../core/index.js';
 import type { MeshDocument } from '../io/meshDocument.js';
@@ -20,10 +21,17 @@ export interface DeformOptions {
   threads: number;
 }
 
-/** --threads: a whole number ≥ 1. */
+/** Most --threads: a few per core; more would only start workers that wait (each costs memory). */
+export function maxThreads(): number {
+  return 4 * availableParallelism();
+}
+
+/** --threads: a whole number from 1 to maxThreads(). */
 export function parseThreads(text: string): number {
   const n = /^\s*\d+\s*$/.test(text) ? Number(text) : NaN;
-  if (!Number.isInteger(n) || n < 1) throw new InvalidArgumentError(`expected a whole number of threads ≥ 1, got "${text}"`);
+  const max = maxThreads();
+  // a UsageError, not commander's InvalidArgumentError, so the line says just this (exit 2)
+  if (!Number.isInteger(n) || n < 1 || n > max) throw new UsageError(`--threads must be an integer from 1 to ${max} (4 per core), got "${text}"`);
   return n;
 }
 
@@ -40,16 +48,24 @@ export async function runDeform(input: string, options: DeformOptions, output: C
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   // read -> deform -> write; a deformation that would overflow float64 names the input's vertex
-  await blamingFile(input, () => deform(lattice, mesh.document, options.threads));
+  await blamingFile(input, () => deform(lattice, mesh.document, options.threads, output));
   await mesh.write(options.out, outFormat);
 }
 
-/** One thread: today's path. More: the same result, bit for bit, from a pool of worker threads. */
-async function deform(lattice: Lattice, document: MeshDocument, threads: number): Promise<void> {
+/**
+ * One thread: today's path. More: the same result, bit for bit, from a pool of worker threads; if
+ * the workers fail (the document is then untouched), one thread does it, with a note on stderr.
+ */
+async function deform(lattice: Lattice, document: MeshDocument, threads: number, output: CliOutput): Promise<void> {
   if (threads === 1) { deformMesh(lattice, document); return; }
   const evaluator = new ParallelEvaluator({ threads });
   try {
     await deformMeshWith(lattice, document, (l, positions, normals, target) => evaluator.evaluate(l, positions, normals, target));
+  } catch (error) {
+    if (!(error instanceof WorkerPoolError)) throw error;
+    output.stderr(`${oneLine(`ffd: warning: worker threads unavailable (${error.message}); evaluating on one thread`)}\n`);
+    await evaluator.destroy();
+    deformMesh(lattice, document);
   } finally {
     await evaluator.destroy();
   }

@@ -7,7 +7,7 @@ import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
 import { availableParallelism } from 'node:os';
-import { parseThreads, runDeform } from './deformCommand.js';
+import { maxThreads, parseThreads, runDeform } from './deformCommand.js';
 import { runFit } from './fitCommand.js';
 import { parseDamping, runMatch } from './matchCommand.js';
 import { runResample } from './resampleCommand.js';
@@ -30,7 +30,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .argument('<input>', 'mesh or point file to deform')
     .requiredOption('-l, --lattice <file>', 'lattice JSON (latticework/lattice)')
     .requiredOption('-o, --out <file>', 'where to write the deformed file: same format as the input (.gltf <-> .glb allowed); may be the input')
-    .option('-t, --threads <n>', `worker threads for the evaluation, same result bit for bit (default: the machine's cores, ${availableParallelism()} here; 1: no workers)`, parseThreads, availableParallelism())
+    .option('-t, --threads <n>', `worker threads for the evaluation, 1 to ${maxThreads()} (4 per core), same result bit for bit; at most one worker per 16384 vertices (default: the machine's cores, ${availableParallelism()} here; 1: no workers; if workers fail, one thread with a warning)`, parseThreads, availableParallelism())
     .action((input: string, options) => runDeform(input, options, output));
 
   configure(program.command('fit'), 'ffd fit', output)

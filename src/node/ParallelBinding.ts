@@ -1,24 +1,24 @@
 // A point set bound once on worker threads, evaluated many times: one chunk per thread, each worker
 // keeping its chunk's FfdBinding (and kernel) between calls, results written into shared memory.
 // Each thread is a one-worker piscina pool, so a chunk always goes back to the worker that holds it.
-import { Piscina } from 'piscina';
 import { FfdError, shapeKey, type DeformTarget, type Lattice } from '../core/index.js';
 import { checkTarget, latticeOptionsOf } from '../parallel/chunkTask.js';
 import { copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
 import type { BindingTask } from './bindingWorker.js';
 import { defaultThreads, type ParallelOptions } from './ParallelEvaluator.js';
-import { workerScript } from './workerScript.js';
+import { checkAddressSpace } from './addressSpace.js';
+import { WorkerPool } from './workerPool.js';
 
 export class ParallelBinding {
   readonly count: number;
   readonly threads: number;
-  private readonly pools: Piscina[];
+  private readonly pools: WorkerPool[];
   private readonly hasNormals: boolean;
   /** The bound lattice's shape: checked here, so the workers get only the control points. */
   private readonly key: string;
   private disposed = false;
 
-  private constructor(count: number, pools: Piscina[], hasNormals: boolean, key: string) {
+  private constructor(count: number, pools: WorkerPool[], hasNormals: boolean, key: string) {
     this.count = count;
     this.threads = pools.length;
     this.pools = pools;
@@ -40,8 +40,8 @@ export class ParallelBinding {
     }
     const count = positions.length / 3;
     const parts = Math.max(1, Math.min(threads, count));
-    const { filename, execArgv } = workerScript('bindingWorker');
-    const pools = Array.from({ length: parts }, () => new Piscina({ filename, execArgv, minThreads: 1, maxThreads: 1, idleTimeout: Number.POSITIVE_INFINITY, atomics: 'disabled' }));
+    checkAddressSpace(parts);
+    const pools = Array.from({ length: parts }, () => new WorkerPool('bindingWorker', 1, Number.POSITIVE_INFINITY));
     const binding = new ParallelBinding(count, pools, !!normals, shapeKey(lattice));
     const options_ = latticeOptionsOf(lattice), sharedPositions = sharedCopy(positions), sharedNormals = normals && sharedCopy(normals);
     try {

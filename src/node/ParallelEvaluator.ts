@@ -2,14 +2,17 @@
 // its chunk with FfdBinding (its own kernel instance) and evaluates it into views of one
 // SharedArrayBuffer, so results need no copy back when the caller's target is shared.
 import { availableParallelism } from 'node:os';
-import { Piscina } from 'piscina';
 import { FfdError, type DeformTarget, type Lattice } from '../core/index.js';
 import { chunksOrEvaluateHere, latticeOptionsOf, type ChunkTask } from '../parallel/chunkTask.js';
 import { copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
-import { workerScript } from './workerScript.js';
+import { checkAddressSpace } from './addressSpace.js';
+import { WorkerPool } from './workerPool.js';
 
 export interface ParallelOptions {
-  /** Worker threads; default os.availableParallelism(). 1 evaluates on the calling thread (no pool). */
+  /**
+   * Most worker threads; default os.availableParallelism(). 1 evaluates on the calling thread (no
+   * pool). No more workers are started than an evaluation has chunks.
+   */
   threads?: number;
   /** Points per chunk (default: about four chunks per thread, at least 16384 points each). */
   chunkSize?: number;
@@ -27,11 +30,14 @@ function checkThreads(threads: number): number {
 /**
  * A pool of worker threads for full evaluations; reuse it across calls (starting workers costs tens
  * of ms) and `destroy()` it when done. Results are bit-identical to one FfdBinding of all the points.
+ * When the workers fail (one does not start or dies, or the address-space limit has no room for
+ * them, see addressSpace.ts) `evaluate` rejects with a WorkerPoolError and the target is not
+ * written; evaluating on the calling thread then gives the same result.
  */
 export class ParallelEvaluator {
   readonly threads: number;
   private readonly chunkSize: number | undefined;
-  private pool: Piscina | undefined;
+  private pool: WorkerPool | undefined;
 
   constructor(options: ParallelOptions = {}) {
     this.threads = checkThreads(options.threads ?? defaultThreads());
@@ -49,9 +55,14 @@ export class ParallelEvaluator {
     if (!chunks) return;
     const shared = sharedTargetFor(target);
     const base = { lattice: latticeOptionsOf(lattice), positions: sharedCopy(positions), normals: normals && sharedCopy(normals), target: shared };
-    const pool = this.ensurePool();
+    const pool = this.ensurePool(Math.min(this.threads, chunks.length));
     await Promise.all(chunks.map(([from, to]) => pool.run({ ...base, from, to } satisfies ChunkTask)));
     copyBack(shared, target);
+  }
+
+  /** Worker threads running now: none before an evaluation needs them, at most one per chunk. */
+  get workers(): number {
+    return this.pool?.threads ?? 0;
   }
 
   /** Stops the workers. The evaluator can still be used; it starts new ones. */
@@ -61,10 +72,12 @@ export class ParallelEvaluator {
     await pool?.destroy();
   }
 
-  private ensurePool(): Piscina {
-    if (this.pool) return this.pool;
-    const { filename, execArgv } = workerScript('evaluateWorker');
-    this.pool = new Piscina({ filename, execArgv, minThreads: this.threads, maxThreads: this.threads, idleTimeout: 30_000, atomics: 'disabled' });
+  /** A pool of `size` workers (never more than the work has chunks); a smaller one retires once its tasks are done. */
+  private ensurePool(size: number): WorkerPool {
+    if (this.pool && this.pool.size >= size) return this.pool;
+    checkAddressSpace(size);
+    void this.pool?.close();
+    this.pool = new WorkerPool('evaluateWorker', size, 30_000);
     return this.pool;
   }
 }

@@ -1,6 +1,7 @@
 // ffd deform --threads N writes the same bytes as --threads 1 (today's path), for meshes big
 // enough to be split across workers, every basis, both outside modes, normals per vertex and indexed.
 import { readFile, writeFile } from 'node:fs/promises';
+import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { Lattice, stringifyLattice, type BasisKind, type OutsideMode } from '../../src/core/index.js';
@@ -109,4 +110,17 @@ describe('ffd deform --threads', () => {
     const help = await runCli(['deform', '--help']);
     expect(help.stdout).toMatch(/-t, --threads <n>/);
   });
+
+  it('bounds --threads to 4 per core, with one line saying so', () => withTempDir(async (dir) => {
+    const max = 4 * availableParallelism();
+    await writeFile(join(dir, 'in.obj'), 'v 0 0 0\nv 1 0 0\nv 0 1 0\n');
+    await writeFile(join(dir, 'L.json'), lattice('linear', 'keep'));
+    for (const bad of ['1000000000', String(max + 1)]) {
+      const run = await runCli(['deform', '-l', join(dir, 'L.json'), join(dir, 'in.obj'), '-o', join(dir, 'out.obj'), '--threads', bad]);
+      expect(run).toEqual({ code: 2, stdout: '', stderr: `ffd: --threads must be an integer from 1 to ${max} (4 per core), got "${bad}"\n` });
+    }
+    const run = await runCli(['deform', '-l', join(dir, 'L.json'), join(dir, 'in.obj'), '-o', join(dir, 'out.obj'), '--threads', String(max)]);
+    expect(run).toEqual({ code: 0, stdout: '', stderr: '' });
+    expect((await runCli(['deform', '--help'])).stdout.replace(/\s+/g, ' ')).toContain(`1 to ${max} (4 per core)`);
+  }));
 });

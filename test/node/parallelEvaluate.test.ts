@@ -92,6 +92,27 @@ describe('ParallelEvaluator', () => {
     }
   });
 
+  it('starts no more workers than there are chunks of work, however many threads are allowed', async () => {
+    const random = rng(8);
+    const lattice = randomLattice(random, [4, 4, 4], ['bernstein', 'bernstein', 'bernstein'], 'keep');
+    const n = 40000; // two default chunks
+    const positions = pointsAround(lattice, random, n);
+    const want = { positions: new Float64Array(3 * n) };
+    FfdBinding.bind(lattice, positions).evaluate(lattice, want);
+    const evaluator = new ParallelEvaluator({ threads: 64 });
+    try {
+      expect(evaluator.workers).toBe(0);
+      const got = { positions: new Float64Array(3 * n) };
+      await evaluator.evaluate(lattice, positions, undefined, got);
+      expectSame(got, want);
+      expect(evaluator.workers).toBe(splitIntoChunks(n, 64).length);
+      expect(evaluator.workers).toBe(2);
+    } finally {
+      await evaluator.destroy();
+    }
+    expect(evaluator.workers).toBe(0);
+  });
+
   it('refuses bad threads, targets and points with FfdError before any work', async () => {
     const random = rng(3);
     const lattice = randomLattice(random, [3, 3, 3], ['linear', 'linear', 'linear'], 'keep');
