@@ -58,6 +58,21 @@ describe.skipIf(!built)('worker threads that fail (bin/ffd.js; needs npm run bui
     }
   }), 120_000);
 
+  it('a worker that dies with a task: the one-thread result and one warning line', () => withTempDir(async (dir) => {
+    await setup(dir);
+    // each worker exits when it would send back its first result (its second message: the first says it is ready)
+    await writeFile(join(dir, 'die-in-workers.mjs'), [
+      "import { isMainThread, MessagePort } from 'node:worker_threads';",
+      'if (!isMainThread) {',
+      '  let sent = 0;',
+      '  const post = MessagePort.prototype.postMessage;',
+      '  MessagePort.prototype.postMessage = function (...args) { if (++sent === 2) process.exit(7); return post.apply(this, args); };',
+      '}',
+    ].join('\n') + '\n');
+    const ran = await run(process.execPath, ['--import', './die-in-workers.mjs', bin, 'deform', '-l', 'L.json', 'in.obj', '-o', 'out.obj', '-t', '2'], dir);
+    await expectFallback(dir, ran, /worker exited with code: 7/, 'one.obj');
+  }), 120_000);
+
   it('an address-space limit with room for one thread but not two workers (ulimit -v 1.5 GB)', () => withTempDir(async (dir) => {
     await setup(dir);
     const limited = (threads: string, out: string) => run('/bin/bash', ['-c', `ulimit -v 1572864 && exec "$0" "$@"`, process.execPath, bin, 'deform', '-l', 'L.json', 'in.obj', '-o', out, '-t', threads], dir);
