@@ -8,7 +8,6 @@ export const MESSAGE_LIMIT = 1000;
 
 const LINE_BREAK = /[\n\r\v\f\u0085\u2028\u2029]/;
 // C0 and C1 controls other than the whitespace handled above, and DEL
-// eslint-disable-next-line no-control-regex
 const CONTROL = /[\u0000-\u0008\u000e-\u001f\u007f-\u0084\u0086-\u009f]/g;
 
 export function oneLine(text: string, limit = MESSAGE_LIMIT): string {
