@@ -11,6 +11,7 @@ import { deformMesh } from '../io/deformMesh.js';
 import { blamingFile, readInputFile } from './cliFiles.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
+import { oneLine } from './messageLine.js';
 import { formatOfArgument } from './commandInputs.js';
 import { loadMesh } from './meshFiles.js';
 import { keepRestPose } from './restPose.js';
@@ -52,10 +53,10 @@ export async function runBake(input: string, options: BakeOptions, output: CliOu
   // what the animation file asks of glTF (key count, float32 times) is its fault: said before reading the model
   await blamingFile(options.animation, () => checkMorphAnimation(animation));
   const mesh = await loadMesh(input, inFormat);
-  for (const warning of mesh.warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
+  for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   const document = (mesh.document as GltfMeshDocument).document;
   const report = await blamingFile(input, () => bakeMorphAnimation(document, animation));
-  for (const warning of report.warnings) if (!mesh.warnings.includes(warning)) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
+  for (const warning of report.warnings) if (!mesh.warnings.includes(warning)) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   await mesh.write(options.out, outFormat);
 }
 
@@ -71,7 +72,7 @@ async function bakeFrames(input: string, options: BakeOptions, frames: number, o
   const [first, last] = animationRange(animation);
   // read once: a frame written over the input could otherwise be read back as the next frame's input
   const mesh = await loadMesh(input, inFormat);
-  for (const warning of mesh.warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
+  for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   const restore = keepRestPose(mesh.document);
   for (let f = 0; f < frames; f++) {
     const t = frames === 1 ? first : first + (f / (frames - 1)) * (last - first);

@@ -6,7 +6,8 @@ import { DirectManipulation, FfdError, VolumeKeeper, type Lattice } from '../cor
 import { blamingFile, readInputFile } from './cliFiles.js';
 import { InputError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
-import { formatOfArgument, readLattice, writeLattice } from './commandInputs.js';
+import { commandFiles } from './commandFiles.js';
+import { checkLatticeOut, formatOfArgument, readLattice, writeLattice } from './commandInputs.js';
 import { loadMesh } from './meshFiles.js';
 import { meshTriangles } from './meshTriangles.js';
 import { parsePointPairs, type PointPair } from './pointPairs.js';
@@ -27,13 +28,15 @@ export function parseDamping(text: string): number {
 }
 
 export async function runMatch(options: MatchOptions, output: CliOutput): Promise<void> {
+  checkLatticeOut(options.out, 'ffd match');
   const volumeFormat = options.preserveVolume === undefined ? null : formatOfArgument(options.preserveVolume);
+  commandFiles()?.mayReplace(options.lattice);
   const lattice = await readLattice(options.lattice);
   const pairs = parsePointPairs(new TextDecoder().decode(await readInputFile(options.pairs)), options.pairs);
   const keeper = options.preserveVolume !== undefined && volumeFormat ? await volumeKeeper(lattice, options.preserveVolume, volumeFormat) : null;
   const session = withLines(options.pairs, pairs, () => new DirectManipulation(lattice, pairs.map((p) => ({ point: p.source, pinned: p.target === null, weight: p.weight })), { damping: options.damping ?? 0 }));
   const targets = pairs.flatMap((p) => p.target ?? []);
-  const result = session.solve(targets);
+  const result = withLines(options.pairs, pairs, () => session.solve(targets));
   const pinned = pairs.filter((p) => p.target === null).length;
   output.stdout(`matched ${pairs.length} point${pairs.length === 1 ? '' : 's'} (${pinned} pinned) moving ${result.changed.length} of ${lattice.count} control points: residual max ${fmt(result.residualMax)}, rms ${fmt(result.residualRms)}${result.rank < pairs.length ? ` (rank ${result.rank}: some constraints are dependent or too many, least-squares fit)` : ''}\n`);
   if (keeper) {

@@ -6,8 +6,9 @@ import { defineBakeCommand } from './bakeCommand.js';
 import { runConvert } from './convertCommand.js';
 import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
+import { oneLine } from './messageLine.js';
 import { availableParallelism } from 'node:os';
-import { parseThreads, runDeform } from './deformCommand.js';
+import { maxThreads, parseThreads, runDeform } from './deformCommand.js';
 import { runFit } from './fitCommand.js';
 import { parseDamping, runMatch } from './matchCommand.js';
 import { runResample } from './resampleCommand.js';
@@ -31,7 +32,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .argument('<input>', 'mesh or point file to deform')
     .requiredOption('-l, --lattice <file>', LATTICE_FILE)
     .requiredOption('-o, --out <file>', 'where to write the deformed file: same format as the input (.gltf <-> .glb allowed); may be the input')
-    .option('-t, --threads <n>', `worker threads for the evaluation, same result bit for bit (default: the machine's cores, ${availableParallelism()} here; 1: no workers)`, parseThreads, availableParallelism())
+    .option('-t, --threads <n>', `worker threads for the evaluation, 1 to ${maxThreads()} (4 per core), same result bit for bit; at most one worker per 16384 vertices (default: the machine's cores, ${availableParallelism()} here; 1: no workers; if workers fail, one thread with a warning)`, parseThreads, availableParallelism())
     .action((input: string, options) => runDeform(input, options, output));
 
   configure(program.command('fit'), 'ffd fit', output)
@@ -66,7 +67,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .requiredOption('-p, --pairs <file>', 'point pairs, one a line')
     .option('--preserve-volume <mesh>', 'keep the enclosed volume of this closed mesh (.obj or .stl) as the input lattice deforms it')
     .option('--damping <lambda>', 'Tikhonov damping for ill-conditioned pairs (default 0: the exact minimum-norm answer)', parseDamping)
-    .requiredOption('-o, --out <file>', 'where to write the new lattice: .prm for PyGeM, else JSON')
+    .requiredOption('-o, --out <file>', 'where to write the new lattice: .prm for PyGeM, else .json (may be the input lattice)')
     .action((options) => runMatch(options, output));
 
   return program;
@@ -84,8 +85,7 @@ function configure(command: Command, name: string, output: CliOutput): Command {
       writeOut: (text) => output.stdout(text),
       writeErr: (text) => output.stderr(text),
       outputError: (text, write) => {
-        const problem = text.trim().replace(/^error: /, '').replace(/\s*\n\s*/g, ' ');
-        write(`${name}: ${problem} (see '${name} --help')\n`);
+        write(`${oneLine(`${name}: ${text.trim().replace(/^error: /, '')} (see '${name} --help')`)}\n`);
       },
     });
 }
