@@ -1,4 +1,4 @@
-import { Autosave, fromSavedState, toSavedState } from './autosave.js';
+import { Autosave, fromSavedState, toSavedState } from './autosave/autosave.js';
 import { Editor } from './editor.js';
 import { createEditorToolbar } from './ui/editorToolbar.js';
 import { backendRequestFrom } from './scene/backendChoice.js';

@@ -1,6 +1,6 @@
 import { poseAt } from '../core/index.js';
 import type { Editor } from './editor.js';
-import { projectPoints } from './tools/project.js';
+import { projectPoints } from './viewport/project.js';
 
 declare global {
   interface Window {

@@ -8,7 +8,7 @@ import { decodePng, pixelStats } from './png.js';
 import { latticeScreenBox, sizeOf } from './measure.js';
 import { maxAbsDifference, meshWorldPositions, unmatched, bounds } from '../assets/pointSets.js';
 import { installNodeShims } from '../assets/nodeShims.js';
-import { importModelFile } from '../../src/app/assets/importModel.js';
+import { importModel } from '../../src/app/import/importModel.js';
 import { createBuiltinModel, type BuiltinModelName } from '../../src/app/assets/builtinModels.js';
 import { parseLattice } from '../../src/core/index.js';
 
@@ -105,7 +105,7 @@ describe('export', () => {
       for (const format of ['OBJ', 'STL', 'PLY', 'GLB']) {
         const file = await download(page, `Export ${format}`);
         expect(file.name.toLowerCase().endsWith(`.${format.toLowerCase()}`), file.name).toBe(true);
-        const parsed = meshWorldPositions(await importModelFile(file.name, bytesOf(file.bytes)));
+        const parsed = meshWorldPositions(await importModel(file.name, bytesOf(file.bytes)));
         // Exporters may de-index (STL) or reorder, so compare as point sets plus bounds.
         expect(unmatched(deformed, parsed, tolerance), `${format}: editor vertices missing from the file`).toBe(0);
         expect(unmatched(parsed, deformed, tolerance), `${format}: file vertices the editor does not have`).toBe(0);
@@ -129,7 +129,7 @@ describe('export', () => {
         await page.locator('.lil-controller').filter({ hasText: label }).first().locator('input[type=checkbox]').check();
       }
       const file = await download(page, 'Export GLB');
-      const root = await importModelFile(file.name, bytesOf(file.bytes));
+      const root = await importModel(file.name, bytesOf(file.bytes));
       const materials: { opacity: number; transparent: boolean; wireframe: boolean; vertexColors: boolean }[] = [];
       root.traverse((o) => {
         const mesh = o as { isMesh?: boolean; material?: { opacity: number; transparent: boolean; wireframe: boolean; vertexColors: boolean } };

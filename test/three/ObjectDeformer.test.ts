@@ -5,7 +5,7 @@ import { ObjectDeformer } from '../../src/three/ObjectDeformer.js';
 import { EvaluationPointsHelper } from '../../src/three/EvaluationPointsHelper.js';
 import { LatticeHelper, latticeEdges } from '../../src/three/LatticeHelper.js';
 import { volumeColor } from '../../src/three/volumeColors.js';
-import { moveControlPoints } from '../../src/app/latticeEdits.js';
+import { moveControlPoints } from '../../src/app/shared/latticeEdits.js';
 
 function expectClose(a: ArrayLike<number>, b: ArrayLike<number>, tol = 1e-5): void {
   expect(a.length).toBe(b.length);

@@ -5,8 +5,8 @@ import { CpuDeformBackend, type DeformBackend, type DeformBinding } from '../../
 import { GpuDeformBackend } from '../../src/three/backends/gpu/GpuDeformBackend.js';
 import { LOCAL_ATTRIBUTE } from '../../src/three/backends/gpu/materialPatcher.js';
 import { ObjectDeformer } from '../../src/three/ObjectDeformer.js';
-import { exportModel, EXPORT_FORMATS } from '../../src/app/assets/exportModel.js';
-import { moveControlPoints } from '../../src/app/latticeEdits.js';
+import { exportMeshes, EXPORT_FORMATS } from '../../src/app/export/exportSceneModel.js';
+import { moveControlPoints } from '../../src/app/shared/latticeEdits.js';
 import { installNodeShims } from '../assets/nodeShims.js';
 
 installNodeShims();
@@ -136,7 +136,7 @@ describe('ObjectDeformer with the GPU backend', () => {
     gpu.d.deform(gpu.lattice, true);
     cpu.d.deform(cpu.lattice, true);
     const bytes = async (d: ObjectDeformer, root: THREE.Object3D) =>
-      new Uint8Array(await (await d.withExportGeometry(() => exportModel(root, format))).arrayBuffer());
+      new Uint8Array(await (await d.withExportGeometry(() => exportMeshes(root, format))).arrayBuffer());
     const a = await bytes(gpu.d, gpu.root);
     const b = await bytes(cpu.d, cpu.root);
     expect(a.length).toBeGreaterThan(1000);

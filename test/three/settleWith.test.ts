@@ -6,7 +6,7 @@ import { FfdBinding, FfdError, fitLattice, parseLattice, stringifyLattice, type 
 import { GpuDeformBackend } from '../../src/three/backends/gpu/GpuDeformBackend.js';
 import { encodeLocalCoordinates } from '../../src/three/backends/gpu/localAttribute.js';
 import { ObjectDeformer } from '../../src/three/ObjectDeformer.js';
-import { moveControlPoints } from '../../src/app/latticeEdits.js';
+import { moveControlPoints } from '../../src/app/shared/latticeEdits.js';
 import { installNodeShims } from '../assets/nodeShims.js';
 
 installNodeShims();

@@ -1,9 +1,9 @@
 import type * as THREE from 'three';
 import { poseAt, type Lattice } from '../../core/index.js';
-import { errorText } from '../errorText.js';
+import { errorText } from '../shared/errorText.js';
 import { AnimationFiles } from '../files/animationFiles.js';
 import type { TimelineKeyAction } from '../keyboard/keymap.js';
-import type { SceneModel } from '../model.js';
+import type { SceneModel } from '../model/sceneModel.js';
 import { OnionSkin } from '../timeline/onionSkin.js';
 import { Timeline } from '../timeline/timeline.js';
 import { TimelineStrip, type TimelineStripHost } from '../timeline/timelineStrip.js';

@@ -34,6 +34,8 @@ export interface EditorDocument {
 
 export const DEFAULT_MODEL: ModelRef = { kind: 'builtin', name: 'teapot' };
 export const DEFAULT_FIT: FitSettings = { oriented: false, padding: 0.05 };
+/** Control points per axis the editor offers (the core and the CLI allow 64). */
+export const EDITOR_MAX_COUNT = 16;
 export const DEFAULT_COUNTS: [number, number, number] = [4, 4, 4];
 
 export function sameModel(a: ModelRef, b: ModelRef): boolean {

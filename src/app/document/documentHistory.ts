@@ -1,4 +1,4 @@
-import { errorText } from '../errorText.js';
+import { errorText } from '../shared/errorText.js';
 import { sameDocument, type EditorDocument } from './document.js';
 import { History } from './history.js';
 import { HistoryCodec, type PersistedHistory } from './historyCodec.js';

@@ -1,10 +1,9 @@
 import { parseAnimation, stringifyAnimation, type LatticeAnimation } from '../../core/index.js';
-import { EDITOR_MAX_COUNT } from '../document/structureEdits.js';
-import { modelLabel } from '../document/document.js';
-import { errorText } from '../errorText.js';
-import type { SceneModel } from '../model.js';
-import { ExportCancelled } from '../assets/export/exportWorkerClient.js';
-import { showProgressBox } from '../ui/progressBox.js';
+import { EDITOR_MAX_COUNT, modelLabel } from '../document/document.js';
+import { errorText } from '../shared/errorText.js';
+import type { SceneModel } from '../model/sceneModel.js';
+import { ExportCancelled, exportAnimated } from '../export/exportModel.js';
+import { showProgressBox } from '../widgets/progressBox.js';
 import { download } from './download.js';
 
 /** What the animation files need from the editor. */
@@ -61,15 +60,7 @@ export class AnimationFiles {
     const box = showProgressBox({ id: 'export-progress', label: `Exporting ${name}`, barLabel: 'Export progress', cancelTitle: 'Stop the export: nothing is downloaded' });
     box.update(`Exporting ${name}: baking ${a.keys.length} key${a.keys.length === 1 ? '' : 's'}…`, null);
     try {
-      // in the export worker where there is one (the page stays responsive); else here, the same bytes
-      const { exportAnimatedOffThread } = await import('../assets/export/animatedOffThread.js');
-      const out = await exportAnimatedOffThread(model, a, (work) => this.host.withOwnLooks(work), box.signal)
-        ?? await this.host.withOwnLooks(async () => {
-          const { exportAnimatedGlb } = await import('./animatedExport.js');
-          const glb = await exportAnimatedGlb(model, a);
-          return { ...glb, blob: new Blob([glb.bytes as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' }) };
-        });
-      if (box.signal.aborted) throw new ExportCancelled();
+      const out = await exportAnimated(model, a, { signal: box.signal, withOwnLooks: (work) => this.host.withOwnLooks(work) });
       download(out.blob, name);
       const sparse = out.report.sparseAccessors ? `, ${out.report.sparseAccessors} sparse` : '';
       this.host.status(`Exported ${name}: ${a.keys.length} morph target${a.keys.length === 1 ? '' : 's'} on ${out.report.primitives} primitive${out.report.primitives === 1 ? '' : 's'}${sparse}`

@@ -1,11 +1,10 @@
 import type * as THREE from 'three';
 import { stringifyLattice, type Lattice } from '../../core/index.js';
-import { exportSceneModel, type ExportFormat } from '../assets/exportModel.js';
-import { ExportCancelled, exportOffThread, type ExportProgress } from '../assets/export/exportOffThread.js';
+import { ExportCancelled, exportModel, type ExportFormat, type ExportProgress } from '../export/exportModel.js';
 import { modelLabel } from '../document/document.js';
-import { errorText } from '../errorText.js';
-import type { SceneModel } from '../model.js';
-import { showProgressBox } from '../ui/progressBox.js';
+import { errorText } from '../shared/errorText.js';
+import type { SceneModel } from '../model/sceneModel.js';
+import { showProgressBox } from '../widgets/progressBox.js';
 import { download } from './download.js';
 
 /** What saving files needs from the editor. */
@@ -48,10 +47,9 @@ export class FileActions {
     show({ stage: 'writing', fraction: null });
     this.exporting = true;
     try {
-      const blob = await exportOffThread(model, latticeText, format, { signal: box.signal, onProgress: show, ownLook: (m) => this.host.ownLook(m) })
-        // no worker, or a textured glTF (images stay on the page): the same steps here
-        ?? await this.host.withOwnLooks(() => exportSceneModel(model, latticeText, format));
-      if (box.signal.aborted) throw new ExportCancelled();
+      const blob = await exportModel(model, latticeText, format, {
+        signal: box.signal, onProgress: show, ownLook: (m) => this.host.ownLook(m), withOwnLooks: (work) => this.host.withOwnLooks(work),
+      });
       download(blob, name);
       this.host.status(`Exported ${name}`);
     } catch (error) {

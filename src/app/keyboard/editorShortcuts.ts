@@ -1,10 +1,10 @@
-import type { AnimationRoom } from '../animation/animationRoom.js';
 import type { HelpOverlay } from '../overlays/help.js';
 import type { MessageLine } from '../overlays/message.js';
-import type { TransformTools } from '../pointEdit/transformTools.js';
-import type { SurfaceRoom } from '../tools/surfaceToolRoom.js';
-import type { SurfaceTool } from '../tools/surfaceTool.js';
+import type { TransformTools } from '../tools/transform/transformTools.js';
+import type { SurfaceRoom } from '../tools/surface/surfaceToolRoom.js';
+import type { SurfaceTool } from '../tools/surface/surfaceTool.js';
 import type { ShortcutTarget } from './keyboard.js';
+import type { TimelineKeyAction } from './keymap.js';
 
 /** What the keyboard's target needs: the editor actions the panel and toolbar share, and the rooms it drives. */
 export interface EditorShortcutHost
@@ -19,7 +19,7 @@ export interface EditorShortcutHost
   readonly message: Pick<MessageLine, 'show'>;
   readonly surface: Pick<SurfaceRoom, 'toggle'> & { readonly tool: Pick<SurfaceTool, 'cancel' | 'pinHovered'> };
   readonly transforms: Pick<TransformTools, 'startModal' | 'toggleProportional' | 'setLock' | 'viewFrom' | 'toggleOrthographic' | 'frameSelected'>;
-  readonly animation: Pick<AnimationRoom, 'key'>;
+  readonly animation: { key(action: TimelineKeyAction): void };
 }
 
 /** The editor's ShortcutTarget: the shared actions as they are, the keyboard-only ones spelled out here. */

@@ -1,5 +1,5 @@
-import type { GizmoMode } from '../tools/gizmo.js';
-import type { ModalKind } from '../tools/modalState.js';
+import type { GizmoMode } from '../tools/gizmo/gizmo.js';
+import type { ModalKind } from '../tools/modal/modalState.js';
 import type { ViewName } from '../viewport/views.js';
 import { keyBinding, type KeyAction, type TimelineKeyAction } from './keymap.js';
 

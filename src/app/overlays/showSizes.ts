@@ -1,5 +1,5 @@
 import type { Lattice } from '../../core/index.js';
-import type { SceneModel } from '../model.js';
+import type { SceneModel } from '../model/sceneModel.js';
 import type { StatsOverlay } from './stats.js';
 
 /** The stats line's sizes: the model's vertices and meshes, the lattice's control points (0 without them). */

@@ -1,5 +1,5 @@
 import type { Lattice, Vec3 } from '../../core/index.js';
-import { centroid, maxChange, setPoints, transformWeighted, type Axis } from '../latticeEdits.js';
+import { centroid, maxChange, setPoints, transformWeighted, type Axis } from '../shared/latticeEdits.js';
 
 /** What point editing needs from the editor. */
 export interface PointEditHost {

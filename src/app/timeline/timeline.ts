@@ -2,8 +2,8 @@ import {
   applyPoseAt, createAnimation, deleteKey, keyIndexAt, moveKey, parseAnimation, setKey, shapeKey, stringifyAnimation,
   withFps, withInterpolation, type Interpolation, type Lattice, type LatticeAnimation,
 } from '../../core/index.js';
-import { adaptAnimation } from '../animation/adaptAnimation.js';
-import { errorText } from '../errorText.js';
+import { adaptAnimation } from './adaptAnimation.js';
+import { errorText } from '../shared/errorText.js';
 import { advance, DEFAULT_FPS, editDisposition, playRange, snapToFrame, stepFrame } from './timelineModel.js';
 
 /** What the timeline needs from the editor. */

@@ -1,6 +1,6 @@
-import type { ExportFormat } from '../assets/exportModel.js';
-import type { GizmoMode } from '../tools/gizmo.js';
-import { confirmDialog } from './confirmDialog.js';
+import type { ExportFormat } from '../export/exportModel.js';
+import type { GizmoMode } from '../tools/gizmo/gizmo.js';
+import { confirmDialog } from '../widgets/confirmDialog.js';
 import { Toolbar } from './toolbar.js';
 
 /** What the toolbar's buttons do and show (the editor and the page hand this in). */

@@ -2,7 +2,7 @@ import * as THREE from 'three';
 import type { Lattice } from '../../core/index.js';
 import type { EvaluationPointsHelper } from '../../three/EvaluationPointsHelper.js';
 import type { LatticeHelper } from '../../three/LatticeHelper.js';
-import type { SceneModel } from '../model.js';
+import type { SceneModel } from '../model/sceneModel.js';
 import { DEFAULT_VIEW, VOLUME_COLOR_RANGE, type ViewSettings } from './viewSettings.js';
 
 /** The material settings the view overrides, as the model brought them. */

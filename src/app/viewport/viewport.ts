@@ -1,6 +1,6 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { projectPoints } from '../tools/project.js';
+import { projectPoints } from './project.js';
 import { orthoHalfHeight } from './views.js';
 
 /** Where the camera looks from and how it projects: what a reload puts back. */

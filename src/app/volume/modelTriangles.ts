@@ -1,6 +1,6 @@
 import * as THREE from 'three';
 import { collectMeshes } from '../../three/boundMesh.js';
-import type { SceneModel } from '../model.js';
+import type { SceneModel } from '../model/sceneModel.js';
 import { snapToGrid } from './snapToGrid.js';
 
 export { snapToGrid };

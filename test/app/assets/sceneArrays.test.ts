@@ -4,10 +4,10 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
-import { importModelFile } from '../../../src/app/assets/importModel.js';
+import { importModel } from '../../../src/app/import/importModel.js';
 import { describeScene, hasTexture, rebuildScene, sceneTransferables, type SceneArrays } from '../../../src/app/assets/sceneArrays.js';
-import { writeModel } from '../../../src/app/assets/export/writeModel.js';
-import { EXPORT_FORMATS } from '../../../src/app/assets/exportModel.js';
+import { writeModel } from '../../../src/app/export/writeModel.js';
+import { EXPORT_FORMATS } from '../../../src/app/export/exportSceneModel.js';
 import { installNodeShims } from '../../assets/nodeShims.js';
 
 installNodeShims();
@@ -87,7 +87,7 @@ const crossed = (scene: SceneArrays): SceneArrays => structuredClone(scene, { tr
 
 describe('the import direction: a parsed file comes back the same', () => {
   it.each(['two-meshes.glb', 'icosphere.obj', 'cylinder.ply', 'cone-binary.stl'])('%s', async (name) => {
-    const original = await importModelFile(name, fixture(name), undefined, { synchronous: true });
+    const original = await importModel(name, fixture(name), undefined, { synchronous: true });
     const expected = flatten(original);
     const arrays = describeScene(original, IMPORT);
     // the bounds travel, so the page computes none

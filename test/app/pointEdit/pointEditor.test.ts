@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { Lattice, type Vec3 } from '../../../src/core/index.js';
-import type { Axis } from '../../../src/app/latticeEdits.js';
+import type { Axis } from '../../../src/app/shared/latticeEdits.js';
 import { PointEditor } from '../../../src/app/pointEdit/pointEditor.js';
 
 function setup(mirror: Axis | null = null) {

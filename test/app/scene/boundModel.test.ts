@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import { fitLattice, type Lattice } from '../../../src/core/index.js';
-import { createSceneModel, loadModelContent } from '../../../src/app/model.js';
-import { moveControlPoints } from '../../../src/app/latticeEdits.js';
+import { createSceneModel, loadModelContent } from '../../../src/app/scene/loadModel.js';
+import { moveControlPoints } from '../../../src/app/shared/latticeEdits.js';
 import { BoundModel } from '../../../src/app/scene/boundModel.js';
 import type { DeformResult } from '../../../src/three/ObjectDeformer.js';
 import { CpuDeformBackend } from '../../../src/three/DeformBackend.js';

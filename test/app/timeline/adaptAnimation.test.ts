@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { createAnimation, Lattice, poseAt, resampleLattice, type Vec3 } from '../../../src/core/index.js';
-import { adaptAnimation } from '../../../src/app/animation/adaptAnimation.js';
+import { adaptAnimation } from '../../../src/app/timeline/adaptAnimation.js';
 
 const frame = { origin: [0, 0, 0] as Vec3, axes: [[2, 0, 0], [0, 1, 0], [0, 0, 1]] as [Vec3, Vec3, Vec3] };
 

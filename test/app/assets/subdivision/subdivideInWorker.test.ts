@@ -59,7 +59,8 @@ describe('subdivideInWorker (Node: the synchronous fallback)', () => {
 
 describe('the editor path: worker results installed by applySubdivision', () => {
   it('puts each precomputed geometry on its meshes instead of subdividing again', async () => {
-    const { applySubdivision, createSceneModel, disposeSceneModel, loadModelContent } = await import('../../../../src/app/model.js');
+    const { applySubdivision, createSceneModel, loadModelContent } = await import('../../../../src/app/scene/loadModel.js');
+    const { disposeSceneModel } = await import('../../../../src/app/model/sceneModel.js');
     const { CpuDeformBackend } = await import('../../../../src/three/DeformBackend.js');
     const backend = new CpuDeformBackend();
     const ref = { kind: 'builtin' as const, name: 'teapot' };

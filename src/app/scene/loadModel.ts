@@ -1,0 +1,165 @@
+import * as THREE from 'three';
+import { fitLattice, parseLattice, type Lattice } from '../../core/index.js';
+import { collectMeshes } from '../../three/boundMesh.js';
+import type { DeformBackend } from '../../three/DeformBackend.js';
+import { ObjectDeformer } from '../../three/ObjectDeformer.js';
+import { createBuiltinModel, BUILTIN_MODELS, type BuiltinModelName } from '../assets/builtinModels.js';
+import { subdivideGeometry } from '../assets/subdivide.js';
+import { DEFAULT_COUNTS, type FitSettings, type ModelRef } from '../document/document.js';
+import { ImportCancelled, importModel } from '../import/importModel.js';
+import { nextFrame } from '../jobs/nextFrame.js';
+import { yieldToBrowser } from '../jobs/pause.js';
+import { settleOffThread } from '../jobs/settleOffThread.js';
+import { disposeSceneModel, type SceneModel } from '../model/sceneModel.js';
+import { PREPARE_IN_WORKER_VERTICES, prepareInWorker } from './prepare/prepareInWorker.js';
+
+// Loading a model: its content (built-in or a file), the SceneModel around it, subdivision, the lattice
+// fit and the bind (prepareSceneModel). The type itself and its dispose are model/sceneModel.ts.
+
+function isBuiltinName(name: string): name is BuiltinModelName {
+  return (BUILTIN_MODELS as readonly string[]).includes(name);
+}
+
+/** Loads the three.js group for a model reference (throws ModelImportError for bad files). */
+export async function loadModelContent(ref: ModelRef, onProgress?: (f: number) => void, signal?: AbortSignal): Promise<THREE.Object3D> {
+  if (ref.kind === 'builtin') {
+    if (!isBuiltinName(ref.name)) throw new Error(`unknown built-in model "${ref.name}"`);
+    return createBuiltinModel(ref.name, ref.detail ? { detail: ref.detail } : {});
+  }
+  return importModel(ref.name, ref.bytes, onProgress, { signal });
+}
+
+/** Wraps loaded content into a SceneModel with the given subdivision level (the deformer is not bound yet). */
+export function createSceneModel(ref: ModelRef, content: THREE.Object3D, subdivision: number, backend: DeformBackend): SceneModel {
+  const root = new THREE.Group();
+  root.name = 'model root';
+  root.add(content);
+  const meshes = collectMeshes(content);
+  const seen = new Map<THREE.BufferGeometry, THREE.BufferGeometry>();
+  const sources = meshes.map((mesh) => {
+    // meshes that share a geometry keep sharing one rest source; the deformer clones their live copies
+    let rest = seen.get(mesh.geometry);
+    if (!rest) {
+      rest = mesh.geometry.clone();
+      if (!rest.getAttribute('normal')) rest.computeVertexNormals();
+      seen.set(mesh.geometry, rest);
+    }
+    return { mesh, rest };
+  });
+  const materials = new Map(meshes.map((m) => [m, m.material] as const));
+  const model: SceneModel = { ref, root, content, sources, materials, subdivision: 0, deformer: null as unknown as ObjectDeformer };
+  model.deformer = applySubdivision(model, subdivision, backend);
+  return model;
+}
+
+/**
+ * Puts (subdivided) rest geometry on every mesh and returns a fresh, unbound deformer for it.
+ * `ready` holds results already computed (in a worker) per rest geometry; each is used once.
+ */
+export function applySubdivision(model: SceneModel, level: number, backend: DeformBackend,
+  ready?: Map<THREE.BufferGeometry, THREE.BufferGeometry>): ObjectDeformer {
+  const old = new Set<THREE.BufferGeometry>();
+  for (const { mesh, rest } of model.sources) {
+    if (mesh.geometry !== rest) old.add(mesh.geometry);
+    const done = ready?.get(rest);
+    ready?.delete(rest);
+    mesh.geometry = done ?? (level > 0 ? subdivideGeometry(rest, level) : backend.inShader ? sharingArrays(rest) : rest.clone());
+  }
+  for (const g of old) g.dispose();
+  model.subdivision = level;
+  model.deformer?.dispose();
+  model.deformer = new ObjectDeformer(model.root, backend);
+  return model.deformer;
+}
+
+/**
+ * A geometry over the same vertex arrays as `rest` (new attribute objects, so GL buffers and added
+ * attributes stay its own): a shader backend never writes the attributes, so the live mesh need not copy
+ * the rest source (56 bytes a vertex less for a position/normal/uv/index mesh). Falls back to a clone for
+ * interleaved or morphed geometry.
+ */
+function sharingArrays(rest: THREE.BufferGeometry): THREE.BufferGeometry {
+  const attributes = Object.entries(rest.attributes);
+  if (Object.keys(rest.morphAttributes).length > 0 || attributes.some(([, a]) => !(a instanceof THREE.BufferAttribute))) return rest.clone();
+  const g = new THREE.BufferGeometry();
+  g.name = rest.name;
+  const share = (a: THREE.BufferAttribute) => {
+    const copy = new THREE.BufferAttribute(a.array, a.itemSize, a.normalized);
+    copy.name = a.name;
+    return copy;
+  };
+  for (const [name, a] of attributes) g.setAttribute(name, share(a as THREE.BufferAttribute));
+  if (rest.index) g.setIndex(share(rest.index));
+  for (const group of rest.groups) g.addGroup(group.start, group.count, group.materialIndex);
+  g.setDrawRange(rest.drawRange.start, rest.drawRange.count);
+  g.userData = JSON.parse(JSON.stringify(rest.userData)); // as BufferGeometry.copy does
+  return g;
+}
+
+/** How far a load is: `fraction` 0..1 of the whole job where known (file imports). */
+export type LoadProgress = (text: string, fraction?: number) => void;
+
+/**
+ * Loads a model, subdivides it and binds it to its lattice (`latticeText`, or a fresh fit with `fit`)
+ * without touching the scene, so a failure leaves the current model as it was. `status` shows progress;
+ * the browser gets a turn between the steps (a file's parsing runs in a worker, see importModel).
+ * Aborting `signal` rejects with ImportCancelled at the next step, everything made so far disposed.
+ */
+export async function prepareSceneModel(
+  ref: ModelRef, subdivision: number, latticeText: string | null, fit: FitSettings, backend: DeformBackend,
+  status: LoadProgress, signal?: AbortSignal,
+): Promise<{ model: SceneModel; lattice: Lattice }> {
+  const step = async (): Promise<void> => {
+    await yieldToBrowser();
+    if (signal?.aborted) throw new ImportCancelled();
+  };
+  // the file's parse is most of an import; binding the rest
+  const content = await loadModelContent(ref, (f) => status(`Loading ${ref.name}… ${Math.round(f * 100)}%`, 0.8 * f), signal);
+  if (signal?.aborted) {
+    disposeContent(content);
+    throw new ImportCancelled();
+  }
+  if (subdivision > 0) {
+    status('Subdividing…');
+    await nextFrame();
+  }
+  const model = createSceneModel(ref, content, subdivision, backend);
+  try {
+    if (model.deformer.vertexCount === 0) throw new Error(`${ref.name}: the model has no vertices`);
+    const vertices = model.deformer.vertexCount.toLocaleString('en-US');
+    status(`Fitting the lattice to ${vertices} vertices…`, 0.85);
+    await step();
+    const fitOptions = { counts: [...DEFAULT_COUNTS] as [number, number, number], padding: fit.padding, oriented: fit.oriented };
+    let lattice: Lattice;
+    if (model.deformer.vertexCount >= PREPARE_IN_WORKER_VERTICES && typeof Worker !== 'undefined') {
+      // fit and the GPU backend's local coordinates in a worker; the page's bind only wraps them
+      const prepared = await prepareInWorker(model.deformer, latticeText ?? fitOptions, signal, () => new ImportCancelled());
+      lattice = prepared.lattice;
+      status(`Binding ${vertices} vertices…`, 0.9);
+      await step();
+      model.deformer.bind(lattice, prepared.hints);
+    } else {
+      lattice = latticeText !== null ? parseLattice(latticeText) : fitLattice(model.deformer.restPositionsInRoot(), fitOptions);
+      status(`Binding ${vertices} vertices…`, 0.9);
+      await step();
+      model.deformer.bind(lattice);
+    }
+    await step();
+    // the GPU backend's CPU shape (grid, volume, exports read it) on workers rather than at the first read here
+    await settleOffThread(model.deformer);
+    if (signal?.aborted) throw new ImportCancelled();
+    return { model, lattice };
+  } catch (error) {
+    disposeSceneModel(model);
+    throw error;
+  }
+}
+
+function disposeContent(content: THREE.Object3D): void {
+  content.traverse((o) => {
+    const mesh = o as THREE.Mesh;
+    if (!mesh.isMesh) return;
+    mesh.geometry.dispose();
+    for (const m of Array.isArray(mesh.material) ? mesh.material : [mesh.material]) m.dispose();
+  });
+}

@@ -1,0 +1,208 @@
+import type * as THREE from 'three';
+import { parseLattice, type Lattice } from '../../core/index.js';
+import type { DeformBackend } from '../../three/DeformBackend.js';
+import { latticeStructureKey } from '../../three/latticeKey.js';
+import { ImportCancelled } from '../import/importModel.js';
+import type { ProgressPanel } from '../widgets/subdivisionProgress.js';
+import { yieldToBrowser } from '../jobs/pause.js';
+import type { ProgressBox, ProgressBoxOptions } from '../widgets/progressBox.js';
+import { SubdivisionCancelled, subdivideSourcesInWorker } from '../assets/subdivision/subdivideInWorker.js';
+import { errorText } from '../shared/errorText.js';
+import { copyPoints } from '../shared/latticeEdits.js';
+import { disposeSceneModel, type SceneModel } from '../model/sceneModel.js';
+import { applySubdivision, prepareSceneModel } from '../scene/loadModel.js';
+import type { BoundModel } from '../scene/boundModel.js';
+import { DEFAULT_MODEL, documentDiff, sameModel, type EditorDocument, type FitSettings, type ModelRef } from '../document/document.js';
+import type { DocumentHistory } from '../document/documentHistory.js';
+
+/** What loading models and showing documents needs from the editor. */
+export interface SceneLoaderHost {
+  readonly bound: BoundModel;
+  readonly backend: DeformBackend;
+  readonly docs: Pick<DocumentHistory, 'doc' | 'commit' | 'adopt'>;
+  fit(): FitSettings;
+  setFit(fit: FitSettings): void;
+  /** Runs blocking work behind "working" feedback. */
+  working<T>(text: string, job: () => Promise<T> | T): Promise<T>;
+  /** Progress text inside a working job. */
+  progress(text: string): void;
+  /** Shows a progress box with Cancel (a file's import); the loader updates and closes it. */
+  progressBox(options: ProgressBoxOptions): ProgressBox;
+  /** Shows the subdivision's progress box with Cancel; the loader updates and closes it. */
+  subdivisionProgress(level: number): ProgressPanel;
+  status(text: string): void;
+  error(text: string): void;
+  clearSelection(): void;
+  /** Drops selected indices at or past `count`. */
+  clampSelection(count: number): void;
+  frame(moveCamera: boolean): void;
+  /** The model or lattice size changed (the stats line). */
+  sizesChanged(): void;
+  /** The document changed (autosave, panel). */
+  committed(): void;
+  changed(): void;
+}
+
+/**
+ * Changes what model and lattice the scene shows: loading (built-in or imported), subdivision, start-up,
+ * and showing a document from the history (rebuilding only what differs). A load that fails leaves the
+ * scene as it was. The caller serializes these jobs.
+ */
+export class SceneLoader {
+  private readonly host: SceneLoaderHost;
+
+  constructor(host: SceneLoaderHost) {
+    this.host = host;
+  }
+
+  /**
+   * Loads `ref` (subdivided, bound to `latticeText` or a fresh fit) into the scene. Throws; scene untouched.
+   * A file shows the progress box; with `cancellable` its Cancel (or Escape) rejects with ImportCancelled
+   * up to the moment the model goes in, leaving model, lattice, history and list as they were.
+   */
+  async load(ref: ModelRef, subdivision: number, latticeText: string | null, cancellable = false): Promise<SceneModel> {
+    const h = this.host;
+    const prepare = (status: (text: string, fraction?: number) => void, signal?: AbortSignal) =>
+      prepareSceneModel(ref, subdivision, latticeText, h.fit(), h.backend, status, signal);
+    if (ref.kind !== 'file') {
+      const { model, lattice } = await h.working(`Loading ${ref.name}…`, () => prepare((t) => h.progress(t)));
+      await this.installModel(model, lattice);
+      return model;
+    }
+    const box = h.progressBox({
+      id: 'import-progress', label: `Importing ${ref.name}`, barLabel: 'Import progress',
+      cancelTitle: 'Stop importing and keep the model as it was',
+    });
+    const cancel = box.element.querySelector('button')!;
+    cancel.disabled = !cancellable;
+    let last = 0;
+    const status = (text: string, fraction?: number): void => {
+      last = fraction ?? last;
+      box.update(text, last);
+    };
+    try {
+      status(`Loading ${ref.name}… 0%`, 0);
+      const { model, lattice } = await prepare(status, cancellable ? box.signal : undefined);
+      if (box.signal.aborted && cancellable) {
+        disposeSceneModel(model);
+        throw new ImportCancelled();
+      }
+      // from here on the model goes in: too late to cancel
+      cancel.disabled = true;
+      status(`Showing ${ref.name}…`, 1);
+      await this.installModel(model, lattice, true);
+      return model;
+    } finally {
+      box.close();
+    }
+  }
+
+  /** Puts the prepared model in; `inSteps`: framing it (the grid reads the deformed shape) is a task of its own. */
+  private async installModel(model: SceneModel, lattice: Lattice, inSteps = false): Promise<void> {
+    const h = this.host;
+    h.clearSelection();
+    h.bound.install(model, lattice);
+    if (inSteps) await yieldToBrowser();
+    h.sizesChanged();
+    h.frame(true);
+  }
+
+  /** The default model with a fitted lattice, taken as the document (no history step). */
+  async loadDefault(): Promise<void> {
+    await this.load(DEFAULT_MODEL, 0, null);
+    this.host.docs.adopt();
+  }
+
+  /** Switches the lattice for one of another structure: rebinds the model and redraws. */
+  installLattice(lattice: Lattice, frame: boolean): void {
+    const h = this.host;
+    const old = h.bound.latticeOrNull;
+    // indices name other points after a count change: drop the selection rather than jump around
+    if (old && old.counts.every((c, a) => c === lattice.counts[a])) h.clampSelection(lattice.count);
+    else h.clearSelection();
+    h.bound.rebind(lattice);
+    if (frame) h.frame(false);
+    h.sizesChanged();
+  }
+
+  /** Switches to another model as one undo step named `label`; errors name the model, scene untouched. */
+  async switchModel(ref: ModelRef, label: string): Promise<void> {
+    try {
+      const model = await this.load(ref, 0, null, true);
+      this.host.docs.commit(label);
+      this.host.status(`${label}: ${ref.name} (${model.deformer.vertexCount.toLocaleString('en-US')} vertices)`);
+    } catch (error) {
+      if (error instanceof ImportCancelled) {
+        this.host.status(`${label} cancelled: the model is as it was`);
+        return;
+      }
+      const m = errorText(error);
+      this.host.error(m.startsWith(ref.name) ? m : `${ref.name}: ${m}`);
+    }
+  }
+
+  async setSubdivision(level: number): Promise<void> {
+    const h = this.host;
+    const model = h.bound.model;
+    if (!model || model.subdivision === level) return;
+    try {
+      const ready = await subdivideWithProgress(h, model, level);
+      await h.working(`Subdividing (level ${level})…`, async () => {
+        // the arrays came from the worker: wrapping them is cheap; binding and restyling get a task each
+        applySubdivision(model, level, h.backend, ready);
+        await yieldToBrowser();
+        await h.bound.rebindInSteps(h.bound.lattice, yieldToBrowser);
+        h.sizesChanged();
+      });
+      h.docs.commit('Subdivision');
+    } catch (error) {
+      if (error instanceof SubdivisionCancelled) h.status('Subdivision cancelled: the model is as it was');
+      else h.error(`Subdivision failed: ${errorText(error)}`);
+      h.changed();
+    }
+  }
+
+  /** Makes the scene show document `d` (rebuilding only what differs), without recording history. */
+  async show(d: EditorDocument): Promise<void> {
+    const h = this.host;
+    const shown = h.docs.doc;
+    const model = h.bound.model;
+    const diff = documentDiff(shown, d);
+    h.setFit({ ...d.fit });
+    if (!model || !shown || !sameModel(model.ref, d.model)) {
+      await this.load(d.model, d.subdivision, d.lattice);
+    } else if (diff.model) {
+      const ready = await subdivideWithProgress(h, model, d.subdivision);
+      await h.working('Subdividing…', () => {
+        applySubdivision(model, d.subdivision, h.backend, ready);
+        this.installLattice(parseLattice(d.lattice), true);
+      });
+    } else if (diff.lattice) {
+      const next = parseLattice(d.lattice);
+      const live = h.bound.lattice;
+      if (latticeStructureKey(next) === latticeStructureKey(live)) {
+        h.bound.moved(copyPoints(live, next));
+        h.bound.deformPending();
+      } else {
+        this.installLattice(next, false);
+      }
+    }
+    h.docs.adopt(d);
+    h.sizesChanged();
+    h.committed();
+  }
+}
+
+/**
+ * Loop subdivision of the model's rest geometry in a worker, with a progress box and Cancel
+ * (SubdivisionCancelled; nothing in the scene has changed then). Only installing the result blocks.
+ */
+async function subdivideWithProgress(host: SceneLoaderHost, model: SceneModel, level: number): Promise<Map<THREE.BufferGeometry, THREE.BufferGeometry> | undefined> {
+  if (level === 0) return undefined;
+  const progress = host.subdivisionProgress(level);
+  try {
+    return await subdivideSourcesInWorker(model.sources, level, { onProgress: progress.update, signal: progress.signal });
+  } finally {
+    progress.close();
+  }
+}

@@ -1,0 +1,146 @@
+import type { SavedExtras } from '../autosave/autosave.js';
+import { errorText } from '../shared/errorText.js';
+import type { SceneModel } from '../model/sceneModel.js';
+import type { Viewport } from '../viewport/viewport.js';
+import { DEFAULT_VIEW, type ViewSettings } from '../viewStyle/viewSettings.js';
+import { DEFAULT_FIT, DEFAULT_MODEL, sameModel, type EditorDocument, type FitSettings, type ModelRef } from '../document/document.js';
+import type { DocumentHistory } from '../document/documentHistory.js';
+import type { ImportedModels } from '../document/importedModels.js';
+import type { SceneLoader } from './sceneLoader.js';
+
+/** A saved session to restore at start-up: the document, the view, and the autosave's extras. */
+export type RestoredSession = { doc: EditorDocument; view?: Partial<ViewSettings> } & SavedExtras;
+
+/** What the session lifecycle needs from the editor (no reference to the Editor itself). */
+export interface SessionHost {
+  run<T>(job: () => Promise<T> | T): Promise<T>;
+  loader: Pick<SceneLoader, 'load' | 'loadDefault' | 'switchModel' | 'setSubdivision'>;
+  docs: Pick<DocumentHistory, 'adopt' | 'restorePersisted' | 'persisted' | 'history' | 'doc'>;
+  importedModels: ImportedModels;
+  viewport: Pick<Viewport, 'setCameraState' | 'cameraState'>;
+  model(): SceneModel | null;
+  view(): ViewSettings;
+  setFit(fit: FitSettings): void;
+  /** The document's animation text onto the timeline (before its model loads). */
+  adoptAnimation(text: string | undefined): void;
+  /** The document's pins and locks onto their rooms (after its model is in). */
+  adoptExtras(doc: EditorDocument): void;
+  /** "New": out of rest-lattice editing, view re-applied, no pins, no animation. */
+  resetForNew(): void;
+  /** The first model is in: first frame, frame loop, ready. */
+  started(): void;
+  status(text: string): void;
+  error(text: string): void;
+  committed(): void;
+}
+
+/**
+ * The session lifecycle: start-up (the default or a restored document), "New", the model list
+ * (built-ins, imports, removal), subdivision, and what the autosave keeps beside the document.
+ * Every model change is one job and one undo step.
+ */
+export class Session {
+  constructor(private readonly host: SessionHost) {}
+
+  /** Loads the default (or a restored) document at start-up. */
+  async init(restored?: RestoredSession): Promise<void> {
+    const h = this.host;
+    await h.run(async () => {
+      if (restored) {
+        h.importedModels.replaceAll(restored.imported ?? []);
+        try {
+          h.adoptAnimation(restored.doc.animation);
+          Object.assign(h.view(), restored.view ?? {});
+          h.setFit({ ...restored.doc.fit });
+          await h.loader.load(restored.doc.model, restored.doc.subdivision, restored.doc.lattice);
+          h.adoptExtras(restored.doc);
+          h.docs.adopt();
+          if (restored.camera) h.viewport.setCameraState(restored.camera);
+        } catch (error) {
+          h.error(`Could not restore the saved session: ${errorText(error)}`);
+        }
+        if (restored.history && h.docs.doc) {
+          try {
+            h.docs.restorePersisted(restored.history);
+          } catch (error) {
+            console.warn('latticework: the saved undo history could not be read; starting without it', error);
+          }
+        }
+      }
+      if (!h.model()) await h.loader.loadDefault();
+      h.started();
+    });
+  }
+
+  /** Back to the default model, fit and view: one undo step ("New"), so Ctrl+Z brings the work back. */
+  newDocument(): Promise<void> {
+    const h = this.host;
+    return h.run(async () => {
+      Object.assign(h.view(), DEFAULT_VIEW);
+      h.setFit({ ...DEFAULT_FIT });
+      h.resetForNew();
+      await h.loader.switchModel(DEFAULT_MODEL, 'New');
+      h.status('New: the default teapot (Ctrl+Z brings your work back)');
+    });
+  }
+
+  /** Whether there is work a "New" would replace: undoable steps, or another model than the default. */
+  hasEdits(): boolean {
+    const ref = this.host.model()?.ref;
+    return this.host.docs.history.canUndo || (!!ref && !sameModel(ref, DEFAULT_MODEL));
+  }
+
+  /** What the autosave stores beside the document: history (as diffs), camera, imported-model list. */
+  persisted(): SavedExtras {
+    return {
+      history: this.host.docs.persisted(),
+      camera: this.host.viewport.cameraState(),
+      imported: this.host.importedModels.all,
+    };
+  }
+
+  /** Switches to a built-in model (one undo step); the new model gets a fitted 4x4x4 lattice. */
+  setModel(name: string, options: { detail?: number } = {}): Promise<void> {
+    const ref: ModelRef = options.detail ? { kind: 'builtin', name, detail: options.detail } : { kind: 'builtin', name };
+    return this.host.run(() => this.host.loader.switchModel(ref, 'Switch model'));
+  }
+
+  /** Imports a file (one undo step). Errors name the file; the current model and edits stay untouched. */
+  importFile(name: string, bytes: ArrayBuffer): Promise<void> {
+    const h = this.host;
+    return h.run(async () => {
+      await h.loader.switchModel({ kind: 'file', name, bytes }, 'Import model');
+      const ref = h.model()?.ref;
+      if (ref?.kind === 'file' && ref.bytes === bytes) {
+        h.importedModels.add(name, bytes);
+        h.committed();
+      }
+    });
+  }
+
+  /** Shows a model-list entry (a built-in or a kept import) as one undo step; nothing when it is on screen. */
+  pickModel(entry: string): void {
+    const h = this.host;
+    const ref = h.model()?.ref;
+    if (ref && ref.name === entry) return;
+    const file = h.importedModels.get(entry);
+    if (file) void h.run(() => h.loader.switchModel({ kind: 'file', name: file.name, bytes: file.bytes }, 'Switch model'));
+    else void this.setModel(entry);
+  }
+
+  /** Takes an imported file off the model list; if it is on screen, the default model replaces it (undoable). */
+  removeImportedModel(entry: string): void {
+    const h = this.host;
+    if (!h.importedModels.remove(entry)) return;
+    const model = h.model();
+    if (model?.ref.kind === 'file' && model.ref.name === entry) {
+      void h.run(() => h.loader.switchModel(DEFAULT_MODEL, 'Remove model'));
+    }
+    h.status(`Removed ${entry} from the model list`);
+    h.committed();
+  }
+
+  setSubdivision(level: number): Promise<void> {
+    return this.host.run(() => this.host.loader.setSubdivision(level));
+  }
+}

@@ -1,0 +1,73 @@
+import * as THREE from 'three';
+import { MeshBVH } from 'three-mesh-bvh';
+import type { Vec3 } from '../../../core/index.js';
+import type { ModelTriangles } from '../../volume/modelTriangles.js';
+
+/** A point on the deformed surface and the rest-space point it comes from. */
+export interface SurfaceHit {
+  /** Where the ray meets the deformed surface (root space = world: the model root has no transform). */
+  deformed: Vec3;
+  /** The same surface point in rest space: the hit triangle's barycentric coordinates on the rest geometry. */
+  rest: Vec3;
+}
+
+/**
+ * Ray picking on the CPU copy of the deformed mesh through a three-mesh-bvh BVH. The BVH is built once per
+ * model and refitted (not rebuilt) after an edit: `stale()` marks it, the next `pick` copies the deformed
+ * positions in and refits, so a hover after a drag costs one refit and every other hover a BVH query.
+ */
+export class SurfacePicker {
+  private readonly geometry = new THREE.BufferGeometry();
+  private readonly bvh: MeshBVH;
+  private readonly positions: THREE.BufferAttribute;
+  private readonly rest: Float32Array;
+  private dirty = true;
+  private readonly tri = new THREE.Triangle();
+  private readonly bary = new THREE.Vector3();
+
+  /** `deformed()` reads the deformed positions (root space, same vertex order as `mesh.rest`). */
+  constructor(mesh: ModelTriangles, private readonly deformed: () => Float32Array) {
+    this.rest = mesh.rest;
+    this.positions = new THREE.BufferAttribute(new Float32Array(mesh.rest), 3);
+    this.geometry.setAttribute('position', this.positions);
+    // the BVH reorders the triangles of the index it is given: hand it its own copy
+    this.geometry.setIndex(new THREE.BufferAttribute(new Uint32Array(mesh.index), 1));
+    this.refresh();
+    this.bvh = new MeshBVH(this.geometry);
+  }
+
+  /** The deformed surface changed (an edit ended, undo, a rebind): refit before the next pick. */
+  stale(): void {
+    this.dirty = true;
+  }
+
+  private refresh(): boolean {
+    if (!this.dirty) return false;
+    this.dirty = false;
+    const d = this.deformed();
+    if (d.length === this.positions.array.length) (this.positions.array as Float32Array).set(d);
+    return true;
+  }
+
+  /** The first hit of `ray` (world space) on the deformed surface, either side, or null. */
+  pick(ray: THREE.Ray): SurfaceHit | null {
+    if (this.refresh()) this.bvh.refit();
+    const hit = this.bvh.raycastFirst(ray, THREE.DoubleSide);
+    if (!hit || !hit.face) return null;
+    const { a, b, c } = hit.face;
+    const p = this.positions.array as Float32Array;
+    this.tri.a.fromArray(p, 3 * a);
+    this.tri.b.fromArray(p, 3 * b);
+    this.tri.c.fromArray(p, 3 * c);
+    if (!this.tri.getBarycoord(hit.point, this.bary)) return null; // degenerate triangle
+    const { x: u, y: v, z: w } = this.bary;
+    const r = this.rest;
+    const rest: Vec3 = [0, 0, 0];
+    for (let k = 0; k < 3; k++) rest[k] = u * r[3 * a + k]! + v * r[3 * b + k]! + w * r[3 * c + k]!;
+    return { deformed: [hit.point.x, hit.point.y, hit.point.z], rest };
+  }
+
+  dispose(): void {
+    this.geometry.dispose();
+  }
+}

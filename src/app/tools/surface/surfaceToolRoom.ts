@@ -1,0 +1,234 @@
+import type * as THREE from 'three';
+import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import type { Lattice } from '../../../core/index.js';
+import { sameModel, type ModelRef } from '../../document/document.js';
+import { errorText } from '../../shared/errorText.js';
+import type { SceneModel } from '../../model/sceneModel.js';
+import { PinSet } from '../../pins/pinSet.js';
+import { SurfaceMarkers } from '../../pins/surfaceMarkers.js';
+import { modelTriangles, type ModelTriangles } from '../../volume/modelTriangles.js';
+import { VolumePreserver } from '../../volume/volumePreserver.js';
+import { VolumeReadout, type VolumeNumbers } from '../../volume/volumeReadout.js';
+import { SurfacePicker } from './surfacePick.js';
+import { SurfaceTool, type SurfaceSettings } from './surfaceTool.js';
+
+/** Above this many vertices the BVH is built with a message first. */
+const BIG_MESH = 200_000;
+
+/** What the surface room needs from the editor. */
+export interface SurfaceRoomHost {
+  readonly scene: THREE.Object3D;
+  readonly canvas: HTMLCanvasElement;
+  readonly camera: THREE.Camera;
+  readonly controls: OrbitControls;
+  ready(): boolean;
+  model(): SceneModel | null;
+  lattice(): Lattice | null;
+  gizmoWantsPointer(): boolean;
+  /** An edit (any drag) is running. */
+  editing(): boolean;
+  /** Control points moved (through the bound model's edit path). */
+  moved(indices: ArrayLike<number>): void;
+  /** Deform what is pending now. */
+  flush(): void;
+  /** Record one undo step (after deforming what is pending). */
+  commit(label: string): void;
+  showVolume(n: VolumeNumbers): void;
+  requestRender(): void;
+  status(text: string): void;
+  error(text: string): void;
+  /** The surface tool's mode or settings changed (panel). */
+  changed(): void;
+}
+
+/** The panel's view of the surface tool (its own "Surface" folder). */
+export interface SurfacePanelHost {
+  readonly surfaceMode: boolean;
+  readonly settings: Readonly<SurfaceSettings>;
+  readonly pinCount: number;
+  readonly closed: boolean;
+  setSurfaceMode(on: boolean): void;
+  setSurfaceSettings(changes: Partial<SurfaceSettings>): void;
+  clearPins(): void;
+}
+
+/**
+ * The surface tool's room: the tool, its picker (BVH over the deformed mesh), the pins and their markers,
+ * the volume readout and preserve-volume for control-point edits. The editor tells it when a model comes
+ * in (`modelInstalled`) and after every deform (`deformed`); it edits only through the host.
+ */
+export class SurfaceRoom implements SurfacePanelHost {
+  readonly pins = new PinSet();
+  readonly markers = new SurfaceMarkers();
+  readonly tool: SurfaceTool;
+  readonly readout: VolumeReadout;
+  private readonly host: SurfaceRoomHost;
+  private mode = false;
+  private mesh: ModelTriangles | null = null;
+  private picker: SurfacePicker | null = null;
+  private refSeen: ModelRef | null = null;
+  private deformerSeen: SceneModel['deformer'] | null = null;
+  /** Preserve volume for control-point edits: its own keeper cache and the volume of the last commit. */
+  private readonly pointPreserver = new VolumePreserver();
+
+  constructor(host: SurfaceRoomHost) {
+    this.host = host;
+    host.scene.add(this.markers);
+    this.readout = new VolumeReadout(
+      {
+        deformed: () => host.model()?.deformer.deformedPositionsInRoot() ?? null,
+        lattice: () => host.lattice(),
+        busy: () => host.editing(),
+        deformedAtHand: () => host.model()?.deformer.cpuShapeCurrent ?? true,
+      },
+      (n) => host.showVolume(n),
+    );
+    // eslint-disable-next-line @typescript-eslint/no-this-alias
+    const room = this;
+    this.tool = new SurfaceTool({
+      canvas: host.canvas, camera: host.camera,
+      get controls() { return host.controls; }, // the orbit controls come after the tool's listener
+      pins: this.pins, markers: this.markers,
+      active: () => room.mode && host.ready() && !!host.model(),
+      gizmoWantsPointer: () => host.gizmoWantsPointer(),
+      lattice: () => host.lattice()!,
+      picker: () => room.pickerNow(),
+      mesh: () => room.mesh,
+      closed: () => room.readout.isClosed,
+      moved: (i) => host.moved(i),
+      finish: (label) => host.commit(label),
+      flush: () => host.flush(),
+      pinsChanged: (label) => { room.updateMarkers(); host.commit(label); host.changed(); },
+      requestRender: () => host.requestRender(),
+      status: (t) => host.status(t),
+      error: (t) => host.error(t),
+    });
+  }
+
+  get surfaceMode(): boolean { return this.mode; }
+  get settings(): Readonly<SurfaceSettings> { return this.tool.settings; }
+  get pinCount(): number { return this.pins.count; }
+  get closed(): boolean { return this.readout.isClosed; }
+
+  setSurfaceMode(on: boolean): void {
+    if (on === this.mode) return;
+    this.tool.cancel();
+    this.mode = on;
+    if (!on) this.tool.setHover(null);
+    this.host.status(on
+      ? 'Surface tool: drag the model itself · Alt+click or P pins a point · Esc cancels a drag · D leaves'
+      : 'Back to control points');
+    if (on && !this.picker && this.mesh && this.mesh.vertexCount > BIG_MESH) {
+      // building the BVH blocks (~3 s at 1M vertices on a slow machine): say so and paint first
+      this.host.status(`Surface tool: indexing ${(this.mesh.index.length / 3).toLocaleString('en-US')} triangles for picking…`);
+      setTimeout(() => {
+        this.pickerNow();
+        if (this.mode) this.host.status('Surface tool ready: drag the model · Alt+click or P pins · Esc cancels · D leaves');
+      }, 50);
+    }
+    this.host.changed();
+  }
+
+  toggle(): void { this.setSurfaceMode(!this.mode); }
+
+  setSurfaceSettings(changes: Partial<SurfaceSettings>): void {
+    Object.assign(this.tool.settings, changes);
+    if (changes.preserveVolume) {
+      if (!this.readout.isClosed) this.host.status('Preserve volume needs a closed mesh: this one is open');
+      else this.keepVolume();
+    }
+    this.host.changed();
+  }
+
+  clearPins(): void {
+    if (this.pins.count === 0) return;
+    this.pins.clear();
+    this.updateMarkers();
+    this.host.commit('Clear pins');
+    this.host.changed();
+  }
+
+  /** Shows a document's pins (undo/redo, restore). */
+  showPins(flat: readonly number[] | undefined): void {
+    if (this.pins.equals(flat)) return;
+    this.pins.set(flat);
+    this.updateMarkers();
+    this.host.changed();
+  }
+
+  /** A model or lattice came in: a new model gets a new picker and readout and loses the old pins. */
+  modelInstalled(model: SceneModel | null): void {
+    this.tool.modelChanged();
+    this.pointPreserver.reset();
+    // same geometry, another lattice: the triangles stand (subdivision makes a new deformer)
+    if ((model?.deformer ?? null) === this.deformerSeen) return;
+    if (this.refSeen && model && !sameModel(this.refSeen, model.ref)) this.pins.clear();
+    this.refSeen = model?.ref ?? null;
+    this.deformerSeen = model?.deformer ?? null;
+    this.picker?.dispose();
+    this.picker = null;
+    this.mesh = model ? modelTriangles(model) : null;
+    this.readout.setMesh(this.mesh);
+  }
+
+  /** The deformer ran: the BVH is stale (refitted at the next pick), markers follow, volume re-read soon. */
+  deformed(): void {
+    if (!this.tool.dragging) this.picker?.stale();
+    this.updateMarkers();
+    this.readout.changed();
+  }
+
+  /** Preserve volume is on for control-point edits (and possible). */
+  get preservingPoints(): boolean {
+    return this.tool.settings.preserveVolume && this.readout.isClosed && !!this.mesh;
+  }
+
+  /** Records the volume to keep through the next control-point edit (after every commit). */
+  keepVolume(): void {
+    const lattice = this.host.lattice();
+    if (!this.preservingPoints || !lattice) return;
+    try {
+      this.pointPreserver.begin(this.mesh!, lattice);
+    } catch (error) {
+      this.host.error(`Preserve volume: ${errorText(error)}`);
+    }
+  }
+
+  /**
+   * After a control-point edit step: restores the volume with the other control points (the ones the
+   * user moved stay). Every step up to 200k vertices, else only when the edit ends (`final`).
+   */
+  afterPointEdit(indices: readonly number[], final: boolean): void {
+    if (!this.preservingPoints || this.tool.dragging) return;
+    if (!final && !VolumePreserver.everyStep(this.mesh!.vertexCount)) return;
+    try {
+      this.host.moved(this.pointPreserver.correctAround(this.mesh!, this.host.lattice()!, indices));
+    } catch (error) {
+      this.host.error(`Preserve volume: ${errorText(error)}`);
+    }
+  }
+
+  /** The BVH, built on the first pick (about a second at 1M vertices: only for users of the tool). */
+  private pickerNow(): SurfacePicker | null {
+    const model = this.host.model();
+    if (!this.picker && this.mesh && model) {
+      const deformer = model.deformer;
+      this.picker = new SurfacePicker(this.mesh, () => deformer.deformedPositionsInRoot());
+    }
+    return this.picker;
+  }
+
+  private updateMarkers(): void {
+    const lattice = this.host.lattice();
+    if (lattice) this.markers.updatePins(this.pins, lattice);
+    this.host.requestRender();
+  }
+
+  dispose(): void {
+    this.tool.dispose();
+    this.picker?.dispose();
+    this.readout.dispose();
+    this.markers.removeFromParent();
+    this.markers.dispose();
+  }
+}

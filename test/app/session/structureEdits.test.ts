@@ -1,0 +1,80 @@
+import { describe, expect, it } from 'vitest';
+import { fitLattice, Lattice, stringifyLattice } from '../../../src/core/index.js';
+import { StructureEdits, type StructureHost } from '../../../src/app/session/structureEdits.js';
+import { JobQueue } from '../../../src/app/jobs/jobQueue.js';
+
+function setup() {
+  const rest = new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1]);
+  const jobs = new JobQueue();
+  const log: string[] = [];
+  const state = { lattice: fitLattice(rest, { counts: [4, 4, 4] }), fit: { oriented: false, padding: 0.05 }, failReplace: false };
+  const host: StructureHost = {
+    lattice: () => state.lattice,
+    vertexCount: () => rest.length / 3,
+    restPositions: () => rest,
+    fit: () => state.fit,
+    setFit: (f) => { state.fit = f; },
+    replace: (l, label) => {
+      if (state.failReplace) throw new Error('degenerate frame');
+      state.lattice = l;
+      log.push(`replace ${label}`);
+    },
+    run: (job) => jobs.run(job),
+    working: async (_t, job) => job(),
+    status: (t) => log.push(`status ${t}`),
+    error: (t) => log.push(`error ${t}`),
+    changed: () => log.push('changed'),
+    frame: () => log.push('frame'),
+  };
+  return { state, log, jobs, edits: new StructureEdits(host) };
+}
+
+describe('StructureEdits', () => {
+  it('each edit is one replace named for what it did; no-op edits queue nothing', async () => {
+    const { state, log, jobs, edits } = setup();
+    edits.setCounts([4, 4, 4]);
+    edits.setOutside('keep');
+    edits.setCounts([5, 4, 3]);
+    edits.setBasis(1, 'bspline');
+    edits.setOutside('extend');
+    await jobs.idle();
+    expect(log).toEqual(['replace Resolution', 'replace Basis', 'replace Outside mode']);
+    expect(state.lattice.counts).toEqual([5, 4, 3]);
+    expect(state.lattice.basis).toEqual(['bernstein', 'bspline', 'bernstein']);
+    expect(state.lattice.outside).toBe('extend');
+  });
+
+  it('re-fit keeps counts, bases and outside mode and takes the new fit settings', async () => {
+    const { state, jobs, edits } = setup();
+    edits.setCounts([3, 5, 4]);
+    edits.refit({ padding: 0.2 });
+    await jobs.idle();
+    expect(state.fit).toEqual({ oriented: false, padding: 0.2 });
+    expect(state.lattice.counts).toEqual([3, 5, 4]);
+    const fresh = fitLattice(new Float32Array([0, 0, 0, 1, 1, 1]), { counts: [3, 5, 4], padding: 0.2 });
+    expect(state.lattice.frame).toEqual(fresh.frame);
+  });
+
+  it('a lattice file over the editor limit, or broken, is refused naming the file; the lattice stays', async () => {
+    const { state, log, jobs, edits } = setup();
+    const before = state.lattice;
+    const big = new Lattice({ counts: [17, 2, 2], frame: { origin: [0, 0, 0], axes: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] } });
+    edits.loadText('big.json', stringifyLattice(big));
+    edits.loadText('broken.json', '{ nope');
+    await jobs.idle();
+    expect(state.lattice).toBe(before);
+    expect(log[0]).toMatch(/^error big\.json: counts\[0\] is 17; the editor edits up to 16/);
+    expect(log[1]).toMatch(/^error broken\.json/);
+    edits.loadText('ok.json', stringifyLattice(new Lattice({ counts: [3, 3, 3], frame: before.frame })));
+    await jobs.idle();
+    expect(log.slice(2)).toEqual(['replace Load lattice', 'frame', 'status Loaded lattice from ok.json']);
+  });
+
+  it('a failed rebind is reported with the edit name', async () => {
+    const { state, log, jobs, edits } = setup();
+    state.failReplace = true;
+    edits.reset();
+    await jobs.idle();
+    expect(log).toEqual(['error Reset lattice failed: degenerate frame', 'changed']);
+  });
+});

@@ -1,0 +1,51 @@
+import * as THREE from 'three';
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { SurfacePicker } from '../../../../src/app/tools/surface/surfacePick.js';
+import { snapToGrid, type ModelTriangles } from '../../../../src/app/volume/modelTriangles.js';
+
+function sphere(): ModelTriangles {
+  const g = new THREE.SphereGeometry(1, 32, 16);
+  const rest = new Float32Array(g.getAttribute('position').array as Float32Array);
+  return { rest, index: Uint32Array.from(g.index!.array), vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
+}
+
+describe('SurfacePicker', () => {
+  it('hits the deformed surface and maps the hit back to the rest surface through the triangle', () => {
+    const mesh = sphere();
+    // deformed = rest scaled by 2 in x and moved by +3 in z: a rest point r shows at (2 r.x, r.y, r.z + 3)
+    const deformed = new Float32Array(mesh.rest.length);
+    for (let i = 0; i < deformed.length; i += 3) {
+      deformed[i] = 2 * mesh.rest[i]!; deformed[i + 1] = mesh.rest[i + 1]!; deformed[i + 2] = mesh.rest[i + 2]! + 3;
+    }
+    const picker = new SurfacePicker(mesh, () => deformed);
+    fc.assert(fc.property(fc.double({ min: -0.6, max: 0.6, noNaN: true }), fc.double({ min: -0.6, max: 0.6, noNaN: true }), (x, y) => {
+      const ray = new THREE.Ray(new THREE.Vector3(2 * x, y, 10), new THREE.Vector3(0, 0, -1));
+      const hit = picker.pick(ray);
+      expect(hit).not.toBeNull();
+      const [dx, dy, dz] = hit!.deformed;
+      expect(dx).toBeCloseTo(2 * x, 5);
+      expect(dy).toBeCloseTo(y, 5);
+      // the rest point maps (by the same affine map, exact on each triangle) to the hit
+      const [rx, ry, rz] = hit!.rest;
+      expect(2 * rx).toBeCloseTo(dx, 5);
+      expect(ry).toBeCloseTo(dy, 5);
+      expect(rz + 3).toBeCloseTo(dz, 5);
+      expect(rz).toBeGreaterThan(0); // the near (front) side
+    }), { numRuns: 50 });
+    expect(picker.pick(new THREE.Ray(new THREE.Vector3(5, 5, 10), new THREE.Vector3(0, 0, -1)))).toBeNull();
+  });
+
+  it('refits only when told the surface moved', () => {
+    const mesh = sphere();
+    let deformed = new Float32Array(mesh.rest);
+    const picker = new SurfacePicker(mesh, () => deformed);
+    const ray = new THREE.Ray(new THREE.Vector3(0, 0, 10), new THREE.Vector3(0, 0, -1));
+    expect(picker.pick(ray)!.deformed[2]).toBeCloseTo(1, 2);
+    deformed = deformed.map((v, i) => (i % 3 === 2 ? v + 1 : v));
+    expect(picker.pick(ray)!.deformed[2]).toBeCloseTo(1, 2); // not told: the old surface
+    picker.stale();
+    expect(picker.pick(ray)!.deformed[2]).toBeCloseTo(2, 2);
+    picker.dispose();
+  });
+});
