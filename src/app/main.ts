@@ -1,5 +1,7 @@
 import { Autosave, fromSavedState, toSavedState } from './autosave/autosave.js';
 import { Editor } from './editor.js';
+import { createPanelHost } from './panelHost.js';
+import { adoptToolSettings, currentToolSettings } from './tools/toolSettings.js';
 import { createEditorToolbar } from './ui/editorToolbar.js';
 import { backendRequestFrom } from './scene/backendChoice.js';
 import { Panel } from './ui/panel.js';
@@ -21,7 +23,7 @@ async function main(): Promise<void> {
   }
 
   const autosave = new Autosave(() => (editor.doc
-    ? toSavedState(editor.doc, editor.view, { ...editor.persisted(), tools: editor.toolSettings() }) : null));
+    ? toSavedState(editor.doc, editor.view, { ...editor.session.persisted(), tools: currentToolSettings(editor.transforms, editor.gizmo) }) : null));
   const fileInput = byId<HTMLInputElement>('file-input');
   const latticeInput = byId<HTMLInputElement>('lattice-input');
 
@@ -33,33 +35,35 @@ async function main(): Promise<void> {
       editor.overlays.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`);
       return;
     }
-    await editor.importFile(file.name, bytes);
+    await editor.session.importFile(file.name, bytes);
   };
 
-  const panel = new Panel(editor, { openImport: () => fileInput.click() },
+  const panel = new Panel(createPanelHost(editor), { openImport: () => fileInput.click() },
     { scroll: byId('panel-scroll'), cue: byId('scroll-cue') });
   const toolbar = createEditorToolbar(byId('toolbar'), {
     openImport: () => fileInput.click(),
     openLoadLattice: () => latticeInput.click(),
-    exportAs: (f) => editor.exportAs(f),
-    saveLattice: () => editor.saveLattice(),
-    newDocument: () => editor.newDocument(),
-    hasEdits: () => editor.hasEdits(),
+    exportAs: (f) => editor.files.exportAs(f),
+    saveLattice: () => editor.files.saveLattice(),
+    newDocument: () => editor.session.newDocument(),
+    hasEdits: () => editor.session.hasEdits(),
     undo: () => void editor.undo(),
     redo: () => void editor.redo(),
     undoLabel: () => editor.docs.history.undoLabel,
     redoLabel: () => editor.docs.history.redoLabel,
-    selectAll: () => editor.selectAll(),
-    selectNone: () => editor.selectNone(),
-    boxMode: () => editor.boxMode,
-    setBoxMode: (on) => editor.setBoxMode(on),
+    selectAll: () => editor.picking.selectAll(),
+    selectNone: () => editor.picking.selectNone(),
+    boxMode: () => editor.picking.boxMode,
+    setBoxMode: (on) => { editor.picking.boxMode = on; },
     gizmoMode: () => editor.gizmo.mode,
-    setGizmoMode: (m) => editor.setGizmoMode(m),
-    frame: () => editor.frame(),
-    toggleHelp: () => editor.toggleHelp(),
+    setGizmoMode: (m) => editor.gizmos.setMode(m),
+    frame: () => editor.framing.frame(),
+    toggleHelp: () => editor.overlays.help.toggle(),
   });
-  editor.onChange = () => { panel.refresh(); toolbar.refresh(); };
-  editor.onCommit = () => autosave.schedule();
+  editor.events.on('changed', () => { panel.refresh(); toolbar.refresh(); });
+  // the document, and the camera and tool settings beside it
+  editor.events.on('committed', () => autosave.schedule());
+  editor.events.on('settingsChanged', () => autosave.schedule());
   // the camera and the last edits are saved when the page goes away, not only after the debounce
   window.addEventListener('pagehide', () => { autosave.cancel(); void autosave.saveNow(); });
 
@@ -73,7 +77,7 @@ async function main(): Promise<void> {
     latticeInput.value = '';
     if (!file) return;
     try {
-      editor.loadLatticeText(file.name, await file.text());
+      editor.structure.loadText(file.name, await file.text());
     } catch (error) {
       editor.overlays.message.error(`${file.name}: ${error instanceof Error ? error.message : String(error)}`);
     }
@@ -95,7 +99,7 @@ async function main(): Promise<void> {
     if (!file) return;
     if (/\.json$/i.test(file.name)) {
       // a dropped lattice file (Save lattice) is loaded onto the current model
-      void file.text().then((text) => editor.loadLatticeText(file.name, text),
+      void file.text().then((text) => editor.structure.loadText(file.name, text),
         (error) => editor.overlays.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`));
     } else {
       void importFile(file);
@@ -104,8 +108,8 @@ async function main(): Promise<void> {
 
   const saved = await autosave.load();
   const restored = saved ? fromSavedState(saved) : undefined;
-  await editor.init(restored);
-  if (restored?.tools) editor.adoptToolSettings(restored.tools);
+  await editor.session.init(restored);
+  if (restored?.tools) adoptToolSettings(restored.tools, editor.transforms, editor.gizmo);
   panel.refresh();
   toolbar.refresh();
 }

@@ -121,7 +121,7 @@ function createTestHook(editor: Editor): LatticeworkHook {
       meshes: editor.model?.deformer.meshCount ?? 0,
     }),
     stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
-    setModel: (name, options) => editor.setModel(name, options ?? {}),
+    setModel: (name, options) => editor.session.setModel(name, options ?? {}),
     moveControlPoints: (indices, delta) => editor.points.move(indices, delta),
     ui: () => {
       const deformed = editor.model?.deformer.deformedPositionsInRoot() ?? new Float32Array();
@@ -132,7 +132,7 @@ function createTestHook(editor: Editor): LatticeworkHook {
       const cam = editor.viewport.cameraState();
       const dots = editor.influence.visible ? editor.influence.geometry.getAttribute('position')?.count ?? 0 : 0;
       return {
-        boxMode: editor.boxMode, hover: editor.picking.hover, influenceDots: dots,
+        boxMode: editor.picking.boxMode, hover: editor.picking.hover, influenceDots: dots,
         undoLabel: editor.docs.history.undoLabel, redoLabel: editor.docs.history.redoLabel,
         gridY: editor.viewport.grid.position.y, modelMinY, latticeMinY,
         camera: { position: cam.position, target: cam.target }, importedModels: editor.importedModels.names,
@@ -199,7 +199,7 @@ function createTestHook(editor: Editor): LatticeworkHook {
       },
     },
     backend: () => editor.backend.name,
-    setBackend: (name) => editor.setBackend(name),
+    setBackend: (name) => editor.backends.switchTo(name),
     frameTiming: () => ({ ...editor.viewport.timing }),
     gizmoHandles: () => editor.gizmo.handleCount(),
     dragAxes: () => editor.gizmo.dragAxes.axes,

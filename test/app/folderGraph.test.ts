@@ -5,6 +5,7 @@ import { describe, expect, it } from 'vitest';
 // The editor's rooms (src/app folders, src/app itself counted as one) form floors: a folder imports only
 // folders below it. Read folder by folder, the import graph has no two-way pair and no cycle.
 const ROOT = resolve('src/app');
+const MAX_LINES = 400;
 
 function sourceFiles(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {
@@ -89,5 +90,17 @@ describe('src/app folders', () => {
       return `${component.join(', ')}\n  ${inside.join('\n  ')}`;
     });
     expect(report.join('\n')).toBe('');
+  });
+
+  it(`has no source file over ${MAX_LINES} lines`, () => {
+    const long = sourceFiles(ROOT)
+      .map((file) => ({ file: relative(ROOT, file), lines: readFileSync(file, 'utf8').split('\n').length - 1 }))
+      .filter((f) => f.lines > MAX_LINES)
+      .map((f) => `${f.file}: ${f.lines} lines`);
+    expect(long).toEqual([]);
+  });
+
+  it('keeps editor.ts, the composition root, at 250 lines or fewer', () => {
+    expect(readFileSync(join(ROOT, 'editor.ts'), 'utf8').split('\n').length - 1).toBeLessThanOrEqual(250);
   });
 });

@@ -1,5 +1,6 @@
 import type * as THREE from 'three';
 import { poseAt, type Lattice } from '../../core/index.js';
+import type { EditorEventHub } from '../events/editorEvents.js';
 import { errorText } from '../shared/errorText.js';
 import { AnimationFiles } from '../files/animationFiles.js';
 import type { TimelineKeyAction } from '../keyboard/keymap.js';
@@ -13,21 +14,16 @@ export interface AnimationHost {
   readonly scene: THREE.Object3D;
   model(): SceneModel | null;
   lattice(): Lattice | null;
-  /** Every control point was rewritten (a pose): tell the bound model, redraw. */
-  posedAll(): void;
   commit(label: string): void;
   /** Rebinds the model to a lattice of another shape (the caller commits). */
   installLattice(lattice: Lattice): void;
   /** Serializes with the editor's other async work. */
   run(job: () => Promise<void>): Promise<void>;
   withOwnLooks<T>(work: () => Promise<T>): Promise<T>;
-  requestRender(): void;
   /** False before the first model is in: keys do nothing. */
   ready(): boolean;
   /** A point or gizmo drag is running. */
   busy(): boolean;
-  status(text: string): void;
-  error(text: string): void;
 }
 
 /**
@@ -41,28 +37,28 @@ export class AnimationRoom implements TimelineStripHost {
   readonly onionSkin: OnionSkin;
   readonly files: AnimationFiles;
   private readonly host: AnimationHost;
+  private readonly events: EditorEventHub;
+  private allPoints: number[] = [];
 
-  constructor(host: AnimationHost) {
+  constructor(host: AnimationHost, events: EditorEventHub) {
     this.host = host;
+    this.events = events;
     this.timeline = new Timeline({
       lattice: () => host.lattice(),
-      posed: () => host.posedAll(),
+      posed: () => this.posedAll(),
       commit: (label) => host.commit(label),
-      status: (t) => host.status(t),
-      error: (t) => host.error(t),
-      changed: () => this.changed(),
       busy: () => host.busy(),
-    });
+    }, events);
     this.onionSkin = new OnionSkin(host.scene);
     this.files = new AnimationFiles({
       model: () => host.model(),
       animation: () => this.timeline.animation,
       withOwnLooks: (work) => host.withOwnLooks(work),
-      status: (t) => host.status(t),
-      error: (t) => host.error(t),
-    });
+    }, events);
     this.strip = new TimelineStrip(this);
+    events.on('timelineChanged', () => this.changed());
   }
+
 
   key(action: TimelineKeyAction): void {
     if (!this.host.ready()) return;
@@ -95,9 +91,9 @@ export class AnimationRoom implements TimelineStripHost {
         this.timeline.load(animation);
         this.host.installLattice(poseAt(animation, animation.keys[0]!.time));
         this.host.commit('Load animation');
-        this.host.status(`Loaded ${fileName}: ${animation.keys.length} key${animation.keys.length === 1 ? '' : 's'}`);
+        this.events.emit('status', `Loaded ${fileName}: ${animation.keys.length} key${animation.keys.length === 1 ? '' : 's'}`);
       } catch (error) {
-        this.host.error(`${fileName}: ${errorText(error)}`);
+        this.events.emit('error', `${fileName}: ${errorText(error)}`);
       }
       this.changed();
     });
@@ -109,9 +105,17 @@ export class AnimationRoom implements TimelineStripHost {
     this.onionSkin.dispose();
   }
 
+  /** A pose rewrote every control point: all of them to the deformer, and a new frame. */
+  private posedAll(): void {
+    const n = this.host.lattice()?.count ?? 0;
+    if (this.allPoints.length !== n) this.allPoints = Array.from({ length: n }, (_, i) => i);
+    this.events.emit('latticeMoved', this.allPoints);
+    this.events.emit('renderRequested');
+  }
+
   private changed(): void {
     const t = this.timeline;
-    if (this.onionSkin?.update(t.animation, t.time, t.onion)) this.host.requestRender();
+    if (this.onionSkin?.update(t.animation, t.time, t.onion)) this.events.emit('renderRequested');
     this.strip?.refresh();
   }
 }

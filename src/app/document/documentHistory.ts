@@ -1,3 +1,4 @@
+import type { EditorEventHub } from '../events/editorEvents.js';
 import { errorText } from '../shared/errorText.js';
 import { sameDocument, type EditorDocument } from './document.js';
 import { History } from './history.js';
@@ -11,12 +12,6 @@ export interface DocumentHost {
   show(doc: EditorDocument): Promise<void>;
   /** True mid-drag: undo waits for the release. */
   busy(): boolean;
-  status(text: string): void;
-  error(text: string): void;
-  /** The document changed (autosave, panel). */
-  committed(): void;
-  /** Something the panel shows may have changed. */
-  changed(): void;
 }
 
 export type Direction = 'undo' | 'redo';
@@ -33,8 +28,12 @@ export class DocumentHistory {
   /** Caches each step's diff between saves. */
   private readonly codec = new HistoryCodec();
 
-  constructor(host: DocumentHost, limit?: number) {
+  private readonly events: EditorEventHub;
+
+  /** Emits `committed` after each recorded step, `status` / `error` / `changed` from undo and redo. */
+  constructor(host: DocumentHost, events: EditorEventHub, limit?: number) {
     this.host = host;
+    this.events = events;
     this.history = new History<EditorDocument>(limit);
   }
 
@@ -48,7 +47,7 @@ export class DocumentHistory {
     const after = this.host.capture();
     if (this.current) this.history.record(label, this.current, after, sameDocument);
     this.current = after;
-    this.host.committed();
+    this.events.emit('committed');
   }
 
   /** Takes the scene's state as the document without a history step (start-up, after showing one). */
@@ -82,13 +81,13 @@ export class DocumentHistory {
     const name = undo ? 'Undo' : 'Redo';
     try {
       await this.host.show(undo ? step.before : step.after);
-      this.host.status(`${name}: ${step.label}`);
+      this.events.emit('status', `${name}: ${step.label}`);
     } catch (error) {
       // put the step back: the scene still shows the old state
       if (undo) this.history.redo();
       else this.history.undo();
-      this.host.error(`${name} failed: ${errorText(error)}`);
-      this.host.changed();
+      this.events.emit('error', `${name} failed: ${errorText(error)}`);
+      this.events.emit('changed');
     }
   }
 }

@@ -1,3 +1,5 @@
+import type { Lattice } from '../../core/index.js';
+import type { DeformResult } from '../../three/ObjectDeformer.js';
 import { EventHub, type ListenerErrorHandler } from './eventHub.js';
 
 /**
@@ -8,18 +10,24 @@ import { EventHub, type ListenerErrorHandler } from './eventHub.js';
 export interface EditorEvents {
   /** Something the panel and the toolbar show may have changed. */
   changed: void;
-  /** Something the autosave keeps changed: a committed document step, the camera, a view or tool setting. */
+  /** A document step was recorded (or the document replaced): the autosave saves, volume is kept; a `changed` follows. */
   committed: void;
+  /** A setting the autosave keeps but no undo step holds changed: the camera, a tool setting. */
+  settingsChanged: void;
+  /** What the timeline strip shows changed (time, keys, play state, toggles). */
+  timelineChanged: void;
   /** A one-line message for the person (the message line). */
   status: string;
   /** A one-line failure for the person (the message line, as an error). */
   error: string;
   /** The view needs a new frame (drawn on the next animation frame, once however often asked). */
   renderRequested: void;
-  /** These control points of the live lattice moved (the deformer brings the model after them). */
+  /** These control points of the live lattice moved (the bound model tells the deformer on its next update). */
   latticeMoved: readonly number[];
-  /** The model took the lattice's shape (an update ran). */
-  deformed: void;
+  /** A model or a lattice of another structure came in (the bound model's): style it before its first deform. */
+  modelInstalled: void;
+  /** The deformer ran over `lattice` (`result` undefined with no model): helpers, gizmo and stats follow. */
+  deformed: { lattice: Lattice; result: DeformResult | undefined };
   /** The selected control points changed (the new selection, ascending). */
   selectionChanged: readonly number[];
 }

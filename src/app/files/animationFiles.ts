@@ -5,6 +5,7 @@ import type { SceneModel } from '../model/sceneModel.js';
 import { ExportCancelled, exportAnimated } from '../export/exportModel.js';
 import { showProgressBox } from '../widgets/progressBox.js';
 import { download } from './download.js';
+import type { EditorEventHub } from '../events/editorEvents.js';
 
 /** What the animation files need from the editor. */
 export interface AnimationFileHost {
@@ -12,26 +13,27 @@ export interface AnimationFileHost {
   animation(): LatticeAnimation | null;
   /** Runs `work` with the model's own materials (no x-ray, no volume colours). */
   withOwnLooks<T>(work: () => Promise<T>): Promise<T>;
-  status(text: string): void;
-  error(text: string): void;
 }
 
 /** Save the animation file, export the animated GLB; parse a loaded file (the editor installs it). */
 export class AnimationFiles {
   private readonly host: AnimationFileHost;
 
-  constructor(host: AnimationFileHost) {
+  private readonly events: EditorEventHub;
+
+  constructor(host: AnimationFileHost, events: EditorEventHub) {
     this.host = host;
+    this.events = events;
   }
 
   save(): void {
     const a = this.host.animation();
     if (!a) {
-      this.host.status('No animation yet: set a key (K) first');
+      this.events.emit('status', 'No animation yet: set a key (K) first');
       return;
     }
     download(new Blob([stringifyAnimation(a)], { type: 'application/json' }), 'animation.json');
-    this.host.status('Saved animation.json');
+    this.events.emit('status', 'Saved animation.json');
   }
 
   /** The animation in `text`, or null after reporting the parser's message (which names the field). */
@@ -43,7 +45,7 @@ export class AnimationFiles {
       return a;
     } catch (error) {
       const m = errorText(error);
-      this.host.error(m.includes(fileName) ? m : `${fileName}: ${m}`);
+      this.events.emit('error', m.includes(fileName) ? m : `${fileName}: ${m}`);
       return null;
     }
   }
@@ -53,7 +55,7 @@ export class AnimationFiles {
     const a = this.host.animation();
     if (!model) return;
     if (!a) {
-      this.host.status('No animation yet: set keys (K) first; Export GLB in the File folder writes the current pose');
+      this.events.emit('status', 'No animation yet: set keys (K) first; Export GLB in the File folder writes the current pose');
       return;
     }
     const name = `${modelLabel(model.ref)}-animated.glb`;
@@ -63,11 +65,11 @@ export class AnimationFiles {
       const out = await exportAnimated(model, a, { signal: box.signal, withOwnLooks: (work) => this.host.withOwnLooks(work) });
       download(out.blob, name);
       const sparse = out.report.sparseAccessors ? `, ${out.report.sparseAccessors} sparse` : '';
-      this.host.status(`Exported ${name}: ${a.keys.length} morph target${a.keys.length === 1 ? '' : 's'} on ${out.report.primitives} primitive${out.report.primitives === 1 ? '' : 's'}${sparse}`
+      this.events.emit('status', `Exported ${name}: ${a.keys.length} morph target${a.keys.length === 1 ? '' : 's'} on ${out.report.primitives} primitive${out.report.primitives === 1 ? '' : 's'}${sparse}`
         + (out.warnings.length ? ` (${out.warnings.length} warning${out.warnings.length === 1 ? '' : 's'}: ${out.warnings[0]})` : ''));
     } catch (error) {
-      if (error instanceof ExportCancelled) this.host.status('Export GLB (animated) cancelled');
-      else this.host.error(`Export GLB (animated) failed: ${errorText(error)}`);
+      if (error instanceof ExportCancelled) this.events.emit('status', 'Export GLB (animated) cancelled');
+      else this.events.emit('error', `Export GLB (animated) failed: ${errorText(error)}`);
     } finally {
       box.close();
     }

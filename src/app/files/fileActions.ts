@@ -6,6 +6,7 @@ import { errorText } from '../shared/errorText.js';
 import type { SceneModel } from '../model/sceneModel.js';
 import { showProgressBox } from '../widgets/progressBox.js';
 import { download } from './download.js';
+import type { EditorEventHub } from '../events/editorEvents.js';
 
 /** What saving files needs from the editor. */
 export interface FileHost {
@@ -15,8 +16,6 @@ export interface FileHost {
   withOwnLooks<T>(work: () => Promise<T>): Promise<T>;
   /** A material's own look (the values the view style overrides), for exports that only read it. */
   ownLook(material: THREE.Material): Record<string, unknown>;
-  status(text: string): void;
-  error(text: string): void;
 }
 
 /** Export the deformed model, save the lattice: files the user downloads. */
@@ -24,8 +23,11 @@ export class FileActions {
   private readonly host: FileHost;
   private exporting = false;
 
-  constructor(host: FileHost) {
+  private readonly events: EditorEventHub;
+
+  constructor(host: FileHost, events: EditorEventHub) {
     this.host = host;
+    this.events = events;
   }
 
   /**
@@ -35,7 +37,7 @@ export class FileActions {
   async exportAs(format: ExportFormat): Promise<void> {
     const model = this.host.model();
     if (!model) return;
-    if (this.exporting) { this.host.status('An export is running (Cancel it first)'); return; }
+    if (this.exporting) { this.events.emit('status', 'An export is running (Cancel it first)'); return; }
     const name = `${modelLabel(model.ref)}-deformed.${format}`;
     const latticeText = stringifyLattice(this.host.lattice());
     const box = showProgressBox({
@@ -51,10 +53,10 @@ export class FileActions {
         signal: box.signal, onProgress: show, ownLook: (m) => this.host.ownLook(m), withOwnLooks: (work) => this.host.withOwnLooks(work),
       });
       download(blob, name);
-      this.host.status(`Exported ${name}`);
+      this.events.emit('status', `Exported ${name}`);
     } catch (error) {
-      if (error instanceof ExportCancelled) this.host.status(`Export ${upper} cancelled`);
-      else this.host.error(`Export ${upper} failed: ${errorText(error)}`);
+      if (error instanceof ExportCancelled) this.events.emit('status', `Export ${upper} cancelled`);
+      else this.events.emit('error', `Export ${upper} failed: ${errorText(error)}`);
     } finally {
       this.exporting = false;
       box.close();
@@ -63,6 +65,6 @@ export class FileActions {
 
   saveLattice(): void {
     download(new Blob([stringifyLattice(this.host.lattice())], { type: 'application/json' }), 'lattice.json');
-    this.host.status('Saved lattice.json');
+    this.events.emit('status', 'Saved lattice.json');
   }
 }

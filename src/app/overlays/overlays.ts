@@ -1,3 +1,4 @@
+import type { EditorEventHub } from '../events/editorEvents.js';
 import { nextFrame } from '../jobs/nextFrame.js';
 import { HelpOverlay } from './help.js';
 import { MessageLine } from './message.js';
@@ -10,16 +11,18 @@ export interface OverlayElements {
   helpParent: HTMLElement;
 }
 
-/** The text over the canvas: the status line, the stats line and the `?` help. */
+/** The text over the canvas: the status line (it shows every `status` and `error`), the stats line and the `?` help. */
 export class Overlays {
   readonly message: MessageLine;
   readonly stats: StatsOverlay;
   readonly help: HelpOverlay;
 
-  constructor(elements: OverlayElements) {
+  constructor(elements: OverlayElements, events: EditorEventHub) {
     this.message = new MessageLine(elements.message);
     this.stats = new StatsOverlay(elements.stats);
     this.help = new HelpOverlay(elements.helpParent);
+    events.on('status', (text) => this.message.show(text));
+    events.on('error', (text) => this.message.error(text));
   }
 
   /** Shows `text` as "working" in both lines, lets the browser paint it, then runs the blocking `job`. */

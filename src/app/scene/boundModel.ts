@@ -2,36 +2,34 @@ import type * as THREE from 'three';
 import { stringifyLattice, type Lattice } from '../../core/index.js';
 import type { DeformBackend } from '../../three/DeformBackend.js';
 import type { DeformResult } from '../../three/ObjectDeformer.js';
+import type { EditorEventHub } from '../events/editorEvents.js';
 import { disposeSceneModel, type SceneModel } from '../model/sceneModel.js';
 import { applySubdivision } from '../scene/loadModel.js';
 import { settleOffThread } from '../jobs/settleOffThread.js';
 import { PendingChanges } from '../pointEdit/pendingChanges.js';
 import { PREPARE_IN_WORKER_VERTICES, prepareInWorker } from './prepare/prepareInWorker.js';
 
-/** What the bound model tells the rest of the editor. */
-export interface BoundModelHost {
-  /** Where model roots go. */
-  readonly scene: THREE.Object3D;
-  /** A model or lattice came in: style it (view settings) before its first deform. */
-  restyle(model: SceneModel | null, lattice: Lattice): void;
-  /** The deformer ran (`result` undefined with no model): helpers, gizmo and stats follow the lattice. */
-  deformed(lattice: Lattice, result: DeformResult | undefined): void;
-}
 
 /**
  * The model in the scene, the lattice it is bound to, and the one-way edit path between them: edits say
  * which control points moved (`moved`), and the deformer is told exactly those (`deformPending`, once a
  * frame or when an edit completes) instead of diffing the lattice. A new lattice structure or model
- * rebinds and evaluates in full.
+ * rebinds and evaluates in full. It emits `modelInstalled` when a model or lattice came in (listeners
+ * style it before its first deform) and `deformed` after each run of the deformer, and takes
+ * `latticeMoved` from any room that moved control points.
  */
 export class BoundModel {
-  private readonly host: BoundModelHost;
+  /** Where model roots go. */
+  private readonly scene: THREE.Object3D;
+  private readonly events: EditorEventHub;
   private readonly pending = new PendingChanges();
   private scenemodel: SceneModel | null = null;
   private current: Lattice | null = null;
 
-  constructor(host: BoundModelHost) {
-    this.host = host;
+  constructor(scene: THREE.Object3D, events: EditorEventHub) {
+    this.scene = scene;
+    this.events = events;
+    events.on('latticeMoved', (indices) => this.moved(indices));
   }
 
   get model(): SceneModel | null {
@@ -52,9 +50,9 @@ export class BoundModel {
   install(model: SceneModel, lattice: Lattice): void {
     if (this.scenemodel) disposeSceneModel(this.scenemodel);
     this.scenemodel = model;
-    this.host.scene.add(model.root);
+    this.scene.add(model.root);
     this.current = lattice;
-    this.host.restyle(model, lattice);
+    this.events.emit('modelInstalled');
     this.deformAll();
   }
 
@@ -62,7 +60,7 @@ export class BoundModel {
   rebind(lattice: Lattice): void {
     this.current = lattice;
     this.scenemodel?.deformer.bind(lattice);
-    this.host.restyle(this.scenemodel, lattice);
+    this.events.emit('modelInstalled');
     this.deformAll();
   }
 
@@ -81,7 +79,7 @@ export class BoundModel {
     } else deformer?.bind(lattice);
     await pause();
     if (this.scenemodel) await settleOffThread(this.scenemodel.deformer);
-    this.host.restyle(this.scenemodel, lattice);
+    this.events.emit('modelInstalled');
     await pause();
     this.deformAll();
   }
@@ -124,7 +122,7 @@ export class BoundModel {
   }
 
   private report(result: DeformResult | undefined): number {
-    this.host.deformed(this.lattice, result);
+    this.events.emit('deformed', { lattice: this.lattice, result });
     return result?.coreMs ?? 0;
   }
 }

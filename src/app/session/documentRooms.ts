@@ -1,5 +1,6 @@
 import type { Lattice } from '../../core/index.js';
 import type { DeformBackend } from '../../three/DeformBackend.js';
+import type { EditorEventHub } from '../events/editorEvents.js';
 import type { JobQueue } from '../jobs/jobQueue.js';
 import type { BoundModel } from '../scene/boundModel.js';
 import type { Selection } from '../shared/selection.js';
@@ -39,12 +40,8 @@ export interface DocumentRoomsHost {
   started(): void;
   working<T>(text: string, job: () => Promise<T> | T): Promise<T>;
   progress(text: string): void;
-  status(text: string): void;
-  error(text: string): void;
   frame(moveCamera: boolean): void;
   sizesChanged(): void;
-  committed(): void;
-  changed(): void;
 }
 
 export interface DocumentRooms {
@@ -57,8 +54,8 @@ export interface DocumentRooms {
 }
 
 /** Makes the document history, the scene loader, the structure edits and the session, wired to each other. */
-export function createDocumentRooms(h: DocumentRoomsHost): DocumentRooms {
-  const { status, error, changed, committed, fit, setFit } = h;
+export function createDocumentRooms(h: DocumentRoomsHost, events: EditorEventHub): DocumentRooms {
+  const { fit, setFit } = h;
   const docs: DocumentHistory = new DocumentHistory({
     capture: () => h.capture(),
     show: async (d) => {
@@ -66,12 +63,12 @@ export function createDocumentRooms(h: DocumentRoomsHost): DocumentRooms {
       h.adoptExtras(d);
       h.timeline.adoptText(d.animation);
     },
-    busy: () => h.busy(), status, error, committed, changed,
-  });
+    busy: () => h.busy(),
+  }, events);
   const loader: SceneLoader = new SceneLoader({
     bound: h.bound,
     get backend() { return h.backend; },
-    docs, fit, setFit, status, error, committed, changed,
+    docs, fit, setFit,
     working: (text, job) => h.working(text, job),
     progress: (t) => h.progress(t),
     progressBox: (options) => showProgressBox(options),
@@ -80,7 +77,7 @@ export function createDocumentRooms(h: DocumentRoomsHost): DocumentRooms {
     clampSelection: (n) => h.selection.clamp(n),
     frame: (moveCamera) => h.frame(moveCamera),
     sizesChanged: () => h.sizesChanged(),
-  });
+  }, events);
   const replace = (lattice: Lattice, label: string) => {
     loader.installLattice(lattice, false);
     h.timeline.structureEdited(lattice); // keys resampled / reshaped, or the edit keyed
@@ -90,11 +87,11 @@ export function createDocumentRooms(h: DocumentRoomsHost): DocumentRooms {
     lattice: () => h.bound.lattice,
     vertexCount: () => h.bound.model?.deformer.vertexCount ?? 0,
     restPositions: () => h.bound.model?.deformer.restPositionsInRoot() ?? null,
-    fit, setFit, replace, status, error, changed,
+    fit, setFit, replace,
     run: (job) => h.jobs.run(job),
     working: (text, job) => h.working(text, job),
     frame: () => h.frame(false),
-  });
+  }, events);
   const session = new Session({
     run: (job) => h.jobs.run(job), loader, docs, importedModels: h.importedModels, viewport: h.viewport,
     model: () => h.bound.model, view: h.view, setFit,
@@ -102,7 +99,6 @@ export function createDocumentRooms(h: DocumentRoomsHost): DocumentRooms {
     adoptExtras: (d) => h.adoptExtras(d),
     resetForNew: () => h.resetForNew(),
     started: () => h.started(),
-    status, error, committed,
-  });
+  }, events);
   return { docs, loader, structure, session, replace };
 }

@@ -14,6 +14,7 @@ import { applySubdivision, prepareSceneModel } from '../scene/loadModel.js';
 import type { BoundModel } from '../scene/boundModel.js';
 import { DEFAULT_MODEL, documentDiff, sameModel, type EditorDocument, type FitSettings, type ModelRef } from '../document/document.js';
 import type { DocumentHistory } from '../document/documentHistory.js';
+import type { EditorEventHub } from '../events/editorEvents.js';
 
 /** What loading models and showing documents needs from the editor. */
 export interface SceneLoaderHost {
@@ -30,17 +31,12 @@ export interface SceneLoaderHost {
   progressBox(options: ProgressBoxOptions): ProgressBox;
   /** Shows the subdivision's progress box with Cancel; the loader updates and closes it. */
   subdivisionProgress(level: number): ProgressPanel;
-  status(text: string): void;
-  error(text: string): void;
   clearSelection(): void;
   /** Drops selected indices at or past `count`. */
   clampSelection(count: number): void;
   frame(moveCamera: boolean): void;
   /** The model or lattice size changed (the stats line). */
   sizesChanged(): void;
-  /** The document changed (autosave, panel). */
-  committed(): void;
-  changed(): void;
 }
 
 /**
@@ -50,9 +46,11 @@ export interface SceneLoaderHost {
  */
 export class SceneLoader {
   private readonly host: SceneLoaderHost;
+  private readonly events: EditorEventHub;
 
-  constructor(host: SceneLoaderHost) {
+  constructor(host: SceneLoaderHost, events: EditorEventHub) {
     this.host = host;
+    this.events = events;
   }
 
   /**
@@ -130,14 +128,14 @@ export class SceneLoader {
     try {
       const model = await this.load(ref, 0, null, true);
       this.host.docs.commit(label);
-      this.host.status(`${label}: ${ref.name} (${model.deformer.vertexCount.toLocaleString('en-US')} vertices)`);
+      this.events.emit('status', `${label}: ${ref.name} (${model.deformer.vertexCount.toLocaleString('en-US')} vertices)`);
     } catch (error) {
       if (error instanceof ImportCancelled) {
-        this.host.status(`${label} cancelled: the model is as it was`);
+        this.events.emit('status', `${label} cancelled: the model is as it was`);
         return;
       }
       const m = errorText(error);
-      this.host.error(m.startsWith(ref.name) ? m : `${ref.name}: ${m}`);
+      this.events.emit('error', m.startsWith(ref.name) ? m : `${ref.name}: ${m}`);
     }
   }
 
@@ -156,9 +154,9 @@ export class SceneLoader {
       });
       h.docs.commit('Subdivision');
     } catch (error) {
-      if (error instanceof SubdivisionCancelled) h.status('Subdivision cancelled: the model is as it was');
-      else h.error(`Subdivision failed: ${errorText(error)}`);
-      h.changed();
+      if (error instanceof SubdivisionCancelled) this.events.emit('status', 'Subdivision cancelled: the model is as it was');
+      else this.events.emit('error', `Subdivision failed: ${errorText(error)}`);
+      this.events.emit('changed');
     }
   }
 
@@ -189,7 +187,7 @@ export class SceneLoader {
     }
     h.docs.adopt(d);
     h.sizesChanged();
-    h.committed();
+    this.events.emit('committed');
   }
 }
 

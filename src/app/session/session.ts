@@ -7,6 +7,7 @@ import { DEFAULT_FIT, DEFAULT_MODEL, sameModel, type EditorDocument, type FitSet
 import type { DocumentHistory } from '../document/documentHistory.js';
 import type { ImportedModels } from '../document/importedModels.js';
 import type { SceneLoader } from './sceneLoader.js';
+import type { EditorEventHub } from '../events/editorEvents.js';
 
 /** A saved session to restore at start-up: the document, the view, and the autosave's extras. */
 export type RestoredSession = { doc: EditorDocument; view?: Partial<ViewSettings> } & SavedExtras;
@@ -29,9 +30,6 @@ export interface SessionHost {
   resetForNew(): void;
   /** The first model is in: first frame, frame loop, ready. */
   started(): void;
-  status(text: string): void;
-  error(text: string): void;
-  committed(): void;
 }
 
 /**
@@ -40,7 +38,7 @@ export interface SessionHost {
  * Every model change is one job and one undo step.
  */
 export class Session {
-  constructor(private readonly host: SessionHost) {}
+  constructor(private readonly host: SessionHost, private readonly events: EditorEventHub) {}
 
   /** Loads the default (or a restored) document at start-up. */
   async init(restored?: RestoredSession): Promise<void> {
@@ -57,7 +55,7 @@ export class Session {
           h.docs.adopt();
           if (restored.camera) h.viewport.setCameraState(restored.camera);
         } catch (error) {
-          h.error(`Could not restore the saved session: ${errorText(error)}`);
+          this.events.emit('error', `Could not restore the saved session: ${errorText(error)}`);
         }
         if (restored.history && h.docs.doc) {
           try {
@@ -80,7 +78,7 @@ export class Session {
       h.setFit({ ...DEFAULT_FIT });
       h.resetForNew();
       await h.loader.switchModel(DEFAULT_MODEL, 'New');
-      h.status('New: the default teapot (Ctrl+Z brings your work back)');
+      this.events.emit('status', 'New: the default teapot (Ctrl+Z brings your work back)');
     });
   }
 
@@ -113,7 +111,7 @@ export class Session {
       const ref = h.model()?.ref;
       if (ref?.kind === 'file' && ref.bytes === bytes) {
         h.importedModels.add(name, bytes);
-        h.committed();
+        this.events.emit('committed');
       }
     });
   }
@@ -136,8 +134,8 @@ export class Session {
     if (model?.ref.kind === 'file' && model.ref.name === entry) {
       void h.run(() => h.loader.switchModel(DEFAULT_MODEL, 'Remove model'));
     }
-    h.status(`Removed ${entry} from the model list`);
-    h.committed();
+    this.events.emit('status', `Removed ${entry} from the model list`);
+    this.events.emit('committed');
   }
 
   setSubdivision(level: number): Promise<void> {

@@ -2,6 +2,7 @@ import { fitLattice, parseLattice, type BasisKind, type Lattice, type OutsideMod
 import { errorText } from '../shared/errorText.js';
 import { changeBasis, changeOutside, changeResolution, resetLattice, type Axis } from '../shared/latticeEdits.js';
 import { EDITOR_MAX_COUNT, type FitSettings } from '../document/document.js';
+import type { EditorEventHub } from '../events/editorEvents.js';
 
 /** Above this many vertices, rebinding shows "working" text and yields a frame first. */
 export const BIG_MESH_VERTICES = 200_000;
@@ -20,9 +21,6 @@ export interface StructureHost {
   /** Serializes the job with the editor's other async work. */
   run(job: () => Promise<void>): Promise<void>;
   working(text: string, job: () => void): Promise<void>;
-  status(text: string): void;
-  error(text: string): void;
-  changed(): void;
   /** Fits the view to the lattice without moving the camera. */
   frame(): void;
 }
@@ -33,9 +31,11 @@ export interface StructureHost {
  */
 export class StructureEdits {
   private readonly host: StructureHost;
+  private readonly events: EditorEventHub;
 
-  constructor(host: StructureHost) {
+  constructor(host: StructureHost, events: EditorEventHub) {
     this.host = host;
+    this.events = events;
   }
 
   setCounts(counts: Vec3): void {
@@ -82,12 +82,12 @@ export class StructureEdits {
       }
     } catch (error) {
       const m = errorText(error);
-      this.host.error(m.includes(fileName) ? m : `${fileName}: ${m}`);
+      this.events.emit('error', m.includes(fileName) ? m : `${fileName}: ${m}`);
       return;
     }
     void this.replace('Load lattice', () => next, () => {
       this.host.frame();
-      this.host.status(`Loaded lattice from ${fileName}`);
+      this.events.emit('status', `Loaded lattice from ${fileName}`);
     });
   }
 
@@ -106,8 +106,8 @@ export class StructureEdits {
         if (vertices > BIG_MESH_VERTICES) await this.host.working(`${label}: rebinding ${vertices.toLocaleString('en-US')} vertices…`, apply);
         else apply();
       } catch (error) {
-        this.host.error(`${label} failed: ${errorText(error)}`);
-        this.host.changed();
+        this.events.emit('error', `${label} failed: ${errorText(error)}`);
+        this.events.emit('changed');
       }
     });
   }

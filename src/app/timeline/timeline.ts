@@ -5,6 +5,7 @@ import {
 import { adaptAnimation } from './adaptAnimation.js';
 import { errorText } from '../shared/errorText.js';
 import { advance, DEFAULT_FPS, editDisposition, playRange, snapToFrame, stepFrame } from './timelineModel.js';
+import type { EditorEventHub } from '../events/editorEvents.js';
 
 /** What the timeline needs from the editor. */
 export interface TimelineHost {
@@ -14,10 +15,6 @@ export interface TimelineHost {
   posed(): void;
   /** Record the document (the animation is part of it) as one undo step. */
   commit(label: string): void;
-  status(text: string): void;
-  error(text: string): void;
-  /** Something the strip shows changed (time, keys, play state, toggles). */
-  changed(): void;
   /** True mid-drag: playback holds still so the drag is not overwritten. */
   busy(): boolean;
 }
@@ -44,8 +41,12 @@ export class Timeline {
   /** Milliseconds between the last two played frames (0 when not playing). */
   frameMs = 0;
 
-  constructor(host: TimelineHost) {
+  private readonly events: EditorEventHub;
+
+  /** Emits `status` / `error`, and `timelineChanged` whenever what the strip shows changed. */
+  constructor(host: TimelineHost, events: EditorEventHub) {
     this.host = host;
+    this.events = events;
   }
 
   get animation(): LatticeAnimation | null {
@@ -71,9 +72,9 @@ export class Timeline {
       if (text !== undefined) this.text = text;
     } catch (error) {
       this.replace(null);
-      this.host.error(`The animation could not be restored: ${errorText(error)}`);
+      this.events.emit('error', `The animation could not be restored: ${errorText(error)}`);
     }
-    this.host.changed();
+    this.events.emit('timelineChanged');
   }
 
   /** Keeps the keys on the live lattice's shape after a structure edit (resample / reshape). */
@@ -95,7 +96,7 @@ export class Timeline {
     this.pause();
     this.replace(null);
     this.time = 0;
-    this.host.changed();
+    this.events.emit('timelineChanged');
   }
 
   /** Installs a loaded animation as it is (the caller rebinds the lattice to its shape). */
@@ -117,22 +118,22 @@ export class Timeline {
     this.replace(this.current ? setKey(this.current, t, lattice) : createAnimation({ lattice, fps: DEFAULT_FPS, keys: [{ time: t, points: lattice.points }] }));
     this.selectedKey = keyIndexAt(this.current!, t);
     this.host.commit(replacing ? 'Replace key' : 'Set key');
-    this.host.status(`${replacing ? 'Replaced the key' : 'Key set'} at ${formatTime(t, this.fps)}`);
-    this.host.changed();
+    this.events.emit('status', `${replacing ? 'Replaced the key' : 'Key set'} at ${formatTime(t, this.fps)}`);
+    this.events.emit('timelineChanged');
   }
 
   /** Deletes key `index` (default: the selected key, else the key under the playhead). */
   deleteKey(index = this.selectedKey >= 0 ? this.selectedKey : (this.current ? keyIndexAt(this.current, this.time) : -1)): void {
     const a = this.current;
     if (!a || index < 0 || index >= a.keys.length) {
-      this.host.status('Select a key (click its diamond) or put the playhead on one to delete it');
+      this.events.emit('status', 'Select a key (click its diamond) or put the playhead on one to delete it');
       return;
     }
     const t = a.keys[index]!.time;
     this.replace(a.keys.length === 1 ? null : deleteKey(a, index));
     this.selectedKey = -1;
     this.host.commit('Delete key');
-    this.host.status(`Deleted the key at ${formatTime(t, this.fps)}`);
+    this.events.emit('status', `Deleted the key at ${formatTime(t, this.fps)}`);
     this.showPose();
   }
 
@@ -145,8 +146,8 @@ export class Timeline {
     try {
       this.replace(moveKey(a, index, t));
     } catch (error) {
-      this.host.error(`Move key: ${errorText(error)}`);
-      this.host.changed();
+      this.events.emit('error', `Move key: ${errorText(error)}`);
+      this.events.emit('timelineChanged');
       return;
     }
     this.selectedKey = keyIndexAt(this.current!, t);
@@ -165,12 +166,12 @@ export class Timeline {
     if (!this.current || !(fps > 0) || this.current.fps === fps) return;
     this.replace(withFps(this.current, fps));
     this.host.commit('Frame rate');
-    this.host.changed();
+    this.events.emit('timelineChanged');
   }
 
   selectKey(index: number): void {
     this.selectedKey = index;
-    this.host.changed();
+    this.events.emit('timelineChanged');
   }
 
   // ------------------------------------------------------------ the playhead
@@ -194,13 +195,13 @@ export class Timeline {
   play(): void {
     const range = playRange(this.current);
     if (!range) {
-      this.host.status('Set two keys at different times to play');
+      this.events.emit('status', 'Set two keys at different times to play');
       return;
     }
     if (this.time < range[0] || this.time >= range[1]) this.time = range[0];
     this.playing = true;
     this.lastTick = 0;
-    this.host.changed();
+    this.events.emit('timelineChanged');
   }
 
   pause(): void {
@@ -245,10 +246,10 @@ export class Timeline {
     if (what === 'key' || what === 'autokey') {
       this.replace(setKey(this.current, t, lattice));
       this.selectedKey = keyIndexAt(this.current, t);
-      if (what === 'autokey') this.host.status(`Auto-key: key set at ${formatTime(t, this.fps)}`);
-      this.host.changed();
+      if (what === 'autokey') this.events.emit('status', `Auto-key: key set at ${formatTime(t, this.fps)}`);
+      this.events.emit('timelineChanged');
     } else if (what === 'unkeyed') {
-      this.host.status(`Not keyed: the playhead is between keys. Press K to key this pose; scrubbing or playing discards it (or turn on auto-key)`);
+      this.events.emit('status', `Not keyed: the playhead is between keys. Press K to key this pose; scrubbing or playing discards it (or turn on auto-key)`);
     }
   }
 
@@ -264,7 +265,7 @@ export class Timeline {
       applyPoseAt(lattice, this.current, this.time, this.scratch);
       this.host.posed();
     }
-    this.host.changed();
+    this.events.emit('timelineChanged');
   }
 
   private replace(animation: LatticeAnimation | null): void {

@@ -1,5 +1,6 @@
 import type { Vec3 } from '../../core/index.js';
-import type { GizmoMode } from './gizmo/gizmo.js';
+import type { GizmoMode, SelectionGizmo } from './gizmo/gizmo.js';
+import type { TransformTools } from './transform/transformTools.js';
 import { FALLOFF_SHAPES, type FalloffShape } from '../pointEdit/falloff.js';
 import { DEFAULT_TRANSFORM, PIVOT_MODES, type Orientation, type PivotMode, type TransformSettings } from './transform/transformSettings.js';
 
@@ -51,4 +52,15 @@ function oneOf<T extends string>(value: unknown, allowed: readonly T[], fallback
 
 function isRecord(value: unknown): value is Record<string, unknown> {
   return typeof value === 'object' && value !== null && !Array.isArray(value);
+}
+
+/** The tool settings in use now (the live objects; toolSettingsRecord copies them). */
+export function currentToolSettings(transforms: Pick<TransformTools, 'settings' | 'cursor'>, gizmo: Pick<SelectionGizmo, 'mode'>): ToolSettings {
+  return { transform: transforms.settings, cursor: transforms.cursor.position, gizmoMode: gizmo.mode };
+}
+
+/** Restored tool settings (a reload) onto the tools: the panel and the toolbar show them on the next refresh. */
+export function adoptToolSettings(tools: ToolSettings, transforms: Pick<TransformTools, 'adoptSettings'>, gizmo: Pick<SelectionGizmo, 'setMode'>): void {
+  gizmo.setMode(tools.gizmoMode);
+  transforms.adoptSettings(tools.transform, tools.cursor);
 }

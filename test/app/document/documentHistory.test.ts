@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { DocumentHistory, type DocumentHost } from '../../../src/app/document/documentHistory.js';
 import type { EditorDocument } from '../../../src/app/document/document.js';
+import { createEditorEvents } from '../../../src/app/events/editorEvents.js';
 
 const MODEL = { kind: 'builtin', name: 'teapot' } as const;
 const doc = (lattice: string): EditorDocument => ({ model: MODEL, lattice, subdivision: 0, fit: { oriented: false, padding: 0.05 } });
@@ -16,18 +17,19 @@ function fakeScene() {
       scene.shown = d;
     },
     busy: () => scene.busy,
-    status: (t) => log.push(`status ${t}`),
-    error: (t) => log.push(`error ${t}`),
-    committed: () => log.push('committed'),
-    changed: () => log.push('changed'),
   };
-  return { scene, host, log };
+  const events = createEditorEvents();
+  events.on('status', (t) => log.push(`status ${t}`));
+  events.on('error', (t) => log.push(`error ${t}`));
+  events.on('committed', () => log.push('committed'));
+  events.on('changed', () => log.push('changed'));
+  return { scene, host, log, events };
 }
 
 describe('DocumentHistory', () => {
   it('commits one step per change, none for no change, and walks them both ways', async () => {
-    const { scene, host, log } = fakeScene();
-    const h = new DocumentHistory(host);
+    const { scene, host, log, events } = fakeScene();
+    const h = new DocumentHistory(host, events);
     h.adopt();
     scene.shown = doc('L1');
     h.commit('Move points');
@@ -48,8 +50,8 @@ describe('DocumentHistory', () => {
   });
 
   it('a failed step is put back, so the history still matches the scene', async () => {
-    const { scene, host, log } = fakeScene();
-    const h = new DocumentHistory(host);
+    const { scene, host, log, events } = fakeScene();
+    const h = new DocumentHistory(host, events);
     h.adopt();
     scene.shown = doc('L1');
     h.commit('Switch model');
@@ -68,8 +70,8 @@ describe('DocumentHistory', () => {
   });
 
   it('waits for a drag to end, and restart forgets the history', async () => {
-    const { scene, host } = fakeScene();
-    const h = new DocumentHistory(host);
+    const { scene, host, events } = fakeScene();
+    const h = new DocumentHistory(host, events);
     h.adopt();
     scene.shown = doc('L1');
     h.commit('Move points');
@@ -89,16 +91,16 @@ describe('DocumentHistory persisted()/restorePersisted()', () => {
     let scene = { model: { kind: 'builtin' as const, name: 'teapot' }, lattice: 'a\nb\nc\n', subdivision: 0, fit: { oriented: false, padding: 0.05 } };
     const host = {
       capture: () => scene, show: async (d: typeof scene) => { scene = d; }, busy: () => false,
-      status: () => {}, error: () => {}, committed: () => {}, changed: () => {},
     };
-    const a = new DocumentHistory(host);
+    const events = createEditorEvents();
+    const a = new DocumentHistory(host, events);
     a.adopt();
     scene = { ...scene, lattice: 'a\nB\nc\n' };
     a.commit('one');
     scene = { ...scene, lattice: 'a\nB\nC\n' };
     a.commit('two');
     const saved = JSON.parse(JSON.stringify(a.persisted()));
-    const b = new DocumentHistory(host);
+    const b = new DocumentHistory(host, events);
     b.adopt();
     b.restorePersisted(saved);
     expect(b.history.undoLabel).toBe('two');

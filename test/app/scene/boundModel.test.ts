@@ -6,6 +6,7 @@ import { moveControlPoints } from '../../../src/app/shared/latticeEdits.js';
 import { BoundModel } from '../../../src/app/scene/boundModel.js';
 import type { DeformResult } from '../../../src/three/ObjectDeformer.js';
 import { CpuDeformBackend } from '../../../src/three/DeformBackend.js';
+import { createEditorEvents } from '../../../src/app/events/editorEvents.js';
 
 async function setup() {
   const ref = { kind: 'builtin', name: 'box' } as const;
@@ -14,7 +15,9 @@ async function setup() {
   model.deformer.bind(lattice);
   const results: (DeformResult | undefined)[] = [];
   const scene = new THREE.Scene();
-  const bound = new BoundModel({ scene, restyle: () => {}, deformed: (_l, r) => results.push(r) });
+  const events = createEditorEvents();
+  events.on('deformed', ({ result }) => results.push(result));
+  const bound = new BoundModel(scene, events);
   bound.install(model, lattice);
   return { model, lattice, bound, results, scene };
 }

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { fitLattice, Lattice, stringifyLattice } from '../../../src/core/index.js';
 import { StructureEdits, type StructureHost } from '../../../src/app/session/structureEdits.js';
 import { JobQueue } from '../../../src/app/jobs/jobQueue.js';
+import { createEditorEvents } from '../../../src/app/events/editorEvents.js';
 
 function setup() {
   const rest = new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1]);
@@ -21,12 +22,13 @@ function setup() {
     },
     run: (job) => jobs.run(job),
     working: async (_t, job) => job(),
-    status: (t) => log.push(`status ${t}`),
-    error: (t) => log.push(`error ${t}`),
-    changed: () => log.push('changed'),
     frame: () => log.push('frame'),
   };
-  return { state, log, jobs, edits: new StructureEdits(host) };
+  const events = createEditorEvents();
+  events.on('status', (t) => log.push(`status ${t}`));
+  events.on('error', (t) => log.push(`error ${t}`));
+  events.on('changed', () => log.push('changed'));
+  return { state, log, jobs, edits: new StructureEdits(host, events) };
 }
 
 describe('StructureEdits', () => {

@@ -1,19 +1,20 @@
 import { describe, expect, it } from 'vitest';
 import { Lattice, parseAnimation, poseAt, resampleLattice } from '../../../src/core/index.js';
 import { Timeline } from '../../../src/app/timeline/timeline.js';
+import { createEditorEvents } from '../../../src/app/events/editorEvents.js';
 
 function setup() {
   const live = { lattice: new Lattice({ frame: { origin: [0, 0, 0], axes: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] }, counts: [2, 2, 2] }) };
   const log = { commits: [] as string[], status: [] as string[], errors: [] as string[], posed: 0 };
+  const events = createEditorEvents();
+  events.on('status', (t) => log.status.push(t));
+  events.on('error', (t) => log.errors.push(t));
   const timeline = new Timeline({
     lattice: () => live.lattice,
     posed: () => { log.posed++; },
     commit: (label) => log.commits.push(label),
-    status: (t) => log.status.push(t),
-    error: (t) => log.errors.push(t),
-    changed: () => {},
     busy: () => false,
-  });
+  }, events);
   const nudge = (i: number, dy: number) => {
     const [x, y, z] = live.lattice.getPoint(i);
     live.lattice.setPoint(i, [x, y + dy, z]);

@@ -11,6 +11,7 @@ import { LatticeHelper } from '../../../src/three/LatticeHelper.js';
 import { CpuDeformBackend } from '../../../src/three/DeformBackend.js';
 import { GpuDeformBackend } from '../../../src/three/backends/gpu/GpuDeformBackend.js';
 import { LOCAL_ATTRIBUTE } from '../../../src/three/backends/gpu/materialPatcher.js';
+import { createEditorEvents } from '../../../src/app/events/editorEvents.js';
 
 async function setup() {
   const ref = { kind: 'builtin', name: 'teapot' } as const;
@@ -18,7 +19,9 @@ async function setup() {
   const lattice = fitLattice(model.deformer.restPositionsInRoot(), { counts: [4, 4, 4] });
   model.deformer.bind(lattice);
   const style = new ViewStyle({ lattice: new LatticeHelper(), evalPoints: new EvaluationPointsHelper(4) });
-  const bound = new BoundModel({ scene: new THREE.Scene(), restyle: (m, l) => style.apply(m, l), deformed: () => {} });
+  const events = createEditorEvents();
+  const bound = new BoundModel(new THREE.Scene(), events);
+  events.on('modelInstalled', () => style.apply(bound.model, bound.latticeOrNull));
   bound.install(model, lattice);
   return { model, lattice, style, bound };
 }

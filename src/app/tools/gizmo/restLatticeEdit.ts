@@ -1,5 +1,6 @@
 import type * as THREE from 'three';
 import type { Lattice } from '../../../core/index.js';
+import type { EditorEventHub } from '../../events/editorEvents.js';
 import { errorText } from '../../shared/errorText.js';
 import { transformWholeLattice } from '../../shared/latticeEdits.js';
 
@@ -10,8 +11,12 @@ export interface RestLatticeHost {
   lattice(): Lattice;
   /** Rebinds the model to `lattice` and records `label` as one undo step; may throw (a degenerate frame). */
   replace(lattice: Lattice, label: string): void;
-  refused(message: string): void;
-  requestRender(): void;
+  /** The edit was refused: the model goes back under the lattice as it is. */
+  refused(): void;
+  /** Entering the mode: no point hovered or selected any more. */
+  leavePoints(): void;
+  /** Shows the rest ghost while the mode is on (and when the view asks for it). */
+  showGhost(on: boolean): void;
 }
 
 /**
@@ -21,9 +26,24 @@ export interface RestLatticeHost {
  */
 export class RestLatticeEdit {
   private readonly host: RestLatticeHost;
+  private readonly events: EditorEventHub;
+  private on = false;
 
-  constructor(host: RestLatticeHost) {
+  constructor(host: RestLatticeHost, events: EditorEventHub) {
     this.host = host;
+    this.events = events;
+  }
+
+  /** The mode is on: the gizmo moves the whole lattice, points cannot be picked. */
+  get active(): boolean { return this.on; }
+
+  setActive(on: boolean): void {
+    this.on = on;
+    if (on) this.host.leavePoints();
+    this.host.showGhost(on);
+    this.events.emit('status', on ? 'Editing the rest lattice: the gizmo moves the whole lattice, the model stays' : 'Back to editing points');
+    this.events.emit('renderRequested');
+    this.events.emit('changed');
   }
 
   preview(matrix: THREE.Matrix4): void {
@@ -32,7 +52,7 @@ export class RestLatticeEdit {
       o.matrix.copy(matrix);
       o.matrixWorldNeedsUpdate = true;
     }
-    this.host.requestRender();
+    this.events.emit('renderRequested');
   }
 
   end(): void {
@@ -46,7 +66,8 @@ export class RestLatticeEdit {
     try {
       this.host.replace(transformWholeLattice(this.host.lattice(), m.elements), 'Edit rest lattice');
     } catch (error) {
-      this.host.refused(`Rest lattice edit refused: ${errorText(error)}`);
+      this.events.emit('error', `Rest lattice edit refused: ${errorText(error)}`);
+      this.host.refused();
     }
   }
 }

@@ -3,6 +3,7 @@ import type { Vec3 } from '../../../core/index.js';
 import type { PointEditor } from '../../pointEdit/pointEditor.js';
 import { modalMatrix, type ModalInput } from './modalMath.js';
 import { modalHeader, modalKey, startModal, type ModalKind, type ModalState } from './modalState.js';
+import type { EditorEventHub } from '../../events/editorEvents.js';
 
 /** What a modal transform needs from the editor. */
 export interface ModalHost {
@@ -20,10 +21,8 @@ export interface ModalHost {
   setRadius(radius: number): void;
   /** Another drag owns the points (gizmo, pointer drag). */
   busy(): boolean;
-  status(text: string): void;
   /** A transform started (true) or ended (false): the gizmo hides meanwhile, as in Blender. */
   activeChanged(active: boolean): void;
-  requestRender(): void;
 }
 
 const WORLD: [THREE.Vector3, THREE.Vector3, THREE.Vector3] = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE.Vector3(0, 0, 1)];
@@ -52,8 +51,11 @@ export class ModalTransform {
   private readonly raycaster = new THREE.Raycaster();
   private readonly listeners: [EventTarget, string, (e: Event) => void, AddEventListenerOptions][];
 
-  constructor(host: ModalHost) {
+  private readonly events: EditorEventHub;
+
+  constructor(host: ModalHost, events: EditorEventHub) {
     this.host = host;
+    this.events = events;
     this.header = document.createElement('div');
     this.header.id = 'modal-header';
     this.header.setAttribute('role', 'status');
@@ -96,7 +98,7 @@ export class ModalTransform {
     const h = this.host;
     const sel = h.selection();
     const pivot = h.pivot();
-    if (sel.length === 0 || !pivot) { h.status('Select control points first'); return false; }
+    if (sel.length === 0 || !pivot) { this.events.emit('status', 'Select control points first'); return false; }
     if (h.busy() || h.points.active) return false;
     this.indices = sel;
     this.pivot = pivot;
@@ -172,8 +174,8 @@ export class ModalTransform {
     if (confirm) this.host.points.end(LABELS[kind]);
     else this.host.points.cancel();
     this.host.activeChanged(false);
-    this.host.status(confirm ? `${LABELS[kind]}: done` : `${LABELS[kind]}: cancelled`);
-    this.host.requestRender();
+    this.events.emit('status', confirm ? `${LABELS[kind]}: done` : `${LABELS[kind]}: cancelled`);
+    this.events.emit('renderRequested');
   }
 
   /** Cancels a running transform (the editor is switching away). */
@@ -231,7 +233,7 @@ export class ModalTransform {
     } else {
       this.circle.hidden = true;
     }
-    this.host.requestRender();
+    this.events.emit('renderRequested');
   }
 
   dispose(): void {

@@ -10,6 +10,7 @@ import { VolumePreserver } from '../../volume/volumePreserver.js';
 import { PICK_TOLERANCE } from '../pointer/pointerTool.js';
 import { projectPoints } from '../../viewport/project.js';
 import type { SurfaceHit, SurfacePicker } from './surfacePick.js';
+import type { EditorEventHub } from '../../events/editorEvents.js';
 
 export type FreeSetKind = 'all' | 'cells' | 'falloff';
 
@@ -49,8 +50,6 @@ export interface SurfaceToolHost {
   /** Pins were added or removed: one undo step. */
   pinsChanged(label: string): void;
   requestRender(): void;
-  status(text: string): void;
-  error(text: string): void;
 }
 
 interface Drag {
@@ -89,8 +88,11 @@ export class SurfaceTool {
   private readonly onMove = (e: PointerEvent) => this.move(e);
   private readonly onUp = () => this.up();
 
-  constructor(host: SurfaceToolHost) {
+  private readonly events: EditorEventHub;
+
+  constructor(host: SurfaceToolHost, events: EditorEventHub) {
     this.host = host;
+    this.events = events;
     host.canvas.addEventListener('pointerdown', this.onDown);
     host.canvas.addEventListener('pointermove', this.onMove);
     window.addEventListener('pointerup', this.onUp);
@@ -121,7 +123,7 @@ export class SurfaceTool {
   /** P: pins the hovered surface point. */
   pinHovered(): void {
     if (!this.host.active() || this.drag) return;
-    if (!this.hovered) { this.host.status('Hover the model to pin a point'); return; }
+    if (!this.hovered) { this.events.emit('status', 'Hover the model to pin a point'); return; }
     this.host.pins.add(this.hovered.rest);
     this.host.pinsChanged('Add pin');
   }
@@ -135,7 +137,7 @@ export class SurfaceTool {
     d.session.cancel();
     this.host.moved(Array.from(d.changed));
     this.host.flush();
-    this.host.status('Surface drag cancelled');
+    this.events.emit('status', 'Surface drag cancelled');
     return true;
   }
 
@@ -167,7 +169,7 @@ export class SurfaceTool {
       this.drag = this.startDrag(hit, x, y);
     } catch (error) {
       this.host.controls.enabled = true;
-      this.host.error(`Surface drag: ${errorText(error)}`);
+      this.events.emit('error', `Surface drag: ${errorText(error)}`);
     }
   }
 
@@ -232,7 +234,7 @@ export class SurfaceTool {
       this.note(d, r.changed);
       if (d.preserveEachStep) this.note(d, this.preserver.correct(this.host.mesh()!, this.host.lattice(), d.session.system));
     } catch (error) {
-      this.host.error(`Surface drag: ${errorText(error)}`);
+      this.events.emit('error', `Surface drag: ${errorText(error)}`);
       return;
     }
     this.lastDrag = { rest: d.rest, target };
@@ -260,7 +262,7 @@ export class SurfaceTool {
       try {
         this.note(d, this.preserver.correct(this.host.mesh()!, this.host.lattice(), d.session.system));
       } catch (error) {
-        this.host.error(`Preserve volume: ${errorText(error)}`);
+        this.events.emit('error', `Preserve volume: ${errorText(error)}`);
       }
     }
     this.host.finish('Surface drag');

@@ -11,6 +11,7 @@ import { VolumePreserver } from '../../volume/volumePreserver.js';
 import { VolumeReadout, type VolumeNumbers } from '../../volume/volumeReadout.js';
 import { SurfacePicker } from './surfacePick.js';
 import { SurfaceTool, type SurfaceSettings } from './surfaceTool.js';
+import type { EditorEventHub } from '../../events/editorEvents.js';
 
 /** Above this many vertices the BVH is built with a message first. */
 const BIG_MESH = 200_000;
@@ -27,18 +28,11 @@ export interface SurfaceRoomHost {
   gizmoWantsPointer(): boolean;
   /** An edit (any drag) is running. */
   editing(): boolean;
-  /** Control points moved (through the bound model's edit path). */
-  moved(indices: ArrayLike<number>): void;
   /** Deform what is pending now. */
   flush(): void;
   /** Record one undo step (after deforming what is pending). */
   commit(label: string): void;
   showVolume(n: VolumeNumbers): void;
-  requestRender(): void;
-  status(text: string): void;
-  error(text: string): void;
-  /** The surface tool's mode or settings changed (panel). */
-  changed(): void;
 }
 
 /** The panel's view of the surface tool (its own "Surface" folder). */
@@ -55,7 +49,8 @@ export interface SurfacePanelHost {
 /**
  * The surface tool's room: the tool, its picker (BVH over the deformed mesh), the pins and their markers,
  * the volume readout and preserve-volume for control-point edits. The editor tells it when a model comes
- * in (`modelInstalled`) and after every deform (`deformed`); it edits only through the host.
+ * in (`modelInstalled`) and after every deform (`deformed`), keeps the volume after each commit, and
+ * edits only through the host and `latticeMoved`.
  */
 export class SurfaceRoom implements SurfacePanelHost {
   readonly pins = new PinSet();
@@ -70,9 +65,14 @@ export class SurfaceRoom implements SurfacePanelHost {
   private deformerSeen: SceneModel['deformer'] | null = null;
   /** Preserve volume for control-point edits: its own keeper cache and the volume of the last commit. */
   private readonly pointPreserver = new VolumePreserver();
+  /** Control points the running point edit wrote (preserve volume leaves them where the user put them). */
+  private readonly pointEditMoved = new Set<number>();
 
-  constructor(host: SurfaceRoomHost) {
+  private readonly events: EditorEventHub;
+
+  constructor(host: SurfaceRoomHost, events: EditorEventHub) {
     this.host = host;
+    this.events = events;
     host.scene.add(this.markers);
     this.readout = new VolumeReadout(
       {
@@ -95,14 +95,15 @@ export class SurfaceRoom implements SurfacePanelHost {
       picker: () => room.pickerNow(),
       mesh: () => room.mesh,
       closed: () => room.readout.isClosed,
-      moved: (i) => host.moved(i),
+      moved: (i) => events.emit('latticeMoved', Array.from(i)),
       finish: (label) => host.commit(label),
       flush: () => host.flush(),
-      pinsChanged: (label) => { room.updateMarkers(); host.commit(label); host.changed(); },
-      requestRender: () => host.requestRender(),
-      status: (t) => host.status(t),
-      error: (t) => host.error(t),
-    });
+      pinsChanged: (label) => { room.updateMarkers(); host.commit(label); events.emit('changed'); },
+      requestRender: () => events.emit('renderRequested'),
+    }, events);
+    events.on('modelInstalled', () => this.modelInstalled(host.model()));
+    events.on('deformed', () => this.deformed());
+    events.on('committed', () => this.keepVolume());
   }
 
   get surfaceMode(): boolean { return this.mode; }
@@ -115,18 +116,18 @@ export class SurfaceRoom implements SurfacePanelHost {
     this.tool.cancel();
     this.mode = on;
     if (!on) this.tool.setHover(null);
-    this.host.status(on
+    this.events.emit('status', on
       ? 'Surface tool: drag the model itself · Alt+click or P pins a point · Esc cancels a drag · D leaves'
       : 'Back to control points');
     if (on && !this.picker && this.mesh && this.mesh.vertexCount > BIG_MESH) {
       // building the BVH blocks (~3 s at 1M vertices on a slow machine): say so and paint first
-      this.host.status(`Surface tool: indexing ${(this.mesh.index.length / 3).toLocaleString('en-US')} triangles for picking…`);
+      this.events.emit('status', `Surface tool: indexing ${(this.mesh.index.length / 3).toLocaleString('en-US')} triangles for picking…`);
       setTimeout(() => {
         this.pickerNow();
-        if (this.mode) this.host.status('Surface tool ready: drag the model · Alt+click or P pins · Esc cancels · D leaves');
+        if (this.mode) this.events.emit('status', 'Surface tool ready: drag the model · Alt+click or P pins · Esc cancels · D leaves');
       }, 50);
     }
-    this.host.changed();
+    this.events.emit('changed');
   }
 
   toggle(): void { this.setSurfaceMode(!this.mode); }
@@ -134,10 +135,10 @@ export class SurfaceRoom implements SurfacePanelHost {
   setSurfaceSettings(changes: Partial<SurfaceSettings>): void {
     Object.assign(this.tool.settings, changes);
     if (changes.preserveVolume) {
-      if (!this.readout.isClosed) this.host.status('Preserve volume needs a closed mesh: this one is open');
+      if (!this.readout.isClosed) this.events.emit('status', 'Preserve volume needs a closed mesh: this one is open');
       else this.keepVolume();
     }
-    this.host.changed();
+    this.events.emit('changed');
   }
 
   clearPins(): void {
@@ -145,7 +146,7 @@ export class SurfaceRoom implements SurfacePanelHost {
     this.pins.clear();
     this.updateMarkers();
     this.host.commit('Clear pins');
-    this.host.changed();
+    this.events.emit('changed');
   }
 
   /** Shows a document's pins (undo/redo, restore). */
@@ -153,7 +154,7 @@ export class SurfaceRoom implements SurfacePanelHost {
     if (this.pins.equals(flat)) return;
     this.pins.set(flat);
     this.updateMarkers();
-    this.host.changed();
+    this.events.emit('changed');
   }
 
   /** A model or lattice came in: a new model gets a new picker and readout and loses the old pins. */
@@ -190,8 +191,20 @@ export class SurfaceRoom implements SurfacePanelHost {
     try {
       this.pointPreserver.begin(this.mesh!, lattice);
     } catch (error) {
-      this.host.error(`Preserve volume: ${errorText(error)}`);
+      this.events.emit('error', `Preserve volume: ${errorText(error)}`);
     }
+  }
+
+  /** A control-point edit step moved `indices` (preserve volume corrects around them). */
+  pointEditStep(indices: readonly number[]): void {
+    for (const i of indices) this.pointEditMoved.add(i);
+    this.afterPointEdit(indices, false);
+  }
+
+  /** The control-point edit ended: the volume restored around every point it moved. */
+  pointEditDone(): void {
+    this.afterPointEdit([...this.pointEditMoved], true);
+    this.pointEditMoved.clear();
   }
 
   /**
@@ -202,9 +215,9 @@ export class SurfaceRoom implements SurfacePanelHost {
     if (!this.preservingPoints || this.tool.dragging) return;
     if (!final && !VolumePreserver.everyStep(this.mesh!.vertexCount)) return;
     try {
-      this.host.moved(this.pointPreserver.correctAround(this.mesh!, this.host.lattice()!, indices));
+      this.events.emit('latticeMoved', Array.from(this.pointPreserver.correctAround(this.mesh!, this.host.lattice()!, indices)));
     } catch (error) {
-      this.host.error(`Preserve volume: ${errorText(error)}`);
+      this.events.emit('error', `Preserve volume: ${errorText(error)}`);
     }
   }
 
@@ -221,7 +234,7 @@ export class SurfaceRoom implements SurfacePanelHost {
   private updateMarkers(): void {
     const lattice = this.host.lattice();
     if (lattice) this.markers.updatePins(this.pins, lattice);
-    this.host.requestRender();
+    this.events.emit('renderRequested');
   }
 
   dispose(): void {

@@ -11,6 +11,7 @@ import { allLocked, decodeLocks, encodeLocks, withLock, type LockAxis } from '..
 import type { PointEditor } from '../../pointEdit/pointEditor.js';
 import { DEFAULT_TRANSFORM, effectiveRadius, pivotFor, unitAxes, type TransformSettings } from './transformSettings.js';
 import { restPositions } from '../../shared/latticeEdits.js';
+import type { EditorEventHub } from '../../events/editorEvents.js';
 
 /** What the transform tools need from the editor. */
 export interface TransformToolsHost {
@@ -29,12 +30,8 @@ export interface TransformToolsHost {
   showLocks(locks: Uint8Array): void;
   /** Records one undo step (the locks are part of the document). */
   commit(label: string): void;
-  status(text: string): void;
   /** Shows or hides the gizmo (hidden while a modal transform runs). */
   gizmoVisible(on: boolean): void;
-  changed(): void;
-  /** A tool setting changed (proportional, radius, 3D cursor): autosaved, never an undo step. */
-  settingsChanged(): void;
 }
 
 const AXIS_NAMES = ['x', 'y', 'z'];
@@ -54,8 +51,11 @@ export class TransformTools {
   private lockFlags: Uint8Array = new Uint8Array(0);
   private rest: { version: string; positions: Float64Array } | null = null;
 
-  constructor(host: TransformToolsHost, widgetParent: HTMLElement) {
+  private readonly events: EditorEventHub;
+
+  constructor(host: TransformToolsHost, events: EditorEventHub, widgetParent: HTMLElement) {
     this.host = host;
+    this.events = events;
     const vp = host.viewport;
     this.modal = new ModalTransform({
       canvas: vp.canvas,
@@ -70,12 +70,10 @@ export class TransformTools {
       },
       proportional: () => this.proportional(),
       weights: (sel, radius) => this.weights(sel, radius),
-      setRadius: (r) => { this.settings.radius = r; host.changed(); host.settingsChanged(); },
+      setRadius: (r) => { this.settings.radius = r; this.events.emit('changed'); this.events.emit('settingsChanged'); },
       busy: () => host.busy(),
-      status: (t) => host.status(t),
       activeChanged: (on) => host.gizmoVisible(!on),
-      requestRender: () => vp.requestRender(),
-    });
+    }, events);
     this.cursor = new Cursor3D({
       canvas: vp.canvas,
       camera: () => vp.camera,
@@ -84,10 +82,10 @@ export class TransformTools {
       surface: () => host.surface(),
       fallbackDepth: () => [vp.controls.target.x, vp.controls.target.y, vp.controls.target.z],
       placed: (p, on) => {
-        host.status(`3D cursor on ${on} (${p.map((v) => v.toFixed(3)).join(', ')})`);
+        this.events.emit('status', `3D cursor on ${on} (${p.map((v) => v.toFixed(3)).join(', ')})`);
         vp.requestRender();
-        host.changed();
-        host.settingsChanged();
+        this.events.emit('changed');
+        this.events.emit('settingsChanged');
       },
     }, vp.scene);
     this.viewCube = new ViewCube(widgetParent, { viewFrom: (v) => this.viewFrom(v), toggleOrthographic: () => this.toggleOrthographic() });
@@ -123,14 +121,14 @@ export class TransformTools {
   }
 
   startModal(kind: ModalKind): void {
-    if (this.modal.start(kind)) this.host.changed();
+    if (this.modal.start(kind)) this.events.emit('changed');
   }
 
   toggleProportional(): void {
     this.settings.proportional = !this.settings.proportional;
-    this.host.status(`Proportional editing ${this.settings.proportional ? 'on' : 'off'} (${this.settings.falloff})`);
-    this.host.changed();
-    this.host.settingsChanged();
+    this.events.emit('status', `Proportional editing ${this.settings.proportional ? 'on' : 'off'} (${this.settings.falloff})`);
+    this.events.emit('changed');
+    this.events.emit('settingsChanged');
   }
 
   /** Takes restored tool settings (a reload): the transform settings and the 3D cursor's place. */
@@ -138,7 +136,7 @@ export class TransformTools {
     Object.assign(this.settings, settings);
     this.cursor.set(cursor);
     this.host.viewport.requestRender();
-    this.host.changed();
+    this.events.emit('changed');
   }
 
   // ---------------------------------------------------------------- locks
@@ -173,13 +171,13 @@ export class TransformTools {
   /** Locks (or unlocks) `axis` on the selection, one undo step. `on` defaults to toggling. */
   setLock(axis: LockAxis, on = !this.isLocked(axis)): void {
     const sel = this.host.selection();
-    if (sel.length === 0) { this.host.status('Select control points first'); return; }
+    if (sel.length === 0) { this.events.emit('status', 'Select control points first'); return; }
     const next = withLock(this.locks, sel, axis, on);
     if (!next) return;
     this.lockFlags = next;
     this.host.showLocks(next);
     this.host.commit(`${on ? 'Lock' : 'Unlock'} ${AXIS_NAMES[axis]}`);
-    this.host.status(`${on ? 'Locked' : 'Unlocked'} ${AXIS_NAMES[axis]} on ${sel.length} point${sel.length === 1 ? '' : 's'}`);
+    this.events.emit('status', `${on ? 'Locked' : 'Unlocked'} ${AXIS_NAMES[axis]} on ${sel.length} point${sel.length === 1 ? '' : 's'}`);
   }
 
   // ---------------------------------------------------------------- views
@@ -192,14 +190,14 @@ export class TransformTools {
     camera.lookAt(t);
     controls.update();
     this.host.viewport.requestRender();
-    this.host.status(`${view[0]!.toUpperCase()}${view.slice(1)} view (${this.host.viewport.isOrthographic ? 'orthographic' : 'perspective'})`);
+    this.events.emit('status', `${view[0]!.toUpperCase()}${view.slice(1)} view (${this.host.viewport.isOrthographic ? 'orthographic' : 'perspective'})`);
   }
 
   toggleOrthographic(): void {
     const vp = this.host.viewport;
     vp.setOrthographic(!vp.isOrthographic);
-    this.host.status(vp.isOrthographic ? 'Orthographic view' : 'Perspective view');
-    this.host.changed();
+    this.events.emit('status', vp.isOrthographic ? 'Orthographic view' : 'Perspective view');
+    this.events.emit('changed');
   }
 
   /** Centres the view on the selection (the whole lattice with none), keeping the view direction. */
@@ -226,7 +224,7 @@ export class TransformTools {
     }
     controls.update();
     vp.requestRender();
-    this.host.status(sel.length ? `Framed ${sel.length} selected point${sel.length === 1 ? '' : 's'}` : 'Framed the lattice');
+    this.events.emit('status', sel.length ? `Framed ${sel.length} selected point${sel.length === 1 ? '' : 's'}` : 'Framed the lattice');
   }
 
   /** After each render: the axis widget follows the camera. */

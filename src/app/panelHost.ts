@@ -1,0 +1,48 @@
+import type { Editor } from './editor.js';
+import { useLocalBasis } from './session/localBasis.js';
+import { centroid } from './shared/latticeEdits.js';
+import { transformPanelHost } from './tools/transform/transformPanelHost.js';
+import type { PanelHost, PanelState } from './ui/panel.js';
+
+/** The panel's host, built from the rooms: what the panel shows (state) and what its controls do. */
+export function createPanelHost(editor: Editor): PanelHost {
+  const { session, structure, events } = editor;
+  const lattice = () => editor.bound.latticeOrNull;
+  return {
+    state: (): PanelState => {
+      const model = editor.model;
+      const l = lattice();
+      return {
+        model: model ? { entry: model.ref.name, imported: model.ref.kind === 'file', subdivision: model.subdivision } : null,
+        importedModels: editor.importedModels.names,
+        lattice: l,
+        selectionCentroid: l ? centroid(l, editor.selection.toArray()) : null,
+        fit: editor.fit, restEdit: editor.gizmos.rest.active, boxMode: editor.picking.boxMode, view: editor.view,
+        backend: editor.backend.name === 'gpu' ? 'gpu' : 'cpu',
+      };
+    },
+    pickModel: (entry) => session.pickModel(entry),
+    removeImportedModel: (entry) => session.removeImportedModel(entry),
+    setSubdivision: (level) => void session.setSubdivision(level),
+    setCounts: (counts) => structure.setCounts(counts),
+    setBasis: (axis, basis) => structure.setBasis(axis, basis),
+    useLocalBasis: () => useLocalBasis(structure, () => editor.lattice.counts),
+    setOutside: (outside) => structure.setOutside(outside),
+    resetLattice: () => structure.reset(),
+    refit: (fit = {}) => structure.refit(fit),
+    setRestEdit: (on) => editor.gizmos.rest.setActive(on),
+    setSelectionCentroid: (target) => editor.points.moveCentroidTo(editor.selection.toArray(), target),
+    setBoxMode: (on) => { editor.picking.boxMode = on; },
+    selectRowOrPlane: (kind, axis) => editor.picking.selectRowOrPlane(kind, axis),
+    setView: (changes) => editor.viewStyle.set(changes),
+    frame: () => editor.framing.frame(),
+    toggleHelp: () => editor.overlays.help.toggle(),
+    surface: editor.surface,
+    transformPanel: () => transformPanelHost(editor.transforms, lattice, () => editor.selection.size > 0, () => {
+      events.emit('renderRequested');
+      events.emit('changed'); // the gizmo follows a new pivot or orientation
+      events.emit('settingsChanged'); // a tool setting: autosaved
+    }),
+    setBackend: (name) => void editor.backends.switchTo(name),
+  };
+}
