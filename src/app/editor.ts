@@ -138,8 +138,8 @@ export class Editor {
         this.ready = true; events.emit('changed');
       },
       working, progress: (t) => stats.setWorking(t), frame: (moveCamera) => this.framing.frame(moveCamera),
-      sizesChanged: () => showSizes(stats, this.model, this.bound.latticeOrNull),
     }, events);
+    events.on('sizesChanged', () => showSizes(stats, this.model, this.bound.latticeOrNull));
     ({ docs: this.docs, loader: this.loader, structure: this.structure, session: this.session } = rooms);
     const commit = (label: string) => this.docs.commit(label);
     this.points = new PointEditor({

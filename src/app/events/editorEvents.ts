@@ -26,6 +26,8 @@ export interface EditorEvents {
   latticeMoved: readonly number[];
   /** A model or a lattice of another structure came in (the bound model's): style it before its first deform. */
   modelInstalled: void;
+  /** The model's vertex or mesh count, or the lattice's point count, changed (the stats line). */
+  sizesChanged: void;
   /** The deformer ran over `lattice` (`result` undefined with no model): helpers, gizmo and stats follow. */
   deformed: { lattice: Lattice; result: DeformResult | undefined };
   /** The selected control points changed (the new selection, ascending). */

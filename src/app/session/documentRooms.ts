@@ -41,7 +41,6 @@ export interface DocumentRoomsHost {
   working<T>(text: string, job: () => Promise<T> | T): Promise<T>;
   progress(text: string): void;
   frame(moveCamera: boolean): void;
-  sizesChanged(): void;
 }
 
 export interface DocumentRooms {
@@ -76,7 +75,6 @@ export function createDocumentRooms(h: DocumentRoomsHost, events: EditorEventHub
     clearSelection: () => h.selection.clear(),
     clampSelection: (n) => h.selection.clamp(n),
     frame: (moveCamera) => h.frame(moveCamera),
-    sizesChanged: () => h.sizesChanged(),
   }, events);
   const replace = (lattice: Lattice, label: string) => {
     loader.installLattice(lattice, false);

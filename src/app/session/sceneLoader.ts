@@ -35,8 +35,6 @@ export interface SceneLoaderHost {
   /** Drops selected indices at or past `count`. */
   clampSelection(count: number): void;
   frame(moveCamera: boolean): void;
-  /** The model or lattice size changed (the stats line). */
-  sizesChanged(): void;
 }
 
 /**
@@ -101,7 +99,7 @@ export class SceneLoader {
     h.clearSelection();
     h.bound.install(model, lattice);
     if (inSteps) await yieldToBrowser();
-    h.sizesChanged();
+    this.events.emit('sizesChanged');
     h.frame(true);
   }
 
@@ -120,7 +118,7 @@ export class SceneLoader {
     else h.clearSelection();
     h.bound.rebind(lattice);
     if (frame) h.frame(false);
-    h.sizesChanged();
+    this.events.emit('sizesChanged');
   }
 
   /** Switches to another model as one undo step named `label`; errors name the model, scene untouched. */
@@ -150,7 +148,7 @@ export class SceneLoader {
         applySubdivision(model, level, h.backend, ready);
         await yieldToBrowser();
         await h.bound.rebindInSteps(h.bound.lattice, yieldToBrowser);
-        h.sizesChanged();
+        this.events.emit('sizesChanged');
       });
       h.docs.commit('Subdivision');
     } catch (error) {
@@ -186,7 +184,7 @@ export class SceneLoader {
       }
     }
     h.docs.adopt(d);
-    h.sizesChanged();
+    this.events.emit('sizesChanged');
     this.events.emit('committed');
   }
 }
