@@ -1,12 +1,12 @@
 import type * as THREE from 'three';
 import { stringifyLattice, type Lattice } from '../../core/index.js';
-import { exportSceneModel, type ExportFormat } from '../assets/exportModel.js';
-import { ExportCancelled, exportOffThread, type ExportProgress } from '../assets/export/exportOffThread.js';
+import { ExportCancelled, exportModel, type ExportFormat, type ExportProgress } from '../export/exportModel.js';
 import { modelLabel } from '../document/document.js';
-import { errorText } from '../errorText.js';
-import type { SceneModel } from '../model.js';
-import { showProgressBox } from '../ui/progressBox.js';
+import { errorText } from '../shared/errorText.js';
+import type { SceneModel } from '../model/sceneModel.js';
+import { showProgressBox } from '../widgets/progressBox.js';
 import { download } from './download.js';
+import type { EditorEventHub } from '../events/editorEvents.js';
 
 /** What saving files needs from the editor. */
 export interface FileHost {
@@ -16,8 +16,6 @@ export interface FileHost {
   withOwnLooks<T>(work: () => Promise<T>): Promise<T>;
   /** A material's own look (the values the view style overrides), for exports that only read it. */
   ownLook(material: THREE.Material): Record<string, unknown>;
-  status(text: string): void;
-  error(text: string): void;
 }
 
 /** Export the deformed model, save the lattice: files the user downloads. */
@@ -25,8 +23,11 @@ export class FileActions {
   private readonly host: FileHost;
   private exporting = false;
 
-  constructor(host: FileHost) {
+  private readonly events: EditorEventHub;
+
+  constructor(host: FileHost, events: EditorEventHub) {
     this.host = host;
+    this.events = events;
   }
 
   /**
@@ -36,7 +37,7 @@ export class FileActions {
   async exportAs(format: ExportFormat): Promise<void> {
     const model = this.host.model();
     if (!model) return;
-    if (this.exporting) { this.host.status('An export is running (Cancel it first)'); return; }
+    if (this.exporting) { this.events.emit('status', 'An export is running (Cancel it first)'); return; }
     const name = `${modelLabel(model.ref)}-deformed.${format}`;
     const latticeText = stringifyLattice(this.host.lattice());
     const box = showProgressBox({
@@ -48,15 +49,14 @@ export class FileActions {
     show({ stage: 'writing', fraction: null });
     this.exporting = true;
     try {
-      const blob = await exportOffThread(model, latticeText, format, { signal: box.signal, onProgress: show, ownLook: (m) => this.host.ownLook(m) })
-        // no worker, or a textured glTF (images stay on the page): the same steps here
-        ?? await this.host.withOwnLooks(() => exportSceneModel(model, latticeText, format));
-      if (box.signal.aborted) throw new ExportCancelled();
+      const blob = await exportModel(model, latticeText, format, {
+        signal: box.signal, onProgress: show, ownLook: (m) => this.host.ownLook(m), withOwnLooks: (work) => this.host.withOwnLooks(work),
+      });
       download(blob, name);
-      this.host.status(`Exported ${name}`);
+      this.events.emit('status', `Exported ${name}`);
     } catch (error) {
-      if (error instanceof ExportCancelled) this.host.status(`Export ${upper} cancelled`);
-      else this.host.error(`Export ${upper} failed: ${errorText(error)}`);
+      if (error instanceof ExportCancelled) this.events.emit('status', `Export ${upper} cancelled`);
+      else this.events.emit('error', `Export ${upper} failed: ${errorText(error)}`);
     } finally {
       this.exporting = false;
       box.close();
@@ -65,6 +65,6 @@ export class FileActions {
 
   saveLattice(): void {
     download(new Blob([stringifyLattice(this.host.lattice())], { type: 'application/json' }), 'lattice.json');
-    this.host.status('Saved lattice.json');
+    this.events.emit('status', 'Saved lattice.json');
   }
 }
