@@ -10,6 +10,7 @@ import { BACKEND_NAMES, type BackendName } from '../scene/backendChoice.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
 import { panelScrollCue } from './scrollCue.js';
 import { TIPS } from './tips.js';
+import { withComponent } from './vectorFields.js';
 
 /** Page-level actions (file pickers) the page wires in. */
 export interface PanelActions {
@@ -134,10 +135,12 @@ export class Panel {
 
     // Selection
     const fs = gui.addFolder('Selection');
-    for (const axis of ['x', 'y', 'z'] as const) {
-      this.coords.push(tip(fs.add(p, axis).name(`centre ${axis}`).decimals(3)
-        .onFinishChange(() => host.setSelectionCentroid([p.x, p.y, p.z])), TIPS.centre));
-    }
+    (['x', 'y', 'z'] as const).forEach((axis, a) => {
+      this.coords.push(tip(fs.add(p, axis).name(`centre ${axis}`).decimals(3).onFinishChange((v: number) => {
+        const stored = host.state().selectionCentroid;
+        if (stored) host.setSelectionCentroid(withComponent(stored, a as 0 | 1 | 2, v));
+      }), TIPS.centre));
+    });
     tip(fs.add(p, 'boxMode').name('box select (B)').onChange((v: boolean) => host.setBoxMode(v)), TIPS.boxMode);
     const rp = (kind: 'row' | 'plane', axis: Axis) => () => host.selectRowOrPlane(kind, axis);
     AXIS_LETTERS.forEach((l, a) => tip(fs.add({ f: rp('row', a as Axis) }, 'f').name(`Select row along ${l}`), TIPS.row(l)));
