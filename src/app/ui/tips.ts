@@ -1,4 +1,6 @@
-/** Tooltips and one-line explanations for the panel and the toolbar: what each control does, in words. */
+import { keyText } from '../keyboard/keyNames.js';
+
+/** Tooltips and one-line explanations for the panel and the toolbar: what each control does, in words (keys from the keymap). */
 export const TIPS = {
   model: 'The model on screen. Imported files stay in this list (also after a reload) until you remove them.',
   import: 'Import an OBJ, STL, PLY, glTF or GLB file (or drop one on the page)',
@@ -15,15 +17,15 @@ export const TIPS = {
   padding: 'Space between the model and the lattice, as a fraction of the model\'s size on every side (re-fits)',
   restEdit: 'Move, rotate or scale the whole lattice with the gizmo while the model stays put (3ds Max "Set Volume")',
   centre: 'Centre of the selected control points (world units). Type a value to move the selection there.',
-  boxMode: 'On: the next drag on the canvas draws a selection rectangle (key B; Shift+drag does it too)',
+  boxMode: `On: the next drag on the canvas draws a selection rectangle (key ${keyText('boxSelect')}; Shift+drag does it too)`,
   row: (l: string) => `Add every point on the lattice line along ${l} through each selected point`,
   plane: (l: string) => `Add every point with the same ${l} index as a selected point (a slab of the lattice)`,
-  mirror: 'Edits are mirrored onto the counterpart points across the lattice\'s middle plane (key M)',
+  mirror: `Edits are mirrored onto the counterpart points across the lattice's middle plane (key ${keyText('toggleMirror')})`,
   mirrorAxis: 'The axis mirrored across (the lattice\'s own axis through its middle)',
   xray: 'Toggle a see-through model so points inside stay visible',
   volumeColors: 'Colour the model by volume change: blue shrinks, orange grows, red folds over',
   evalPoints: 'Show the lattice evaluated on a regular grid of points (how space is bent)',
   evalSpans: 'Intervals per axis of the evaluation-point grid: 16 draws 17×17×17 points',
   restGhost: 'Show the undeformed lattice as a ghost',
-  frame: 'Fit the view to the lattice (key F)',
+  frame: `Fit the view to the lattice (${keyText('frameSelected')} frames the selection; the lattice with none selected)`,
 } as const;
