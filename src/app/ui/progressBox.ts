@@ -36,10 +36,19 @@ export function showProgressBox(options: ProgressBoxOptions, parent: HTMLElement
   });
   const text = document.createElement('span');
   text.setAttribute('role', 'status');
-  const bar = document.createElement('progress');
-  bar.max = 1;
-  bar.style.width = '140px';
+  // a drawn bar, not <progress>: Chromium paints an unstyled <progress> at 0 % as one full white bar
+  const bar = document.createElement('div');
+  bar.setAttribute('role', 'progressbar');
   bar.setAttribute('aria-label', options.barLabel);
+  bar.setAttribute('aria-valuemin', '0');
+  bar.setAttribute('aria-valuemax', '1');
+  Object.assign(bar.style, {
+    width: '140px', height: '8px', background: '#3a3f47', border: '1px solid #5a606b', borderRadius: '4px', overflow: 'hidden',
+  });
+  const fill = document.createElement('div');
+  Object.assign(fill.style, { width: '0', height: '100%', background: '#4aa3ff' });
+  bar.append(fill);
+  let running: Animation | null = null;
   const cancel = document.createElement('button');
   cancel.type = 'button';
   cancel.textContent = 'Cancel';
@@ -57,11 +66,19 @@ export function showProgressBox(options: ProgressBoxOptions, parent: HTMLElement
   const update = (label: string, fraction: number | null): void => {
     text.textContent = label;
     if (fraction === null) {
-      bar.removeAttribute('value'); // indeterminate: the browser animates it
+      // indeterminate: a short block sweeping to and fro
+      bar.removeAttribute('aria-valuenow');
       delete box.dataset.percent;
+      fill.style.width = '30%';
+      running ??= typeof fill.animate === 'function'
+        ? fill.animate([{ marginLeft: '0%' }, { marginLeft: '70%' }], { duration: 900, iterations: Infinity, direction: 'alternate' })
+        : null;
     } else {
       const f = Math.min(1, Math.max(0, fraction));
-      bar.value = f;
+      running?.cancel();
+      running = null;
+      fill.style.width = `${f * 100}%`;
+      bar.setAttribute('aria-valuenow', String(f));
       box.dataset.percent = String(Math.round(f * 100));
     }
   };
