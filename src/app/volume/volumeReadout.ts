@@ -13,11 +13,13 @@ export interface VolumeNumbers {
   latticeRatio: number;
 }
 
-/** "volume 1.234 (+0.56%) · lattice vol ×1.002", or "open mesh · lattice vol ×1.002". */
+/**
+ * "volume 1.234 (+0.56%) · lattice vol ×1.002" for a closed model; nothing for an open one (the default
+ * teapot), where no volume is enclosed and a line about one would only be jargon.
+ */
 export function volumeText(n: VolumeNumbers | null): string {
-  if (!n) return '';
+  if (!n || !n.closed) return '';
   const ratio = `lattice vol ×${n.latticeRatio.toFixed(3)}`;
-  if (!n.closed) return `open mesh · ${ratio}`;
   const pct = n.restVolume !== 0 ? ((n.volume - n.restVolume) / Math.abs(n.restVolume)) * 100 : 0;
   const sign = pct >= 0 ? '+' : '−';
   return `volume ${n.volume.toPrecision(5)} (${sign}${Math.abs(pct).toFixed(2)}%) · ${ratio}`;

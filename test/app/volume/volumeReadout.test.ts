@@ -15,10 +15,10 @@ beforeEach(() => { vi.useFakeTimers(); });
 afterEach(() => { vi.useRealTimers(); });
 
 describe('volumeText', () => {
-  it('shows the volume, its change from rest and the lattice ratio; "open mesh" when open', () => {
+  it('shows the volume, its change from rest and the lattice ratio; nothing for an open mesh', () => {
     expect(volumeText({ volume: 1.1, restVolume: 1, closed: true, latticeRatio: 1.05 })).toBe('volume 1.1000 (+10.00%) · lattice vol ×1.050');
     expect(volumeText({ volume: 0.5, restVolume: 1, closed: true, latticeRatio: 1 })).toContain('(−50.00%)');
-    expect(volumeText({ volume: NaN, restVolume: NaN, closed: false, latticeRatio: 1 })).toBe('open mesh · lattice vol ×1.000');
+    expect(volumeText({ volume: NaN, restVolume: NaN, closed: false, latticeRatio: 1 })).toBe('');
     expect(volumeText(null)).toBe('');
   });
 });
