@@ -93,5 +93,5 @@ export function modalHeader(state: ModalState, amount: string, proportional: { r
   const value = state.typed !== '' ? `[${state.typed}|]` : amount;
   const prop = proportional ? ` · proportional r=${proportional.radius.toFixed(3)} ([ ] or wheel)` : '';
   return `${VERB[state.kind]} ${constraintText(state.constraint)}: ${value}${prop}`
-    + ' · X/Y/Z axis (twice: lattice), Shift+X/Y/Z plane · type a number · Ctrl snap · Enter/click: done · Esc/right-click: cancel';
+    + ' · X/Y/Z axis (again: lattice), Shift+X/Y/Z plane · type a number · Ctrl snap · Enter done · Esc cancel';
 }

@@ -1,6 +1,7 @@
 import * as THREE from 'three';
 import type { Vec3 } from '../../core/index.js';
 import type { PointEditor } from '../pointEdit/pointEditor.js';
+import { modalHeaderPlace } from './modalHeaderPlace.js';
 import { modalMatrix, type ModalInput } from './modalMath.js';
 import { modalHeader, modalKey, startModal, type ModalKind, type ModalState } from './modalState.js';
 
@@ -29,6 +30,9 @@ export interface ModalHost {
 const WORLD: [THREE.Vector3, THREE.Vector3, THREE.Vector3] = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE.Vector3(0, 0, 1)];
 const LABELS: Record<ModalKind, string> = { grab: 'Grab points', rotate: 'Rotate points', scale: 'Scale points' };
 const RADIUS_STEP = 1.15;
+/** The header's distance from the canvas's top edge (below the message line) or, moved, its bottom edge. */
+const HEADER_TOP = 48;
+const HEADER_BOTTOM = 12;
 
 /**
  * Blender's G / R / S: a grab/rotate/scale of the selection that follows the mouse until confirmed (Enter,
@@ -59,9 +63,11 @@ export class ModalTransform {
     this.header.setAttribute('role', 'status');
     this.header.hidden = true;
     Object.assign(this.header.style, {
-      // centred over the canvas area, below the status message, clear of the axis widget and the panel
-      position: 'absolute', top: '48px', left: '50%', transform: 'translateX(-50%)',
+      // one line centred over the canvas area, below the status message, clear of the axis widget and the
+      // panel; update() moves it to the bottom while the selection is up in its band
+      position: 'absolute', top: `${HEADER_TOP}px`, left: '50%', transform: 'translateX(-50%)',
       maxWidth: 'calc(100% - 240px)', width: 'max-content', zIndex: '20',
+      whiteSpace: 'nowrap', overflow: 'hidden', textOverflow: 'ellipsis',
       background: 'rgba(20,22,26,0.88)', color: '#e8ecf2', font: '12px/1.4 system-ui, sans-serif',
       padding: '4px 10px', borderRadius: '4px', pointerEvents: 'none',
     });
@@ -218,6 +224,7 @@ export class ModalTransform {
     const prop = this.host.proportional();
     this.header.textContent = modalHeader(this.state, amount, prop);
     this.header.hidden = false;
+    this.placeHeader(this.toScreen(pivot.clone().applyMatrix4(matrix)));
     if (prop) {
       const right = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 0).normalize();
       const c = this.toScreen(pivot);
@@ -232,6 +239,16 @@ export class ModalTransform {
       this.circle.hidden = true;
     }
     this.host.requestRender();
+  }
+
+  /** Keeps the header off the moved selection (its pivot) and the mouse. */
+  private placeHeader(selection: [number, number]): void {
+    const height = this.header.offsetHeight;
+    const place = modalHeaderPlace([selection, this.mouse], this.host.canvas.getBoundingClientRect().height, height, HEADER_TOP, HEADER_BOTTOM);
+    this.header.style.top = place === 'top' ? `${HEADER_TOP}px` : '';
+    this.header.style.bottom = place === 'bottom' ? `${HEADER_BOTTOM}px` : '';
+    // at the top it keeps clear of the axis widget; at the bottom nothing is beside it
+    this.header.style.maxWidth = place === 'top' ? 'calc(100% - 240px)' : 'calc(100% - 24px)';
   }
 
   dispose(): void {
