@@ -6,7 +6,7 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, beforeEach, describe, expect, it, vi } from 'vitest';
 import { screenshot, startEditorHarness, VIEWPORT, type EditorHarness, type EditorPage } from './harness.js';
-import { controller, hook, typeInto } from './editorDriver.js';
+import { controller, hook, typeInto, waitForMessage } from './editorDriver.js';
 
 vi.setConfig({ testTimeout: 180_000, hookTimeout: 180_000 });
 
@@ -186,6 +186,20 @@ describe('the status bar', () => {
     await until(`/volume [\\d.]+ \\(/.test(document.getElementById('stats').textContent)`);
     expect(await stats.textContent()).toMatch(/ · volume [\d.]+ \([+−]\d+\.\d\d%\)/);
     await screenshot(page, 'chrome-status-sphere');
+  });
+});
+
+describe('an import that cannot be read', () => {
+  it('a PLY declaring 2^31 vertices over a 36-byte body says so in src/io\'s words (as ffd does), not "Offset is outside the bounds"', async () => {
+    const header = 'ply\nformat binary_little_endian 1.0\nelement vertex 2147483648\nproperty float x\nproperty float y\nproperty float z\nend_header\n';
+    const before = await hook(page, 'modelInfo');
+    await page.setInputFiles('#file-input', { name: 'huge.ply', mimeType: 'application/octet-stream', buffer: Buffer.concat([Buffer.from(header, 'latin1'), Buffer.alloc(36)]) });
+    const message = await waitForMessage(page, /huge\.ply/);
+    expect(message.isError).toBe(true);
+    expect(message.text).toMatch(/element vertex declares 2147483648 records, which need at least \d+ bytes, but the body holds 36/);
+    expect(message.text).not.toMatch(/DataView|Offset/);
+    expect(await hook(page, 'modelInfo')).toEqual(before);
+    await screenshot(page, 'chrome-import-huge-ply');
   });
 });
 

@@ -127,6 +127,15 @@ describe('importModelFile', () => {
     expect((await importError('garbage.ply', garbage)).message).toMatch(/could not parse|no vertices|no mesh/);
   });
 
+  it('rejects a PLY whose header declares more records than its body holds with src/io\'s message (the CLI\'s), not a DataView error', async () => {
+    // 2^31 vertices of 12 bytes each, and a 36-byte body: three's PLYLoader read past the end
+    const header = 'ply\nformat binary_little_endian 1.0\nelement vertex 2147483648\nproperty float x\nproperty float y\nproperty float z\nend_header\n';
+    const bytes = new Uint8Array([...new TextEncoder().encode(header), ...new Uint8Array(36)]).buffer as ArrayBuffer;
+    const e = await importError('huge.ply', bytes);
+    expect(e.message).toMatch(/PLY body is too short: element vertex declares 2147483648 records, which need at least \d+ bytes, but the body holds 36\)?$/);
+    expect(e.message).not.toMatch(/DataView/);
+  });
+
   it('rejects a PLY point cloud and an OBJ made only of points/lines', async () => {
     const ply = 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n';
     expect((await importError('cloud.ply', text(ply))).message).toMatch(/point cloud/);

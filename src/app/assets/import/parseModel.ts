@@ -9,6 +9,7 @@ import { PLYLoader } from 'three/addons/loaders/PLYLoader.js';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { FfdError } from '../../../core/index.js';
 import { meshFormatOf, SURFACE_EXTENSIONS, SURFACE_FORMATS, type MeshFormat } from '../../../io/meshFormat.js';
+import { parsePlyHeader } from '../../../io/plyHeader.js';
 import { describe, ModelImportError } from './modelImportError.js';
 
 /** What the editor imports: src/io's surface formats, the list `ffd` uses too (without the dots). */
@@ -115,6 +116,10 @@ async function parseByExtension(fileName: string, extension: ImportExtension, by
     case 'stl':
       return singleMesh(fileName, new STLLoader().parse(bytes), new THREE.MeshStandardMaterial({ color: 0xb0b8c0 }));
     case 'ply': {
+      // src/io's header check first (the one `ffd` runs): counts the body cannot hold fail with its message
+      // ("element vertex declares 2147483648 records, which need at least ... bytes"), where PLYLoader
+      // would read past the end ("Offset is outside the bounds of the DataView") or allocate for them
+      parsePlyHeader(new Uint8Array(bytes));
       const geometry = new PLYLoader().parse(bytes);
       // PLYLoader only sets an index when the file has faces: without one it is a point cloud.
       if (!geometry.index && (geometry.getAttribute('position')?.count ?? 0) > 0) {
