@@ -78,7 +78,8 @@ describe('the panel writes what was typed, and only that', () => {
 });
 
 describe('the ? overlay fits the window', () => {
-  for (const size of [{ width: 1280, height: 800 }, { width: 1024, height: 640 }]) {
+  // the issue's two sizes, and a small window where the list has to scroll
+  for (const size of [{ width: 1280, height: 800 }, { width: 1024, height: 640 }, { width: 860, height: 480 }]) {
     it(`at ${size.width}×${size.height} its box is inside the viewport and the wheel brings its last entry into view`, async () => {
       await page.setViewportSize(size);
       await page.keyboard.press('?');

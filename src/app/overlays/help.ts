@@ -82,7 +82,8 @@ export class HelpOverlay {
     const p = document.createElement('p');
     p.textContent = 'Press ? or Escape to close.';
     el.appendChild(p);
-    el.addEventListener('click', () => this.hide());
+    // a click closes it, except one on its scrollbar (past the content box) while scrolling the list
+    el.addEventListener('click', (e) => { if (e.offsetX <= el.clientWidth) this.hide(); });
     parent.appendChild(el);
     this.element = el;
   }
