@@ -1,5 +1,3 @@
-import type { HelpOverlay } from '../overlays/help.js';
-import type { MessageLine } from '../overlays/message.js';
 import type { TransformTools } from '../tools/transform/transformTools.js';
 import type { SurfaceRoom } from '../tools/surface/surfaceToolRoom.js';
 import type { SurfaceTool } from '../tools/surface/surfaceTool.js';
@@ -15,8 +13,9 @@ export interface EditorShortcutHost
   setMirror(on: boolean): void;
   /** Modal G/R/S start only once a model is in and not while the rest lattice is being edited. */
   canStartModal(): boolean;
-  readonly help: Pick<HelpOverlay, 'visible' | 'hide'>;
-  readonly message: Pick<MessageLine, 'show'>;
+  /** The `?` overlay (overlays/help.ts), described here: overlays already read the keymap. */
+  readonly help: { readonly visible: boolean; hide(): void };
+  readonly message: { show(text: string): void };
   readonly surface: Pick<SurfaceRoom, 'toggle'> & { readonly tool: Pick<SurfaceTool, 'cancel' | 'pinHovered'> };
   readonly transforms: Pick<TransformTools, 'startModal' | 'toggleProportional' | 'setLock' | 'viewFrom' | 'toggleOrthographic' | 'frameSelected'>;
   readonly animation: { key(action: TimelineKeyAction): void };
