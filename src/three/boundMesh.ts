@@ -64,3 +64,21 @@ export function collectMeshes(root: THREE.Object3D): THREE.Mesh[] {
   });
   return meshes;
 }
+
+/** Root-space positions/normals of `src` into mesh space (normals by the transpose of the 3x3, renormalised). */
+export function writeLocal(m: BoundMesh, src: DeformTarget, dst: Float32Array, dstNormals: Float32Array | undefined): void {
+  if (!m.toLocal) return;
+  const v = new THREE.Vector3();
+  const sp = src.positions;
+  for (let i = 0; i < m.count; i++) v.fromArray(sp, 3 * i).applyMatrix4(m.toLocal).toArray(dst, 3 * i);
+  if (dstNormals && src.normals && m.normalToLocal) {
+    const sn = src.normals;
+    for (let i = 0; i < m.count; i++) v.fromArray(sn, 3 * i).applyMatrix3(m.normalToLocal).normalize().toArray(dstNormals, 3 * i);
+  }
+}
+
+/** Puts the model's own vertex colours back (or none), in place of the volume colours. */
+export function showOwnColors(m: BoundMesh): void {
+  if (m.ownColor) m.geometry.setAttribute('color', m.ownColor);
+  else m.geometry.deleteAttribute('color');
+}
