@@ -1,8 +1,8 @@
 // Reading and writing mesh files: the fs side of src/io. glTF goes through gltf-transform's NodeIO
 // (a .gltf can reference .bin and image files); the other formats are one byte array each.
-import { NodeIO, type Document, type ILogger } from '@gltf-transform/core';
-import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
+import { NodeIO } from '@gltf-transform/core';
 import { gltfMeshDocument } from '../io/gltf.js';
+import { encodeGlb, gltfIO } from '../io/meshBytes.js';
 import type { MeshDocument } from '../io/meshDocument.js';
 import { isGltfFormat, parseMeshBytes, type MeshFormat } from '../io/meshFormat.js';
 import { blamingFile, readInputFile, writeOutputFile } from './cliFiles.js';
@@ -33,21 +33,11 @@ export async function loadMesh(path: string, format: MeshFormat): Promise<Loaded
   };
 }
 
-/** gltf-transform logs what it drops (unknown optional extensions); collect that for the user. */
-function collectingLogger(into: string[]): ILogger {
-  return {
-    debug: () => undefined,
-    info: () => undefined,
-    warn: (text) => void into.push(text),
-    error: (text) => void into.push(text),
-  };
-}
-
 async function loadGltf(path: string): Promise<LoadedMesh> {
   const warnings: string[] = [];
-  // every Khronos/EXT extension gltf-transform knows is read and written back, not dropped
-  // (Draco and meshopt are refused before this: their decoders are not bundled, see gltfJson.ts)
-  const io = new NodeIO().registerExtensions(ALL_EXTENSIONS).setLogger(collectingLogger(warnings));
+  // every Khronos/EXT extension gltf-transform knows is read and written back, not dropped, and what it
+  // drops (unknown optional extensions) is told (Draco and meshopt are refused before this: see gltfJson.ts)
+  const io = gltfIO(new NodeIO(), warnings);
   const input = await readGltfFile(path, io);
   const { document } = input;
   const mesh = await blamingFile(path, () => gltfMeshDocument(document));
@@ -60,7 +50,7 @@ async function loadGltf(path: string): Promise<LoadedMesh> {
     write: async (out, format, fs) => {
       mesh.apply();
       if (format === 'glb') {
-        await writeOutputFile(out, await blamingFile(out, () => glbBytes(io, document)), fs);
+        await writeOutputFile(out, await blamingFile(out, () => encodeGlb(io, document)), fs);
         return;
       }
       await naming(out, () => writeGltfSet(io, document, out, {
@@ -68,16 +58,6 @@ async function loadGltf(path: string): Promise<LoadedMesh> {
       }, fs));
     },
   };
-}
-
-async function glbBytes(io: NodeIO, document: Document): Promise<Uint8Array> {
-  // A GLB holds one binary buffer: merge (a .gltf may have several).
-  const [first, ...others] = document.getRoot().listBuffers();
-  if (first) {
-    for (const accessor of document.getRoot().listAccessors()) accessor.setBuffer(first);
-    for (const buffer of others) buffer.dispose();
-  }
-  return io.writeBinary(document);
 }
 
 /** fs and format failures while writing a .gltf set name the output. */
