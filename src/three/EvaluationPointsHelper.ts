@@ -1,7 +1,6 @@
 import * as THREE from 'three';
-import { localToWorld, type Lattice, type Vec3 } from '../core/index.js';
+import { localToWorld, shapeKey, type Lattice, type Vec3 } from '../core/index.js';
 import { CpuDeformBackend, type DeformBackend, type DeformBinding } from './DeformBackend.js';
-import { latticeStructureKey } from './latticeKey.js';
 import { createDiscTexture } from './pointSprite.js';
 
 /**
@@ -66,7 +65,7 @@ export class EvaluationPointsHelper extends THREE.Points {
   }
 
   update(lattice: Lattice): void {
-    const key = latticeStructureKey(lattice) + this.spansValue.join(',');
+    const key = shapeKey(lattice) + this.spansValue.join(',');
     const pos = this.geometry.getAttribute('position') as THREE.BufferAttribute | undefined;
     if (key !== this.key || !pos || !this.binding) {
       this.key = key;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { FfdBinding, Lattice, shapeKey, type Frame } from '../../src/core/index.js';
-import { latticeStructureKey } from '../../src/three/latticeKey.js';
+import { latticeStructureKey } from '../../src/three/index.js';
 
 const frame: Frame = { origin: [0, 0, 0], axes: [[1, 0, 0], [0, 2, 0], [0, 0, 3]] };
 

@@ -1,7 +1,7 @@
 import type * as THREE from 'three';
 import { parseLattice, type Lattice } from '../../core/index.js';
 import type { DeformBackend } from '../../three/DeformBackend.js';
-import { latticeStructureKey } from '../../three/latticeKey.js';
+import { shapeKey as latticeStructureKey } from '../../core/shapeKey.js';
 import { ImportCancelled } from '../assets/importModel.js';
 import { showSubdivisionProgress } from '../assets/subdivision/progressPanel.js';
 import { yieldToBrowser } from '../jobs/pause.js';

@@ -1,6 +1,7 @@
 import { FfdBinding } from '../binding.js';
 import { FfdError } from '../errors.js';
 import { FieldEvaluator } from '../fieldEvaluator.js';
+import { shapeKey } from '../shapeKey.js';
 import type { Lattice } from '../lattice.js';
 import { ConstraintRows } from './constraintRows.js';
 import { ConstraintSystem } from './constraintSystem.js';
@@ -286,8 +287,4 @@ function cellRuns(field: FieldEvaluator, local: Float64Array, moves: Uint8Array)
 
 function triple(u: Float64Array, i: number, v: Float64Array, j: number, w: Float64Array, k: number): number {
   return u[i] * (v[j + 1] * w[k + 2] - v[j + 2] * w[k + 1]) + u[i + 1] * (v[j + 2] * w[k] - v[j] * w[k + 2]) + u[i + 2] * (v[j] * w[k + 1] - v[j + 1] * w[k]);
-}
-
-function shapeKey(l: Lattice): string {
-  return JSON.stringify([l.frame, l.counts, l.basis, l.outside]);
 }

@@ -1,12 +1,12 @@
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
 import { Lattice } from '../../../src/core/index.js';
-import { deformationGlsl, shapeKey, shapeOf } from '../../../src/three/backends/gpu/deformGlsl.js';
+import { deformationGlsl, programKey, shapeOf } from '../../../src/three/backends/gpu/deformGlsl.js';
 import { canPatch, patchMaterial, patchShader, type FfdUniforms } from '../../../src/three/backends/gpu/materialPatcher.js';
 
 const lattice = new Lattice({ frame: { origin: [0, 0, 0], axes: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] }, counts: [4, 4, 4], basis: ['bernstein', 'bspline', 'catmull-rom'] });
 const glsl = deformationGlsl(shapeOf(lattice));
-const key = shapeKey(shapeOf(lattice));
+const key = programKey(shapeOf(lattice));
 
 function uniforms(): FfdUniforms {
   return {
@@ -52,7 +52,7 @@ describe('material patcher', () => {
     expect(shader.vertexShader).toContain('ffdRun();');
     expect(patched.customProgramCacheKey()).toContain(key);
     const other = deformationGlsl(shapeOf(lattice.with({ counts: [5, 4, 4] })));
-    expect(patchMaterial(source, other, shapeKey(shapeOf(lattice.with({ counts: [5, 4, 4] }))), uniforms(), 'surface').customProgramCacheKey())
+    expect(patchMaterial(source, other, programKey(shapeOf(lattice.with({ counts: [5, 4, 4] }))), uniforms(), 'surface').customProgramCacheKey())
       .not.toBe(patched.customProgramCacheKey());
     expect(patchMaterial(source, glsl, key, uniforms(), 'depth').customProgramCacheKey()).not.toBe(patched.customProgramCacheKey());
   });

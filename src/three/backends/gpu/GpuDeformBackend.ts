@@ -1,8 +1,7 @@
 import * as THREE from 'three';
-import { dualRows, FfdBinding, FfdError, MAX_COUNT, type DeformTarget, type Lattice, type Vec3 } from '../../../core/index.js';
+import { dualRows, FfdBinding, FfdError, MAX_COUNT, shapeKey, type DeformTarget, type Lattice, type Vec3 } from '../../../core/index.js';
 import type { BindHints, DeformBackend, DeformBinding, ShaderDeformation } from '../../DeformBackend.js';
-import { latticeStructureKey } from '../../latticeKey.js';
-import { deformationGlsl, shapeKey, shapeOf, type GpuLatticeShape } from './deformGlsl.js';
+import { deformationGlsl, programKey, shapeOf, type GpuLatticeShape } from './deformGlsl.js';
 import { deformedBox, pointsBox } from './deformedBounds.js';
 import { DisplacementTexture } from './DisplacementTexture.js';
 import { encodeLocalCoordinates } from './localAttribute.js';
@@ -75,9 +74,9 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     if (restNormals && restNormals.length !== restPositions.length) throw new FfdError(`normals: expected ${restPositions.length} numbers, got ${restNormals.length}`);
     this.count = restPositions.length / 3;
     this.shape = shapeOf(lattice);
-    this.key = shapeKey(this.shape);
+    this.key = programKey(this.shape);
     this.glsl = deformationGlsl(this.shape);
-    this.structure = latticeStructureKey(lattice);
+    this.structure = shapeKey(lattice);
     this.rest = restPositions;
     this.restNormals = restNormals;
     if (hints?.local && hints.local.length !== restPositions.length) throw new FfdError(`hints.local: expected ${restPositions.length} floats, got ${hints.local.length}`);
@@ -215,7 +214,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
 
   private check(lattice: Lattice): void {
     this.live();
-    if (latticeStructureKey(lattice) !== this.structure) {
+    if (shapeKey(lattice) !== this.structure) {
       throw new FfdError('binding: the lattice frame, counts, bases or outside mode changed since bind; bind again');
     }
   }

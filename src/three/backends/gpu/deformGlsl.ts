@@ -13,8 +13,11 @@ export function shapeOf(lattice: Pick<Lattice, 'counts' | 'basis' | 'outside'>):
   return { counts: [...lattice.counts], basis: [...lattice.basis], outside: lattice.outside };
 }
 
-/** The program cache key of a shape: two materials of one kind and one shape share a program. */
-export function shapeKey(shape: GpuLatticeShape): string {
+/**
+ * The program cache key of a shape: two materials of one kind and one shape share a program. Not the core's
+ * shapeKey (which also covers the frame and says when a binding must be rebuilt).
+ */
+export function programKey(shape: GpuLatticeShape): string {
   return `ffd:${shape.counts.join('x')}:${shape.basis.join(',')}:${shape.outside}`;
 }
 
@@ -55,7 +58,7 @@ export function deformationGlsl(shape: GpuLatticeShape): string {
   float wx[${mx}], dx[${mx}], wy[${my}], dy[${my}], wz[${mz}], dz[${mz}];
   ffdAxisX(v.x, fx, wx, dx); ffdAxisY(v.y, fy, wy, dy); ffdAxisZ(v.z, fz, wz, dz);
 `;
-  return `// latticework FFD ${shapeKey(shape)}
+  return `// latticework FFD ${programKey(shape)}
 uniform highp sampler2D ffdDisplacements;
 uniform mat3 ffdDual;
 uniform mat3 ffdToRoot;
