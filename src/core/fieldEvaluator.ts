@@ -1,8 +1,21 @@
 import { AxisBasis } from './basis.js';
-import { dualRows } from './frame.js';
-import type { Lattice } from './lattice.js';
+import { dualRows, type Frame } from './frame.js';
 import { multiply, transformAt } from './mat3.js';
-import { INSIDE_TOLERANCE, type Vec3 } from './types.js';
+import { INSIDE_TOLERANCE, type AxisBases, type OutsideMode, type Vec3 } from './types.js';
+
+/** What a field evaluator is built from: a lattice's shape (Lattice has it; no import of lattice.ts). */
+export interface FieldShape {
+  readonly frame: Frame;
+  readonly counts: Vec3;
+  readonly basis: AxisBases;
+  readonly outside: OutsideMode;
+}
+
+/** What evaluating a field reads of a lattice: its shape, and its displacements by version. */
+export interface FieldSource extends FieldShape {
+  readonly version: number;
+  displacements(out?: Float64Array): Float64Array;
+}
 
 /**
  * Evaluates the displacement field Σ w_i(s) w_j(t) w_k(u) d_ijk of one lattice shape at local
@@ -28,7 +41,7 @@ export class FieldEvaluator {
   private cachedVersion = -1;
   private cachedDisp: Float64Array | undefined;
 
-  constructor(lattice: Pick<Lattice, 'frame' | 'counts' | 'basis' | 'outside'>) {
+  constructor(lattice: FieldShape) {
     const [nx, ny, nz] = lattice.counts;
     this.bx = new AxisBasis(lattice.basis[0], nx);
     this.by = new AxisBasis(lattice.basis[1], ny);
@@ -128,7 +141,7 @@ export class FieldEvaluator {
     return transformAt(d, 0, this.dual, d, 0);
   }
 
-  evaluateWorld(lattice: Lattice, p: Vec3): Vec3 {
+  evaluateWorld(lattice: FieldSource, p: Vec3): Vec3 {
     const [s, t, u] = this.toLocal(p);
     if (!this.moves(s, t, u)) return [p[0], p[1], p[2]];
     const out = this.scratch;
@@ -136,7 +149,7 @@ export class FieldEvaluator {
     return [p[0] + out[0], p[1] + out[1], p[2] + out[2]];
   }
 
-  evaluateLocal(lattice: Lattice, stu: Vec3): Vec3 {
+  evaluateLocal(lattice: FieldSource, stu: Vec3): Vec3 {
     const [S, T, U] = lattice.frame.axes;
     const o = lattice.frame.origin;
     const [s, t, u] = stu;
@@ -152,7 +165,7 @@ export class FieldEvaluator {
   }
 
   /** J = I + (∂D/∂(s,t,u))·(∂(s,t,u)/∂X), row-major. */
-  jacobianWorld(lattice: Lattice, p: Vec3): Float64Array {
+  jacobianWorld(lattice: FieldSource, p: Vec3): Float64Array {
     const [s, t, u] = this.toLocal(p);
     const J = new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, 1]);
     if (!this.moves(s, t, u)) return J;
@@ -166,7 +179,7 @@ export class FieldEvaluator {
     return J;
   }
 
-  private displacementsOf(lattice: Lattice): Float64Array {
+  private displacementsOf(lattice: FieldSource): Float64Array {
     if (!this.cachedDisp || this.cachedVersion !== lattice.version) {
       this.cachedDisp = lattice.displacements(this.cachedDisp);
       this.cachedVersion = lattice.version;
