@@ -5,11 +5,10 @@
  * SIMD only (no relaxed-simd), so they run on Node 20 and current browsers without flags.
  * `DragKernels.create()` returns null where WebAssembly SIMD is unavailable (see kernels.ts).
  */
-import { decodeBase64 } from './decodeBase64.js';
 import { checkDrag, nextDragLayout, sameBase, type DragKernel, type DragLayout } from './dragLayout.js';
 import { DRAG_KERNELS_WASM } from './dragKernelsBinary.js';
+import { createKernels, KernelInstance, WASM32_BYTES } from './kernelInstance.js';
 
-const PAGE = 65536;
 const EMPTY = new Float32Array(0);
 
 interface KernelExports {
@@ -33,8 +32,7 @@ export class DragKernels implements DragKernel {
   normals = EMPTY;
   detJ = EMPTY;
 
-  /** The wasm memory and the instance's exports; null once disposed. */
-  private live: { memory: WebAssembly.Memory; kernels: KernelExports } | null;
+  private readonly wasm: KernelInstance<KernelExports>;
   private layout: DragLayout = { stride: 0, cx: 0, cy: 0, cz: 0, normals: false };
   // byte offsets of the current layout
   private pwx = 0; private pwy = 0; private pwz = 0; private ppos = 0;
@@ -42,24 +40,16 @@ export class DragKernels implements DragKernel {
   private pJ = 0; private prn = 0; private pnrm = 0; private pdet = 0;
 
   private constructor(module: WebAssembly.Module) {
-    const memory = new WebAssembly.Memory({ initial: 1 });
-    const instance = new WebAssembly.Instance(module, { env: { memory } });
-    this.live = { memory, kernels: instance.exports as unknown as KernelExports };
-  }
-
-  private get memory(): WebAssembly.Memory {
-    if (!this.live) throw new RangeError('DragKernels: used after dispose()');
-    return this.live.memory;
+    this.wasm = new KernelInstance<KernelExports>(module, 'DragKernels');
   }
 
   private get kernels(): KernelExports {
-    if (!this.live) throw new RangeError('DragKernels: used after dispose()');
-    return this.live.kernels;
+    return this.wasm.exports;
   }
 
   /** Drops the memory and the instance (the garbage collector frees them); every view becomes empty. */
   dispose(): void {
-    this.live = null;
+    this.wasm.dispose();
     this.layout = { stride: 0, cx: 0, cy: 0, cz: 0, normals: false };
     this.stride = 0;
     this.wx = this.wy = this.wz = this.dx = this.dy = this.dz = EMPTY;
@@ -68,14 +58,7 @@ export class DragKernels implements DragKernel {
 
   /** A new instance (own memory), or null where WebAssembly or its SIMD is unavailable. */
   static create(): DragKernels | null {
-    if (typeof WebAssembly !== 'object' || typeof WebAssembly.validate !== 'function') return null;
-    try {
-      const bytes = decodeBase64(DRAG_KERNELS_WASM);
-      if (!WebAssembly.validate(bytes)) return null;
-      return new DragKernels(new WebAssembly.Module(bytes));
-    } catch {
-      return null;
-    }
+    return createKernels(DRAG_KERNELS_WASM, (module) => new DragKernels(module));
   }
 
   /**
@@ -101,13 +84,11 @@ export class DragKernels implements DragKernel {
     const prn = at; if (n) at += 3 * row;
     const pnrm = at; if (n) at += 3 * row;
     const pdet = at; if (n) at += row;
-    if (at > 0xffff_0000) throw new RangeError(`DragKernels: ${N} points need ${at} bytes, over the 4 GiB of wasm32`);
-    const pages = Math.ceil(at / PAGE);
-    const have = this.memory.buffer.byteLength / PAGE;
-    if (pages > have) this.memory.grow(pages - have);
+    if (at > WASM32_BYTES) throw new RangeError(`DragKernels: ${N} points need ${at} bytes, over the 4 GiB of wasm32`);
+    this.wasm.grow(at);
     if (!sameBase(L, this.layout)) {
       // a new layout: the old bytes mean nothing there, so start from zeros
-      new Uint8Array(this.memory.buffer, 0, at).fill(0);
+      new Uint8Array(this.wasm.memory.buffer, 0, at).fill(0);
     }
 
     this.layout = L;
@@ -121,7 +102,7 @@ export class DragKernels implements DragKernel {
 
   /** Re-creates the views over the current memory buffer (reserve does this itself). */
   private refreshViews(): void {
-    const L = this.layout, S = L.stride, buf = this.memory.buffer, n = L.normals;
+    const L = this.layout, S = L.stride, buf = this.wasm.memory.buffer, n = L.normals;
     const view = (at: number, floats: number) => new Float32Array(buf, at, floats);
     this.wx = view(this.pwx, L.cx * S);
     this.wy = view(this.pwy, L.cy * S);
