@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // Compiles the hand-written .wat modules with the `wabt` npm package (a devDependency) and writes
 // a generated .ts per module (base64 of the wasm), which is committed: nothing needs wabt at run
-// time.
+// time. A .wat's `;; @template` blocks are expanded first (`expandTemplates`): the f64 and f32
+// variants of a kernel are written once.
 //
 //   src/core/wasm/tensorKernels.wat  ->  src/core/wasm/tensorKernelsBinary.ts  (TENSOR_KERNELS_WASM)
 //   src/core/wasm/dragKernels.wat    ->  src/core/wasm/dragKernelsBinary.ts    (DRAG_KERNELS_WASM)
@@ -41,7 +42,7 @@ export async function compileDragKernels(watPath = DRAG_WAT_PATH) {
 export async function compileWat(watPath) {
   const { default: initWabt } = await import('wabt');
   const wabt = await initWabt();
-  const text = await readFile(watPath, 'utf8');
+  const text = expandTemplates(await readFile(watPath, 'utf8'));
   const mod = wabt.parseWat(path.basename(watPath), text, { simd: true });
   try {
     mod.resolveNames();
@@ -51,6 +52,41 @@ export async function compileWat(watPath) {
   } finally {
     mod.destroy();
   }
+}
+
+/**
+ * The .wat text with its `;; @template NAME P1 P2 ...` / `;; @end` blocks taken out and each
+ * `;; @expand NAME v1 | v2 | ...` line replaced by that body, {{Pi}} by vi and {{Pi:x}} by vi with
+ * its % replaced by x: one source for the f64 and f32 variants of a kernel (see tensorKernels.wat).
+ */
+export function expandTemplates(text) {
+  const templates = new Map();
+  const out = [];
+  const lines = text.split('\n');
+  for (let i = 0; i < lines.length; i++) {
+    const line = lines[i];
+    const template = /^\s*;; @template (\w+)((?: \w+)*)\s*$/.exec(line);
+    if (template) {
+      const end = lines.findIndex((l, j) => j > i && /^\s*;; @end\s*$/.test(l));
+      if (end < 0) throw new Error(`@template ${template[1]} (line ${i + 1}) has no ;; @end`);
+      templates.set(template[1], { params: template[2].trim().split(/\s+/), body: lines.slice(i + 1, end).join('\n') });
+      i = end;
+      continue;
+    }
+    const use = /^\s*;; @expand (\w+)(.*)$/.exec(line);
+    if (!use) { out.push(line); continue; }
+    const t = templates.get(use[1]);
+    if (!t) throw new Error(`@expand ${use[1]} (line ${i + 1}) before its @template`);
+    const values = use[2].split('|').map((v) => v.trim());
+    if (values.length !== t.params.length) throw new Error(`@expand ${use[1]} (line ${i + 1}): ${values.length} values for ${t.params.length} parameters`);
+    const env = new Map(t.params.map((p, k) => [p, values[k]]));
+    out.push(t.body.replace(/\{\{(\w+)(?::(.*?))?\}\}/g, (_, name, arg) => {
+      if (!env.has(name)) throw new Error(`@expand ${use[1]} (line ${i + 1}): no parameter ${name}`);
+      const value = env.get(name);
+      return arg === undefined ? value : value.replaceAll('%', arg);
+    }));
+  }
+  return out.join('\n');
 }
 
 /** Source text of the generated module for these bytes (of MODULES[0] unless told). */

@@ -19,6 +19,13 @@
 ;;                                  f = Σ_b wy[b]·e   g = Σ_b dy[b]·e   h = Σ_b wy[b]·e'
 ;;                                  D = Σ_a wx[a]·f   Ds = Σ_a dx[a]·f  Dt = Σ_a wx[a]·g  Du = Σ_a wx[a]·h
 ;; The node values are splatted across lanes; lanes are consecutive points.
+;;
+;; The f64 and f32 variants that differ only in their element type (cubicWeights, finish,
+;; finishRows) are written once, as templates that scripts/build-wasm.mjs expands before wabt sees
+;; the text (so this file is WAT only after that expansion):
+;;   ;; @template NAME P1 P2 ...     the lines up to `;; @end` are the body; {{P1}} in it is a
+;;                                   parameter, {{P1:x}} the parameter's value with % replaced by x
+;;   ;; @expand NAME v1 | v2 | ...   the body with P1 = v1, ... (each value trimmed; may be empty)
 (module
   (import "env" "memory" (memory 1))
 
@@ -244,7 +251,8 @@
   ;; The same closed forms as AxisBasis.evalStrided, so the two agree to rounding: the divisions
   ;; are multiplications by the reciprocal (no divpd in the loop), exact for the /2 of Catmull–Rom,
   ;; within an ulp for the /6 of the B-spline.
-  (func (export "cubicWeights")
+  ;; @template cubicWeights P LANE STORE ROUND
+  (func (export "cubicWeights{{P}}")
     (param $kind i32) (param $n i32) (param $last f64) (param $coord i32)
     (param $w i32) (param $d i32) (param $sb i32)
     (local $p i32) (local $end i32) (local $wp i32) (local $dp i32)
@@ -318,33 +326,36 @@
                 (f64x2.mul (v128.const f64x2 8 8) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
               (local.set $d3 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))
                 (f64x2.add (local.get $f) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))))))
-      (local.set $wp (i32.add (local.get $w) (local.get $p)))
-      (v128.store (local.get $wp) (local.get $w0))
+      (local.set $wp (i32.add (local.get $w) {{LANE}}))
+      ({{STORE}} (local.get $wp) {{ROUND:(local.get $w0)}})
       (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
-      (v128.store (local.get $wp) (local.get $w1))
+      ({{STORE}} (local.get $wp) {{ROUND:(local.get $w1)}})
       (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
-      (v128.store (local.get $wp) (local.get $w2))
+      ({{STORE}} (local.get $wp) {{ROUND:(local.get $w2)}})
       (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
-      (v128.store (local.get $wp) (local.get $w3))
+      ({{STORE}} (local.get $wp) {{ROUND:(local.get $w3)}})
       (if (local.get $d)
         (then
-          (local.set $dp (i32.add (local.get $d) (local.get $p)))
-          (v128.store (local.get $dp) (local.get $d0))
+          (local.set $dp (i32.add (local.get $d) {{LANE}}))
+          ({{STORE}} (local.get $dp) {{ROUND:(local.get $d0)}})
           (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
-          (v128.store (local.get $dp) (local.get $d1))
+          ({{STORE}} (local.get $dp) {{ROUND:(local.get $d1)}})
           (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
-          (v128.store (local.get $dp) (local.get $d2))
+          ({{STORE}} (local.get $dp) {{ROUND:(local.get $d2)}})
           (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
-          (v128.store (local.get $dp) (local.get $d3))))
+          ({{STORE}} (local.get $dp) {{ROUND:(local.get $d3)}})))
       (local.set $p (i32.add (local.get $p) (i32.const 16)))
       (br_if $points (i32.lt_u (local.get $p) (local.get $end)))))
+  ;; @end
+  ;; @expand cubicWeights  | (local.get $p) | v128.store | %
 
   ;; Positions of n points (n > 0) into a float32 xyz array, scattered by an index list:
   ;;   dst[3·index[e] + comp] = f32(rest[comp·rsb + 8e] + out[comp·osb + 8e]),  e in 0..n-1
   ;; rest: 3 f64 rows rsb bytes apart, out: 3 f64 rows osb bytes apart (both already advanced to
   ;; the chunk's first point), index: i32 per point, dst: the f32 array (12 bytes per point).
   ;; An index ≥ count traps (unreachable) instead of writing outside the `count` points.
-  (func (export "finish")
+  ;; @template finish P OUT_AT OUT_LOAD
+  (func (export "finish{{P}}")
     (param $n i32) (param $rest i32) (param $rsb i32) (param $out i32) (param $osb i32)
     (param $index i32) (param $dst i32) (param $count i32)
     (local $e i32) (local $end i32) (local $i i32) (local $d i32) (local $r i32) (local $o i32)
@@ -355,17 +366,19 @@
       (if (i32.ge_u (local.get $i) (local.get $count)) (then unreachable))
       (local.set $d (i32.add (local.get $dst) (i32.mul (local.get $i) (i32.const 12))))
       (local.set $r (i32.add (local.get $rest) (local.get $e)))
-      (local.set $o (i32.add (local.get $out) (local.get $e)))
-      (f32.store (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (local.set $o (i32.add (local.get $out) {{OUT_AT}}))
+      (f32.store (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) {{OUT_LOAD}})))
       (local.set $r (i32.add (local.get $r) (local.get $rsb)))
       (local.set $o (i32.add (local.get $o) (local.get $osb)))
-      (f32.store offset=4 (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (f32.store offset=4 (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) {{OUT_LOAD}})))
       (local.set $r (i32.add (local.get $r) (local.get $rsb)))
       (local.set $o (i32.add (local.get $o) (local.get $osb)))
-      (f32.store offset=8 (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (f32.store offset=8 (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) {{OUT_LOAD}})))
       (local.set $index (i32.add (local.get $index) (i32.const 4)))
       (local.set $e (i32.add (local.get $e) (i32.const 8)))
       (br_if $points (i32.ne (local.get $e) (local.get $end)))))
+  ;; @end
+  ;; @expand finish  | (local.get $e) | (f64.load (local.get $o))
 
   ;; Gather of n float32 xyz triples (n > 0): dst[3i + comp] = src[3·map[i] + comp], i in 0..n-1;
   ;; a map entry ≥ rows traps. Sequential writes, scattered reads (missed loads overlap, missed
@@ -385,24 +398,27 @@
       (br_if $points (i32.ne (local.get $dst) (local.get $end)))))
 
   ;; `finish` into consecutive triples: dst[3e + comp] = f32(rest[comp·rsb + 8e] + out[comp·osb + 8e]).
-  (func (export "finishRows")
+  ;; @template finishRows P OUT_AT OUT_LOAD
+  (func (export "finishRows{{P}}")
     (param $n i32) (param $rest i32) (param $rsb i32) (param $out i32) (param $osb i32) (param $dst i32)
     (local $e i32) (local $end i32) (local $r i32) (local $o i32)
     (local.set $end (i32.shl (local.get $n) (i32.const 3)))
     (local.set $e (i32.const 0))
     (loop $points
       (local.set $r (i32.add (local.get $rest) (local.get $e)))
-      (local.set $o (i32.add (local.get $out) (local.get $e)))
-      (f32.store (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (local.set $o (i32.add (local.get $out) {{OUT_AT}}))
+      (f32.store (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) {{OUT_LOAD}})))
       (local.set $r (i32.add (local.get $r) (local.get $rsb)))
       (local.set $o (i32.add (local.get $o) (local.get $osb)))
-      (f32.store offset=4 (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (f32.store offset=4 (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) {{OUT_LOAD}})))
       (local.set $r (i32.add (local.get $r) (local.get $rsb)))
       (local.set $o (i32.add (local.get $o) (local.get $osb)))
-      (f32.store offset=8 (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.load (local.get $o)))))
+      (f32.store offset=8 (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) {{OUT_LOAD}})))
       (local.set $dst (i32.add (local.get $dst) (i32.const 12)))
       (local.set $e (i32.add (local.get $e) (i32.const 8)))
       (br_if $points (i32.ne (local.get $e) (local.get $end)))))
+  ;; @end
+  ;; @expand finishRows  | (local.get $e) | (f64.load (local.get $o))
 
 ;; ---------------------------------------------------------------------------------------------
 ;; Float32 variants, for full evaluations into float32 targets (the editor's buffers): the same
@@ -521,145 +537,14 @@
 
   ;; `finish` from f32 out rows (osb = their stride in bytes, 4 per point): the sum is taken in f64,
   ;;   dst[3·index[e] + comp] = f32(rest[comp·rsb + 8e] + f64(out[comp·osb + 4e]))
-  (func (export "finish32")
-    (param $n i32) (param $rest i32) (param $rsb i32) (param $out i32) (param $osb i32)
-    (param $index i32) (param $dst i32) (param $count i32)
-    (local $e i32) (local $end i32) (local $i i32) (local $d i32) (local $r i32) (local $o i32)
-    (local.set $end (i32.shl (local.get $n) (i32.const 3)))
-    (local.set $e (i32.const 0))
-    (loop $points
-      (local.set $i (i32.load (local.get $index)))
-      (if (i32.ge_u (local.get $i) (local.get $count)) (then unreachable))
-      (local.set $d (i32.add (local.get $dst) (i32.mul (local.get $i) (i32.const 12))))
-      (local.set $r (i32.add (local.get $rest) (local.get $e)))
-      (local.set $o (i32.add (local.get $out) (i32.shr_u (local.get $e) (i32.const 1))))
-      (f32.store (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.promote_f32 (f32.load (local.get $o))))))
-      (local.set $r (i32.add (local.get $r) (local.get $rsb)))
-      (local.set $o (i32.add (local.get $o) (local.get $osb)))
-      (f32.store offset=4 (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.promote_f32 (f32.load (local.get $o))))))
-      (local.set $r (i32.add (local.get $r) (local.get $rsb)))
-      (local.set $o (i32.add (local.get $o) (local.get $osb)))
-      (f32.store offset=8 (local.get $d) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.promote_f32 (f32.load (local.get $o))))))
-      (local.set $index (i32.add (local.get $index) (i32.const 4)))
-      (local.set $e (i32.add (local.get $e) (i32.const 8)))
-      (br_if $points (i32.ne (local.get $e) (local.get $end)))))
+  ;; @expand finish 32 | (i32.shr_u (local.get $e) (i32.const 1)) | (f64.promote_f32 (f32.load (local.get $o)))
 
   ;; `finish32` into consecutive triples: dst[3e + comp] = f32(rest[comp·rsb + 8e] + f64(out[comp·osb + 4e])).
-  (func (export "finishRows32")
-    (param $n i32) (param $rest i32) (param $rsb i32) (param $out i32) (param $osb i32) (param $dst i32)
-    (local $e i32) (local $end i32) (local $r i32) (local $o i32)
-    (local.set $end (i32.shl (local.get $n) (i32.const 3)))
-    (local.set $e (i32.const 0))
-    (loop $points
-      (local.set $r (i32.add (local.get $rest) (local.get $e)))
-      (local.set $o (i32.add (local.get $out) (i32.shr_u (local.get $e) (i32.const 1))))
-      (f32.store (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.promote_f32 (f32.load (local.get $o))))))
-      (local.set $r (i32.add (local.get $r) (local.get $rsb)))
-      (local.set $o (i32.add (local.get $o) (local.get $osb)))
-      (f32.store offset=4 (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.promote_f32 (f32.load (local.get $o))))))
-      (local.set $r (i32.add (local.get $r) (local.get $rsb)))
-      (local.set $o (i32.add (local.get $o) (local.get $osb)))
-      (f32.store offset=8 (local.get $dst) (f32.demote_f64 (f64.add (f64.load (local.get $r)) (f64.promote_f32 (f32.load (local.get $o))))))
-      (local.set $dst (i32.add (local.get $dst) (i32.const 12)))
-      (local.set $e (i32.add (local.get $e) (i32.const 8)))
-      (br_if $points (i32.ne (local.get $e) (local.get $end)))))
+  ;; @expand finishRows 32 | (i32.shr_u (local.get $e) (i32.const 1)) | (f64.promote_f32 (f32.load (local.get $o)))
 
   ;; `cubicWeights` into f32 rows: the same f64 arithmetic, each weight (and derivative) rounded
   ;; to nearest f32 and stored at w + a*sb + 4p (d likewise; sb the f32 rows' stride in bytes).
-  (func (export "cubicWeights32")
-    (param $kind i32) (param $n i32) (param $last f64) (param $coord i32)
-    (param $w i32) (param $d i32) (param $sb i32)
-    (local $p i32) (local $end i32) (local $wp i32) (local $dp i32)
-    (local $x v128) (local $s v128) (local $r v128) (local $flat v128) (local $L v128)
-    (local $f v128) (local $g v128) (local $f2 v128) (local $f3 v128)
-    (local $w0 v128) (local $w1 v128) (local $w2 v128) (local $w3 v128)
-    (local $d0 v128) (local $d1 v128) (local $d2 v128) (local $d3 v128)
-    (local.set $L (f64x2.splat (local.get $last)))
-    (local.set $end (i32.shl (local.get $n) (i32.const 3)))
-    (local.set $p (i32.const 0))
-    (loop $points
-      (local.set $x (v128.load (i32.add (local.get $coord) (local.get $p))))
-      (if (i32.eqz (local.get $kind))
-        (then
-          ;; pmax/pmin (one maxpd/minpd on x64; min/max need NaN fix-ups): the same clamp for the
-          ;; finite coordinates the binding checks, −0 included (pmax(−0, 0) = −0, as in JS)
-          (local.set $s (f64x2.pmin (f64x2.pmax (local.get $x) (v128.const f64x2 0 0)) (v128.const f64x2 1 1)))
-          (local.set $flat (f64x2.ne (local.get $x) (local.get $s)))
-          (local.set $r (f64x2.sub (v128.const f64x2 1 1) (local.get $s)))
-          (local.set $f2 (f64x2.mul (local.get $s) (local.get $s)))
-          (local.set $g (f64x2.mul (local.get $r) (local.get $r)))
-          (local.set $w0 (f64x2.mul (local.get $g) (local.get $r)))
-          (local.set $w1 (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $s) (local.get $g))))
-          (local.set $w2 (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $f2) (local.get $r))))
-          (local.set $w3 (f64x2.mul (local.get $f2) (local.get $s)))
-          ;; -3r², 3r(r − 2s), 3s(2r − s), 3s², zeroed where s was clamped
-          (local.set $d0 (v128.andnot (f64x2.mul (v128.const f64x2 -3 -3) (local.get $g)) (local.get $flat)))
-          (local.set $d1 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $r)
-            (f64x2.sub (local.get $r) (f64x2.add (local.get $s) (local.get $s))))) (local.get $flat)))
-          (local.set $d2 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (f64x2.mul (local.get $s)
-            (f64x2.sub (f64x2.add (local.get $r) (local.get $r)) (local.get $s)))) (local.get $flat)))
-          (local.set $d3 (v128.andnot (f64x2.mul (v128.const f64x2 3 3) (local.get $f2)) (local.get $flat))))
-        (else
-          (local.set $x (f64x2.mul (local.get $x) (local.get $L)))
-          (local.set $f (f64x2.sub (local.get $x) (f64x2.floor (local.get $x))))
-          (local.set $f2 (f64x2.mul (local.get $f) (local.get $f)))
-          (local.set $f3 (f64x2.mul (local.get $f2) (local.get $f)))
-          (if (i32.eq (local.get $kind) (i32.const 1))
-            (then
-              (local.set $g (f64x2.sub (v128.const f64x2 1 1) (local.get $f)))
-              ;; (1−f)³/6, (3f³ − 6f² + 4)/6, (−3f³ + 3f² + 3f + 1)/6, f³/6
-              (local.set $w0 (f64x2.mul (f64x2.mul (f64x2.mul (local.get $g) (local.get $g)) (local.get $g)) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
-              (local.set $w1 (f64x2.mul (f64x2.add (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f3))
-                (f64x2.mul (v128.const f64x2 6 6) (local.get $f2))) (v128.const f64x2 4 4)) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
-              (local.set $w2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
-                (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))) (f64x2.mul (v128.const f64x2 3 3) (local.get $f)))
-                (v128.const f64x2 1 1)) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
-              (local.set $w3 (f64x2.mul (local.get $f3) (v128.const f64x2 0x1.5555555555555p-3 0x1.5555555555555p-3)))
-              ;; −½(1−f)², 1.5f² − 2f, −1.5f² + f + ½, ½f², times last
-              (local.set $d0 (f64x2.mul (f64x2.mul (v128.const f64x2 -0.5 -0.5) (f64x2.mul (local.get $g) (local.get $g))) (local.get $L)))
-              (local.set $d1 (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 1.5 1.5) (local.get $f2))
-                (f64x2.add (local.get $f) (local.get $f))) (local.get $L)))
-              (local.set $d2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -1.5 -1.5) (local.get $f2))
-                (local.get $f)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
-              (local.set $d3 (f64x2.mul (f64x2.mul (v128.const f64x2 0.5 0.5) (local.get $f2)) (local.get $L))))
-            (else
-              ;; (−f³ + 2f² − f)/2, (3f³ − 5f² + 2)/2, (−3f³ + 4f² + f)/2, (f³ − f²)/2
-              (local.set $w0 (f64x2.mul (f64x2.sub (f64x2.add (f64x2.neg (local.get $f3))
-                (f64x2.mul (v128.const f64x2 2 2) (local.get $f2))) (local.get $f)) (v128.const f64x2 0.5 0.5)))
-              (local.set $w1 (f64x2.mul (f64x2.add (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f3))
-                (f64x2.mul (v128.const f64x2 5 5) (local.get $f2))) (v128.const f64x2 2 2)) (v128.const f64x2 0.5 0.5)))
-              (local.set $w2 (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f3))
-                (f64x2.mul (v128.const f64x2 4 4) (local.get $f2))) (local.get $f)) (v128.const f64x2 0.5 0.5)))
-              (local.set $w3 (f64x2.mul (f64x2.sub (local.get $f3) (local.get $f2)) (v128.const f64x2 0.5 0.5)))
-              ;; (−3f² + 4f − 1)/2, (9f² − 10f)/2, (−9f² + 8f + 1)/2, (3f² − 2f)/2, times last
-              (local.set $d0 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.add (f64x2.mul (v128.const f64x2 -3 -3) (local.get $f2))
-                (f64x2.mul (v128.const f64x2 4 4) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
-              (local.set $d1 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 9 9) (local.get $f2))
-                (f64x2.mul (v128.const f64x2 10 10) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))
-              (local.set $d2 (f64x2.mul (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (v128.const f64x2 -9 -9) (local.get $f2))
-                (f64x2.mul (v128.const f64x2 8 8) (local.get $f))) (v128.const f64x2 1 1)) (v128.const f64x2 0.5 0.5)) (local.get $L)))
-              (local.set $d3 (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.mul (v128.const f64x2 3 3) (local.get $f2))
-                (f64x2.add (local.get $f) (local.get $f))) (v128.const f64x2 0.5 0.5)) (local.get $L)))))))
-      (local.set $wp (i32.add (local.get $w) (i32.shr_u (local.get $p) (i32.const 1))))
-      (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w0)))
-      (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
-      (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w1)))
-      (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
-      (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w2)))
-      (local.set $wp (i32.add (local.get $wp) (local.get $sb)))
-      (v128.store64_lane 0 (local.get $wp) (f32x4.demote_f64x2_zero (local.get $w3)))
-      (if (local.get $d)
-        (then
-          (local.set $dp (i32.add (local.get $d) (i32.shr_u (local.get $p) (i32.const 1))))
-          (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d0)))
-          (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
-          (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d1)))
-          (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
-          (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d2)))
-          (local.set $dp (i32.add (local.get $dp) (local.get $sb)))
-          (v128.store64_lane 0 (local.get $dp) (f32x4.demote_f64x2_zero (local.get $d3)))))
-      (local.set $p (i32.add (local.get $p) (i32.const 16)))
-      (br_if $points (i32.lt_u (local.get $p) (local.get $end)))))
+  ;; @expand cubicWeights 32 | (i32.shr_u (local.get $p) (i32.const 1)) | v128.store64_lane 0 | (f32x4.demote_f64x2_zero %)
 
   ;; Bernstein weights of degree deg (deg+1 rows) for n points (n even, > 0), 2 per iteration,
   ;; computed in f64 exactly as AxisBasis.eval does — s clamped to [0,1], r = 1 − s,
