@@ -45,10 +45,10 @@ try {
   // from the local cache when it has everything (CI just ran npm ci), else the registry
   run(npm, ['install', '--prefer-offline', '--no-audit', '--no-fund', '--loglevel=error', join(work, packed.filename)], project);
   const installed = readdirSync(join(project, 'node_modules')).filter((n) => !n.startsWith('.'));
-  for (const editorOnly of ['three', 'lil-gui', 'idb-keyval', 'bunny', 'three-subdivide']) {
-    assert.ok(!installed.includes(editorOnly), `npm i latticework installed ${editorOnly}`);
+  for (const notNeeded of ['three', 'lil-gui', 'idb-keyval', 'bunny', 'three-subdivide', 'comlink']) {
+    assert.ok(!installed.includes(notNeeded), `npm i latticework installed ${notNeeded}`);
   }
-  ok(`npm i latticework installs ${installed.sort().join(', ')} (no three, no editor packages)`);
+  ok(`npm i latticework installs ${installed.sort().join(', ')} (no three, no comlink, no editor packages)`);
 
   // README block 1: the core
   writeFileSync(join(project, 'library.mjs'), `${readmeBlock('library')}
