@@ -55,17 +55,24 @@ export class TensorKernels extends TensorMemory<KernelExports> implements Tensor
 
   /** As cubicWeights, from pointCoords rows from..from+P−1 (read in place) into weight lanes 0..P−1. */
   cubicWeightsFrom(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives: boolean): void {
-    this.cubicInto(this.kernels.cubicWeights, this.g64, 8, axis, kind, from, P, last, derivatives);
+    if (P <= 0) return;
+    const g = this.cubicRows(this.g64, axis, from, P, derivatives);
+    // an odd P reads one row further: pointStride ≥ points + 1 leaves room for it
+    this.kernels.cubicWeights(kind, (P + 1) & ~1, last, this.pcoords + (axis * this.pointStride + from) * 8, g.w, g.d, this.stride * 8);
   }
 
   /** As cubicWeightsFrom, rounded into that axis's float32 weight (and derivative) rows. */
   cubicWeightsFrom32(axis: number, kind: CubicKind, from: number, P: number, last: number, derivatives = false): void {
-    this.cubicInto(this.kernels.cubicWeights32, this.g32, 4, axis, kind, from, P, last, derivatives);
+    if (P <= 0) return;
+    const g = this.cubicRows(this.g32, axis, from, P, derivatives);
+    this.kernels.cubicWeights32(kind, (P + 1) & ~1, last, this.pcoords + (axis * this.pointStride + from) * 8, g.w, g.d, this.stride * 4);
   }
 
-  private cubicInto(kernel: CubicWeights, g: GroupOffsets, bytes: number, axis: number, kind: CubicKind,
-    from: number, P: number, last: number, derivatives: boolean): void {
-    if (P <= 0) return;
+  /**
+   * The weight (and derivative, else 0) row offsets of `axis` in one precision's group, once the capacity
+   * is checked. The callers call their export directly: a call site that sees one wasm function only.
+   */
+  private cubicRows(g: GroupOffsets, axis: number, from: number, P: number, derivatives: boolean): { w: number; d: number } {
     const cap = axis === 0 ? this.cx : axis === 1 ? this.cy : this.cz;
     if (!(P <= this.stride && cap >= 4 && axis >= 0 && axis <= 2 && (!derivatives || this.cd)
       && from >= 0 && from + P < this.pointStride)) {
@@ -73,45 +80,49 @@ export class TensorKernels extends TensorMemory<KernelExports> implements Tensor
     }
     const w = axis === 0 ? g.wx : axis === 1 ? g.wy : g.wz;
     const d = derivatives ? (axis === 0 ? g.dx : axis === 1 ? g.dy : g.dz) : 0;
-    // an odd P reads one row further: pointStride ≥ points + 1 leaves room for it
-    kernel(kind, (P + 1) & ~1, last, this.pcoords + (axis * this.pointStride + from) * 8, w, d, this.stride * bytes);
+    return { w, d };
   }
 
   /** positions32 of the P points in rows from.. = rest + out rows 0..2 (see the header). */
   finish(from: number, P: number): void {
-    this.finishFrom(this.kernels.finish, 'finish', this.g64.out, 8, from, P);
+    if (P <= 0) return;
+    this.checkFinish('finish', from, P);
+    this.kernels.finish(P, this.prest + from * 8, this.pointStride * 8, this.g64.out, this.stride * 8,
+      this.pindex + from * 4, this.ppositions, this.ptargets);
   }
 
   /** As finish, from out32. */
   finish32(from: number, P: number): void {
-    this.finishFrom(this.kernels.finish32, 'finish32', this.g32.out, 4, from, P);
+    if (P <= 0) return;
+    this.checkFinish('finish32', from, P);
+    this.kernels.finish32(P, this.prest + from * 8, this.pointStride * 8, this.g32.out, this.stride * 4,
+      this.pindex + from * 4, this.ppositions, this.ptargets);
   }
 
-  private finishFrom(kernel: Finish, name: string, out: number, bytes: number, from: number, P: number): void {
-    if (P <= 0) return;
+  private checkFinish(name: string, from: number, P: number): void {
     if (!(P <= this.stride && from >= 0 && from + P <= this.pointStride)) {
       throw new RangeError(`TensorKernels: ${name} (rows ${from}+${P}) exceeds the reserved capacity`);
     }
-    kernel(P, this.prest + from * 8, this.pointStride * 8, out, this.stride * bytes,
-      this.pindex + from * 4, this.ppositions, this.ptargets);
   }
 
   /** rows32 triples from..from+P−1 = rest + out rows 0..2 of the P points in rows from.. (in row order). */
   finishRows(from: number, P: number): void {
-    this.finishRowsFrom(this.kernels.finishRows, 'finishRows', this.g64.out, 8, from, P);
+    if (P <= 0) return;
+    this.checkFinishRows('finishRows', from, P);
+    this.kernels.finishRows(P, this.prest + from * 8, this.pointStride * 8, this.g64.out, this.stride * 8, this.prows + from * 12);
   }
 
   /** As finishRows, from out32. */
   finishRows32(from: number, P: number): void {
-    this.finishRowsFrom(this.kernels.finishRows32, 'finishRows32', this.g32.out, 4, from, P);
+    if (P <= 0) return;
+    this.checkFinishRows('finishRows32', from, P);
+    this.kernels.finishRows32(P, this.prest + from * 8, this.pointStride * 8, this.g32.out, this.stride * 4, this.prows + from * 12);
   }
 
-  private finishRowsFrom(kernel: FinishRows, name: string, out: number, bytes: number, from: number, P: number): void {
-    if (P <= 0) return;
+  private checkFinishRows(name: string, from: number, P: number): void {
     if (!(P <= this.stride && from >= 0 && from + P <= this.pointStride && from + P <= this.ptargets + 1)) {
       throw new RangeError(`TensorKernels: ${name} (rows ${from}+${P}) exceeds the reserved capacity`);
     }
-    kernel(P, this.prest + from * 8, this.pointStride * 8, out, this.stride * bytes, this.prows + from * 12);
   }
 
   /** positions32[3i + comp] = rows32[3·pointMap[i] + comp] for i in 0..targets−1 (map entries < targets + 1). */
@@ -164,47 +175,48 @@ export class TensorKernels extends TensorMemory<KernelExports> implements Tensor
 
   /** out rows 0..2 = D for points 0..P-1 (see the header). Allocates nothing. */
   contract(P: number, mx: number, my: number, mz: number): void {
-    this.contractIn(this.kernels.contract, this.g64, 8, 4, P, mx, my, mz);
+    if (P <= 0) return;
+    this.check(P, mx, my, mz, false);
+    const n = (P + 3) & ~3, sb = this.stride * 8, g = this.g64, k = this.kernels;
+    for (let p0 = 0; p0 < n; p0 += CHUNK) {
+      const o = p0 * 8;
+      k.contract(Math.min(CHUNK, n - p0), sb, mx, my, mz, g.wx + o, g.wy + o, g.wz + o, g.block, g.out + o);
+    }
   }
 
   /** out32 rows 0..2 = D for points 0..P−1 from wx32, wy32, wz32 and block32. Allocates nothing. */
   contract32(P: number, mx: number, my: number, mz: number): void {
+    if (P <= 0) return;
+    this.check(P, mx, my, mz, false);
     // 8 points an iteration: n ≤ stride, strides are multiples of 8
-    this.contractIn(this.kernels.contract32, this.g32, 4, 8, P, mx, my, mz);
+    const n = (P + 7) & ~7, sb = this.stride * 4, g = this.g32, k = this.kernels;
+    for (let p0 = 0; p0 < n; p0 += CHUNK) {
+      const o = p0 * 4;
+      k.contract32(Math.min(CHUNK, n - p0), sb, mx, my, mz, g.wx + o, g.wy + o, g.wz + o, g.block, g.out + o);
+    }
   }
 
   /** out rows 0..11 = D, ∂D/∂s, ∂D/∂t, ∂D/∂u for points 0..P-1. Allocates nothing. */
   contractWithDerivatives(P: number, mx: number, my: number, mz: number): void {
-    this.contractWithDerivativesIn(this.kernels.contractWithDerivatives, this.g64, 8, P, mx, my, mz);
+    if (P <= 0) return;
+    this.check(P, mx, my, mz, true);
+    const n = (P + 3) & ~3, sb = this.stride * 8, g = this.g64, k = this.kernels;
+    for (let p0 = 0; p0 < n; p0 += CHUNK) {
+      const o = p0 * 8;
+      k.contractWithDerivatives(Math.min(CHUNK, n - p0), sb, mx, my, mz, g.wx + o, g.wy + o, g.wz + o,
+        g.dx + o, g.dy + o, g.dz + o, g.block, g.out + o);
+    }
   }
 
   /** out32 rows 0..11 = D, ∂D/∂s, ∂D/∂t, ∂D/∂u from the float32 weights, derivative weights and block32. */
   contractWithDerivatives32(P: number, mx: number, my: number, mz: number): void {
-    this.contractWithDerivativesIn(this.kernels.contractWithDerivatives32, this.g32, 4, P, mx, my, mz);
-  }
-
-  /** `kernel` over P points in chunks, `lanes` points padded a vector (P rounded up to a multiple). */
-  private contractIn(kernel: Contract, g: GroupOffsets, bytes: number, lanes: number, P: number, mx: number, my: number, mz: number): void {
-    if (P <= 0) return;
-    this.check(P, mx, my, mz, false);
-    const n = (P + lanes - 1) & ~(lanes - 1);
-    const sb = this.stride * bytes;
-    for (let p0 = 0; p0 < n; p0 += CHUNK) {
-      const o = p0 * bytes;
-      kernel(Math.min(CHUNK, n - p0), sb, mx, my, mz, g.wx + o, g.wy + o, g.wz + o, g.block, g.out + o);
-    }
-  }
-
-  private contractWithDerivativesIn(kernel: ContractWithDerivatives, g: GroupOffsets, bytes: number,
-    P: number, mx: number, my: number, mz: number): void {
     if (P <= 0) return;
     this.check(P, mx, my, mz, true);
-    const n = (P + 3) & ~3;
-    const sb = this.stride * bytes;
+    const n = (P + 3) & ~3, sb = this.stride * 4, g = this.g32, k = this.kernels;
     for (let p0 = 0; p0 < n; p0 += CHUNK) {
-      const o = p0 * bytes;
-      kernel(Math.min(CHUNK, n - p0), sb, mx, my, mz, g.wx + o, g.wy + o, g.wz + o, g.dx + o, g.dy + o, g.dz + o,
-        g.block, g.out + o);
+      const o = p0 * 4;
+      k.contractWithDerivatives32(Math.min(CHUNK, n - p0), sb, mx, my, mz, g.wx + o, g.wy + o, g.wz + o,
+        g.dx + o, g.dy + o, g.dz + o, g.block, g.out + o);
     }
   }
 
