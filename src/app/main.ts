@@ -1,10 +1,13 @@
 import { Autosave, fromSavedState, toSavedState } from './autosave/autosave.js';
+import { isSessionFileName } from './autosave/sessionFile.js';
 import { Editor } from './editor.js';
+import { SessionFiles } from './files/sessionFiles.js';
 import { createPanelHost } from './panelHost.js';
 import { adoptToolSettings, currentToolSettings } from './tools/toolSettings.js';
 import { createEditorToolbar } from './ui/editorToolbar.js';
 import { backendRequestFrom } from './scene/backendChoice.js';
 import { Panel } from './ui/panel.js';
+import { NoticeBar } from './widgets/noticeBar.js';
 
 function byId<T extends HTMLElement>(id: string): T {
   const el = document.getElementById(id);
@@ -22,8 +25,14 @@ async function main(): Promise<void> {
     installTestHook(editor);
   }
 
-  const autosave = new Autosave(() => (editor.doc
-    ? toSavedState(editor.doc, editor.view, { ...editor.session.persisted(), tools: currentToolSettings(editor.transforms, editor.gizmo) }) : null));
+  const current = () => (editor.doc
+    ? toSavedState(editor.doc, editor.view, { ...editor.session.persisted(), tools: currentToolSettings(editor.transforms, editor.gizmo) }) : null);
+  // the page says when the browser does not hold the work (autosave failing, a session not restored)
+  const sessions = new SessionFiles({
+    notices: new NoticeBar(byId('notices')), current, autosave: (): Autosave => autosave, hasEdits: () => editor.session.hasEdits(),
+    dialogParent: document.body, reload: () => window.location.reload(),
+  }, editor.events);
+  const autosave = new Autosave(current, 300, sessions.report);
   const fileInput = byId<HTMLInputElement>('file-input');
   const latticeInput = byId<HTMLInputElement>('lattice-input');
 
@@ -97,7 +106,10 @@ async function main(): Promise<void> {
     drop.hidden = true;
     const file = e.dataTransfer?.files?.[0];
     if (!file) return;
-    if (/\.json$/i.test(file.name)) {
+    if (isSessionFileName(file.name)) {
+      // before the lattice test: a session file ends in .json too
+      void sessions.open(file);
+    } else if (/\.json$/i.test(file.name)) {
       // a dropped lattice file (Save lattice) is loaded onto the current model
       void file.text().then((text) => editor.structure.loadText(file.name, text),
         (error) => editor.overlays.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`));
@@ -106,9 +118,14 @@ async function main(): Promise<void> {
     }
   });
 
-  const saved = await autosave.load();
-  const restored = saved ? fromSavedState(saved) : undefined;
-  await editor.session.init(restored);
+  // a stored record that cannot be restored (junk, a newer version, a missing file, or one that fails to
+  // load) is kept aside, never overwritten by the next autosave, and the notice stays until dismissed
+  const stored = await autosave.restore();
+  const restored = stored.state ? fromSavedState(stored.state) : undefined;
+  const failure = await editor.session.init(restored);
+  const asideKey = await autosave.restored(failure);
+  if (stored.unrestorable) sessions.showUnrestorable(stored.unrestorable.reason, stored.unrestorable.key);
+  if (failure) sessions.showUnrestorable(failure, asideKey);
   if (restored?.tools) adoptToolSettings(restored.tools, editor.transforms, editor.gizmo);
   panel.refresh();
   toolbar.refresh();

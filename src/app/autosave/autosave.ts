@@ -75,25 +75,61 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
   };
 }
 
-/** Debounced autosave (~300 ms after the last change). Failures are reported once, never thrown. */
+/**
+ * Where the autosave tells the person how it goes (a capability: main.ts gives it the page's notices).
+ * `failed` after every failed save (`since`: the last save that worked, or when the page opened);
+ * `recovered` after the first save that works again.
+ */
+export interface AutosaveReport {
+  failed(cause: string, since: Date): void;
+  recovered(): void;
+}
+
+/** A restore at start-up: the state to restore, or the record that could not be (kept aside under `key`). */
+export interface RestoreOutcome {
+  state?: SavedState;
+  unrestorable?: { reason: string; key?: string };
+}
+
+/** Why a save failed, for the person: the storage-full case in words, with the browser's name for it. */
+export function saveFailureText(error: unknown): string {
+  const name = typeof error === 'object' && error !== null && typeof (error as { name?: unknown }).name === 'string' ? (error as { name: string }).name : '';
+  if (name === 'QuotaExceededError') return "the browser's storage is full (QuotaExceededError)";
+  const message = error instanceof Error || (typeof error === 'object' && error !== null && 'message' in error) ? String((error as { message: unknown }).message) : String(error);
+  return name && name !== 'Error' && !message.includes(name) ? `${message} (${name})` : message;
+}
+
+/**
+ * Debounced autosave (~300 ms after the last change). A failed save is never thrown: it goes to the
+ * report (and the console) every time until a save works again. From `restore()` until `restored()`
+ * nothing is saved, so a stored record that does not load can still be kept aside before anything
+ * overwrites it.
+ */
 export class Autosave {
   private timer: ReturnType<typeof setTimeout> | undefined;
-  private warned = false;
+  private failing = false;
+  private held = false;
+  private heldChange = false;
+  private lastSaved: Date;
   private readonly get: () => SavedState | null;
+  private readonly report: AutosaveReport | undefined;
   /** Imported files' bytes are written once, not with every save (persistence.ts). */
-  private readonly states = new StateStore();
+  readonly states = new StateStore();
   readonly delay: number;
   enabled = true;
   /** Resolves when the last scheduled save finished (tests, "New"). */
   pending: Promise<void> = Promise.resolve();
 
-  constructor(get: () => SavedState | null, delay = 300) {
+  constructor(get: () => SavedState | null, delay = 300, report?: AutosaveReport, now = new Date()) {
     this.get = get;
     this.delay = delay;
+    this.report = report;
+    this.lastSaved = now;
   }
 
   schedule(): void {
     if (!this.enabled) return;
+    if (this.held) { this.heldChange = true; return; }
     if (this.timer) clearTimeout(this.timer);
     this.timer = setTimeout(() => {
       this.timer = undefined;
@@ -102,19 +138,57 @@ export class Autosave {
   }
 
   async saveNow(): Promise<void> {
+    if (!this.enabled) return;
+    if (this.held) { this.heldChange = true; return; }
     const state = this.get();
     if (!state) return;
     try {
       await this.states.save(state);
     } catch (error) {
-      if (!this.warned) console.warn('latticework: autosave failed', error);
-      this.warned = true;
+      if (!this.failing) console.warn('latticework: autosave failed', error);
+      this.failing = true;
+      this.report?.failed(saveFailureText(error), this.lastSaved);
+      return;
+    }
+    this.lastSaved = new Date();
+    if (this.failing) {
+      this.failing = false;
+      this.report?.recovered();
     }
   }
 
   cancel(): void {
     if (this.timer) clearTimeout(this.timer);
     this.timer = undefined;
+  }
+
+  /**
+   * The stored state to restore at start-up; a record that cannot be restored is kept aside (never
+   * overwritten). Saving waits until `restored()`.
+   */
+  async restore(): Promise<RestoreOutcome> {
+    this.held = true;
+    const read = await this.states.read().catch((error: unknown) => ({ problem: saveFailureText(error), state: undefined }));
+    if (read.state) return { state: read.state };
+    if (!read.problem) return {};
+    console.warn(`latticework: the saved editor state cannot be restored (${read.problem})`);
+    return { unrestorable: { reason: read.problem, key: await this.keepAside(read.problem) } };
+  }
+
+  /** Start-up is over; `failure`: the restored state did not load (it is kept aside first). Returns its key. */
+  async restored(failure?: string): Promise<string | undefined> {
+    const key = failure ? await this.keepAside(failure) : undefined;
+    this.held = false;
+    if (this.heldChange) { this.heldChange = false; this.schedule(); }
+    return key;
+  }
+
+  /** The stored record moved aside with `reason` (undefined when nothing could be moved). */
+  private keepAside(reason: string): Promise<string | undefined> {
+    return this.states.keepAside(reason).catch((error: unknown) => {
+      console.warn('latticework: could not keep the saved editor state aside', error);
+      return undefined;
+    });
   }
 
   /** The saved state (undefined when none or unusable); its file bytes count as already written. */

@@ -1,4 +1,4 @@
-import { clear, createStore, delMany, get, keys, set, type UseStore } from 'idb-keyval';
+import { clear, createStore, delMany, get, getMany, keys, promisifyRequest, set, type UseStore } from 'idb-keyval';
 import type { PersistedHistory } from '../document/historyCodec.js';
 import type { CameraState } from '../viewport/viewport.js';
 
@@ -25,6 +25,20 @@ const STORE_NAME = 'latticework';
 const STATE_KEY = 'editor-state';
 /** Keys of file records: each imported file's bytes, written once and referenced by the state record. */
 const FILE_PREFIX = 'file:';
+/** Keys of records that could not be restored, kept aside (never overwritten by an autosave): `<prefix><ISO time>`. */
+export const ASIDE_PREFIX = 'editor-state-unrestored-';
+/** How many aside records are kept (the newest): each may hold its files' bytes, and storage is finite. */
+export const ASIDE_KEEP = 3;
+
+/** A stored record that could not be restored, as kept aside: why, and the record as it was stored. */
+export interface AsideRecord { reason: string; keptAt: string; record: unknown }
+
+/** What the database holds at start-up: nothing, a state to restore, or a record that cannot be (and why). */
+export type StoredState =
+  | { state: SavedState; problem?: undefined }
+  /** `unreadable`: reading failed (a file record missing, the database refusing), rather than an invalid record. */
+  | { state?: undefined; problem: string; unreadable?: boolean }
+  | { state?: undefined; problem?: undefined };
 
 // Opened per call: createStore opens IndexedDB immediately, so a module-level store would break imports
 // in environments without IndexedDB; idb-keyval keeps this cheap.
@@ -56,27 +70,78 @@ export class StateStore {
       ? await Promise.all(state.imported.map((f) => this.fileRecord(f, db)))
       : undefined;
     await set(STATE_KEY, { ...state, model, ...(imported ? { imported } : {}) }, db);
-    const referenced = new Set([...(model.kind === 'file' ? [model.file] : []), ...(imported ?? []).map((f) => f.file)]);
-    const stale = (await keys(db)).filter((k) => typeof k === 'string' && k.startsWith(FILE_PREFIX) && !referenced.has(k));
+    const all = await keys(db);
+    // the files of records kept aside stay too: downloading one gives its bytes back
+    const aside = await getMany(all.filter(isAsideKey), db);
+    const referenced = new Set([model, ...(imported ?? []), ...aside.flatMap((a) => fileRefsOf(isRecord(a) ? a.record : undefined))]
+      .flatMap((f) => (isRecord(f) && typeof f.file === 'string' ? [f.file] : [])));
+    const stale = all.filter((k) => typeof k === 'string' && k.startsWith(FILE_PREFIX) && !referenced.has(k));
     if (stale.length > 0) await delMany(stale, db);
   }
 
   /** The saved state, or undefined when there is none or the stored record is unusable (with a warning). */
   async load(): Promise<SavedState | undefined> {
+    const read = await this.read();
+    if (read.problem && read.unreadable) console.warn('latticework: could not read the saved editor state', read.problem);
+    else if (read.problem) console.warn(`latticework: ignoring the saved editor state (${read.problem})`);
+    return read.state;
+  }
+
+  /** The stored state, or why the stored record cannot be restored (not an object, unknown version, a missing file...). */
+  async read(): Promise<StoredState> {
     let value: unknown;
     try {
       value = await this.resolveFiles(await get(STATE_KEY, store()));
     } catch (error) {
-      console.warn('latticework: could not read the saved editor state', error);
-      return undefined;
+      return { problem: error instanceof Error ? error.message : String(error), unreadable: true };
     }
-    if (value === undefined) return undefined;
+    if (value === undefined) return {};
     const problem = stateProblem(value);
-    if (problem) {
-      console.warn(`latticework: ignoring the saved editor state (${problem})`);
-      return undefined;
-    }
-    return value as SavedState;
+    return problem ? { problem } : { state: value as SavedState };
+  }
+
+  /**
+   * Moves the stored state record, as it is stored, to a key of its own (`editor-state-unrestored-<time>`)
+   * with `reason`, so no later autosave overwrites it; its file records stay. Only the newest ASIDE_KEEP
+   * are kept. Returns the new key, or undefined when there was no record.
+   */
+  async keepAside(reason: string, now = new Date()): Promise<string | undefined> {
+    const db = store();
+    const taken = new Set((await keys(db)).filter(isAsideKey));
+    let key = `${ASIDE_PREFIX}${now.toISOString()}`;
+    for (let n = 2; taken.has(key); n++) key = `${ASIDE_PREFIX}${now.toISOString()}-${n}`;
+    // one transaction: the record is never in both places, nor in neither (callbacks, not awaits: the
+    // transaction must still be active when the put is made)
+    const moved = await db('readwrite', (s) => new Promise<boolean>((resolve, reject) => {
+      const read = s.get(STATE_KEY);
+      read.onerror = () => reject(read.error);
+      read.onsuccess = () => {
+        const record: unknown = read.result;
+        if (record === undefined) { resolve(false); return; }
+        const aside: AsideRecord = { reason, keptAt: now.toISOString(), record };
+        s.put(aside, key);
+        s.delete(STATE_KEY);
+        resolve(promisifyRequest(s.transaction).then(() => true));
+      };
+    }));
+    if (!moved) return undefined;
+    const old = [...taken, key].sort().slice(0, -ASIDE_KEEP);
+    if (old.length > 0) await delMany(old, db); // their files go with the next save's clean-up
+    return key;
+  }
+
+  /** The keys of the records kept aside, newest first. */
+  async asideKeys(): Promise<string[]> {
+    return (await keys(store())).filter(isAsideKey).sort().reverse();
+  }
+
+  /** A record kept aside, with the bytes of each file it names that is still stored (a missing one stays a reference). */
+  async asideRecord(key: string): Promise<AsideRecord | undefined> {
+    const db = store();
+    const aside: unknown = await get(key, db);
+    if (!isRecord(aside)) return undefined;
+    const record = isRecord(aside.record) ? await this.resolveFiles(aside.record, false) : aside.record;
+    return { reason: String(aside.reason), keptAt: String(aside.keptAt), record };
   }
 
   async clear(): Promise<void> {
@@ -94,8 +159,11 @@ export class StateStore {
     return { name: file.name, file: key };
   }
 
-  /** The stored record with its file references replaced by the bytes (records from before them pass as they are). */
-  private async resolveFiles(record: unknown): Promise<unknown> {
+  /**
+   * The stored record with its file references replaced by the bytes (records from before them pass as
+   * they are). A missing file throws, or with `strict` false stays a reference.
+   */
+  private async resolveFiles(record: unknown, strict = true): Promise<unknown> {
     if (!isRecord(record)) return record;
     const db = store();
     const bytesOf = async (f: unknown): Promise<unknown> => {
@@ -104,6 +172,7 @@ export class StateStore {
       const bytes = isArrayBuffer(stored) ? stored
         : stored instanceof Blob || Object.prototype.toString.call(stored) === '[object Blob]' ? await (stored as Blob).arrayBuffer()
         : undefined;
+      if (!bytes && !strict) return f;
       if (!bytes) throw new Error(`the saved file '${String(f.name)}' is missing from the database`);
       this.written.set(bytes, f.file);
       const { file: _key, ...rest } = f;
@@ -113,6 +182,16 @@ export class StateStore {
     const imported = Array.isArray(record.imported) ? await Promise.all(record.imported.map(bytesOf)) : record.imported;
     return { ...record, model, ...(imported !== undefined ? { imported } : {}) };
   }
+}
+
+function isAsideKey(key: IDBValidKey): key is string {
+  return typeof key === 'string' && key.startsWith(ASIDE_PREFIX);
+}
+
+/** The file entries (model, imported) a stored record names. */
+function fileRefsOf(record: unknown): unknown[] {
+  if (!isRecord(record)) return [];
+  return [record.model, ...(Array.isArray(record.imported) ? record.imported : [])];
 }
 
 function randomId(): string {

@@ -40,9 +40,13 @@ export interface SessionHost {
 export class Session {
   constructor(private readonly host: SessionHost, private readonly events: EditorEventHub) {}
 
-  /** Loads the default (or a restored) document at start-up. */
-  async init(restored?: RestoredSession): Promise<void> {
+  /**
+   * Loads the default (or a restored) document at start-up. Returns why the restored document could not
+   * be loaded (the default scene starts then): the caller keeps the record and says so.
+   */
+  async init(restored?: RestoredSession): Promise<string | undefined> {
     const h = this.host;
+    let failure: string | undefined;
     await h.run(async () => {
       if (restored) {
         h.importedModels.replaceAll(restored.imported ?? []);
@@ -55,7 +59,7 @@ export class Session {
           h.docs.adopt();
           if (restored.camera) h.viewport.setCameraState(restored.camera);
         } catch (error) {
-          this.events.emit('error', `Could not restore the saved session: ${errorText(error)}`);
+          failure = errorText(error);
         }
         if (restored.history && h.docs.doc) {
           try {
@@ -68,6 +72,7 @@ export class Session {
       if (!h.model()) await h.loader.loadDefault();
       h.started();
     });
+    return failure;
   }
 
   /** Back to the default model, fit and view: one undo step ("New"), so Ctrl+Z brings the work back. */

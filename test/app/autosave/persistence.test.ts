@@ -124,4 +124,85 @@ describe('persistence', () => {
       expect(String(warn.mock.calls[0]?.[0])).toMatch(/could not read the saved editor state/);
     });
   });
+
+  describe('records that cannot be restored are kept aside', () => {
+    const db = () => createStore('latticework', 'latticework');
+    const fileKeys = async () => (await keys(db())).filter((k) => String(k).startsWith('file:'));
+    const asideKeys = async () => (await keys(db())).filter((k) => String(k).startsWith('editor-state-unrestored-')).map(String).sort();
+    const part = new Uint8Array([9, 8, 7]).buffer;
+
+    it.each([
+      ['junk', 'garbage', /not an object/],
+      ['a newer version', { ...builtin, version: 2 }, /unknown version 2/],
+      ['a missing file', { ...builtin, model: { kind: 'file', name: 'gone.stl', file: 'file:nope' } }, /'gone.stl' is missing/],
+    ])('read() says why (%s); keepAside moves the record as stored, and the next save leaves it', async (_label, record, reason) => {
+      await writeRaw(record);
+      const states = new StateStore();
+      const read = await states.read();
+      expect(read.state).toBeUndefined();
+      expect(read.problem).toMatch(reason);
+      const key = await states.keepAside(read.problem!, new Date('2026-01-02T03:04:05.678Z'));
+      expect(key).toBe('editor-state-unrestored-2026-01-02T03:04:05.678Z');
+      expect(await get('editor-state', db())).toBeUndefined();
+      await states.save(builtin);
+      expect(await loadState()).toEqual(builtin);
+      expect(await get(key!, db())).toEqual({ reason: read.problem, keptAt: '2026-01-02T03:04:05.678Z', record });
+      expect((await states.asideRecord(key!))?.record).toEqual(record);
+    });
+
+    it('keepAside with nothing stored moves nothing', async () => {
+      expect(await new StateStore().keepAside('x')).toBeUndefined();
+      expect(await asideKeys()).toEqual([]);
+    });
+
+    it("the stale-file clean-up spares an aside record's files; downloading it gets their bytes", async () => {
+      const states = new StateStore();
+      await states.save({ ...builtin, model: { kind: 'file', name: 'part.stl', bytes: part } });
+      const key = await states.keepAside('lattice: bad');
+      await states.save(builtin);
+      await states.save({ ...builtin, lattice: 'again' });
+      expect(await fileKeys()).toHaveLength(1);
+      const aside = await new StateStore().asideRecord(key!);
+      expect(aside?.reason).toBe('lattice: bad');
+      const model = (aside?.record as { model: { name: string; bytes: ArrayBuffer } }).model;
+      expect(model.name).toBe('part.stl');
+      expect(Array.from(new Uint8Array(model.bytes))).toEqual([9, 8, 7]);
+    });
+
+    it('an aside record whose file is missing comes back with the reference', async () => {
+      await writeRaw({ ...builtin, model: { kind: 'file', name: 'gone.stl', file: 'file:nope' } });
+      const states = new StateStore();
+      const key = await states.keepAside('missing');
+      expect((await states.asideRecord(key!))?.record).toMatchObject({ model: { kind: 'file', name: 'gone.stl', file: 'file:nope' } });
+    });
+
+    it('only the newest three are kept, and the files of dropped ones go with the next save', async () => {
+      const states = new StateStore();
+      const made: string[] = [];
+      for (let i = 0; i < 5; i++) {
+        await states.save({ ...builtin, model: { kind: 'file', name: `p${i}.stl`, bytes: new Uint8Array([i]).buffer } });
+        made.push((await states.keepAside(`r${i}`, new Date(Date.UTC(2026, 0, 1, 0, 0, i))))!);
+      }
+      expect(await asideKeys()).toEqual(made.slice(2));
+      expect(await states.asideKeys()).toEqual(made.slice(2).reverse());
+      await states.save(builtin);
+      expect(await fileKeys()).toHaveLength(3);
+      for (const [i, key] of made.slice(2).entries()) {
+        const model = ((await states.asideRecord(key))?.record as { model: { bytes: ArrayBuffer } }).model;
+        expect(Array.from(new Uint8Array(model.bytes))).toEqual([i + 2]);
+      }
+    });
+
+    it('two records kept aside in the same millisecond get two keys', async () => {
+      const states = new StateStore();
+      const at = new Date('2026-01-01T00:00:00.000Z');
+      await writeRaw('a');
+      const first = await states.keepAside('a', at);
+      await writeRaw('b');
+      const second = await states.keepAside('b', at);
+      expect(second).not.toBe(first);
+      expect((await states.asideRecord(first!))?.record).toBe('a');
+      expect((await states.asideRecord(second!))?.record).toBe('b');
+    });
+  });
 });
