@@ -42,3 +42,34 @@ export function readSavedState(page: Page): Promise<{ lattice: unknown; modelNam
     });
   });
 }
+
+/** Runs `work` on the editor's object store in the page (the database exists once the editor has started). */
+function withStore<T>(page: Page, mode: IDBTransactionMode, work: string, arg: unknown): Promise<T> {
+  return page.evaluate(([m, body, a]) => new Promise((resolve, reject) => {
+    const open = indexedDB.open('latticework');
+    open.onerror = () => reject(open.error);
+    open.onsuccess = () => {
+      const db = open.result;
+      const tx = db.transaction('latticework', m as IDBTransactionMode);
+      // eslint-disable-next-line @typescript-eslint/no-implied-eval
+      const request = new Function('store', 'arg', body)(tx.objectStore('latticework'), a) as IDBRequest;
+      request.onsuccess = () => { db.close(); resolve(request.result); };
+      request.onerror = () => { db.close(); reject(request.error); };
+    };
+  }), [mode, work, arg] as const) as Promise<T>;
+}
+
+/** Writes `value` under `key` in the editor's store, as a corrupt or old save would have left it. */
+export function writeStoredRecord(page: Page, key: string, value: unknown): Promise<unknown> {
+  return withStore(page, 'readwrite', 'return store.put(arg.value, arg.key);', { key, value });
+}
+
+/** The stored record under `key` (structured-cloned out of the page: ArrayBuffers come back as {}). */
+export function readStoredRecord(page: Page, key: string): Promise<any> {
+  return withStore(page, 'readonly', 'return store.get(arg);', key);
+}
+
+/** Every key in the editor's store. */
+export function storedKeys(page: Page): Promise<string[]> {
+  return withStore(page, 'readonly', 'return store.getAllKeys();', null);
+}
