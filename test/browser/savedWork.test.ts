@@ -66,7 +66,8 @@ describe('saved work', () => {
     expect(pixelStats(decodePng(await screenshot(page, 'saved-work-autosave-failed'))).fraction).toBeGreaterThan(0.03);
     expect((await readSavedState(page))?.lattice, 'the store still holds the last good save').toBe(first);
     // a status message goes above the notice, never over it
-    await page.locator('#toolbar').getByRole('button', { name: 'Frame', exact: true }).click();
+    await page.mouse.move(300, 400);
+    await page.keyboard.press('KeyF'); // nothing selected: frames the lattice, with a status message
     await waitForMessage(page, /Framed the lattice/);
     const message = (await page.locator('#message').boundingBox())!;
     expect((await page.locator(notice).boundingBox())!.y).toBeGreaterThanOrEqual(message.y + message.height);
