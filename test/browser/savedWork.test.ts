@@ -24,6 +24,15 @@ async function downloadFrom(page: Page, notice: string, button: string): Promise
   return { name: file.suggestedFilename(), text: await readFile(await file.path(), 'utf8') };
 }
 
+/** Drops a file named `name` holding `text` on the page, as a drag from the desktop would. */
+function drop(page: Page, text: string, name: string): Promise<void> {
+  return page.evaluate(([t, n]) => {
+    const data = new DataTransfer();
+    data.items.add(new File([t], n, { type: 'application/json' }));
+    window.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+  }, [text, name] as const);
+}
+
 async function reload(page: Page): Promise<void> {
   await page.reload({ waitUntil: 'load', timeout: READY_TIMEOUT });
   await waitForReady(page);
@@ -90,12 +99,12 @@ describe('saved work', () => {
     await expect.poll(() => page.locator(notice).count(), { timeout: STEP_TIMEOUT }).toBe(0);
     await waitForMessage(page, /^Autosave works again$/);
 
+    // a junk session file is refused with the reason (the lattice loader never sees it); the document stays
+    await drop(page, 'not json', 'junk-session.latticework.json');
+    expect((await waitForMessage(page, /^junk-session\.latticework\.json: not a session file: /)).isError).toBe(true);
+    expect(await hook(page, 'latticeJson')).toBe(later);
     // the downloaded file opens again: dropped on the page it asks (there is work), then restores it
-    await page.evaluate(([text, name]) => {
-      const data = new DataTransfer();
-      data.items.add(new File([text], name, { type: 'application/json' }));
-      window.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
-    }, [file.text, file.name] as const);
+    await drop(page, file.text, file.name);
     const dialog = page.locator('dialog.confirm');
     await expect.poll(() => dialog.isVisible(), { timeout: STEP_TIMEOUT }).toBe(true);
     const loaded = page.waitForEvent('load', { timeout: READY_TIMEOUT });
