@@ -60,6 +60,11 @@ export class Session {
           if (restored.camera) h.viewport.setCameraState(restored.camera);
         } catch (error) {
           failure = errorText(error);
+          // the default scene starts clean: nothing of the record that failed (it is kept aside, whole)
+          h.importedModels.replaceAll([]);
+          h.adoptAnimation(undefined);
+          Object.assign(h.view(), DEFAULT_VIEW);
+          h.setFit({ ...DEFAULT_FIT });
         }
         if (restored.history && h.docs.doc) {
           try {

@@ -1,0 +1,55 @@
+import { describe, expect, it } from 'vitest';
+import { DEFAULT_FIT, type EditorDocument, type FitSettings } from '../../../src/app/document/document.js';
+import { ImportedModels } from '../../../src/app/document/importedModels.js';
+import { createEditorEvents } from '../../../src/app/events/editorEvents.js';
+import type { SceneModel } from '../../../src/app/model/sceneModel.js';
+import { Session, type SessionHost } from '../../../src/app/session/session.js';
+import { DEFAULT_VIEW, type ViewSettings } from '../../../src/app/viewStyle/viewSettings.js';
+
+/** A host whose loader fails for the restored model and loads the default; records what the rooms were given. */
+function failingRestoreHost() {
+  const seen = { animation: 'unset' as string | undefined, defaultLoaded: false };
+  const view: ViewSettings = { ...DEFAULT_VIEW };
+  let fit: FitSettings = { ...DEFAULT_FIT };
+  let model: SceneModel | null = null;
+  const importedModels = new ImportedModels();
+  const host: SessionHost = {
+    run: (job) => Promise.resolve(job()),
+    loader: {
+      load: () => Promise.reject(new Error('lattice: not JSON')),
+      loadDefault: () => { seen.defaultLoaded = true; model = {} as SceneModel; return Promise.resolve(); },
+      switchModel: () => Promise.resolve(),
+      setSubdivision: () => Promise.resolve(),
+    },
+    docs: { adopt: () => undefined, restorePersisted: () => undefined, persisted: () => undefined, history: {} as never, doc: null },
+    importedModels,
+    viewport: { setCameraState: () => undefined, cameraState: () => ({}) as never },
+    model: () => model,
+    view: () => view,
+    setFit: (f) => { fit = f; },
+    adoptAnimation: (text) => { seen.animation = text; },
+    adoptExtras: () => undefined,
+    resetForNew: () => undefined,
+    started: () => undefined,
+  };
+  return { host, seen, view, fit: () => fit, importedModels };
+}
+
+describe('Session.init with a saved session that fails to load', () => {
+  it('says why and starts the default scene with nothing of the failed record (no imports, animation, view or fit)', async () => {
+    const { host, seen, view, fit, importedModels } = failingRestoreHost();
+    const doc: EditorDocument = {
+      model: { kind: 'file', name: 'scan.ply', bytes: new ArrayBuffer(8) }, lattice: '{', subdivision: 0,
+      fit: { oriented: true, padding: 0.3 }, animation: '{"keys":[]}',
+    };
+    const failure = await new Session(host, createEditorEvents()).init({
+      doc, view: { wireframe: !DEFAULT_VIEW.wireframe, opacity: 0.4 }, imported: [{ name: 'scan.ply', bytes: new ArrayBuffer(8) }],
+    });
+    expect(failure).toBe('lattice: not JSON');
+    expect(seen.defaultLoaded).toBe(true);
+    expect(importedModels.all).toEqual([]);
+    expect(seen.animation).toBeUndefined();
+    expect(view).toEqual(DEFAULT_VIEW);
+    expect(fit()).toEqual(DEFAULT_FIT);
+  });
+});
