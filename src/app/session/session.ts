@@ -1,3 +1,4 @@
+import { parseAnimation } from '../../core/index.js';
 import type { SavedExtras } from '../autosave/autosave.js';
 import { errorText } from '../shared/errorText.js';
 import type { SceneModel } from '../model/sceneModel.js';
@@ -51,6 +52,9 @@ export class Session {
       if (restored) {
         h.importedModels.replaceAll(restored.imported ?? []);
         try {
+          // a saved animation that does not read fails the restore as a bad lattice does: the record is
+          // kept aside whole rather than restored without it and then overwritten by the next autosave
+          if (restored.doc.animation !== undefined) parseAnimation(restored.doc.animation, 'the saved animation');
           h.adoptAnimation(restored.doc.animation);
           Object.assign(h.view(), restored.view ?? {});
           h.setFit({ ...restored.doc.fit });
