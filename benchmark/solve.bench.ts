@@ -7,12 +7,18 @@
  * start (rows of B, Gram matrix, factorisation), "step" one drag step with the cached factorisation;
  * the reference is a plain dense solve written beside it (B as an m×N matrix, BBᵀ by three nested loops,
  * Gauss–Jordan, Bᵀz), which redoes everything every step, as a solver without a session would.
- * Volume rows: one preserve-volume correction (gradient, projection, exact line search) on a closed
- * sphere of V vertices, against one full float64 deformation of the same mesh (FfdBinding.evaluate).
+ * Volume rows: one drag step plus one preserve-volume correction (gradient, projection, exact line
+ * search) on a closed sphere of V vertices: VolumeKeeper ("fast": the gradient scatter in the wasm
+ * kernel over cached basis weights, the line search in one pass) beside ReferenceVolumeKeeper ("plain":
+ * the code before, scatter in plain JS re-evaluating the bases, 8 triple products a triangle), and one
+ * full float64 deformation of the same mesh (FfdBinding.evaluate) for scale. Per correction at 1M
+ * vertices and 4³ nodes a vertex the floor is two full evaluations (the mesh, and the direction) plus
+ * the scatter (192 multiply-adds and 128 bytes a vertex) and two passes over the 2M triangles.
  * Times: median CPU time of this process (user + system), as benchmark/run.ts measures.
  */
 import { parseArgs } from 'node:util';
 import { AxisBasis, DirectManipulation, FfdBinding, fitLattice, Lattice, meshClosure, signedVolume, VolumeKeeper, type BasisKind, type Vec3 } from '../src/core/index.js';
+import { ReferenceVolumeKeeper } from '../src/core/solve/volumeKeeperReference.js';
 
 const { values } = parseArgs({ options: { quick: { type: 'boolean' }, sizes: { type: 'string' } } });
 const repeats = values.quick ? 3 : 7;
@@ -121,28 +127,31 @@ function uvSphere(n: number): { positions: Float64Array; index: Uint32Array } {
 }
 
 console.log('');
-console.log(`| case                         | vertices | correct ms | full deform ms | ratio | what`);
-console.log(`|------------------------------|----------|------------|----------------|-------|------`);
+console.log(`| case                         | vertices | fast ms | plain ms | ratio | full deform ms | what`);
+console.log(`|------------------------------|----------|---------|----------|-------|----------------|------`);
 for (const n of sizes) {
   const sphere = uvSphere(n);
   {
     const V = sphere.positions.length / 3;
     const closure = time(() => meshClosure(sphere.positions, sphere.index), 1, values.quick ? 1 : 3);
     const volume = time(() => signedVolume(sphere.positions, sphere.index), 1, values.quick ? 3 : 5);
-    console.log(`| ${'mesh-closure'.padEnd(28)} | ${String(V).padStart(8)} | ${closure.toFixed(1).padStart(10)} | ${'—'.padStart(14)} | ${'—'.padStart(5)} | closedness check (weld + edge adjacency), once per model (VolumeKeeper's constructor)`);
-    console.log(`| ${'signed-volume'.padEnd(28)} | ${String(V).padStart(8)} | ${volume.toFixed(1).padStart(10)} | ${'—'.padStart(14)} | ${'—'.padStart(5)} | the volume readout, per frame`);
+    console.log(`| ${'mesh-closure'.padEnd(28)} | ${String(V).padStart(8)} | ${closure.toFixed(1).padStart(7)} | ${'—'.padStart(8)} | ${'—'.padStart(5)} | ${'—'.padStart(14)} | closedness check (weld + edge adjacency), once per model (VolumeKeeper's constructor)`);
+    console.log(`| ${'signed-volume'.padEnd(28)} | ${String(V).padStart(8)} | ${volume.toFixed(1).padStart(7)} | ${'—'.padStart(8)} | ${'—'.padStart(5)} | ${'—'.padStart(14)} | the volume readout, per frame`);
   }
   for (const [basis, count] of [['bernstein', 4], ['bspline', 8]] as [BasisKind, number][]) {
     const l = fitLattice(sphere.positions, { counts: [count, count, count], basis, padding: 0.05 });
     const keeper = new VolumeKeeper(l, sphere.positions, sphere.index);
+    const reference = new ReferenceVolumeKeeper(l, sphere.positions, sphere.index);
     const top: Vec3 = [0, 1, 0], bottom: Vec3 = [0, -1, 0];
     const session = new DirectManipulation(l, [{ point: top }, { point: bottom, pinned: true }]);
     let k = 0;
-    const correct = time(() => { session.solve([0, 0.9 - 0.01 * (k++ % 10), 0]); keeper.correct(l, session.system); }, 1, values.quick ? 3 : 5);
+    const samples = values.quick ? 3 : 5;
+    const correct = time(() => { session.solve([0, 0.9 - 0.01 * (k++ % 10), 0]); keeper.correct(l, session.system); }, 1, samples);
+    const plain = time(() => { session.solve([0, 0.9 - 0.01 * (k++ % 10), 0]); reference.correct(l, session.system); }, 1, samples);
     const binding = FfdBinding.bind(l, sphere.positions);
     const out = { positions: new Float64Array(sphere.positions.length) };
-    const full = time(() => binding.evaluate(l, out), 1, values.quick ? 3 : 5);
+    const full = time(() => binding.evaluate(l, out), 1, samples);
     const V = sphere.positions.length / 3;
-    console.log(`| ${`volume-correct-${basis}-${count}`.padEnd(28)} | ${String(V).padStart(8)} | ${correct.toFixed(1).padStart(10)} | ${full.toFixed(1).padStart(14)} | ${('×' + (correct / full).toFixed(1)).padStart(5)} | ${basis} ${count}³, one drag step + one correction (ratio = cost in full deformations)`);
+    console.log(`| ${`volume-correct-${basis}-${count}`.padEnd(28)} | ${String(V).padStart(8)} | ${correct.toFixed(1).padStart(7)} | ${plain.toFixed(1).padStart(8)} | ${('×' + (plain / correct).toFixed(1)).padStart(5)} | ${full.toFixed(1).padStart(14)} | ${basis} ${count}³, one drag step + one correction (fast = ${(correct / full).toFixed(1)} full deformations)`);
   }
 }

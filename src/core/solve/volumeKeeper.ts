@@ -7,6 +7,9 @@ import { ConstraintRows } from './constraintRows.js';
 import { ConstraintSystem } from './constraintSystem.js';
 import { meshClosure } from './meshVolume.js';
 import { resolveFreeSet, type FreeSetSpec } from './freeSet.js';
+import { cellRuns } from './cellRuns.js';
+import { createVolumeScatter } from '../wasm/kernels.js';
+import type { VolumeScatter } from '../wasm/volumeLayout.js';
 
 export interface VolumeKeeperOptions {
   /** Stop when |V − V₀| / |V₀| is at most this. Default 1e-9. */
@@ -45,9 +48,13 @@ export class VolumeKeeper {
   /** Moving vertices sorted by lattice cell, and where each cell's run starts (plus the end). */
   private readonly order: Int32Array;
   private readonly runs: Int32Array;
-  /** Chunk scratch for the gradient scatter: products wx·wy (node-major) and wz·∂V/∂x. */
-  private readonly wxy: Float64Array;
-  private readonly wzg: Float64Array;
+  /**
+   * The scatter's kernel (wasm, else its plain-JS twin) holding, in `order`, every moving vertex's basis
+   * weights (computed once here, mx + my + mz per vertex) and, per correction, its ∂V/∂x; and per run
+   * the control-point indices of its cell (ix…, iy…, iz…).
+   */
+  private readonly scatter: VolumeScatter;
+  private readonly runNodes: Int32Array;
   private readonly field: FieldEvaluator;
   /** The full evaluations (vertices, and vertices moved by a direction) run through the fast bound kernels. */
   private readonly binding: FfdBinding;
@@ -75,9 +82,7 @@ export class VolumeKeeper {
     this.moves = new Uint8Array(n);
     for (let v = 0; v < n; v++) this.moves[v] = this.field.moves(this.local[3 * v], this.local[3 * v + 1], this.local[3 * v + 2]) ? 1 : 0;
     ({ order: this.order, runs: this.runs } = cellRuns(this.field, this.local, this.moves));
-    const { bx, by, bz } = this.field;
-    this.wxy = new Float64Array(bx.m * by.m * CHUNK);
-    this.wzg = new Float64Array(3 * bz.m * CHUNK);
+    ({ scatter: this.scatter, runNodes: this.runNodes } = bindWeights(this.field, this.local, this.order, this.runs));
     this.pos = new Float64Array(3 * n); this.grad = new Float64Array(3 * n); this.dir = new Float64Array(3 * n);
     this.disp = new Float64Array(3 * lattice.count); this.g = new Float64Array(3 * lattice.count); this.D = new Float64Array(3 * lattice.count);
     this.targetVolume = this.volume(lattice);
@@ -125,7 +130,7 @@ export class VolumeKeeper {
       }
       if (!(slope > 1e-300)) break; // the constraints leave no direction that changes the volume
       this.gatherDirection(lattice);
-      const [mu, predicted] = this.stepLength(V0);
+      const [mu, predicted] = this.stepLength(V, V0);
       if (!Number.isFinite(mu)) break;
       const next = Float64Array.from(lattice.points);
       for (let f = 0; f < nf; f++) {
@@ -170,44 +175,30 @@ export class VolumeKeeper {
   }
 
   /**
-   * g_q = Σ_v w_q(x_v) · ∂V/∂x_v. Vertices of one lattice cell share their control points, so they are
-   * taken a chunk at a time: their weights go to scratch, then each control point's sum is formed in
-   * registers and added once (instead of 64 read-modify-writes of g per vertex).
+   * g_q = Σ_v w_q(x_v) · ∂V/∂x_v, a cell (run) at a time: the kernel sums (wx_a·wy_b)·wz_c·∂V/∂x over the
+   * run's vertices into one accumulator per node of the cell, which is then added to g once.
+   * Bound at 1M vertices, 4×4×4 nodes a vertex: 64 · 3 multiply-adds (+ 80 multiplies for the weight
+   * products) per vertex, 96 + 32 bytes read per vertex (weights, ∂V/∂x): ~128 MB and ~0.25 G flops.
    */
   private scatterGradient(): void {
-    const f = this.field, g = this.g, G = this.grad, L = this.local, order = this.order, runs = this.runs;
-    const wxy = this.wxy, wzg = this.wzg;
+    const f = this.field, g = this.g, G = this.grad, order = this.order, runs = this.runs, k = this.scatter;
+    const mx = f.bx.m, my = f.by.m, mz = f.bz.m, s = mx + my + mz, { ny, nz } = f;
+    const grad = k.grad, acc = k.acc, nodes = this.runNodes;
+    for (let p = 0; p < order.length; p++) {
+      const v = 3 * order[p];
+      grad[4 * p] = G[v]; grad[4 * p + 1] = G[v + 1]; grad[4 * p + 2] = G[v + 2];
+    }
     g.fill(0);
-    const { bx, by, bz, ix, iy, iz, wx, wy, wz, ny, nz } = f;
-    const mx = bx.m, my = by.m, mz = bz.m;
-    const rix = new Int32Array(mx), riy = new Int32Array(my), riz = new Int32Array(mz);
     for (let r = 0; r + 1 < runs.length; r++) {
-      const first = order[runs[r]];
-      bx.eval(L[3 * first], rix, wx, null); by.eval(L[3 * first + 1], riy, wy, null); bz.eval(L[3 * first + 2], riz, wz, null);
-      for (let p0 = runs[r]; p0 < runs[r + 1]; p0 += CHUNK) {
-        const count = Math.min(CHUNK, runs[r + 1] - p0);
-        for (let p = 0; p < count; p++) {
-          const v = order[p0 + p];
-          bx.eval(L[3 * v], ix, wx, null); by.eval(L[3 * v + 1], iy, wy, null); bz.eval(L[3 * v + 2], iz, wz, null);
-          for (let a = 0; a < mx; a++) for (let b = 0; b < my; b++) wxy[(a * my + b) * CHUNK + p] = wx[a] * wy[b];
-          const gx = G[3 * v], gy = G[3 * v + 1], gz = G[3 * v + 2];
-          for (let c = 0; c < mz; c++) {
-            const o = 3 * c * CHUNK + p;
-            wzg[o] = wz[c] * gx; wzg[o + CHUNK] = wz[c] * gy; wzg[o + 2 * CHUNK] = wz[c] * gz;
-          }
-        }
-        for (let a = 0; a < mx; a++) for (let b = 0; b < my; b++) {
-          const o = (a * my + b) * CHUNK, rowB = (rix[a] * ny + riy[b]) * nz;
-          for (let c = 0; c < mz; c++) {
-            const oc = 3 * c * CHUNK;
-            let sx = 0, sy = 0, sz = 0;
-            for (let p = 0; p < count; p++) {
-              const w = wxy[o + p];
-              sx += w * wzg[oc + p]; sy += w * wzg[oc + CHUNK + p]; sz += w * wzg[oc + 2 * CHUNK + p];
-            }
-            const q = 3 * (rowB + riz[c]);
-            g[q] += sx; g[q + 1] += sy; g[q + 2] += sz;
-          }
+      acc.fill(0);
+      k.scatterRun(runs[r], runs[r + 1] - runs[r], mx, my, mz);
+      const o = r * s;
+      let n = 0;
+      for (let a = 0; a < mx; a++) for (let b = 0; b < my; b++) {
+        const rowB = (nodes[o + a] * ny + nodes[o + mx + b]) * nz;
+        for (let c = 0; c < mz; c++, n += 4) {
+          const q = 3 * (rowB + nodes[o + mx + my + c]);
+          g[q] += acc[n]; g[q + 1] += acc[n + 1]; g[q + 2] += acc[n + 2];
         }
       }
     }
@@ -223,18 +214,26 @@ export class VolumeKeeper {
     for (let i = 0; i < e.length; i++) e[i] -= r[i];
   }
 
-  /** The root nearest 0 of V(pos + μ·dir) = V0, V being an exact cubic in μ; and V there. */
-  private stepLength(V0: number): [number, number] {
-    const p = this.pos, e = this.dir, idx = this.index;
-    let k0 = 0, k1 = 0, k2 = 0, k3 = 0;
+  /**
+   * The root nearest 0 of V(pos + μ·dir) = V0, V being an exact cubic in μ; and V there. V is the
+   * volume at μ = 0 and grad its gradient (from volumeAndGradient), so the linear coefficient is
+   * Σ_v grad_v·dir_v; one pass over the triangles gives the other two (3 cross, 3 dot products each).
+   */
+  private stepLength(V: number, V0: number): [number, number] {
+    const p = this.pos, e = this.dir, idx = this.index, G = this.grad;
+    let c1 = 0, k2 = 0, k3 = 0;
+    for (let i = 0; i < G.length; i++) c1 += G[i] * e[i];
     for (let t = 0; t < idx.length; t += 3) {
       const a = 3 * idx[t], b = 3 * idx[t + 1], c = 3 * idx[t + 2];
-      k0 += triple(p, a, p, b, p, c);
-      k1 += triple(e, a, p, b, p, c) + triple(p, a, e, b, p, c) + triple(p, a, p, b, e, c);
-      k2 += triple(e, a, e, b, p, c) + triple(e, a, p, b, e, c) + triple(p, a, e, b, e, c);
-      k3 += triple(e, a, e, b, e, c);
+      const eax = e[a], eay = e[a + 1], eaz = e[a + 2], ebx = e[b], eby = e[b + 1], ebz = e[b + 2], ecx = e[c], ecy = e[c + 1], ecz = e[c + 2];
+      const bx = p[b], by = p[b + 1], bz = p[b + 2], cx = p[c], cy = p[c + 1], cz = p[c + 2];
+      // eb×ec, and eb×c + b×ec
+      const ux = eby * ecz - ebz * ecy, uy = ebz * ecx - ebx * ecz, uz = ebx * ecy - eby * ecx;
+      const wx = eby * cz - ebz * cy + (by * ecz - bz * ecy), wy = ebz * cx - ebx * cz + (bz * ecx - bx * ecz), wz = ebx * cy - eby * cx + (bx * ecy - by * ecx);
+      k3 += eax * ux + eay * uy + eaz * uz;
+      k2 += p[a] * ux + p[a + 1] * uy + p[a + 2] * uz + (eax * wx + eay * wy + eaz * wz);
     }
-    const c0 = k0 / 6 - V0, c1 = k1 / 6, c2 = k2 / 6, c3 = k3 / 6;
+    const c0 = V - V0, c2 = k2 / 6, c3 = k3 / 6;
     let mu = 0;
     for (let iter = 0; iter < 60; iter++) {
       const f = ((c3 * mu + c2) * mu + c1) * mu + c0, df = (3 * c3 * mu + 2 * c2) * mu + c1;
@@ -257,34 +256,29 @@ export function unconstrainedSystem(lattice: Lattice, free: FreeSetSpec = { kind
   return new ConstraintSystem(new ConstraintRows(lattice, empty), resolveFreeSet(lattice, free, { local: empty, world: empty }), null, 0);
 }
 
-/** Vertices per chunk of the gradient scatter. */
-const CHUNK = 256;
-
 /**
- * The moving vertices grouped by the lattice cell they fall in (AxisBasis.bucketOf per axis: one bucket
- * for a Bernstein axis), by a counting sort: every vertex of a run has the same control points.
+ * The scatter's kernel filled with the moving vertices' basis weights, in `order`, and the control-point
+ * indices of each run's cell (those of its first vertex: the run shares them).
  */
-function cellRuns(field: FieldEvaluator, local: Float64Array, moves: Uint8Array): { order: Int32Array; runs: Int32Array } {
-  const [bx, by, bz] = field.bases, n = moves.length;
-  const cx = bx.bucketCount, cy = by.bucketCount, cz = bz.bucketCount;
-  const ox = bx.isLocal ? 2 : 0, oy = by.isLocal ? 2 : 0, oz = bz.isLocal ? 2 : 0;
-  const key = new Int32Array(n), counts = new Int32Array(cx * cy * cz + 1);
-  let moving = 0;
-  for (let v = 0; v < n; v++) {
-    if (!moves[v]) { key[v] = -1; continue; }
-    key[v] = ((bx.bucketOf(local[3 * v]) + ox) * cy + (by.bucketOf(local[3 * v + 1]) + oy)) * cz + (bz.bucketOf(local[3 * v + 2]) + oz);
-    counts[key[v] + 1]++;
-    moving++;
+function bindWeights(field: FieldEvaluator, local: Float64Array, order: Int32Array, runs: Int32Array): { scatter: VolumeScatter; runNodes: Int32Array } {
+  const { bx, by, bz, ix, iy, iz, wx, wy, wz } = field;
+  const mx = bx.m, my = by.m, mz = bz.m, s = mx + my + mz;
+  const scatter = createVolumeScatter().reserve(order.length, s, mx * my * mz);
+  const W = scatter.weights;
+  for (let p = 0; p < order.length; p++) {
+    const v = order[p], o = p * s;
+    bx.eval(local[3 * v], ix, wx, null); by.eval(local[3 * v + 1], iy, wy, null); bz.eval(local[3 * v + 2], iz, wz, null);
+    for (let a = 0; a < mx; a++) W[o + a] = wx[a];
+    for (let b = 0; b < my; b++) W[o + mx + b] = wy[b];
+    for (let c = 0; c < mz; c++) W[o + mx + my + c] = wz[c];
   }
-  for (let k = 1; k < counts.length; k++) counts[k] += counts[k - 1];
-  const starts = Int32Array.from(counts), order = new Int32Array(moving);
-  for (let v = 0; v < n; v++) if (key[v] >= 0) order[starts[key[v]]++] = v;
-  const runs: number[] = [];
-  for (let k = 0; k + 1 < counts.length; k++) if (counts[k + 1] > counts[k]) runs.push(counts[k]);
-  runs.push(moving);
-  return { order, runs: Int32Array.from(runs) };
-}
-
-function triple(u: Float64Array, i: number, v: Float64Array, j: number, w: Float64Array, k: number): number {
-  return u[i] * (v[j + 1] * w[k + 2] - v[j + 2] * w[k + 1]) + u[i + 1] * (v[j + 2] * w[k] - v[j] * w[k + 2]) + u[i + 2] * (v[j] * w[k + 1] - v[j + 1] * w[k]);
+  const runNodes = new Int32Array(Math.max(0, runs.length - 1) * s);
+  for (let r = 0; r + 1 < runs.length; r++) {
+    const v = order[runs[r]], o = r * s;
+    bx.eval(local[3 * v], ix, wx, null); by.eval(local[3 * v + 1], iy, wy, null); bz.eval(local[3 * v + 2], iz, wz, null);
+    for (let a = 0; a < mx; a++) runNodes[o + a] = ix[a];
+    for (let b = 0; b < my; b++) runNodes[o + mx + b] = iy[b];
+    for (let c = 0; c < mz; c++) runNodes[o + mx + my + c] = iz[c];
+  }
+  return { scatter, runNodes };
 }

@@ -8,6 +8,9 @@ import { ReferenceDragKernels } from './dragReference.js';
 import { ReferenceTensorKernels } from './contractReference.js';
 import { TensorKernels } from './TensorKernels.js';
 import type { TensorContractor } from './tensorLayout.js';
+import { VolumeKernels } from './VolumeKernels.js';
+import type { VolumeScatter } from './volumeLayout.js';
+import { ReferenceVolumeScatter } from './volumeScatterReference.js';
 
 /** The tensor kernels: wasm where WebAssembly SIMD is available, else the plain-JS twin. */
 export function createTensorContractor(): TensorContractor {
@@ -17,4 +20,9 @@ export function createTensorContractor(): TensorContractor {
 /** The drag kernels: wasm where WebAssembly SIMD is available, else the plain-JS twin. */
 export function createDragKernel(): DragKernel {
   return DragKernels.create() ?? new ReferenceDragKernels();
+}
+
+/** The volume-gradient scatter: wasm where WebAssembly SIMD is available, else the plain-JS twin. */
+export function createVolumeScatter(): VolumeScatter {
+  return VolumeKernels.create() ?? new ReferenceVolumeScatter();
 }
