@@ -36,6 +36,12 @@ export interface VolumeCorrection {
  * constrained point projected out (the drag and pin constraints of a DirectManipulation keep holding
  * exactly). Because the mesh's vertices are linear in P, V along that direction is a cubic in the
  * step length: it is solved for V = V₀ exactly, so one correction normally reaches rounding level.
+ *
+ * Cost of one correction (one iteration, the usual case): two full evaluations through the binding (the
+ * mesh, and the field of the direction), a pass over the triangles for V and ∂V/∂x, the scatter onto
+ * the control points (wasm, 192 multiply-adds a vertex for cubic bases, over basis weights cached here:
+ * (mx + my + mz)·8 + 32 bytes a moving vertex, 128 MB at 1M) and a pass for the line search's cubic.
+ * ReferenceVolumeKeeper (volumeKeeperReference.ts) is the plain code this replaced, kept to test against.
  */
 export class VolumeKeeper {
   readonly vertexCount: number;

@@ -6,8 +6,9 @@
  *   grad     per vertex ∂V/∂x as x, y, z, 0
  *   acc      per node (a, b, c) of one cell, c fastest, as x, y, z, 0
  *
- * scatterRun(first, n, …) adds, for the n vertices from `first`, (wx_a·wy_b)·wz_c·grad_v to acc[a,b,c],
- * vertex by vertex in order (the rounding both implementations follow).
+ * scatterRun(first, n, …) adds, for the n vertices from `first`, wc·grad_v to acc[a,b,c] with
+ * wc = (wx_a·wy_b)·wz_c, two vertices at a time (acc += wc₁·g₁ + wc₂·g₂) and the odd last one alone:
+ * the rounding both implementations follow.
  */
 export interface VolumeScatter {
   weights: Float64Array;

@@ -11,8 +11,7 @@ import { icosphere } from './meshes.js';
  * of (wx·wy)·(wz·g), and the cubic's linear coefficient is Σ_v ∂V/∂x_v·dir_v instead of 3 triple
  * products a triangle. So the direction agrees to ~1e-15 relative and the step to the cubic's
  * conditioning: the moved control points agree to 1e-10 of the move (4e-13 seen over 40 seeds, every
- * basis), and both reach the
- * target volume to the keeper's tolerance (1e-9, as test/core/solve/volume.test.ts asks).
+ * basis), and both reach the target volume to the keeper's tolerance (1e-9, as volume.test.ts asks).
  */
 describe('VolumeKeeper against ReferenceVolumeKeeper', () => {
   it('moves the same control points by the same amounts after any edit, every basis and outside mode', () => {
