@@ -184,7 +184,7 @@ export class VolumeKeeper {
    * g_q = Σ_v w_q(x_v) · ∂V/∂x_v, a cell (run) at a time: the kernel sums (wx_a·wy_b)·wz_c·∂V/∂x over the
    * run's vertices into one accumulator per node of the cell, which is then added to g once.
    * Bound at 1M vertices, 4×4×4 nodes a vertex: 64 · 3 multiply-adds (+ 80 multiplies for the weight
-   * products) per vertex, 96 + 32 bytes read per vertex (weights, ∂V/∂x): ~128 MB and ~0.25 G flops.
+   * products) per vertex, 96 + 32 bytes read per vertex (weights, ∂V/∂x): ~128 MB and ~0.46 G flops.
    */
   private scatterGradient(): void {
     const f = this.field, g = this.g, G = this.grad, order = this.order, runs = this.runs, k = this.scatter;
