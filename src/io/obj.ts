@@ -2,7 +2,7 @@
 import { MeshFormatError } from './formatError.js';
 import { FloatList, IntList, OffsetList } from './growableArrays.js';
 import type { MeshDocument, NormalRefs } from './meshDocument.js';
-import { coordinateProblem, formatFloat64, parseDecimal } from './numberText.js';
+import { coordinateProblem, formatFloat64 } from './numberText.js';
 import { bytesToLatin1 } from './latin1.js';
 import { patchNumberSpanBytes } from './bytePatch.js';
 import { TokenScanner } from './tokenScanner.js';
@@ -95,10 +95,9 @@ function readTriple(
     if (!scanner.nextInLine()) {
       throw new MeshFormatError(`line ${scanner.line}: ${what} ${ordinal} has ${axis} coordinate${axis === 1 ? '' : 's'}, expected 3`);
     }
-    const token = scanner.token();
-    const value = parseDecimal(token);
-    const problem = coordinateProblem(token, value);
-    if (problem) throw new MeshFormatError(`line ${scanner.line}: ${what} ${ordinal} has a ${problem}`);
+    const value = scanner.decimal();
+    // the token's text only for the message
+    if (!Number.isFinite(value)) throw new MeshFormatError(`line ${scanner.line}: ${what} ${ordinal} has a ${coordinateProblem(scanner.token(), value)}`);
     into.push(value);
     starts.push(scanner.start);
     ends.push(scanner.end);

@@ -1,7 +1,7 @@
 // Walks an ASCII PLY body token by token, recording the span of every vertex coordinate.
 import { MeshFormatError } from './formatError.js';
 import type { PlyHeader } from './plyHeader.js';
-import { coordinateProblem, parseDecimal } from './numberText.js';
+import { coordinateProblem } from './numberText.js';
 import { TokenScanner } from './tokenScanner.js';
 import { plySlotName, type PlyVertexLayout } from './plyVertexLayout.js';
 
@@ -27,26 +27,23 @@ export function readPlyAsciiBody(source: Uint8Array | string, header: PlyHeader,
 
   header.elements.forEach((element, e) => {
     const isVertex = e === layout.element;
+    const properties = element.properties;
+    const endsInside = (r: number): MeshFormatError => new MeshFormatError(`line ${s.line}: PLY ends inside element ${element.name} ${r + 1} of ${element.count}`);
     for (let r = 0; r < element.count; r++) {
-      const next = (): void => {
-        if (!s.next()) throw new MeshFormatError(`line ${s.line}: PLY ends inside element ${element.name} ${r + 1} of ${element.count}`);
-      };
-      for (let p = 0; p < element.properties.length; p++) {
-        next();
-        if (element.properties[p].countType) {
-          const items = Number(s.token());
+      for (let p = 0; p < properties.length; p++) {
+        if (!s.next()) throw endsInside(r);
+        if (properties[p].countType) {
+          const items = s.count();
           if (!Number.isInteger(items) || items < 0) {
             throw new MeshFormatError(`line ${s.line}: element ${element.name} ${r + 1}: list length "${s.token()}" is not a count`);
           }
-          for (let k = 0; k < items; k++) next();
+          for (let k = 0; k < items; k++) if (!s.next()) throw endsInside(r);
           continue;
         }
         const slot = isVertex ? layout.slotOfProperty[p] : -1;
         if (slot < 0) continue;
-        const token = s.token();
-        const value = parseDecimal(token);
-        const problem = coordinateProblem(token, value);
-        if (problem) throw new MeshFormatError(`line ${s.line}: vertex ${r + 1} has a ${problem} (${plySlotName(slot)})`);
+        const value = s.decimal();
+        if (!Number.isFinite(value)) throw new MeshFormatError(`line ${s.line}: vertex ${r + 1} has a ${coordinateProblem(s.token(), value)} (${plySlotName(slot)})`);
         const i = 3 * r + (slot % 3);
         if (slot < 3) positions[i] = value;
         else normals![i] = value;

@@ -5,7 +5,7 @@ import { FloatList, OffsetList } from './growableArrays.js';
 import { bytesToLatin1 } from './latin1.js';
 import { patchNumberSpanBytes } from './bytePatch.js';
 import type { EncodableMeshDocument } from './meshDocument.js';
-import { coordinateProblem, formatFloat64, parseDecimal } from './numberText.js';
+import { coordinateProblem, formatFloat64 } from './numberText.js';
 import { TokenScanner } from './tokenScanner.js';
 import { triangleNormal } from './triangleNormal.js';
 
@@ -66,10 +66,8 @@ export function parseAsciiStl(source: string | Uint8Array): AsciiStlDocument {
   };
   const readNumber = (into: FloatList, what: string): void => {
     if (!s.next()) throw new MeshFormatError(`line ${s.line}: file ends inside ${what}`);
-    const token = s.token();
-    const value = parseDecimal(token);
-    const problem = coordinateProblem(token, value);
-    if (problem) throw new MeshFormatError(`line ${s.line}: ${what} has a ${problem}`);
+    const value = s.decimal();
+    if (!Number.isFinite(value)) throw new MeshFormatError(`line ${s.line}: ${what} has a ${coordinateProblem(s.token(), value)}`);
     into.push(value);
     starts.push(s.start);
     ends.push(s.end);

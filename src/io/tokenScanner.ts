@@ -4,6 +4,7 @@
 //
 // It scans bytes: a file's bytes directly (no string, so an OBJ over V8's ~512 MB string limit
 // works), or a string's latin1 bytes (one byte per code unit, so spans index the string too).
+import { parseCountBytes, parseDecimalBytes } from './decimalBytes.js';
 import { bytesToLatin1, latin1ToBytes } from './latin1.js';
 
 /** Bytes decoded at a time for token(). */
@@ -101,6 +102,16 @@ export class TokenScanner {
       this.window = bytesToLatin1(this.bytes.subarray(start, Math.min(this.bytes.length, start + Math.max(WINDOW, end - start))));
     }
     return this.window.slice(start - this.windowStart, end - this.windowStart);
+  }
+
+  /** parseDecimal(token()), without building the token's string where it can (decimalBytes.ts). */
+  decimal(): number {
+    return parseDecimalBytes(this.bytes, this.start, this.end);
+  }
+
+  /** Number(token()), the same way. */
+  count(): number {
+    return parseCountBytes(this.bytes, this.start, this.end);
   }
 
   /** Whether the current token is exactly `word`, without allocating. */

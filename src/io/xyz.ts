@@ -7,7 +7,7 @@ import { FloatList, OffsetList } from './growableArrays.js';
 import { bytesToLatin1 } from './latin1.js';
 import { patchNumberSpanBytes } from './bytePatch.js';
 import type { MeshDocument } from './meshDocument.js';
-import { coordinateProblem, formatFloat64, parseDecimal } from './numberText.js';
+import { coordinateProblem, formatFloat64 } from './numberText.js';
 import { TokenScanner } from './tokenScanner.js';
 
 export class XyzDocument implements MeshDocument {
@@ -54,10 +54,8 @@ export function parseXyz(source: string | Uint8Array): XyzDocument {
         if (axis > 0 && !scanner.nextInLine()) {
           throw new MeshFormatError(`line ${scanner.line}: point ${ordinal} has ${axis} coordinate${axis === 1 ? '' : 's'}, expected 3`);
         }
-        const token = scanner.token();
-        const value = parseDecimal(token);
-        const problem = coordinateProblem(token, value);
-        if (problem) throw new MeshFormatError(`line ${scanner.line}: point ${ordinal} has a ${problem}`);
+        const value = scanner.decimal();
+        if (!Number.isFinite(value)) throw new MeshFormatError(`line ${scanner.line}: point ${ordinal} has a ${coordinateProblem(scanner.token(), value)}`);
         positions.push(value);
         starts.push(scanner.start);
         ends.push(scanner.end);
