@@ -2,17 +2,24 @@
 // JavaScript string (V8 caps strings near 512 MB): the result is built as one byte array.
 import { nextChangedSet, type NumberSpans } from './textPatch.js';
 
+/** Gaps between numbers shorter than this are copied byte by byte (a subarray per gap costs more). */
+const SHORT_GAP = 64;
+
+/** The longest text formatFloat64 / formatPlyScalar give ("-2.2250738585072014e-308"). */
+const LONGEST_NUMBER = 24;
+
 /**
  * `bytes` with every changed value's span replaced by its formatted text (ASCII), every other
  * byte copied. Unchanged documents give `bytes` itself back.
  */
 export function patchNumberSpanBytes(bytes: Uint8Array, sets: readonly NumberSpans[]): Uint8Array {
   const cursor = sets.map(() => 0);
-  // One growing output, no object per piece: a file with millions of changed numbers would
-  // otherwise hold millions of subarray views at once.
+  // One output, no object per piece: a file with millions of changed numbers would otherwise hold
+  // millions of subarray views at once. Sized for every number at its longest (pages never written
+  // are never touched), so it rarely grows.
   let out: Uint8Array | null = null, at = 0, copied = 0;
   const reserve = (more: number): Uint8Array => {
-    if (!out) out = new Uint8Array(Math.max(1024, Math.ceil(bytes.length * 1.25) + more));
+    if (!out) out = firstOutput(bytes.length, sets, more);
     if (at + more > out.length) {
       const grown = new Uint8Array(Math.max(at + more, Math.ceil(out.length * 1.5)));
       grown.set(out.subarray(0, at));
@@ -27,8 +34,12 @@ export function patchNumberSpanBytes(bytes: Uint8Array, sets: readonly NumberSpa
     const text = set.format(set.values[i], i);
     const start = set.starts[i];
     const target = reserve(start - copied + text.length);
-    target.set(bytes.subarray(copied, start), at);
-    at += start - copied;
+    if (start - copied < SHORT_GAP) {
+      for (let b = copied; b < start; b++) target[at++] = bytes[b];
+    } else {
+      target.set(bytes.subarray(copied, start), at);
+      at += start - copied;
+    }
     for (let c = 0; c < text.length; c++) target[at + c] = text.charCodeAt(c);
     at += text.length;
     copied = set.ends[i];
@@ -38,4 +49,15 @@ export function patchNumberSpanBytes(bytes: Uint8Array, sets: readonly NumberSpa
   target.set(bytes.subarray(copied), at);
   at += bytes.length - copied;
   return target.subarray(0, at);
+}
+
+/** Room for every number at its longest; where the platform refuses that much, 1.25 times the input. */
+function firstOutput(length: number, sets: readonly NumberSpans[], more: number): Uint8Array {
+  const values = sets.reduce((sum, set) => sum + set.values.length, 0);
+  try {
+    return new Uint8Array(Math.max(1024, length + LONGEST_NUMBER * values + more));
+  } catch (error) {
+    if (!(error instanceof RangeError)) throw error;
+    return new Uint8Array(Math.max(1024, Math.ceil(length * 1.25) + more));
+  }
 }
