@@ -5,7 +5,7 @@
 // also finds the exact record and byte a truncated file ends in.
 import { MeshFormatError } from './formatError.js';
 import type { PlyElement, PlyHeader } from './plyHeader.js';
-import { PLY_TYPE_SIZE, readPlyScalar } from './plyTypes.js';
+import { PLY_TYPE_SIZE, readPlyScalar, type PlyScalarType } from './plyTypes.js';
 import { plySlotName, type PlyVertexLayout } from './plyVertexLayout.js';
 
 export interface PlyBinaryCoordinates {
@@ -68,20 +68,45 @@ function recordSize(element: PlyElement): number | null {
 function readFixedVertices(body: Body, element: PlyElement, start: number, size: number): boolean {
   const { view, little, layout, out } = body;
   let at = 0, finite = true;
-  element.properties.forEach((property, p) => {
-    const slot = layout.slotOfProperty[p];
+  for (let p = 0; p < element.properties.length; p++) {
+    const type = element.properties[p].type, slot = layout.slotOfProperty[p];
     if (slot >= 0) {
       const values = slot < 3 ? out.positions : out.normals!, offsets = slot < 3 ? out.positionOffsets : out.normalOffsets!;
-      const type = property.type, axis = slot % 3;
-      for (let r = 0, o = start + at; r < element.count; r++, o += size) {
-        const value = readPlyScalar(view, o, type, little);
-        if (!Number.isFinite(value)) finite = false;
-        values[3 * r + axis] = value;
-        offsets[3 * r + axis] = o;
-      }
+      finite = readColumn(view, type, little, start + at, size, element.count, values, offsets, slot % 3) && finite;
     }
-    at += PLY_TYPE_SIZE[property.type];
-  });
+    at += PLY_TYPE_SIZE[type];
+  }
+  return finite;
+}
+
+/**
+ * One property of every record (`count` records of `size` bytes from `first`) into values[3r + axis]
+ * and its byte offset into offsets[3r + axis]; false when a value is not finite. The float types get
+ * their own loops (one DataView call per value, no per-value type switch).
+ */
+function readColumn(view: DataView, type: PlyScalarType, little: boolean, first: number, size: number, count: number,
+  values: Float64Array, offsets: Float64Array, axis: number): boolean {
+  let finite = true;
+  if (type === 'float32') {
+    for (let r = 0, o = first, i = axis; r < count; r++, o += size, i += 3) {
+      const value = view.getFloat32(o, little);
+      if (value - value !== 0) finite = false; // NaN or ±Infinity
+      values[i] = value;
+      offsets[i] = o;
+    }
+  } else if (type === 'float64') {
+    for (let r = 0, o = first, i = axis; r < count; r++, o += size, i += 3) {
+      const value = view.getFloat64(o, little);
+      if (value - value !== 0) finite = false;
+      values[i] = value;
+      offsets[i] = o;
+    }
+  } else {
+    for (let r = 0, o = first, i = axis; r < count; r++, o += size, i += 3) {
+      values[i] = readPlyScalar(view, o, type, little); // integers: always finite
+      offsets[i] = o;
+    }
+  }
   return finite;
 }
 
