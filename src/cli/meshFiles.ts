@@ -1,14 +1,9 @@
 // Reading and writing mesh files: the fs side of src/io. glTF goes through gltf-transform's NodeIO
-// (a .gltf can reference .bin and image files); the other formats are one byte array each.
-import { NodeIO, type Document, type ILogger } from '@gltf-transform/core';
-import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
-import { gltfMeshDocument } from '../io/gltf.js';
+// (gltfMeshFile.ts: a .gltf can reference .bin and image files), loaded only for glTF input; the
+// other formats are one byte array each.
 import type { MeshDocument } from '../io/meshDocument.js';
 import { isGltfFormat, parseMeshBytes, type MeshFormat } from '../io/meshFormat.js';
 import { blamingFile, readInputFile, writeOutputFile } from './cliFiles.js';
-import { describeFsError, InputError } from './cliErrors.js';
-import { readGltfFile } from './gltfFiles.js';
-import { writeGltfSet } from './gltfOutput.js';
 import type { WriteFs } from './outputSet.js';
 
 export interface LoadedMesh {
@@ -23,7 +18,7 @@ export interface LoadedMesh {
 }
 
 export async function loadMesh(path: string, format: MeshFormat): Promise<LoadedMesh> {
-  if (isGltfFormat(format)) return loadGltf(path);
+  if (isGltfFormat(format)) return (await import('./gltfMeshFile.js')).loadGltf(path);
   const bytes = await readInputFile(path);
   const document = await blamingFile(path, () => parseMeshBytes(format, bytes));
   return {
@@ -31,63 +26,6 @@ export async function loadMesh(path: string, format: MeshFormat): Promise<Loaded
     warnings: [],
     write: (out, _format, fs) => writeOutputFile(out, document.encode(), fs),
   };
-}
-
-/** gltf-transform logs what it drops (unknown optional extensions); collect that for the user. */
-function collectingLogger(into: string[]): ILogger {
-  return {
-    debug: () => undefined,
-    info: () => undefined,
-    warn: (text) => void into.push(text),
-    error: (text) => void into.push(text),
-  };
-}
-
-async function loadGltf(path: string): Promise<LoadedMesh> {
-  const warnings: string[] = [];
-  // every Khronos/EXT extension gltf-transform knows is read and written back, not dropped
-  // (Draco and meshopt are refused before this: their decoders are not bundled, see gltfJson.ts)
-  const io = new NodeIO().registerExtensions(ALL_EXTENSIONS).setLogger(collectingLogger(warnings));
-  const input = await readGltfFile(path, io);
-  const { document } = input;
-  const mesh = await blamingFile(path, () => gltfMeshDocument(document));
-  warnings.push(...mesh.warnings);
-  const [inputFile, ...referenced] = input.files;
-  const inputResources = new Set(referenced);
-  return {
-    document: mesh,
-    warnings,
-    write: async (out, format, fs) => {
-      mesh.apply();
-      if (format === 'glb') {
-        await writeOutputFile(out, await blamingFile(out, () => glbBytes(io, document)), fs);
-        return;
-      }
-      await naming(out, () => writeGltfSet(io, document, out, {
-        inputFile, inputResources, imageUris: input.imageUris,
-      }, fs));
-    },
-  };
-}
-
-async function glbBytes(io: NodeIO, document: Document): Promise<Uint8Array> {
-  // A GLB holds one binary buffer: merge (a .gltf may have several).
-  const [first, ...others] = document.getRoot().listBuffers();
-  if (first) {
-    for (const accessor of document.getRoot().listAccessors()) accessor.setBuffer(first);
-    for (const buffer of others) buffer.dispose();
-  }
-  return io.writeBinary(document);
-}
-
-/** fs and format failures while writing a .gltf set name the output. */
-async function naming(out: string, work: () => Promise<void>): Promise<void> {
-  try {
-    await blamingFile(out, work);
-  } catch (error) {
-    const problem = describeFsError(error);
-    throw problem ? new InputError(out, `cannot write: ${problem}`) : error;
-  }
 }
 
 /** World-space (for glTF) xyz of every vertex of a mesh file. */
