@@ -6,16 +6,33 @@ import type { CliOutput } from './cliOutput.js';
 import { blamingFile } from './cliFiles.js';
 import { formatOfArgument, readLattice } from './commandInputs.js';
 import { deformMesh, deformMeshWith } from '../io/deformMesh.js';
-import { ParallelEvaluator } from '../node/ParallelEvaluator.js';
 import { loadMesh } from './meshFiles.js';
+import { availableParallelism } from 'node:os';
 import type { Lattice } from '../core/index.js';
 import type { MeshDocument } from '../io/meshDocument.js';
 
 export interface DeformOptions {
   lattice: string;
   out: string;
-  /** Worker threads for the evaluation; 1 (or a mesh too small to split) evaluates on the main thread. */
-  threads: number;
+  /**
+   * Worker threads for the evaluation; 1 (or a mesh too small to split) evaluates on the main
+   * thread. Not given: every core for meshes of MIN_PARALLEL_VERTICES or more, else 1.
+   */
+  threads?: number;
+}
+
+/**
+ * The fewest vertices for which `ffd deform` uses worker threads when --threads is not given: below
+ * it starting the pool (each worker loads and compiles the core) costs more than splitting the
+ * evaluation saves, so the default would be slower than one thread. Measured with `npm run bench:cli`
+ * and --threads 1 against --threads 2 on the bench's sphere as binary PLY (2-core VM, see docs/cli.md):
+ * 2 threads were slower at 1M and at 4M vertices.
+ */
+export const MIN_PARALLEL_VERTICES = 8_000_000;
+
+/** The thread count `ffd deform` uses without --threads. */
+export function defaultThreads(vertices: number): number {
+  return vertices < MIN_PARALLEL_VERTICES ? 1 : availableParallelism();
 }
 
 /** --threads: a whole number ≥ 1. */
@@ -37,13 +54,16 @@ export async function runDeform(input: string, options: DeformOptions, output: C
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`ffd: warning: ${input}: ${warning}\n`);
   // read -> deform -> write; a deformation that would overflow float64 names the input's vertex
-  await blamingFile(input, () => deform(lattice, mesh.document, options.threads));
+  const threads = options.threads ?? defaultThreads(mesh.document.positions.length / 3);
+  await blamingFile(input, () => deform(lattice, mesh.document, threads));
   await mesh.write(options.out, outFormat);
 }
 
 /** One thread: today's path. More: the same result, bit for bit, from a pool of worker threads. */
 async function deform(lattice: Lattice, document: MeshDocument, threads: number): Promise<void> {
   if (threads === 1) { deformMesh(lattice, document); return; }
+  // loaded only here: a one-thread run never starts (or loads) the pool
+  const { ParallelEvaluator } = await import('../node/ParallelEvaluator.js');
   const evaluator = new ParallelEvaluator({ threads });
   try {
     await deformMeshWith(lattice, document, (l, positions, normals, target) => evaluator.evaluate(l, positions, normals, target));

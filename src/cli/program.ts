@@ -6,7 +6,7 @@ import { defineBakeCommand } from './bakeCommand.js';
 import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
 import { availableParallelism } from 'node:os';
-import { parseThreads, runDeform } from './deformCommand.js';
+import { MIN_PARALLEL_VERTICES, parseThreads, runDeform } from './deformCommand.js';
 import { runFit } from './fitCommand.js';
 import { parseDamping, runMatch } from './matchCommand.js';
 import { runResample } from './resampleCommand.js';
@@ -29,7 +29,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .argument('<input>', 'mesh or point file to deform')
     .requiredOption('-l, --lattice <file>', 'lattice JSON (latticework/lattice)')
     .requiredOption('-o, --out <file>', 'where to write the deformed file: same format as the input (.gltf <-> .glb allowed); may be the input')
-    .option('-t, --threads <n>', `worker threads for the evaluation, same result bit for bit (default: the machine's cores, ${availableParallelism()} here; 1: no workers)`, parseThreads, availableParallelism())
+    .option('-t, --threads <n>', `worker threads for the evaluation, same result bit for bit (default: the machine's cores, ${availableParallelism()} here, for meshes of ${MIN_PARALLEL_VERTICES} vertices or more, else 1; 1: no workers)`, parseThreads)
     .action((input: string, options) => runDeform(input, options, output));
 
   configure(program.command('fit'), 'ffd fit', output)
