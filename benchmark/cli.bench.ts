@@ -1,11 +1,12 @@
-// npm run bench:cli [-- --side 1000] [-- --runs 5] [-- --formats obj,ply] [-- --profile] [-- --keep DIR]
+// npm run bench:cli [-- --side 1000] [-- --runs 5] [-- --formats obj,ply] [-- --profile] [-- --keep DIR] [-- --before DIR]
 // Whole-process wall time of `node bin/ffd.js deform --lattice L.json IN --out OUT` (the compiled CLI in
 // dist/: run `npm run build:lib` first) on a side×side-vertex UV sphere (1000: 1M vertices, 2M triangles)
 // as OBJ, binary PLY, ASCII PLY, binary STL and GLB, with `--threads 1` and the default, beside a floor:
 // a node process that reads the same bytes with ffd's reader and writes them with ffd's atomic write
 // (temporary, fsync, rename): the disk, memory and start-up limit of the machine. The rows of one format
 // take turns run by run, so they see the same load on a shared machine. --profile adds, per format, the
-// ms of each phase of one in-process --threads 1 run (benchmark/cliPhases.ts).
+// ms of each phase of one in-process --threads 1 run (benchmark/cliPhases.ts). --before DIR adds the rows
+// of another built checkout's bin/ffd.js (e.g. the commit before a change), taking turns with these.
 import { spawnSync } from 'node:child_process';
 import { mkdir, mkdtemp, readFile, rm, stat, writeFile } from 'node:fs/promises';
 import { existsSync } from 'node:fs';
@@ -17,7 +18,7 @@ import { performance } from 'node:perf_hooks';
 import { CLI_FORMATS, writeCliMeshes, type CliFormat } from './cliMeshes.js';
 
 const { values } = parseArgs({ options: {
-  side: { type: 'string' }, runs: { type: 'string' }, formats: { type: 'string' }, profile: { type: 'boolean' }, keep: { type: 'string' },
+  side: { type: 'string' }, runs: { type: 'string' }, formats: { type: 'string' }, profile: { type: 'boolean' }, keep: { type: 'string' }, before: { type: 'string' },
 } });
 const side = Number(values.side ?? 1000);
 const runs = Number(values.runs ?? 5);
@@ -75,10 +76,18 @@ try {
       { name: '--threads 1', args: [bin, 'deform', '--lattice', lattice, input, '--out', join(dir, `t1.${ext}`), '--threads', '1'], out: join(dir, `t1.${ext}`), ms: [] },
       { name: 'default threads', args: [bin, 'deform', '--lattice', lattice, input, '--out', join(dir, `tN.${ext}`)], out: join(dir, `tN.${ext}`), ms: [] },
     ];
+    if (values.before) {
+      const old = join(values.before, 'bin/ffd.js');
+      rows.push(
+        { name: 'before: --threads 1', args: [old, 'deform', '--lattice', lattice, input, '--out', join(dir, `b1.${ext}`), '--threads', '1'], out: join(dir, `b1.${ext}`), ms: [] },
+        { name: 'before: default threads', args: [old, 'deform', '--lattice', lattice, input, '--out', join(dir, `bN.${ext}`)], out: join(dir, `bN.${ext}`), ms: [] },
+      );
+    }
     for (const row of rows) timed(row.args); // untimed: page cache, first write of each output
     for (let r = 0; r < runs; r++) for (const row of rows) row.ms.push(timed(row.args));
     const [one, many] = [await readFile(rows[1].out!), await readFile(rows[2].out!)];
     if (!one.equals(many)) throw new Error(`${format}: --threads 1 and the default wrote different bytes`);
+    for (const row of rows.slice(3)) if (!(await readFile(row.out!)).equals(one)) throw new Error(`${format}: ${row.name} wrote different bytes`);
     const mb = (await stat(input)).size / 1e6;
     const base = median(rows[0].ms);
     for (const row of rows) {

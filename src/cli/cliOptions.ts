@@ -39,3 +39,10 @@ export function parsePadding(text: string): number {
   if (!Number.isFinite(value)) throw new InvalidArgumentError('expected a non-negative number such as 0.05');
   return value;
 }
+
+/** A finite, non-negative number (ffd match's Tikhonov damping). */
+export function parseDamping(text: string): number {
+  const value = /^\s*[+]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?\s*$/i.test(text) ? Number(text) : NaN;
+  if (!Number.isFinite(value)) throw new InvalidArgumentError('expected a non-negative number such as 0.001');
+  return value;
+}

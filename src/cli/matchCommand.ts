@@ -1,7 +1,6 @@
 // ffd match --lattice L.json --pairs pairs.txt [--preserve-volume MESH] [--damping λ] --out L2.json
 // Landmark morphing: the lattice that moves each source point to its target (minimum-norm change of
 // the control points, Hsu et al. 1992), pins held; prints the residual.
-import { InvalidArgumentError } from 'commander';
 import { DirectManipulation, FfdError, stringifyLattice, VolumeKeeper, type Lattice } from '../core/index.js';
 import { blamingFile, readInputFile, writeOutputFile } from './cliFiles.js';
 import { InputError } from './cliErrors.js';
@@ -17,13 +16,6 @@ export interface MatchOptions {
   out: string;
   preserveVolume?: string;
   damping?: number;
-}
-
-/** A finite, non-negative number (the Tikhonov damping). */
-export function parseDamping(text: string): number {
-  const value = /^\s*[+]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?\s*$/i.test(text) ? Number(text) : NaN;
-  if (!Number.isFinite(value)) throw new InvalidArgumentError('expected a non-negative number such as 0.001');
-  return value;
 }
 
 export async function runMatch(options: MatchOptions, output: CliOutput): Promise<void> {

@@ -1,15 +1,13 @@
-// The commander program: options and help text for each command; the work is in *Command.ts.
+// The commander program: options and help text for each command; the work is in *Command.ts,
+// loaded when its command runs (fit, resample and match are not loaded by `ffd deform`).
 import { Command, Option } from 'commander';
 import { BASIS_KINDS, MAX_COUNT, MIN_COUNT } from '../core/index.js';
 import { MESH_EXTENSIONS } from '../io/meshFormat.js';
 import { defineBakeCommand } from './bakeCommand.js';
-import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
+import { parseBasis, parseCounts, parseDamping, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
 import { availableParallelism } from 'node:os';
 import { MIN_PARALLEL_VERTICES, parseThreads, runDeform } from './deformCommand.js';
-import { runFit } from './fitCommand.js';
-import { parseDamping, runMatch } from './matchCommand.js';
-import { runResample } from './resampleCommand.js';
 
 const MESHES = MESH_EXTENSIONS.join(' ');
 const COUNTS_HELP = `control points per axis, nx,ny,nz or one n for all (${MIN_COUNT}..${MAX_COUNT})`;
@@ -41,7 +39,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .option('--padding <fraction>', 'margin on every side, as a fraction of the bounding-box diagonal (default 0.05)', parsePadding)
     .option('--oriented', 'align the lattice with the principal axes of the points instead of the world axes')
     .requiredOption('-o, --out <file>', 'where to write the lattice JSON (must end in .json)')
-    .action((input: string, options) => runFit(input, options, output));
+    .action(async (input: string, options) => (await import('./fitCommand.js')).runFit(input, options, output));
 
   configure(program.command('resample'), 'ffd resample', output)
     .description('Change a lattice\'s resolution (and basis) keeping its deformation.')
@@ -49,7 +47,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .requiredOption('-c, --counts <counts>', COUNTS_HELP, parseCounts)
     .option('-b, --basis <basis>', `${BASIS_HELP}; default: the lattice's own`, parseBasis)
     .requiredOption('-o, --out <file>', 'where to write the new lattice JSON (must end in .json; may be the input)')
-    .action((options) => runResample(options));
+    .action(async (options) => (await import('./resampleCommand.js')).runResample(options));
 
   defineBakeCommand(configure(program.command('bake'), 'ffd bake', output), output);
   configure(program.command('match'), 'ffd match', output)
@@ -59,7 +57,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .option('--preserve-volume <mesh>', 'keep the enclosed volume of this closed mesh (.obj or .stl) as the input lattice deforms it')
     .option('--damping <lambda>', 'Tikhonov damping for ill-conditioned pairs (default 0: the exact minimum-norm answer)', parseDamping)
     .requiredOption('-o, --out <file>', 'where to write the new lattice JSON')
-    .action((options) => runMatch(options, output));
+    .action(async (options) => (await import('./matchCommand.js')).runMatch(options, output));
 
   return program;
 }

@@ -1,0 +1,12 @@
+// ffd deform without --threads: one thread below MIN_PARALLEL_VERTICES (the pool would cost more
+// than it saves), every core from there on.
+import { availableParallelism } from 'node:os';
+import { describe, expect, it } from 'vitest';
+import { defaultThreads, MIN_PARALLEL_VERTICES } from '../../src/cli/deformCommand.js';
+
+describe('ffd deform default threads', () => {
+  it('uses one thread below the size where threads pay, every core from it', () => {
+    for (const vertices of [1, 40_000, 1_000_000, MIN_PARALLEL_VERTICES - 1]) expect(defaultThreads(vertices)).toBe(1);
+    for (const vertices of [MIN_PARALLEL_VERTICES, 4 * MIN_PARALLEL_VERTICES]) expect(defaultThreads(vertices)).toBe(availableParallelism());
+  });
+});
