@@ -32,14 +32,12 @@ export function formatFloat64(x: number): string {
 /**
  * Shortest text whose float32 rounding is the float32 rounding of x: the first of x's roundings to
  * 1, 2, ... 8 significant digits (toPrecision) that rounds back, else its 9-digit rounding. Those
- * roundings are computed in float64 where that is exact (see float32Decimal); elsewhere as text.
+ * roundings are computed in float64 where that is exact (see float32Text); elsewhere as text.
  */
 export function formatFloat32(x: number): string {
   const f = Math.fround(x);
   if (!Number.isFinite(f) || f === 0) return formatFloat64(f);
-  const value = float32Decimal(Math.abs(f));
-  if (value === undefined) return formatFloat32ByText(f);
-  return formatFloat64(f < 0 ? -value : value);
+  return float32Text(Math.abs(f), f < 0) ?? formatFloat32ByText(f);
 }
 
 /** formatFloat32 by its definition: every toPrecision parsed back. */
@@ -59,21 +57,21 @@ const POWERS_OF_TEN: readonly number[] = Array.from({ length: 23 }, (_, k) => Nu
 /** 2^k for k = −60..60 (index k + 60): exact doubles (2 ** k is a slow call where k varies). */
 const POWERS_OF_TWO: readonly number[] = Array.from({ length: 121 }, (_, i) => 2 ** (i - 60));
 
-/** 2^-50: above the few float64 roundings (2^-53 each, relative) in float32Decimal. */
+/** 2^-50: above the few float64 roundings (2^-53 each, relative) in float32Text. */
 const SLACK = 2 ** -50;
 
 /** Adding and subtracting 1.5·2^52 rounds a double below 2^51 to an integer (ties to even). */
 const ROUND = 1.5 * 2 ** 52;
 
 /**
- * The double formatFloat32ByText's answer parses to, for a float32 magnitude a in 1e-14..1e15, or
- * undefined where this float64 arithmetic cannot be sure of it. Number(a.toPrecision(d)) is the
+ * formatFloat32ByText's answer for a float32 magnitude a in 1e-14..1e15 (negated), or undefined
+ * where this float64 arithmetic cannot be sure of it. Number(a.toPrecision(d)) is the
  * integer n nearest a·10^k (k = d − 1 − a's decimal exponent; ties up), scaled back: n / 10^k is one
  * correctly rounded division of exact doubles, as the parse of the text is. a·10^k itself is rounded
  * once, so n is certain unless its fraction is within that rounding of one half. A digit count whose
  * nearest decimal is farther from a than half a float32 step cannot round back and is skipped.
  */
-function float32Decimal(a: number): number | undefined {
+function float32Text(a: number, negative: boolean): string | undefined {
   const e10 = decimalExponent(a);
   if (e10 === undefined) return undefined;
   const halfStep = POWERS_OF_TWO[binaryExponent(a) - 24 + 60]; // half of float32's spacing above a (a normal float32)
@@ -85,14 +83,34 @@ function float32Decimal(a: number): number | undefined {
     if (digits < 9 && off > bound + slack) continue; // farther than half a step: cannot round back
     if (Math.abs(off - 0.5) <= slack) return undefined; // a near-tie: which way toPrecision goes is not certain here
     const candidate = k >= 0 ? n / p : n * p;
-    if (digits === 9 || Math.fround(candidate) === a) return candidate;
+    if (digits === 9 || Math.fround(candidate) === a) return decimalText(n, k, negative);
   }
   return undefined; // not reached: digits 9 returns
 }
 
 /**
+ * String(n·10^-k) (negated) for a whole n ≥ 1 of at most 15 digits, written from n's digits: the
+ * double nearest n·10^-k has no shorter decimal that parses to it (two decimals of ≤ 15 digits are
+ * further apart than a double's spacing), so its shortest text is those digits, placed as
+ * Number::toString places them (ECMA-262: plain from 1e-6 to 1e21, exponent form outside).
+ */
+function decimalText(n: number, k: number, negative: boolean): string {
+  let digits = String(n);
+  const point = digits.length - k; // value = 0.digits × 10^point
+  let end = digits.length;
+  while (digits.charCodeAt(end - 1) === 0x30) end--;
+  digits = digits.slice(0, end);
+  const sign = negative ? '-' : '';
+  if (digits.length <= point && point <= 21) return sign + digits + '0'.repeat(point - digits.length);
+  if (point > 0 && point <= 21) return `${sign}${digits.slice(0, point)}.${digits.slice(point)}`;
+  if (point > -6 && point <= 0) return `${sign}0.${'0'.repeat(-point)}${digits}`;
+  const e = point - 1, exponent = e < 0 ? `e-${-e}` : `e+${e}`;
+  return digits.length === 1 ? sign + digits + exponent : `${sign}${digits[0]}.${digits.slice(1)}${exponent}`;
+}
+
+/**
  * The decimal exponent e of a (a = m·10^e, 1 ≤ m < 10), or undefined outside 1e-14..1e15 (the
- * powers of ten float32Decimal uses must be exact: 10^0..10^22) or with m within about 1e-9 of 1 or 10.
+ * powers of ten float32Text uses must be exact: 10^0..10^22) or with m within about 1e-9 of 1 or 10.
  */
 function decimalExponent(a: number): number | undefined {
   if (!(a >= 1e-14 && a < 1e15)) return undefined;
