@@ -24,9 +24,11 @@ export interface DeformOptions {
 /**
  * The fewest vertices for which `ffd deform` uses worker threads when --threads is not given: below
  * it starting the pool (each worker loads and compiles the core) costs more than splitting the
- * evaluation saves, so the default would be slower than one thread. Measured with `npm run bench:cli`
- * and --threads 1 against --threads 2 on the bench's sphere as binary PLY (2-core VM, see docs/cli.md):
- * 2 threads were slower at 1M and at 4M vertices.
+ * evaluation saves, so the default would be slower than one thread. Measured as whole runs of
+ * `ffd deform --threads 1` against `--threads 2` on bench:cli's sphere (benchmark/cliMeshes.ts) as
+ * binary PLY with its 4³ Bernstein lattice, on the project's 2-core VM at load average 3–4:
+ * 0.89–0.94 s against 1.29–1.45 s at 1M vertices, 5.2–6.6 s against 5.5–8.0 s at 4M (the 10M-vertex
+ * PLY's peak RSS is lower with 2 threads, docs/cli.md). Rerun that comparison on a new machine.
  */
 export const MIN_PARALLEL_VERTICES = 8_000_000;
 
