@@ -12,7 +12,9 @@ const LONGEST_NUMBER = 24;
  * `bytes` with every changed value's span replaced by its formatted text (ASCII), every other
  * byte copied. Unchanged documents give `bytes` itself back.
  */
-export function patchNumberSpanBytes(bytes: Uint8Array, sets: readonly NumberSpans[]): Uint8Array {
+export function patchNumberSpanBytes(bytes: Uint8Array, allSets: readonly NumberSpans[]): Uint8Array {
+  // empty sets (an OBJ without normals) would only be looked at again for every value
+  const sets = allSets.filter((set) => set.values.length > 0);
   const cursor = sets.map(() => 0);
   // One output, no object per piece: a file with millions of changed numbers would otherwise hold
   // millions of subarray views at once. Sized for every number at its longest (pages never written
