@@ -8,8 +8,6 @@ import { blamingFile } from './cliFiles.js';
 import { commandFiles } from './commandFiles.js';
 import { formatOfArgument, readLattice } from './commandInputs.js';
 import { deformMesh, deformMeshWith } from '../io/deformMesh.js';
-import { ParallelEvaluator } from '../node/ParallelEvaluator.js';
-import { WorkerPoolError } from '../node/workerPool.js';
 import { loadMesh } from './meshFiles.js';
 import type { Lattice } from '../core/index.js';
 import type { MeshDocument } from '../io/meshDocument.js';
@@ -17,8 +15,27 @@ import type { MeshDocument } from '../io/meshDocument.js';
 export interface DeformOptions {
   lattice: string;
   out: string;
-  /** Worker threads for the evaluation; 1 (or a mesh too small to split) evaluates on the main thread. */
-  threads: number;
+  /**
+   * Worker threads for the evaluation; 1 (or a mesh too small to split) evaluates on the main
+   * thread. Not given: every core for meshes of MIN_PARALLEL_VERTICES or more, else 1.
+   */
+  threads?: number;
+}
+
+/**
+ * The fewest vertices for which `ffd deform` uses worker threads when --threads is not given: below
+ * it starting the pool (each worker loads and compiles the core) costs more than splitting the
+ * evaluation saves, so the default would be slower than one thread. Measured as whole runs of
+ * `ffd deform --threads 1` against `--threads 2` on bench:cli's sphere (benchmark/cliMeshes.ts) as
+ * binary PLY with its 4³ Bernstein lattice, on the project's 2-core VM at load average 3–4:
+ * 0.89–0.94 s against 1.29–1.45 s at 1M vertices, 5.2–6.6 s against 5.5–8.0 s at 4M (the 10M-vertex
+ * PLY's peak RSS is lower with 2 threads, docs/cli.md). Rerun that comparison on a new machine.
+ */
+export const MIN_PARALLEL_VERTICES = 8_000_000;
+
+/** The thread count `ffd deform` uses without --threads. */
+export function defaultThreads(vertices: number): number {
+  return vertices < MIN_PARALLEL_VERTICES ? 1 : availableParallelism();
 }
 
 /** Most --threads: a few per core; more would only start workers that wait (each costs memory). */
@@ -48,7 +65,8 @@ export async function runDeform(input: string, options: DeformOptions, output: C
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   // read -> deform -> write; a deformation that would overflow float64 names the input's vertex
-  await blamingFile(input, () => deform(lattice, mesh.document, options.threads, output));
+  const threads = options.threads ?? defaultThreads(mesh.document.positions.length / 3);
+  await blamingFile(input, () => deform(lattice, mesh.document, threads, output));
   await mesh.write(options.out, outFormat);
 }
 
@@ -58,6 +76,8 @@ export async function runDeform(input: string, options: DeformOptions, output: C
  */
 async function deform(lattice: Lattice, document: MeshDocument, threads: number, output: CliOutput): Promise<void> {
   if (threads === 1) { deformMesh(lattice, document); return; }
+  // loaded only here: a one-thread run never starts (or loads) the pool
+  const [{ ParallelEvaluator }, { WorkerPoolError }] = await Promise.all([import('../node/ParallelEvaluator.js'), import('../node/workerPool.js')]);
   const evaluator = new ParallelEvaluator({ threads });
   try {
     await deformMeshWith(lattice, document, (l, positions, normals, target) => evaluator.evaluate(l, positions, normals, target));

@@ -1,17 +1,14 @@
-// The commander program: options and help text for each command; the work is in *Command.ts.
+// The commander program: options and help text for each command; the work is in *Command.ts,
+// loaded when its command runs (fit, resample and match are not loaded by `ffd deform`).
 import { Command, Option } from 'commander';
 import { BASIS_KINDS, MAX_COUNT, MIN_COUNT } from '../core/index.js';
 import { MESH_EXTENSIONS } from '../io/meshFormat.js';
 import { defineBakeCommand } from './bakeCommand.js';
-import { runConvert } from './convertCommand.js';
-import { parseBasis, parseCounts, parsePadding } from './cliOptions.js';
+import { parseBasis, parseCounts, parseDamping, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
 import { availableParallelism } from 'node:os';
-import { maxThreads, parseThreads, runDeform } from './deformCommand.js';
-import { runFit } from './fitCommand.js';
-import { parseDamping, runMatch } from './matchCommand.js';
-import { runResample } from './resampleCommand.js';
+import { maxThreads, MIN_PARALLEL_VERTICES, parseThreads, runDeform } from './deformCommand.js';
 
 const MESHES = MESH_EXTENSIONS.join(' ');
 const COUNTS_HELP = `control points per axis, nx,ny,nz or one n for all (${MIN_COUNT}..${MAX_COUNT})`;
@@ -32,7 +29,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .argument('<input>', 'mesh or point file to deform')
     .requiredOption('-l, --lattice <file>', LATTICE_FILE)
     .requiredOption('-o, --out <file>', 'where to write the deformed file: same format as the input (.gltf <-> .glb allowed); may be the input')
-    .option('-t, --threads <n>', `worker threads for the evaluation, 1 to ${maxThreads()} (4 per core), same result bit for bit; at most one worker per 16384 vertices (default: the machine's cores, ${availableParallelism()} here; 1: no workers; if workers fail, one thread with a warning)`, parseThreads, availableParallelism())
+    .option('-t, --threads <n>', `worker threads for the evaluation, 1 to ${maxThreads()} (4 per core), same result bit for bit; at most one worker per 16384 vertices (default: the machine's cores, ${availableParallelism()} here, for meshes of ${MIN_PARALLEL_VERTICES} vertices or more, else 1; 1: no workers; if workers fail, one thread with a warning)`, parseThreads)
     .action((input: string, options) => runDeform(input, options, output));
 
   configure(program.command('fit'), 'ffd fit', output)
@@ -44,7 +41,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .option('--padding <fraction>', 'margin on every side, as a fraction of the bounding-box diagonal (default 0.05)', parsePadding)
     .option('--oriented', 'align the lattice with the principal axes of the points instead of the world axes')
     .requiredOption('-o, --out <file>', 'where to write the lattice: .json, or .prm for PyGeM')
-    .action((input: string, options) => runFit(input, options, output));
+    .action(async (input: string, options) => (await import('./fitCommand.js')).runFit(input, options, output));
 
   configure(program.command('resample'), 'ffd resample', output)
     .description('Change a lattice\'s resolution (and basis) keeping its deformation.')
@@ -52,13 +49,13 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .requiredOption('-c, --counts <counts>', COUNTS_HELP, parseCounts)
     .option('-b, --basis <basis>', `${BASIS_HELP}; default: the lattice's own`, parseBasis)
     .requiredOption('-o, --out <file>', 'where to write the new lattice: .json, or .prm for PyGeM (may be the input)')
-    .action((options) => runResample(options));
+    .action(async (options) => (await import('./resampleCommand.js')).runResample(options));
 
   configure(program.command('convert'), 'ffd convert', output)
     .description('Convert a lattice between latticework JSON and PyGeM\'s FFD parameter file (.prm), either way.\nA .prm holds a Bernstein lattice on a rotated box with points outside kept; anything else is refused.')
     .requiredOption('-l, --lattice <file>', LATTICE_FILE)
     .requiredOption('-o, --out <file>', 'where to write it: .json or .prm (not the input)')
-    .action((options) => runConvert(options));
+    .action(async (options) => (await import('./convertCommand.js')).runConvert(options));
 
   defineBakeCommand(configure(program.command('bake'), 'ffd bake', output), output);
   configure(program.command('match'), 'ffd match', output)
@@ -68,7 +65,7 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .option('--preserve-volume <mesh>', 'keep the enclosed volume of this closed mesh (.obj or .stl) as the input lattice deforms it')
     .option('--damping <lambda>', 'Tikhonov damping for ill-conditioned pairs (default 0: the exact minimum-norm answer)', parseDamping)
     .requiredOption('-o, --out <file>', 'where to write the new lattice: .prm for PyGeM, else .json (may be the input lattice)')
-    .action((options) => runMatch(options, output));
+    .action(async (options) => (await import('./matchCommand.js')).runMatch(options, output));
 
   return program;
 }
