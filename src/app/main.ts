@@ -5,6 +5,7 @@ import { adoptToolSettings, currentToolSettings } from './tools/toolSettings.js'
 import { createEditorToolbar } from './ui/editorToolbar.js';
 import { backendRequestFrom } from './scene/backendChoice.js';
 import { Panel } from './ui/panel.js';
+import { STATUS_HINT } from './keyboard/keyLabels.js';
 
 function byId<T extends HTMLElement>(id: string): T {
   const el = document.getElementById(id);
@@ -24,6 +25,7 @@ async function main(): Promise<void> {
 
   const autosave = new Autosave(() => (editor.doc
     ? toSavedState(editor.doc, editor.view, { ...editor.session.persisted(), tools: currentToolSettings(editor.transforms, editor.gizmo) }) : null));
+  byId('hint').textContent = STATUS_HINT; // names the keymap's help key
   const fileInput = byId<HTMLInputElement>('file-input');
   const latticeInput = byId<HTMLInputElement>('lattice-input');
 

@@ -2,6 +2,7 @@ import GUI, { type Controller } from 'lil-gui';
 import { BASIS_KINDS, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../../core/index.js';
 import { BUILTIN_MODELS } from '../assets/builtinModels.js';
 import type { FitSettings } from '../document/document.js';
+import { KEY_LABELS } from '../keyboard/keyLabels.js';
 import type { Axis } from '../shared/latticeEdits.js';
 import { addSurfaceFolder } from '../tools/surface/surfaceToolPanel.js';
 import type { SurfacePanelHost } from '../tools/surface/surfaceToolRoom.js';
@@ -141,11 +142,11 @@ export class Panel {
         if (stored) host.setSelectionCentroid(withComponent(stored, a as 0 | 1 | 2, v));
       }), TIPS.centre));
     });
-    tip(fs.add(p, 'boxMode').name('box select (B)').onChange((v: boolean) => host.setBoxMode(v)), TIPS.boxMode);
+    tip(fs.add(p, 'boxMode').name(KEY_LABELS.boxMode.label).onChange((v: boolean) => host.setBoxMode(v)), TIPS.boxMode);
     const rp = (kind: 'row' | 'plane', axis: Axis) => () => host.selectRowOrPlane(kind, axis);
     AXIS_LETTERS.forEach((l, a) => tip(fs.add({ f: rp('row', a as Axis) }, 'f').name(`Select row along ${l}`), TIPS.row(l)));
     AXIS_LETTERS.forEach((l, a) => tip(fs.add({ f: rp('plane', a as Axis) }, 'f').name(`Select plane ${l}`), TIPS.plane(l)));
-    tip(fs.add(p, 'mirror').name('mirror (M)').onChange((v: boolean) => host.setView({ mirror: v })), TIPS.mirror);
+    tip(fs.add(p, 'mirror').name(KEY_LABELS.mirror.label).onChange((v: boolean) => host.setView({ mirror: v })), TIPS.mirror);
     tip(fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => host.setView({ mirrorAxis: v })), TIPS.mirrorAxis);
 
     this.refreshSurface = addSurfaceFolder(gui, host.surface);
@@ -165,8 +166,8 @@ export class Panel {
     tip(fv.add(p, 'restGhost').name('rest lattice').onChange((v: boolean) => host.setView({ restGhost: v })), TIPS.restGhost);
     fv.add(p, 'pointSize', 4, 24, 1).name('point size').onChange((v: number) => host.setView({ pointSize: v }));
     fv.add(p, 'backend', [...BACKEND_NAMES]).name('backend').onChange((v: BackendName) => host.setBackend(v));
-    tip(fv.add({ frame: () => host.frame() }, 'frame').name('Frame lattice (F)'), TIPS.frame);
-    fv.add({ help: () => host.toggleHelp() }, 'help').name('Shortcuts (?)');
+    tip(fv.add({ frame: () => host.frame() }, 'frame').name(KEY_LABELS.frame.label), TIPS.frame);
+    fv.add({ help: () => host.toggleHelp() }, 'help').name(KEY_LABELS.help.label);
 
     fv.close();
     this.cue = place ? panelScrollCue(place.scroll, place.cue) : null;

@@ -1,5 +1,6 @@
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
+import { KEY_LABELS } from '../../keyboard/keyLabels.js';
 import { PRESERVE_EVERY_STEP_LIMIT } from '../../volume/volumePreserver.js';
 import type { FreeSetKind } from './surfaceTool.js';
 import type { SurfacePanelHost } from './surfaceToolRoom.js';
@@ -19,7 +20,7 @@ export function addSurfaceFolder(gui: GUI, host: SurfacePanelHost): () => void {
     free: labelOf(s.free), cells: s.cells, radius: s.radius, preserve: s.preserveVolume,
   };
   const f = gui.addFolder('Surface');
-  f.add(p, 'surfaceTool').name('surface tool (D)').onChange((v: boolean) => host.setSurfaceMode(v));
+  f.add(p, 'surfaceTool').name(KEY_LABELS.surfaceTool.label).onChange((v: boolean) => host.setSurfaceMode(v));
   f.add(p, 'free', Object.keys(FREE_LABELS)).name('free set').onChange((v: string) => host.setSurfaceSettings({ free: FREE_LABELS[v] ?? 'all' }));
   const cells = f.add(p, 'cells', 0, 4, 1).name('cells k').onFinishChange((v: number) => host.setSurfaceSettings({ cells: v }));
   const radius = f.add(p, 'radius', 0.05, 2, 0.05).name('radius (× lattice)').onFinishChange((v: number) => host.setSurfaceSettings({ radius: v }));

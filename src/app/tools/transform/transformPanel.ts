@@ -1,4 +1,5 @@
 import type GUI from 'lil-gui';
+import { KEY_LABELS } from '../../keyboard/keyLabels.js';
 import { FALLOFF_SHAPES, type FalloffShape } from '../../pointEdit/falloff.js';
 import type { LockAxis } from '../../pointEdit/locks.js';
 import { PIVOT_MODES, type Orientation, type PivotMode, type TransformSettings } from './transformSettings.js';
@@ -25,7 +26,7 @@ export function addTransformFolder(gui: GUI, host: TransformPanelHost): () => vo
   };
   const f = gui.addFolder('Transform');
   const set = (changes: Partial<TransformSettings>) => { Object.assign(host.settings, changes); host.settingsChanged(); };
-  f.add(p, 'proportional').name('proportional (O)').onChange((v: boolean) => set({ proportional: v }));
+  f.add(p, 'proportional').name(KEY_LABELS.proportional.label).onChange((v: boolean) => set({ proportional: v }));
   f.add(p, 'falloff', [...FALLOFF_SHAPES]).name('falloff').onChange((v: FalloffShape) => set({ falloff: v }));
   const radius = f.add(p, 'radius', 0.001, 100).name('falloff radius').decimals(3)
     .onFinishChange((v: number) => { if (v > 0) set({ radius: v }); });
@@ -33,7 +34,7 @@ export function addTransformFolder(gui: GUI, host: TransformPanelHost): () => vo
   f.add(p, 'pivot', [...PIVOT_MODES]).name('pivot').onChange((v: PivotMode) => set({ pivot: v }));
   f.add(p, 'orientation', ['world', 'local']).name('gizmo axes').onChange((v: Orientation) => set({ orientation: v }));
   const locks = (['lockX', 'lockY', 'lockZ'] as const).map((key, axis) =>
-    f.add(p, key).name(`lock ${'xyz'[axis]} (Alt+${'XYZ'[axis]})`).onChange((v: boolean) => host.setLock(axis as LockAxis, v)));
+    f.add(p, key).name(KEY_LABELS[key].label).onChange((v: boolean) => host.setLock(axis as LockAxis, v)));
   f.close();
   return () => {
     Object.assign(p, {
