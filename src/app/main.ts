@@ -46,7 +46,7 @@ async function main(): Promise<void> {
     openImport: () => fileInput.click(),
     openLoadLattice: () => latticeInput.click(),
     exportAs: (f) => editor.files.exportAs(f),
-    saveLattice: () => editor.files.saveLattice(),
+    saveLattice: (format) => editor.files.saveLattice(format),
     newDocument: () => editor.session.newDocument(),
     hasEdits: () => editor.session.hasEdits(),
     undo: () => void editor.undo(),
@@ -99,8 +99,8 @@ async function main(): Promise<void> {
     drop.hidden = true;
     const file = e.dataTransfer?.files?.[0];
     if (!file) return;
-    if (/\.json$/i.test(file.name)) {
-      // a dropped lattice file (Save lattice) is loaded onto the current model
+    if (/\.(json|prm)$/i.test(file.name)) {
+      // a dropped lattice file (Save lattice, PyGeM's .prm) is loaded onto the current model
       void file.text().then((text) => editor.structure.loadText(file.name, text),
         (error) => editor.overlays.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`));
     } else {

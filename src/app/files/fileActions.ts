@@ -1,5 +1,5 @@
 import type * as THREE from 'three';
-import { stringifyLattice, type Lattice } from '../../core/index.js';
+import { prmLosses, stringifyLattice, stringifyLatticeFile, type Lattice, type LatticeFileFormat } from '../../core/index.js';
 import { ExportCancelled, exportModel, type ExportFormat, type ExportProgress } from '../export/exportModel.js';
 import { modelLabel } from '../document/document.js';
 import { errorText } from '../shared/errorText.js';
@@ -63,8 +63,20 @@ export class FileActions {
     }
   }
 
-  saveLattice(): void {
-    download(new Blob([stringifyLattice(this.host.lattice())], { type: 'application/json' }), 'lattice.json');
-    this.events.emit('status', 'Saved lattice.json');
+  /**
+   * Downloads the lattice as lattice.json, or as PyGeM's lattice.prm; a lattice a .prm cannot hold
+   * (another basis, outside mode, a sheared frame) downloads nothing and the error says what it would lose.
+   */
+  saveLattice(format: LatticeFileFormat = 'json'): void {
+    const name = `lattice.${format}`;
+    const lattice = this.host.lattice();
+    const losses = format === 'prm' ? prmLosses(lattice) : [];
+    if (losses.length > 0) {
+      this.events.emit('error', `${name}: a PyGeM .prm cannot hold this lattice: it would lose ${losses.join('; ')}. Save lattice writes all of it as .json`);
+      return;
+    }
+    const type = format === 'prm' ? 'text/plain' : 'application/json';
+    download(new Blob([stringifyLatticeFile(name, lattice)], { type }), name);
+    this.events.emit('status', `Saved ${name}`);
   }
 }

@@ -1,4 +1,4 @@
-import { fitLattice, parseLattice, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../../core/index.js';
+import { fitLattice, parseLatticeFile, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../../core/index.js';
 import { errorText } from '../shared/errorText.js';
 import { changeBasis, changeOutside, changeResolution, resetLattice, type Axis } from '../shared/latticeEdits.js';
 import { EDITOR_MAX_COUNT, type FitSettings } from '../document/document.js';
@@ -69,11 +69,11 @@ export class StructureEdits {
     });
   }
 
-  /** Loads a lattice file; errors name the file and leave the current lattice untouched. */
+  /** Loads a lattice file (.prm by its name, else JSON); errors name the file and leave the current lattice untouched. */
   loadText(fileName: string, text: string): void {
     let next: Lattice;
     try {
-      next = parseLattice(text, fileName);
+      next = parseLatticeFile(fileName, text);
       // the file format allows 64 per axis (the CLI takes them); the editor's panel, picking and
       // undo snapshots are sized for 16
       const big = next.counts.findIndex((n) => n > EDITOR_MAX_COUNT);

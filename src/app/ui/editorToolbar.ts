@@ -1,3 +1,4 @@
+import type { LatticeFileFormat } from '../../core/index.js';
 import type { ExportFormat } from '../export/exportModel.js';
 import type { GizmoMode } from '../tools/gizmo/gizmo.js';
 import { confirmDialog } from '../widgets/confirmDialog.js';
@@ -10,7 +11,7 @@ export interface ToolbarHost {
   openImport(): void;
   openLoadLattice(): void;
   exportAs(format: ExportFormat): Promise<void>;
-  saveLattice(): void;
+  saveLattice(format?: LatticeFileFormat): void;
   /** Replaces the document by the default one (one undo step). */
   newDocument(): Promise<void>;
   /** Whether "New" would throw away work (asks first). */
@@ -50,7 +51,8 @@ export function editorToolbarItems(host: ToolbarHost, dialogParent: HTMLElement)
     items.push({ group: 'file', label: name, ariaLabel: `Export ${name}`, title: `Export the deformed model as ${name} (downloads <model>-deformed.${f})`, run: () => void host.exportAs(f) });
   }
   items.push({ group: 'file', label: 'Save lattice', title: 'Download the lattice as lattice.json (ffd deform reads it)', run: () => host.saveLattice() });
-  items.push({ group: 'file', label: 'Load lattice…', title: 'Load a lattice .json onto this model (one undo step)', run: () => host.openLoadLattice() });
+  items.push({ group: 'file', label: 'Save .prm', title: 'Download the lattice as PyGeM\'s lattice.prm (Bernstein, outside kept, a right-angled box)', run: () => host.saveLattice('prm') });
+  items.push({ group: 'file', label: 'Load lattice…', title: 'Load a lattice .json or PyGeM .prm onto this model (one undo step)', run: () => host.openLoadLattice() });
   const undoKey = keyText('undo');
   items.push({
     group: 'file', label: 'New', title: `Start over with the teapot (one undo step: ${undoKey} brings your work back)`,

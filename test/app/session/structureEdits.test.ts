@@ -1,5 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { fitLattice, Lattice, stringifyLattice } from '../../../src/core/index.js';
+import { fitLattice, Lattice, parsePrm, stringifyLattice, stringifyPrm } from '../../../src/core/index.js';
+import { renderPrm } from '../../core/prm/prmStyles.js';
+import { PYGEM_CASES } from '../../core/prm/prmCases.js';
 import { StructureEdits, type StructureHost } from '../../../src/app/session/structureEdits.js';
 import { JobQueue } from '../../../src/app/jobs/jobQueue.js';
 import { createEditorEvents } from '../../../src/app/events/editorEvents.js';
@@ -70,6 +72,21 @@ describe('StructureEdits', () => {
     edits.loadText('ok.json', stringifyLattice(new Lattice({ counts: [3, 3, 3], frame: before.frame })));
     await jobs.idle();
     expect(log.slice(2)).toEqual(['replace Load lattice', 'frame', 'status Loaded lattice from ok.json']);
+  });
+
+  it('a .prm (by its name) is read as PyGeM\'s parameter file; a broken one is refused naming the file', async () => {
+    const { state, log, jobs, edits } = setup();
+    const text = renderPrm(PYGEM_CASES[1]!.params, 'pygem2');
+    edits.loadText('wing.PRM', text);
+    await jobs.idle();
+    expect(log).toEqual(['replace Load lattice', 'frame', 'status Loaded lattice from wing.PRM']);
+    expect(stringifyPrm(state.lattice)).toBe(stringifyPrm(parsePrm(text, 'wing.PRM')));
+    expect(state.lattice.counts).toEqual(PYGEM_CASES[1]!.params.n);
+    const before = state.lattice;
+    edits.loadText('broken.prm', '[Box info]\nn control points x: 0\n');
+    await jobs.idle();
+    expect(state.lattice).toBe(before);
+    expect(log.at(-1)).toMatch(/^error broken\.prm: /);
   });
 
   it('a failed rebind is reported with the edit name', async () => {
