@@ -145,9 +145,9 @@ export class Editor {
     this.points = new PointEditor({
       lattice: () => this.lattice, mirrorAxis: () => this.viewStyle.mirrorAxis, locks: () => this.transforms.locks,
       moved: (indices) => { events.emit('latticeMoved', indices); this.surface.pointEditStep(indices); events.emit('renderRequested'); },
-      finish: (label) => {
+      finish: (label, changed) => {
         this.surface.pointEditDone();
-        this.animation.timeline.edited(); // on a key: that key; between keys: auto-key or "not keyed"
+        if (changed) events.emit('pointsEdited'); // on a key: that key; between keys: auto-key or "not keyed"
         const ms = this.bound.deformPending();
         commit(label);
         return ms;

@@ -28,8 +28,9 @@ export interface AnimationHost {
 
 /**
  * The timeline and everything around it: the animation with its playhead (Timeline), the strip under
- * the view, the onion skin, and the animation files (save, load, animated GLB). The editor keeps one and
- * calls `timeline.edited()` / `timeline.follow()` on its edit paths and `timeline.tick()` once a frame.
+ * the view, the onion skin, and the animation files (save, load, animated GLB). The editor keeps one,
+ * announces every point edit on the hub (`pointsEdited`, which the timeline takes), and calls
+ * `timeline.follow()` on structure edits and `timeline.tick()` once a frame.
  */
 export class AnimationRoom implements TimelineStripHost {
   readonly timeline: Timeline;

@@ -20,8 +20,21 @@ export interface EditorEvents {
   status: string;
   /** A one-line failure for the person (the message line, as an error). */
   error: string;
+  /**
+   * A one-line warning (the message line, marked): no plain `status` of the same task replaces it, so a
+   * tool's own "done" after the edit cannot hide what the edit did not do.
+   */
+  warning: string;
   /** The view needs a new frame (drawn on the next animation frame, once however often asked). */
   renderRequested: void;
+  /**
+   * An edit that changed control points of the live lattice is complete, its undo step next: the timeline
+   * makes it the key under the playhead, auto-keys it, or warns that it is not keyed. Every way of editing
+   * points emits it: PointEditor's drags and one-step edits (pointer, gizmo, modal G/R/S, the centre
+   * fields), the surface tool's drag; Reset and a loaded lattice of the same shape reach the timeline
+   * through `structureEdited`.
+   */
+  pointsEdited: void;
   /** These control points of the live lattice moved (the bound model tells the deformer on its next update). */
   latticeMoved: readonly number[];
   /** A model or a lattice of another structure came in (the bound model's): style it before its first deform. */

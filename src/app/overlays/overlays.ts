@@ -11,7 +11,7 @@ export interface OverlayElements {
   helpParent: HTMLElement;
 }
 
-/** The text over the canvas: the status line (it shows every `status` and `error`), the stats line and the `?` help. */
+/** The text over the canvas: the status line (it shows every `status`, `warning` and `error`), the stats line and the `?` help. */
 export class Overlays {
   readonly message: MessageLine;
   readonly stats: StatsOverlay;
@@ -23,6 +23,7 @@ export class Overlays {
     this.help = new HelpOverlay(elements.helpParent);
     events.on('status', (text) => this.message.show(text));
     events.on('error', (text) => this.message.error(text));
+    events.on('warning', (text) => this.message.warn(text));
   }
 
   /** Shows `text` as "working" in both lines, lets the browser paint it, then runs the blocking `job`. */

@@ -11,8 +11,11 @@ export interface PointEditHost {
   locks?(): Uint8Array | null;
   /** These control points moved: the deformer is told them (on the next frame). */
   moved(indices: readonly number[]): void;
-  /** The edit is complete: deform what is pending now and record one undo step. Returns the core ms. */
-  finish(label: string): number;
+  /**
+   * The edit is complete: deform what is pending now and record one undo step. `changed`: some point is
+   * not where it was at begin (false for a cancel or a no-op). Returns the core ms.
+   */
+  finish(label: string, changed: boolean): number;
 }
 
 export interface BeginOptions {
@@ -114,8 +117,9 @@ export class PointEditor {
     const lattice = this.host.lattice();
     const touched = this.touched();
     const size = Math.max(...lattice.frame.axes.map((a) => Math.hypot(a[0], a[1], a[2])));
-    if (maxChange(lattice, touched, this.start) <= NOOP_RELATIVE * size) this.restore(touched);
-    this.host.finish(label);
+    const noop = maxChange(lattice, touched, this.start) <= NOOP_RELATIVE * size;
+    if (noop) this.restore(touched);
+    this.host.finish(label, !noop);
   }
 
   /** Abandons the drag: every point it wrote gets its exact start position back; no undo step. */
@@ -123,7 +127,7 @@ export class PointEditor {
     if (!this.dragging) return;
     this.dragging = false;
     this.restore(this.touched());
-    this.host.finish('Cancel');
+    this.host.finish('Cancel', false);
   }
 
   /** Moves `indices` by `delta` as one undo step (mirrored if asked, locks kept); returns the core ms. */
@@ -132,7 +136,7 @@ export class PointEditor {
     this.dragging = false;
     const m = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, delta[0], delta[1], delta[2], 1];
     this.report(transformWeighted(this.host.lattice(), indices, this.start, m, { mirrorAxis: this.host.mirrorAxis() }));
-    return this.host.finish(label);
+    return this.host.finish(label, maxChange(this.host.lattice(), this.touched(), this.start) > 0);
   }
 
   /** Numeric entry: moves `indices` so their centroid lands at `target` (nothing when it is there). */

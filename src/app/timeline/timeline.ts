@@ -43,10 +43,14 @@ export class Timeline {
 
   private readonly events: EditorEventHub;
 
-  /** Emits `status` / `error`, and `timelineChanged` whenever what the strip shows changed. */
+  /**
+   * Emits `status` / `warning` / `error`, and `timelineChanged` whenever what the strip shows changed;
+   * every completed point edit (`pointsEdited`) goes through `edited`.
+   */
   constructor(host: TimelineHost, events: EditorEventHub) {
     this.host = host;
     this.events = events;
+    events.on('pointsEdited', () => this.edited());
   }
 
   get animation(): LatticeAnimation | null {
@@ -229,8 +233,9 @@ export class Timeline {
   }
 
   /**
-   * A point edit completed (before its undo step is recorded): on a key it is that key, between keys
-   * auto-key inserts one, else it is shown but not keyed (the message says so).
+   * A point edit completed (before its undo step is recorded; `pointsEdited`, or a same-shape structure
+   * edit): on a key it is that key, between keys auto-key inserts one, else it is shown but not keyed
+   * (a warning says so, which the editing tool's own "done" of the same task does not replace).
    */
   edited(): void {
     const lattice = this.host.lattice();
@@ -249,7 +254,7 @@ export class Timeline {
       if (what === 'autokey') this.events.emit('status', `Auto-key: key set at ${formatTime(t, this.fps)}`);
       this.events.emit('timelineChanged');
     } else if (what === 'unkeyed') {
-      this.events.emit('status', `Not keyed: the playhead is between keys. Press K to key this pose; scrubbing or playing discards it (or turn on auto-key)`);
+      this.events.emit('warning', `Not keyed: the playhead is between keys. Press K to key this pose; scrubbing or playing discards it (or turn on auto-key)`);
     }
   }
 

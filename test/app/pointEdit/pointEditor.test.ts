@@ -7,18 +7,46 @@ function setup(mirror: Axis | null = null) {
   const lattice = new Lattice({ counts: [3, 3, 3], frame: { origin: [0, 0, 0], axes: [[2, 0, 0], [0, 2, 0], [0, 0, 2]] } });
   const moved: number[][] = [];
   const finished: string[] = [];
+  const changed: boolean[] = [];
   const editor = new PointEditor({
     lattice: () => lattice,
     mirrorAxis: () => mirror,
     moved: (indices) => moved.push([...indices]),
-    finish: (label) => { finished.push(label); return 1.5; },
+    finish: (label, didChange) => { finished.push(label); changed.push(didChange); return 1.5; },
   });
-  return { lattice, moved, finished, editor };
+  return { lattice, moved, finished, changed, editor };
 }
 
 const translate = (x: number, y: number, z: number) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, x, y, z, 1];
 
 describe('PointEditor', () => {
+  it('tells finish whether the edit changed a point: a drag and a move did; a cancel, a no-op drag and a locked move did not', () => {
+    const { lattice, changed, editor } = setup();
+    const i = lattice.index(1, 1, 1);
+    editor.begin([i]);
+    editor.preview(translate(0.2, 0, 0));
+    editor.end('Move points');
+    editor.begin([i]);
+    editor.preview(translate(0.2, 0, 0));
+    editor.cancel();
+    editor.begin([i]);
+    editor.preview(translate(1e-12, 0, 0)); // a click on the gizmo: float noise
+    editor.end('Move points');
+    editor.move([i], [0, 0.1, 0]);
+    expect(changed).toEqual([true, false, false, true]);
+  });
+
+  it('a move along a locked axis changes nothing and says so', () => {
+    const lattice = new Lattice({ counts: [2, 2, 2], frame: { origin: [0, 0, 0], axes: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] } });
+    const changed: boolean[] = [];
+    const editor = new PointEditor({
+      lattice: () => lattice, mirrorAxis: () => null, locks: () => new Uint8Array(8).fill(0b111),
+      moved: () => {}, finish: (_label, didChange) => { changed.push(didChange); return 0; },
+    });
+    editor.move([3], [0.5, 0, 0]);
+    expect(changed).toEqual([false]);
+  });
+
   it('a drag sets points to their start positions times the matrix and reports exactly what it wrote', () => {
     const { lattice, moved, finished, editor } = setup();
     const i = lattice.index(1, 1, 1);

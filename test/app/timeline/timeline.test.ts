@@ -5,10 +5,11 @@ import { createEditorEvents } from '../../../src/app/events/editorEvents.js';
 
 function setup() {
   const live = { lattice: new Lattice({ frame: { origin: [0, 0, 0], axes: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] }, counts: [2, 2, 2] }) };
-  const log = { commits: [] as string[], status: [] as string[], errors: [] as string[], posed: 0 };
+  const log = { commits: [] as string[], status: [] as string[], warnings: [] as string[], errors: [] as string[], posed: 0 };
   const events = createEditorEvents();
   events.on('status', (t) => log.status.push(t));
   events.on('error', (t) => log.errors.push(t));
+  events.on('warning', (t) => log.warnings.push(t));
   const timeline = new Timeline({
     lattice: () => live.lattice,
     posed: () => { log.posed++; },
@@ -19,10 +20,27 @@ function setup() {
     const [x, y, z] = live.lattice.getPoint(i);
     live.lattice.setPoint(i, [x, y + dy, z]);
   };
-  return { live, log, timeline, nudge };
+  return { live, log, timeline, nudge, events };
 }
 
 describe('Timeline', () => {
+  it('every point edit announced on the hub (pointsEdited) reaches it: on a key it edits the key, between keys it warns', () => {
+    const { live, log, timeline, nudge, events } = setup();
+    timeline.setKey();
+    timeline.setTime(1);
+    timeline.setKey();
+    timeline.setTime(1);
+    nudge(2, 0.3);
+    events.emit('pointsEdited');
+    expect(Array.from(timeline.animation!.keys[1]!.points)).toEqual(Array.from(live.lattice.points));
+    timeline.setTime(0.5);
+    nudge(2, 0.3);
+    events.emit('pointsEdited');
+    expect(timeline.animation!.keys).toHaveLength(2);
+    expect(log.warnings).toHaveLength(1);
+    expect(log.warnings[0]).toMatch(/^Not keyed: the playhead is between keys/);
+  });
+
   it('K keys the live lattice at the playhead (snapped to a frame), one undo step each', () => {
     const { live, log, timeline, nudge } = setup();
     timeline.setKey();
@@ -50,7 +68,7 @@ describe('Timeline', () => {
     nudge(1, 0.4);
     timeline.edited();
     expect(timeline.animation!.keys).toHaveLength(2);
-    expect(log.status.at(-1)).toMatch(/Not keyed/);
+    expect(log.warnings.at(-1)).toMatch(/Not keyed/);
     timeline.setTime(0.5); // a scrub puts the animation's pose back
     expect(Array.from(live.lattice.points)).toEqual(before);
 

@@ -96,7 +96,7 @@ export class SurfaceRoom implements SurfacePanelHost {
       mesh: () => room.mesh,
       closed: () => room.readout.isClosed,
       moved: (i) => events.emit('latticeMoved', Array.from(i)),
-      finish: (label) => host.commit(label),
+      finish: (label) => { events.emit('pointsEdited'); host.commit(label); }, // the timeline keys it or warns
       flush: () => host.flush(),
       pinsChanged: (label) => { room.updateMarkers(); host.commit(label); events.emit('changed'); },
       requestRender: () => events.emit('renderRequested'),
