@@ -19,6 +19,11 @@ export interface LatticeworkHook {
   controlPointToScreen(i: number): [number, number];
   selection(): number[];
   deformedPositions(): number[];
+  /**
+   * What a reader (hover, export) sees of the model now: the deformer's vertex count, how many deformed
+   * positions it reads back, and the vertices the scene's meshes hold (one consistent model: all equal).
+   */
+  modelReadCheck(): { vertices: number; positions: number; scene: number };
   expectedPositions(): number[];
   latticeJson(): string;
   modelInfo(): { name: string; vertices: number; meshes: number };
@@ -106,6 +111,14 @@ function createTestHook(editor: Editor): LatticeworkHook {
     },
     selection: () => editor.selection.toArray(),
     deformedPositions: () => Array.from(editor.model?.deformer.deformedPositionsInRoot() ?? []),
+    modelReadCheck: () => {
+      const m = editor.model;
+      if (!m) return { vertices: 0, positions: 0, scene: 0 };
+      const positions = m.deformer.deformedPositionsInRoot().length / 3;
+      let scene = 0;
+      for (const { mesh } of m.sources) scene += mesh.geometry.getAttribute('position')?.count ?? 0;
+      return { vertices: m.deformer.vertexCount, positions, scene };
+    },
     expectedPositions: () => {
       const out: number[] = [];
       const rest = editor.model?.deformer.restPositionArrays() ?? [];

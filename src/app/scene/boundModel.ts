@@ -4,7 +4,7 @@ import type { DeformBackend } from '../../three/DeformBackend.js';
 import type { DeformResult } from '../../three/ObjectDeformer.js';
 import type { EditorEventHub } from '../events/editorEvents.js';
 import { disposeSceneModel, type SceneModel } from '../model/sceneModel.js';
-import { applySubdivision } from '../scene/loadModel.js';
+import { applySubdivision, disposePrepared, swapInSubdivision, type PreparedSubdivision } from '../scene/loadModel.js';
 import { settleOffThread } from '../jobs/settleOffThread.js';
 import { PendingChanges } from '../pointEdit/pendingChanges.js';
 import { PREPARE_IN_WORKER_VERTICES, prepareInWorker } from './prepare/prepareInWorker.js';
@@ -65,23 +65,32 @@ export class BoundModel {
   }
 
   /**
-   * `rebind` with the browser getting a turn between binding, restyling (the surface tool's triangles) and
-   * the first evaluation, so a big model's rebind is several tasks instead of one.
+   * Puts a prepared subdivision of the model in. The bind worker's part (the GPU backend's local
+   * coordinates) runs first while the scene keeps the old geometry and its bound deformer; then, in one
+   * task, the new geometry and deformer go in, are bound, styled and evaluated, so anything that reads
+   * the model in between (hover, export) sees one consistent model. The GPU backend's CPU shape follows
+   * on workers (a read before that evaluates it on the page).
    */
-  async rebindInSteps(lattice: Lattice, pause: () => Promise<void>): Promise<void> {
-    this.current = lattice;
-    const deformer = this.scenemodel?.deformer;
-    if (deformer && deformer.vertexCount >= PREPARE_IN_WORKER_VERTICES && typeof Worker !== 'undefined') {
-      // the GPU backend's local coordinates in a worker (against this lattice's exact JSON round trip)
-      const { hints } = await prepareInWorker(deformer, stringifyLattice(lattice), undefined, () => new Error('cancelled'));
-      await pause();
-      deformer.bind(lattice, hints);
-    } else deformer?.bind(lattice);
-    await pause();
-    if (this.scenemodel) await settleOffThread(this.scenemodel.deformer);
+  async installSubdivision(prepared: PreparedSubdivision, pause: () => Promise<void>): Promise<void> {
+    const model = this.scenemodel;
+    if (!model || !this.current) { if (model) disposePrepared(model, prepared); return; }
+    let hints;
+    try {
+      if (prepared.deformer.vertexCount >= PREPARE_IN_WORKER_VERTICES && typeof Worker !== 'undefined') {
+        // against the live lattice's exact JSON round trip; point edits meanwhile do not change local coordinates
+        ({ hints } = await prepareInWorker(prepared.deformer, stringifyLattice(this.current), undefined, () => new Error('cancelled')));
+        await pause();
+      }
+    } catch (error) {
+      disposePrepared(model, prepared);
+      throw error;
+    }
+    swapInSubdivision(model, prepared);
+    model.deformer.bind(this.lattice, hints);
     this.events.emit('modelInstalled');
-    await pause();
     this.deformAll();
+    await pause();
+    await settleOffThread(model.deformer);
   }
 
   /**

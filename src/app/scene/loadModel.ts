@@ -55,21 +55,66 @@ export function createSceneModel(ref: ModelRef, content: THREE.Object3D, subdivi
 /**
  * Puts (subdivided) rest geometry on every mesh and returns a fresh, unbound deformer for it.
  * `ready` holds results already computed (in a worker) per rest geometry; each is used once.
+ * For the synchronous paths (the caller binds in the same task); see prepareSubdivision otherwise.
  */
 export function applySubdivision(model: SceneModel, level: number, backend: DeformBackend,
   ready?: Map<THREE.BufferGeometry, THREE.BufferGeometry>): ObjectDeformer {
-  const old = new Set<THREE.BufferGeometry>();
+  swapInSubdivision(model, prepareSubdivision(model, level, backend, ready));
+  return model.deformer;
+}
+
+/** A model's (subdivided) geometry and an unbound deformer over it, made beside the scene's. */
+export interface PreparedSubdivision {
+  readonly level: number;
+  /** One per model source, in order. */
+  readonly geometries: readonly THREE.BufferGeometry[];
+  readonly deformer: ObjectDeformer;
+}
+
+/**
+ * Makes the geometry for `level` and a deformer over it without changing what the scene shows: the
+ * meshes hold the new geometry only while the deformer reads them, in this call, and get their own back.
+ * Until swapInSubdivision the model keeps its geometry and its bound deformer (readers see one model).
+ */
+export function prepareSubdivision(model: SceneModel, level: number, backend: DeformBackend,
+  ready?: Map<THREE.BufferGeometry, THREE.BufferGeometry>): PreparedSubdivision {
+  const shown = model.sources.map(({ mesh }) => mesh.geometry);
   for (const { mesh, rest } of model.sources) {
-    if (mesh.geometry !== rest) old.add(mesh.geometry);
     const done = ready?.get(rest);
     ready?.delete(rest);
     mesh.geometry = done ?? (level > 0 ? subdivideGeometry(rest, level) : backend.inShader ? sharingArrays(rest) : rest.clone());
   }
-  for (const g of old) g.dispose();
-  model.subdivision = level;
+  // the deformer may give a mesh its own copy of a shared geometry: what the meshes hold after it is the result
+  let deformer: ObjectDeformer | undefined;
+  try {
+    deformer = new ObjectDeformer(model.root, backend);
+    return { level, geometries: model.sources.map(({ mesh }) => mesh.geometry), deformer };
+  } catch (error) {
+    for (const { mesh } of model.sources) if (!shown.includes(mesh.geometry)) mesh.geometry.dispose();
+    throw error;
+  } finally {
+    model.sources.forEach(({ mesh }, i) => { mesh.geometry = shown[i]!; });
+  }
+}
+
+/** Swaps a prepared subdivision in (synchronously): its geometry on the meshes, its deformer (unbound) the model's. */
+export function swapInSubdivision(model: SceneModel, prepared: PreparedSubdivision): void {
+  const old = new Set<THREE.BufferGeometry>();
+  model.sources.forEach(({ mesh, rest }, i) => {
+    if (mesh.geometry !== rest) old.add(mesh.geometry);
+    mesh.geometry = prepared.geometries[i]!;
+  });
+  for (const g of old) if (!prepared.geometries.includes(g)) g.dispose();
+  model.subdivision = prepared.level;
   model.deformer?.dispose();
-  model.deformer = new ObjectDeformer(model.root, backend);
-  return model.deformer;
+  model.deformer = prepared.deformer;
+}
+
+/** Frees a prepared subdivision that is not going in (a failed bind). */
+export function disposePrepared(model: SceneModel, prepared: PreparedSubdivision): void {
+  prepared.deformer.dispose();
+  const keep = new Set<THREE.BufferGeometry>(model.sources.flatMap(({ mesh, rest }) => [mesh.geometry, rest]));
+  for (const g of new Set(prepared.geometries)) if (!keep.has(g)) g.dispose();
 }
 
 /**

@@ -10,7 +10,7 @@ import { SubdivisionCancelled, subdivideSourcesInWorker } from '../assets/subdiv
 import { errorText } from '../shared/errorText.js';
 import { copyPoints } from '../shared/latticeEdits.js';
 import { disposeSceneModel, type SceneModel } from '../model/sceneModel.js';
-import { applySubdivision, prepareSceneModel } from '../scene/loadModel.js';
+import { applySubdivision, prepareSceneModel, prepareSubdivision } from '../scene/loadModel.js';
 import type { BoundModel } from '../scene/boundModel.js';
 import { DEFAULT_MODEL, documentDiff, sameModel, type EditorDocument, type FitSettings, type ModelRef } from '../document/document.js';
 import type { DocumentHistory } from '../document/documentHistory.js';
@@ -144,10 +144,11 @@ export class SceneLoader {
     try {
       const ready = await subdivideWithProgress(h, model, level);
       await h.working(`Subdividing (level ${level})…`, async () => {
-        // the arrays came from the worker: wrapping them is cheap; binding and restyling get a task each
-        applySubdivision(model, level, h.backend, ready);
+        // the arrays came from the worker: wrapping them is cheap; the scene keeps the old geometry and its
+        // bound deformer until the new ones are bound, then swaps them in within one task
+        const prepared = prepareSubdivision(model, level, h.backend, ready);
         await yieldToBrowser();
-        await h.bound.rebindInSteps(h.bound.lattice, yieldToBrowser);
+        await h.bound.installSubdivision(prepared, yieldToBrowser);
         this.events.emit('sizesChanged');
       });
       h.docs.commit('Subdivision');

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import { fitLattice } from '../../../src/core/index.js';
 import { disposeSceneModel } from '../../../src/app/model/sceneModel.js';
-import { applySubdivision, createSceneModel, loadModelContent } from '../../../src/app/scene/loadModel.js';
+import { applySubdivision, createSceneModel, loadModelContent, prepareSubdivision, swapInSubdivision } from '../../../src/app/scene/loadModel.js';
 import { CpuDeformBackend } from '../../../src/three/DeformBackend.js';
 import { moveControlPoints } from '../../../src/app/shared/latticeEdits.js';
 
@@ -59,5 +59,41 @@ describe('prepareSceneModel and Cancel', () => {
       .rejects.toBeInstanceOf(ImportCancelled);
     expect(texts.some((t) => t.startsWith('Fitting'))).toBe(true);
     expect(texts.some((t) => t.startsWith('Binding'))).toBe(false);
+  });
+
+  it('a prepared subdivision leaves the scene on the old geometry and bound deformer until it is swapped in', async () => {
+    const backend = new CpuDeformBackend();
+    const model = createSceneModel({ kind: 'builtin', name: 'box' }, await loadModelContent({ kind: 'builtin', name: 'box' }), 0, backend);
+    const lattice = fitLattice(model.deformer.restPositionsInRoot(), { counts: [3, 3, 3] });
+    model.deformer.bind(lattice);
+    moveControlPoints(lattice, [lattice.index(2, 2, 2)], [0.3, 0.2, 0.1]);
+    model.deformer.deform(lattice, true);
+    const oldDeformer = model.deformer;
+    const shown = model.sources.map((s) => s.mesh.geometry);
+    const before = Array.from(oldDeformer.deformedPositionsInRoot());
+
+    const prepared = prepareSubdivision(model, 1, backend);
+    // nothing a reader sees changed: the same geometry objects, the same bound deformer, the same shape
+    expect(model.sources.map((s) => s.mesh.geometry)).toEqual(shown);
+    expect(model.deformer).toBe(oldDeformer);
+    expect(model.subdivision).toBe(0);
+    expect(Array.from(model.deformer.deformedPositionsInRoot())).toEqual(before);
+    expect(prepared.deformer.vertexCount).toBeGreaterThan(oldDeformer.vertexCount);
+    expect(prepared.geometries.every((g) => !shown.includes(g))).toBe(true);
+
+    swapInSubdivision(model, prepared);
+    expect(model.sources.map((s) => s.mesh.geometry)).toEqual(prepared.geometries);
+    expect(model.deformer).toBe(prepared.deformer);
+    expect(model.subdivision).toBe(1);
+    model.deformer.bind(lattice);
+    model.deformer.deform(lattice, true);
+    const got = model.deformer.deformedPositionsInRoot();
+    const rest = model.deformer.restPositionsInRoot();
+    expect(got.length).toBe(3 * model.deformer.vertexCount);
+    for (let i = 0; i < rest.length; i += 3 * 31) {
+      const e = lattice.evaluate([rest[i]!, rest[i + 1]!, rest[i + 2]!]);
+      for (let c = 0; c < 3; c++) expect(got[i + c]).toBeCloseTo(e[c]!, 4);
+    }
+    disposeSceneModel(model);
   });
 });
