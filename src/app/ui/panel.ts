@@ -149,10 +149,15 @@ export class Panel {
     tip(fs.add(p, 'mirror').name(KEY_LABELS.mirror.label).onChange((v: boolean) => host.setView({ mirror: v })), TIPS.mirror);
     tip(fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => host.setView({ mirrorAxis: v })), TIPS.mirrorAxis);
 
-    this.refreshSurface = addSurfaceFolder(gui, host.surface);
+    // the labels that name a key come from the keymap (keyboard/keyLabels.ts), which the tool folders do not import
+    this.refreshSurface = addSurfaceFolder(gui, host.surface, { surfaceTool: KEY_LABELS.surfaceTool.label });
 
     const tp = host.transformPanel?.();
-    if (tp) this.refreshTransform = addTransformFolder(gui, tp);
+    if (tp) {
+      const { proportional, lockX, lockY, lockZ } = KEY_LABELS;
+      this.refreshTransform = addTransformFolder(gui, tp,
+        { proportional: proportional.label, lockX: lockX.label, lockY: lockY.label, lockZ: lockZ.label });
+    }
 
     // View
     const fv = gui.addFolder('View');

@@ -1,6 +1,5 @@
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
-import { KEY_LABELS } from '../../keyboard/keyLabels.js';
 import { PRESERVE_EVERY_STEP_LIMIT } from '../../volume/volumePreserver.js';
 import type { FreeSetKind } from './surfaceTool.js';
 import type { SurfacePanelHost } from './surfaceToolRoom.js';
@@ -11,16 +10,17 @@ const FREE_LABELS: Record<string, FreeSetKind> = {
 
 /**
  * The panel's "Surface" folder: the surface tool on/off, the free set (whole lattice / nearby cells k /
- * proportional falloff radius), preserve volume and clear pins. Returns its refresh.
+ * proportional falloff radius), preserve volume and clear pins; `labels.surfaceTool` is the switch's name
+ * with its key (the panel reads it off the keymap). Returns its refresh.
  */
-export function addSurfaceFolder(gui: GUI, host: SurfacePanelHost): () => void {
+export function addSurfaceFolder(gui: GUI, host: SurfacePanelHost, labels: { surfaceTool: string }): () => void {
   const s = host.settings;
   const p = {
     surfaceTool: host.surfaceMode,
     free: labelOf(s.free), cells: s.cells, radius: s.radius, preserve: s.preserveVolume,
   };
   const f = gui.addFolder('Surface');
-  f.add(p, 'surfaceTool').name(KEY_LABELS.surfaceTool.label).onChange((v: boolean) => host.setSurfaceMode(v));
+  f.add(p, 'surfaceTool').name(labels.surfaceTool).onChange((v: boolean) => host.setSurfaceMode(v));
   f.add(p, 'free', Object.keys(FREE_LABELS)).name('free set').onChange((v: string) => host.setSurfaceSettings({ free: FREE_LABELS[v] ?? 'all' }));
   const cells = f.add(p, 'cells', 0, 4, 1).name('cells k').onFinishChange((v: number) => host.setSurfaceSettings({ cells: v }));
   const radius = f.add(p, 'radius', 0.05, 2, 0.05).name('radius (× lattice)').onFinishChange((v: number) => host.setSurfaceSettings({ radius: v }));
