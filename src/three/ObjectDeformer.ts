@@ -166,6 +166,11 @@ export class ObjectDeformer {
     return !this.inShader || !this.stale || !this.told;
   }
 
+  /** Whether a `settleWith` is running (a reader that can wait for the CPU shape should). */
+  get settlingOffThread(): boolean {
+    return this.settling !== null;
+  }
+
   /**
    * Shader backend: evaluates the CPU shape (positions and normals, mesh and root space) by the core for the
    * lattice last told, unless it is already up to date; the edit path only marks it out of date, so this runs

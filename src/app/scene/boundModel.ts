@@ -89,8 +89,10 @@ export class BoundModel {
     model.deformer.bind(this.lattice, hints);
     this.events.emit('modelInstalled');
     this.deformAll();
+    // started in this task, so a reader that can wait (the volume readout) sees it running
+    const settled = settleOffThread(model.deformer);
     await pause();
-    await settleOffThread(model.deformer);
+    await settled;
   }
 
   /**

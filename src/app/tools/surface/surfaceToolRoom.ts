@@ -78,7 +78,8 @@ export class SurfaceRoom implements SurfacePanelHost {
       {
         deformed: () => host.model()?.deformer.deformedPositionsInRoot() ?? null,
         lattice: () => host.lattice(),
-        busy: () => host.editing(),
+        // while the CPU shape is being evaluated on workers (a new model or subdivision) the readout waits for it
+        busy: () => host.editing() || (host.model()?.deformer.settlingOffThread ?? false),
         deformedAtHand: () => host.model()?.deformer.cpuShapeCurrent ?? true,
       },
       (n) => host.showVolume(n),
