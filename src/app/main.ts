@@ -8,6 +8,7 @@ import { createEditorToolbar } from './ui/editorToolbar.js';
 import { backendRequestFrom } from './scene/backendChoice.js';
 import { Panel } from './ui/panel.js';
 import { NoticeBar } from './widgets/noticeBar.js';
+import { STATUS_HINT } from './keyboard/keyLabels.js';
 
 function byId<T extends HTMLElement>(id: string): T {
   const el = document.getElementById(id);
@@ -33,6 +34,7 @@ async function main(): Promise<void> {
     dialogParent: document.body, reload: () => window.location.reload(),
   }, editor.events);
   const autosave = new Autosave(current, 300, sessions.report);
+  byId('hint').textContent = STATUS_HINT; // names the keymap's help key
   const fileInput = byId<HTMLInputElement>('file-input');
   const latticeInput = byId<HTMLInputElement>('lattice-input');
 
@@ -53,7 +55,7 @@ async function main(): Promise<void> {
     openImport: () => fileInput.click(),
     openLoadLattice: () => latticeInput.click(),
     exportAs: (f) => editor.files.exportAs(f),
-    saveLattice: () => editor.files.saveLattice(),
+    saveLattice: (format) => editor.files.saveLattice(format),
     newDocument: () => editor.session.newDocument(),
     hasEdits: () => editor.session.hasEdits(),
     undo: () => void editor.undo(),
@@ -109,8 +111,8 @@ async function main(): Promise<void> {
     if (isSessionFileName(file.name)) {
       // before the lattice test: a session file ends in .json too
       void sessions.open(file);
-    } else if (/\.json$/i.test(file.name)) {
-      // a dropped lattice file (Save lattice) is loaded onto the current model
+    } else if (/\.(json|prm)$/i.test(file.name)) {
+      // a dropped lattice file (Save lattice, PyGeM's .prm) is loaded onto the current model
       void file.text().then((text) => editor.structure.loadText(file.name, text),
         (error) => editor.overlays.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`));
     } else {

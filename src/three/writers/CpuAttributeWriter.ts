@@ -17,6 +17,7 @@ export const VOLUME_COLOR_NAME = 'latticework:volume';
 export class CpuAttributeWriter implements MeshWriter {
   readonly inShader = false;
   readonly cpuShapeCurrent = true;
+  readonly settlingOffThread = false;
   readonly cpuShapeEvaluations = 0;
   told: Lattice | null = null;
   private colorsOn = false;

@@ -34,6 +34,8 @@ export interface MeshWriter {
   bound(lattice: Lattice): void;
   materialFor<M extends THREE.Material | THREE.Material[]>(mesh: THREE.Mesh, material: M): M;
   readonly cpuShapeCurrent: boolean;
+  /** Whether a `settleWith` is running (a reader that can wait for the CPU shape should). */
+  readonly settlingOffThread: boolean;
   readonly cpuShapeEvaluations: number;
   settle(): number;
   settleWith(evaluate: ShapeEvaluator): Promise<void>;

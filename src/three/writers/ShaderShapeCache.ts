@@ -70,6 +70,10 @@ export class ShaderShapeCache implements MeshWriter {
     return (Array.isArray(material) ? material.map(copy) : copy(material)) as M;
   }
 
+  get settlingOffThread(): boolean {
+    return this.settling !== null;
+  }
+
   get cpuShapeCurrent(): boolean {
     return !this.stale || !this.told;
   }

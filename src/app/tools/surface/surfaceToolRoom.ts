@@ -78,7 +78,8 @@ export class SurfaceRoom implements SurfacePanelHost {
       {
         deformed: () => host.model()?.deformer.deformedPositionsInRoot() ?? null,
         lattice: () => host.lattice(),
-        busy: () => host.editing(),
+        // while the CPU shape is being evaluated on workers (a new model or subdivision) the readout waits for it
+        busy: () => host.editing() || (host.model()?.deformer.settlingOffThread ?? false),
         deformedAtHand: () => host.model()?.deformer.cpuShapeCurrent ?? true,
       },
       (n) => host.showVolume(n),
@@ -96,7 +97,7 @@ export class SurfaceRoom implements SurfacePanelHost {
       mesh: () => room.mesh,
       closed: () => room.readout.isClosed,
       moved: (i) => events.emit('latticeMoved', Array.from(i)),
-      finish: (label) => host.commit(label),
+      finish: (label) => { events.emit('pointsEdited'); host.commit(label); }, // the timeline keys it or warns
       flush: () => host.flush(),
       pinsChanged: (label) => { room.updateMarkers(); host.commit(label); events.emit('changed'); },
       requestRender: () => events.emit('renderRequested'),
