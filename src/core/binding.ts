@@ -4,6 +4,7 @@ import { BernsteinDrag } from './evaluate/bernsteinDrag.js';
 import { bindPoints, type BoundPoints } from './evaluate/boundPoints.js';
 import { evaluateAll } from './evaluate/fullEvaluation.js';
 import { updateSupport } from './evaluate/localSupport.js';
+import type { BindWeights } from './evaluate/pointScale.js';
 import { PointRows } from './evaluate/pointRows.js';
 import type { Lattice } from './lattice.js';
 import { PointBuckets } from './pointBuckets.js';
@@ -52,8 +53,8 @@ export class FfdBinding {
   private rows: PointRows;
   private disposed = false;
 
-  private constructor(lattice: Lattice, positions: ArrayLike<number>, normals: ArrayLike<number> | undefined) {
-    this.points = bindPoints(lattice, positions, normals);
+  private constructor(lattice: Lattice, positions: ArrayLike<number>, normals: ArrayLike<number> | undefined, weights: BindWeights | undefined) {
+    this.points = bindPoints(lattice, positions, normals, weights);
     this.count = this.points.count;
     this.key = shapeKey(lattice);
     this.applied = new Float64Array(3 * lattice.count);
@@ -62,9 +63,13 @@ export class FfdBinding {
     this.rows = new PointRows(createTensorContractor());
   }
 
-  /** Binds world-space positions (xyz interleaved) and optional rest normals to the lattice's shape. */
-  static bind(lattice: Lattice, positions: ArrayLike<number>, normals?: ArrayLike<number>): FfdBinding {
-    return new FfdBinding(lattice, positions, normals);
+  /**
+   * Binds world-space positions (xyz interleaved) and optional rest normals to the lattice's shape.
+   * `weights` (Blender's vertex group and strength): X' = X + c·D(X) with c = w'·s, w' = w or 1 − w;
+   * a point with c ≤ 0 keeps its input bits; normals and det J use I + c·∂D/∂X (w locally constant).
+   */
+  static bind(lattice: Lattice, positions: ArrayLike<number>, normals?: ArrayLike<number>, weights?: BindWeights): FfdBinding {
+    return new FfdBinding(lattice, positions, normals, weights);
   }
 
   /** True if this binding can evaluate that lattice (same frame, counts, bases, outside mode). */

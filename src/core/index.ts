@@ -8,6 +8,7 @@ export { AxisBasis, binomialRow } from './basis.js';
 export { Lattice, normalizeBases, validateCounts } from './lattice.js';
 export type { LatticeOptions } from './lattice.js';
 export { FfdBinding } from './binding.js';
+export type { BindWeights } from './evaluate/pointScale.js';
 export { shapeKey } from './shapeKey.js';
 export type { DeformTarget } from './deformTarget.js';
 export { fitLattice } from './fit.js';

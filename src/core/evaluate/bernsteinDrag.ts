@@ -18,19 +18,23 @@ interface WeightTables {
 
 /**
  * Writes each axis's Bernstein weights (and derivatives, where given) of every bound point into
- * node-major tables with rows `stride` apart; zero for the points the lattice does not move.
+ * node-major tables with rows `stride` apart; zero for the points the lattice does not move; the
+ * x tables times the point's scale c, where the binding has one.
  */
 function fillWeightTables(points: BoundPoints, stride: number, t: WeightTables): void {
   const f = points.field, local = points.local, moving = points.moving, N = points.count;
   const axes = [[t.wx, t.dx, f.ix, f.wx, f.dx], [t.wy, t.dy, f.iy, f.wy, f.dy], [t.wz, t.dz, f.iz, f.wz, f.dz]] as const;
+  const scale = points.scale;
   axes.forEach(([w, d, idx, ws, ds], axis) => {
     const basis = f.bases[axis], n = basis.n;
     for (let p = 0; p < N; p++) {
       const moves = moving[p] === 1;
       if (moves) basis.eval(local[3 * p + axis], idx, ws, d ? ds : null);
+      // a scaled point (c·D) scales the x tables by c: every product w_i·w_j·w_k and its gradient scale with it
+      const c = axis === 0 && scale ? scale[p] : 1;
       for (let e = 0; e < n; e++) {
-        w[e * stride + p] = moves ? ws[e] : 0;
-        if (d) d[e * stride + p] = moves ? ds[e] : 0;
+        w[e * stride + p] = moves ? (c === 1 ? ws[e] : c * ws[e]) : 0;
+        if (d) d[e * stride + p] = moves ? (c === 1 ? ds[e] : c * ds[e]) : 0;
       }
     }
   });
@@ -77,6 +81,8 @@ export class BernsteinDrag {
   apply(points: BoundPoints, lattice: Lattice, list: readonly number[], current: Float64Array, applied: Float64Array,
     target: DeformTarget, jacobians: Float32Array | undefined): boolean {
     const needJ = !!(target.normals || target.detJ);
+    // c depending on X (falloff) adds w·Δd ⊗ ∇c to J, which the per-axis tables cannot hold
+    if (needJ && points.scaleGradient) return false;
     if (target.positions instanceof Float32Array && this.dragWithKernel(points, lattice, list, current, applied, target, jacobians, needJ)) return true;
     const t = this.weightTables(points, needJ);
     if (!t) return false;

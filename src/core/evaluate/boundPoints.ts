@@ -2,6 +2,7 @@ import { FfdError } from '../errors.js';
 import { FieldEvaluator } from '../fieldEvaluator.js';
 import type { Lattice } from '../lattice.js';
 import { transformAt } from '../mat3.js';
+import { weightScale, type BindWeights } from './pointScale.js';
 
 /**
  * A point set bound to one lattice shape, computed once at bind and read by every evaluation
@@ -20,15 +21,24 @@ export interface BoundPoints {
   readonly moving: Uint8Array;
   /** Every axis Bernstein (global support): one group, no buckets. */
   readonly globalOnly: boolean;
+  /**
+   * Per point, the scale c of its displacement (X' = X + c·D): weights × strength, × the falloff
+   * outside the box. Undefined when every c is 1 (the plain path). Points with c ≤ 0 are not moving.
+   */
+  readonly scale: Float64Array | undefined;
+  /** ∇c in world units, 3 per point, where c depends on X (falloff); undefined otherwise (weights are taken as locally constant). */
+  readonly scaleGradient: Float64Array | undefined;
   /** Per axis: the kernel's cubic weight kind (0 Bernstein-4, 1 B-spline, 2 Catmull–Rom) or −1. */
   readonly cubicKinds: readonly [number, number, number];
 }
 
 /** Validates the point set and computes its local coordinates in the lattice's frame. */
-export function bindPoints(lattice: Lattice, positions: ArrayLike<number>, normals: ArrayLike<number> | undefined): BoundPoints {
+export function bindPoints(lattice: Lattice, positions: ArrayLike<number>, normals: ArrayLike<number> | undefined,
+  weights?: BindWeights): BoundPoints {
   if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
   const count = positions.length / 3;
   if (normals && normals.length !== positions.length) throw new FfdError(`normals: expected ${positions.length} numbers, got ${normals.length}`);
+  const scale = weightScale(count, weights);
   const field = new FieldEvaluator(lattice);
   const rest = Float64Array.from(positions);
   for (let i = 0; i < rest.length; i++) {
@@ -41,12 +51,12 @@ export function bindPoints(lattice: Lattice, positions: ArrayLike<number>, norma
     const p3 = 3 * p;
     d[0] = rest[p3] - o[0]; d[1] = rest[p3 + 1] - o[1]; d[2] = rest[p3 + 2] - o[2];
     transformAt(local, p3, m, d, 0);
-    moving[p] = field.moves(local[p3], local[p3 + 1], local[p3 + 2]) ? 1 : 0;
+    moving[p] = field.moves(local[p3], local[p3 + 1], local[p3 + 2]) && (!scale || scale[p] > 0) ? 1 : 0;
   }
   const cubicKinds = field.bases.map((b) =>
     b.kind === 'bspline' ? 1 : b.kind === 'catmull-rom' ? 2 : b.kind === 'bernstein' && b.n === 4 ? 0 : -1) as [number, number, number];
   return {
-    count, field, rest, local, moving, cubicKinds,
+    count, field, rest, local, moving, cubicKinds, scale, scaleGradient: undefined,
     restNormals: normals ? Float64Array.from(normals) : undefined,
     globalOnly: field.bases.every((b) => !b.isLocal),
   };

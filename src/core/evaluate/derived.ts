@@ -7,7 +7,7 @@ import type { BoundPoints } from './boundPoints.js';
  * Normals, det J (and kept Jacobians) of a chunk of P points, rows from.. of `index`, from the out
  * rows of the derivatives (`out`, rows `st` apart: float64, or float32 from the float32
  * contraction). From the local derivatives G = ∂D/∂(s,t,u): J = I + G·M with M = ∂(s,t,u)/∂X,
- * by columns a, b, c; then writeCofactorNormal. `jacobians` (when given) keeps J's columns as
+ * by columns a, b, c (with a scaled displacement c·D: I + c·G·M + D ⊗ ∇c); then writeCofactorNormal. `jacobians` (when given) keeps J's columns as
  * 9 rows of `points.count` (J[r·N + p], r = a0 a1 a2 b0 b1 b2 c0 c1 c2), for the drag path.
  */
 export function writeDerived(points: BoundPoints, out: OutputArray, st: number, index: Int32Array, from: number, P: number,
@@ -15,15 +15,28 @@ export function writeDerived(points: BoundPoints, out: OutputArray, st: number, 
   const m = points.field.dual, N = points.count, J = jacobians;
   const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7], m8 = m[8];
   const rn = points.restNormals, nrm = target.normals, det = target.detJ;
+  const sc = points.scale, g = points.scaleGradient;
   const o3 = 3 * st, o4 = 4 * st, o5 = 5 * st, o6 = 6 * st, o7 = 7 * st, o8 = 8 * st, o9 = 9 * st, o10 = 10 * st, o11 = 11 * st;
   for (let e = 0; e < P; e++) {
     const p = index[from + e];
     const sx = out[o3 + e], sy = out[o4 + e], sz = out[o5 + e];
     const tx = out[o6 + e], ty = out[o7 + e], tz = out[o8 + e];
     const ux = out[o9 + e], uy = out[o10 + e], uz = out[o11 + e];
-    const a0 = 1 + sx * m0 + tx * m3 + ux * m6, a1 = sy * m0 + ty * m3 + uy * m6, a2 = sz * m0 + tz * m3 + uz * m6;
-    const b0 = sx * m1 + tx * m4 + ux * m7, b1 = 1 + sy * m1 + ty * m4 + uy * m7, b2 = sz * m1 + tz * m4 + uz * m7;
-    const c0 = sx * m2 + tx * m5 + ux * m8, c1 = sy * m2 + ty * m5 + uy * m8, c2 = 1 + sz * m2 + tz * m5 + uz * m8;
+    let a0 = 1 + sx * m0 + tx * m3 + ux * m6, a1 = sy * m0 + ty * m3 + uy * m6, a2 = sz * m0 + tz * m3 + uz * m6;
+    let b0 = sx * m1 + tx * m4 + ux * m7, b1 = 1 + sy * m1 + ty * m4 + uy * m7, b2 = sz * m1 + tz * m4 + uz * m7;
+    let c0 = sx * m2 + tx * m5 + ux * m8, c1 = sy * m2 + ty * m5 + uy * m8, c2 = 1 + sz * m2 + tz * m5 + uz * m8;
+    if (sc) {
+      // scaled displacement c·D: J = I + c·∂D/∂X (+ D ⊗ ∇c where c depends on X: the falloff)
+      const c = sc[p];
+      a0 = 1 + c * (a0 - 1); a1 *= c; a2 *= c; b0 *= c; b1 = 1 + c * (b1 - 1); b2 *= c; c0 *= c; c1 *= c; c2 = 1 + c * (c2 - 1);
+      if (g) {
+        const gx = g[3 * p], gy = g[3 * p + 1], gz = g[3 * p + 2];
+        const Dx = out[e], Dy = out[st + e], Dz = out[2 * st + e];
+        a0 += Dx * gx; a1 += Dy * gx; a2 += Dz * gx;
+        b0 += Dx * gy; b1 += Dy * gy; b2 += Dz * gy;
+        c0 += Dx * gz; c1 += Dy * gz; c2 += Dz * gz;
+      }
+    }
     if (J) {
       J[p] = a0; J[N + p] = a1; J[2 * N + p] = a2; J[3 * N + p] = b0; J[4 * N + p] = b1; J[5 * N + p] = b2;
       J[6 * N + p] = c0; J[7 * N + p] = c1; J[8 * N + p] = c2;

@@ -3,6 +3,7 @@ import { cellOf, type PointBuckets } from '../pointBuckets.js';
 import type { CubicKind, TensorContractor } from '../wasm/tensorLayout.js';
 import type { BoundPoints } from './boundPoints.js';
 import { writeDerived, writeRest } from './derived.js';
+import { scalePositions } from './pointScale.js';
 import { GROUP_CHUNK, type PointRows } from './pointRows.js';
 
 /**
@@ -38,6 +39,8 @@ export function evaluateAll(points: BoundPoints, rows: PointRows, buckets: Point
     const P32 = K.positions32, n = 3 * points.count;
     target.positions.set(P32.length === n ? P32 : P32.subarray(0, n));
   }
+  // the kernels write X + D; a scaled binding moves each point by c·D instead
+  if (points.scale) scalePositions(points.rest, points.scale, K.pointIndex, 0, points.count - still.length, target.positions);
 }
 
 /**
@@ -57,6 +60,7 @@ export function evaluateRows(points: BoundPoints, rows: PointRows, buckets: Poin
     while (z < to && cellOf(bases, dims, local, order[z]) === bucket) z++;
     loadBlock(K, points, disp, p0, false);
     contractRows(K, points, undefined, target, a, z, needJ, false, false, false);
+    if (points.scale) scalePositions(points.rest, points.scale, order, a, z, target.positions);
     a = z;
   }
 }
