@@ -1,6 +1,7 @@
 import { AxisBasis } from './basis.js';
 import { dualRows, type Frame } from './frame.js';
-import { multiply, transformAt } from './mat3.js';
+import { fromColumns, multiply, transformAt } from './mat3.js';
+import { outsideScale, type OutsideFalloff } from './outsideFalloff.js';
 import { INSIDE_TOLERANCE, type AxisBases, type OutsideMode, type Vec3 } from './types.js';
 
 /** What a field evaluator is built from: a lattice's shape (Lattice has it; no import of lattice.ts). */
@@ -9,6 +10,8 @@ export interface FieldShape {
   readonly counts: Vec3;
   readonly basis: AxisBases;
   readonly outside: OutsideMode;
+  /** Outside mode 'falloff' only. */
+  readonly falloff?: OutsideFalloff | undefined;
 }
 
 /** What evaluating a field reads of a lattice: its shape, and its displacements by version. */
@@ -29,11 +32,16 @@ export class FieldEvaluator {
   readonly dual: Float64Array;
   readonly origin: Float64Array;
   readonly extend: boolean;
+  /** Outside mode 'falloff': its parameters, and the frame's axes as columns (row-major). */
+  readonly falloff: OutsideFalloff | undefined;
+  readonly axes: Float64Array;
   readonly ny: number;
   readonly nz: number;
   readonly ix: Int32Array; readonly iy: Int32Array; readonly iz: Int32Array;
   readonly wx: Float64Array; readonly wy: Float64Array; readonly wz: Float64Array;
   readonly dx: Float64Array; readonly dy: Float64Array; readonly dz: Float64Array;
+  /** ∇c of the falloff at one point. */
+  private readonly gradient = new Float64Array(3);
   /** Per-(i,j) partial sums for the Jacobian path. */
   private readonly scratch = new Float64Array(12);
   /** ∂D/∂(s,t,u) as a row-major 3×3, for the Jacobian. */
@@ -49,7 +57,10 @@ export class FieldEvaluator {
     this.bases = [this.bx, this.by, this.bz];
     this.dual = dualRows(lattice.frame);
     this.origin = new Float64Array(lattice.frame.origin);
-    this.extend = lattice.outside === 'extend';
+    this.extend = lattice.outside !== 'keep';
+    this.falloff = lattice.outside === 'falloff' ? lattice.falloff : undefined;
+    const [S, T, U] = lattice.frame.axes;
+    this.axes = fromColumns(new Float64Array(9), S, T, U);
     this.ny = ny;
     this.nz = nz;
     // local bases write 4 entries even on 2- or 3-point axes
@@ -61,9 +72,16 @@ export class FieldEvaluator {
 
   /** True when a point with these local coordinates is moved at all. */
   moves(s: number, t: number, u: number): boolean {
+    if (this.falloff) return this.scaleAt(s, t, u, null, 0) > 0;
     if (this.extend) return true;
     const lo = -INSIDE_TOLERANCE, hi = 1 + INSIDE_TOLERANCE;
     return s >= lo && s <= hi && t >= lo && t <= hi && u >= lo && u <= hi;
+  }
+
+  /** The scale of the displacement at (s,t,u): 1, or the falloff's φ outside the box (∇ into grad[at..]). */
+  scaleAt(s: number, t: number, u: number, grad: Float64Array | null, at: number): number {
+    if (!this.falloff) { if (grad) grad.fill(0, at, at + 3); return 1; }
+    return outsideScale(this.falloff, this.axes, this.dual, s, t, u, grad, at);
   }
 
   /** Displacement at (s,t,u) into out[0..2]. The caller has checked `moves`. */
@@ -146,7 +164,8 @@ export class FieldEvaluator {
     if (!this.moves(s, t, u)) return [p[0], p[1], p[2]];
     const out = this.scratch;
     this.displacement(this.displacementsOf(lattice), s, t, u, out);
-    return [p[0] + out[0], p[1] + out[1], p[2] + out[2]];
+    const c = this.scaleAt(s, t, u, null, 0);
+    return [p[0] + c * out[0], p[1] + c * out[1], p[2] + c * out[2]];
   }
 
   evaluateLocal(lattice: FieldSource, stu: Vec3): Vec3 {
@@ -161,7 +180,8 @@ export class FieldEvaluator {
     if (!this.moves(s, t, u)) return base;
     const out = this.scratch;
     this.displacement(this.displacementsOf(lattice), s, t, u, out);
-    return [base[0] + out[0], base[1] + out[1], base[2] + out[2]];
+    const c = this.scaleAt(s, t, u, null, 0);
+    return [base[0] + c * out[0], base[1] + c * out[1], base[2] + c * out[2]];
   }
 
   /** J = I + (∂D/∂(s,t,u))·(∂(s,t,u)/∂X), row-major. */
@@ -175,6 +195,11 @@ export class FieldEvaluator {
     const G = this.localJacobian;
     for (let r = 0; r < 3; r++) { G[3 * r] = out[3 + r]; G[3 * r + 1] = out[6 + r]; G[3 * r + 2] = out[9 + r]; }
     multiply(J, G, this.dual);
+    if (this.falloff) {
+      // c·D with c = φ(dist/d): J = I + c·∂D/∂X + D ⊗ ∇c (exact: c is a function of X)
+      const g = this.gradient, c = this.scaleAt(s, t, u, g, 0);
+      for (let r = 0; r < 3; r++) for (let k = 0; k < 3; k++) J[3 * r + k] = c * J[3 * r + k] + out[r] * g[k];
+    }
     J[0] += 1; J[4] += 1; J[8] += 1;
     return J;
   }

@@ -9,6 +9,8 @@ export { Lattice, normalizeBases, validateCounts } from './lattice.js';
 export type { LatticeOptions } from './lattice.js';
 export { FfdBinding } from './binding.js';
 export type { BindWeights } from './evaluate/pointScale.js';
+export { OUTSIDE_FALLOFF_CURVES, validateOutsideFalloff } from './outsideFalloff.js';
+export type { OutsideFalloff, OutsideFalloffCurve } from './outsideFalloff.js';
 export { shapeKey } from './shapeKey.js';
 export type { DeformTarget } from './deformTarget.js';
 export { fitLattice } from './fit.js';

@@ -1,6 +1,7 @@
 import { FfdError } from './errors.js';
 import { cloneFrame, validateFrame, type Frame } from './frame.js';
 import { FieldEvaluator } from './fieldEvaluator.js';
+import { validateOutsideFalloff, type OutsideFalloff } from './outsideFalloff.js';
 import { BASIS_KINDS, MAX_COUNT, MIN_COUNT, OUTSIDE_MODES, type AxisBases, type BasisKind, type OutsideMode, type Vec3 } from './types.js';
 
 export interface LatticeOptions {
@@ -11,6 +12,8 @@ export interface LatticeOptions {
   basis?: BasisKind | AxisBases;
   /** Default 'keep'. */
   outside?: OutsideMode;
+  /** With outside 'falloff' (and only then): the distance in world units and the curve (default 'smooth'). */
+  falloff?: { distance: number; curve?: OutsideFalloff['curve'] };
   /** 3·N deformed control points in world coordinates, flat index (i·ny + j)·nz + k. Default: the rest grid. */
   points?: ArrayLike<number>;
 }
@@ -44,6 +47,8 @@ export class Lattice {
   readonly counts: Vec3;
   readonly basis: AxisBases;
   readonly outside: OutsideMode;
+  /** The falloff of outside mode 'falloff'; undefined in the other modes. */
+  readonly falloff: OutsideFalloff | undefined;
   readonly points: Float64Array;
   readonly count: number;
   /** Increments on every mutation through the methods, so views can tell they are stale. */
@@ -57,8 +62,10 @@ export class Lattice {
     this.counts = validateCounts(options.counts);
     this.basis = normalizeBases(options.basis);
     const outside = options.outside ?? 'keep';
-    if (!OUTSIDE_MODES.includes(outside)) throw new FfdError(`outside: expected "keep" or "extend", got "${String(outside)}"`);
+    if (!OUTSIDE_MODES.includes(outside)) throw new FfdError(`outside: expected "keep", "extend" or "falloff", got "${String(outside)}"`);
     this.outside = outside;
+    if (outside === 'falloff') this.falloff = validateOutsideFalloff(options.falloff);
+    else if (options.falloff !== undefined) throw new FfdError(`falloff: only for outside "falloff", not "${outside}"`);
     this.count = this.counts[0] * this.counts[1] * this.counts[2];
     this.points = new Float64Array(3 * this.count);
     if (options.points !== undefined) {
@@ -148,7 +155,7 @@ export class Lattice {
   }
 
   clone(): Lattice {
-    return new Lattice({ frame: this.frame, counts: this.counts, basis: this.basis, outside: this.outside, points: this.points });
+    return new Lattice({ frame: this.frame, counts: this.counts, basis: this.basis, outside: this.outside, falloff: this.falloff, points: this.points });
   }
 
   /** A new lattice with some options changed; keeps the points unless counts change or new points are given. */
@@ -160,6 +167,8 @@ export class Lattice {
       counts,
       basis: changes.basis ?? this.basis,
       outside: changes.outside ?? this.outside,
+      // a falloff given, or kept while the mode stays 'falloff'
+      falloff: changes.falloff ?? ((changes.outside ?? this.outside) === 'falloff' ? this.falloff : undefined),
       points: changes.points ?? (sameCount && !changes.frame ? this.points : undefined),
     });
   }

@@ -1,5 +1,6 @@
 import { FfdError } from './errors.js';
 import { Lattice } from './lattice.js';
+import { validateOutsideFalloff, type OutsideFalloff } from './outsideFalloff.js';
 import { BASIS_KINDS, MAX_COUNT, MIN_COUNT, OUTSIDE_MODES, type BasisKind, type OutsideMode, type Vec3 } from './types.js';
 
 export const LATTICE_FORMAT = 'latticework/lattice';
@@ -14,6 +15,8 @@ export interface LatticeJson {
   counts: Vec3;
   basis: BasisKind | [BasisKind, BasisKind, BasisKind];
   outside: OutsideMode;
+  /** Only with outside "falloff" (an optional field of version 1: files without it read as before). */
+  falloff?: OutsideFalloff;
   points: Vec3[];
 }
 
@@ -29,6 +32,7 @@ export function latticeToJson(lattice: Lattice): LatticeJson {
     counts: [...lattice.counts],
     basis: a === b && b === c ? a : [a, b, c],
     outside: lattice.outside,
+    ...(lattice.falloff ? { falloff: { distance: lattice.falloff.distance, curve: lattice.falloff.curve } } : {}),
     points,
   };
 }
@@ -87,14 +91,18 @@ export function latticeFromJson(value: unknown, source?: string): Lattice {
     if (!BASIS_KINDS.includes(b as BasisKind)) fail(source, `basis${typeof v.basis === 'string' ? '' : `[${i}]`}: unknown basis ${JSON.stringify(b)} (expected ${BASIS_KINDS.join(', ')})`);
   });
   const basis = (basisList.length === 1 ? basisList[0] : basisList) as BasisKind | [BasisKind, BasisKind, BasisKind];
-  if (!OUTSIDE_MODES.includes(v.outside as OutsideMode)) fail(source, `outside: expected "keep" or "extend", got ${JSON.stringify(v.outside)}`);
+  if (!OUTSIDE_MODES.includes(v.outside as OutsideMode)) fail(source, `outside: unknown outside mode ${shown(v.outside)} (this reader knows ${OUTSIDE_MODES.map((m) => `"${m}"`).join(', ')})`);
+  let falloff: OutsideFalloff | undefined;
+  if (v.outside === 'falloff') {
+    try { falloff = validateOutsideFalloff(v.falloff); } catch (e) { if (e instanceof FfdError) fail(source, e.message); throw e; }
+  } else if (v.falloff !== undefined) fail(source, `falloff: only for outside "falloff", not ${shown(v.outside)}`);
   const n = counts[0] * counts[1] * counts[2];
   if (!Array.isArray(v.points)) fail(source, 'points: expected an array of [x, y, z]');
   if (v.points.length !== n) fail(source, `points: counts ${counts.join('×')} need ${n} control points, got ${v.points.length}`);
   const flat = new Float64Array(3 * n);
   v.points.forEach((p, q) => flat.set(vec3(p, `points[${q}]`, source), 3 * q));
   try {
-    return new Lattice({ frame: { origin, axes }, counts, basis, outside: v.outside as OutsideMode, points: flat });
+    return new Lattice({ frame: { origin, axes }, counts, basis, outside: v.outside as OutsideMode, falloff, points: flat });
   } catch (e) {
     if (e instanceof FfdError) fail(source, e.message);
     throw e;

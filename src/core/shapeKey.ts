@@ -2,9 +2,12 @@ import type { Lattice } from './lattice.js';
 
 /**
  * A string that changes exactly when a binding to this lattice must be rebuilt: frame, counts,
- * bases and outside mode (not the control points). `FfdBinding.fits` compares these.
+ * bases and outside mode, with its falloff (not the control points). `FfdBinding.fits` compares these.
  */
-export function shapeKey(lattice: Pick<Lattice, 'frame' | 'counts' | 'basis' | 'outside'>): string {
+export function shapeKey(lattice: Pick<Lattice, 'frame' | 'counts' | 'basis' | 'outside'> & { falloff?: Lattice['falloff'] }): string {
   const f = lattice.frame;
-  return JSON.stringify([f.origin, f.axes, lattice.counts, lattice.basis, lattice.outside]);
+  const key: unknown[] = [f.origin, f.axes, lattice.counts, lattice.basis, lattice.outside];
+  // the falloff is part of the shape: a bound point's scale depends on it (other modes: keys as before)
+  if (lattice.outside === 'falloff' && lattice.falloff) key.push(lattice.falloff.distance, lattice.falloff.curve);
+  return JSON.stringify(key);
 }

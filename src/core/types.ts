@@ -4,9 +4,12 @@ export type Vec3 = [number, number, number];
 export type BasisKind = 'bernstein' | 'bspline' | 'linear' | 'catmull-rom';
 export const BASIS_KINDS: readonly BasisKind[] = ['bernstein', 'bspline', 'linear', 'catmull-rom'];
 
-/** What happens to points outside the lattice box: left alone, or carried by the continued field. */
-export type OutsideMode = 'keep' | 'extend';
-export const OUTSIDE_MODES: readonly OutsideMode[] = ['keep', 'extend'];
+/**
+ * What happens to points outside the lattice box: left alone, carried by the continued field, or
+ * carried by it with a weight that falls from 1 at the box to 0 at the lattice's falloff distance.
+ */
+export type OutsideMode = 'keep' | 'extend' | 'falloff';
+export const OUTSIDE_MODES: readonly OutsideMode[] = ['keep', 'extend', 'falloff'];
 
 export type AxisBases = [BasisKind, BasisKind, BasisKind];
 

@@ -38,8 +38,12 @@ export function bindPoints(lattice: Lattice, positions: ArrayLike<number>, norma
   if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
   const count = positions.length / 3;
   if (normals && normals.length !== positions.length) throw new FfdError(`normals: expected ${positions.length} numbers, got ${normals.length}`);
-  const scale = weightScale(count, weights);
   const field = new FieldEvaluator(lattice);
+  const weighted = weightScale(count, weights);
+  // outside mode 'falloff': c = (w′·s)·φ, ∇c = (w′·s)·∇φ (the weight locally constant)
+  const fades = field.falloff !== undefined;
+  const scale = fades ? new Float64Array(count) : weighted;
+  const scaleGradient = fades ? new Float64Array(3 * count) : undefined;
   const rest = Float64Array.from(positions);
   for (let i = 0; i < rest.length; i++) {
     if (!Number.isFinite(rest[i])) throw new FfdError(`positions: point ${Math.floor(i / 3)} has a non-finite coordinate`);
@@ -51,12 +55,20 @@ export function bindPoints(lattice: Lattice, positions: ArrayLike<number>, norma
     const p3 = 3 * p;
     d[0] = rest[p3] - o[0]; d[1] = rest[p3 + 1] - o[1]; d[2] = rest[p3 + 2] - o[2];
     transformAt(local, p3, m, d, 0);
+    if (fades) {
+      const w = weighted ? weighted[p] : 1;
+      const c = w > 0 ? w * field.scaleAt(local[p3], local[p3 + 1], local[p3 + 2], scaleGradient!, p3) : 0;
+      scale![p] = c;
+      if (w !== 1) { scaleGradient![p3] *= w; scaleGradient![p3 + 1] *= w; scaleGradient![p3 + 2] *= w; }
+      moving[p] = c > 0 ? 1 : 0;
+      continue;
+    }
     moving[p] = field.moves(local[p3], local[p3 + 1], local[p3 + 2]) && (!scale || scale[p] > 0) ? 1 : 0;
   }
   const cubicKinds = field.bases.map((b) =>
     b.kind === 'bspline' ? 1 : b.kind === 'catmull-rom' ? 2 : b.kind === 'bernstein' && b.n === 4 ? 0 : -1) as [number, number, number];
   return {
-    count, field, rest, local, moving, cubicKinds, scale, scaleGradient: undefined,
+    count, field, rest, local, moving, cubicKinds, scale, scaleGradient,
     restNormals: normals ? Float64Array.from(normals) : undefined,
     globalOnly: field.bases.every((b) => !b.isLocal),
   };
