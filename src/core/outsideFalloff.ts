@@ -48,9 +48,9 @@ export function outsideScale(falloff: OutsideFalloff, A: Float64Array, M: Float6
   if (ds === 0 && dt === 0 && du === 0) return 1;
   const vx = A[0] * ds + A[1] * dt + A[2] * du, vy = A[3] * ds + A[4] * dt + A[5] * du, vz = A[6] * ds + A[7] * dt + A[8] * du;
   const dist = Math.sqrt(vx * vx + vy * vy + vz * vz);
-  if (!(dist > 0)) return 1;
+  if (dist === 0) return 1;
   const x = dist / falloff.distance;
-  if (x >= 1) return 0;
+  if (!(x < 1)) return 0; // NaN too: coordinates that overflowed are far away
   if (grad) {
     const rx = vx / dist, ry = vy / dist, rz = vz / dist;
     const qs = ds === 0 ? 0 : A[0] * rx + A[3] * ry + A[6] * rz;

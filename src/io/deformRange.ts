@@ -36,7 +36,8 @@ export function scaledLattice(lattice: Lattice, factor: number): Lattice {
   const frame: Frame = { origin: scale(lattice.frame.origin), axes: [scale(lattice.frame.axes[0]), scale(lattice.frame.axes[1]), scale(lattice.frame.axes[2])] };
   const points = new Float64Array(lattice.points.length);
   for (let i = 0; i < points.length; i++) points[i] = lattice.points[i] / factor;
-  return new Lattice({ frame, counts: lattice.counts, basis: lattice.basis, outside: lattice.outside, points });
+  return new Lattice({ frame, counts: lattice.counts, basis: lattice.basis, outside: lattice.outside,
+    falloff: lattice.falloff && { distance: lattice.falloff.distance / factor, curve: lattice.falloff.curve }, points });
 }
 
 /**
@@ -44,7 +45,8 @@ export function scaledLattice(lattice: Lattice, factor: number): Lattice {
  * from a very thin lattice (1e-300 thick) has s, t or u past 1.7e308.
  */
 export function checkLocalCoordinates(lattice: Lattice, local: Float64Array): void {
-  if (lattice.outside !== 'extend') return; // keep: a vertex that far is outside and stays put
+  // keep (and falloff, whose distance is finite): a vertex that far is outside and stays put
+  if (lattice.outside !== 'extend') return;
   for (let i = 0; i < local.length; i++) {
     if (!Number.isFinite(local[i])) {
       throw new FfdError(`vertex ${Math.floor(i / 3) + 1}: its lattice coordinate ${'stu'[i % 3]} overflows float64 `

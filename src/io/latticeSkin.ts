@@ -8,6 +8,7 @@
 // Bases with negative weights (Catmull–Rom) cannot be skin weights: refused. Points a `keep` lattice
 // leaves alone are bound to a static root joint. Each mesh must be shown by exactly one node.
 import type { Accessor, Document, Node } from '@gltf-transform/core';
+import { FieldEvaluator } from '../core/fieldEvaluator.js';
 import { AxisBasis, FfdError, keyTangent, validateAnimation, worldToLocal, type LatticeAnimation, type Vec3 } from '../core/index.js';
 import { gltfKeyTimes } from './morphAnimation.js';
 
@@ -48,6 +49,8 @@ export function addLatticeSkin(document: Document, animation: LatticeAnimation, 
   joints.push(skeleton);
 
   const bases = shape.basis.map((kind, a) => new AxisBasis(kind, shape.counts[a]));
+  // outside 'falloff': the weights scale by φ and the still joint takes the rest, 1 − φ (exact: X' is linear in c·D)
+  const field = new FieldEvaluator(shape);
   const [, ny, nz] = shape.counts;
   const idx = bases.map((b) => new Int32Array(b.m)), w = bases.map((b) => new Float64Array(b.m));
   const weightOf = new Map<number, number>();
@@ -86,14 +89,16 @@ export function addLatticeSkin(document: Document, animation: LatticeAnimation, 
           const [s, t, u] = worldToLocal(shape.frame, world);
           const inside = s >= -INSIDE && s <= 1 + INSIDE && t >= -INSIDE && t <= 1 + INSIDE && u >= -INSIDE && u <= 1 + INSIDE;
           weightOf.clear();
-          if (inside || shape.outside === 'extend') {
+          const c = inside || shape.outside === 'extend' ? 1 : shape.outside === 'falloff' ? field.scaleAt(s, t, u, null, 0) : 0;
+          if (c > 0) {
             bases[0].eval(s, idx[0], w[0], null); bases[1].eval(t, idx[1], w[1], null); bases[2].eval(u, idx[2], w[2], null);
             for (let a = 0; a < bases[0].m; a++) for (let b = 0; b < bases[1].m; b++) for (let c = 0; c < bases[2].m; c++) {
               const weight = w[0][a] * w[1][b] * w[2][c];
               if (weight === 0) continue;
               const q = (idx[0][a] * ny + idx[1][b]) * nz + idx[2][c]; // clamped nodes repeat: add them up
-              weightOf.set(q, (weightOf.get(q) ?? 0) + weight);
+              weightOf.set(q, (weightOf.get(q) ?? 0) + c * weight);
             }
+            if (c < 1) weightOf.set(n, 1 - c);
           } else {
             weightOf.set(n, 1);
           }

@@ -1,8 +1,9 @@
 // A point set bound once on worker threads, evaluated many times: one chunk per thread, each worker
 // keeping its chunk's FfdBinding (and kernel) between calls, results written into shared memory.
 // Each thread is a one-worker piscina pool, so a chunk always goes back to the worker that holds it.
-import { FfdError, shapeKey, type DeformTarget, type Lattice } from '../core/index.js';
-import { checkTarget, latticeOptionsOf } from '../parallel/chunkTask.js';
+import { FfdError, shapeKey, type BindWeights, type DeformTarget, type Lattice } from '../core/index.js';
+import { weightScale } from '../core/evaluate/pointScale.js';
+import { checkTarget, chunkWeightsOf, latticeOptionsOf } from '../parallel/chunkTask.js';
 import { copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
 import type { BindingTask } from './bindingWorker.js';
 import { defaultThreads, type ParallelOptions } from './ParallelEvaluator.js';
@@ -30,7 +31,7 @@ export class ParallelBinding {
    * Binds `positions` (and rest `normals`) in `threads` chunks (default: every core), each on its
    * own worker; as FfdBinding.bind, bit for bit. `dispose()` stops the workers.
    */
-  static async bind(lattice: Lattice, positions: FloatArray, normals?: FloatArray, options: ParallelOptions = {}): Promise<ParallelBinding> {
+  static async bind(lattice: Lattice, positions: FloatArray, normals?: FloatArray, options: ParallelOptions = {}, weights?: BindWeights): Promise<ParallelBinding> {
     const threads = options.threads ?? defaultThreads();
     if (!Number.isInteger(threads) || threads < 1) throw new FfdError(`threads: expected a positive integer, got ${String(threads)}`);
     if (positions.length % 3 !== 0) throw new FfdError(`positions: length ${positions.length} is not a multiple of 3`);
@@ -39,14 +40,16 @@ export class ParallelBinding {
       if (!Number.isFinite(positions[i])) throw new FfdError(`positions: point ${Math.floor(i / 3)} has a non-finite coordinate`);
     }
     const count = positions.length / 3;
+    weightScale(count, weights); // the binding's refusals, with the whole set's point numbers
     const parts = Math.max(1, Math.min(threads, count));
     checkAddressSpace(parts);
     const pools = Array.from({ length: parts }, () => new WorkerPool('bindingWorker', 1, Number.POSITIVE_INFINITY));
     const binding = new ParallelBinding(count, pools, !!normals, shapeKey(lattice));
     const options_ = latticeOptionsOf(lattice), sharedPositions = sharedCopy(positions), sharedNormals = normals && sharedCopy(normals);
+    const chunkWeights = chunkWeightsOf(weights);
     try {
       await Promise.all(pools.map((pool, c) => pool.run({
-        op: 'bind', id: c, lattice: options_, positions: sharedPositions, normals: sharedNormals, ...binding.range(c),
+        op: 'bind', id: c, lattice: options_, positions: sharedPositions, normals: sharedNormals, weights: chunkWeights, ...binding.range(c),
       } satisfies BindingTask)));
     } catch (error) {
       await binding.dispose();

@@ -2,8 +2,8 @@
 // its chunk with FfdBinding (its own kernel instance) and evaluates it into views of one
 // SharedArrayBuffer, so results need no copy back when the caller's target is shared.
 import { availableParallelism } from 'node:os';
-import { FfdError, type DeformTarget, type Lattice } from '../core/index.js';
-import { chunksOrEvaluateHere, latticeOptionsOf, type ChunkTask } from '../parallel/chunkTask.js';
+import { FfdError, type BindWeights, type DeformTarget, type Lattice } from '../core/index.js';
+import { chunksOrEvaluateHere, chunkWeightsOf, latticeOptionsOf, type ChunkTask } from '../parallel/chunkTask.js';
 import { copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
 import { checkAddressSpace } from './addressSpace.js';
 import { WorkerPool } from './workerPool.js';
@@ -50,11 +50,11 @@ export class ParallelEvaluator {
    * Arrays over SharedArrayBuffer (see sharedFloat64/sharedFloat32) are used in place; others are
    * copied into shared memory once (inputs) and back once (outputs).
    */
-  async evaluate(lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget): Promise<void> {
-    const chunks = chunksOrEvaluateHere(lattice, positions, normals, target, this.threads, this.chunkSize);
+  async evaluate(lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget, weights?: BindWeights): Promise<void> {
+    const chunks = chunksOrEvaluateHere(lattice, positions, normals, target, this.threads, this.chunkSize, weights);
     if (!chunks) return;
     const shared = sharedTargetFor(target);
-    const base = { lattice: latticeOptionsOf(lattice), positions: sharedCopy(positions), normals: normals && sharedCopy(normals), target: shared };
+    const base = { lattice: latticeOptionsOf(lattice), positions: sharedCopy(positions), normals: normals && sharedCopy(normals), weights: chunkWeightsOf(weights), target: shared };
     const pool = this.ensurePool(Math.min(this.threads, chunks.length));
     await Promise.all(chunks.map(([from, to]) => pool.run({ ...base, from, to } satisfies ChunkTask)));
     copyBack(shared, target);
@@ -87,11 +87,11 @@ export class ParallelEvaluator {
  * around it. For repeated evaluations keep a ParallelEvaluator instead.
  */
 export async function evaluateParallel(
-  lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget, options: ParallelOptions = {},
+  lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget, options: ParallelOptions = {}, weights?: BindWeights,
 ): Promise<void> {
   const evaluator = new ParallelEvaluator(options);
   try {
-    await evaluator.evaluate(lattice, positions, normals, target);
+    await evaluator.evaluate(lattice, positions, normals, target, weights);
   } finally {
     await evaluator.destroy();
   }

@@ -4,9 +4,10 @@
 // An evaluation sends the control points only: the owner has checked the shape (shapeKey), so the
 // worker writes them into its own lattice instead of rebuilding and revalidating one per call.
 import { FfdBinding, Lattice, type DeformTarget, type LatticeOptions } from '../core/index.js';
+import { weightsOfChunk, type ChunkWeights } from '../parallel/chunkTask.js';
 
 export type BindingTask =
-  | { op: 'bind'; id: number; lattice: LatticeOptions; positions: Float32Array | Float64Array; normals?: Float32Array | Float64Array; from: number; to: number }
+  | { op: 'bind'; id: number; lattice: LatticeOptions; positions: Float32Array | Float64Array; normals?: Float32Array | Float64Array; weights?: ChunkWeights; from: number; to: number }
   | { op: 'evaluate'; id: number; points: Float64Array; target: DeformTarget }
   | { op: 'dispose'; id: number };
 
@@ -20,7 +21,7 @@ export default function run(task: BindingTask): void {
   if (task.op === 'bind') {
     const { from, to } = task;
     const lattice = new Lattice(task.lattice);
-    const binding = FfdBinding.bind(lattice, task.positions.subarray(3 * from, 3 * to), task.normals?.subarray(3 * from, 3 * to));
+    const binding = FfdBinding.bind(lattice, task.positions.subarray(3 * from, 3 * to), task.normals?.subarray(3 * from, 3 * to), weightsOfChunk(task.weights, from, to));
     bound.set(task.id, { binding, lattice, from, to });
     return;
   }

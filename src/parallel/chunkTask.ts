@@ -3,7 +3,27 @@
 // transferred copies of the chunk elsewhere), bound and evaluated by the core's public binding.
 // Each point's result depends on that point and the lattice only, so chunks evaluated apart are
 // bit-identical to one binding of all the points.
-import { FfdBinding, FfdError, Lattice, type DeformTarget, type LatticeOptions } from '../core/index.js';
+import { FfdBinding, FfdError, Lattice, type BindWeights, type DeformTarget, type LatticeOptions } from '../core/index.js';
+import { weightScale } from '../core/evaluate/pointScale.js';
+
+/** Per-point weights as they cross to a worker (an array of the whole set, or of the chunk's copy). */
+export interface ChunkWeights {
+  weights?: Float32Array | Float64Array;
+  strength?: number;
+  invertWeights?: boolean;
+}
+
+/** The weights of points from..to (a view; strength and invert as given). */
+export function weightsOfChunk(w: ChunkWeights | undefined, from: number, to: number): BindWeights | undefined {
+  return w && { weights: w.weights?.subarray(from, to), strength: w.strength, invertWeights: w.invertWeights };
+}
+
+/** Structured-clone-safe weights for the workers: the array copied into a typed array once. */
+export function chunkWeightsOf(w: BindWeights | undefined): ChunkWeights | undefined {
+  if (!w) return undefined;
+  const weights = w.weights === undefined || w.weights instanceof Float32Array || w.weights instanceof Float64Array ? w.weights : Float64Array.from(w.weights);
+  return { weights, strength: w.strength, invertWeights: w.invertWeights };
+}
 
 /** What crosses to a worker for one chunk (structured-clone safe; the arrays may share memory). */
 export interface ChunkTask {
@@ -12,6 +32,8 @@ export interface ChunkTask {
   /** 3·count rest positions: the whole set (shared), or a copy of just the chunk with from = 0. */
   positions: Float64Array | Float32Array;
   normals?: Float64Array | Float32Array;
+  /** Per-point weights, over the same points as `positions`. */
+  weights?: ChunkWeights;
   target: DeformTarget;
   /** Points from..to of the arrays (indices into the arrays as they are sent). */
   from: number;
@@ -25,6 +47,7 @@ export function latticeOptionsOf(lattice: Lattice): LatticeOptions {
     counts: [...lattice.counts],
     basis: [...lattice.basis],
     outside: lattice.outside,
+    falloff: lattice.falloff && { ...lattice.falloff },
     points: Float64Array.from(lattice.points),
   };
 }
@@ -34,7 +57,7 @@ export function evaluateChunk(task: ChunkTask): void {
   const lattice = new Lattice(task.lattice);
   const { from, to, target } = task;
   const view = <T extends Float32Array | Float64Array>(a: T, width: number): T => a.subarray(width * from, width * to) as T;
-  const binding = FfdBinding.bind(lattice, view(task.positions, 3), task.normals ? view(task.normals, 3) : undefined);
+  const binding = FfdBinding.bind(lattice, view(task.positions, 3), task.normals ? view(task.normals, 3) : undefined, weightsOfChunk(task.weights, from, to));
   binding.evaluate(lattice, {
     positions: view(target.positions, 3),
     normals: target.normals ? view(target.normals, 3) : undefined,
@@ -96,13 +119,14 @@ export function checkFinitePositions(positions: ArrayLike<number>): void {
  * few points for two chunks): the start both parallel evaluators share, inputs checked first.
  */
 export function chunksOrEvaluateHere(lattice: Lattice, positions: Float32Array | Float64Array, normals: Float32Array | Float64Array | undefined,
-  target: DeformTarget, threads: number, chunkSize: number | undefined): Array<[number, number]> | null {
+  target: DeformTarget, threads: number, chunkSize: number | undefined, weights?: BindWeights): Array<[number, number]> | null {
   const count = checkInputs(positions, normals, target);
   const chunks = splitIntoChunks(count, threads, chunkSize);
   if (threads === 1 || chunks.length < 2) {
-    FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target);
+    FfdBinding.bind(lattice, positions, normals, weights).evaluate(lattice, target);
     return null;
   }
+  weightScale(count, weights); // the binding's refusals (count, range), with the whole set's point numbers
   checkFinitePositions(positions); // the same refusal one binding gives, before any worker starts
   return chunks;
 }

@@ -4,8 +4,8 @@
 // into SharedArrayBuffer views without a copy; elsewhere each chunk is copied in and its result
 // transferred back. Bit-identical to one FfdBinding either way.
 import * as Comlink from 'comlink';
-import { FfdError, type DeformTarget, type Lattice } from '../core/index.js';
-import { chunksOrEvaluateHere, latticeOptionsOf, type ChunkTask } from '../parallel/chunkTask.js';
+import { FfdError, type BindWeights, type DeformTarget, type Lattice } from '../core/index.js';
+import { chunksOrEvaluateHere, chunkWeightsOf, latticeOptionsOf, type ChunkTask } from '../parallel/chunkTask.js';
 import { canShareMemory, copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
 import type { EvaluateWorkerApi } from './evaluateWorker.js';
 
@@ -40,15 +40,16 @@ export class WebParallelEvaluator {
   }
 
   /** As FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target), on the workers. */
-  async evaluate(lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget): Promise<void> {
-    const chunks = chunksOrEvaluateHere(lattice, positions, normals, target, this.threads, this.chunkSize);
+  async evaluate(lattice: Lattice, positions: FloatArray, normals: FloatArray | undefined, target: DeformTarget, weights?: BindWeights): Promise<void> {
+    const chunks = chunksOrEvaluateHere(lattice, positions, normals, target, this.threads, this.chunkSize, weights);
     if (!chunks) return;
     const options = latticeOptionsOf(lattice);
+    const w = chunkWeightsOf(weights);
     const workers = this.ready();
     let next = 0;
     if (this.sharesMemory) {
       const shared = sharedTargetFor(target);
-      const base = { lattice: options, positions: sharedCopy(positions), normals: normals && sharedCopy(normals), target: shared };
+      const base = { lattice: options, positions: sharedCopy(positions), normals: normals && sharedCopy(normals), weights: w, target: shared };
       await Promise.all(workers.map(async ({ api }) => {
         while (next < chunks.length) {
           const [from, to] = chunks[next++];
@@ -62,6 +63,7 @@ export class WebParallelEvaluator {
       while (next < chunks.length) {
         const [from, to] = chunks[next++];
         const task = chunkCopy(options, positions, normals, target, from, to);
+        if (w) task.weights = { ...w, weights: w.weights?.slice(from, to) };
         const buffers = [task.positions.buffer, task.normals?.buffer, task.target.positions.buffer, task.target.normals?.buffer, task.target.detJ?.buffer]
           .filter((b): b is ArrayBuffer => b instanceof ArrayBuffer);
         const result = await api.evaluate(Comlink.transfer(task, buffers), false);

@@ -232,6 +232,8 @@ export class GpuDeformBackend implements DeformBackend {
   /** `hints.local`: the encoded local coordinates computed ahead (a worker), taken instead of encoding here. */
   bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, hints?: BindHints): GpuDeformBinding {
     if (lattice.counts.some((n) => n > MAX_COUNT)) throw new FfdError(`counts: at most ${MAX_COUNT} per axis`);
+    // the shader has no falloff yet: refuse rather than draw the extend field
+    if (lattice.outside === 'falloff') throw new FfdError('outside "falloff": not on the GPU backend yet; use the CPU backend');
     return new GpuDeformBinding(lattice, restPositions, restNormals, hints);
   }
 }
