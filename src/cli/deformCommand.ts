@@ -1,4 +1,4 @@
-// ffd deform --lattice L.json IN --out OUT [--threads N]
+// ffd deform --lattice L.json IN --out OUT [--threads N] [--weights NAME | --weights-file F] [--strength S] [--invert-weights]
 import { availableParallelism } from 'node:os';
 import { meshFormatFamily } from '../io/meshFormat.js';
 import { UsageError } from './cliErrors.js';
@@ -11,10 +11,11 @@ import { deformMesh, deformMeshWith } from '../io/deformMesh.js';
 import { ParallelEvaluator } from '../node/ParallelEvaluator.js';
 import { WorkerPoolError } from '../node/workerPool.js';
 import { loadMesh } from './meshFiles.js';
-import type { Lattice } from '../core/index.js';
+import { FfdError, type BindWeights, type Lattice } from '../core/index.js';
+import { weightsOf, type WeightOptions } from './weightsOptions.js';
 import type { MeshDocument } from '../io/meshDocument.js';
 
-export interface DeformOptions {
+export interface DeformOptions extends WeightOptions {
   lattice: string;
   out: string;
   /** Worker threads for the evaluation; 1 (or a mesh too small to split) evaluates on the main thread. */
@@ -48,7 +49,11 @@ export async function runDeform(input: string, options: DeformOptions, output: C
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   // read -> deform -> write; a deformation that would overflow float64 names the input's vertex
-  await blamingFile(input, () => deform(lattice, mesh.document, options.threads, output));
+  const weights = await weightsOf(options, input, mesh.document, (name) => {
+    if (!mesh.document.vertexScalar) throw new FfdError(`--weights ${name}: a .${inFormat} file has no per-vertex attributes; give the weights with --weights-file`);
+    return mesh.document.vertexScalar(name);
+  });
+  await blamingFile(input, () => deform(lattice, mesh.document, options.threads, output, weights));
   await mesh.write(options.out, outFormat);
 }
 
@@ -56,16 +61,16 @@ export async function runDeform(input: string, options: DeformOptions, output: C
  * One thread: today's path. More: the same result, bit for bit, from a pool of worker threads; if
  * the workers fail (the document is then untouched), one thread does it, with a note on stderr.
  */
-async function deform(lattice: Lattice, document: MeshDocument, threads: number, output: CliOutput): Promise<void> {
-  if (threads === 1) { deformMesh(lattice, document); return; }
+async function deform(lattice: Lattice, document: MeshDocument, threads: number, output: CliOutput, weights: BindWeights | undefined): Promise<void> {
+  if (threads === 1) { deformMesh(lattice, document, weights); return; }
   const evaluator = new ParallelEvaluator({ threads });
   try {
-    await deformMeshWith(lattice, document, (l, positions, normals, target) => evaluator.evaluate(l, positions, normals, target));
+    await deformMeshWith(lattice, document, (l, positions, normals, target, w) => evaluator.evaluate(l, positions, normals, target, w), weights);
   } catch (error) {
     if (!(error instanceof WorkerPoolError)) throw error;
     output.stderr(`${oneLine(`ffd: warning: worker threads unavailable (${error.message}); evaluating on one thread`)}\n`);
     await evaluator.destroy();
-    deformMesh(lattice, document);
+    deformMesh(lattice, document, weights);
   } finally {
     await evaluator.destroy();
   }

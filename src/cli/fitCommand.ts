@@ -1,6 +1,7 @@
-// ffd fit IN --counts 4,4,4 [--basis ...] [--outside keep|extend] [--padding 0.05] [--oriented] --out L.json|L.prm
+// ffd fit IN --counts 4,4,4 [--basis ...] [--outside keep|extend|falloff --falloff D [--falloff-curve smooth|linear]] [--padding 0.05] [--oriented] --out L.json|L.prm
 import { fitLattice, type BasisKind, type OutsideMode, type Vec3 } from '../core/index.js';
 import { blamingFile } from './cliFiles.js';
+import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
 import { checkLatticeOut, formatOfArgument, writeLattice } from './commandInputs.js';
@@ -10,6 +11,8 @@ export interface FitOptions {
   counts: Vec3;
   basis?: BasisKind | [BasisKind, BasisKind, BasisKind];
   outside?: OutsideMode;
+  falloff?: number;
+  falloffCurve?: 'smooth' | 'linear';
   padding?: number;
   oriented?: boolean;
   out: string;
@@ -18,12 +21,15 @@ export interface FitOptions {
 export async function runFit(input: string, options: FitOptions, output: CliOutput): Promise<void> {
   const format = formatOfArgument(input);
   checkLatticeOut(options.out, 'ffd fit');
+  if ((options.outside === 'falloff') !== (options.falloff !== undefined)) throw new UsageError('--outside falloff and --falloff D go together');
+  if (options.falloffCurve !== undefined && options.falloff === undefined) throw new UsageError('--falloff-curve needs --outside falloff --falloff D');
   const { positions, warnings } = await loadPositions(input, format);
   for (const warning of warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   const lattice = await blamingFile(input, () => fitLattice(positions, {
     counts: options.counts,
     basis: options.basis,
     outside: options.outside,
+    falloff: options.falloff === undefined ? undefined : { distance: options.falloff, curve: options.falloffCurve ?? 'smooth' },
     padding: options.padding,
     oriented: options.oriented ?? false,
   }));

@@ -9,6 +9,7 @@ import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
 import { availableParallelism } from 'node:os';
 import { maxThreads, parseThreads, runDeform } from './deformCommand.js';
+import { parseFalloffDistance, parseStrength } from './weightsOptions.js';
 import { runFit } from './fitCommand.js';
 import { parseDamping, runMatch } from './matchCommand.js';
 import { runResample } from './resampleCommand.js';
@@ -33,6 +34,10 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .requiredOption('-l, --lattice <file>', LATTICE_FILE)
     .requiredOption('-o, --out <file>', 'where to write the deformed file: same format as the input (.gltf <-> .glb allowed); may be the input')
     .option('-t, --threads <n>', `worker threads for the evaluation, 1 to ${maxThreads()} (4 per core), same result bit for bit; at most one worker per 16384 vertices (default: the machine's cores, ${availableParallelism()} here; 1: no workers; if workers fail, one thread with a warning)`, parseThreads, availableParallelism())
+    .option('--weights <name>', 'per-vertex weights in [0, 1] from the input: a glTF vertex attribute (e.g. _WEIGHT) or a PLY vertex property (e.g. weight); 0 leaves a vertex alone')
+    .option('--weights-file <file>', 'per-vertex weights from a text file, one number in [0, 1] per vertex (per v line for OBJ)')
+    .option('--strength <s>', 'scales every weight (default 1); with no weights, the whole deformation', parseStrength)
+    .option('--invert-weights', 'use 1 - weight (with --weights or --weights-file)')
     .action((input: string, options) => runDeform(input, options, output));
 
   configure(program.command('fit'), 'ffd fit', output)
@@ -40,7 +45,9 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .argument('<input>', `mesh or point file (${MESHES})`)
     .option('-c, --counts <counts>', COUNTS_HELP, parseCounts, [4, 4, 4])
     .option('-b, --basis <basis>', BASIS_HELP, parseBasis)
-    .addOption(new Option('--outside <mode>', 'points outside the lattice: keep them still, or extend the deformation').choices(['keep', 'extend']))
+    .addOption(new Option('--outside <mode>', 'points outside the lattice: keep them still, extend the deformation, or fade it out over --falloff D').choices(['keep', 'extend', 'falloff']))
+    .option('--falloff <distance>', 'with --outside falloff: the distance (world units) at which the deformation is gone', parseFalloffDistance)
+    .addOption(new Option('--falloff-curve <curve>', 'with --outside falloff: smooth (C1, default) or linear').choices(['smooth', 'linear']))
     .option('--padding <fraction>', 'margin on every side, as a fraction of the bounding-box diagonal (default 0.05)', parsePadding)
     .option('--oriented', 'align the lattice with the principal axes of the points instead of the world axes')
     .requiredOption('-o, --out <file>', 'where to write the lattice: .json, or .prm for PyGeM')

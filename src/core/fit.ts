@@ -1,5 +1,5 @@
 import { FfdError } from './errors.js';
-import { Lattice } from './lattice.js';
+import { Lattice, type LatticeOptions } from './lattice.js';
 import { symmetricEigen3 } from './symmetricEigen.js';
 import type { AxisBases, BasisKind, OutsideMode, Vec3 } from './types.js';
 
@@ -7,6 +7,8 @@ export interface FitOptions {
   counts?: Vec3;
   basis?: BasisKind | AxisBases;
   outside?: OutsideMode;
+  /** With outside 'falloff': its distance (world units) and curve. */
+  falloff?: LatticeOptions['falloff'];
   /** Added on every side, as a fraction of the bounding box diagonal. Default 0.05. */
   padding?: number;
   /** Fit the box to the principal axes of the points instead of the world axes. */
@@ -94,5 +96,5 @@ export function fitLattice(positions: ArrayLike<number>, options: FitOptions = {
     for (let c = 0; c < 3; c++) origin[c] += (center - half) * d[c];
     axes.push([2 * half * d[0], 2 * half * d[1], 2 * half * d[2]]);
   }
-  return new Lattice({ frame: { origin, axes: axes as [Vec3, Vec3, Vec3] }, counts: options.counts ?? [4, 4, 4], basis: options.basis, outside: options.outside });
+  return new Lattice({ frame: { origin, axes: axes as [Vec3, Vec3, Vec3] }, counts: options.counts ?? [4, 4, 4], basis: options.basis, outside: options.outside, falloff: options.falloff });
 }

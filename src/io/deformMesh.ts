@@ -1,7 +1,7 @@
 // Deforms a parsed mesh document in place with a lattice: positions, then the normals that follow
 // the deformation (exactly, with the lattice Jacobian at the vertex they sit at). What the lattice
 // leaves where it was keeps its exact value, so an unchanged file is written back byte for byte.
-import { FfdBinding, type DeformTarget, type Lattice } from '../core/index.js';
+import { FfdBinding, type BindWeights, type DeformTarget, type Lattice } from '../core/index.js';
 import { deformIndexedNormals, deformVertexNormals } from './deformNormals.js';
 import { checkFinitePositions, checkLocalCoordinates, rangeScale, scaledLattice } from './deformRange.js';
 import type { MeshDocument, NormalRefs } from './meshDocument.js';
@@ -10,7 +10,8 @@ import type { MeshDocument, NormalRefs } from './meshDocument.js';
  * A full evaluation, as `FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target)`
  * computes it, bit for bit: e.g. latticework/node's ParallelEvaluator on worker threads.
  */
-export type FullEvaluation = (lattice: Lattice, positions: Float64Array, normals: Float64Array | undefined, target: DeformTarget) => void | Promise<void>;
+export type FullEvaluation = (lattice: Lattice, positions: Float64Array, normals: Float64Array | undefined, target: DeformTarget,
+  weights?: BindWeights) => void | Promise<void>;
 
 /** The document's inputs to the evaluation (scaled into range, see deformRange.ts). */
 interface Plan {
@@ -19,6 +20,8 @@ interface Plan {
   at: Float64Array;
   /** The rest normals evaluated with the positions (one per vertex), or undefined. */
   vertexNormals: Float64Array | undefined;
+  /** One per vertex, as given to the binding (the indexed normals take them from their vertex). */
+  weights: BindWeights | undefined;
 }
 
 /**
@@ -29,9 +32,9 @@ interface Plan {
  * they were. Inputs near the end of float64's range are evaluated scaled (see deformRange.ts);
  * what would still overflow is an FfdError naming the vertex, and the document is left unchanged.
  */
-export function deformMesh(lattice: Lattice, document: MeshDocument): void {
-  const plan = planOf(lattice, document);
-  const binding = FfdBinding.bind(plan.scaled, plan.at, plan.vertexNormals);
+export function deformMesh(lattice: Lattice, document: MeshDocument, weights?: BindWeights): void {
+  const plan = planOf(lattice, document, weights);
+  const binding = FfdBinding.bind(plan.scaled, plan.at, plan.vertexNormals, weights);
   checkLocalCoordinates(plan.scaled, binding.localCoordinates);
   const target = targetOf(plan, (n) => new Float64Array(n));
   binding.evaluate(plan.scaled, target);
@@ -43,26 +46,26 @@ export function deformMesh(lattice: Lattice, document: MeshDocument): void {
  * where the platform has it: the document comes out byte-identical to deformMesh's. Where the
  * evaluation leaves float64's range, deformMesh itself is run so the error names the same vertex.
  */
-export async function deformMeshWith(lattice: Lattice, document: MeshDocument, evaluate: FullEvaluation): Promise<void> {
-  const plan = planOf(lattice, document);
+export async function deformMeshWith(lattice: Lattice, document: MeshDocument, evaluate: FullEvaluation, weights?: BindWeights): Promise<void> {
+  const plan = planOf(lattice, document, weights);
   const shared = typeof SharedArrayBuffer === 'function';
   const target = targetOf(plan, (n) => (shared ? new Float64Array(new SharedArrayBuffer(8 * n)) : new Float64Array(n)));
-  await evaluate(plan.scaled, plan.at, plan.vertexNormals, target);
+  await evaluate(plan.scaled, plan.at, plan.vertexNormals, target, weights);
   const p = target.positions;
   for (let i = 0; i < p.length; i++) {
-    if (!Number.isFinite(p[i])) { deformMesh(lattice, document); return; } // throws the one-thread path's error
+    if (!Number.isFinite(p[i])) { deformMesh(lattice, document, weights); return; } // throws the one-thread path's error
   }
   finish(plan, document, target);
 }
 
-function planOf(lattice: Lattice, document: MeshDocument): Plan {
+function planOf(lattice: Lattice, document: MeshDocument, weights: BindWeights | undefined): Plan {
   const rest = document.positions;
   const factor = rangeScale(lattice, rest);
   const scaled = scaledLattice(lattice, factor);
   const at = factor === 1 ? rest : rest.map((x) => x / factor);
   const { normals, normalRefs } = document;
   const perVertex = normals !== null && (normalRefs === null || isOnePerVertex(normalRefs, normals.length / 3, rest.length / 3));
-  return { factor, scaled, at, vertexNormals: perVertex ? normals : undefined };
+  return { factor, scaled, at, vertexNormals: perVertex ? normals : undefined, weights };
 }
 
 function targetOf(plan: Plan, make: (length: number) => Float64Array): { positions: Float64Array; normals?: Float64Array } {
@@ -80,7 +83,7 @@ function finish(plan: Plan, document: MeshDocument, target: { positions: Float64
   let turned: Float64Array | null = null;
   if (plan.vertexNormals) turned = deformVertexNormals(scaled, at, plan.vertexNormals, target.normals!);
   // Indexed normals are evaluated at the rest positions, so before those are overwritten.
-  else if (normals && normalRefs && normalRefs.normal.length > 0) turned = deformIndexedNormals(scaled, at, normals, normalRefs);
+  else if (normals && normalRefs && normalRefs.normal.length > 0) turned = deformIndexedNormals(scaled, at, normals, normalRefs, plan.weights);
 
   for (let i = 0; i < rest.length; i++) {
     // !== keeps the exact rest value (and its -0) where the lattice adds nothing

@@ -1,6 +1,6 @@
 // Normals that follow a deformation: n' ∝ cof(J)·n, scaled back to the length n had. A normal the
 // deformation does not turn keeps its exact value (the writers then keep its bytes or text).
-import { FfdBinding, FfdError, type Lattice } from '../core/index.js';
+import { FfdBinding, FfdError, type BindWeights, type Lattice } from '../core/index.js';
 import type { NormalRefs } from './meshDocument.js';
 
 /**
@@ -24,7 +24,7 @@ export function deformVertexNormals(lattice: Lattice, at: Float64Array, normals:
  * vertices gets the normalised mean of its deformed directions (exact when it is used at one
  * place). Unused normals, and normals that no use turns, stay as they are. Returns the new normals.
  */
-export function deformIndexedNormals(lattice: Lattice, positions: Float64Array, normals: Float64Array, refs: NormalRefs): Float64Array {
+export function deformIndexedNormals(lattice: Lattice, positions: Float64Array, normals: Float64Array, refs: NormalRefs, weights?: BindWeights): Float64Array {
   const { normal, vertex } = refs;
   const pairs = normal.length;
   const at = new Float64Array(3 * pairs), restNormal = new Float64Array(3 * pairs);
@@ -35,7 +35,9 @@ export function deformIndexedNormals(lattice: Lattice, positions: Float64Array, 
     }
   }
   const unit = new Float64Array(3 * pairs);
-  FfdBinding.bind(lattice, at, restNormal).evaluate(lattice, { positions: new Float64Array(3 * pairs), normals: unit });
+  // each (vertex, normal) pair takes its vertex's weight
+  const w = weights?.weights, pairWeights = w && Float64Array.from(vertex, (v) => w[v]);
+  FfdBinding.bind(lattice, at, restNormal, weights && { ...weights, weights: pairWeights }).evaluate(lattice, { positions: new Float64Array(3 * pairs), normals: unit });
   repairUnitNormals(lattice, at, restNormal, unit, (r) => vertex[r]);
   const count = normals.length / 3;
   const sum = new Float64Array(normals.length);

@@ -89,16 +89,16 @@ export function addLatticeSkin(document: Document, animation: LatticeAnimation, 
           const [s, t, u] = worldToLocal(shape.frame, world);
           const inside = s >= -INSIDE && s <= 1 + INSIDE && t >= -INSIDE && t <= 1 + INSIDE && u >= -INSIDE && u <= 1 + INSIDE;
           weightOf.clear();
-          const c = inside || shape.outside === 'extend' ? 1 : shape.outside === 'falloff' ? field.scaleAt(s, t, u, null, 0) : 0;
-          if (c > 0) {
+          const fade = inside || shape.outside === 'extend' ? 1 : shape.outside === 'falloff' ? field.scaleAt(s, t, u, null, 0) : 0;
+          if (fade > 0) {
             bases[0].eval(s, idx[0], w[0], null); bases[1].eval(t, idx[1], w[1], null); bases[2].eval(u, idx[2], w[2], null);
             for (let a = 0; a < bases[0].m; a++) for (let b = 0; b < bases[1].m; b++) for (let c = 0; c < bases[2].m; c++) {
               const weight = w[0][a] * w[1][b] * w[2][c];
               if (weight === 0) continue;
               const q = (idx[0][a] * ny + idx[1][b]) * nz + idx[2][c]; // clamped nodes repeat: add them up
-              weightOf.set(q, (weightOf.get(q) ?? 0) + c * weight);
+              weightOf.set(q, (weightOf.get(q) ?? 0) + fade * weight);
             }
-            if (c < 1) weightOf.set(n, 1 - c);
+            if (fade < 1) weightOf.set(n, 1 - fade);
           } else {
             weightOf.set(n, 1);
           }

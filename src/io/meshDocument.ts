@@ -23,6 +23,12 @@ export interface MeshDocument {
    * at none; normals used at no vertex are left as they are.
    */
   readonly normalRefs: NormalRefs | null;
+  /**
+   * A per-vertex scalar the file holds under `name` (a PLY vertex property, a glTF vertex
+   * attribute such as `_WEIGHT`), one per vertex, as numbers (normalized integers mapped to [0, 1]);
+   * throws an FfdError naming what is missing. Absent where the format has no such slot (OBJ, STL, XYZ).
+   */
+  vertexScalar?(name: string): Float64Array;
 }
 
 /** A document of a self-contained format that serialises itself to bytes. */

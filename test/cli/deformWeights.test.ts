@@ -1,0 +1,68 @@
+import { access, readFile, writeFile } from 'node:fs/promises';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { FfdBinding, parseLattice, stringifyLattice } from '../../src/core/index.js';
+import { parseObj } from '../../src/io/obj.js';
+import { runCli, withTempDir } from './cliHarness.js';
+
+const OBJ = ['o quad', 'v 0 0 0', 'v 1 0 0', 'v 0 1 0', 'v 1 1 1', 'f 1 2 3', 'f 2 4 3', ''].join('\n');
+
+async function setUp(dir: string): Promise<void> {
+  await writeFile(join(dir, 'in.obj'), OBJ);
+  expect((await runCli(['fit', join(dir, 'in.obj'), '--counts', '3,3,3', '--out', join(dir, 'rest.json')])).code).toBe(0);
+  const lattice = parseLattice(await readFile(join(dir, 'rest.json'), 'utf8'));
+  for (let q = 0; q < lattice.count; q++) { const p = lattice.getPoint(q); lattice.setPoint(q, [p[0] + 0.1 * p[1], p[1], p[2] + 0.2]); }
+  await writeFile(join(dir, 'L.json'), stringifyLattice(lattice));
+}
+
+describe('ffd deform with weights', () => {
+  it('--weights-file (OBJ sidecar, one number per v line), --strength, --invert-weights: as the core binding; weight-0 lines unchanged', () => withTempDir(async (dir) => {
+    await setUp(dir);
+    await writeFile(join(dir, 'w.txt'), '0\n1\n0.5\n# last\n0.25\n');
+    const lattice = parseLattice(await readFile(join(dir, 'L.json'), 'utf8'));
+    const rest = parseObj(new TextEncoder().encode(OBJ)).positions;
+    for (const [extra, invert] of [[[], false], [['--strength', '0.5', '--invert-weights'], true]] as const) {
+      const run = await runCli(['deform', '--lattice', join(dir, 'L.json'), join(dir, 'in.obj'), '--weights-file', join(dir, 'w.txt'), ...extra, '--out', join(dir, 'out.obj')]);
+      expect(run.stderr).toBe('');
+      expect(run.code).toBe(0);
+      const text = await readFile(join(dir, 'out.obj'), 'utf8');
+      const got = parseObj(new TextEncoder().encode(text)).positions;
+      const want = new Float64Array(12);
+      FfdBinding.bind(lattice, rest, undefined, { weights: [0, 1, 0.5, 0.25], strength: invert ? 0.5 : 1, invertWeights: invert }).evaluate(lattice, { positions: want });
+      for (let i = 0; i < 12; i++) expect(Math.abs(got[i] - want[i])).toBeLessThan(1e-12);
+      // weight 0 (plain) / inverted weight 1 − 1 = 0: the v line is written back as it was
+      expect(text.split('\n')[invert ? 2 : 1]).toBe(OBJ.split('\n')[invert ? 2 : 1]);
+    }
+  }));
+
+  it('refuses bad sidecars naming the file and the problem, and writes nothing', () => withTempDir(async (dir) => {
+    await setUp(dir);
+    const cases: Array<[string, RegExp]> = [
+      ['0\n1\n0.5\n', /w\.txt: 3 weights for the mesh's 4 vertices/],
+      ['0\n1\nnan\n1\n', /w\.txt: line 3: "nan" is not a number/],
+      ['0\n1\n1.5\n1\n', /w\.txt: line 3: weight 1\.5 is outside \[0, 1\]/],
+      ['0\n1\n1\n1\n1\n', /w\.txt: more weights than the mesh's 4 vertices \(line 5\)/],
+    ];
+    for (const [text, message] of cases) {
+      await writeFile(join(dir, 'w.txt'), text);
+      const run = await runCli(['deform', '--lattice', join(dir, 'L.json'), join(dir, 'in.obj'), '--weights-file', join(dir, 'w.txt'), '--out', join(dir, 'out.obj')]);
+      expect(run.code).not.toBe(0);
+      expect(run.stderr).toMatch(message);
+      expect(run.stderr.trim().split('\n')).toHaveLength(1);
+      await expect(access(join(dir, 'out.obj'))).rejects.toThrow();
+    }
+    const named = await runCli(['deform', '--lattice', join(dir, 'L.json'), join(dir, 'in.obj'), '--weights', 'weight', '--out', join(dir, 'out.obj')]);
+    expect(named.stderr).toMatch(/in\.obj: --weights weight: a \.obj file has no per-vertex attributes; give the weights with --weights-file/);
+    const strength = await runCli(['deform', '--lattice', join(dir, 'L.json'), join(dir, 'in.obj'), '--strength', 'much', '--out', join(dir, 'out.obj')]);
+    expect(strength.stderr).toMatch(/--strength must be a number, got "much"/);
+  }));
+
+  it('ffd fit --outside falloff --falloff D writes the falloff into the lattice; --falloff alone is refused', () => withTempDir(async (dir) => {
+    await writeFile(join(dir, 'in.obj'), OBJ);
+    const run = await runCli(['fit', join(dir, 'in.obj'), '--outside', 'falloff', '--falloff', '0.5', '--falloff-curve', 'linear', '--out', join(dir, 'L.json')]);
+    expect(run.stderr).toBe('');
+    expect(JSON.parse(await readFile(join(dir, 'L.json'), 'utf8')).falloff).toEqual({ distance: 0.5, curve: 'linear' });
+    const alone = await runCli(['fit', join(dir, 'in.obj'), '--falloff', '0.5', '--out', join(dir, 'M.json')]);
+    expect(alone.stderr).toMatch(/--outside falloff and --falloff D go together/);
+  }));
+});
