@@ -6,7 +6,7 @@
 // a warning says so when a mesh is shared. Meshes used by no node, and skinned meshes (whose node
 // transform glTF ignores), are deformed in their own coordinates. Accessors shared between
 // primitives are deformed once. Morph targets and tangents are left as they are (with a warning).
-import type { Accessor, Document, Mesh, Node } from '@gltf-transform/core';
+import type { Accessor, Document, Mesh, Node, Primitive } from '@gltf-transform/core';
 import {
   affineFromMat4, applyLinear, applyTransposed, invertLinear, sameAffine, type Affine,
 } from './affine.js';
@@ -16,6 +16,8 @@ import type { MeshDocument, NormalRefs } from './meshDocument.js';
 
 interface PositionRun {
   readonly accessor: Accessor;
+  /** The primitives drawing these vertices, with where they are (for per-vertex attributes such as _WEIGHT). */
+  readonly primitives: Array<{ primitive: Primitive; where: string }>;
   /** First vertex of this accessor in the flat positions. */
   readonly first: number;
   readonly world: Affine;
@@ -51,6 +53,29 @@ export class GltfMeshDocument implements MeshDocument {
     this.positions = restPositions.slice();
     this.normals = restNormals.length > 0 ? restNormals.slice() : null;
     this.normalRefs = this.normals ? normalRefs : null;
+  }
+
+  /**
+   * Vertex attribute `name` (a custom one such as `_WEIGHT`: SCALAR, float or normalized unsigned
+   * byte/short, which read as [0, 1]), one per vertex, from the first primitive of each POSITION
+   * accessor that has it; every deformed vertex needs one.
+   */
+  vertexScalar(name: string): Float64Array {
+    const out = new Float64Array(this.positions.length / 3);
+    for (const run of this.positionRuns) {
+      const found = run.primitives.find(({ primitive }) => primitive.getAttribute(name));
+      if (!found) throw new MeshFormatError(`${run.primitives[0].where}: no "${name}" vertex attribute`);
+      const accessor = found.primitive.getAttribute(name)!;
+      if (accessor.getType() !== 'SCALAR') throw new MeshFormatError(`${found.where}: ${name} is ${accessor.getType()}, expected SCALAR`);
+      const type = accessor.getComponentType();
+      const float = type === 5126, normalized = accessor.getNormalized() && (type === 5121 || type === 5123);
+      if (!float && !normalized) throw new MeshFormatError(`${found.where}: ${name} must be float or normalized unsigned byte/short (glTF's rule for weights)`);
+      const count = accessor.getCount();
+      if (count !== run.accessor.getCount()) throw new MeshFormatError(`${found.where}: ${name} has ${count} values for ${run.accessor.getCount()} vertices`);
+      const element = [0];
+      for (let v = 0; v < count; v++) out[run.first + v] = accessor.getElement(v, element)[0];
+    }
+    return out;
   }
 
   /** Writes the current (world) positions and normals back into the document's accessors. */
@@ -148,11 +173,13 @@ export function gltfMeshDocument(document: Document): GltfMeshDocument {
       if (position.getType() !== 'VEC3') throw new MeshFormatError(`${where}: POSITION is ${position.getType()}, expected VEC3`);
       let run = runOfPosition.get(position);
       if (!run) {
-        run = { accessor: position, first: vertexCount, world, inverse };
+        run = { accessor: position, primitives: [], first: vertexCount, world, inverse };
         runOfPosition.set(position, run);
         positionRuns.push(run);
         vertexCount += position.getCount();
-      } else if (!sameAffine(run.world, world)) {
+      }
+      run.primitives.push({ primitive, where });
+      if (run.primitives.length > 1 && !sameAffine(run.world, world)) {
         warnings.push(`${where}: its POSITION accessor is shared with a mesh under another transform; deformed once, through the first`);
       }
       if (primitive.listTargets().length > 0 && !morphWarned) {

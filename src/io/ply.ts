@@ -1,6 +1,7 @@
 // PLY (ascii, binary_little_endian, binary_big_endian): x y z (and nx ny nz) are rewritten in
 // place in their own property type; header, other properties and other elements are kept.
 import { patchNumberSpanBytes } from './bytePatch.js';
+import { MeshFormatError } from './formatError.js';
 import type { EncodableMeshDocument } from './meshDocument.js';
 import { readPlyAsciiBody } from './plyAsciiBody.js';
 import { readPlyBinaryBody } from './plyBinaryBody.js';
@@ -29,6 +30,29 @@ export class PlyDocument implements EncodableMeshDocument {
   ) {
     this.positions = restPositions.slice();
     this.normals = restNormals ? restNormals.slice() : null;
+  }
+
+  /** Vertex property `name` as numbers, one per vertex (read as the coordinates are, in its own type). */
+  vertexScalar(name: string): Float64Array {
+    const vertex = this.header.elements[this.layout.element];
+    const property = vertex.properties.findIndex((p) => p.name === name);
+    if (property < 0) throw new MeshFormatError(`PLY vertex element has no property "${name}" (it has ${vertex.properties.map((p) => p.name).join(', ')})`);
+    if (vertex.properties[property].countType) throw new MeshFormatError(`PLY vertex property "${name}" is a list, expected a number`);
+    // the body readers with the property in slot x: its values land in positions[3v]
+    const slotOfProperty = new Int8Array(vertex.properties.length).fill(-1);
+    slotOfProperty[property] = 0;
+    const type = vertex.properties[property].type;
+    const layout: PlyVertexLayout = { element: this.layout.element, count: this.layout.count, slotOfProperty, slotType: [type, type, type], hasNormals: false };
+    let values: Float64Array;
+    try {
+      values = this.header.format === 'ascii' ? readPlyAsciiBody(this.bytes, this.header, layout).positions : readPlyBinaryBody(this.bytes, this.header, layout).positions;
+    } catch (error) {
+      if (error instanceof MeshFormatError) throw new MeshFormatError(error.message.replace(/non-finite x |\(x\)/, (m) => (m === '(x)' ? `(${name})` : `non-finite ${name} `)));
+      throw error;
+    }
+    const out = new Float64Array(this.layout.count);
+    for (let v = 0; v < out.length; v++) out[v] = values[3 * v];
+    return out;
   }
 
   encode(): Uint8Array {

@@ -57,6 +57,25 @@ describe('ffd deform with weights', () => {
     expect(strength.stderr).toMatch(/--strength must be a number, got "much"/);
   }));
 
+  it('--weights NAME reads a PLY vertex property; a weight-0 vertex keeps its text; a missing property names the file', () => withTempDir(async (dir) => {
+    await setUp(dir);
+    const ply = ['ply', 'format ascii 1.0', 'element vertex 4', 'property double x', 'property double y', 'property double z', 'property float w',
+      'end_header', '0 0 0 0', '1 0 0 1', '0 1 0 0.5', '1 1 1 0.25', ''].join('\n');
+    await writeFile(join(dir, 'in.ply'), ply);
+    const lattice = parseLattice(await readFile(join(dir, 'L.json'), 'utf8'));
+    const run = await runCli(['deform', '--lattice', join(dir, 'L.json'), join(dir, 'in.ply'), '--weights', 'w', '--out', join(dir, 'out.ply')]);
+    expect(run.stderr).toBe('');
+    const lines = (await readFile(join(dir, 'out.ply'), 'utf8')).split('\n');
+    expect(lines[8]).toBe('0 0 0 0');
+    const want = new Float64Array(12);
+    FfdBinding.bind(lattice, [0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 1], undefined, { weights: [0, 1, 0.5, 0.25] }).evaluate(lattice, { positions: want });
+    const got = lines.slice(8, 12).flatMap((l) => l.split(' ').slice(0, 3).map(Number));
+    for (let i = 0; i < 12; i++) expect(Math.abs(got[i] - want[i])).toBeLessThan(1e-12);
+    const missing = await runCli(['deform', '--lattice', join(dir, 'L.json'), join(dir, 'in.ply'), '--weights', 'weight', '--out', join(dir, 'bad.ply')]);
+    expect(missing.stderr).toMatch(/in\.ply: PLY vertex element has no property "weight"/);
+    await expect(access(join(dir, 'bad.ply'))).rejects.toThrow();
+  }));
+
   it('ffd fit --outside falloff --falloff D writes the falloff into the lattice; --falloff alone is refused', () => withTempDir(async (dir) => {
     await writeFile(join(dir, 'in.obj'), OBJ);
     const run = await runCli(['fit', join(dir, 'in.obj'), '--outside', 'falloff', '--falloff', '0.5', '--falloff-curve', 'linear', '--out', join(dir, 'L.json')]);
