@@ -76,6 +76,22 @@ for (const n of sizes) {
     const withNormals: DeformTarget = { positions: new Float32Array(3 * n), normals: new Float32Array(3 * n) };
     b.evaluate(l, withNormals);
     record('drag-normals', n, time(drag(withNormals), 10), ref, 'positions + exact normals');
+    // the same drags on a weighted binding (a vertex group: weights in (0, 1], strength 0.8)
+    const weights = new Float32Array(n);
+    for (let p = 0; p < n; p++) weights[p] = 0.25 + 0.75 * ((p * 2654435761) % 1000) / 1000;
+    const wb = FfdBinding.bind(l, positions, normals, { weights, strength: 0.8 });
+    const wpos: DeformTarget = { positions: new Float32Array(3 * n) };
+    wb.evaluate(l, wpos);
+    const wdrag = (target: DeformTarget) => () => {
+      const p = l.getPoint(q);
+      l.setPoint(q, [p[0] + 0.01 * Math.sin(step), p[1] + 0.01, p[2]]);
+      step++;
+      wb.update(l, [q], target);
+    };
+    record('drag-positions-weights', n, time(wdrag(wpos), 10), ref, 'as drag-positions, per-point weights × strength');
+    const wnormals: DeformTarget = { positions: new Float32Array(3 * n), normals: new Float32Array(3 * n) };
+    wb.evaluate(l, wnormals);
+    record('drag-normals-weights', n, time(wdrag(wnormals), 10), ref, 'as drag-normals, per-point weights × strength');
   }
   const full = (name: string, basis: BasisKind, count: number, withNormals = false, float64 = false) => {
     const l = fitLattice(positions, { counts: [count, count, count], basis });
