@@ -1,6 +1,6 @@
 // ffd deform's weight options: --weights NAME (a glTF attribute / PLY property), --weights-file F
 // (a sidecar, one number per vertex), --strength S, --invert-weights; and --falloff D.
-import type { BindWeights } from '../core/index.js';
+import { FfdError, type BindWeights } from '../core/index.js';
 import type { MeshDocument } from '../io/meshDocument.js';
 import { parseWeightsText } from '../io/weightsText.js';
 import { blamingFile, readInputFile } from './cliFiles.js';
@@ -45,7 +45,13 @@ export async function weightsOf(options: WeightOptions, input: string, document:
     weights = await blamingFile(file, () => parseWeightsText(new TextDecoder().decode(bytes), count));
   } else if (options.weights !== undefined) {
     const name = options.weights;
-    weights = await blamingFile(input, () => named(name));
+    weights = await blamingFile(input, () => {
+      const values = named(name);
+      for (let v = 0; v < values.length; v++) {
+        if (!(values[v] >= 0 && values[v] <= 1)) throw new FfdError(`--weights ${name}: vertex ${v + 1} has weight ${values[v]}, expected a number in [0, 1]`);
+      }
+      return values;
+    });
   }
   if (weights === undefined && options.strength === undefined) return undefined;
   return { weights, strength: options.strength, invertWeights: options.invertWeights ?? false };

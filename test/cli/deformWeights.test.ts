@@ -74,6 +74,10 @@ describe('ffd deform with weights', () => {
     const missing = await runCli(['deform', '--lattice', join(dir, 'L.json'), join(dir, 'in.ply'), '--weights', 'weight', '--out', join(dir, 'bad.ply')]);
     expect(missing.stderr).toMatch(/in\.ply: PLY vertex element has no property "weight"/);
     await expect(access(join(dir, 'bad.ply'))).rejects.toThrow();
+    await writeFile(join(dir, 'in.ply'), ply.replace('0 1 0 0.5', '0 1 0 1.5'));
+    const range = await runCli(['deform', '--lattice', join(dir, 'L.json'), join(dir, 'in.ply'), '--weights', 'w', '--out', join(dir, 'bad.ply')]);
+    expect(range.stderr).toMatch(/in\.ply: --weights w: vertex 3 has weight 1\.5, expected a number in \[0, 1\]/);
+    await expect(access(join(dir, 'bad.ply'))).rejects.toThrow();
   }));
 
   it('ffd fit --outside falloff --falloff D writes the falloff into the lattice; --falloff alone is refused', () => withTempDir(async (dir) => {
