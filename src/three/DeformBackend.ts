@@ -1,5 +1,5 @@
 import type * as THREE from 'three';
-import { FfdBinding, type DeformTarget, type Lattice } from '../core/index.js';
+import { FfdBinding, type BindWeights, type DeformTarget, type Lattice } from '../core/index.js';
 
 /**
  * What a binding that deforms in the vertex shader (GpuDeformBackend's) offers beside DeformBinding. On such
@@ -57,7 +57,11 @@ export interface DeformBackend {
    * positions, and CPU positions come only from `evaluate` into separate buffers (ObjectDeformer).
    */
   readonly inShader?: boolean;
-  bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, hints?: BindHints): DeformBinding;
+  /**
+   * `weights`: per-point weights × strength, as FfdBinding.bind takes them (binding state: bind again to
+   * change them). A backend that cannot honour them refuses them (an FfdError), never ignores them.
+   */
+  bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, hints?: BindHints, weights?: BindWeights): DeformBinding;
 }
 
 class CpuDeformBinding implements DeformBinding {
@@ -97,7 +101,7 @@ class CpuDeformBinding implements DeformBinding {
 export class CpuDeformBackend implements DeformBackend {
   readonly name = 'cpu';
 
-  bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>): DeformBinding {
-    return new CpuDeformBinding(FfdBinding.bind(lattice, restPositions, restNormals));
+  bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, _hints?: BindHints, weights?: BindWeights): DeformBinding {
+    return new CpuDeformBinding(FfdBinding.bind(lattice, restPositions, restNormals, weights));
   }
 }

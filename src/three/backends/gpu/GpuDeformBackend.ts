@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { dualRows, FfdBinding, FfdError, MAX_COUNT, shapeKey, type DeformTarget, type Lattice, type Vec3 } from '../../../core/index.js';
+import { dualRows, FfdBinding, FfdError, MAX_COUNT, shapeKey, type BindWeights, type DeformTarget, type Lattice, type Vec3 } from '../../../core/index.js';
 import type { BindHints, DeformBackend, DeformBinding, ShaderDeformation } from '../../DeformBackend.js';
 import { deformationGlsl, programKey, shapeOf, type GpuLatticeShape } from './deformGlsl.js';
 import { deformedBox, pointsBox } from './deformedBounds.js';
@@ -230,10 +230,11 @@ export class GpuDeformBackend implements DeformBackend {
   readonly inShader = true;
 
   /** `hints.local`: the encoded local coordinates computed ahead (a worker), taken instead of encoding here. */
-  bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, hints?: BindHints): GpuDeformBinding {
+  bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, hints?: BindHints, weights?: BindWeights): GpuDeformBinding {
     if (lattice.counts.some((n) => n > MAX_COUNT)) throw new FfdError(`counts: at most ${MAX_COUNT} per axis`);
     // the shader has no falloff yet: refuse rather than draw the extend field
     if (lattice.outside === 'falloff') throw new FfdError('outside "falloff": not on the GPU backend yet; use the CPU backend');
+    if (weights) throw new FfdError('weights: not on the GPU backend yet; use the CPU backend');
     return new GpuDeformBinding(lattice, restPositions, restNormals, hints);
   }
 }
