@@ -76,7 +76,7 @@ export function resampleLattice(lattice: Lattice, counts: Vec3, basis?: BasisKin
     if (w === 0) continue;
     for (let k = 0; k < oz; k++) for (let c = 0; c < 3; c++) t2[3 * ((i * ny + j) * oz + k) + c] += w * t1[3 * ((i * oy + b) * oz + k) + c];
   }
-  const out = new Lattice({ frame: lattice.frame, counts: newCounts, basis: newBasis, outside: lattice.outside });
+  const out = new Lattice({ frame: lattice.frame, counts: newCounts, basis: newBasis, outside: lattice.outside, falloff: lattice.falloff });
   const pts = out.points;
   for (let ij = 0; ij < nx * ny; ij++) for (let k = 0; k < nz; k++) for (let cc = 0; cc < oz; cc++) {
     const w = Mz[k * oz + cc];

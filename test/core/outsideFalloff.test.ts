@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { FfdBinding, Lattice, localToWorld, worldToLocal, type BasisKind, type Vec3 } from '../../src/core/index.js';
+import { FfdBinding, Lattice, localToWorld, resampleLattice, restShape, worldToLocal, type BasisKind, type Vec3 } from '../../src/core/index.js';
 import { falloffCurve, falloffSlope } from '../../src/core/outsideFalloff.js';
 import { ALL_BASES, maxAbsDiff, pointsAround, randomLattice, rng } from './helpers.js';
 
@@ -118,6 +118,12 @@ describe('outside mode "falloff"', () => {
       expect(maxAbsDiff(live.positions, fresh.positions)).toBeLessThan(f32 ? 2e-5 : 1e-7);
       if (normals) expect(maxAbsDiff(live.normals!, fresh.normals!)).toBeLessThan(f32 ? 1e-4 : 1e-6);
     }), { numRuns: 20 });
+  });
+
+  it('resampling and the rest shape keep the falloff', () => {
+    const { fade } = fading(rng(4), ['bernstein', 'bernstein', 'bernstein'], 0.7, 'linear');
+    expect(resampleLattice(fade, [5, 5, 5]).falloff).toEqual({ distance: 0.7, curve: 'linear' });
+    expect(restShape(fade).falloff).toEqual({ distance: 0.7, curve: 'linear' });
   });
 
   it('refuses a falloff without a positive distance or with an unknown curve, and a falloff on another mode', () => {
