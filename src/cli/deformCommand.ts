@@ -1,4 +1,4 @@
-// ffd deform --lattice L.json IN --out OUT [--threads N]
+// ffd deform --lattice L.json IN --out OUT [--threads N] [--weights NAME | --weights-file F] [--strength S] [--invert-weights]
 import { availableParallelism } from 'node:os';
 import { meshFormatFamily } from '../io/meshFormat.js';
 import { UsageError } from './cliErrors.js';
@@ -9,10 +9,11 @@ import { commandFiles } from './commandFiles.js';
 import { formatOfArgument, readLattice } from './commandInputs.js';
 import { deformMesh, deformMeshWith } from '../io/deformMesh.js';
 import { loadMesh } from './meshFiles.js';
-import type { Lattice } from '../core/index.js';
+import { FfdError, type BindWeights, type Lattice } from '../core/index.js';
+import { weightsOf, type WeightOptions } from './weightsOptions.js';
 import type { MeshDocument } from '../io/meshDocument.js';
 
-export interface DeformOptions {
+export interface DeformOptions extends WeightOptions {
   lattice: string;
   out: string;
   /**
@@ -66,7 +67,11 @@ export async function runDeform(input: string, options: DeformOptions, output: C
   for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   // read -> deform -> write; a deformation that would overflow float64 names the input's vertex
   const threads = options.threads ?? defaultThreads(mesh.document.positions.length / 3);
-  await blamingFile(input, () => deform(lattice, mesh.document, threads, output));
+  const weights = await weightsOf(options, input, mesh.document, (name) => {
+    if (!mesh.document.vertexScalar) throw new FfdError(`--weights ${name}: a .${inFormat} file has no per-vertex attributes; give the weights with --weights-file`);
+    return mesh.document.vertexScalar(name);
+  });
+  await blamingFile(input, () => deform(lattice, mesh.document, threads, output, weights));
   await mesh.write(options.out, outFormat);
 }
 
@@ -74,18 +79,18 @@ export async function runDeform(input: string, options: DeformOptions, output: C
  * One thread: today's path. More: the same result, bit for bit, from a pool of worker threads; if
  * the workers fail (the document is then untouched), one thread does it, with a note on stderr.
  */
-async function deform(lattice: Lattice, document: MeshDocument, threads: number, output: CliOutput): Promise<void> {
-  if (threads === 1) { deformMesh(lattice, document); return; }
+async function deform(lattice: Lattice, document: MeshDocument, threads: number, output: CliOutput, weights: BindWeights | undefined): Promise<void> {
+  if (threads === 1) { deformMesh(lattice, document, weights); return; }
   // loaded only here: a one-thread run never starts (or loads) the pool
   const [{ ParallelEvaluator }, { WorkerPoolError }] = await Promise.all([import('../node/ParallelEvaluator.js'), import('../node/workerPool.js')]);
   const evaluator = new ParallelEvaluator({ threads });
   try {
-    await deformMeshWith(lattice, document, (l, positions, normals, target) => evaluator.evaluate(l, positions, normals, target));
+    await deformMeshWith(lattice, document, (l, positions, normals, target, w) => evaluator.evaluate(l, positions, normals, target, w), weights);
   } catch (error) {
     if (!(error instanceof WorkerPoolError)) throw error;
     output.stderr(`${oneLine(`ffd: warning: worker threads unavailable (${error.message}); evaluating on one thread`)}\n`);
     await evaluator.destroy();
-    deformMesh(lattice, document);
+    deformMesh(lattice, document, weights);
   } finally {
     await evaluator.destroy();
   }
