@@ -65,7 +65,7 @@ export class StructureEdits {
       // read when the job runs: a queued subdivision or a later padding change comes first
       const l = this.host.lattice();
       const settings = this.host.fit();
-      return fitLattice(this.host.restPositions()!, { counts: [...l.counts], basis: [...l.basis], outside: l.outside, padding: settings.padding, oriented: settings.oriented });
+      return fitLattice(this.host.restPositions()!, { counts: [...l.counts], basis: [...l.basis], outside: l.outside, ...(l.falloff ? { falloff: { ...l.falloff } } : {}), padding: settings.padding, oriented: settings.oriented });
     });
   }
 

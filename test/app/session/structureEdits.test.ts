@@ -59,6 +59,16 @@ describe('StructureEdits', () => {
     expect(state.lattice.frame).toEqual(fresh.frame);
   });
 
+  it('re-fit keeps a falloff outside mode with its distance and curve', async () => {
+    const { state, log, jobs, edits } = setup();
+    state.lattice = state.lattice.with({ outside: 'falloff', falloff: { distance: 0.4, curve: 'linear' } });
+    edits.refit({ padding: 0.2 });
+    await jobs.idle();
+    expect(log.filter((l) => l.startsWith('error'))).toEqual([]);
+    expect(state.lattice.outside).toBe('falloff');
+    expect(state.lattice.falloff).toEqual({ distance: 0.4, curve: 'linear' });
+  });
+
   it('a lattice file over the editor limit, or broken, is refused naming the file; the lattice stays', async () => {
     const { state, log, jobs, edits } = setup();
     const before = state.lattice;
