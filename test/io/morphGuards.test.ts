@@ -2,20 +2,12 @@
 // cannot tell apart, more keys than one file may ask for, a hand-made animation without keys. And
 // the weights channel, keys × keys numbers dense, written sparsely (it is one-hot per keyframe).
 import { describe, expect, it } from 'vitest';
-import { createAnimation, FfdError, keyWeights, type Interpolation, type LatticeAnimation } from '../../src/core/index.js';
+import { createAnimation, keyWeights, type Interpolation, type LatticeAnimation } from '../../src/core/index.js';
 import { bakeMorphAnimation, readGltfPositions } from '../../src/io/index.js';
 import { MAX_MORPH_KEYS } from '../../src/io/morphAnimation.js';
 import { randomMotion, roundTrip, sampleWeights, sphereDocument, validateGlb } from './morphFixtures.js';
+import { ffdErrorMessage as messageOf } from '../core/ffdErrorMessage.js';
 
-function messageOf(work: () => unknown): string {
-  try {
-    work();
-  } catch (e) {
-    expect(e).toBeInstanceOf(FfdError);
-    return (e as Error).message;
-  }
-  throw new Error('expected an FfdError');
-}
 
 /** `motion` with its key times replaced. */
 function retimed(motion: LatticeAnimation, times: number[]): LatticeAnimation {

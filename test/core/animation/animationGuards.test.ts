@@ -2,19 +2,11 @@
 // animation objects the exported type allows but that are not valid, numbers beyond float64.
 import { describe, expect, it } from 'vitest';
 import {
-  applyPoseAt, FfdError, keyTangent, keyWeights, parseAnimation, poseAt, posePointsAt, stringifyAnimation, type LatticeAnimation,
+  applyPoseAt, keyTangent, keyWeights, parseAnimation, poseAt, posePointsAt, stringifyAnimation, type LatticeAnimation,
 } from '../../../src/core/index.js';
 import { randomAnimation } from './fixtures.js';
+import { ffdErrorMessage as messageOf } from '../ffdErrorMessage.js';
 
-function messageOf(work: () => unknown): string {
-  try {
-    work();
-  } catch (e) {
-    expect(e).toBeInstanceOf(FfdError);
-    return (e as Error).message;
-  }
-  throw new Error('expected an FfdError');
-}
 
 describe('animation guards', () => {
   it.each([NaN, Infinity, -Infinity])('poseAt, posePointsAt, applyPoseAt and keyWeights refuse the time %s', (t) => {

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import type { Vec3 } from '../../../src/core/index.js';
 import { anglesFromRotation, rotationFromAngles } from '../../../src/core/prm/boxRotation.js';
-import { random } from './prmCases.js';
+import { rng as random } from '../helpers.js';
 import { pygemRotation } from './pygemReference.js';
 
 const maxEntryDiff = (a: ArrayLike<number>, b: ArrayLike<number>) => Math.max(...Array.from(a, (x, i) => Math.abs(x - b[i])));

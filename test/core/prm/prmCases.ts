@@ -1,18 +1,9 @@
 // Held-out PyGeM cases: boxes rotated about every axis (y near and at ±90°, angles past 180°), a
 // mirrored box (negative length), non-cubic grids, sparse weights; and points inside and outside each box.
 import type { Vec3 } from '../../../src/core/index.js';
+import { rng as random } from '../helpers.js';
 import { pygemRotation, type PrmRow, type PygemParams } from './pygemReference.js';
 
-export function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** About a third of the control points get a weight per axis, rounded to 6 decimals as people type them. */
 function sparseMu(n: Vec3, seed: number): [PrmRow[], PrmRow[], PrmRow[]] {

@@ -1,8 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { FfdError, parsePrm, type Vec3 } from '../../../src/core/index.js';
+import { parsePrm, type Vec3 } from '../../../src/core/index.js';
 import { casePoints, PYGEM_CASES } from './prmCases.js';
 import { PRM_STYLES, renderPrm } from './prmStyles.js';
 import { pygemDeform, pygemRotation } from './pygemReference.js';
+import { ffdErrorMessage as messageOf } from '../ffdErrorMessage.js';
 
 const maxDiff = (a: Vec3, b: Vec3) => Math.max(...a.map((x, c) => Math.abs(x - b[c])));
 
@@ -73,15 +74,6 @@ function errorOf(text: string, source: string | undefined = 'box.prm'): string {
   return messageOf(() => parsePrm(text, source));
 }
 
-function messageOf(work: () => unknown): string {
-  try {
-    work();
-  } catch (error) {
-    expect(error).toBeInstanceOf(FfdError);
-    return (error as Error).message;
-  }
-  throw new Error('parsed without an error');
-}
 
 describe('parsePrm: RawConfigParser semantics', () => {
   const mux = (text: string) => {

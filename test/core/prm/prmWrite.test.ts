@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { FfdError, fitLattice, Lattice, parsePrm, stringifyPrm, type Vec3 } from '../../../src/core/index.js';
-import { casePoints, PYGEM_CASES, random } from './prmCases.js';
+import { rng as random } from '../helpers.js';
+import { casePoints, PYGEM_CASES } from './prmCases.js';
 import { renderPrm } from './prmStyles.js';
 import { pygemDeform, type PygemParams } from './pygemReference.js';
 
