@@ -110,7 +110,11 @@ function createTestHook(editor: Editor): LatticeworkHook {
       return [r.left + window.scrollX + s[3 * i]!, r.top + window.scrollY + s[3 * i + 1]!];
     },
     selection: () => editor.selection.toArray(),
-    deformedPositions: () => Array.from(editor.model?.deformer.deformedPositionsInRoot() ?? []),
+    // the shape as the next frame draws it: points moved since the last frame (a scrub) go to the deformer first
+    deformedPositions: () => {
+      if (editor.bound.hasPending) editor.bound.deformPending();
+      return Array.from(editor.model?.deformer.deformedPositionsInRoot() ?? []);
+    },
     modelReadCheck: () => {
       const m = editor.model;
       if (!m) return { vertices: 0, positions: 0, scene: 0 };
