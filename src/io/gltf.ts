@@ -78,6 +78,11 @@ export class GltfMeshDocument implements MeshDocument {
     return out;
   }
 
+  /** @internal The deformed POSITION accessors with their primitives, in vertex order (gltfWeights.ts writes per vertex). */
+  get vertexRuns(): ReadonlyArray<Pick<PositionRun, 'accessor' | 'primitives' | 'first'>> {
+    return this.positionRuns;
+  }
+
   /** Writes the current (world) positions and normals back into the document's accessors. */
   apply(): void {
     const local = new Float64Array(3), world = new Float64Array(3);

@@ -25,3 +25,7 @@ export { addMorphTargets, type MorphTargetOptions, type MorphTargetReport } from
 export { addMorphAnimation, type MorphAnimationOptions } from './morphAnimation.js';
 export { bakeMorphAnimation, type MorphBakeOptions } from './morphBake.js';
 export { addLatticeSkin, type LatticeSkinOptions, type LatticeSkinReport } from './latticeSkin.js';
+export { withWeights, defaultWeightsName, type WeightsOutput } from './weightsOutput.js';
+export { setGltfWeights, GLTF_WEIGHT_ATTRIBUTE } from './gltfWeights.js';
+export { writePlyWeights, readPlyWeights, PLY_WEIGHT_PROPERTY } from './plyWeights.js';
+export { parseWeightsText, stringifyWeightsText } from './weightsText.js';

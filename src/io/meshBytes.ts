@@ -3,7 +3,7 @@
 // carry its buffers as data: URIs (the CLI reads referenced files through NodeIO instead).
 import { WebIO, type Document, type ILogger, type PlatformIO } from '@gltf-transform/core';
 import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
-import type { Lattice } from '../core/index.js';
+import type { BindWeights, Lattice } from '../core/index.js';
 import { deformMesh } from './deformMesh.js';
 import { MeshFormatError } from './formatError.js';
 import { gltfMeshDocument } from './gltf.js';
@@ -63,11 +63,15 @@ export async function readMeshBytes(format: MeshFormat, bytes: Uint8Array): Prom
   };
 }
 
-/** `ffd deform` on bytes: the file deformed with the lattice, in `outFormat` (the input's family). */
-export async function deformMeshBytes(lattice: Lattice, format: MeshFormat, bytes: Uint8Array, outFormat: MeshFormat = format): Promise<{ bytes: Uint8Array; warnings: readonly string[] }> {
+/**
+ * `ffd deform` on bytes: the file deformed with the lattice, in `outFormat` (the input's family),
+ * through per-vertex `weights` where given (the weights are not written: withWeights in weightsOutput.ts does that).
+ */
+export async function deformMeshBytes(lattice: Lattice, format: MeshFormat, bytes: Uint8Array, outFormat: MeshFormat = format,
+  weights?: BindWeights): Promise<{ bytes: Uint8Array; warnings: readonly string[] }> {
   sameFamily(format, outFormat);
   const mesh = await readMeshBytes(format, bytes);
-  deformMesh(lattice, mesh.document);
+  deformMesh(lattice, mesh.document, weights);
   return { bytes: await mesh.encode(outFormat), warnings: mesh.warnings };
 }
 
