@@ -15,6 +15,7 @@ import { oneLine } from './messageLine.js';
 import { formatOfArgument } from './commandInputs.js';
 import { loadMesh } from './meshFiles.js';
 import { keepRestPose } from './restPose.js';
+import { OutputBatch } from './outputBatch.js';
 
 export interface BakeOptions {
   animation: string;
@@ -74,12 +75,20 @@ async function bakeFrames(input: string, options: BakeOptions, frames: number, o
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   const restore = keepRestPose(mesh.document);
-  for (let f = 0; f < frames; f++) {
-    const t = frames === 1 ? first : first + (f / (frames - 1)) * (last - first);
-    // each frame is `ffd deform` of the input as read with the pose at t
-    restore();
-    await blamingFile(input, () => deformMesh(poseAt(animation, t), mesh.document));
-    await mesh.write(pattern.name(f), outFormat);
+  // the whole sequence or nothing: every frame is staged, then all are renamed into place (outputBatch.ts)
+  const batch = new OutputBatch();
+  try {
+    for (let f = 0; f < frames; f++) {
+      const t = frames === 1 ? first : first + (f / (frames - 1)) * (last - first);
+      // each frame is `ffd deform` of the input as read with the pose at t
+      restore();
+      await blamingFile(input, () => deformMesh(poseAt(animation, t), mesh.document));
+      await mesh.stage(pattern.name(f), outFormat, batch);
+    }
+    await batch.commit();
+  } catch (error) {
+    await batch.abort();
+    throw error;
   }
 }
 

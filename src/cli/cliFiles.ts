@@ -1,6 +1,7 @@
 // File access for the commands: fs and format failures become InputError naming the file.
 import { FfdError } from '../core/index.js';
-import { writeFileAtomic } from './atomicWrite.js';
+import { outputTarget, writeFileAtomic } from './atomicWrite.js';
+import type { OutputBatch } from './outputBatch.js';
 import { readWholeFile } from './chunkedRead.js';
 import { commandFiles } from './commandFiles.js';
 import type { WriteFs } from './outputSet.js';
@@ -43,6 +44,18 @@ function withoutPrefix(message: string, file: string): string {
 export async function writeOutputFile(out: string, data: Uint8Array | string, fs?: WriteFs): Promise<void> {
   try {
     await writeFileAtomic(out, data, fs);
+  } catch (error) {
+    const problem = describeFsError(error);
+    throw problem ? new InputError(out, `cannot write: ${problem}`) : error;
+  }
+}
+
+/** Stages `data` as `out` in `batch` (checked as writeFileAtomic checks it); fs failures name the output file. */
+export async function stageOutputFile(out: string, data: Uint8Array | string, batch: OutputBatch): Promise<void> {
+  try {
+    const target = await outputTarget(out);
+    await batch.set.stage(target.path, data, target.mode);
+    batch.written.add(target.path);
   } catch (error) {
     const problem = describeFsError(error);
     throw problem ? new InputError(out, `cannot write: ${problem}`) : error;

@@ -3,10 +3,10 @@
 import { NodeIO } from '@gltf-transform/core';
 import { gltfMeshDocument } from '../io/gltf.js';
 import { encodeGlb, gltfIO } from '../io/meshBytes.js';
-import { blamingFile, writeOutputFile } from './cliFiles.js';
+import { blamingFile, stageOutputFile, writeOutputFile } from './cliFiles.js';
 import { describeFsError, InputError } from './cliErrors.js';
 import { readGltfFile } from './gltfFiles.js';
-import { writeGltfSet } from './gltfOutput.js';
+import { stageGltfSet, writeGltfSet } from './gltfOutput.js';
 import type { LoadedMesh } from './meshFiles.js';
 
 export async function loadGltf(path: string): Promise<LoadedMesh> {
@@ -20,6 +20,7 @@ export async function loadGltf(path: string): Promise<LoadedMesh> {
   warnings.push(...mesh.warnings);
   const [inputFile, ...referenced] = input.files;
   const inputResources = new Set(referenced);
+  const source = { inputFile, inputResources, imageUris: input.imageUris };
   return {
     document: mesh,
     warnings,
@@ -29,9 +30,15 @@ export async function loadGltf(path: string): Promise<LoadedMesh> {
         await writeOutputFile(out, await blamingFile(out, () => encodeGlb(io, document)), fs);
         return;
       }
-      await naming(out, () => writeGltfSet(io, document, out, {
-        inputFile, inputResources, imageUris: input.imageUris,
-      }, fs));
+      await naming(out, () => writeGltfSet(io, document, out, source, fs));
+    },
+    stage: async (out, format, batch) => {
+      mesh.apply();
+      if (format === 'glb') {
+        await stageOutputFile(out, await blamingFile(out, () => encodeGlb(io, document)), batch);
+        return;
+      }
+      await naming(out, () => stageGltfSet(io, document, out, source, batch));
     },
   };
 }

@@ -19,7 +19,8 @@ import { externalResources, parseGltfContainer, relativeResourcePath, resourceUr
 import { outputTarget } from './atomicWrite.js';
 import { InputError } from './cliErrors.js';
 import { isInside } from './gltfFiles.js';
-import { NODE_WRITE_FS, OutputSet, type WriteFs } from './outputSet.js';
+import { OutputBatch } from './outputBatch.js';
+import { NODE_WRITE_FS, type WriteFs } from './outputSet.js';
 
 /** Longest file name (bytes) on the file systems we target (NAME_MAX). */
 const NAME_MAX = 255;
@@ -40,6 +41,22 @@ export interface GltfSetSource {
 export async function writeGltfSet(
   io: NodeIO, document: Document, out: string, source: GltfSetSource, fs: WriteFs = NODE_WRITE_FS,
 ): Promise<void> {
+  // one output: only its last rename (the .gltf) replaces anything, so nothing needs keeping
+  const batch = new OutputBatch(fs, { restoreReplaced: false });
+  try {
+    await stageGltfSet(io, document, out, source, batch);
+    await batch.commit();
+  } catch (error) {
+    await batch.abort();
+    throw error;
+  }
+}
+
+/**
+ * writeGltfSet's files staged into `batch` (committed by the caller with the rest of it): the .gltf
+ * last; after the commit the old set's own buffers go, after an abort the folders made for images.
+ */
+export async function stageGltfSet(io: NodeIO, document: Document, out: string, source: GltfSetSource, batch: OutputBatch): Promise<void> {
   const target = await outputTarget(out);
   const folder = await realpath(dirname(target.path));
   const outPath = join(folder, basename(target.path));
@@ -48,7 +65,8 @@ export async function writeGltfSet(
   const protectedFiles = outPath === source.inputFile ? new Set<string>() : new Set([source.inputFile, ...source.inputResources]);
   // resource names come from OUT's name, minus what a relative URI may not hold (':' '\\')
   const stem = basename(target.path).replace(/\.gltf$/i, '').replace(/[:\\]/g, '_');
-  const claimed = new Set<string>([basename(target.path).toLowerCase()]);
+  const claimed = batch.claimedIn(folder);
+  claimed.add(basename(target.path).toLowerCase());
   const reused = new Set<string>(); // relative paths of existing identical images: referenced, not written
   const old = await oldSet(outPath, folder);
 
@@ -80,30 +98,29 @@ export async function writeGltfSet(
     if (!reused.has(path)) writes.set(path, data);
   }
 
-  const set = new OutputSet(fs);
   const madeFolders: string[] = [];
-  try {
-    for (const [path, data] of writes) {
-      const file = join(folder, ...path.split('/'));
-      await makeFolders(folder, path, madeFolders);
-      // a subfolder that is a link out of OUT's folder would carry the write outside it
-      if (!isInside(folder, await realpath(dirname(file)))) {
-        throw new InputError(out, `${path}: its folder is a link to outside the output's folder; ffd writes only inside it`);
-      }
-      await set.stage(file, data);
-    }
-    await set.stage(target.path, `${JSON.stringify(json, null, 2)}\n`, target.mode);
-    await set.commit();
-  } catch (error) {
-    await set.abort();
+  batch.afterAbort(async () => {
     for (const made of madeFolders.reverse()) await rmdir(made).catch(() => undefined);
-    throw error;
+  });
+  for (const [path, data] of writes) {
+    const file = join(folder, ...path.split('/'));
+    await makeFolders(folder, path, madeFolders);
+    // a subfolder that is a link out of OUT's folder would carry the write outside it
+    if (!isInside(folder, await realpath(dirname(file)))) {
+      throw new InputError(out, `${path}: its folder is a link to outside the output's folder; ffd writes only inside it`);
+    }
+    await batch.set.stage(file, data);
+    batch.written.add(await realpath(dirname(file)).then((real) => join(real, basename(file))));
   }
-  const now = new Set([...writes.keys()].map((path) => join(folder, ...path.split('/'))));
-  for (const file of old) {
-    if (now.has(file) || protectedFiles.has(file) || !ownBufferName(basename(file), stem)) continue;
-    await rm(file, { force: true }).catch(() => undefined);
-  }
+  await batch.set.stage(target.path, `${JSON.stringify(json, null, 2)}\n`, target.mode);
+  batch.written.add(outPath);
+  batch.afterCommit(async () => {
+    // every file this batch wrote (other outputs' too) stays
+    for (const file of old) {
+      if (batch.written.has(file) || protectedFiles.has(file) || !ownBufferName(basename(file), stem)) continue;
+      await rm(file, { force: true }).catch(() => undefined);
+    }
+  });
 }
 
 interface Chosen {

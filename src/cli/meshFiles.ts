@@ -3,7 +3,8 @@
 // other formats are one byte array each.
 import type { MeshDocument } from '../io/meshDocument.js';
 import { isGltfFormat, parseMeshBytes, type MeshFormat } from '../io/meshFormat.js';
-import { blamingFile, readInputFile, writeOutputFile } from './cliFiles.js';
+import { blamingFile, readInputFile, stageOutputFile, writeOutputFile } from './cliFiles.js';
+import type { OutputBatch } from './outputBatch.js';
 import type { WriteFs } from './outputSet.js';
 
 export interface LoadedMesh {
@@ -15,6 +16,8 @@ export interface LoadedMesh {
    * whole (atomicWrite.ts, gltfOutput.ts). `fs` is the seam tests use to inject write failures.
    */
   write(path: string, format: MeshFormat, fs?: WriteFs): Promise<void>;
+  /** The same output staged into `batch`, which the caller commits (or aborts) with the others. */
+  stage(path: string, format: MeshFormat, batch: OutputBatch): Promise<void>;
 }
 
 export async function loadMesh(path: string, format: MeshFormat): Promise<LoadedMesh> {
@@ -25,6 +28,7 @@ export async function loadMesh(path: string, format: MeshFormat): Promise<Loaded
     document,
     warnings: [],
     write: (out, _format, fs) => writeOutputFile(out, document.encode(), fs),
+    stage: (out, _format, batch) => stageOutputFile(out, document.encode(), batch),
   };
 }
 

@@ -9,9 +9,15 @@
 //
 // Temporary names are short (`.ffd-<16 hex>.tmp`), so a target name of NAME_MAX bytes still works,
 // and random with O_EXCL, so a leftover from a kill -9 never collides with the next run.
+//
+// A set of several outputs that each may replace a file (`ffd deform --out-dir`, `bake --frames`)
+// is made with `restoreReplaced`: before the first rename every existing target gets a hard link
+// (`.ffd-<hex>.bak`, a copy where links are refused), and a failure or signal after some renames
+// puts those back, so the old files are as they were, inode and all; the links go after the commit.
 import { randomBytes } from 'node:crypto';
-import { rmSync } from 'node:fs';
-import { open, rename, rm, stat, type FileHandle } from 'node:fs/promises';
+import { renameSync, rmSync } from 'node:fs';
+import { chmod, copyFile, link, lstat, open, rename, rm, stat, type FileHandle } from 'node:fs/promises';
+import { constants } from 'node:fs';
 import { dirname, join } from 'node:path';
 
 /**
@@ -34,6 +40,13 @@ interface Staged {
   readonly temp: string;
   readonly target: string;
   renamed: boolean;
+  /** With restoreReplaced: the old target's hard link (or copy), put back if the set does not land. */
+  backup: string | null;
+}
+
+export interface OutputSetOptions {
+  /** Keep every replaced file until the whole set has landed (see the top of this file). */
+  readonly restoreReplaced?: boolean;
 }
 
 const SIGNALS = ['SIGINT', 'SIGTERM', 'SIGHUP'] as const;
@@ -44,7 +57,12 @@ export class OutputSet {
   private listening = false;
   private committed = false;
 
-  constructor(private readonly fs: WriteFs = NODE_WRITE_FS) {}
+  constructor(private readonly fs: WriteFs = NODE_WRITE_FS, private readonly options: OutputSetOptions = {}) {}
+
+  /** The targets staged so far, in order. */
+  targets(): string[] {
+    return this.staged.map((entry) => entry.target);
+  }
 
   /**
    * Writes `data` to a temporary beside `target`. `mode` is the target's permission bits: an
@@ -54,7 +72,7 @@ export class OutputSet {
   async stage(target: string, data: Uint8Array | string, mode?: number): Promise<void> {
     this.listen();
     const temp = join(dirname(target), `.ffd-${randomBytes(8).toString('hex')}.tmp`);
-    const entry: Staged = { temp, target, renamed: false };
+    const entry: Staged = { temp, target, renamed: false, backup: null };
     let handle: FileHandle | undefined;
     try {
       handle = await open(temp, 'wx', 0o666);
@@ -71,6 +89,7 @@ export class OutputSet {
   /** Renames every staged file into place, the last staged one last, and syncs the folders. */
   async commit(): Promise<void> {
     try {
+      if (this.options.restoreReplaced) for (const entry of this.staged) await backUp(entry);
       for (const entry of this.staged) {
         await this.fs.rename(entry.temp, entry.target);
         entry.renamed = true;
@@ -79,18 +98,25 @@ export class OutputSet {
     } finally {
       this.unlisten();
     }
+    for (const entry of this.staged) if (entry.backup) await rm(entry.backup, { force: true }).catch(() => undefined);
     for (const folder of new Set(this.staged.map((entry) => dirname(entry.target)))) await syncDirectory(folder);
   }
 
   /**
    * Removes the temporaries and, unless the set was committed, the new names already renamed
-   * (they did not exist before this run: resources get fresh names; the final file is renamed last).
+   * (they did not exist before this run: resources get fresh names; the final file is renamed last),
+   * or with restoreReplaced puts the replaced files back.
    */
   async abort(): Promise<void> {
     this.unlisten();
     if (this.committed) return;
     for (const entry of this.staged) {
+      if (entry.renamed && entry.backup) {
+        await rename(entry.backup, entry.target).catch(() => undefined);
+        continue;
+      }
       await rm(entry.renamed ? entry.target : entry.temp, { force: true }).catch(() => undefined);
+      if (entry.backup) await rm(entry.backup, { force: true }).catch(() => undefined);
     }
   }
 
@@ -111,7 +137,11 @@ export class OutputSet {
     this.unlisten();
     if (!this.committed) {
       for (const entry of this.staged) {
-        try { rmSync(entry.renamed ? entry.target : entry.temp, { force: true }); } catch { /* best effort */ }
+        try {
+          if (entry.renamed && entry.backup) renameSync(entry.backup, entry.target);
+          else rmSync(entry.renamed ? entry.target : entry.temp, { force: true });
+          if (!entry.renamed && entry.backup) rmSync(entry.backup, { force: true });
+        } catch { /* best effort */ }
       }
     }
     process.kill(process.pid, signal);
@@ -121,6 +151,22 @@ export class OutputSet {
 /** The permission bits to give a replacement of `path`: its own if it exists, else undefined. */
 export async function existingMode(path: string): Promise<number | undefined> {
   return stat(path).then((s) => s.mode & 0o7777, () => undefined);
+}
+
+/** A hard link to an existing target beside it (a copy with its mode where links are refused). */
+async function backUp(entry: Staged): Promise<void> {
+  const info = await lstat(entry.target).catch(() => null);
+  if (!info) return;
+  const backup = join(dirname(entry.target), `.ffd-${randomBytes(8).toString('hex')}.bak`);
+  try {
+    await link(entry.target, backup);
+  } catch {
+    entry.backup = backup; // from here on, abort() removes (or puts back) what there is of it
+    await copyFile(entry.target, backup, constants.COPYFILE_EXCL);
+    await chmod(backup, info.mode & 0o7777);
+    return;
+  }
+  entry.backup = backup;
 }
 
 /** Makes the renames durable; not every platform can open a directory, which is fine. */
