@@ -1,21 +1,26 @@
-// ffd deform --lattice L.json IN --out OUT [--threads N] [--weights NAME | --weights-file F] [--strength S] [--invert-weights]
+// ffd deform --lattice L.json IN --out OUT | IN... --out-dir DIR [--threads N] [--weights NAME | --weights-file F] [--strength S] [--invert-weights]
 import { availableParallelism } from 'node:os';
-import { meshFormatFamily } from '../io/meshFormat.js';
+import { meshFormatFamily, type MeshFormat } from '../io/meshFormat.js';
+import { PlyDocument } from '../io/ply.js';
+import { readPlyWeights } from '../io/plyWeights.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
 import { blamingFile } from './cliFiles.js';
 import { commandFiles } from './commandFiles.js';
 import { formatOfArgument, readLattice } from './commandInputs.js';
-import { deformMesh, deformMeshWith } from '../io/deformMesh.js';
-import { loadMesh } from './meshFiles.js';
-import { FfdError, type BindWeights, type Lattice } from '../core/index.js';
+import { loadMesh, type LoadedMesh } from './meshFiles.js';
+import { FfdError, type Lattice } from '../core/index.js';
 import { weightsOf, type WeightOptions } from './weightsOptions.js';
-import type { MeshDocument } from '../io/meshDocument.js';
+import { deformIntoFolder } from './deformOutDir.js';
+import { MeshDeformer } from './meshDeformer.js';
 
 export interface DeformOptions extends WeightOptions {
   lattice: string;
-  out: string;
+  /** One input's output file... */
+  out?: string;
+  /** ...or the folder every input is written into under its own name. */
+  outDir?: string;
   /**
    * Worker threads for the evaluation; 1 (or a mesh too small to split) evaluates on the main
    * thread. Not given: every core for meshes of MIN_PARALLEL_VERTICES or more, else 1.
@@ -53,45 +58,55 @@ export function parseThreads(text: string): number {
   return n;
 }
 
-export async function runDeform(input: string, options: DeformOptions, output: CliOutput): Promise<void> {
+/** Most inputs one `ffd deform --out-dir` takes (each output waits on disk as a temporary until the set lands). */
+export const MAX_INPUTS = 1000;
+
+export async function runDeform(inputs: string[], options: DeformOptions, output: CliOutput): Promise<void> {
+  if (inputs.length > MAX_INPUTS) throw new UsageError(`${inputs.length} inputs; ffd deform takes at most ${MAX_INPUTS} at once (run it again for the rest)`);
+  if (options.out !== undefined && options.outDir !== undefined) throw new UsageError('--out and --out-dir: give one of them (--out for one input, --out-dir for one or several)');
+  if (options.out === undefined && options.outDir === undefined) throw new UsageError('give --out OUT (one input) or --out-dir DIR (one or several inputs)');
+  if (options.out !== undefined && inputs.length > 1) throw new UsageError(`--out names one file but there are ${inputs.length} inputs; use --out-dir DIR`);
+  if (options.weightsFile !== undefined && inputs.length > 1) {
+    throw new UsageError(`--weights-file gives the weights of one input, and there are ${inputs.length}; use --weights NAME (glTF/PLY), or one ffd deform per input`);
+  }
+  const deformer = new MeshDeformer(output);
+  try {
+    if (options.out !== undefined) await deformOne(inputs[0], options.out, options, deformer, output);
+    else {
+      await deformIntoFolder(inputs, options.outDir!, (input, format, lattice) => deformInput(input, format, lattice, options, deformer, output),
+        () => readLattice(options.lattice));
+    }
+  } finally {
+    await deformer.destroy();
+  }
+}
+
+async function deformOne(input: string, out: string, options: DeformOptions, deformer: MeshDeformer, output: CliOutput): Promise<void> {
   const inFormat = formatOfArgument(input);
-  const outFormat = formatOfArgument(options.out);
+  const outFormat = formatOfArgument(out);
   // Keeping everything but the coordinates only makes sense within a format (.gltf <-> .glb is
   // the same data, so that conversion is allowed).
   if (meshFormatFamily(inFormat) !== meshFormatFamily(outFormat)) {
-    throw new UsageError(`--out ${options.out}: cannot write a .${inFormat} input as .${outFormat}; use the input's format`);
+    throw new UsageError(`--out ${out}: cannot write a .${inFormat} input as .${outFormat}; use the input's format`);
   }
   commandFiles()?.mayReplace(input); // OUT may be IN: deform updates it in place
   const lattice = await readLattice(options.lattice);
-  const mesh = await loadMesh(input, inFormat);
-  for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
-  // read -> deform -> write; a deformation that would overflow float64 names the input's vertex
-  const threads = options.threads ?? defaultThreads(mesh.document.positions.length / 3);
-  const weights = await weightsOf(options, input, mesh.document, (name) => {
-    if (!mesh.document.vertexScalar) throw new FfdError(`--weights ${name}: a .${inFormat} file has no per-vertex attributes; give the weights with --weights-file`);
-    return mesh.document.vertexScalar(name);
-  });
-  await blamingFile(input, () => deform(lattice, mesh.document, threads, output, weights));
-  await mesh.write(options.out, outFormat);
+  const mesh = await deformInput(input, inFormat, lattice, options, deformer, output);
+  await mesh.write(out, outFormat);
 }
 
-/**
- * One thread: today's path. More: the same result, bit for bit, from a pool of worker threads; if
- * the workers fail (the document is then untouched), one thread does it, with a note on stderr.
- */
-async function deform(lattice: Lattice, document: MeshDocument, threads: number, output: CliOutput, weights: BindWeights | undefined): Promise<void> {
-  if (threads === 1) { deformMesh(lattice, document, weights); return; }
-  // loaded only here: a one-thread run never starts (or loads) the pool
-  const [{ ParallelEvaluator }, { WorkerPoolError }] = await Promise.all([import('../node/ParallelEvaluator.js'), import('../node/workerPool.js')]);
-  const evaluator = new ParallelEvaluator({ threads });
-  try {
-    await deformMeshWith(lattice, document, (l, positions, normals, target, w) => evaluator.evaluate(l, positions, normals, target, w), weights);
-  } catch (error) {
-    if (!(error instanceof WorkerPoolError)) throw error;
-    output.stderr(`${oneLine(`ffd: warning: worker threads unavailable (${error.message}); evaluating on one thread`)}\n`);
-    await evaluator.destroy();
-    deformMesh(lattice, document, weights);
-  } finally {
-    await evaluator.destroy();
-  }
+/** Reads one input, says its warnings, reads its weights and deforms it (read -> deform; the caller writes). */
+async function deformInput(input: string, inFormat: MeshFormat, lattice: Lattice, options: DeformOptions, deformer: MeshDeformer, output: CliOutput): Promise<LoadedMesh> {
+  const mesh = await loadMesh(input, inFormat);
+  for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
+  const threads = options.threads ?? defaultThreads(mesh.document.positions.length / 3);
+  const weights = await weightsOf(options, input, mesh.document, (name) => {
+    const document = mesh.document;
+    if (document instanceof PlyDocument) return readPlyWeights(document, name);
+    if (!document.vertexScalar) throw new FfdError(`--weights ${name}: a .${inFormat} file has no per-vertex attributes; give the weights with --weights-file`);
+    return document.vertexScalar(name);
+  });
+  // a deformation that would overflow float64 names the input's vertex
+  await blamingFile(input, () => deformer.deform(lattice, mesh.document, threads, weights));
+  return mesh;
 }

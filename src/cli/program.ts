@@ -8,7 +8,7 @@ import { parseBasis, parseCounts, parseDamping, parsePadding } from './cliOption
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
 import { availableParallelism } from 'node:os';
-import { maxThreads, MIN_PARALLEL_VERTICES, parseThreads, runDeform } from './deformCommand.js';
+import { MAX_INPUTS, maxThreads, MIN_PARALLEL_VERTICES, parseThreads, runDeform } from './deformCommand.js';
 import { parseFalloffDistance, parseStrength } from './weightsOptions.js';
 
 const MESHES = MESH_EXTENSIONS.join(' ');
@@ -26,16 +26,18 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .helpCommand(false);
 
   configure(program.command('deform'), 'ffd deform', output)
-    .description(`Deform a mesh with a lattice, keeping everything else in the file.\nFormats: ${MESHES}; the output is written in the input's format (.gltf and .glb convert).`)
-    .argument('<input>', 'mesh or point file to deform')
+    .description(`Deform a mesh with a lattice, keeping everything else in the file.\nFormats: ${MESHES}; the output is written in the input's format (.gltf and .glb convert).\n`
+      + `Several inputs (at most ${MAX_INPUTS}) go with --out-dir: each is written there under its own name, all of them or none.`)
+    .argument('<input...>', 'mesh or point file(s) to deform')
     .requiredOption('-l, --lattice <file>', LATTICE_FILE)
-    .requiredOption('-o, --out <file>', 'where to write the deformed file: same format as the input (.gltf <-> .glb allowed); may be the input')
+    .option('-o, --out <file>', 'where to write the deformed file (one input): same format as the input (.gltf <-> .glb allowed); may be the input')
+    .option('--out-dir <dir>', 'write each input as <dir>/<its name> (made if missing), the whole set or nothing on failure; never over an input')
     .option('-t, --threads <n>', `worker threads for the evaluation, 1 to ${maxThreads()} (4 per core), same result bit for bit; at most one worker per 16384 vertices (default: the machine's cores, ${availableParallelism()} here, for meshes of ${MIN_PARALLEL_VERTICES} vertices or more, else 1; 1: no workers; if workers fail, one thread with a warning)`, parseThreads)
-    .option('--weights <name>', 'per-vertex weights in [0, 1] from the input: a glTF vertex attribute (e.g. _WEIGHT) or a PLY vertex property (e.g. weight); 0 leaves a vertex alone')
-    .option('--weights-file <file>', 'per-vertex weights from a text file, one number in [0, 1] per vertex (per v line for OBJ)')
+    .option('--weights <name>', 'per-vertex weights in [0, 1] from each input: a glTF vertex attribute (e.g. _WEIGHT) or a PLY vertex property (e.g. weight; unsigned integers are normalised, 255 = 1 for uchar); 0 leaves a vertex alone')
+    .option('--weights-file <file>', 'per-vertex weights from a text file, one number in [0, 1] per vertex (per v line for OBJ); one input only')
     .option('--strength <s>', 'scales every weight (default 1); with no weights, the whole deformation', parseStrength)
     .option('--invert-weights', 'use 1 - weight (with --weights or --weights-file)')
-    .action((input: string, options) => runDeform(input, options, output));
+    .action((inputs: string[], options) => runDeform(inputs, options, output));
 
   configure(program.command('fit'), 'ffd fit', output)
     .description('Fit a rest lattice around a mesh or point set and write it (JSON, or PyGeM .prm).')

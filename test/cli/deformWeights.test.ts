@@ -80,6 +80,20 @@ describe('ffd deform with weights', () => {
     await expect(access(join(dir, 'bad.ply'))).rejects.toThrow();
   }));
 
+  it('--weights NAME on a PLY uchar property reads it normalised (255 is weight 1), as writePlyWeights stores it', () => withTempDir(async (dir) => {
+    await setUp(dir);
+    const ply = (type: string, values: string[]): string => ['ply', 'format ascii 1.0', 'element vertex 4', 'property double x', 'property double y', 'property double z',
+      `property ${type} w`, 'end_header', `0 0 0 ${values[0]}`, `1 0 0 ${values[1]}`, `0 1 0 ${values[2]}`, `1 1 1 ${values[3]}`, ''].join('\n');
+    await writeFile(join(dir, 'u8.ply'), ply('uchar', ['0', '255', '51', '255']));
+    await writeFile(join(dir, 'f.ply'), ply('float', ['0', '1', '0.2', '1']));
+    for (const name of ['u8', 'f']) {
+      const run = await runCli(['deform', '--lattice', join(dir, 'L.json'), join(dir, `${name}.ply`), '--weights', 'w', '--out', join(dir, `${name}-out.ply`)]);
+      expect(run.stderr).toBe('');
+    }
+    const body = (text: string): string[] => text.split('\n').slice(8, 12).map((line) => line.split(' ').slice(0, 3).join(' '));
+    expect(body(await readFile(join(dir, 'u8-out.ply'), 'utf8'))).toEqual(body(await readFile(join(dir, 'f-out.ply'), 'utf8')));
+  }));
+
   it('ffd fit --outside falloff --falloff D writes the falloff into the lattice; --falloff alone is refused', () => withTempDir(async (dir) => {
     await writeFile(join(dir, 'in.obj'), OBJ);
     const run = await runCli(['fit', join(dir, 'in.obj'), '--outside', 'falloff', '--falloff', '0.5', '--falloff-curve', 'linear', '--out', join(dir, 'L.json')]);
