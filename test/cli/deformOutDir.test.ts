@@ -9,6 +9,7 @@ import { Lattice, stringifyLattice } from '../../src/core/index.js';
 import { OutputBatch } from '../../src/cli/outputBatch.js';
 import { NODE_WRITE_FS, type WriteFs } from '../../src/cli/outputSet.js';
 import { runCli, withTempDir } from './cliHarness.js';
+import { gltfJson, triangleBin, writeGltf } from './gltfFixture.js';
 
 const OBJ = ['o quad', 'v 0 0 0', 'v 1 0 0', 'v 0 1 0', 'v 1 1 1', 'f 1 2 3', 'f 2 4 3', ''].join('\n');
 const N = 40000; // above two worker chunks, so --threads 2 really splits this input
@@ -96,8 +97,16 @@ describe('ffd deform --out-dir', () => {
     expect(fresh.code).toBe(1);
     expect(fresh.stderr).toMatch(/^ffd: \S*c\.ply: PLY vertex element has no y, z properties\n$/);
     expect((await readdir(dir)).sort()).toEqual(['L.json', 'a.obj', 'b.glb', 'c.ply']); // new/ and new/out removed again
+    expect(fresh.stderr.split('\n')).toHaveLength(2);
 
+    // a .gltf among them: its .bin is part of the set, written with it or not at all
+    const gltfIn = await writeGltf(dir, 't.gltf', gltfJson('t-data.bin'), { 't-data.bin': triangleBin() });
+    const withGltf = await runCli(['deform', '-l', join(dir, 'L.json'), objIn, gltfIn, plyIn, '--out-dir', join(dir, 'g')]);
+    expect(withGltf.code).toBe(1);
+    expect((await readdir(dir)).includes('g')).toBe(false);
     await writeFile(plyIn, bigPly());
+    expect((await runCli(['deform', '-l', join(dir, 'L.json'), objIn, gltfIn, plyIn, '--out-dir', join(dir, 'g')])).stderr).toBe('');
+    expect((await readdir(join(dir, 'g'))).sort()).toEqual(['a.obj', 'c.ply', 't.bin', 't.gltf']);
     const outDir = join(dir, 'out');
     await mkdir(outDir);
     await writeFile(join(outDir, 'a.obj'), 'old a');
