@@ -65,6 +65,7 @@ export async function runDeform(inputs: string[], options: DeformOptions, output
   if (inputs.length > MAX_INPUTS) throw new UsageError(`${inputs.length} inputs; ffd deform takes at most ${MAX_INPUTS} at once (run it again for the rest)`);
   if (options.out !== undefined && options.outDir !== undefined) throw new UsageError('--out and --out-dir: give one of them (--out for one input, --out-dir for one or several)');
   if (options.out === undefined && options.outDir === undefined) throw new UsageError('give --out OUT (one input) or --out-dir DIR (one or several inputs)');
+  if (options.outDir !== undefined && options.outDir.trim() === '') throw new UsageError('--out-dir needs a folder name (use . for the current folder)');
   if (options.out !== undefined && inputs.length > 1) throw new UsageError(`--out names one file but there are ${inputs.length} inputs; use --out-dir DIR`);
   if (options.weightsFile !== undefined && inputs.length > 1) {
     throw new UsageError(`--weights-file gives the weights of one input, and there are ${inputs.length}; use --weights NAME (glTF/PLY), or one ffd deform per input`);

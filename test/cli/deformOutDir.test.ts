@@ -139,6 +139,7 @@ describe('ffd deform --out-dir', () => {
       [[objIn], /give --out OUT \(one input\) or --out-dir DIR/],
       [[objIn, join(dir, 'sub', 'A.OBJ'), '--out-dir', join(dir, 'o')], /a\.obj and \S*A\.OBJ would both be written as \S*o\/A\.OBJ; --out-dir needs inputs of different names/],
       [[objIn, glbIn, '--weights-file', join(dir, 'w.txt'), '--out-dir', join(dir, 'o')], /--weights-file gives the weights of one input, and there are 2/],
+      [[objIn, '--out-dir', ''], /--out-dir needs a folder name/],
       [[...Array.from({ length: 1001 }, (_, i) => join(dir, `m${i}.obj`)), '--out-dir', join(dir, 'o')], /1001 inputs; ffd deform takes at most 1000 at once/],
     ];
     for (const [args, message] of cases) {
