@@ -3,6 +3,8 @@
 import { Document, WebIO } from '@gltf-transform/core';
 import { describe, expect, it } from 'vitest';
 import { gltfMeshDocument } from '../../src/io/gltf.js';
+import { parseGltfContainer } from '../../src/io/gltfJson.js';
+import { validateGlb } from './morphFixtures.js';
 import { setGltfWeights } from '../../src/io/gltfWeights.js';
 import { latin1ToBytes } from '../../src/io/latin1.js';
 import { deformMeshBytes } from '../../src/io/meshBytes.js';
@@ -129,11 +131,27 @@ describe('glTF weights as _WEIGHT', () => {
     const before = await new WebIO().readBinary(await glb(gltf()));
     const out = await withWeights('glb', await glb(gltf()), weights);
     expect(out.sidecar).toBeNull();
+    expect((await validateGlb(out.bytes)).numErrors).toBe(0); // a custom SCALAR float attribute is valid glTF
     const after = await new WebIO().readBinary(out.bytes);
     expect([...gltfMeshDocument(after).vertexScalar('_WEIGHT')]).toEqual(weights.map(Math.fround));
     expect(otherAccessors(after)).toEqual(otherAccessors(before));
     expect(after.getRoot().listAccessors()).toHaveLength(before.getRoot().listAccessors().length + 2);
     expect(after.getRoot().listNodes().map((node) => [node.getName(), node.getMesh()?.getName()])).toEqual([['one', 'm1'], ['two', 'm2']]);
+    // the JSON: everything but the accessor list (its order), its buffer views and the new attribute is as it was
+    const json = (bytes: Uint8Array): Record<string, unknown> => {
+      const { accessors, bufferViews, buffers, ...rest } = parseGltfContainer(bytes).json as Record<string, unknown>;
+      void bufferViews; void buffers;
+      const named = (index: unknown): unknown => (accessors as Array<{ name?: string }>)[index as number].name;
+      for (const mesh of rest.meshes as Array<{ primitives: Array<{ attributes: Record<string, unknown>; indices?: unknown }> }>) {
+        for (const p of mesh.primitives) {
+          delete p.attributes._WEIGHT;
+          for (const key of Object.keys(p.attributes)) p.attributes[key] = named(p.attributes[key]);
+          if (p.indices !== undefined) p.indices = named(p.indices);
+        }
+      }
+      return rest;
+    };
+    expect(json(out.bytes)).toEqual(json(await glb(gltf())));
     const primitive = after.getRoot().listMeshes()[0].listPrimitives()[0];
     expect(primitive.listSemantics().sort()).toEqual(['NORMAL', 'POSITION', '_WEIGHT']);
     expect([...primitive.getIndices()!.getArray()!]).toEqual([0, 1, 2]);
