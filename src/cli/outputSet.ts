@@ -15,9 +15,8 @@
 // (`.ffd-<hex>.bak`, a copy where links are refused), and a failure or signal after some renames
 // puts those back, so the old files are as they were, inode and all; the links go after the commit.
 import { randomBytes } from 'node:crypto';
-import { renameSync, rmSync } from 'node:fs';
+import { constants, renameSync, rmSync } from 'node:fs';
 import { chmod, copyFile, link, lstat, open, rename, rm, stat, type FileHandle } from 'node:fs/promises';
-import { constants } from 'node:fs';
 import { dirname, join } from 'node:path';
 
 /**

@@ -19,6 +19,9 @@ import { checkWeights, quantiseWeight, UNSIGNED_MAX } from './weightValues.js';
 /** The property weights go to when no name is given. */
 export const PLY_WEIGHT_PROPERTY = 'weight';
 
+/** " " and the longest text formatFloat32 / formatFloat64 give (24, "-2.2250738585072014e-308"); weights need at most 17. */
+const LONGEST_WEIGHT_TEXT = 25;
+
 const COORDINATES = new Set(['x', 'y', 'z', 'nx', 'ny', 'nz']);
 
 /** The PLY `bytes` with `weights` (one per vertex, in [0, 1]) in vertex property `name`. */
@@ -89,9 +92,8 @@ function addProperty(bytes: Uint8Array, header: PlyHeader, e: number, weights: A
   const { recordEnds } = plyVertexRecords(bytes, header, e, -1);
   const count = recordEnds.length;
   const ascii = header.format === 'ascii';
-  const texts = ascii ? Array.from({ length: count }, (_, v) => ` ${formatFloat32(weights[v])}`) : null;
-  const added = texts ? texts.reduce((sum, text) => sum + text.length, 0) : 4 * count;
-  const out = new Uint8Array(head.length + bytes.length - header.bodyStart + added);
+  // ascii: room for the longest float32 text of a weight, no string kept per vertex
+  const out = new Uint8Array(head.length + bytes.length - header.bodyStart + (ascii ? LONGEST_WEIGHT_TEXT : 4) * count);
   out.set(head);
   const view = new DataView(out.buffer);
   const little = header.format === 'binary_little_endian';
@@ -101,8 +103,8 @@ function addProperty(bytes: Uint8Array, header: PlyHeader, e: number, weights: A
     out.set(bytes.subarray(from, end), at);
     at += end - from;
     from = end;
-    if (texts) {
-      const text = texts[v];
+    if (ascii) {
+      const text = ` ${formatFloat32(weights[v])}`;
       for (let c = 0; c < text.length; c++) out[at + c] = text.charCodeAt(c);
       at += text.length;
     } else {
@@ -111,7 +113,7 @@ function addProperty(bytes: Uint8Array, header: PlyHeader, e: number, weights: A
     }
   }
   out.set(bytes.subarray(from), at);
-  return out;
+  return out.subarray(0, at + bytes.length - from);
 }
 
 /** The header text with `property float NAME` after element `e`'s last property line (that line's line ending). */
