@@ -71,6 +71,13 @@ describe('PLY weights as a vertex property', () => {
     expect([...readPlyWeights(document)].map(Math.fround)).toEqual(f32);
   });
 
+  it('ascii: the longest float32 texts (0.0000011331584...) fit, and read back as float32', () => {
+    const weights = [1.13315844e-6, 1 / 3, 1.17549435e-38];
+    const written = writePlyWeights(ply('ascii'), weights);
+    expect([...readPlyWeights(parsePly(written))].map(Math.fround)).toEqual(weights.map(Math.fround));
+    expect(new TextDecoder().decode(written).endsWith('3 0 1 2\n')).toBe(true);
+  });
+
   it.each(FORMATS)('%s: replaces an existing float property in place; equal values keep their bytes', (format) => {
     const before = ply(format, { type: 'float', values: [0.5, 0.5, 0.5], text: ['0.50', '0.5', '5e-1'] });
     const written = writePlyWeights(before, [0.5, 0, 0.75]);
