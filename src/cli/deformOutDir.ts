@@ -3,6 +3,7 @@
 // as it is made (one input in memory at a time), and the whole set is renamed into place at the end
 // (outputBatch.ts); on any failure the staged files go, every replaced file is put back, and a DIR
 // this run made is removed again.
+import { rmdirSync } from 'node:fs';
 import { mkdir, realpath, rmdir } from 'node:fs/promises';
 import { basename, dirname, join, relative, resolve } from 'node:path';
 import type { Lattice } from '../core/index.js';
@@ -17,9 +18,12 @@ export async function deformIntoFolder(inputs: readonly string[], outDir: string
   const formats = inputs.map(formatOfArgument);
   const outs = outputNames(inputs, outDir);
   const lattice = await readLattice();
-  const made = await makeFolder(outDir);
   const batch = new OutputBatch();
+  const made: string[] = [];
+  // a signal before the set lands removes the folders made, too (after the staged files in them)
+  batch.set.cleanUpOnSignal(() => { for (const folder of made) try { rmdirSync(folder); } catch { /* not empty, or gone */ } });
   try {
+    made.push(...await makeFolder(outDir));
     // outputs' names are taken before any .gltf picks names for its .bin and images
     const claimed = batch.claimedIn(await realpath(outDir));
     for (const out of outs) claimed.add(basename(out).toLowerCase());

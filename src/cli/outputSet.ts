@@ -55,8 +55,19 @@ export class OutputSet {
   private readonly onSignal = (signal: NodeJS.Signals): void => this.dieOnSignal(signal);
   private listening = false;
   private committed = false;
+  /** Synchronous cleanups a signal runs after removing the files (folders a batch made). */
+  private readonly signalCleanups: Array<() => void> = [];
 
   constructor(private readonly fs: WriteFs = NODE_WRITE_FS, private readonly options: OutputSetOptions = {}) {}
+
+  /**
+   * `work` runs (synchronously) if a signal ends the process before the set is committed, after
+   * the staged files are gone; listening starts now, so it covers what the caller does next.
+   */
+  cleanUpOnSignal(work: () => void): void {
+    this.signalCleanups.push(work);
+    this.listen();
+  }
 
   /** The targets staged so far, in order. */
   targets(): string[] {
@@ -141,6 +152,9 @@ export class OutputSet {
           else rmSync(entry.renamed ? entry.target : entry.temp, { force: true });
           if (!entry.renamed && entry.backup) rmSync(entry.backup, { force: true });
         } catch { /* best effort */ }
+      }
+      for (const work of this.signalCleanups) {
+        try { work(); } catch { /* best effort */ }
       }
     }
     process.kill(process.pid, signal);

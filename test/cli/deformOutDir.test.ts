@@ -2,6 +2,7 @@
 // the same bytes as one `ffd deform --out` per input, with --threads and --weights; the whole set or
 // nothing on failure; the usage rules and bounds.
 import { Document, NodeIO } from '@gltf-transform/core';
+import { spawn } from 'node:child_process';
 import { chmod, mkdir, readdir, readFile, stat, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -180,4 +181,38 @@ describe('OutputBatch: a rename that fails after others puts every replaced file
     expect((await readdir(dir)).sort()).toEqual(['a', 'b', 'c']);
     expect(await readFile(join(dir, 'a'), 'utf8')).toBe('new a');
   }));
+});
+
+describe('a signal while a set is renamed', () => {
+  it('SIGTERM after one replacing rename: the old file is back, no temporary or link is left, the folder made is gone', () => withTempDir(async (dir) => {
+    await writeFile(join(dir, 'a'), 'old a');
+    const outputSet = new URL('../../src/cli/outputSet.ts', import.meta.url).pathname;
+    const script = join(dir, 'stuck.mts');
+    await writeFile(script, [
+      "import { mkdirSync, rmdirSync } from 'node:fs';",
+      `import { NODE_WRITE_FS, OutputSet } from ${JSON.stringify(outputSet)};`,
+      'setInterval(() => undefined, 1000);',
+      'let renames = 0;',
+      'const set = new OutputSet({ write: NODE_WRITE_FS.write, rename: async (from, to) => {',
+      '  if (++renames === 2) { process.stdout.write("ready\\n"); await new Promise(() => undefined); }',
+      '  return NODE_WRITE_FS.rename(from, to);',
+      '} }, { restoreReplaced: true });',
+      `mkdirSync(${JSON.stringify(join(dir, 'made'))});`,
+      `set.cleanUpOnSignal(() => rmdirSync(${JSON.stringify(join(dir, 'made'))}));`,
+      `await set.stage(${JSON.stringify(join(dir, 'a'))}, 'new a');`,
+      `await set.stage(${JSON.stringify(join(dir, 'made', 'b'))}, 'new b');`,
+      'await set.commit();',
+    ].join('\n'));
+    const child = spawn(process.execPath, ['--import', 'tsx', script], { stdio: ['ignore', 'pipe', 'inherit'] });
+    await new Promise<void>((resolve, reject) => {
+      child.stdout!.on('data', (chunk: Buffer) => { if (chunk.toString().includes('ready')) resolve(); });
+      child.on('exit', (code) => reject(new Error(`child exited early (${code})`)));
+    });
+    expect(await readFile(join(dir, 'a'), 'utf8')).toBe('new a'); // the first rename has happened
+    const exited = new Promise((resolve) => child.on('exit', (_code, signal) => resolve(signal)));
+    child.kill('SIGTERM');
+    expect(await exited).toBe('SIGTERM');
+    expect((await readdir(dir)).sort()).toEqual(['a', 'stuck.mts']);
+    expect(await readFile(join(dir, 'a'), 'utf8')).toBe('old a');
+  }), 30000);
 });
