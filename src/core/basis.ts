@@ -22,9 +22,17 @@ export class AxisBasis {
   private readonly wScratch: Float64Array;
   private readonly dScratch: Float64Array;
 
-  constructor(kind: BasisKind, n: number) {
+  /**
+   * Periodic (a full turn's angular axis, kind 'bspline' only): the uniform cubic B-spline whose nodes
+   * are at s = j/n, node indices taken mod n (no duplicated points): x = s·n instead of s·(n−1).
+   */
+  readonly periodic: boolean;
+
+  constructor(kind: BasisKind, n: number, periodic = false) {
+    if (periodic && kind !== 'bspline') throw new RangeError(`AxisBasis: a periodic axis is a B-spline, not ${kind}`);
     this.kind = kind;
     this.n = n;
+    this.periodic = periodic;
     this.m = kind === 'bernstein' ? n : kind === 'linear' ? 2 : 4;
     this.binom = binomialRow(n - 1);
     this.sPow = new Float64Array(n + 1);
@@ -36,6 +44,11 @@ export class AxisBasis {
 
   get isLocal(): boolean {
     return this.kind !== 'bernstein';
+  }
+
+  /** x = s·scale is the coordinate in node units: n − 1, or n on a periodic axis. */
+  get scale(): number {
+    return this.periodic ? this.n : this.n - 1;
   }
 
   /**
@@ -66,7 +79,7 @@ export class AxisBasis {
       return;
     }
     if (this.kind === 'bspline') {
-      const last = this.n - 1, x = s * last, f = x - Math.floor(x), g = 1 - f, f2 = f * f, f3 = f2 * f;
+      const last = this.scale, x = s * last, f = x - Math.floor(x), g = 1 - f, f2 = f * f, f3 = f2 * f;
       w[offset] = (g * g * g) / 6; w[offset + stride] = (3 * f3 - 6 * f2 + 4) / 6;
       w[offset + 2 * stride] = (-3 * f3 + 3 * f2 + 3 * f + 1) / 6; w[offset + 3 * stride] = f3 / 6;
       if (dw) {
@@ -113,7 +126,7 @@ export class AxisBasis {
   }
 
   private evalLocal(s: number, idx: Int32Array, w: Float64Array, dw: Float64Array | null): void {
-    const last = this.n - 1;
+    const last = this.scale;
     const x = s * last;
     const cell = Math.floor(x);
     const f = x - cell;
@@ -125,9 +138,14 @@ export class AxisBasis {
       if (dw) { dw[0] = -last; dw[1] = last; }
       return;
     }
-    for (let a = 0; a < 4; a++) {
-      const q = cell - 1 + a;
-      idx[a] = q < 0 ? 0 : q > last ? last : q;
+    if (this.periodic) {
+      const n = this.n;
+      for (let a = 0; a < 4; a++) idx[a] = (((cell - 1 + a) % n) + n) % n;
+    } else {
+      for (let a = 0; a < 4; a++) {
+        const q = cell - 1 + a;
+        idx[a] = q < 0 ? 0 : q > last ? last : q;
+      }
     }
     const f2 = f * f;
     const f3 = f2 * f;
@@ -163,13 +181,31 @@ export class AxisBasis {
    */
   bucketOf(s: number): number {
     if (!this.isLocal) return 0;
+    if (this.periodic) { const n = this.n; return ((Math.floor(s * n) % n) + n) % n; }
     const cell = Math.floor(s * (this.n - 1));
     return cell < -2 ? -2 : cell > this.n ? this.n : cell;
   }
 
   /** Number of buckets on this axis (1 for Bernstein: every point touches every node). */
   get bucketCount(): number {
-    return this.isLocal ? this.n + 3 : 1;
+    return this.periodic ? this.n : this.isLocal ? this.n + 3 : 1;
+  }
+
+  /** What bucketOf adds so bucket numbers start at 0 (2 on a clamped local axis). */
+  get bucketOffset(): number {
+    return this.isLocal && !this.periodic ? 2 : 0;
+  }
+
+  /** The nodes a point in bucket `b` (as bucketOf numbers it) can touch. */
+  nodesOfBucket(b: number): number[] {
+    if (this.periodic) {
+      const n = this.n, nodes = new Set<number>();
+      for (let a = -1; a <= 2; a++) nodes.add((((b + a) % n) + n) % n);
+      return [...nodes];
+    }
+    const [lo, hi] = this.bucketNodes(b), nodes: number[] = [];
+    for (let q = lo; q <= hi; q++) nodes.push(q);
+    return nodes;
   }
 
   /** First and last node a bucket touches (inclusive). */

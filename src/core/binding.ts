@@ -106,6 +106,8 @@ export class FfdBinding {
     for (const q of list) if (!listed[q]) { listed[q] = 1; list[kept++] = q; }
     list.length = kept;
     for (const q of list) listed[q] = 0;
+    // a shaped lattice ties the points of its axis or poles (one moved moves its group's mean): find what changed
+    if (lattice.shape.kind !== 'box') { this.sync(lattice, target); return; }
     this.applyChanges(lattice, list, target);
   }
 

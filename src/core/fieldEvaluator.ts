@@ -2,6 +2,9 @@ import { AxisBasis } from './basis.js';
 import { dualRows, type Frame } from './frame.js';
 import { fromColumns, multiply, transformAt } from './mat3.js';
 import { outsideScale, type OutsideFalloff } from './outsideFalloff.js';
+import { BOX, isPeriodic, type LatticeShape } from './shape/latticeShape.js';
+import { shapedLocal, shapeToFrame } from './shape/shapeCoordinates.js';
+import { shapeOutsideScale, type ShapeLengths } from './shape/shapeFalloff.js';
 import { INSIDE_TOLERANCE, type AxisBases, type OutsideMode, type Vec3 } from './types.js';
 
 /** What a field evaluator is built from: a lattice's shape (Lattice has it; no import of lattice.ts). */
@@ -12,6 +15,8 @@ export interface FieldShape {
   readonly outside: OutsideMode;
   /** Outside mode 'falloff' only. */
   readonly falloff?: OutsideFalloff | undefined;
+  /** Default: a box. */
+  readonly shape?: LatticeShape;
 }
 
 /** What evaluating a field reads of a lattice: its shape, and its displacements by version. */
@@ -35,6 +40,13 @@ export class FieldEvaluator {
   /** Outside mode 'falloff': its parameters, and the frame's axes as columns (row-major). */
   readonly falloff: OutsideFalloff | undefined;
   readonly axes: Float64Array;
+  /** A cylinder or sphere: local coordinates through shapedLocal, and ∂(s,t,u)/∂X per point. */
+  readonly shape: LatticeShape;
+  readonly shaped: boolean;
+  private readonly lengths: ShapeLengths;
+  /** ∂(s,t,u)/∂(a,b,c) and ∂(s,t,u)/∂X at the last shaped point (toLocal). */
+  private readonly frameJacobian = new Float64Array(9);
+  private readonly pointDual = new Float64Array(9);
   readonly ny: number;
   readonly nz: number;
   readonly ix: Int32Array; readonly iy: Int32Array; readonly iz: Int32Array;
@@ -51,8 +63,10 @@ export class FieldEvaluator {
 
   constructor(lattice: FieldShape) {
     const [nx, ny, nz] = lattice.counts;
+    this.shape = lattice.shape ?? BOX;
+    this.shaped = this.shape.kind !== 'box';
     this.bx = new AxisBasis(lattice.basis[0], nx);
-    this.by = new AxisBasis(lattice.basis[1], ny);
+    this.by = new AxisBasis(lattice.basis[1], ny, isPeriodic(this.shape));
     this.bz = new AxisBasis(lattice.basis[2], nz);
     this.bases = [this.bx, this.by, this.bz];
     this.dual = dualRows(lattice.frame);
@@ -61,6 +75,7 @@ export class FieldEvaluator {
     this.falloff = lattice.outside === 'falloff' ? lattice.falloff : undefined;
     const [S, T, U] = lattice.frame.axes;
     this.axes = fromColumns(new Float64Array(9), S, T, U);
+    this.lengths = { radius: Math.hypot(S[0], S[1], S[2]), height: Math.hypot(U[0], U[1], U[2]) };
     this.ny = ny;
     this.nz = nz;
     // local bases write 4 entries even on 2- or 3-point axes
@@ -78,10 +93,27 @@ export class FieldEvaluator {
     return s >= lo && s <= hi && t >= lo && t <= hi && u >= lo && u <= hi;
   }
 
-  /** The scale of the displacement at (s,t,u): 1, or the falloff's φ outside the box (∇ into grad[at..]). */
-  scaleAt(s: number, t: number, u: number, grad: Float64Array | null, at: number): number {
+  /**
+   * The scale of the displacement at (s,t,u): 1, or the falloff's φ outside the box (∇ into grad[at..]).
+   * A shaped lattice's gradient needs the point's ∂(s,t,u)/∂X (M[mAt..], from shapedPoint).
+   */
+  scaleAt(s: number, t: number, u: number, grad: Float64Array | null, at: number, M: ArrayLike<number> = this.pointDual, mAt = 0): number {
     if (!this.falloff) { if (grad) grad.fill(0, at, at + 3); return 1; }
+    if (this.shaped) return shapeOutsideScale(this.falloff, this.shape, this.lengths, s, t, u, M, mAt, grad, at);
     return outsideScale(this.falloff, this.axes, this.dual, s, t, u, grad, at);
+  }
+
+  /**
+   * A shaped lattice's local coordinates of world point (x, y, z) into out[at..], and, when M is
+   * given, ∂(s,t,u)/∂X (row-major) into M[mAt..]: the shape's map after the frame's dual rows.
+   */
+  shapedPoint(x: number, y: number, z: number, out: Float64Array, at: number, M: Float64Array | null, mAt: number): void {
+    const m = this.dual, o = this.origin, dx = x - o[0], dy = y - o[1], dz = z - o[2];
+    const a = m[0] * dx + m[1] * dy + m[2] * dz, b = m[3] * dx + m[4] * dy + m[5] * dz, c = m[6] * dx + m[7] * dy + m[8] * dz;
+    const F = this.frameJacobian;
+    shapedLocal(this.shape, a, b, c, out, at, M ? F : null, 0);
+    if (!M) return;
+    for (let r = 0; r < 3; r++) for (let k = 0; k < 3; k++) M[mAt + 3 * r + k] = F[3 * r] * m[k] + F[3 * r + 1] * m[3 + k] + F[3 * r + 2] * m[6 + k];
   }
 
   /** Displacement at (s,t,u) into out[0..2]. The caller has checked `moves`. */
@@ -154,6 +186,11 @@ export class FieldEvaluator {
   }
 
   toLocal(p: Vec3): Vec3 {
+    if (this.shaped) {
+      const out = new Float64Array(3);
+      this.shapedPoint(p[0], p[1], p[2], out, 0, this.pointDual, 0);
+      return [out[0], out[1], out[2]];
+    }
     const o = this.origin;
     const d: Vec3 = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
     return transformAt(d, 0, this.dual, d, 0);
@@ -171,16 +208,17 @@ export class FieldEvaluator {
   evaluateLocal(lattice: FieldSource, stu: Vec3): Vec3 {
     const [S, T, U] = lattice.frame.axes;
     const o = lattice.frame.origin;
-    const [s, t, u] = stu;
+    const [s, t, u] = this.shaped ? shapeToFrame(this.shape, stu[0], stu[1], stu[2]) : stu;
     const base: Vec3 = [
       o[0] + s * S[0] + t * T[0] + u * U[0],
       o[1] + s * S[1] + t * T[1] + u * U[1],
       o[2] + s * S[2] + t * T[2] + u * U[2],
     ];
-    if (!this.moves(s, t, u)) return base;
+    const [ls, lt, lu] = stu;
+    if (!this.moves(ls, lt, lu)) return base;
     const out = this.scratch;
-    this.displacement(this.displacementsOf(lattice), s, t, u, out);
-    const c = this.scaleAt(s, t, u, null, 0);
+    this.displacement(this.displacementsOf(lattice), ls, lt, lu, out);
+    const c = this.scaleAt(ls, lt, lu, null, 0);
     return [base[0] + c * out[0], base[1] + c * out[1], base[2] + c * out[2]];
   }
 
@@ -194,7 +232,8 @@ export class FieldEvaluator {
     // G[r][k] = ∂D_r/∂(s,t,u)_k: column k is out[3 + 3k ..]
     const G = this.localJacobian;
     for (let r = 0; r < 3; r++) { G[3 * r] = out[3 + r]; G[3 * r + 1] = out[6 + r]; G[3 * r + 2] = out[9 + r]; }
-    multiply(J, G, this.dual);
+    // shaped: ∂(s,t,u)/∂X at this point (toLocal wrote it)
+    multiply(J, G, this.shaped ? this.pointDual : this.dual);
     if (this.falloff) {
       // c·D with c = φ(dist/d): J = I + c·∂D/∂X + D ⊗ ∇c (exact: c is a function of X)
       const g = this.gradient, c = this.scaleAt(s, t, u, g, 0);

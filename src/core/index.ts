@@ -12,6 +12,8 @@ export type { BindWeights } from './evaluate/pointScale.js';
 export { OUTSIDE_FALLOFF_CURVES, validateOutsideFalloff } from './outsideFalloff.js';
 export type { OutsideFalloff, OutsideFalloffCurve } from './outsideFalloff.js';
 export { shapeKey } from './shapeKey.js';
+export { LATTICE_SHAPE_KINDS, FULL_TURN, normalizeShape, isPeriodic } from './shape/latticeShape.js';
+export type { LatticeShape, LatticeShapeKind, LatticeShapeInput } from './shape/latticeShape.js';
 export type { DeformTarget } from './deformTarget.js';
 export { fitLattice } from './fit.js';
 export type { FitOptions } from './fit.js';

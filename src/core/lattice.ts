@@ -2,6 +2,9 @@ import { FfdError } from './errors.js';
 import { cloneFrame, validateFrame, type Frame } from './frame.js';
 import { FieldEvaluator } from './fieldEvaluator.js';
 import { validateOutsideFalloff, type OutsideFalloff } from './outsideFalloff.js';
+import { checkShapeCounts, normalizeShape, shapeBases, type LatticeShape, type LatticeShapeInput } from './shape/latticeShape.js';
+import { restLocal, shapeToFrame } from './shape/shapeCoordinates.js';
+import { collapsedGroups, tieCollapsedRings } from './shape/tiedRings.js';
 import { BASIS_KINDS, MAX_COUNT, MIN_COUNT, OUTSIDE_MODES, type AxisBases, type BasisKind, type OutsideMode, type Vec3 } from './types.js';
 
 export interface LatticeOptions {
@@ -16,6 +19,8 @@ export interface LatticeOptions {
   falloff?: { distance: number; curve?: OutsideFalloff['curve'] };
   /** 3·N deformed control points in world coordinates, flat index (i·ny + j)·nz + k. Default: the rest grid. */
   points?: ArrayLike<number>;
+  /** Default 'box'. A cylinder or sphere in the frame (see shape/latticeShape.ts): (s, t, u) = (radial, angular, height or polar). */
+  shape?: LatticeShapeInput;
 }
 
 export function normalizeBases(basis: BasisKind | readonly BasisKind[] | undefined): AxisBases {
@@ -44,6 +49,7 @@ export function validateCounts(counts: unknown): Vec3 {
  */
 export class Lattice {
   readonly frame: Frame;
+  readonly shape: LatticeShape;
   readonly counts: Vec3;
   readonly basis: AxisBases;
   readonly outside: OutsideMode;
@@ -60,7 +66,9 @@ export class Lattice {
     validateFrame(options.frame);
     this.frame = cloneFrame(options.frame);
     this.counts = validateCounts(options.counts);
-    this.basis = normalizeBases(options.basis);
+    this.shape = normalizeShape(options.shape);
+    this.basis = shapeBases(this.shape, options.basis, normalizeBases(options.basis));
+    checkShapeCounts(this.shape, this.counts);
     const outside = options.outside ?? 'keep';
     if (!OUTSIDE_MODES.includes(outside)) throw new FfdError(`outside: expected "keep", "extend" or "falloff", got "${String(outside)}"`);
     this.outside = outside;
@@ -131,8 +139,17 @@ export class Lattice {
     return this.restAt(i, j, k);
   }
 
-  /** Rest displacement P − P⁰ of every control point, 3·N. */
+  /**
+   * Rest displacement P − P⁰ of every control point, 3·N. A cylinder's or sphere's control points
+   * that sit on one point at rest (the axis, centre, poles) move together: each gets its group's mean.
+   */
   displacements(out: Float64Array = new Float64Array(3 * this.count)): Float64Array {
+    this.rawDisplacements(out);
+    if (this.shape.kind !== 'box') tieCollapsedRings(collapsedGroups(this.shape, this.counts), out);
+    return out;
+  }
+
+  private rawDisplacements(out: Float64Array = new Float64Array(3 * this.count)): Float64Array {
     if (!(out instanceof Float64Array) || out.length !== 3 * this.count) {
       throw new FfdError(`displacements: out must be a Float64Array of ${3 * this.count} numbers`);
     }
@@ -144,7 +161,7 @@ export class Lattice {
 
   isRest(tolerance = 0): boolean {
     if (typeof tolerance !== 'number' || !(tolerance >= 0)) throw new FfdError(`isRest: tolerance must be a number ≥ 0, got ${String(tolerance)}`);
-    const d = this.displacements();
+    const d = this.rawDisplacements();
     for (let i = 0; i < d.length; i++) if (Math.abs(d[i]) > tolerance) return false;
     return true;
   }
@@ -155,7 +172,7 @@ export class Lattice {
   }
 
   clone(): Lattice {
-    return new Lattice({ frame: this.frame, counts: this.counts, basis: this.basis, outside: this.outside, falloff: this.falloff, points: this.points });
+    return new Lattice({ frame: this.frame, counts: this.counts, basis: this.basis, outside: this.outside, falloff: this.falloff, points: this.points, shape: this.shape });
   }
 
   /** A new lattice with some options changed; keeps the points unless counts change or new points are given. */
@@ -169,7 +186,8 @@ export class Lattice {
       outside: changes.outside ?? this.outside,
       // a falloff given, or kept while the mode stays 'falloff'
       falloff: changes.falloff ?? ((changes.outside ?? this.outside) === 'falloff' ? this.falloff : undefined),
-      points: changes.points ?? (sameCount && !changes.frame ? this.points : undefined),
+      points: changes.points ?? (sameCount && !changes.frame && !changes.shape ? this.points : undefined),
+      shape: changes.shape ?? this.shape,
     });
   }
 
@@ -200,7 +218,9 @@ export class Lattice {
     const [nx, ny, nz] = this.counts;
     const [S, T, U] = this.frame.axes;
     const o = this.frame.origin;
-    const a = i / (nx - 1), b = j / (ny - 1), c = k / (nz - 1);
+    // a cylinder's or sphere's rest points sit on its rings (frame units from the shape's rest map)
+    const [a, b, c] = this.shape.kind === 'box' ? [i / (nx - 1), j / (ny - 1), k / (nz - 1)]
+      : (() => { const [s, t, u] = restLocal(this.shape, this.counts, i, j, k); return shapeToFrame(this.shape, s, t, u); })();
     return [o[0] + a * S[0] + b * T[0] + c * U[0], o[1] + a * S[1] + b * T[1] + c * U[1], o[2] + a * S[2] + b * T[2] + c * U[2]];
   }
 

@@ -6,9 +6,9 @@ import type { AxisBasis } from './basis.js';
  */
 export function cellOf(bases: readonly AxisBasis[], dims: readonly number[], local: Float64Array, p: number): number {
   const [bx, by, bz] = bases;
-  const a = bx.bucketOf(local[3 * p]) + (bx.isLocal ? 2 : 0);
-  const b = by.bucketOf(local[3 * p + 1]) + (by.isLocal ? 2 : 0);
-  const c = bz.bucketOf(local[3 * p + 2]) + (bz.isLocal ? 2 : 0);
+  const a = bx.bucketOf(local[3 * p]) + bx.bucketOffset;
+  const b = by.bucketOf(local[3 * p + 1]) + by.bucketOffset;
+  const c = bz.bucketOf(local[3 * p + 2]) + bz.bucketOffset;
   return (a * dims[1] + b) * dims[2] + c;
 }
 
@@ -53,12 +53,11 @@ export class PointBuckets {
   markSupport(bases: readonly AxisBasis[], nodes: ArrayLike<number>, nodeCount: number, marked: Uint8Array): void {
     const [, dy, dz] = this.dims;
     const ranges = bases.map((basis, axis) => {
-      const offset = basis.isLocal ? -2 : 0;
+      const offset = -basis.bucketOffset;
       const lists: number[][] = [];
       for (let q = 0; q < basis.n; q++) lists.push([]);
       for (let b = 0; b < this.dims[axis]; b++) {
-        const [lo, hi] = basis.bucketNodes(b + offset);
-        for (let q = lo; q <= hi; q++) lists[q].push(b);
+        for (const q of basis.nodesOfBucket(b + offset)) lists[q].push(b);
       }
       return lists;
     });

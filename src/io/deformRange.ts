@@ -37,7 +37,7 @@ export function scaledLattice(lattice: Lattice, factor: number): Lattice {
   const points = new Float64Array(lattice.points.length);
   for (let i = 0; i < points.length; i++) points[i] = lattice.points[i] / factor;
   return new Lattice({ frame, counts: lattice.counts, basis: lattice.basis, outside: lattice.outside,
-    falloff: lattice.falloff && { distance: lattice.falloff.distance / factor, curve: lattice.falloff.curve }, points });
+    falloff: lattice.falloff && { distance: lattice.falloff.distance / factor, curve: lattice.falloff.curve }, points, shape: lattice.shape });
 }
 
 /**

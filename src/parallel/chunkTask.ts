@@ -49,6 +49,7 @@ export function latticeOptionsOf(lattice: Lattice): LatticeOptions {
     outside: lattice.outside,
     falloff: lattice.falloff && { ...lattice.falloff },
     points: Float64Array.from(lattice.points),
+    ...(lattice.shape.kind !== 'box' ? { shape: { ...lattice.shape } } : {}),
   };
 }
 

@@ -102,8 +102,8 @@ function contractRows(K: TensorContractor, points: BoundPoints, jacobians: Float
     for (let axis = 0; axis < 3; axis++) {
       const kind = kinds[axis], basis = bases[axis];
       if (kind >= 0) {
-        if (f32) K.cubicWeightsFrom32(axis, kind as CubicKind, a, P, basis.n - 1, needJ);
-        else K.cubicWeightsFrom(axis, kind as CubicKind, a, P, basis.n - 1, needJ);
+        if (f32) K.cubicWeightsFrom32(axis, kind as CubicKind, a, P, basis.scale, needJ);
+        else K.cubicWeightsFrom(axis, kind as CubicKind, a, P, basis.scale, needJ);
         continue;
       }
       if (f32 && basis.kind === 'bernstein' && !needJ) { K.bernsteinWeightsFrom32(axis, a, P, basis.n); continue; }
