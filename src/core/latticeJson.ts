@@ -1,6 +1,7 @@
 import { FfdError } from './errors.js';
 import { Lattice } from './lattice.js';
 import { validateOutsideFalloff, type OutsideFalloff } from './outsideFalloff.js';
+import { normalizeShape, shapeRecord, type LatticeShape, type LatticeShapeInput } from './shape/latticeShape.js';
 import { BASIS_KINDS, MAX_COUNT, MIN_COUNT, OUTSIDE_MODES, type BasisKind, type OutsideMode, type Vec3 } from './types.js';
 
 export const LATTICE_FORMAT = 'latticework/lattice';
@@ -17,6 +18,8 @@ export interface LatticeJson {
   outside: OutsideMode;
   /** Only with outside "falloff" (an optional field of version 1: files without it read as before). */
   falloff?: OutsideFalloff;
+  /** A cylinder or sphere (optional: files without it, and boxes, are boxes). Span in radians, omitted for a full turn. */
+  shape?: { kind: 'cylinder' | 'sphere'; inner: number; span?: number };
   points: Vec3[];
 }
 
@@ -33,6 +36,7 @@ export function latticeToJson(lattice: Lattice): LatticeJson {
     basis: a === b && b === c ? a : [a, b, c],
     outside: lattice.outside,
     ...(lattice.falloff ? { falloff: { distance: lattice.falloff.distance, curve: lattice.falloff.curve } } : {}),
+    ...(lattice.shape.kind !== 'box' ? { shape: shapeRecord(lattice.shape) } : {}),
     points,
   };
 }
@@ -96,13 +100,17 @@ export function latticeFromJson(value: unknown, source?: string): Lattice {
   if (v.outside === 'falloff') {
     try { falloff = validateOutsideFalloff(v.falloff); } catch (e) { if (e instanceof FfdError) fail(source, e.message); throw e; }
   } else if (v.falloff !== undefined) fail(source, `falloff: only for outside "falloff", not ${shown(v.outside)}`);
+  let shape: LatticeShape | undefined;
+  if (v.shape !== undefined) {
+    try { shape = normalizeShape(v.shape as LatticeShapeInput); } catch (e) { if (e instanceof FfdError) fail(source, e.message); throw e; }
+  }
   const n = counts[0] * counts[1] * counts[2];
   if (!Array.isArray(v.points)) fail(source, 'points: expected an array of [x, y, z]');
   if (v.points.length !== n) fail(source, `points: counts ${counts.join('×')} need ${n} control points, got ${v.points.length}`);
   const flat = new Float64Array(3 * n);
   v.points.forEach((p, q) => flat.set(vec3(p, `points[${q}]`, source), 3 * q));
   try {
-    return new Lattice({ frame: { origin, axes }, counts, basis, outside: v.outside as OutsideMode, falloff, points: flat });
+    return new Lattice({ frame: { origin, axes }, counts, basis, outside: v.outside as OutsideMode, falloff, points: flat, shape });
   } catch (e) {
     if (e instanceof FfdError) fail(source, e.message);
     throw e;

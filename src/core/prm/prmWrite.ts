@@ -15,6 +15,7 @@ const AXES = ['x', 'y', 'z'] as const;
 /** What a .prm could not say about this lattice, or [] when it can hold it. */
 export function prmLosses(lattice: Lattice): string[] {
   const losses: string[] = [];
+  if (lattice.shape.kind !== 'box') losses.push(`its ${lattice.shape.kind} shape (its control points sit on rings; a PyGeM lattice is a box)`);
   const notBernstein = [0, 1, 2].filter((a) => lattice.basis[a] !== 'bernstein');
   if (notBernstein.length > 0) {
     const named = notBernstein.map((a) => `${lattice.basis[a]} on ${AXES[a]}`).join(', ');
