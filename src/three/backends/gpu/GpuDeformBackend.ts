@@ -235,6 +235,7 @@ export class GpuDeformBackend implements DeformBackend {
     // the shader has no falloff yet: refuse rather than draw the extend field
     if (lattice.outside === 'falloff') throw new FfdError('outside "falloff": not on the GPU backend yet; use the CPU backend');
     if (weights) throw new FfdError('weights: not on the GPU backend yet; use the CPU backend');
+    if (lattice.shape.kind !== 'box') throw new FfdError(`shape "${lattice.shape.kind}": not on the GPU backend yet; use the CPU backend`);
     return new GpuDeformBinding(lattice, restPositions, restNormals, hints);
   }
 }
