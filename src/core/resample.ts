@@ -2,6 +2,7 @@ import { AxisBasis } from './basis.js';
 import { FfdError } from './errors.js';
 import { Lattice, normalizeBases, validateCounts } from './lattice.js';
 import { solveLeastSquares } from './leastSquares.js';
+import { isPeriodic, shapeBases } from './shape/latticeShape.js';
 import type { BasisKind, Vec3 } from './types.js';
 
 /**
@@ -32,6 +33,25 @@ export function axisTransferMatrix(oldKind: BasisKind, nOld: number, newKind: Ba
   return solveLeastSquares(A, samples, nNew, B, nOld);
 }
 
+/**
+ * The same for a periodic B-spline axis (a full turn): a least-squares fit over one turn, exact
+ * when the new spline space holds the old one (nNew a multiple of nOld: uniform refinement).
+ */
+export function periodicTransferMatrix(nOld: number, nNew: number): Float64Array {
+  const samples = 8 * Math.max(nOld, nNew);
+  const oldB = new AxisBasis('bspline', nOld, true), newB = new AxisBasis('bspline', nNew, true);
+  const A = new Float64Array(samples * nNew), B = new Float64Array(samples * nOld);
+  const idx = new Int32Array(4), w = new Float64Array(4);
+  for (let a = 0; a < samples; a++) {
+    const t = a / samples;
+    newB.eval(t, idx, w, null);
+    for (let e = 0; e < 4; e++) A[a * nNew + idx[e]] += w[e];
+    oldB.eval(t, idx, w, null);
+    for (let e = 0; e < 4; e++) B[a * nOld + idx[e]] += w[e];
+  }
+  return solveLeastSquares(A, samples, nNew, B, nOld);
+}
+
 /** Bernstein degree elevation from n to N points, as an N×n matrix (product of one-step elevations). */
 function elevationMatrix(n: number, N: number): Float64Array {
   let M = new Float64Array(n * n);
@@ -53,14 +73,20 @@ function elevationMatrix(n: number, N: number): Float64Array {
   return M;
 }
 
-/** The same deformation on a lattice with other counts and/or bases (frame and outside mode kept). */
+/**
+ * The same deformation on a lattice with other counts and/or bases (frame, shape and outside mode
+ * kept). A cylinder's or sphere's axes resample in (s, t, u) as a box's do; a full turn's angular
+ * axis stays the periodic B-spline (periodicTransferMatrix).
+ */
 export function resampleLattice(lattice: Lattice, counts: Vec3, basis?: BasisKind | readonly BasisKind[]): Lattice {
   const newCounts = validateCounts(counts);
-  const newBasis = normalizeBases(basis ?? lattice.basis);
+  const given = basis ?? lattice.basis;
+  const newBasis = shapeBases(lattice.shape, given, normalizeBases(given));
   const [ox, oy, oz] = lattice.counts;
   const [nx, ny, nz] = newCounts;
   const Mx = axisTransferMatrix(lattice.basis[0], ox, newBasis[0], nx);
-  const My = axisTransferMatrix(lattice.basis[1], oy, newBasis[1], ny);
+  const My = isPeriodic(lattice.shape) ? (oy === ny ? axisTransferMatrix('bspline', oy, 'bspline', ny) : periodicTransferMatrix(oy, ny))
+    : axisTransferMatrix(lattice.basis[1], oy, newBasis[1], ny);
   const Mz = axisTransferMatrix(lattice.basis[2], oz, newBasis[2], nz);
   const d = lattice.displacements();
   // contract axis by axis: (ox,oy,oz) → (nx,oy,oz) → (nx,ny,oz) → (nx,ny,nz), 3 components each
@@ -76,7 +102,7 @@ export function resampleLattice(lattice: Lattice, counts: Vec3, basis?: BasisKin
     if (w === 0) continue;
     for (let k = 0; k < oz; k++) for (let c = 0; c < 3; c++) t2[3 * ((i * ny + j) * oz + k) + c] += w * t1[3 * ((i * oy + b) * oz + k) + c];
   }
-  const out = new Lattice({ frame: lattice.frame, counts: newCounts, basis: newBasis, outside: lattice.outside, falloff: lattice.falloff });
+  const out = new Lattice({ frame: lattice.frame, counts: newCounts, basis: newBasis, outside: lattice.outside, falloff: lattice.falloff, shape: lattice.shape });
   const pts = out.points;
   for (let ij = 0; ij < nx * ny; ij++) for (let k = 0; k < nz; k++) for (let cc = 0; cc < oz; cc++) {
     const w = Mz[k * oz + cc];

@@ -1,6 +1,7 @@
 import { AxisBasis } from '../basis.js';
 import { FfdError } from '../errors.js';
 import { dualRows } from '../frame.js';
+import { requireBox } from '../shape/latticeShape.js';
 import type { Lattice } from '../lattice.js';
 import { INSIDE_TOLERANCE } from '../types.js';
 
@@ -23,6 +24,7 @@ export class ConstraintRows {
   readonly points: Float64Array;
 
   constructor(lattice: Lattice, points: ArrayLike<number>) {
+    requireBox(lattice.shape, 'constraints');
     if (points.length % 3 !== 0) throw new FfdError(`constraints: expected 3 coordinates per point, got ${points.length} numbers`);
     const m = points.length / 3;
     const [nx, ny, nz] = lattice.counts;

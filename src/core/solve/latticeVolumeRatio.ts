@@ -1,5 +1,6 @@
 import { AxisBasis } from '../basis.js';
 import { dualRows } from '../frame.js';
+import { requireBox } from '../shape/latticeShape.js';
 import type { Lattice } from '../lattice.js';
 import type { BasisKind } from '../types.js';
 import { gaussLegendre } from './gaussLegendre.js';
@@ -14,6 +15,7 @@ import { gaussLegendre } from './gaussLegendre.js';
  * on the tensor grid of quadrature points by contracting one axis at a time (cost ~ g·N, not g³·N).
  */
 export function latticeVolumeRatio(lattice: Lattice): number {
+  requireBox(lattice.shape, 'volume ratio');
   const [nx, ny, nz] = lattice.counts;
   const X = axisRule(lattice.basis[0], nx), Y = axisRule(lattice.basis[1], ny), Z = axisRule(lattice.basis[2], nz);
   const gx = X.weights.length, gy = Y.weights.length, gz = Z.weights.length;

@@ -3,6 +3,7 @@ import { FfdError } from '../errors.js';
 import { FieldEvaluator } from '../fieldEvaluator.js';
 import { shapeKey } from '../shapeKey.js';
 import type { Lattice } from '../lattice.js';
+import { requireBox } from '../shape/latticeShape.js';
 import { ConstraintRows } from './constraintRows.js';
 import { ConstraintSystem } from './constraintSystem.js';
 import { meshClosure } from './meshVolume.js';
@@ -72,6 +73,7 @@ export class VolumeKeeper {
   private readonly disp: Float64Array; private readonly g: Float64Array; private readonly D: Float64Array;
 
   constructor(lattice: Lattice, restPositions: ArrayLike<number>, index: ArrayLike<number>, options: VolumeKeeperOptions = {}) {
+    requireBox(lattice.shape, 'preserve volume');
     const open = meshClosure(restPositions, index);
     if (open > 0) throw new FfdError(`preserve volume: the mesh is open (${open} edge${open === 1 ? '' : 's'} not shared by exactly two triangles), so it encloses no volume`);
     this.tolerance = options.tolerance ?? 1e-9;
