@@ -40,13 +40,14 @@ export function buildProgram(version: string, output: CliOutput): Command {
   configure(program.command('fit'), 'ffd fit', output)
     .description('Fit a rest lattice around a mesh or point set and write it (JSON, or PyGeM .prm).')
     .argument('<input>', `mesh or point file (${MESHES})`)
-    .option('-c, --counts <counts>', COUNTS_HELP, parseCounts, [4, 4, 4])
+    .option('-c, --counts <counts>', `${COUNTS_HELP} (default: 4,4,4; 4,8,4 with --shape cylinder or sphere)`, parseCounts)
     .option('-b, --basis <basis>', BASIS_HELP, parseBasis)
     .addOption(new Option('--outside <mode>', 'points outside the lattice: keep them still, extend the deformation, or fade it out over --falloff D').choices(['keep', 'extend', 'falloff']))
     .option('--falloff <distance>', 'with --outside falloff: the distance (world units) at which the deformation is gone', parseFalloffDistance)
     .addOption(new Option('--falloff-curve <curve>', 'with --outside falloff: smooth (C1, default) or linear').choices(['smooth', 'linear']))
     .option('--padding <fraction>', 'margin on every side, as a fraction of the bounding-box diagonal (default 0.05)', parsePadding)
     .option('--oriented', 'align the lattice with the principal axes of the points instead of the world axes')
+    .addOption(new Option('--shape <shape>', 'box (default), or a cylinder or sphere on the points\' principal axes (counts then default to 4,8,4: radial, around, height/polar)').choices(['box', 'cylinder', 'sphere']))
     .requiredOption('-o, --out <file>', 'where to write the lattice: .json, or .prm for PyGeM')
     .action(async (input: string, options) => (await import('./fitCommand.js')).runFit(input, options, output));
 

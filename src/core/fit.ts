@@ -1,5 +1,6 @@
 import { FfdError } from './errors.js';
 import { Lattice, type LatticeOptions } from './lattice.js';
+import { fitShaped } from './shape/shapeFit.js';
 import { symmetricEigen3 } from './symmetricEigen.js';
 import type { AxisBases, BasisKind, OutsideMode, Vec3 } from './types.js';
 
@@ -13,6 +14,11 @@ export interface FitOptions {
   padding?: number;
   /** Fit the box to the principal axes of the points instead of the world axes. */
   oriented?: boolean;
+  /**
+   * Default 'box'. A cylinder around the principal axis of the roundest cross-section, or a sphere
+   * around the box centre on the principal axes (both always oriented); counts default to 4×8×4.
+   */
+  shape?: 'box' | 'cylinder' | 'sphere';
 }
 
 /** A flat axis still gets this much thickness (fraction of the diagonal), so the frame has volume. */
@@ -33,6 +39,11 @@ function checkPoints(positions: ArrayLike<number>): number {
 
 /** Principal axes of the point set as a right-handed orthonormal basis, largest spread first. */
 function principalAxes(positions: ArrayLike<number>, n: number): [Vec3, Vec3, Vec3] {
+  return principalFrame(positions, n).axes;
+}
+
+/** Principal axes (as principalAxes) and the spread (variance, in scaled units) along each. */
+export function principalFrame(positions: ArrayLike<number>, n: number): { axes: [Vec3, Vec3, Vec3]; spreads: Vec3 } {
   // The axes do not depend on the scale: work on positions / max|coordinate| so that the sums and
   // squares neither overflow (1e300) nor underflow (1e-300).
   let big = 0;
@@ -58,7 +69,7 @@ function principalAxes(positions: ArrayLike<number>, n: number): [Vec3, Vec3, Ve
   }) as [Vec3, Vec3, Vec3];
   const [a, b] = axes;
   axes[2] = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-  return axes;
+  return { axes, spreads: order.map((col) => values[col]) as Vec3 };
 }
 
 /** A rest lattice around the points: their box (world or principal axes) plus padding. */
@@ -67,6 +78,12 @@ export function fitLattice(positions: ArrayLike<number>, options: FitOptions = {
   if (options === null || typeof options !== 'object') throw new FfdError(`options: expected an object, got ${String(options)}`);
   const padding = options.padding ?? 0.05;
   if (!Number.isFinite(padding) || padding < 0) throw new FfdError(`padding: expected a number ≥ 0, got ${padding}`);
+  const shape = options.shape ?? 'box';
+  if (shape !== 'box' && shape !== 'cylinder' && shape !== 'sphere') throw new FfdError(`shape: expected "box", "cylinder" or "sphere", got ${JSON.stringify(shape) ?? String(shape)}`);
+  if (shape !== 'box') {
+    const frame = fitShaped(shape, positions, n, principalFrame(positions, n), padding);
+    return new Lattice({ frame, shape, counts: options.counts ?? [4, 8, 4], basis: options.basis, outside: options.outside, falloff: options.falloff });
+  }
   const dirs: [Vec3, Vec3, Vec3] = options.oriented ? principalAxes(positions, n) : [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
   const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
   for (let p = 0; p < n; p++) {
