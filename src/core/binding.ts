@@ -147,7 +147,9 @@ export class FfdBinding {
     if (list.length === 0) return;
     if (list.length > Math.max(1, INCREMENTAL_LIMIT * lattice.count)) { this.evaluateFully(target); return; }
     const points = this.points;
-    if (!points.globalOnly) {
+    // a shaped lattice's float32 positions (the editor's drag) take the table drag too, on dense tables
+    const tableDrag = points.globalOnly || (points.pointDual !== undefined && target.positions instanceof Float32Array && !target.normals && !target.detJ);
+    if (!tableDrag) {
       this.drag?.invalidate();
       updateSupport(points, this.rows, this.bucketsOf(), lattice, list, this.current, target);
     } else {

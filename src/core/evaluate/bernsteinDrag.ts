@@ -17,7 +17,7 @@ interface WeightTables {
 }
 
 /**
- * Writes each axis's Bernstein weights (and derivatives, where given) of every bound point into
+ * Writes each axis's weights (and derivatives, where given) of every bound point into dense
  * node-major tables with rows `stride` apart; zero for the points the lattice does not move; the
  * x tables times the point's scale c, where the binding has one.
  */
@@ -32,6 +32,12 @@ function fillWeightTables(points: BoundPoints, stride: number, t: WeightTables):
       if (moves) basis.eval(local[3 * p + axis], idx, ws, d ? ds : null);
       // a scaled point (c·D) scales the x tables by c: every product w_i·w_j·w_k and its gradient scale with it
       const c = axis === 0 && scale ? scale[p] : 1;
+      if (basis.isLocal) {
+        // a local axis (a shaped lattice's): its m entries scattered into dense rows, zero elsewhere
+        for (let e = 0; e < n; e++) { w[e * stride + p] = 0; if (d) d[e * stride + p] = 0; }
+        if (moves) for (let e = 0; e < basis.m; e++) { w[idx[e] * stride + p] += c * ws[e]; if (d) d[idx[e] * stride + p] += c * ds[e]; }
+        continue;
+      }
       for (let e = 0; e < n; e++) {
         w[e * stride + p] = moves ? (c === 1 ? ws[e] : c * ws[e]) : 0;
         if (d) d[e * stride + p] = moves ? (c === 1 ? ds[e] : c * ds[e]) : 0;

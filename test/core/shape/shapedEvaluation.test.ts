@@ -115,6 +115,25 @@ describe('cylindrical and spherical lattices', () => {
     });
   }
 
+  it('float32 positions (the editor\'s drag, on dense weight tables) follow a full evaluation, tied points too', () => {
+    for (const spec of [CYLINDERS[0], CYLINDERS[1], SPHERES[0]]) {
+      const random = rng(33);
+      const l = randomShaped(random, { ...spec, outside: 'extend' });
+      const pts = spec === SPHERES[0] ? spherePoints(l, random, 3000, [0, 1.2]) : cylinderPoints(l, random, 3000, [0, 1.2], [-0.2, 1.2]);
+      const binding = FfdBinding.bind(l, pts);
+      const live = { positions: new Float32Array(pts.length) };
+      binding.evaluate(l, live);
+      for (const q of [l.index(1, 2, 1), l.index(0, 3, 0), l.index(2, l.counts[1] - 1, l.counts[2] - 1)]) {
+        const p = l.getPoint(q);
+        l.setPoint(q, [p[0] + 0.1, p[1] - 0.05, p[2] + 0.2]);
+        binding.update(l, [q], live);
+        const fresh = { positions: new Float32Array(pts.length) };
+        FfdBinding.bind(l, pts).evaluate(l, fresh);
+        expect(maxAbsDiff(live.positions, fresh.positions)).toBeLessThan(1e-5);
+      }
+    }
+  });
+
   it('a cylinder is continuous across the seam (θ = ±1e-9) and across the axis (ρ = ±1e-9)', () => {
     for (const spec of CYLINDERS) {
       const random = rng(41);
