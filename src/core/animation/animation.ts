@@ -41,7 +41,7 @@ export interface AnimationOptions {
 
 /** The rest lattice of `lattice`'s shape (same frame, counts, bases, outside mode). */
 export function restShape(lattice: Lattice): Lattice {
-  return new Lattice({ frame: lattice.frame, counts: lattice.counts, basis: lattice.basis, outside: lattice.outside, falloff: lattice.falloff });
+  return new Lattice({ frame: lattice.frame, counts: lattice.counts, basis: lattice.basis, outside: lattice.outside, falloff: lattice.falloff, shape: lattice.shape });
 }
 
 /** The checks on one key that need no pass over its points: time, order, name, point count. */

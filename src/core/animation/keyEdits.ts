@@ -19,8 +19,8 @@ function rebuild(animation: LatticeAnimation, keys: readonly AnimationKey[], cha
 function checkShape(animation: LatticeAnimation, pose: Lattice): void {
   const a = animation.shape;
   const same = pose.counts.every((n, i) => n === a.counts[i]) && pose.basis.every((b, i) => b === a.basis[i]) && pose.outside === a.outside
-    && JSON.stringify(pose.frame) === JSON.stringify(a.frame);
-  if (!same) throw new FfdError('pose: the lattice has another frame, counts, basis or outside mode than the animation (resample the animation first)');
+    && JSON.stringify(pose.frame) === JSON.stringify(a.frame) && JSON.stringify(pose.shape) === JSON.stringify(a.shape);
+  if (!same) throw new FfdError('pose: the lattice has another frame, counts, basis, outside mode or shape than the animation (resample the animation first)');
 }
 
 /** Index of the key at `time` (within KEY_TIME_EPSILON), or −1. */

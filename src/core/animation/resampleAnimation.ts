@@ -23,7 +23,7 @@ export function reshapeAnimation(animation: LatticeAnimation, lattice: Lattice):
   if (lattice.counts[0] !== a || lattice.counts[1] !== b || lattice.counts[2] !== c) {
     throw new FfdError(`lattice: counts ${lattice.counts.join('×')} differ from the animation's ${animation.shape.counts.join('×')} (use resampleAnimation)`);
   }
-  const newRest = new Lattice({ frame: lattice.frame, counts: lattice.counts, basis: lattice.basis, outside: lattice.outside, falloff: lattice.falloff }).points;
+  const newRest = new Lattice({ frame: lattice.frame, counts: lattice.counts, basis: lattice.basis, outside: lattice.outside, falloff: lattice.falloff, shape: lattice.shape }).points;
   const oldRest = animation.shape.points;
   const keys = animation.keys.map((key) => {
     const points = new Float64Array(key.points.length);
