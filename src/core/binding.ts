@@ -148,7 +148,7 @@ export class FfdBinding {
     if (list.length > Math.max(1, INCREMENTAL_LIMIT * lattice.count)) { this.evaluateFully(target); return; }
     const points = this.points;
     // a shaped lattice's float32 positions (the editor's drag) take the table drag too, on dense tables
-    const tableDrag = points.globalOnly || (points.pointDual !== undefined && target.positions instanceof Float32Array && !target.normals && !target.detJ);
+    const tableDrag = points.globalOnly || (points.shaped && target.positions instanceof Float32Array && !target.normals && !target.detJ);
     if (!tableDrag) {
       this.drag?.invalidate();
       updateSupport(points, this.rows, this.bucketsOf(), lattice, list, this.current, target);

@@ -3,7 +3,7 @@ import { dualRows, type Frame } from './frame.js';
 import { fromColumns, multiply, transformAt } from './mat3.js';
 import { outsideScale, type OutsideFalloff } from './outsideFalloff.js';
 import { BOX, isPeriodic, type LatticeShape } from './shape/latticeShape.js';
-import { shapedLocal, shapeToFrame } from './shape/shapeCoordinates.js';
+import { shapedLocal, shapeToFrame, writeShapeDual } from './shape/shapeCoordinates.js';
 import { shapeOutsideScale, type ShapeLengths } from './shape/shapeFalloff.js';
 import { INSIDE_TOLERANCE, type AxisBases, type OutsideMode, type Vec3 } from './types.js';
 
@@ -44,9 +44,14 @@ export class FieldEvaluator {
   readonly shape: LatticeShape;
   readonly shaped: boolean;
   private readonly lengths: ShapeLengths;
-  /** ∂(s,t,u)/∂(a,b,c) and ∂(s,t,u)/∂X at the last shaped point (toLocal). */
-  private readonly frameJacobian = new Float64Array(9);
+  /** ∂(s,t,u)/∂X at the last shaped point (toLocal). */
   private readonly pointDual = new Float64Array(9);
+  /** writeShapeDual's constants: a cylinder (else a sphere), 1/(1 − r₀), 1/span. */
+  private readonly shapeIsCylinder: boolean;
+  private readonly shapeK: number;
+  private readonly shapeAngular: number;
+  /** Scratch for one point's ∂(s,t,u)/∂X in the evaluation loops (writeDerived). */
+  readonly dualScratch = new Float64Array(9);
   readonly ny: number;
   readonly nz: number;
   readonly ix: Int32Array; readonly iy: Int32Array; readonly iz: Int32Array;
@@ -65,6 +70,9 @@ export class FieldEvaluator {
     const [nx, ny, nz] = lattice.counts;
     this.shape = lattice.shape ?? BOX;
     this.shaped = this.shape.kind !== 'box';
+    this.shapeIsCylinder = this.shape.kind === 'cylinder';
+    this.shapeK = this.shape.kind === 'box' ? 1 : 1 / (1 - this.shape.inner);
+    this.shapeAngular = this.shape.kind === 'cylinder' ? 1 / this.shape.span : 1 / (2 * Math.PI);
     this.bx = new AxisBasis(lattice.basis[0], nx);
     this.by = new AxisBasis(lattice.basis[1], ny, isPeriodic(this.shape));
     this.bz = new AxisBasis(lattice.basis[2], nz);
@@ -110,10 +118,21 @@ export class FieldEvaluator {
   shapedPoint(x: number, y: number, z: number, out: Float64Array, at: number, M: Float64Array | null, mAt: number): void {
     const m = this.dual, o = this.origin, dx = x - o[0], dy = y - o[1], dz = z - o[2];
     const a = m[0] * dx + m[1] * dy + m[2] * dz, b = m[3] * dx + m[4] * dy + m[5] * dz, c = m[6] * dx + m[7] * dy + m[8] * dz;
-    const F = this.frameJacobian;
-    shapedLocal(this.shape, a, b, c, out, at, M ? F : null, 0);
-    if (!M) return;
-    for (let r = 0; r < 3; r++) for (let k = 0; k < 3; k++) M[mAt + 3 * r + k] = F[3 * r] * m[k] + F[3 * r + 1] * m[3 + k] + F[3 * r + 2] * m[6 + k];
+    shapedLocal(this.shape, a, b, c, out, at);
+    if (M) this.shapedDualFrame(a, b, c, M, mAt);
+  }
+
+  /** ∂(s,t,u)/∂X (row-major, into M[0..8]) of a shaped lattice at world point (x, y, z). */
+  shapedDual(x: number, y: number, z: number, M: Float64Array): void {
+    const m = this.dual, o = this.origin, dx = x - o[0], dy = y - o[1], dz = z - o[2];
+    writeShapeDual(this.shapeIsCylinder, this.shapeK, this.shapeAngular, m[0] * dx + m[1] * dy + m[2] * dz, m[3] * dx + m[4] * dy + m[5] * dz,
+      m[6] * dx + m[7] * dy + m[8] * dz, m, M);
+  }
+
+  private shapedDualFrame(a: number, b: number, c: number, M: Float64Array, mAt: number): void {
+    const S = this.dualScratch;
+    writeShapeDual(this.shapeIsCylinder, this.shapeK, this.shapeAngular, a, b, c, this.dual, S);
+    for (let e = 0; e < 9; e++) M[mAt + e] = S[e];
   }
 
   /** Displacement at (s,t,u) into out[0..2]. The caller has checked `moves`. */

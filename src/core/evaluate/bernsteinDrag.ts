@@ -89,7 +89,7 @@ export class BernsteinDrag {
     const needJ = !!(target.normals || target.detJ);
     // c depending on X (falloff) adds w·Δd ⊗ ∇c to J, which the per-axis tables cannot hold
     // so can a shaped lattice's per-point ∂(s,t,u)/∂X (its rank-one updates use one dual for all points)
-    if (needJ && (points.scaleGradient || points.pointDual)) return false;
+    if (needJ && (points.scaleGradient || points.shaped)) return false;
     if (target.positions instanceof Float32Array && this.dragWithKernel(points, lattice, list, current, applied, target, jacobians, needJ)) return true;
     const t = this.weightTables(points, needJ);
     if (!t) return false;

@@ -29,10 +29,10 @@ export interface BoundPoints {
   /** ∇c in world units, 3 per point, where c depends on X (falloff); undefined otherwise (weights are taken as locally constant). */
   readonly scaleGradient: Float64Array | undefined;
   /**
-   * A cylinder's or sphere's ∂(s,t,u)/∂X per point (9, row-major), which varies from point to point;
-   * undefined for a box (the frame's dual rows, field.dual, serve every point).
+   * A cylinder or sphere: ∂(s,t,u)/∂X varies from point to point (field.shapedDual, recomputed from
+   * the rest position where needed rather than kept: 9 numbers a point); a box's is field.dual.
    */
-  readonly pointDual: Float64Array | undefined;
+  readonly shaped: boolean;
   /** Per axis: the kernel's cubic weight kind (0 Bernstein-4, 1 B-spline, 2 Catmull–Rom) or −1. */
   readonly cubicKinds: readonly [number, number, number];
 }
@@ -56,17 +56,17 @@ export function bindPoints(lattice: Lattice, positions: ArrayLike<number>, norma
   const local = new Float64Array(3 * count);
   const moving = new Uint8Array(count);
   const m = field.dual, o = field.origin, d = new Float64Array(3);
-  const pointDual = field.shaped ? new Float64Array(9 * count) : undefined;
+  const shaped = field.shaped, pointDual = new Float64Array(9);
   for (let p = 0; p < count; p++) {
     const p3 = 3 * p;
-    if (pointDual) field.shapedPoint(rest[p3], rest[p3 + 1], rest[p3 + 2], local, p3, pointDual, 9 * p);
+    if (shaped) field.shapedPoint(rest[p3], rest[p3 + 1], rest[p3 + 2], local, p3, fades ? pointDual : null, 0);
     else {
       d[0] = rest[p3] - o[0]; d[1] = rest[p3 + 1] - o[1]; d[2] = rest[p3 + 2] - o[2];
       transformAt(local, p3, m, d, 0);
     }
     if (fades) {
       const w = weighted ? weighted[p] : 1;
-      const c = w > 0 ? w * field.scaleAt(local[p3], local[p3 + 1], local[p3 + 2], scaleGradient!, p3, pointDual, 9 * p) : 0;
+      const c = w > 0 ? w * field.scaleAt(local[p3], local[p3 + 1], local[p3 + 2], scaleGradient!, p3, pointDual, 0) : 0;
       scale![p] = c;
       if (w !== 1) { scaleGradient![p3] *= w; scaleGradient![p3 + 1] *= w; scaleGradient![p3 + 2] *= w; }
       moving[p] = c > 0 ? 1 : 0;
@@ -77,7 +77,7 @@ export function bindPoints(lattice: Lattice, positions: ArrayLike<number>, norma
   const cubicKinds = field.bases.map((b) =>
     b.kind === 'bspline' ? 1 : b.kind === 'catmull-rom' ? 2 : b.kind === 'bernstein' && b.n === 4 ? 0 : -1) as [number, number, number];
   return {
-    count, field, rest, local, moving, cubicKinds, scale, scaleGradient, pointDual,
+    count, field, rest, local, moving, cubicKinds, scale, scaleGradient, shaped,
     restNormals: normals ? Float64Array.from(normals) : undefined,
     globalOnly: field.bases.every((b) => !b.isLocal),
   };

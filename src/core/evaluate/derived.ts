@@ -11,19 +11,21 @@ import type { BoundPoints } from './boundPoints.js';
  * 9 rows of `points.count` (J[r·N + p], r = a0 a1 a2 b0 b1 b2 c0 c1 c2), for the drag path.
  */
 export function writeDerived(points: BoundPoints, out: OutputArray, st: number, index: Int32Array, from: number, P: number,
-  jacobians: Float32Array | undefined, target: DeformTarget): void {
+  jacobians: Float32Array | undefined, target: DeformTarget, rowRest?: Float64Array, rowStride = 0): void {
   const m = points.field.dual, N = points.count, J = jacobians;
   let m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7], m8 = m[8];
-  const pd = points.pointDual;
+  // a cylinder or sphere: ∂(s,t,u)/∂X per point, from its rest position (rows `rowRest`, in row order: read in sequence)
+  const field = points.field, M = points.shaped ? field.dualScratch : undefined;
   const rn = points.restNormals, nrm = target.normals, det = target.detJ;
   const sc = points.scale, g = points.scaleGradient;
   const o3 = 3 * st, o4 = 4 * st, o5 = 5 * st, o6 = 6 * st, o7 = 7 * st, o8 = 8 * st, o9 = 9 * st, o10 = 10 * st, o11 = 11 * st;
   for (let e = 0; e < P; e++) {
     const p = index[from + e];
-    if (pd) {
-      // a cylinder or sphere: this point's ∂(s,t,u)/∂X
-      const q = 9 * p;
-      m0 = pd[q]; m1 = pd[q + 1]; m2 = pd[q + 2]; m3 = pd[q + 3]; m4 = pd[q + 4]; m5 = pd[q + 5]; m6 = pd[q + 6]; m7 = pd[q + 7]; m8 = pd[q + 8];
+    if (M) {
+      const r = from + e;
+      if (rowRest) field.shapedDual(rowRest[r], rowRest[rowStride + r], rowRest[2 * rowStride + r], M);
+      else field.shapedDual(points.rest[3 * p], points.rest[3 * p + 1], points.rest[3 * p + 2], M);
+      m0 = M[0]; m1 = M[1]; m2 = M[2]; m3 = M[3]; m4 = M[4]; m5 = M[5]; m6 = M[6]; m7 = M[7]; m8 = M[8];
     }
     const sx = out[o3 + e], sy = out[o4 + e], sz = out[o5 + e];
     const tx = out[o6 + e], ty = out[o7 + e], tz = out[o8 + e];

@@ -118,7 +118,7 @@ function contractRows(K: TensorContractor, points: BoundPoints, jacobians: Float
       else K.contract32(P, mx, my, mz);
       if (gathered) K.finishRows32(a, P);
       else K.finish32(a, P);
-      if (needJ) writeDerived(points, K.out32, K.stride, K.pointIndex, a, P, jacobians, target);
+      if (needJ) writeDerived(points, K.out32, K.stride, K.pointIndex, a, P, jacobians, target, K.pointRest, K.pointStride);
       continue;
     }
     if (needJ) K.contractWithDerivatives(P, mx, my, mz);
@@ -126,7 +126,7 @@ function contractRows(K: TensorContractor, points: BoundPoints, jacobians: Float
     if (gathered) K.finishRows(a, P);
     else if (direct) K.finish(a, P);
     else finishHere(K, a, P, target.positions);
-    if (needJ) writeDerived(points, K.out, K.stride, K.pointIndex, a, P, jacobians, target);
+    if (needJ) writeDerived(points, K.out, K.stride, K.pointIndex, a, P, jacobians, target, K.pointRest, K.pointStride);
   }
 }
 
