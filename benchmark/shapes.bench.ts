@@ -59,6 +59,13 @@ for (const n of sizes) {
       step++;
       binding.update(l, [q], pos);
     }, 10), `${what}, 1 point moved`);
+    binding.evaluate(l, withNormals);
+    row(`drag-${name}-normals`, n, time(() => {
+      const p = l.getPoint(q);
+      l.setPoint(q, [p[0] + 0.01 * Math.sin(step), p[1] + 0.01, p[2]]);
+      step++;
+      binding.update(l, [q], withNormals);
+    }, 10), `${what}, 1 point moved, + exact normals`);
     row(`bind-${name}`, n, bindMs, `${what}: local coordinates (once per bind)`);
     binding.dispose();
   }

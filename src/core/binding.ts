@@ -147,8 +147,8 @@ export class FfdBinding {
     if (list.length === 0) return;
     if (list.length > Math.max(1, INCREMENTAL_LIMIT * lattice.count)) { this.evaluateFully(target); return; }
     const points = this.points;
-    // a shaped lattice's float32 positions (the editor's drag) take the table drag too, on dense tables
-    const tableDrag = points.globalOnly || (points.shaped && target.positions instanceof Float32Array && !target.normals && !target.detJ);
+    // a shaped lattice's float32 targets (the editor's drag) take the table drag too, on dense tables
+    const tableDrag = points.globalOnly || (points.shaped && target.positions instanceof Float32Array);
     if (!tableDrag) {
       this.drag?.invalidate();
       updateSupport(points, this.rows, this.bucketsOf(), lattice, list, this.current, target);
@@ -170,8 +170,8 @@ export class FfdBinding {
   private evaluateFully(target: DeformTarget): void {
     this.drag?.invalidate();
     const points = this.points;
-    // the drag path needs J per point (all-Bernstein lattices, with normals or det J)
-    const keepJ = points.globalOnly && !!(target.normals || target.detJ);
+    // the drag path needs J per point (all-Bernstein lattices, and shaped ones' float32 targets, with normals or det J)
+    const keepJ = (points.globalOnly || (points.shaped && target.positions instanceof Float32Array)) && !!(target.normals || target.detJ);
     const J = keepJ ? (this.jacobians ??= new Float32Array(9 * this.count)) : undefined;
     evaluateAll(points, this.rows, points.globalOnly ? undefined : this.bucketsOf(), J, this.current, target);
     this.remember(target);

@@ -3,6 +3,7 @@ import type { Lattice } from '../lattice.js';
 import type { DragKernel } from '../wasm/dragLayout.js';
 import { dragPositionsReference, dragWithNormalsReference } from '../wasm/dragReference.js';
 import { createDragKernel } from '../wasm/kernels.js';
+import { dragShapedWithNormals } from '../shape/shapedDrag.js';
 import type { BoundPoints } from './boundPoints.js';
 
 /** Past this, per-point weight tables are not built and the binding falls back to a full evaluation. */
@@ -88,8 +89,9 @@ export class BernsteinDrag {
     target: DeformTarget, jacobians: Float32Array | undefined): boolean {
     const needJ = !!(target.normals || target.detJ);
     // c depending on X (falloff) adds w·Δd ⊗ ∇c to J, which the per-axis tables cannot hold
-    // so can a shaped lattice's per-point ∂(s,t,u)/∂X (its rank-one updates use one dual for all points)
-    if (needJ && (points.scaleGradient || points.shaped)) return false;
+    if (needJ && points.scaleGradient) return false;
+    // a shaped lattice's ∂(s,t,u)/∂X varies per point, which the kernel's one dual cannot hold: its own JS step
+    if (needJ && points.shaped) return this.dragShaped(points, lattice, list, current, applied, target, jacobians);
     if (target.positions instanceof Float32Array && this.dragWithKernel(points, lattice, list, current, applied, target, jacobians, needJ)) return true;
     const t = this.weightTables(points, needJ);
     if (!t) return false;
@@ -102,6 +104,22 @@ export class BernsteinDrag {
       if (!needJ) { dragPositionsReference(N, N, i, j, k, ex, ey, ez, t.wx, t.wy, t.wz, pos); continue; }
       dragWithNormalsReference(N, N, i, j, k, ex, ey, ez, m, e === list.length - 1 ? 1 : 0, t.wx, t.wy, t.wz, t.dx!, t.dy!, t.dz!,
         pos, jacobians!, rn, target.normals ?? EMPTY, target.detJ ?? EMPTY);
+    }
+    return true;
+  }
+
+  /** The drag step with normals or det J of a cylinder or sphere (shape/shapedDrag.ts), on the float64 path's tables. */
+  private dragShaped(points: BoundPoints, lattice: Lattice, list: readonly number[], current: Float64Array, applied: Float64Array,
+    target: DeformTarget, jacobians: Float32Array | undefined): boolean {
+    const t = jacobians && this.weightTables(points, true);
+    if (!t) return false;
+    const N = points.count, rn = this.restNormals(points);
+    for (let e = 0; e < list.length; e++) {
+      const q = list[e];
+      const [i, j, k] = lattice.ijk(q);
+      const ex = current[3 * q] - applied[3 * q], ey = current[3 * q + 1] - applied[3 * q + 1], ez = current[3 * q + 2] - applied[3 * q + 2];
+      dragShapedWithNormals(points.field, points.rest, N, i, j, k, ex, ey, ez, e === list.length - 1, t.wx, t.wy, t.wz, t.dx!, t.dy!, t.dz!,
+        target.positions, jacobians!, rn, target.normals ?? EMPTY, target.detJ ?? EMPTY);
     }
     return true;
   }

@@ -13,7 +13,7 @@ import { GROUP_CHUNK, type PointRows } from './pointRows.js';
  * (PointRows): a chunk's coordinates are a row offset, and on float32 targets the positions are
  * finished in the kernel (scattered by index, or in row order and gathered once, for the bucket
  * order) and copied into the target once, from the float32 contraction (the result is rounded to
- * float32 anyway). `jacobians` (all-Bernstein lattices with normals or det J) receives J per point
+ * float32 anyway). `jacobians` (all-Bernstein or shaped lattices with normals or det J) receives J per point
  * for the drag path. `buckets` is needed unless every axis is Bernstein.
  */
 export function evaluateAll(points: BoundPoints, rows: PointRows, buckets: PointBuckets | undefined,
@@ -31,7 +31,8 @@ export function evaluateAll(points: BoundPoints, rows: PointRows, buckets: Point
     const b = buckets!;
     for (let g = 0; g < b.bucketCount; g++) {
       const a = b.start[g], z = b.start[g + 1];
-      if (z > a) { loadBlock(K, points, disp, b.order[a], direct); contractRows(K, points, undefined, target, a, z, needJ, direct, gathered, direct); }
+      // jacobians: a shaped lattice's drag path keeps J too (undefined for a box with a local axis)
+      if (z > a) { loadBlock(K, points, disp, b.order[a], direct); contractRows(K, points, jacobians, target, a, z, needJ, direct, gathered, direct); }
     }
   }
   if (direct) {

@@ -134,6 +134,28 @@ describe('cylindrical and spherical lattices', () => {
     }
   });
 
+  it('float32 drags with normals and det J (J kept, rank-one updates with each point\'s ∂(s,t,u)/∂X) follow a full evaluation', () => {
+    for (const spec of [CYLINDERS[0], CYLINDERS[3], SPHERES[1]]) {
+      const random = rng(34);
+      const l = randomShaped(random, { ...spec, outside: 'extend' });
+      const pts = spec === SPHERES[1] ? spherePoints(l, random, 3000, [0.2, 1.2]) : cylinderPoints(l, random, 3000, [0.05, 1.2], [-0.2, 1.2]);
+      const rn = pts.map(() => random() - 0.5);
+      const binding = FfdBinding.bind(l, pts, rn);
+      const live = { positions: new Float32Array(pts.length), normals: new Float32Array(pts.length), detJ: new Float32Array(pts.length / 3) };
+      binding.evaluate(l, live);
+      const steps: number[][] = [[l.index(1, 2, 1)], [l.index(0, 1, 0)], [l.index(2, 0, 1), l.index(1, 1, 2), l.index(3 % l.counts[0], 2, 0)]];
+      for (const qs of steps) {
+        for (const q of qs) { const p = l.getPoint(q); l.setPoint(q, [p[0] + 0.1, p[1] - 0.05, p[2] + 0.2]); }
+        binding.update(l, qs, live);
+        const fresh = { positions: new Float32Array(pts.length), normals: new Float32Array(pts.length), detJ: new Float32Array(pts.length / 3) };
+        FfdBinding.bind(l, pts, rn).evaluate(l, fresh);
+        expect(maxAbsDiff(live.positions, fresh.positions)).toBeLessThan(1e-5);
+        expect(maxAbsDiff(live.normals, fresh.normals)).toBeLessThan(1e-4);
+        expect(maxAbsDiff(live.detJ, fresh.detJ)).toBeLessThan(1e-4);
+      }
+    }
+  });
+
   it('a cylinder is continuous across the seam (θ = ±1e-9) and across the axis (ρ = ±1e-9)', () => {
     for (const spec of CYLINDERS) {
       const random = rng(41);
