@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { AxisBasis, FfdBinding, Lattice, type Vec3 } from '../../../src/core/index.js';
 import { maxAbsDiff, rng } from '../helpers.js';
 import { atFrame, CYLINDERS, cylinderPoints, describeSpec, randomShaped, roundFrame, SPHERES, spherePoints } from './shapeHelpers.js';
-import { periodicWeights, referenceShapeDeform } from './shapeReference.js';
+import { periodicWeights, referenceShapeDeform, referenceShapeLocal } from './shapeReference.js';
 
 function evaluateAll(l: Lattice, pts: Float64Array): Float64Array {
   const out = new Float64Array(pts.length);
@@ -88,11 +88,16 @@ describe('cylindrical and spherical lattices', () => {
       const l = randomShaped(random, spec);
       const pts = around(l, random, 300);
       const out = evaluateAll(l, pts);
+      const local = FfdBinding.bind(l, pts).localCoordinates;
       for (let p = 0; p < 300; p++) {
         const X: Vec3 = [pts[3 * p], pts[3 * p + 1], pts[3 * p + 2]];
         const ref = referenceShapeDeform(l, X);
         expect(distance(out.subarray(3 * p), ref)).toBeLessThan(1e-12);
         expect(distance(l.evaluate(X), ref)).toBeLessThan(1e-12);
+        // the binding's (s,t,u) are the textbook ones, and evaluateLocal maps them back through the rings
+        const stu = referenceShapeLocal(l, X);
+        expect(maxAbsDiff(local.subarray(3 * p, 3 * p + 3), stu)).toBeLessThan(1e-12);
+        expect(distance(l.evaluateLocal(stu), ref)).toBeLessThan(1e-12);
       }
     });
 
