@@ -3,6 +3,7 @@ import type { Lattice } from '../lattice.js';
 import type { DragKernel } from '../wasm/dragLayout.js';
 import { dragPositionsReference, dragWithNormalsReference } from '../wasm/dragReference.js';
 import { createDragKernel } from '../wasm/kernels.js';
+import { dragShapedWithNormals } from '../shape/shapedDrag.js';
 import type { BoundPoints } from './boundPoints.js';
 
 /** Past this, per-point weight tables are not built and the binding falls back to a full evaluation. */
@@ -17,7 +18,7 @@ interface WeightTables {
 }
 
 /**
- * Writes each axis's Bernstein weights (and derivatives, where given) of every bound point into
+ * Writes each axis's weights (and derivatives, where given) of every bound point into dense
  * node-major tables with rows `stride` apart; zero for the points the lattice does not move; the
  * x tables times the point's scale c, where the binding has one.
  */
@@ -32,6 +33,12 @@ function fillWeightTables(points: BoundPoints, stride: number, t: WeightTables):
       if (moves) basis.eval(local[3 * p + axis], idx, ws, d ? ds : null);
       // a scaled point (c·D) scales the x tables by c: every product w_i·w_j·w_k and its gradient scale with it
       const c = axis === 0 && scale ? scale[p] : 1;
+      if (basis.isLocal) {
+        // a local axis (a shaped lattice's): its m entries scattered into dense rows, zero elsewhere
+        for (let e = 0; e < n; e++) { w[e * stride + p] = 0; if (d) d[e * stride + p] = 0; }
+        if (moves) for (let e = 0; e < basis.m; e++) { w[idx[e] * stride + p] += c * ws[e]; if (d) d[idx[e] * stride + p] += c * ds[e]; }
+        continue;
+      }
       for (let e = 0; e < n; e++) {
         w[e * stride + p] = moves ? (c === 1 ? ws[e] : c * ws[e]) : 0;
         if (d) d[e * stride + p] = moves ? (c === 1 ? ds[e] : c * ds[e]) : 0;
@@ -83,6 +90,8 @@ export class BernsteinDrag {
     const needJ = !!(target.normals || target.detJ);
     // c depending on X (falloff) adds w·Δd ⊗ ∇c to J, which the per-axis tables cannot hold
     if (needJ && points.scaleGradient) return false;
+    // a shaped lattice's ∂(s,t,u)/∂X varies per point, which the kernel's one dual cannot hold: its own JS step
+    if (needJ && points.shaped) return this.dragShaped(points, lattice, list, current, applied, target, jacobians);
     if (target.positions instanceof Float32Array && this.dragWithKernel(points, lattice, list, current, applied, target, jacobians, needJ)) return true;
     const t = this.weightTables(points, needJ);
     if (!t) return false;
@@ -95,6 +104,22 @@ export class BernsteinDrag {
       if (!needJ) { dragPositionsReference(N, N, i, j, k, ex, ey, ez, t.wx, t.wy, t.wz, pos); continue; }
       dragWithNormalsReference(N, N, i, j, k, ex, ey, ez, m, e === list.length - 1 ? 1 : 0, t.wx, t.wy, t.wz, t.dx!, t.dy!, t.dz!,
         pos, jacobians!, rn, target.normals ?? EMPTY, target.detJ ?? EMPTY);
+    }
+    return true;
+  }
+
+  /** The drag step with normals or det J of a cylinder or sphere (shape/shapedDrag.ts), on the float64 path's tables. */
+  private dragShaped(points: BoundPoints, lattice: Lattice, list: readonly number[], current: Float64Array, applied: Float64Array,
+    target: DeformTarget, jacobians: Float32Array | undefined): boolean {
+    const t = jacobians && this.weightTables(points, true);
+    if (!t) return false;
+    const N = points.count, rn = this.restNormals(points);
+    for (let e = 0; e < list.length; e++) {
+      const q = list[e];
+      const [i, j, k] = lattice.ijk(q);
+      const ex = current[3 * q] - applied[3 * q], ey = current[3 * q + 1] - applied[3 * q + 1], ez = current[3 * q + 2] - applied[3 * q + 2];
+      dragShapedWithNormals(points.field, points.rest, N, i, j, k, ex, ey, ez, e === list.length - 1, t.wx, t.wy, t.wz, t.dx!, t.dy!, t.dz!,
+        target.positions, jacobians!, rn, target.normals ?? EMPTY, target.detJ ?? EMPTY);
     }
     return true;
   }

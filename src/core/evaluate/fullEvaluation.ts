@@ -13,7 +13,7 @@ import { GROUP_CHUNK, type PointRows } from './pointRows.js';
  * (PointRows): a chunk's coordinates are a row offset, and on float32 targets the positions are
  * finished in the kernel (scattered by index, or in row order and gathered once, for the bucket
  * order) and copied into the target once, from the float32 contraction (the result is rounded to
- * float32 anyway). `jacobians` (all-Bernstein lattices with normals or det J) receives J per point
+ * float32 anyway). `jacobians` (all-Bernstein or shaped lattices with normals or det J) receives J per point
  * for the drag path. `buckets` is needed unless every axis is Bernstein.
  */
 export function evaluateAll(points: BoundPoints, rows: PointRows, buckets: PointBuckets | undefined,
@@ -31,7 +31,8 @@ export function evaluateAll(points: BoundPoints, rows: PointRows, buckets: Point
     const b = buckets!;
     for (let g = 0; g < b.bucketCount; g++) {
       const a = b.start[g], z = b.start[g + 1];
-      if (z > a) { loadBlock(K, points, disp, b.order[a], direct); contractRows(K, points, undefined, target, a, z, needJ, direct, gathered, direct); }
+      // jacobians: a shaped lattice's drag path keeps J too (undefined for a box with a local axis)
+      if (z > a) { loadBlock(K, points, disp, b.order[a], direct); contractRows(K, points, jacobians, target, a, z, needJ, direct, gathered, direct); }
     }
   }
   if (direct) {
@@ -102,8 +103,8 @@ function contractRows(K: TensorContractor, points: BoundPoints, jacobians: Float
     for (let axis = 0; axis < 3; axis++) {
       const kind = kinds[axis], basis = bases[axis];
       if (kind >= 0) {
-        if (f32) K.cubicWeightsFrom32(axis, kind as CubicKind, a, P, basis.n - 1, needJ);
-        else K.cubicWeightsFrom(axis, kind as CubicKind, a, P, basis.n - 1, needJ);
+        if (f32) K.cubicWeightsFrom32(axis, kind as CubicKind, a, P, basis.scale, needJ);
+        else K.cubicWeightsFrom(axis, kind as CubicKind, a, P, basis.scale, needJ);
         continue;
       }
       if (f32 && basis.kind === 'bernstein' && !needJ) { K.bernsteinWeightsFrom32(axis, a, P, basis.n); continue; }
@@ -118,7 +119,7 @@ function contractRows(K: TensorContractor, points: BoundPoints, jacobians: Float
       else K.contract32(P, mx, my, mz);
       if (gathered) K.finishRows32(a, P);
       else K.finish32(a, P);
-      if (needJ) writeDerived(points, K.out32, K.stride, K.pointIndex, a, P, jacobians, target);
+      if (needJ) writeDerived(points, K.out32, K.stride, K.pointIndex, a, P, jacobians, target, K.pointRest, K.pointStride);
       continue;
     }
     if (needJ) K.contractWithDerivatives(P, mx, my, mz);
@@ -126,7 +127,7 @@ function contractRows(K: TensorContractor, points: BoundPoints, jacobians: Float
     if (gathered) K.finishRows(a, P);
     else if (direct) K.finish(a, P);
     else finishHere(K, a, P, target.positions);
-    if (needJ) writeDerived(points, K.out, K.stride, K.pointIndex, a, P, jacobians, target);
+    if (needJ) writeDerived(points, K.out, K.stride, K.pointIndex, a, P, jacobians, target, K.pointRest, K.pointStride);
   }
 }
 
