@@ -34,3 +34,4 @@ export type { MeshVolume } from './solve/meshVolume.js';
 export { latticeVolumeRatio } from './solve/latticeVolumeRatio.js';
 export { VolumeKeeper, unconstrainedSystem } from './solve/volumeKeeper.js';
 export type { VolumeKeeperOptions, VolumeCorrection } from './solve/volumeKeeper.js';
+export * from './cage/index.js';

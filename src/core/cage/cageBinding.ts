@@ -1,0 +1,138 @@
+// Points bound to a cage by mean value or Green coordinates, without a weight table: the binding
+// keeps 12 bytes a point (bindState.ts) and recomputes the terms it needs. A full evaluation runs
+// every face for every point; an edit that moves k cage vertices runs only the faces around them
+// and adds the change to the previous result (docs/cages.md).
+import { FfdError } from '../errors.js';
+import { cageDiagonal, checkPosed, validateCage, type Cage } from './cage.js';
+import type { BindState } from './bindState.js';
+import { mvcEditPass, mvcFullPass } from './mvcPasses.js';
+import { faceNormals, greenEditPass, greenFaceTerms, greenFullPass } from './greenPasses.js';
+import { GREEN_EPSILON } from './greenReference.js';
+import { MVC_EPSILON } from './mvcReference.js';
+
+export const CAGE_COORDINATES = ['mvc', 'green'] as const;
+export type CageCoordinates = (typeof CAGE_COORDINATES)[number];
+
+/** Bytes the binding keeps per point (beyond the points and the output). */
+export const CAGE_BYTES_PER_POINT = 12;
+
+export class CageBinding {
+  private readonly state: BindState;
+  /** Green: unit rest normal per face. */
+  private readonly normals: Float64Array;
+  /** The posed cage the last evaluate or edit wrote `out` for. */
+  private readonly current: Float64Array;
+  /** Green: s_f n'_f of `current`, per face. */
+  private readonly terms: Float64Array;
+  /** Faces around each vertex: faceStart[j]..faceStart[j+1] in faceList. */
+  private readonly faceStart: Int32Array;
+  private readonly faceList: Int32Array;
+
+  private constructor(readonly cage: Cage, readonly kind: CageCoordinates, points: Float64Array) {
+    const count = points.length / 3;
+    const eps = kind === 'mvc' ? MVC_EPSILON : GREEN_EPSILON;
+    this.state = { cage, points, scalar: new Float64Array(count), code: new Int32Array(count), tol: eps * cageDiagonal(cage.vertices) };
+    const faces = cage.triangles.length / 3;
+    this.normals = kind === 'green' ? faceNormals(cage.vertices, cage.triangles) : new Float64Array(0);
+    this.current = cage.vertices.slice();
+    this.terms = new Float64Array(kind === 'green' ? 3 * faces : 0);
+    if (kind === 'green') greenFaceTerms(cage.vertices, this.current, cage.triangles, null, this.terms);
+    [this.faceStart, this.faceList] = incidentFaces(cage);
+  }
+
+  /**
+   * Binds `points` (xyz triples; kept by reference, not copied) to `cage` (validated here). One
+   * full pass; with `posed` and `out`, that pass also writes the deformed points (bind and first
+   * evaluation together), else the binding starts at the rest cage and `out` should hold the points.
+   */
+  static bind(cage: Cage, points: Float64Array, kind: CageCoordinates, posed?: Float64Array, out?: Float64Array): CageBinding {
+    if (!(CAGE_COORDINATES as readonly string[]).includes(kind)) throw new FfdError(`unknown cage coordinates "${kind}" (expected ${CAGE_COORDINATES.join(' or ')})`);
+    if (points.length % 3 !== 0) throw new FfdError(`points: ${points.length} numbers is not a whole number of xyz triples`);
+    validateCage(cage);
+    const binding = new CageBinding(cage, kind, points);
+    if (posed && out) binding.evaluate(posed, out);
+    else binding.fullPass(null, null);
+    return binding;
+  }
+
+  get pointCount(): number { return this.state.points.length / 3; }
+
+  /** Full evaluation: out = the points deformed by the cage posed at `posed`. */
+  evaluate(posed: Float64Array, out: Float64Array): void {
+    checkPosed(this.cage, posed);
+    this.checkOut(out);
+    this.current.set(posed);
+    if (this.kind === 'green') greenFaceTerms(this.cage.vertices, this.current, this.cage.triangles, null, this.terms);
+    this.fullPass(this.current, out);
+  }
+
+  /**
+   * out (the result of the last evaluate or edit) += the change from that cage to `posed`, from the
+   * faces around the vertices that moved: O(points × those faces). `moved`: the vertices that
+   * changed, when the caller knows them (else found by comparing with the last cage).
+   */
+  edit(posed: Float64Array, out: Float64Array, moved?: ArrayLike<number>): void {
+    checkPosed(this.cage, posed);
+    this.checkOut(out);
+    const n = posed.length / 3;
+    const list = moved ? Int32Array.from(moved) : changedVertices(this.current, posed);
+    for (const j of list) if (!(j >= 0 && j < n)) throw new FfdError(`moved vertex ${j} is not a cage vertex (0..${n - 1})`);
+    if (list.length === 0) return;
+    const delta = new Float64Array(posed.length);
+    for (const j of list) for (let a = 0; a < 3; a++) delta[3 * j + a] = posed[3 * j + a] - this.current[3 * j + a];
+    const faces = this.facesAround(list);
+    const involved = cornersOf(this.cage.triangles, faces, n);
+    if (this.kind === 'mvc') mvcEditPass(this.state, delta, faces, involved, out);
+    else {
+      const before = this.terms.slice();
+      for (const j of list) for (let a = 0; a < 3; a++) this.current[3 * j + a] = posed[3 * j + a];
+      greenFaceTerms(this.cage.vertices, this.current, this.cage.triangles, faces, this.terms);
+      const dTerms = new Float64Array(this.terms.length);
+      for (const f of faces) for (let a = 0; a < 3; a++) dTerms[3 * f + a] = this.terms[3 * f + a] - before[3 * f + a];
+      greenEditPass(this.state, this.normals, delta, faces, dTerms, out);
+    }
+    for (const j of list) for (let a = 0; a < 3; a++) this.current[3 * j + a] = posed[3 * j + a];
+  }
+
+  /** The distinct faces around the vertices `list`. */
+  facesAround(list: ArrayLike<number>): Int32Array {
+    const seen = new Set<number>();
+    for (let q = 0; q < list.length; q++) {
+      for (let k = this.faceStart[list[q]]; k < this.faceStart[list[q] + 1]; k++) seen.add(this.faceList[k]);
+    }
+    return Int32Array.from([...seen].sort((a, b) => a - b));
+  }
+
+  private fullPass(posed: Float64Array | null, out: Float64Array | null): void {
+    if (this.kind === 'mvc') mvcFullPass(this.state, posed, out);
+    else greenFullPass(this.state, this.normals, posed, posed ? this.terms : null, out);
+  }
+
+  private checkOut(out: Float64Array): void {
+    if (out.length !== this.state.points.length) throw new FfdError(`out: ${out.length} numbers, expected ${this.state.points.length} (3 per point)`);
+  }
+}
+
+function incidentFaces(cage: Cage): [Int32Array, Int32Array] {
+  const n = cage.vertices.length / 3, t = cage.triangles;
+  const start = new Int32Array(n + 1);
+  for (let k = 0; k < t.length; k++) start[t[k] + 1]++;
+  for (let j = 0; j < n; j++) start[j + 1] += start[j];
+  const fill = start.slice(0, n), list = new Int32Array(t.length);
+  for (let k = 0; k < t.length; k++) list[fill[t[k]]++] = Math.floor(k / 3);
+  return [start, list];
+}
+
+function cornersOf(triangles: Uint32Array, faces: Int32Array, n: number): Int32Array {
+  const mark = new Uint8Array(n), out: number[] = [];
+  for (const f of faces) for (let c = 0; c < 3; c++) { const j = triangles[3 * f + c]; if (!mark[j]) { mark[j] = 1; out.push(j); } }
+  return Int32Array.from(out);
+}
+
+function changedVertices(before: Float64Array, after: Float64Array): Int32Array {
+  const out: number[] = [];
+  for (let j = 0; j < after.length / 3; j++) {
+    if (after[3 * j] !== before[3 * j] || after[3 * j + 1] !== before[3 * j + 1] || after[3 * j + 2] !== before[3 * j + 2]) out.push(j);
+  }
+  return Int32Array.from(out);
+}
