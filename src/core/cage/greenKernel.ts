@@ -65,7 +65,11 @@ function dotCross(ax: number, ay: number, az: number, bx: number, by: number, bz
   return (ay * bz - az * by) * nx + (az * bx - ax * bz) * ny + (ax * by - ay * bx) * nz;
 }
 
-/** The paper's GCTriInt(p, v1, v2, η) with η at the origin and c = ‖p‖²; 0 for a degenerate triangle. */
+/**
+ * The paper's GCTriInt(p, v1, v2, η) with η at the origin and c = ‖p‖²; 0 for a degenerate triangle.
+ * Both angles θ = π - α and π - α - β lie in (0, π), so sign(S) = 1, and S, C come from cos α, sin α,
+ * cos β, sin β (dot and cross products) instead of acos then sin and cos; the two logs are one.
+ */
 function triInt(px: number, py: number, pz: number, ax: number, ay: number, az: number, bx: number, by: number, bz: number, c: number, tol: number): number {
   const ex = bx - ax, ey = by - ay, ez = bz - az; // v2 - v1
   const fx = px - ax, fy = py - ay, fz = pz - az; // p - v1
@@ -73,21 +77,24 @@ function triInt(px: number, py: number, pz: number, ax: number, ay: number, az: 
   const le = Math.sqrt(ex * ex + ey * ey + ez * ez), lf = Math.sqrt(fx * fx + fy * fy + fz * fz), lg = Math.sqrt(gx * gx + gy * gy + gz * gz);
   if (lf <= tol || lg <= tol) return 0;
   const crx = ey * fz - ez * fy, cry = ez * fx - ex * fz, crz = ex * fy - ey * fx;
-  if (Math.sqrt(crx * crx + cry * cry + crz * crz) <= tol * le) return 0;
-  const alpha = Math.acos(clamp((ex * fx + ey * fy + ez * fz) / (le * lf)));
-  const beta = Math.acos(clamp((fx * gx + fy * gy + fz * gz) / (lf * lg)));
-  const sa = Math.sin(alpha);
-  const lambda = lf * lf * sa * sa;
-  const sc = Math.sqrt(c), sl = Math.sqrt(lambda);
-  return (-1 / (4 * Math.PI)) * Math.abs(atAngle(Math.PI - alpha, c, sc, lambda, sl) - atAngle(Math.PI - alpha - beta, c, sc, lambda, sl) - sc * beta);
+  const cross = Math.sqrt(crx * crx + cry * cry + crz * crz);
+  if (cross <= tol * le) return 0;
+  const ca = (ex * fx + ey * fy + ez * fz) / (le * lf), sa = cross / (le * lf);
+  const hx = fy * gz - fz * gy, hy = fz * gx - fx * gz, hz = fx * gy - fy * gx;
+  const cb = (fx * gx + fy * gy + fz * gz) / (lf * lg), sb = Math.sqrt(hx * hx + hy * hy + hz * hz) / (lf * lg);
+  const lambda = (cross * cross) / (le * le), sl = cross / le;
+  const S1 = sa, C1 = -ca; // θ = π - α
+  const S2 = sa * cb + ca * sb, C2 = sa * sb - ca * cb; // θ = π - α - β
+  const log = Math.log(logArgument(S1, C1, c, lambda, sl) / logArgument(S2, C2, c, lambda, sl));
+  if (c === 0) return (-1 / (4 * Math.PI)) * Math.abs(-0.5 * sl * log);
+  const sc = Math.sqrt(c), beta = Math.atan2(sb, cb);
+  const atans = Math.atan((sc * C1) / Math.sqrt(lambda + S1 * S1 * c)) - Math.atan((sc * C2) / Math.sqrt(lambda + S2 * S2 * c));
+  return (-1 / (4 * Math.PI)) * Math.abs(-0.5 * (2 * sc * atans + sl * log) - sc * beta);
 }
 
-function atAngle(theta: number, c: number, sc: number, lambda: number, sl: number): number {
-  const S = Math.sin(theta), C = Math.cos(theta);
-  const sign = S > 0 ? 1 : S < 0 ? -1 : 0;
+/** The argument of the paper's log at the angle with sine S and cosine C. */
+function logArgument(S: number, C: number, c: number, lambda: number, sl: number): number {
   const oneMinusC = 1 - C;
-  return (-sign / 2) * (2 * sc * Math.atan((sc * C) / Math.sqrt(lambda + S * S * c))
-    + sl * Math.log(((2 * sl * S * S) / (oneMinusC * oneMinusC)) * (1 - (2 * c * C) / (c * (1 + C) + lambda + Math.sqrt(lambda * lambda + lambda * c * S * S)))));
+  return ((2 * sl * S * S) / (oneMinusC * oneMinusC)) * (1 - (2 * c * C) / (c * (1 + C) + lambda + Math.sqrt(lambda * lambda + lambda * c * S * S)));
 }
 
-function clamp(x: number): number { return x < -1 ? -1 : x > 1 ? 1 : x; }

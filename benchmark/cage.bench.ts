@@ -1,0 +1,55 @@
+// npm run bench:cage [-- --sizes 100000,1000000] [-- --runs 3]
+// Cage deformation on one thread, plain JS: bind (one full pass: the per-point normalisation and
+// classification), a full evaluation with every cage vertex moved, and an edit moving one cage
+// vertex, for mean value and Green coordinates, on a UV sphere grid of radius 0.8 inside a
+// 320-triangle cage (the icosahedron subdivided twice, radius 1), beside the plain references
+// (timed on a few hundred points, scaled to N) and Blender 3.4's Mesh Deform from issue 19.
+import { availableParallelism, loadavg } from 'node:os';
+import { performance } from 'node:perf_hooks';
+import { parseArgs } from 'node:util';
+import { CageBinding, CAGE_BYTES_PER_POINT, greenDeformReference, mvcDeformReference, type CageCoordinates, type Vec3 } from '../src/core/index.js';
+import { icosphere } from '../test/core/cage/cages.js';
+import { sphere } from './cliMeshes.js';
+
+const { values } = parseArgs({ options: { sizes: { type: 'string' }, runs: { type: 'string' } } });
+const sizes = (values.sizes ?? '100000,1000000').split(',').map(Number);
+const runs = Number(values.runs ?? 3);
+const cage = icosphere(2);
+const posed = cage.vertices.map((x, i) => x * (1 + 0.1 * Math.sin(i)));
+const median = (xs: number[]): number => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+const time = (work: () => void): number => { const t = performance.now(); work(); return performance.now() - t; };
+const BLENDER: Record<number, string> = { 100000: '4600 / 18', 1000000: '16000 / 353' };
+
+function grid(n: number): Float64Array {
+  const side = Math.round(Math.sqrt(n));
+  const s = sphere(side, side).positions, out = new Float64Array(s.length);
+  for (let i = 0; i < s.length; i++) out[i] = 0.8 * s[i];
+  return out;
+}
+
+function referenceMsPerPoint(kind: CageCoordinates, points: Float64Array): number {
+  const count = Math.min(200, points.length / 3), deform = kind === 'mvc' ? mvcDeformReference : greenDeformReference;
+  const ms = time(() => { for (let i = 0; i < count; i++) deform(cage, posed, [points[3 * i], points[3 * i + 1], points[3 * i + 2]] as Vec3); });
+  return ms / count;
+}
+
+console.log(`cage deform, ${cage.triangles.length / 3}-triangle cage (${cage.vertices.length / 3} vertices), one thread, plain JS; median of ${runs}; node ${process.version}, ${availableParallelism()} cores, load ${loadavg()[0].toFixed(2)}`);
+console.log(`binding memory: ${CAGE_BYTES_PER_POINT} bytes per point (no weight table; a dense one is ${cage.vertices.length / 3 * 4} B a point as float32)\n`);
+console.log('| points | coordinates | bind ms | full evaluation ms | one-vertex edit ms | reference full evaluation ms (scaled) | Blender Mesh Deform bind / edit ms |');
+console.log('|---:|---|---:|---:|---:|---:|---:|');
+for (const n of sizes) {
+  const points = grid(n), count = points.length / 3, out = new Float64Array(points.length);
+  for (const kind of ['mvc', 'green'] as const) {
+    let binding: CageBinding | undefined;
+    const bind = median(Array.from({ length: runs }, () => time(() => { binding = CageBinding.bind(cage, points, kind); })));
+    const full = median(Array.from({ length: runs }, () => time(() => binding!.evaluate(posed, out))));
+    const edits: number[] = [];
+    const edited = posed.slice();
+    for (let r = 0; r < runs; r++) {
+      edited[3 * 7] += 0.01; // vertex 7 moves a little each run
+      edits.push(time(() => binding!.edit(edited, out, [7])));
+    }
+    const reference = referenceMsPerPoint(kind, points) * count;
+    console.log(`| ${count} | ${kind} | ${bind.toFixed(0)} | ${full.toFixed(0)} | ${median(edits).toFixed(1)} | ${reference.toFixed(0)} | ${BLENDER[n] ?? '–'} |`);
+  }
+}
