@@ -25,3 +25,4 @@ export { addMorphTargets, type MorphTargetOptions, type MorphTargetReport } from
 export { addMorphAnimation, type MorphAnimationOptions } from './morphAnimation.js';
 export { bakeMorphAnimation, type MorphBakeOptions } from './morphBake.js';
 export { addLatticeSkin, type LatticeSkinOptions, type LatticeSkinReport } from './latticeSkin.js';
+export { readObjCage, writeObjCage } from './objCage.js';

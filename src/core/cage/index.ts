@@ -7,3 +7,5 @@ export type { CageCoordinates } from './cageBinding.js';
 export { mvcWeightsReference, mvcDeformReference, MVC_EPSILON } from './mvcReference.js';
 export { greenCoordinatesReference, greenDeformReference, greenStretchReference, GREEN_EPSILON } from './greenReference.js';
 export type { GreenCoordinates } from './greenReference.js';
+export { parseCage, stringifyCage, cageToJson, cageFromJson, cageFromPair, CAGE_FORMAT, CAGE_VERSION, MAX_CAGE_VERTICES } from './cageJson.js';
+export type { CageDocument, CageJson } from './cageJson.js';
