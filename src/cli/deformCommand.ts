@@ -1,6 +1,7 @@
 // ffd deform --lattice L.json IN --out OUT [--threads N] [--weights NAME | --weights-file F] [--strength S] [--invert-weights]
 import { availableParallelism } from 'node:os';
-import { meshFormatFamily } from '../io/meshFormat.js';
+import { meshFormatFamily, type MeshFormat } from '../io/meshFormat.js';
+import { deformByCage } from './cageDeform.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
@@ -12,9 +13,11 @@ import { loadMesh } from './meshFiles.js';
 import { FfdError, type BindWeights, type Lattice } from '../core/index.js';
 import { weightsOf, type WeightOptions } from './weightsOptions.js';
 import type { MeshDocument } from '../io/meshDocument.js';
+import { readCageOptions, type CageOptions } from './cageInputs.js';
 
-export interface DeformOptions extends WeightOptions {
-  lattice: string;
+export interface DeformOptions extends WeightOptions, CageOptions {
+  /** The lattice file; exactly one of it and --cage. */
+  lattice?: string;
   out: string;
   /**
    * Worker threads for the evaluation; 1 (or a mesh too small to split) evaluates on the main
@@ -62,7 +65,10 @@ export async function runDeform(input: string, options: DeformOptions, output: C
     throw new UsageError(`--out ${options.out}: cannot write a .${inFormat} input as .${outFormat}; use the input's format`);
   }
   commandFiles()?.mayReplace(input); // OUT may be IN: deform updates it in place
-  const lattice = await readLattice(options.lattice);
+  if ((options.lattice === undefined) === (options.cage === undefined)) throw new UsageError('give one deformer: --lattice L.json or --cage C (with --cage-deformed for an .obj rest cage)');
+  if (options.cage !== undefined) { await runCageDeform(input, inFormat, outFormat, options, output); return; }
+  if (options.cageDeformed !== undefined || options.coordinates !== undefined) throw new UsageError('--cage-deformed and --coordinates go with --cage');
+  const lattice = await readLattice(options.lattice!);
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   // read -> deform -> write; a deformation that would overflow float64 names the input's vertex
@@ -72,6 +78,19 @@ export async function runDeform(input: string, options: DeformOptions, output: C
     return mesh.document.vertexScalar(name);
   });
   await blamingFile(input, () => deform(lattice, mesh.document, threads, output, weights));
+  await mesh.write(options.out, outFormat);
+}
+
+/** `ffd deform --cage`: one thread for now (--threads is accepted and not used); no weights yet. */
+async function runCageDeform(input: string, inFormat: MeshFormat, outFormat: MeshFormat, options: DeformOptions, output: CliOutput): Promise<void> {
+  for (const [given, name] of [[options.weights, '--weights'], [options.weightsFile, '--weights-file'], [options.strength, '--strength'], [options.invertWeights, '--invert-weights']] as const) {
+    if (given !== undefined) throw new UsageError(`${name} goes with --lattice; cage deformation takes no weights yet`);
+  }
+  const cage = await readCageOptions(options);
+  const mesh = await loadMesh(input, inFormat);
+  for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
+  const warnings = await blamingFile(input, () => deformByCage(cage, mesh.document));
+  for (const warning of warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   await mesh.write(options.out, outFormat);
 }
 

@@ -1,7 +1,7 @@
 // The commander program: options and help text for each command; the work is in *Command.ts,
 // loaded when its command runs (fit, resample and match are not loaded by `ffd deform`).
 import { Command, Option } from 'commander';
-import { BASIS_KINDS, MAX_COUNT, MIN_COUNT } from '../core/index.js';
+import { BASIS_KINDS, MAX_BOX_RESOLUTION, MAX_COUNT, MIN_COUNT } from '../core/index.js';
 import { MESH_EXTENSIONS } from '../io/meshFormat.js';
 import { defineBakeCommand } from './bakeCommand.js';
 import { parseBasis, parseCounts, parseDamping, parsePadding } from './cliOptions.js';
@@ -10,6 +10,7 @@ import { oneLine } from './messageLine.js';
 import { availableParallelism } from 'node:os';
 import { maxThreads, MIN_PARALLEL_VERTICES, parseThreads, runDeform } from './deformCommand.js';
 import { parseFalloffDistance, parseStrength } from './weightsOptions.js';
+import { CAGE_KINDS, parseCoordinates, parseOffset, parseResolution } from './cageOptions.js';
 
 const MESHES = MESH_EXTENSIONS.join(' ');
 const COUNTS_HELP = `control points per axis, nx,ny,nz or one n for all (${MIN_COUNT}..${MAX_COUNT})`;
@@ -20,21 +21,29 @@ export function buildProgram(version: string, output: CliOutput): Command {
   const program = new Command('ffd');
   configure(program, 'ffd', output);
   program
-    .description('Free-form deformation of meshes and point sets with a lattice file.')
+    .description('Free-form deformation of meshes and point sets with a lattice file or a cage.')
     .version(version, '-V, --version', 'print the version')
     .helpOption('-h, --help', 'show help')
     .helpCommand(false);
 
   configure(program.command('deform'), 'ffd deform', output)
-    .description(`Deform a mesh with a lattice, keeping everything else in the file.\nFormats: ${MESHES}; the output is written in the input's format (.gltf and .glb convert).`)
+    .description(`Deform a mesh with a lattice or a cage, keeping everything else in the file.\nFormats: ${MESHES}; the output is written in the input's format (.gltf and .glb convert).`)
     .argument('<input>', 'mesh or point file to deform')
-    .requiredOption('-l, --lattice <file>', LATTICE_FILE)
+    .option('-l, --lattice <file>', `${LATTICE_FILE} (or --cage)`)
+    .option('--cage <file>', 'cage instead of a lattice: a latticework/cage .json (rest and posed), or the rest cage as .obj with --cage-deformed (closed, outward-facing; one thread for now, normals kept as they are)')
+    .option('--cage-deformed <file>', 'with an .obj --cage: the posed cage, same vertices and faces in the same order')
+    .option('--coordinates <kind>', 'with --cage: mvc (mean value: every point follows, affine maps exact) or green (Green: shape-preserving, points outside the cage stay); default: the .json\'s own, else mvc', parseCoordinates)
     .requiredOption('-o, --out <file>', 'where to write the deformed file: same format as the input (.gltf <-> .glb allowed); may be the input')
-    .option('-t, --threads <n>', `worker threads for the evaluation, 1 to ${maxThreads()} (4 per core), same result bit for bit; at most one worker per 16384 vertices (default: the machine's cores, ${availableParallelism()} here, for meshes of ${MIN_PARALLEL_VERTICES} vertices or more, else 1; 1: no workers; if workers fail, one thread with a warning)`, parseThreads)
+    .option('-t, --threads <n>', `worker threads for the lattice evaluation (--cage runs on one thread for now), 1 to ${maxThreads()} (4 per core), same result bit for bit; at most one worker per 16384 vertices (default: the machine's cores, ${availableParallelism()} here, for meshes of ${MIN_PARALLEL_VERTICES} vertices or more, else 1; 1: no workers; if workers fail, one thread with a warning)`, parseThreads)
     .option('--weights <name>', 'per-vertex weights in [0, 1] from the input: a glTF vertex attribute (e.g. _WEIGHT) or a PLY vertex property (e.g. weight); 0 leaves a vertex alone')
     .option('--weights-file <file>', 'per-vertex weights from a text file, one number in [0, 1] per vertex (per v line for OBJ)')
     .option('--strength <s>', 'scales every weight (default 1); with no weights, the whole deformation', parseStrength)
     .option('--invert-weights', 'use 1 - weight (with --weights or --weights-file)')
+    // one deformer: --lattice is required unless --cage is given (commander's own message and exit code)
+    .hook('preAction', (command) => {
+      const { lattice, cage } = command.opts();
+      if (lattice === undefined && cage === undefined) command.error("required option '-l, --lattice <file>' not specified (or --cage C for a cage)", { exitCode: 2, code: 'commander.missingMandatoryOptionValue' });
+    })
     .action((input: string, options) => runDeform(input, options, output));
 
   configure(program.command('fit'), 'ffd fit', output)
@@ -63,6 +72,15 @@ export function buildProgram(version: string, output: CliOutput): Command {
     .requiredOption('-l, --lattice <file>', LATTICE_FILE)
     .requiredOption('-o, --out <file>', 'where to write it: .json or .prm (not the input)')
     .action(async (options) => (await import('./convertCommand.js')).runConvert(options));
+
+  configure(program.command('cage'), 'ffd cage', output)
+    .description('Write a starting cage around a mesh or point set: a box enclosing every vertex, each side split into N×N squares.')
+    .argument('<input>', `mesh or point file (${MESHES})`)
+    .addOption(new Option('--kind <kind>', 'the cage\'s shape (box; a convex hull is not there yet)').choices([...CAGE_KINDS]).default('box'))
+    .option('--resolution <n>', `squares along each side of each box face, 1 to ${MAX_BOX_RESOLUTION} (default 1)`, parseResolution)
+    .option('--offset <distance>', 'room between the vertices and the cage on every side, in the model\'s units (default 5% of the bounding-box diagonal)', parseOffset)
+    .requiredOption('-o, --out <file>', 'where to write the cage: .obj (rest cage), or .json (latticework/cage, posed = rest)')
+    .action(async (input: string, options) => (await import('./cageCommand.js')).runCage(input, options, output));
 
   defineBakeCommand(configure(program.command('bake'), 'ffd bake', output), output);
   configure(program.command('match'), 'ffd match', output)
