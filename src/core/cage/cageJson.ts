@@ -104,11 +104,11 @@ export function parseCage(text: string, source?: string): CageDocument {
 export function cageFromPair(rest: { vertices: Float64Array; triangles: Uint32Array }, posed: { vertices: Float64Array; triangles: Uint32Array }, coordinates: CageCoordinates, names = { rest: 'rest cage', posed: 'posed cage' }): CageDocument {
   const cage = { vertices: rest.vertices, triangles: rest.triangles };
   validateCage(cage);
-  if (posed.vertices.length !== rest.vertices.length) throw new FfdError(`${names.posed} has ${posed.vertices.length / 3} vertices, ${names.rest} has ${rest.vertices.length / 3}: the two cages must have the same topology`);
-  if (posed.triangles.length !== rest.triangles.length) throw new FfdError(`${names.posed} has ${posed.triangles.length / 3} triangles, ${names.rest} has ${rest.triangles.length / 3}: the two cages must have the same topology`);
+  if (posed.vertices.length !== rest.vertices.length) throw new FfdError(`${names.posed}: ${posed.vertices.length / 3} vertices, ${names.rest} has ${rest.vertices.length / 3}: the two cages must have the same topology`);
+  if (posed.triangles.length !== rest.triangles.length) throw new FfdError(`${names.posed}: ${posed.triangles.length / 3} triangles, ${names.rest} has ${rest.triangles.length / 3}: the two cages must have the same topology`);
   for (let k = 0; k < rest.triangles.length; k++) {
     if (posed.triangles[k] !== rest.triangles[k]) {
-      throw new FfdError(`face ${Math.floor(k / 3)} differs: ${names.rest} has vertices ${Array.from(rest.triangles.subarray(k - (k % 3), k - (k % 3) + 3)).join(' ')}, ${names.posed} ${Array.from(posed.triangles.subarray(k - (k % 3), k - (k % 3) + 3)).join(' ')}: the two cages must have the same topology`);
+      throw new FfdError(`${names.posed}: face ${Math.floor(k / 3)} differs: ${names.rest} has vertices ${Array.from(rest.triangles.subarray(k - (k % 3), k - (k % 3) + 3)).join(' ')}, this one ${Array.from(posed.triangles.subarray(k - (k % 3), k - (k % 3) + 3)).join(' ')}: the two cages must have the same topology`);
     }
   }
   checkPosed(cage, posed.vertices, names.posed);

@@ -45,7 +45,7 @@ describe('cage file (latticework/cage)', () => {
     expect(cageFromPair(a, b, 'mvc').cage.triangles.length).toBe(a.triangles.length);
     const swapped = { vertices: b.vertices, triangles: b.triangles.slice() };
     [swapped.triangles[4], swapped.triangles[5]] = [swapped.triangles[5], swapped.triangles[4]];
-    expect(ffdErrorMessage(() => cageFromPair(a, swapped, 'mvc', { rest: 'R.obj', posed: 'P.obj' }))).toMatch(/^face 1 differs: R\.obj has vertices .*, P\.obj .*: the two cages must have the same topology/);
-    expect(ffdErrorMessage(() => cageFromPair(a, icosphere(2), 'mvc', { rest: 'R.obj', posed: 'P.obj' }))).toMatch(/^P\.obj has 162 vertices, R\.obj has 42/);
+    expect(ffdErrorMessage(() => cageFromPair(a, swapped, 'mvc', { rest: 'R.obj', posed: 'P.obj' }))).toMatch(/^P\.obj: face 1 differs: R\.obj has vertices .*, this one .*: the two cages must have the same topology/);
+    expect(ffdErrorMessage(() => cageFromPair(a, icosphere(2), 'mvc', { rest: 'R.obj', posed: 'P.obj' }))).toMatch(/^P\.obj: 162 vertices, R\.obj has 42/);
   });
 });
