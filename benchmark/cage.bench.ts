@@ -1,4 +1,4 @@
-// npm run bench:cage [-- --sizes 100000,1000000] [-- --runs 3]
+// npm run bench:cage [-- --sizes 100000,1000000] [-- --runs 3] [-- --kinds mvc,green]
 // Cage deformation on one thread, plain JS: bind (one full pass: the per-point normalisation and
 // classification), a full evaluation with every cage vertex moved, and an edit moving one cage
 // vertex, for mean value and Green coordinates, on a UV sphere grid of radius 0.8 inside a
@@ -11,13 +11,23 @@ import { CageBinding, CAGE_BYTES_PER_POINT, greenDeformReference, mvcDeformRefer
 import { icosphere } from '../test/core/cage/cages.js';
 import { sphere } from './cliMeshes.js';
 
-const { values } = parseArgs({ options: { sizes: { type: 'string' }, runs: { type: 'string' } } });
+const { values } = parseArgs({ options: { sizes: { type: 'string' }, runs: { type: 'string' }, kinds: { type: 'string' } } });
+const kinds = (values.kinds ?? 'mvc,green').split(',') as CageCoordinates[];
 const sizes = (values.sizes ?? '100000,1000000').split(',').map(Number);
 const runs = Number(values.runs ?? 3);
 const cage = icosphere(2);
 const posed = cage.vertices.map((x, i) => x * (1 + 0.1 * Math.sin(i)));
-const median = (xs: number[]): number => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-const time = (work: () => void): number => { const t = performance.now(); work(); return performance.now() - t; };
+// CPU ms of this thread's process (user + system): on a shared machine the wall time also counts
+// the other processes' turns; both are printed, wall (CPU).
+const cpuMs = (): number => { const u = process.cpuUsage(); return (u.user + u.system) / 1000; };
+let lastCpu = 0;
+const time = (work: () => void): number => { const t = performance.now(), c = cpuMs(); work(); lastCpu = cpuMs() - c; return performance.now() - t; };
+/** Runs `work` `times` times: the median wall ms and the CPU ms of that same run. */
+function medianTimed(times: number, work: () => void): string {
+  const runs = Array.from({ length: times }, () => [time(work), lastCpu]).sort((a, b) => a[0] - b[0]);
+  const [wall, cpu] = runs[Math.floor(times / 2)];
+  return `${wall < 100 ? wall.toFixed(1) : wall.toFixed(0)} (${cpu < 100 ? cpu.toFixed(1) : cpu.toFixed(0)})`;
+}
 const BLENDER: Record<number, string> = { 100000: '4600 / 18', 1000000: '16000 / 353' };
 
 function grid(n: number): Float64Array {
@@ -35,21 +45,20 @@ function referenceMsPerPoint(kind: CageCoordinates, points: Float64Array): numbe
 
 console.log(`cage deform, ${cage.triangles.length / 3}-triangle cage (${cage.vertices.length / 3} vertices), one thread, plain JS; median of ${runs}; node ${process.version}, ${availableParallelism()} cores, load ${loadavg()[0].toFixed(2)}`);
 console.log(`binding memory: ${CAGE_BYTES_PER_POINT} bytes per point (no weight table; a dense one is ${cage.vertices.length / 3 * 4} B a point as float32)\n`);
-console.log('| points | coordinates | bind ms | full evaluation ms | one-vertex edit ms | reference full evaluation ms (scaled) | Blender Mesh Deform bind / edit ms |');
+console.log('| points | coordinates | bind ms (CPU) | full evaluation ms (CPU) | one-vertex edit ms (CPU) | reference full evaluation ms, scaled | Blender Mesh Deform bind / edit ms |');
 console.log('|---:|---|---:|---:|---:|---:|---:|');
 for (const n of sizes) {
   const points = grid(n), count = points.length / 3, out = new Float64Array(points.length);
-  for (const kind of ['mvc', 'green'] as const) {
+  for (const kind of kinds) {
     let binding: CageBinding | undefined;
-    const bind = median(Array.from({ length: runs }, () => time(() => { binding = CageBinding.bind(cage, points, kind); })));
-    const full = median(Array.from({ length: runs }, () => time(() => binding!.evaluate(posed, out))));
-    const edits: number[] = [];
+    const bind = medianTimed(runs, () => { binding = CageBinding.bind(cage, points, kind); });
+    const full = medianTimed(runs, () => binding!.evaluate(posed, out));
     const edited = posed.slice();
-    for (let r = 0; r < runs; r++) {
+    const edit = medianTimed(runs, () => {
       edited[3 * 7] += 0.01; // vertex 7 moves a little each run
-      edits.push(time(() => binding!.edit(edited, out, [7])));
-    }
+      binding!.edit(edited, out, [7]);
+    });
     const reference = referenceMsPerPoint(kind, points) * count;
-    console.log(`| ${count} | ${kind} | ${bind.toFixed(0)} | ${full.toFixed(0)} | ${median(edits).toFixed(1)} | ${reference.toFixed(0)} | ${BLENDER[n] ?? '–'} |`);
+    console.log(`| ${count} | ${kind} | ${bind} | ${full} | ${edit} | ${reference.toFixed(0)} | ${BLENDER[n] ?? '–'} |`);
   }
 }

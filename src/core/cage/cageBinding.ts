@@ -5,7 +5,8 @@
 import { FfdError } from '../errors.js';
 import { cageDiagonal, checkPosed, validateCage, type Cage } from './cage.js';
 import type { BindState } from './bindState.js';
-import { mvcEditPass, mvcFullPass } from './mvcPasses.js';
+import { mvcEditPass, mvcFullPass, type MvcEdges } from './mvcPasses.js';
+import { cageEdges } from './mvcKernel.js';
 import { faceNormals, greenEditPass, greenFaceTerms, greenFullPass } from './greenPasses.js';
 import { GREEN_EPSILON } from './greenReference.js';
 import { MVC_EPSILON } from './mvcReference.js';
@@ -27,6 +28,8 @@ export class CageBinding {
   /** Faces around each vertex: faceStart[j]..faceStart[j+1] in faceList. */
   private readonly faceStart: Int32Array;
   private readonly faceList: Int32Array;
+  /** MVC: the cage's edges (angles are per edge). */
+  private readonly edges: MvcEdges;
 
   private constructor(readonly cage: Cage, readonly kind: CageCoordinates, points: Float64Array) {
     const count = points.length / 3;
@@ -38,6 +41,7 @@ export class CageBinding {
     this.terms = new Float64Array(kind === 'green' ? 3 * faces : 0);
     if (kind === 'green') greenFaceTerms(cage.vertices, this.current, cage.triangles, null, this.terms);
     [this.faceStart, this.faceList] = incidentFaces(cage);
+    this.edges = cageEdges(cage.vertices.length / 3, cage.triangles);
   }
 
   /**
@@ -82,7 +86,7 @@ export class CageBinding {
     for (const j of list) for (let a = 0; a < 3; a++) delta[3 * j + a] = posed[3 * j + a] - this.current[3 * j + a];
     const faces = this.facesAround(list);
     const involved = cornersOf(this.cage.triangles, faces, n);
-    if (this.kind === 'mvc') mvcEditPass(this.state, delta, faces, involved, out);
+    if (this.kind === 'mvc') mvcEditPass(this.state, this.edges, delta, faces, involved, out);
     else {
       const before = this.terms.slice();
       for (const j of list) for (let a = 0; a < 3; a++) this.current[3 * j + a] = posed[3 * j + a];
@@ -104,7 +108,7 @@ export class CageBinding {
   }
 
   private fullPass(posed: Float64Array | null, out: Float64Array | null): void {
-    if (this.kind === 'mvc') mvcFullPass(this.state, posed, out);
+    if (this.kind === 'mvc') mvcFullPass(this.state, this.edges, posed, out);
     else greenFullPass(this.state, this.normals, posed, posed ? this.terms : null, out);
   }
 
