@@ -62,6 +62,16 @@ describe('ffd cage', () => {
   });
 });
 
+describe('--help', () => {
+  it('lists the cage options of ffd deform and the ffd cage command', async () => {
+    const deform = (await runCli(['deform', '--help'])).stdout;
+    for (const option of ['--cage <file>', '--cage-deformed <file>', '--coordinates <kind>', '--lattice <file>']) expect(deform).toContain(option);
+    const cage = (await runCli(['cage', '--help'])).stdout;
+    for (const option of ['--kind <kind>', '--resolution <n>', '--offset <distance>', '--out <file>']) expect(cage).toContain(option);
+    expect((await runCli(['--help'])).stdout).toMatch(/\n\s+cage \[options\] <input>/);
+  });
+});
+
 describe('ffd deform --cage', () => {
   it('MVC follows an affine pose of an OBJ rest/posed pair exactly; Green a similarity; JSON cages too', async () => {
     await withTempDir(async (dir) => {
