@@ -7,6 +7,7 @@ import { cageDiagonal, checkPosed, validateCage, type Cage } from './cage.js';
 import type { BindState } from './bindState.js';
 import { mvcEditPass, mvcFullPass, type MvcEdges } from './mvcPasses.js';
 import { cageEdges } from './mvcKernel.js';
+import { greenGeometry, type GreenGeometry } from './greenKernel.js';
 import { faceNormals, greenEditPass, greenFaceTerms, greenFullPass } from './greenPasses.js';
 import { GREEN_EPSILON } from './greenReference.js';
 import { MVC_EPSILON } from './mvcReference.js';
@@ -19,8 +20,8 @@ export const CAGE_BYTES_PER_POINT = 12;
 
 export class CageBinding {
   private readonly state: BindState;
-  /** Green: unit rest normal per face. */
-  private readonly normals: Float64Array;
+  /** Green: the rest cage's normals, edges and edge normals. */
+  private readonly geometry: GreenGeometry | null;
   /** The posed cage the last evaluate or edit wrote `out` for. */
   private readonly current: Float64Array;
   /** Green: s_f n'_f of `current`, per face. */
@@ -36,7 +37,7 @@ export class CageBinding {
     const eps = kind === 'mvc' ? MVC_EPSILON : GREEN_EPSILON;
     this.state = { cage, points, scalar: new Float64Array(count), code: new Int32Array(count), tol: eps * cageDiagonal(cage.vertices) };
     const faces = cage.triangles.length / 3;
-    this.normals = kind === 'green' ? faceNormals(cage.vertices, cage.triangles) : new Float64Array(0);
+    this.geometry = kind === 'green' ? greenGeometry(cage.vertices, cage.triangles, faceNormals(cage.vertices, cage.triangles)) : null;
     this.current = cage.vertices.slice();
     this.terms = new Float64Array(kind === 'green' ? 3 * faces : 0);
     if (kind === 'green') greenFaceTerms(cage.vertices, this.current, cage.triangles, null, this.terms);
@@ -93,7 +94,7 @@ export class CageBinding {
       greenFaceTerms(this.cage.vertices, this.current, this.cage.triangles, faces, this.terms);
       const dTerms = new Float64Array(this.terms.length);
       for (const f of faces) for (let a = 0; a < 3; a++) dTerms[3 * f + a] = this.terms[3 * f + a] - before[3 * f + a];
-      greenEditPass(this.state, this.normals, delta, faces, dTerms, out);
+      greenEditPass(this.state, this.geometry!, delta, faces, involved, dTerms, out);
     }
     for (const j of list) for (let a = 0; a < 3; a++) this.current[3 * j + a] = posed[3 * j + a];
   }
@@ -109,7 +110,7 @@ export class CageBinding {
 
   private fullPass(posed: Float64Array | null, out: Float64Array | null): void {
     if (this.kind === 'mvc') mvcFullPass(this.state, this.edges, posed, out);
-    else greenFullPass(this.state, this.normals, posed, posed ? this.terms : null, out);
+    else greenFullPass(this.state, this.geometry!, posed, posed ? this.terms : null, out);
   }
 
   private checkOut(out: Float64Array): void {

@@ -2,7 +2,7 @@
 // face with its jump; with a posed cage, writes Σ φ_i v'_i + Σ ψ_f s_f n'_f) and the edit pass,
 // which adds the φ δ of the moved vertices and the ψ Δ(s n') of their faces, from those faces only.
 import { CODE_OUTSIDE, CODE_REGULAR, restBarycentric, type BindState } from './bindState.js';
-import { GREEN_NORMAL, GREEN_ON, greenFace } from './greenKernel.js';
+import { GREEN_NORMAL, GREEN_ON, greenEdgeTerms, greenFace, greenVertexTerms, type GreenGeometry } from './greenKernel.js';
 
 /** Unit outward normal per face of the rest cage. */
 export function faceNormals(vertices: Float64Array, triangles: Uint32Array): Float64Array {
@@ -36,17 +36,20 @@ export function greenFaceTerms(rest: Float64Array, posed: Float64Array, triangle
   }
 }
 
-export function greenFullPass(state: BindState, normals: Float64Array, posed: Float64Array | null, terms: Float64Array | null, out: Float64Array | null): void {
+export function greenFullPass(state: BindState, geometry: GreenGeometry, posed: Float64Array | null, terms: Float64Array | null, out: Float64Array | null): void {
   const { cage, points, scalar, code, tol } = state;
   const { vertices, triangles } = cage;
   const faceCount = triangles.length / 3, count = points.length / 3;
   const g = new Float64Array(7), bary = new Float64Array(3);
+  const edgeCount = geometry.edgeEnds.length / 2, P = new Float64Array(vertices.length / 3 * 4), E = new Float64Array(edgeCount);
   for (let i = 0; i < count; i++) {
     const x = points[3 * i], y = points[3 * i + 1], z = points[3 * i + 2];
+    greenVertexTerms(vertices, x, y, z, null, vertices.length / 3, P);
+    greenEdgeTerms(geometry, P, null, edgeCount, tol, E);
     let total = 0, on = -1, sx = 0, sy = 0, sz = 0;
     for (let f = 0; f < faceCount; f++) {
       const a = triangles[3 * f], b = triangles[3 * f + 1], c = triangles[3 * f + 2];
-      const kind = greenFace(vertices, normals, a, b, c, f, x, y, z, tol, g);
+      const kind = greenFace(geometry, P, E, a, b, c, f, tol, g);
       if (kind === GREEN_ON && on < 0) { on = f; bary[0] = g[4]; bary[1] = g[5]; bary[2] = g[6]; }
       if (kind === GREEN_NORMAL) total += g[0] + g[1] + g[2];
       if (posed && terms) {
@@ -80,20 +83,23 @@ export function greenFullPass(state: BindState, normals: Float64Array, posed: Fl
 }
 
 /** out += the change for the moved vertices' `delta` and their faces' change of s_f n'_f, `dTerms`. */
-export function greenEditPass(state: BindState, normals: Float64Array, delta: Float64Array, faces: Int32Array, dTerms: Float64Array, out: Float64Array): void {
+export function greenEditPass(state: BindState, geometry: GreenGeometry, delta: Float64Array, faces: Int32Array, involved: Int32Array, dTerms: Float64Array, out: Float64Array): void {
   const { cage, points, scalar, code, tol } = state;
   const { vertices, triangles } = cage;
   const count = points.length / 3;
   const g = new Float64Array(7);
+  const P = new Float64Array(vertices.length / 3 * 4), E = new Float64Array(geometry.edgeEnds.length / 2);
+  const edgeList = edgesOf(faces, geometry.faceEdges, E.length);
   for (let i = 0; i < count; i++) {
     const kind = code[i];
     if (kind === CODE_OUTSIDE) continue;
-    const x = points[3 * i], y = points[3 * i + 1], z = points[3 * i + 2];
+    greenVertexTerms(vertices, points[3 * i], points[3 * i + 1], points[3 * i + 2], involved, involved.length, P);
+    greenEdgeTerms(geometry, P, edgeList, edgeList.length, tol, E);
     let sx = 0, sy = 0, sz = 0;
     for (let q = 0; q < faces.length; q++) {
       const f = faces[q];
       const a = triangles[3 * f], b = triangles[3 * f + 1], c = triangles[3 * f + 2];
-      greenFace(vertices, normals, a, b, c, f, x, y, z, tol, g);
+      greenFace(geometry, P, E, a, b, c, f, tol, g);
       const psi = g[3];
       sx += g[0] * delta[3 * a] + g[1] * delta[3 * b] + g[2] * delta[3 * c] + psi * dTerms[3 * f];
       sy += g[0] * delta[3 * a + 1] + g[1] * delta[3 * b + 1] + g[2] * delta[3 * c + 1] + psi * dTerms[3 * f + 1];
@@ -116,4 +122,11 @@ function areaVector(v: Float64Array, t: Uint32Array, f: number): [number, number
   const ux = v[b] - v[a], uy = v[b + 1] - v[a + 1], uz = v[b + 2] - v[a + 2];
   const vx = v[c] - v[a], vy = v[c + 1] - v[a + 1], vz = v[c + 2] - v[a + 2];
   return [uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx];
+}
+
+/** The distinct edges of `faces`. */
+function edgesOf(faces: Int32Array, faceEdges: Int32Array, edgeCount: number): Int32Array {
+  const mark = new Uint8Array(edgeCount), out: number[] = [];
+  for (const f of faces) for (let k = 0; k < 3; k++) { const e = faceEdges[3 * f + k]; if (!mark[e]) { mark[e] = 1; out.push(e); } }
+  return Int32Array.from(out);
 }
