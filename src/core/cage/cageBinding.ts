@@ -62,6 +62,14 @@ export class CageBinding {
 
   get pointCount(): number { return this.state.points.length / 3; }
 
+  /** Bytes of every array the binding holds, the points (the caller's) excepted: per point, per cage vertex and per face. */
+  retainedBytes(): number {
+    const arrays = [this.state.scalar, this.state.code, this.current, this.terms, this.faceStart, this.faceList, this.edges.edgeEnds, this.edges.faceEdges];
+    const g = this.geometry;
+    if (g) arrays.push(g.normals, g.edgeEnds, g.edgeDir, g.edgeLength, g.faceEdges, g.edgeNormals);
+    return arrays.reduce((sum, a) => sum + a.byteLength, 0);
+  }
+
   /** Full evaluation: out = the points deformed by the cage posed at `posed`. */
   evaluate(posed: Float64Array, out: Float64Array): void {
     checkPosed(this.cage, posed);

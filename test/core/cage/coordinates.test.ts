@@ -117,6 +117,15 @@ describe('Green coordinates (reference)', () => {
 });
 
 describe('CageBinding (fast path)', () => {
+  it('keeps at most 32 bytes a point whatever the cage size (no point × vertex table)', () => {
+    for (const kind of ['mvc', 'green'] as const) {
+      for (const cage of [icosphere(1), icosphere(3)]) { // 42 and 642 vertices: a float32 table would be 168 and 2568 B a point
+        const bytes = (n: number) => CageBinding.bind(cage, Float64Array.from({ length: 3 * n }, (_, i) => 0.1 * Math.sin(i)), kind).retainedBytes();
+        expect((bytes(400) - bytes(200)) / 200).toBeLessThanOrEqual(32);
+      }
+    }
+  });
+
   for (const kind of ['mvc', 'green'] as const) {
     it(`${kind}: full evaluation and one- and many-vertex edits agree with the reference on random cages (fast-check)`, () => {
       fc.assert(fc.property(fc.integer({ min: 1, max: 2 ** 31 - 1 }), fc.boolean(), (seed, star) => {
