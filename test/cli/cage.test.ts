@@ -104,6 +104,8 @@ describe('ffd deform --cage', () => {
         [['--cage', join(dir, 'open.obj'), '--cage-deformed', join(dir, 'posed.obj')], /open\.obj: the cage is not closed: edge \d+–\d+ \(face \d+\) is an open boundary edge/],
         [['--cage', join(dir, 'rest.obj'), '--cage-deformed', join(dir, 'other.obj')], /^ffd: \S*other\.obj: 56 vertices, \S*rest\.obj has 26: the two cages must have the same topology/],
         [['--cage', join(dir, 'rest.obj')], /needs --cage-deformed POSED\.obj/],
+        [['--cage', join(dir, 'c.json'), '--cage-deformed', join(dir, 'posed.obj')], /--cage-deformed: a \.json cage \(\S*c\.json\) holds its posed vertices/],
+        [['--lattice', join(dir, 'L.json'), '--coordinates', 'green'], /--cage-deformed and --coordinates go with --cage/],
         [['--cage', join(dir, 'rest.obj'), '--lattice', join(dir, 'L.json')], /give one deformer: --lattice L\.json or --cage C/],
         [[], /^ffd deform: required option '-l, --lattice <file>' not specified \(or --cage C for a cage\)/],
         [['--cage', join(dir, 'rest.obj'), '--cage-deformed', join(dir, 'posed.obj'), '--weights-file', join(dir, 'w.txt')], /--weights-file goes with --lattice; cage deformation takes no weights yet/],
