@@ -92,6 +92,17 @@ describe('ffd deform --cage', () => {
     });
   });
 
+  it('an unmoved cage writes the input back byte for byte', async () => {
+    await withTempDir(async (dir) => {
+      await setUp(dir);
+      for (const kind of ['mvc', 'green']) {
+        const run = await runCli(['deform', '--cage', join(dir, 'rest.obj'), '--cage-deformed', join(dir, 'rest.obj'), '--coordinates', kind, join(dir, 'model.obj'), '--out', join(dir, 'same.obj')]);
+        expect(run).toMatchObject({ code: 0, stderr: '' });
+        expect(await readFile(join(dir, 'same.obj'), 'latin1')).toBe(MODEL);
+      }
+    });
+  });
+
   it('one-line errors that write nothing: bad cage, different topology, mixed or missing options, an output over a cage', async () => {
     await withTempDir(async (dir) => {
       const { cage } = await setUp(dir);
