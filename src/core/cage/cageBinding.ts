@@ -123,6 +123,7 @@ export class CageBinding {
 
   private checkOut(out: Float64Array): void {
     if (out.length !== this.state.points.length) throw new FfdError(`out: ${out.length} numbers, expected ${this.state.points.length} (3 per point)`);
+    if (out.buffer === this.state.points.buffer) throw new FfdError('out: must not share memory with the bound points (the binding reads them as the rest positions)');
   }
 }
 

@@ -10,6 +10,7 @@ import { greenCoordinatesReference, greenDeformReference } from '../../../src/co
 import { mvcDeformReference, mvcWeightsReference } from '../../../src/core/cage/mvcReference.js';
 import type { Vec3 } from '../../../src/core/index.js';
 import { rng } from '../helpers.js';
+import { ffdErrorMessage } from '../ffdErrorMessage.js';
 import { bumpySphere, cup, icosphere, posedBy } from './cages.js';
 
 type Map3 = (p: Vec3) => Vec3;
@@ -117,6 +118,14 @@ describe('Green coordinates (reference)', () => {
 });
 
 describe('CageBinding (fast path)', () => {
+  it('refuses an output that shares memory with the bound points, and a posed cage of another size', () => {
+    const cage = icosphere(1), points = new Float64Array([0.1, 0.2, 0.3, 0, 0, 0]);
+    expect(ffdErrorMessage(() => CageBinding.bind(cage, points, 'mvc', cage.vertices, points))).toMatch(/^out: must not share memory with the bound points/);
+    const binding = CageBinding.bind(cage, points, 'green');
+    expect(ffdErrorMessage(() => binding.evaluate(cage.vertices.subarray(3), points.slice()))).toBe('posed cage: 41 vertices, the cage has 42');
+    expect(ffdErrorMessage(() => binding.edit(cage.vertices, points.slice(), [42]))).toBe('moved vertex 42 is not a cage vertex (0..41)');
+  });
+
   it('keeps at most 32 bytes a point whatever the cage size (no point × vertex table)', () => {
     for (const kind of ['mvc', 'green'] as const) {
       for (const cage of [icosphere(1), icosphere(3)]) { // 42 and 642 vertices: a float32 table would be 168 and 2568 B a point
