@@ -3,6 +3,7 @@ import { availableParallelism } from 'node:os';
 import { meshFormatFamily, type MeshFormat } from '../io/meshFormat.js';
 import { PlyDocument } from '../io/ply.js';
 import { readPlyWeights } from '../io/plyWeights.js';
+import { deformByCage } from './cageDeform.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
@@ -14,9 +15,12 @@ import { FfdError, type Lattice } from '../core/index.js';
 import { weightsOf, type WeightOptions } from './weightsOptions.js';
 import { deformIntoFolder } from './deformOutDir.js';
 import { MeshDeformer } from './meshDeformer.js';
+import { readCageOptions, type CageOptions } from './cageInputs.js';
+import type { CageDocument } from '../core/index.js';
 
-export interface DeformOptions extends WeightOptions {
-  lattice: string;
+export interface DeformOptions extends WeightOptions, CageOptions {
+  /** The lattice file; exactly one of it and --cage. */
+  lattice?: string;
   /** One input's output file... */
   out?: string;
   /** ...or the folder every input is written into under its own name. */
@@ -70,12 +74,13 @@ export async function runDeform(inputs: string[], options: DeformOptions, output
   if (options.weightsFile !== undefined && inputs.length > 1) {
     throw new UsageError(`--weights-file gives the weights of one input, and there are ${inputs.length}; use --weights NAME (glTF/PLY), or one ffd deform per input`);
   }
+  if ((options.lattice === undefined) === (options.cage === undefined)) throw new UsageError('give one deformer: --lattice L.json or --cage C (with --cage-deformed for an .obj rest cage)');
   const deformer = new MeshDeformer(output);
   try {
     if (options.out !== undefined) await deformOne(inputs[0], options.out, options, deformer, output);
     else {
-      await deformIntoFolder(inputs, options.outDir!, (input, format, lattice) => deformInput(input, format, lattice, options, deformer, output),
-        () => readLattice(options.lattice));
+      await deformIntoFolder(inputs, options.outDir!, (input, format, by) => deformInput(input, format, by, options, deformer, output),
+        () => readDeformer(options));
     }
   } finally {
     await deformer.destroy();
@@ -91,15 +96,35 @@ async function deformOne(input: string, out: string, options: DeformOptions, def
     throw new UsageError(`--out ${out}: cannot write a .${inFormat} input as .${outFormat}; use the input's format`);
   }
   commandFiles()?.mayReplace(input); // OUT may be IN: deform updates it in place
-  const lattice = await readLattice(options.lattice);
-  const mesh = await deformInput(input, inFormat, lattice, options, deformer, output);
+  const deformerSpec = await readDeformer(options);
+  const mesh = await deformInput(input, inFormat, deformerSpec, options, deformer, output);
   await mesh.write(out, outFormat);
 }
 
+/** What one run deforms by: the lattice, or the cage (exactly one of --lattice and --cage). */
+type Deformer = { lattice: Lattice } | { cage: CageDocument };
+
+async function readDeformer(options: DeformOptions): Promise<Deformer> {
+  if (options.cage !== undefined) {
+    for (const [given, name] of [[options.weights, '--weights'], [options.weightsFile, '--weights-file'], [options.strength, '--strength'], [options.invertWeights, '--invert-weights']] as const) {
+      if (given !== undefined) throw new UsageError(`${name} goes with --lattice; cage deformation takes no weights yet`);
+    }
+    return { cage: await readCageOptions(options) };
+  }
+  if (options.cageDeformed !== undefined || options.coordinates !== undefined) throw new UsageError('--cage-deformed and --coordinates go with --cage');
+  return { lattice: await readLattice(options.lattice!) };
+}
+
 /** Reads one input, says its warnings, reads its weights and deforms it (read -> deform; the caller writes). */
-async function deformInput(input: string, inFormat: MeshFormat, lattice: Lattice, options: DeformOptions, deformer: MeshDeformer, output: CliOutput): Promise<LoadedMesh> {
+async function deformInput(input: string, inFormat: MeshFormat, by: Deformer, options: DeformOptions, deformer: MeshDeformer, output: CliOutput): Promise<LoadedMesh> {
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
+  if ('cage' in by) {
+    // one thread for now (--threads is accepted and not used); no weights yet
+    const warnings = await blamingFile(input, () => deformByCage(by.cage, mesh.document));
+    for (const warning of warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
+    return mesh;
+  }
   const threads = options.threads ?? defaultThreads(mesh.document.positions.length / 3);
   const weights = await weightsOf(options, input, mesh.document, (name) => {
     const document = mesh.document;
@@ -108,6 +133,6 @@ async function deformInput(input: string, inFormat: MeshFormat, lattice: Lattice
     return document.vertexScalar(name);
   });
   // a deformation that would overflow float64 names the input's vertex
-  await blamingFile(input, () => deformer.deform(lattice, mesh.document, threads, weights));
+  await blamingFile(input, () => deformer.deform(by.lattice, mesh.document, threads, weights));
   return mesh;
 }

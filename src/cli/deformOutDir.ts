@@ -6,18 +6,18 @@
 import { rmdirSync } from 'node:fs';
 import { mkdir, realpath, rmdir } from 'node:fs/promises';
 import { basename, dirname, join, relative, resolve } from 'node:path';
-import type { Lattice } from '../core/index.js';
 import type { MeshFormat } from '../io/meshFormat.js';
 import { describeFsError, InputError, UsageError } from './cliErrors.js';
 import { formatOfArgument } from './commandInputs.js';
 import type { LoadedMesh } from './meshFiles.js';
 import { OutputBatch } from './outputBatch.js';
 
-export async function deformIntoFolder(inputs: readonly string[], outDir: string,
-  prepare: (input: string, format: MeshFormat, lattice: Lattice) => Promise<LoadedMesh>, readLattice: () => Promise<Lattice>): Promise<void> {
+/** `by` is what deforms every input (the lattice, or a cage), read once after the names are checked. */
+export async function deformIntoFolder<By>(inputs: readonly string[], outDir: string,
+  prepare: (input: string, format: MeshFormat, by: By) => Promise<LoadedMesh>, readDeformer: () => Promise<By>): Promise<void> {
   const formats = inputs.map(formatOfArgument);
   const outs = outputNames(inputs, outDir);
-  const lattice = await readLattice();
+  const by = await readDeformer();
   const batch = new OutputBatch();
   const made: string[] = [];
   // a signal before the set lands removes the folders made, too (after the staged files in them)
@@ -28,7 +28,7 @@ export async function deformIntoFolder(inputs: readonly string[], outDir: string
     const claimed = batch.claimedIn(await realpath(outDir));
     for (const out of outs) claimed.add(basename(out).toLowerCase());
     for (let i = 0; i < inputs.length; i++) {
-      const mesh = await prepare(inputs[i], formats[i], lattice);
+      const mesh = await prepare(inputs[i], formats[i], by);
       await mesh.stage(outs[i], formats[i], batch);
     }
     await batch.commit();

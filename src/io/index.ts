@@ -29,3 +29,4 @@ export { withWeights, defaultWeightsName, type WeightsOutput } from './weightsOu
 export { setGltfWeights, GLTF_WEIGHT_ATTRIBUTE } from './gltfWeights.js';
 export { writePlyWeights, readPlyWeights, PLY_WEIGHT_PROPERTY } from './plyWeights.js';
 export { parseWeightsText, stringifyWeightsText } from './weightsText.js';
+export { readObjCage, writeObjCage } from './objCage.js';
