@@ -40,6 +40,11 @@ export interface DeformBinding {
   /** Finds what changed since the last call and does the cheapest correct thing; returns how many points changed. */
   sync(lattice: Lattice, target: DeformTarget): number;
   dispose(): void;
+  /**
+   * New weights × strength (BindWeights) without binding again, where the binding can (the GPU one: uniforms
+   * and the weight attribute). False, or absent: bind again with them. Evaluate again after either.
+   */
+  setWeights?(weights: BindWeights | undefined): boolean;
   /** Present when the deformation runs in the vertex shader (then update/sync do not write the target). */
   readonly shader?: ShaderDeformation;
 }

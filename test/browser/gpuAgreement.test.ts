@@ -8,7 +8,9 @@ import type { TfResult } from './gpu/transformFeedback.js';
  * The GPU backend's shader against the core (float64), read back by transform feedback of the very GLSL the
  * material patcher injects, on SwiftShader: positions within 1e-5 of the lattice diagonal, normals within
  * 1e-3 rad, det J of the same sign wherever |det J| > 1e-3; every basis, both outside modes, mixed bases,
- * 16³ Bernstein, 64-point axes, points on faces and knots, a mesh with its own transform, the identity.
+ * 16³ Bernstein, 64-point axes, points on faces and knots, a mesh with its own transform, the identity; per-vertex
+ * weights × strength (inverted too) and the falloff outside mode (both curves), whose untouched points (c ≤ 0,
+ * beyond the falloff distance) must come back as their rest bits.
  */
 const missing = gpuBrowserMissing();
 
@@ -62,6 +64,11 @@ describe.skipIf(missing !== undefined)('GPU backend agrees with the core (transf
     expect(worst.normal, 'normal angle (rad)').toBeLessThanOrEqual(1e-3);
     expect(worst.detSign, 'points where det J has the other sign').toBe(0);
     expect(gpu.errors).toEqual([]);
+    // weights 0 (or inverted 1), strength ≤ 0, beyond the falloff distance or a keep box: the rest attributes, bit for bit
+    const rest = fromBase64(c.job.position);
+    const moved = c.untouched.filter((p) => [0, 1, 2].some((a) => !Object.is(back.position[3 * p + a], rest[3 * p + a])
+      || !Object.is(back.positionOnly[3 * p + a], rest[3 * p + a])));
+    expect(moved, 'untouched points the shader moved').toEqual([]);
     if (c.name.startsWith('rest')) {
       // the rest lattice is the identity: D is exactly 0, so the positions are the rest attributes bit for bit
       expect(back.position).toEqual(fromBase64(c.job.position));

@@ -1,5 +1,7 @@
 import * as THREE from 'three';
-import { FfdBinding, Lattice, localToWorld, type BasisKind, type OutsideMode, type Vec3 } from '../../../src/core/index.js';
+import { FfdBinding, Lattice, localToWorld, type BasisKind, type BindWeights, type OutsideMode, type Vec3 } from '../../../src/core/index.js';
+import { weightScale } from '../../../src/core/evaluate/pointScale.js';
+import { FieldEvaluator } from '../../../src/core/fieldEvaluator.js';
 import { GpuDeformBackend } from '../../../src/three/index.js';
 import { randomLattice, rng } from '../../core/helpers.js';
 import type { TfJob } from './transformFeedback.js';
@@ -15,6 +17,8 @@ export interface AgreementCase {
   detJ: Float64Array;
   /** Length of the rest lattice's bounding-box diagonal. */
   diagonal: number;
+  /** Points the core leaves untouched (c = w′·s·φ ≤ 0, or outside a keep box): the shader must give their rest bits. */
+  untouched: number[];
 }
 
 export function toBase64(data: Float32Array): string {
@@ -76,7 +80,8 @@ function diagonalOf(lattice: Lattice): number {
  * Builds the job exactly as the backend binds a mesh: GpuDeformBackend.bind gives the GLSL, the encoded
  * attribute and the texture; `toRoot` (mesh → lattice space) exercises the mesh-transform path.
  */
-function makeCase(name: string, lattice: Lattice, rootPoints: number[], random: () => number, toRoot?: THREE.Matrix4): AgreementCase {
+function makeCase(name: string, lattice: Lattice, rootPoints: number[], random: () => number, toRoot?: THREE.Matrix4,
+  weights?: BindWeights): AgreementCase {
   const n = rootPoints.length / 3;
   const restRoot = new Float32Array(rootPoints);
   const normalsRoot = randomNormals(random, n);
@@ -98,7 +103,7 @@ function makeCase(name: string, lattice: Lattice, rootPoints: number[], random: 
       v.fromArray(meshNormals, 3 * p).applyMatrix3(nmr).normalize().toArray(normalsRoot, 3 * p);
     }
   }
-  const binding = new GpuDeformBackend().bind(lattice, restRoot, normalsRoot);
+  const binding = new GpuDeformBackend().bind(lattice, restRoot, normalsRoot, undefined, weights);
   const R = toRoot ? new THREE.Matrix3().setFromMatrix4(toRoot) : new THREE.Matrix3();
   const Rinv = R.clone().invert();
   const [width, height] = binding.displacements.size;
@@ -106,9 +111,16 @@ function makeCase(name: string, lattice: Lattice, rootPoints: number[], random: 
     glsl: binding.glsl, count: n, local: toBase64(binding.local), position: toBase64(meshPositions), normal: toBase64(meshNormals),
     texWidth: width, texHeight: height, texels: toBase64(binding.displacements.texels),
     dual: binding.uniforms.ffdDual.value.elements.slice(), toRoot: R.elements.slice(), toLocal: Rinv.elements.slice(),
+    strength: binding.uniforms.ffdStrength.value, invertWeights: binding.uniforms.ffdInvertWeights.value,
+    axes: binding.uniforms.ffdAxes.value.elements.slice(), falloffDistance: binding.uniforms.ffdFalloffDistance.value,
   };
+  if (weights?.weights) job.weight = toBase64(Float32Array.from(weights.weights));
   const target = { positions: new Float64Array(3 * n), normals: new Float64Array(3 * n), detJ: new Float64Array(n) };
-  FfdBinding.bind(lattice, restRoot, normalsRoot).evaluate(lattice, target);
+  const core = FfdBinding.bind(lattice, restRoot, normalsRoot, weights);
+  core.evaluate(lattice, target);
+  const field = new FieldEvaluator(lattice), scale = weightScale(n, weights), L = core.localCoordinates;
+  const untouched: number[] = [];
+  for (let p = 0; p < n; p++) if ((scale && !(scale[p]! > 0)) || !field.moves(L[3 * p]!, L[3 * p + 1]!, L[3 * p + 2]!)) untouched.push(p);
   binding.dispose();
   if (toRoot) {
     // ObjectDeformer's CPU path: positions through toLocal, normals through Rᵀ, normalised
@@ -120,7 +132,7 @@ function makeCase(name: string, lattice: Lattice, rootPoints: number[], random: 
       v.fromArray(target.normals, 3 * p).applyMatrix3(Rt).normalize().toArray(target.normals, 3 * p);
     }
   }
-  return { name, lattice, job, position: target.positions, normal: target.normals, detJ: target.detJ, diagonal: diagonalOf(lattice) };
+  return { name, lattice, job, position: target.positions, normal: target.normals, detJ: target.detJ, diagonal: diagonalOf(lattice), untouched };
 }
 
 export function agreementCases(): AgreementCase[] {
@@ -162,7 +174,56 @@ export function agreementCases(): AgreementCase[] {
   const moved = randomLattice(random, [5, 4, 5], ['bspline', 'bspline', 'bspline'], 'extend', 0.15);
   const toRoot = new THREE.Matrix4().compose(new THREE.Vector3(0.3, -0.2, 0.5), new THREE.Quaternion().setFromEuler(new THREE.Euler(0.4, -0.7, 0.2)), new THREE.Vector3(1.5, 0.7, 1.1));
   cases.push(makeCase('bspline 5×4×5 extend, mesh with a transform', moved, randomPoints(moved, random, 1200), random, toRoot));
+  weightedCases(random, cases);
   const rest = new Lattice({ frame: moved.frame, counts: [16, 16, 16], basis: 'bernstein', outside: 'keep' });
   cases.push(makeCase('rest bernstein 16×16×16 (identity)', rest, randomPoints(rest, random, 600), random));
   return cases;
+}
+
+/** Weights in [0, 1], a fifth of them exactly 0 or 1 (the untouched and the full points). */
+function randomWeights(random: () => number, n: number): Float32Array {
+  return Float32Array.from({ length: n }, (_, p) => (p % 10 === 0 ? 0 : p % 10 === 5 ? 1 : random()));
+}
+
+/**
+ * Per-vertex weights × strength (inverted too), strength alone, and the falloff outside mode (both curves,
+ * with and without weights, and with a mesh transform): the points reach 0.6 of the lattice size beyond
+ * each face, past the falloff distance, so every part of the shell and the cut-off is read back.
+ */
+function weightedCases(random: () => number, cases: AgreementCase[]): void {
+  const count = () => 3 + Math.floor(random() * 4);
+  const wide = (lattice: Lattice, n: number): number[] => {
+    const out: number[] = [];
+    for (let p = 0; p < n; p++) out.push(...localToWorld(lattice.frame, [random() * 2.2 - 0.6, random() * 2.2 - 0.6, random() * 2.2 - 0.6]));
+    return out;
+  };
+  const kinds: [BasisKind, OutsideMode, BindWeights['strength'], boolean][] = [
+    ['bspline', 'extend', 0.7, false], ['bernstein', 'keep', 1.4, true], ['catmull-rom', 'extend', 1, true], ['linear', 'keep', 0.5, false],
+  ];
+  for (const [kind, outside, strength, invert] of kinds) {
+    const lattice = randomLattice(random, [count(), count(), count()], [kind, kind, kind], outside, 0.15);
+    const points = randomPoints(lattice, random, 1200);
+    const weights = { weights: randomWeights(random, points.length / 3), strength, invertWeights: invert };
+    cases.push(makeCase(`weights ${kind} ${lattice.counts.join('×')} ${outside}, strength ${strength}${invert ? ', inverted' : ''}`,
+      lattice, points, random, undefined, weights));
+  }
+  const strong = randomLattice(random, [4, 4, 4], ['bspline', 'bspline', 'bspline'], 'extend', 0.15);
+  cases.push(makeCase('strength 0.6 alone, bspline 4×4×4 extend', strong, randomPoints(strong, random, 800), random, undefined, { strength: 0.6 }));
+  const falloffs: [BasisKind, BasisKind, BasisKind, 'smooth' | 'linear', boolean][] = [
+    ['bspline', 'bspline', 'bspline', 'smooth', false], ['bernstein', 'bernstein', 'bernstein', 'linear', false],
+    ['catmull-rom', 'linear', 'bernstein', 'smooth', true], ['linear', 'bspline', 'catmull-rom', 'linear', true],
+  ];
+  for (const [a, b, c, curve, weighted] of falloffs) {
+    const base = randomLattice(random, [count(), count(), count()], [a, b, c], 'extend', 0.15);
+    const lattice = base.with({ outside: 'falloff', falloff: { distance: 0.35 * diagonalOf(base), curve } });
+    const points = wide(lattice, 1500);
+    const weights = weighted ? { weights: randomWeights(random, points.length / 3), strength: 0.8 } : undefined;
+    cases.push(makeCase(`falloff ${curve} ${a}/${b}/${c} ${lattice.counts.join('×')}${weighted ? ', weights' : ''}`, lattice, points, random, undefined, weights));
+  }
+  const moved = randomLattice(random, [4, 5, 4], ['bspline', 'bspline', 'bspline'], 'extend', 0.15);
+  const fade = moved.with({ outside: 'falloff', falloff: { distance: 0.3 * diagonalOf(moved) } });
+  const toRoot = new THREE.Matrix4().compose(new THREE.Vector3(-0.4, 0.1, 0.3), new THREE.Quaternion().setFromEuler(new THREE.Euler(-0.3, 0.5, 0.9)), new THREE.Vector3(0.8, 1.3, 1.2));
+  const points = wide(fade, 1200);
+  cases.push(makeCase('falloff smooth bspline 4×5×4, weights, mesh with a transform', fade, points, random, toRoot,
+    { weights: randomWeights(random, points.length / 3), strength: 1, invertWeights: true }));
 }

@@ -18,6 +18,12 @@ export interface TfJob {
   dual: number[];
   toRoot: number[];
   toLocal: number[];
+  /** Weighted programs: w per point (float32 bytes, base64), strength, invert; falloff: the axes (column-major) and d. */
+  weight?: string;
+  strength?: number;
+  invertWeights?: boolean;
+  axes?: number[];
+  falloffDistance?: number;
 }
 
 /** Float32 arrays travel as base64: a JSON array of a 64³ lattice's million numbers is slow to pass. */
@@ -98,7 +104,7 @@ export function runTransformFeedback(gl: WebGL2RenderingContext, job: TfJob): Tf
   const vao = gl.createVertexArray();
   gl.bindVertexArray(vao);
   const buffers: WebGLBuffer[] = [];
-  const attribute = (name: string, data: string): void => {
+  const attribute = (name: string, data: string, size = 3): void => {
     const loc = gl.getAttribLocation(program, name);
     const buffer = gl.createBuffer()!;
     buffers.push(buffer);
@@ -106,11 +112,12 @@ export function runTransformFeedback(gl: WebGL2RenderingContext, job: TfJob): Tf
     gl.bufferData(gl.ARRAY_BUFFER, fromBase64(data), gl.STATIC_DRAW);
     if (loc < 0) return; // optimised away (e.g. normal unused): nothing to bind
     gl.enableVertexAttribArray(loc);
-    gl.vertexAttribPointer(loc, 3, gl.FLOAT, false, 0, 0);
+    gl.vertexAttribPointer(loc, size, gl.FLOAT, false, 0, 0);
   };
   attribute('ffdLocal', job.local);
   attribute('position', job.position);
   attribute('normal', job.normal);
+  if (job.weight !== undefined) attribute('ffdWeight', job.weight, 1);
 
   const texture = gl.createTexture();
   gl.activeTexture(gl.TEXTURE0);
@@ -123,6 +130,10 @@ export function runTransformFeedback(gl: WebGL2RenderingContext, job: TfJob): Tf
   gl.uniformMatrix3fv(gl.getUniformLocation(program, 'ffdDual'), false, job.dual);
   gl.uniformMatrix3fv(gl.getUniformLocation(program, 'ffdToRoot'), false, job.toRoot);
   gl.uniformMatrix3fv(gl.getUniformLocation(program, 'ffdToLocal'), false, job.toLocal);
+  if (job.strength !== undefined) gl.uniform1f(gl.getUniformLocation(program, 'ffdStrength'), job.strength);
+  if (job.invertWeights !== undefined) gl.uniform1i(gl.getUniformLocation(program, 'ffdInvertWeights'), job.invertWeights ? 1 : 0);
+  if (job.axes) gl.uniformMatrix3fv(gl.getUniformLocation(program, 'ffdAxes'), false, job.axes);
+  if (job.falloffDistance !== undefined) gl.uniform1f(gl.getUniformLocation(program, 'ffdFalloffDistance'), job.falloffDistance);
 
   const tf = gl.createTransformFeedback();
   gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, tf);

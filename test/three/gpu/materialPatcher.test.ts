@@ -12,6 +12,7 @@ function uniforms(): FfdUniforms {
   return {
     ffdDisplacements: { value: new THREE.Texture() }, ffdDual: { value: new THREE.Matrix3() }, ffdToRoot: { value: new THREE.Matrix3() },
     ffdToLocal: { value: new THREE.Matrix3() }, ffdVolumeOn: { value: false }, ffdVolumeRange: { value: 1 },
+    ffdStrength: { value: 1 }, ffdInvertWeights: { value: false }, ffdAxes: { value: new THREE.Matrix3() }, ffdFalloffDistance: { value: 1 },
   };
 }
 

@@ -1,7 +1,8 @@
 import * as THREE from 'three';
 import { dualRows, FfdBinding, FfdError, MAX_COUNT, shapeKey, type BindWeights, type DeformTarget, type Lattice, type Vec3 } from '../../../core/index.js';
 import type { BindHints, DeformBackend, DeformBinding, ShaderDeformation } from '../../DeformBackend.js';
-import { deformationGlsl, programKey, shapeOf, type GpuLatticeShape } from './deformGlsl.js';
+import { weightScale } from '../../../core/evaluate/pointScale.js';
+import { deformationGlsl, programKey, shapeOf, WEIGHT_ATTRIBUTE, weightingOf, type GpuLatticeShape } from './deformGlsl.js';
 import { deformedBox, pointsBox } from './deformedBounds.js';
 import { DisplacementTexture } from './DisplacementTexture.js';
 import { encodeLocalCoordinates } from './localAttribute.js';
@@ -64,16 +65,22 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
   private readonly box = new THREE.Box3();
   private toLocal: THREE.Matrix4 | null = null;
   private cpu: FfdBinding | null = null;
+  /** What the core binding (CPU shape) and the uniforms are made from; weights read at bind / setWeights. */
+  private weights: BindWeights | undefined;
+  /** 'vertex' weighting: w per vertex (before invert and strength), one attribute shared by the attached meshes. */
+  private readonly weightAttribute: THREE.BufferAttribute | null;
   private readonly meshes = new Map<THREE.Mesh, AttachedMesh>();
   /** Patched copies by source material (attach's and material()'s), disposed on detach. */
   private readonly copies = new Map<THREE.Material, THREE.Material>();
   private disposed = false;
 
-  constructor(lattice: Lattice, restPositions: ArrayLike<number>, restNormals: ArrayLike<number> | undefined, hints?: BindHints) {
+  constructor(lattice: Lattice, restPositions: ArrayLike<number>, restNormals: ArrayLike<number> | undefined, hints?: BindHints,
+    weights?: BindWeights) {
     if (restPositions.length % 3 !== 0) throw new FfdError(`positions: length ${restPositions.length} is not a multiple of 3`);
     if (restNormals && restNormals.length !== restPositions.length) throw new FfdError(`normals: expected ${restPositions.length} numbers, got ${restNormals.length}`);
     this.count = restPositions.length / 3;
-    this.shape = shapeOf(lattice);
+    weightScale(this.count, weights); // the core's checks (count, range, strength), before anything is made
+    this.shape = shapeOf(lattice, weightingOf(weights));
     this.key = programKey(this.shape);
     this.glsl = deformationGlsl(this.shape);
     this.structure = shapeKey(lattice);
@@ -84,6 +91,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     pointsBox(this.restBox, restPositions);
     this.displacements = new DisplacementTexture(lattice.frame, lattice.counts);
     const m = dualRows(lattice.frame);
+    const [S, T, U] = lattice.frame.axes;
     this.uniforms = {
       ffdDisplacements: { value: this.displacements.texture },
       ffdDual: { value: new THREE.Matrix3().set(m[0]!, m[1]!, m[2]!, m[3]!, m[4]!, m[5]!, m[6]!, m[7]!, m[8]!) },
@@ -91,14 +99,52 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
       ffdToLocal: { value: new THREE.Matrix3() },
       ffdVolumeOn: { value: false },
       ffdVolumeRange: { value: 1 },
+      ffdStrength: { value: 1 },
+      ffdInvertWeights: { value: false },
+      ffdAxes: { value: new THREE.Matrix3().set(S[0], T[0], U[0], S[1], T[1], U[1], S[2], T[2], U[2]) },
+      ffdFalloffDistance: { value: lattice.falloff?.distance ?? 1 },
     };
+    this.weightAttribute = this.shape.weighting === 'vertex' ? new THREE.BufferAttribute(new Float32Array(this.count), 1) : null;
+    this.applyWeights(weights);
     this.displacements.setAll(lattice);
+  }
+
+  /**
+   * New weights, strength or invert without binding again, when this binding's program can show them:
+   * a 'vertex' program shows any (no weights = an attribute of ones), a 'strength' one any without
+   * per-vertex weights, the plain one only c = 1. Strength and invert are uniforms; new weights rewrite
+   * the one-float attribute only (no other upload). Returns false (and changes nothing): bind again.
+   */
+  setWeights(weights: BindWeights | undefined): boolean {
+    this.live();
+    weightScale(this.count, weights);
+    const want = weightingOf(weights), have = this.shape.weighting;
+    if (want !== have && !(have === 'vertex' || (have === 'strength' && want === 'none'))) return false;
+    this.applyWeights(weights);
+    return true;
+  }
+
+  private applyWeights(weights: BindWeights | undefined): void {
+    const attribute = this.weightAttribute;
+    if (attribute) {
+      // w lives in the attribute's array (a copy: the caller may go on changing its own, a brush)
+      const w = attribute.array as Float32Array;
+      if (weights?.weights) w.set(weights.weights); else w.fill(1);
+      attribute.needsUpdate = true;
+    }
+    this.weights = weights && { ...weights, weights: weights.weights && (attribute ? attribute.array as Float32Array : Float32Array.from(weights.weights)) };
+    this.uniforms.ffdStrength.value = weights?.strength ?? 1;
+    // as the core (and Blender): invert applies to given weights only
+    this.uniforms.ffdInvertWeights.value = !!weights?.weights && !!weights.invertWeights;
+    this.cpu?.dispose();
+    this.cpu = null;
+    if (this.meshes.size > 0) this.updateBounds();
   }
 
   /** CPU evaluation by the core (the CPU backend's exact result), and the GPU brought up to date. */
   evaluate(lattice: Lattice, target: DeformTarget): void {
     this.check(lattice);
-    this.cpu ??= FfdBinding.bind(lattice, this.rest, this.restNormals);
+    this.cpu ??= FfdBinding.bind(lattice, this.rest, this.restNormals, this.weights);
     this.cpu.evaluate(lattice, target);
     this.displacements.sync(lattice);
     this.updateBounds();
@@ -129,6 +175,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     if (toRoot) this.uniforms.ffdToRoot.value.setFromMatrix4(toRoot); else this.uniforms.ffdToRoot.value.identity();
     if (this.toLocal) this.uniforms.ffdToLocal.value.setFromMatrix4(this.toLocal); else this.uniforms.ffdToLocal.value.identity();
     geometry.setAttribute(LOCAL_ATTRIBUTE, new THREE.BufferAttribute(this.local, 3));
+    if (this.weightAttribute) geometry.setAttribute(WEIGHT_ATTRIBUTE, this.weightAttribute);
     const patched: THREE.Material[] = [];
     const patch = (m: THREE.Material): THREE.Material => this.material(m);
     const shadows = shadowMaterials(this.glsl, this.key, this.uniforms);
@@ -159,6 +206,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     mesh.frustumCulled = saved.frustumCulled;
     for (const m of saved.patched) m.dispose();
     mesh.geometry.deleteAttribute(LOCAL_ATTRIBUTE);
+    if (this.weightAttribute) mesh.geometry.deleteAttribute(WEIGHT_ATTRIBUTE);
     mesh.geometry.computeBoundingBox();
     mesh.geometry.computeBoundingSphere();
   }
@@ -193,12 +241,15 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     for (const m of this.copies.values()) m.dispose();
     this.copies.clear();
     this.displacements.dispose();
+    this.cpu?.dispose();
     this.cpu = null;
     this.disposed = true;
   }
 
   private updateBounds(): void {
-    deformedBox(this.box, this.restBox, this.displacements.min, this.displacements.max, this.shape.basis);
+    // c = w′·s·φ ≤ max(s, 0): the moved points' displacements scale into [0, s]·D
+    const reach = this.shape.weighting === 'none' ? 1 : Math.max(0, this.weights?.strength ?? 1);
+    deformedBox(this.box, this.restBox, this.displacements.min, this.displacements.max, this.shape.basis, reach);
     for (const mesh of this.meshes.keys()) {
       const g = mesh.geometry;
       const box = (g.boundingBox ??= new THREE.Box3()).copy(this.box);
@@ -223,7 +274,8 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
 /**
  * The deformation in the vertex shader, behind the DeformBackend interface (see ShaderDeformation for what
  * differs from the CPU backend). Counts 2..64 on every axis (the format's range), any mix of bases, both
- * outside modes; see docs/gpu.md for the limits and the cost per vertex.
+ * outside modes, per-vertex weights × strength (BindWeights, as the core); see docs/gpu.md for the limits and
+ * the cost per vertex.
  */
 export class GpuDeformBackend implements DeformBackend {
   readonly name = 'gpu';
@@ -232,10 +284,7 @@ export class GpuDeformBackend implements DeformBackend {
   /** `hints.local`: the encoded local coordinates computed ahead (a worker), taken instead of encoding here. */
   bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, hints?: BindHints, weights?: BindWeights): GpuDeformBinding {
     if (lattice.counts.some((n) => n > MAX_COUNT)) throw new FfdError(`counts: at most ${MAX_COUNT} per axis`);
-    // the shader has no falloff yet: refuse rather than draw the extend field
-    if (lattice.outside === 'falloff') throw new FfdError('outside "falloff": not on the GPU backend yet; use the CPU backend');
-    if (weights) throw new FfdError('weights: not on the GPU backend yet; use the CPU backend');
-    return new GpuDeformBinding(lattice, restPositions, restNormals, hints);
+    return new GpuDeformBinding(lattice, restPositions, restNormals, hints, weights);
   }
 }
 

@@ -1,16 +1,36 @@
-import type { AxisBases, Lattice, OutsideMode, Vec3 } from '../../../core/index.js';
+import type { AxisBases, BindWeights, Lattice, OutsideFalloffCurve, OutsideMode, Vec3 } from '../../../core/index.js';
 import { axisEntries, axisWeightsGlsl } from './basisGlsl.js';
 import { glslFloat } from './glslNumbers.js';
 
-/** What the generated shader depends on: counts, bases and outside mode (not the frame, not the points). */
+/**
+ * Where a binding's per-point scale c (X' = X + c·D) comes from: none (c = 1, the plain program), the
+ * strength alone (a uniform), or per-vertex weights (the `ffdWeight` attribute) × strength, inverted or not.
+ */
+export type GpuWeighting = 'none' | 'strength' | 'vertex';
+
+/**
+ * What the generated shader depends on: counts, bases, outside mode (with the falloff curve), and how
+ * points are weighted (not the frame, the falloff distance, the strength, the weights or the points).
+ */
 export interface GpuLatticeShape {
   counts: Vec3;
   basis: AxisBases;
   outside: OutsideMode;
+  /** Outside mode 'falloff' only. */
+  curve?: OutsideFalloffCurve;
+  weighting: GpuWeighting;
 }
 
-export function shapeOf(lattice: Pick<Lattice, 'counts' | 'basis' | 'outside'>): GpuLatticeShape {
-  return { counts: [...lattice.counts], basis: [...lattice.basis], outside: lattice.outside };
+/** How `weights` (as the backend's bind takes them) weight the points: see GpuWeighting. */
+export function weightingOf(weights: BindWeights | undefined): GpuWeighting {
+  if (!weights) return 'none';
+  return weights.weights ? 'vertex' : (weights.strength ?? 1) === 1 ? 'none' : 'strength';
+}
+
+export function shapeOf(lattice: Pick<Lattice, 'counts' | 'basis' | 'outside' | 'falloff'>, weighting: GpuWeighting = 'none'): GpuLatticeShape {
+  const shape: GpuLatticeShape = { counts: [...lattice.counts], basis: [...lattice.basis], outside: lattice.outside, weighting };
+  if (lattice.outside === 'falloff') shape.curve = lattice.falloff?.curve ?? 'smooth';
+  return shape;
 }
 
 /**
@@ -18,14 +38,68 @@ export function shapeOf(lattice: Pick<Lattice, 'counts' | 'basis' | 'outside'>):
  * shapeKey (which also covers the frame and says when a binding must be rebuilt).
  */
 export function programKey(shape: GpuLatticeShape): string {
-  return `ffd:${shape.counts.join('x')}:${shape.basis.join(',')}:${shape.outside}`;
+  // plain shapes keep their key (and program) of before weights and falloff existed
+  const curve = shape.outside === 'falloff' ? `:${shape.curve ?? 'smooth'}` : '';
+  const weighting = shape.weighting === 'none' ? '' : `:${shape.weighting}`;
+  return `ffd:${shape.counts.join('x')}:${shape.basis.join(',')}:${shape.outside}${curve}${weighting}`;
 }
+
+/** The per-vertex weight attribute of a 'vertex'-weighted program (one float a vertex, w before invert and strength). */
+export const WEIGHT_ATTRIBUTE = 'ffdWeight';
 
 /** Local coordinates of points the lattice does not move (keep mode): the shader passes them through. */
 export const STILL_SENTINEL = -1e30;
 
 /** Names of the uniforms the generated code reads (see deformationGlsl). */
-export const FFD_UNIFORMS = ['ffdDisplacements', 'ffdDual', 'ffdToRoot', 'ffdToLocal'] as const;
+export const FFD_UNIFORMS = ['ffdDisplacements', 'ffdDual', 'ffdToRoot', 'ffdToLocal', 'ffdStrength', 'ffdInvertWeights', 'ffdAxes', 'ffdFalloffDistance'] as const;
+
+/**
+ * GLSL of the scale c = w′·s·φ of a weighted or falloff shape: `float ffdScale(vec3 v, out vec3 grad)`
+ * (grad = ∇c in root space, the weight taken as locally constant), as the core's bindPoints and
+ * outsideScale: w′ = (invert ? 1 − w : w), φ from the distance |A·(L − clamp L)| to the box. The
+ * caller leaves points with c ≤ 0 at rest.
+ */
+function scaleGlsl(shape: GpuLatticeShape): string {
+  const lasts = shape.counts.map((n) => n - 1);
+  let out = '';
+  if (shape.weighting === 'vertex') out += `in float ${WEIGHT_ATTRIBUTE};\nuniform bool ffdInvertWeights;\n`;
+  if (shape.weighting !== 'none') out += 'uniform float ffdStrength;\n';
+  const falloff = shape.outside === 'falloff';
+  if (falloff) {
+    // the offset beyond the box along one axis, in s units, from the encoded coordinate (s, or s·(n−1))
+    const beyond = (a: number, e: string): string => shape.basis[a] === 'bernstein'
+      ? `(${e} < 0.0 ? ${e} : ${e} > 1.0 ? ${e} - 1.0 : 0.0)`
+      : `(${e} < 0.0 ? ${e} : ${e} > ${glslFloat(lasts[a]!)} ? ${e} - ${glslFloat(lasts[a]!)} : 0.0) / ${glslFloat(lasts[a]!)}`;
+    const phi = shape.curve === 'linear' ? ['1.0 - x', '-1.0'] : ['1.0 - x * x * (3.0 - 2.0 * x)', '-6.0 * x * (1.0 - x)'];
+    out += `uniform mat3 ffdAxes;
+uniform float ffdFalloffDistance;
+// φ(dist / d) outside the box (1 inside), ∇φ into grad; as the core's outsideScale
+float ffdFalloff(vec3 v, out vec3 grad) {
+  grad = vec3(0.0);
+  vec3 o = vec3(${beyond(0, 'v.x')}, ${beyond(1, 'v.y')}, ${beyond(2, 'v.z')});
+  if (o == vec3(0.0)) return 1.0;
+  vec3 off = ffdAxes * o;
+  float dist = length(off);
+  if (dist == 0.0) return 1.0;
+  float x = dist / ffdFalloffDistance;
+  if (!(x < 1.0)) return 0.0;
+  vec3 q = transpose(ffdAxes) * (off / dist);
+  q = vec3(o.x == 0.0 ? 0.0 : q.x, o.y == 0.0 ? 0.0 : q.y, o.z == 0.0 ? 0.0 : q.z);
+  grad = (${phi[1]}) / ffdFalloffDistance * (transpose(ffdDual) * q);
+  return ${phi[0]};
+}
+`;
+  }
+  const weight = shape.weighting === 'vertex' ? `(ffdInvertWeights ? 1.0 - ${WEIGHT_ATTRIBUTE} : ${WEIGHT_ATTRIBUTE}) * ffdStrength`
+    : shape.weighting === 'strength' ? 'ffdStrength' : '1.0';
+  return `${out}float ffdScale(vec3 v, out vec3 grad) {
+  grad = vec3(0.0);
+  float c = ${weight};
+  if (!(c > 0.0)) return 0.0;
+${falloff ? '  vec3 g;\n  float f = ffdFalloff(v, g);\n  grad = c * g;\n  c *= f;\n' : ''}  return c;
+}
+`;
+}
 
 /**
  * The deformation as GLSL ES 3.00, generated once per lattice shape and used unchanged by the material
@@ -49,11 +123,21 @@ export function deformationGlsl(shape: GpuLatticeShape): string {
   const mx = axisEntries(kx, nx), my = axisEntries(ky, ny), mz = axisEntries(kz, nz);
   const node = (kind: string, n: number, e: string, first: string): string =>
     kind === 'bernstein' ? e : `clamp(${first} + ${e}, 0, ${n - 1})`;
-  const keep = shape.outside === 'keep';
-  const still = keep ? `  if (v.x < ${glslFloat(STILL_SENTINEL / 10)}) { pos = position; return; }\n` : '';
-  const stillFull = keep
-    ? `  if (v.x < ${glslFloat(STILL_SENTINEL / 10)}) { pos = position; nrm = ffdUnit(normal); detJ = 1.0; jLocal = mat3(1.0); return; }\n`
-    : '';
+  // keep mode and falloff's far points come encoded as STILL_SENTINEL: the core's decision, not redone in float32
+  const sentinel = shape.outside !== 'extend';
+  const scaled = shape.weighting !== 'none' || shape.outside === 'falloff';
+  const restPos = 'pos = position; return;';
+  const restFull = 'pos = position; nrm = ffdUnit(normal); detJ = 1.0; jLocal = mat3(1.0); return;';
+  const isStill = `v.x < ${glslFloat(STILL_SENTINEL / 10)}`;
+  // with a scale sc (c = w′·s·φ), points with c ≤ 0 keep their rest attributes (not moved by 0·D)
+  const still = (sentinel ? `  if (${isStill}) { ${restPos} }\n` : '')
+    + (scaled ? `  vec3 gc;\n  float sc = ffdScale(v, gc);\n  if (!(sc > 0.0)) { ${restPos} }\n` : '');
+  const stillFull = (sentinel ? `  if (${isStill}) { ${restFull} }\n` : '')
+    + (scaled ? `  vec3 gc;\n  float sc = ffdScale(v, gc);\n  if (!(sc > 0.0)) { ${restFull} }\n` : '');
+  const moved = (d: string): string => scaled ? `(sc * ${d})` : d;
+  // J = I + c·G·M (+ D ⊗ ∇c where c depends on X: the falloff), as the core's writeDerived
+  const jacobian = !scaled ? 'mat3(1.0) + mat3(S, T, U) * ffdDual'
+    : `mat3(1.0) + sc * (mat3(S, T, U) * ffdDual)${shape.outside === 'falloff' ? ' + outerProduct(D, gc)' : ''}`;
   const weights = `  int fx, fy, fz;
   float wx[${mx}], dx[${mx}], wy[${my}], dy[${my}], wz[${mz}], dz[${mz}];
   ffdAxisX(v.x, fx, wx, dx); ffdAxisY(v.y, fy, wy, dy); ffdAxisZ(v.z, fz, wz, dz);
@@ -63,7 +147,7 @@ uniform highp sampler2D ffdDisplacements;
 uniform mat3 ffdDual;
 uniform mat3 ffdToRoot;
 uniform mat3 ffdToLocal;
-
+${scaled ? scaleGlsl(shape) : ''}
 ${axisWeightsGlsl('X', kx, nx)}
 ${axisWeightsGlsl('Y', ky, ny)}
 ${axisWeightsGlsl('Z', kz, nz)}
@@ -114,15 +198,15 @@ vec3 ffdUnit(vec3 n) {
 }
 
 void ffdDeformPosition(vec3 v, vec3 position, out vec3 pos) {
-${still}  pos = position + ffdToLocal * ffdDisplacement(v);
+${still}  pos = position + ffdToLocal * ${moved('ffdDisplacement(v)')};
 }
 
 void ffdDeform(vec3 v, vec3 position, vec3 normal, out vec3 pos, out vec3 nrm, out float detJ, out mat3 jLocal) {
 ${stillFull}  vec3 S, T, U;
   vec3 D = ffdDisplacementDerivatives(v, S, T, U);
-  pos = position + ffdToLocal * D;
+  pos = position + ffdToLocal * ${moved('D')};
   // J = I + G·M with G = [∂D/∂s ∂D/∂t ∂D/∂u] and M = ∂(s,t,u)/∂X; its columns a, b, c
-  mat3 J = mat3(1.0) + mat3(S, T, U) * ffdDual;
+  mat3 J = ${jacobian};
   vec3 a = J[0], b = J[1], c = J[2];
   vec3 bc = cross(b, c), ca = cross(c, a), ab = cross(a, b);
   detJ = dot(a, bc);

@@ -11,6 +11,12 @@ export interface FfdUniforms {
   ffdToLocal: { value: THREE.Matrix3 };
   ffdVolumeOn: { value: boolean };
   ffdVolumeRange: { value: number };
+  /** Weighted programs: the strength s, and whether w′ = 1 − w. */
+  ffdStrength: { value: number };
+  ffdInvertWeights: { value: boolean };
+  /** Falloff programs: the frame's axes as columns (local offset → root space), and the distance d. */
+  ffdAxes: { value: THREE.Matrix3 };
+  ffdFalloffDistance: { value: number };
 }
 
 /** The per-vertex local coordinates attribute (see localAttribute.ts). */
