@@ -1,7 +1,8 @@
 import * as THREE from 'three';
-import type { DeformTarget, Lattice } from '../core/index.js';
+import type { BindWeights, DeformTarget, Lattice } from '../core/index.js';
 import { CpuDeformBackend, type BindHints, type DeformBackend } from './DeformBackend.js';
 import { collectMeshes, ensureFloat32, isIdentity, showOwnColors, type BoundMesh } from './boundMesh.js';
+import { DeformerWeights, giveWeights } from './deformerWeights.js';
 import { withExportGeometry } from './exportGeometry.js';
 import { CpuAttributeWriter, VOLUME_COLOR_NAME } from './writers/CpuAttributeWriter.js';
 import type { DeformResult, MeshWriter, ShapeEvaluator } from './writers/MeshWriter.js';
@@ -30,6 +31,9 @@ export class ObjectDeformer {
   readonly vertexCount: number;
   /** True when the backend deforms in the vertex shader (see the class comment). */
   readonly inShader: boolean;
+  private readonly weighting: DeformerWeights;
+  /** The hints of the last bind (reused when weights make a mesh bind again). */
+  private hints: readonly (BindHints | undefined)[] | undefined;
 
   constructor(root: THREE.Object3D, backend: DeformBackend = new CpuDeformBackend()) {
     this.root = root;
@@ -74,11 +78,41 @@ export class ObjectDeformer {
       const ownColor = color && color.name !== VOLUME_COLOR_NAME ? color : null;
       this.meshes.push({
         mesh, geometry, count, toRoot: identity ? null : rel, toLocal, normalToLocal,
-        restPositions, restNormals, binding: null, target, local: null, added: [], detJ, ownColor, volumeColor: null,
+        restPositions, restNormals, binding: null, target, local: null, added: [], detJ, ownColor, volumeColor: null, weights: undefined,
       });
       total += count;
     }
     this.vertexCount = total;
+    this.weighting = new DeformerWeights(total);
+  }
+
+  /**
+   * Per-vertex weights (Blender's vertex group): one in [0, 1] per vertex of all meshes, in
+   * restPositionsInRoot's order, copied; null = every weight 1. X' = X + w′·s·D with w′ = w or 1 − w
+   * (setWeightStrength); w′·s ≤ 0 leaves a vertex at rest. Applied at once when bound (the shader
+   * backend rewrites its weight attribute only; the CPU backend binds again and evaluates in full).
+   */
+  setWeights(weights: ArrayLike<number> | null): void {
+    this.weighting.setWeights(weights);
+    this.applyWeights();
+  }
+
+  /** The strength s and invert flag (w′ = 1 − w; with weights only). Uniforms on the shader backend. */
+  setWeightStrength(strength: number, invert = false): void {
+    this.weighting.setStrength(strength, invert);
+    this.applyWeights();
+  }
+
+  /** The weights, strength and invert flag now in use (weights: the deformer's copy, read only; null = all 1). */
+  get weights(): { weights: Float32Array | null; strength: number; invert: boolean } {
+    return { weights: this.weighting.weights, strength: this.weighting.strength, invert: this.weighting.invert };
+  }
+
+  private applyWeights(): void {
+    const lattice = giveWeights(this.meshes, this.weighting, this.writer,
+      (m, i, l) => this.backend.bind(l, m.restPositions, m.restNormals ?? undefined, this.hints?.[i], m.weights));
+    if (!lattice) return; // not bound yet: bind() takes them
+    this.deform(lattice, true);
   }
 
   get meshCount(): number {
@@ -95,9 +129,10 @@ export class ObjectDeformer {
    * `hints[i]`: work done ahead for mesh i (restPositionArrays order), passed to the backend.
    */
   bind(lattice: Lattice, hints?: readonly (BindHints | undefined)[]): void {
+    this.hints = hints;
     for (const [i, m] of this.meshes.entries()) {
       m.binding?.dispose();
-      m.binding = this.backend.bind(lattice, m.restPositions, m.restNormals ?? undefined, hints?.[i]);
+      m.binding = this.backend.bind(lattice, m.restPositions, m.restNormals ?? undefined, hints?.[i], m.weights);
       this.writer.attached(m);
     }
     this.writer.bound(lattice);
@@ -230,8 +265,8 @@ export class ObjectDeformer {
    * each mesh's rest positions and normals in root space (the arrays themselves: read, do not write).
    * Evaluate each with FfdBinding into root-space targets and hand them to `withExportGeometry`.
    */
-  exportInputs(): { lattice: Lattice | null; meshes: { positions: Float32Array; normals: Float32Array | null }[] } {
-    return { lattice: this.writer.told, meshes: this.meshes.map((m) => ({ positions: m.restPositions, normals: m.restNormals })) };
+  exportInputs(): { lattice: Lattice | null; meshes: { positions: Float32Array; normals: Float32Array | null; weights: BindWeights | undefined }[] } {
+    return { lattice: this.writer.told, meshes: this.meshes.map((m) => ({ positions: m.restPositions, normals: m.restNormals, weights: m.weights })) };
   }
 
   /**

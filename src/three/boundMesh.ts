@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import type { DeformTarget } from '../core/index.js';
+import type { BindWeights, DeformTarget } from '../core/index.js';
 import type { DeformBinding } from './DeformBackend.js';
 
 /** One mesh of the model, bound to the lattice in the model root's space. */
@@ -29,6 +29,8 @@ export interface BoundMesh {
   ownColor: THREE.BufferAttribute | THREE.InterleavedBufferAttribute | null;
   /** The det J colours, shown in place of ownColor while volume colours are on. */
   volumeColor: THREE.BufferAttribute | null;
+  /** This mesh's slice of the deformer's weights × strength (undefined: every scale 1), bound with it. */
+  weights: BindWeights | undefined;
 }
 
 /** True when `m` is the identity to 1e-12 (then the core writes straight into the attributes). */

@@ -16,7 +16,7 @@ export async function settleOffThread(deformer: ObjectDeformer): Promise<void> {
     createWorker: () => new Worker(new URL('../../web/evaluateWorker.ts', import.meta.url), { type: 'module', name: 'latticework-evaluate' }),
   });
   try {
-    await deformer.settleWith((lattice, positions, normals, target) => evaluator.evaluate(lattice, positions, normals, target));
+    await deformer.settleWith((lattice, positions, normals, target, weights) => evaluator.evaluate(lattice, positions, normals, target, weights));
   } finally {
     evaluator.dispose();
   }

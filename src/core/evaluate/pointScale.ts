@@ -19,7 +19,7 @@ export interface BindWeights {
 export function weightScale(count: number, options: BindWeights | undefined): Float64Array | undefined {
   if (!options) return undefined;
   const { weights, strength = 1, invertWeights = false } = options;
-  if (typeof strength !== 'number' || !Number.isFinite(strength)) throw new FfdError(`strength: expected a finite number, got ${String(strength)}`);
+  checkStrength(strength);
   if (weights === undefined) {
     // as Blender: without a group every weight is 1 and `invert` does not apply
     return strength === 1 ? undefined : new Float64Array(count).fill(strength);
@@ -32,6 +32,23 @@ export function weightScale(count: number, options: BindWeights | undefined): Fl
     c[p] = (invertWeights ? 1 - w : w) * strength;
   }
   return c;
+}
+
+function checkStrength(strength: unknown): void {
+  if (typeof strength !== 'number' || !Number.isFinite(strength)) throw new FfdError(`strength: expected a finite number, got ${String(strength)}`);
+}
+
+/** weightScale's checks without making the scales (for a binding that keeps w itself: the GPU one). */
+export function checkWeights(count: number, options: BindWeights | undefined): void {
+  if (!options) return;
+  checkStrength(options.strength ?? 1);
+  const weights = options.weights;
+  if (weights === undefined) return;
+  if (weights.length !== count) throw new FfdError(`weights: expected ${count} weights (one per point), got ${weights.length}`);
+  for (let p = 0; p < count; p++) {
+    const w = weights[p];
+    if (typeof w !== 'number' || !(w >= 0 && w <= 1)) throw new FfdError(`weights: point ${p} has weight ${String(w)}, expected a number in [0, 1]`);
+  }
 }
 
 /**

@@ -48,6 +48,10 @@ export class CpuAttributeWriter implements MeshWriter {
     this.told = lattice;
   }
 
+  shownSources(m: BoundMesh): THREE.Material | THREE.Material[] {
+    return m.mesh.material;
+  }
+
   materialFor<M extends THREE.Material | THREE.Material[]>(_mesh: THREE.Mesh, material: M): M {
     return material;
   }

@@ -1,5 +1,5 @@
 import type * as THREE from 'three';
-import type { DeformTarget, Lattice } from '../../core/index.js';
+import type { BindWeights, DeformTarget, Lattice } from '../../core/index.js';
 import type { BoundMesh } from '../boundMesh.js';
 import type { ExportSwaps } from '../exportSwaps.js';
 
@@ -13,7 +13,8 @@ export interface DeformResult {
 }
 
 /** A full evaluation run elsewhere (settleWith): the same numbers as the core's into `target`. */
-export type ShapeEvaluator = (lattice: Lattice, positions: Float32Array, normals: Float32Array | undefined, target: DeformTarget) => Promise<void>;
+export type ShapeEvaluator = (lattice: Lattice, positions: Float32Array, normals: Float32Array | undefined, target: DeformTarget,
+  weights: BindWeights | undefined) => Promise<void>;
 
 /**
  * How ObjectDeformer's meshes show the deformation: CpuAttributeWriter (the core writes the attributes)
@@ -32,6 +33,8 @@ export interface MeshWriter {
   attached(m: BoundMesh): void;
   /** Every mesh was bound to `lattice`. */
   bound(lattice: Lattice): void;
+  /** The materials `m` draws as the caller gave them (the sources of the shader backend's patched copies). */
+  shownSources(m: BoundMesh): THREE.Material | THREE.Material[];
   materialFor<M extends THREE.Material | THREE.Material[]>(mesh: THREE.Mesh, material: M): M;
   readonly cpuShapeCurrent: boolean;
   /** Whether a `settleWith` is running (a reader that can wait for the CPU shape should). */

@@ -58,6 +58,11 @@ export class ShaderShapeCache implements MeshWriter {
     this.version++;
   }
 
+  shownSources(m: BoundMesh): THREE.Material | THREE.Material[] {
+    const source = (x: THREE.Material) => this.sources.get(x) ?? x;
+    return Array.isArray(m.mesh.material) ? m.mesh.material.map(source) : source(m.mesh.material);
+  }
+
   materialFor<M extends THREE.Material | THREE.Material[]>(mesh: THREE.Mesh, material: M): M {
     const m = this.meshes.find((x) => x.mesh === mesh);
     if (!m?.binding) return material;
@@ -103,7 +108,7 @@ export class ShaderShapeCache implements MeshWriter {
     const version = this.version;
     this.cpuShapeEvaluations++;
     for (const m of this.meshes) {
-      await evaluate(lattice, m.restPositions, m.restNormals ?? undefined, this.targetOf(m));
+      await evaluate(lattice, m.restPositions, m.restNormals ?? undefined, this.targetOf(m), m.weights);
       if (this.version !== version) return;
       this.toLocal(m);
     }

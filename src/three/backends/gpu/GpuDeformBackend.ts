@@ -1,7 +1,7 @@
 import * as THREE from 'three';
 import { dualRows, FfdBinding, FfdError, MAX_COUNT, shapeKey, type BindWeights, type DeformTarget, type Lattice, type Vec3 } from '../../../core/index.js';
 import type { BindHints, DeformBackend, DeformBinding, ShaderDeformation } from '../../DeformBackend.js';
-import { weightScale } from '../../../core/evaluate/pointScale.js';
+import { checkWeights } from '../../../core/evaluate/pointScale.js';
 import { deformationGlsl, programKey, shapeOf, WEIGHT_ATTRIBUTE, weightingOf, type GpuLatticeShape } from './deformGlsl.js';
 import { deformedBox, pointsBox } from './deformedBounds.js';
 import { DisplacementTexture } from './DisplacementTexture.js';
@@ -79,7 +79,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     if (restPositions.length % 3 !== 0) throw new FfdError(`positions: length ${restPositions.length} is not a multiple of 3`);
     if (restNormals && restNormals.length !== restPositions.length) throw new FfdError(`normals: expected ${restPositions.length} numbers, got ${restNormals.length}`);
     this.count = restPositions.length / 3;
-    weightScale(this.count, weights); // the core's checks (count, range, strength), before anything is made
+    checkWeights(this.count, weights); // the core's checks (count, range, strength), before anything is made
     this.shape = shapeOf(lattice, weightingOf(weights));
     this.key = programKey(this.shape);
     this.glsl = deformationGlsl(this.shape);
@@ -117,7 +117,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
    */
   setWeights(weights: BindWeights | undefined): boolean {
     this.live();
-    weightScale(this.count, weights);
+    checkWeights(this.count, weights);
     const want = weightingOf(weights), have = this.shape.weighting;
     if (want !== have && !(have === 'vertex' || (have === 'strength' && want === 'none'))) return false;
     this.applyWeights(weights);
