@@ -1,4 +1,5 @@
 import { FfdBinding } from '../binding.js';
+import { weightScale, type BindWeights } from '../evaluate/pointScale.js';
 import { FfdError } from '../errors.js';
 import { FieldEvaluator } from '../fieldEvaluator.js';
 import { shapeKey } from '../shapeKey.js';
@@ -16,6 +17,8 @@ export interface VolumeKeeperOptions {
   tolerance?: number;
   /** Corrections per call (each: gradient, projection, exact line search). Default 4. */
   maxIterations?: number;
+  /** The weights × strength the mesh is deformed with (as FfdBinding.bind takes them). Default: none. */
+  weights?: BindWeights;
 }
 
 export interface VolumeCorrection {
@@ -82,13 +85,19 @@ export class VolumeKeeper {
     this.rest = Float64Array.from(restPositions);
     this.field = new FieldEvaluator(lattice);
     this.shape = shapeKey(lattice);
-    this.binding = FfdBinding.bind(lattice, this.rest);
+    this.binding = FfdBinding.bind(lattice, this.rest, undefined, options.weights);
     this.probe = lattice.clone();
     this.local = this.binding.localCoordinates;
     this.moves = new Uint8Array(n);
-    for (let v = 0; v < n; v++) this.moves[v] = this.field.moves(this.local[3 * v], this.local[3 * v + 1], this.local[3 * v + 2]) ? 1 : 0;
+    // x_v = X_v + c_v·Σ w_q d_q: c_v (weights × strength × the falloff's φ) scales ∂x_v/∂P_q too
+    const weighted = weightScale(n, options.weights), scale = new Float64Array(n), L = this.local;
+    for (let v = 0; v < n; v++) {
+      const c = (weighted ? weighted[v] : 1) * this.field.scaleAt(L[3 * v], L[3 * v + 1], L[3 * v + 2], null, 0);
+      scale[v] = c;
+      this.moves[v] = c > 0 && this.field.moves(L[3 * v], L[3 * v + 1], L[3 * v + 2]) ? 1 : 0;
+    }
     ({ order: this.order, runs: this.runs } = cellRuns(this.field, this.local, this.moves));
-    ({ scatter: this.scatter, runNodes: this.runNodes } = bindWeights(this.field, this.local, this.order, this.runs));
+    ({ scatter: this.scatter, runNodes: this.runNodes } = bindWeights(this.field, this.local, scale, this.order, this.runs));
     this.pos = new Float64Array(3 * n); this.grad = new Float64Array(3 * n); this.dir = new Float64Array(3 * n);
     this.disp = new Float64Array(3 * lattice.count); this.g = new Float64Array(3 * lattice.count); this.D = new Float64Array(3 * lattice.count);
     this.targetVolume = this.volume(lattice);
@@ -263,10 +272,11 @@ export function unconstrainedSystem(lattice: Lattice, free: FreeSetSpec = { kind
 }
 
 /**
- * The scatter's kernel filled with the moving vertices' basis weights, in `order`, and the control-point
- * indices of each run's cell (those of its first vertex: the run shares them).
+ * The scatter's kernel filled with the moving vertices' basis weights, in `order` (the x axis's times the
+ * vertex's scale c_v, so the products are c_v·wx·wy·wz = ∂x_v/∂P), and the control-point indices of each
+ * run's cell (those of its first vertex: the run shares them).
  */
-function bindWeights(field: FieldEvaluator, local: Float64Array, order: Int32Array, runs: Int32Array): { scatter: VolumeScatter; runNodes: Int32Array } {
+function bindWeights(field: FieldEvaluator, local: Float64Array, scale: Float64Array, order: Int32Array, runs: Int32Array): { scatter: VolumeScatter; runNodes: Int32Array } {
   const { bx, by, bz, ix, iy, iz, wx, wy, wz } = field;
   const mx = bx.m, my = by.m, mz = bz.m, s = mx + my + mz;
   const scatter = createVolumeScatter().reserve(order.length, s, mx * my * mz);
@@ -274,7 +284,8 @@ function bindWeights(field: FieldEvaluator, local: Float64Array, order: Int32Arr
   for (let p = 0; p < order.length; p++) {
     const v = order[p], o = p * s;
     bx.eval(local[3 * v], ix, wx, null); by.eval(local[3 * v + 1], iy, wy, null); bz.eval(local[3 * v + 2], iz, wz, null);
-    for (let a = 0; a < mx; a++) W[o + a] = wx[a];
+    const c = scale[v];
+    for (let a = 0; a < mx; a++) W[o + a] = c * wx[a]; // 1·w is w, bit for bit
     for (let b = 0; b < my; b++) W[o + mx + b] = wy[b];
     for (let c = 0; c < mz; c++) W[o + mx + my + c] = wz[c];
   }
