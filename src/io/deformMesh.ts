@@ -81,7 +81,7 @@ function finish(plan: Plan, document: MeshDocument, target: { positions: Float64
   checkFinitePositions(deformed);
 
   let turned: Float64Array | null = null;
-  if (plan.vertexNormals) turned = deformVertexNormals(scaled, at, plan.vertexNormals, target.normals!);
+  if (plan.vertexNormals) turned = deformVertexNormals(scaled, at, plan.vertexNormals, target.normals!, plan.weights);
   // Indexed normals are evaluated at the rest positions, so before those are overwritten.
   else if (normals && normalRefs && normalRefs.normal.length > 0) turned = deformIndexedNormals(scaled, at, normals, normalRefs, plan.weights);
 

@@ -1,6 +1,7 @@
 // Normals that follow a deformation: n' ∝ cof(J)·n, scaled back to the length n had. A normal the
 // deformation does not turn keeps its exact value (the writers then keep its bytes or text).
 import { FfdBinding, FfdError, type BindWeights, type Lattice } from '../core/index.js';
+import { weightScale } from '../core/evaluate/pointScale.js';
 import type { NormalRefs } from './meshDocument.js';
 
 /**
@@ -11,10 +12,10 @@ const SAME_DIRECTION = 4 * Number.EPSILON;
 
 /**
  * One normal per vertex: `unit` holds the binding's unit normals for `normals` at `at` (the
- * positions the lattice was evaluated at). Returns the new normals.
+ * positions the lattice was evaluated at, with `weights`). Returns the new normals.
  */
-export function deformVertexNormals(lattice: Lattice, at: Float64Array, normals: Float64Array, unit: Float64Array): Float64Array {
-  repairUnitNormals(lattice, at, normals, unit, (r) => r);
+export function deformVertexNormals(lattice: Lattice, at: Float64Array, normals: Float64Array, unit: Float64Array, weights?: BindWeights): Float64Array {
+  repairUnitNormals(lattice, at, normals, unit, (r) => r, weightScale(at.length / 3, weights));
   return keepLengths(normals, unit, null);
 }
 
@@ -38,7 +39,8 @@ export function deformIndexedNormals(lattice: Lattice, positions: Float64Array, 
   // each (vertex, normal) pair takes its vertex's weight
   const w = weights?.weights, pairWeights = w && Float64Array.from(vertex, (v) => w[v]);
   FfdBinding.bind(lattice, at, restNormal, weights && { ...weights, weights: pairWeights }).evaluate(lattice, { positions: new Float64Array(3 * pairs), normals: unit });
-  repairUnitNormals(lattice, at, restNormal, unit, (r) => vertex[r]);
+  const scale = weightScale(positions.length / 3, weights);
+  repairUnitNormals(lattice, at, restNormal, unit, (r) => vertex[r], scale && Float64Array.from(vertex, (v) => scale[v]));
   const count = normals.length / 3;
   const sum = new Float64Array(normals.length);
   /** 1 where some use of the normal turned it. */
@@ -91,10 +93,13 @@ function length3(x: number, y: number, z: number): number {
  * The binding forms cof(J) from J as it is; where J is huge (control points ~1e308 apart, or a
  * 1e-300-thin lattice bent) its cofactors overflow and the "unit" normal comes out 0 or NaN. The
  * direction does not depend on J's scale: such normals are recomputed from J / max|J|. A Jacobian
- * that itself overflows is refused, naming the vertex (vertexOf maps a normal row to it).
+ * that itself overflows is refused, naming the vertex (vertexOf maps a normal row to it). `scale`
+ * (per row: weights × strength, as the binding's): J = I + c·(J₁ − I), J₁ the lattice's own, as
+ * the binding forms it (c·∂D/∂X, the weight locally constant).
  */
 function repairUnitNormals(
   lattice: Lattice, at: Float64Array, rest: Float64Array, unit: Float64Array, vertexOf: (row: number) => number,
+  scale: Float64Array | undefined,
 ): void {
   const cof = new Float64Array(9);
   for (let o = 0; o < unit.length; o += 3) {
@@ -102,6 +107,9 @@ function repairUnitNormals(
     if (squared > 0.5 && squared < 2) continue; // a unit normal: fine
     if (!(length3(rest[o], rest[o + 1], rest[o + 2]) > 0)) continue; // a zero rest normal stays zero
     const J = lattice.jacobian([at[o], at[o + 1], at[o + 2]]);
+    const c = scale ? scale[o / 3] : 1;
+    if (!(c > 0)) continue; // an untouched point: the binding wrote its rest normal
+    if (c !== 1) for (let e = 0; e < 9; e++) J[e] = e % 4 === 0 ? 1 + c * (J[e] - 1) : c * J[e];
     let largest = 0;
     for (let e = 0; e < 9; e++) largest = Math.max(largest, Math.abs(J[e]));
     if (!Number.isFinite(largest)) {
