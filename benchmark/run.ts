@@ -44,6 +44,8 @@ function referenceMs(l: Lattice, positions: Float64Array, points: number): numbe
 }
 
 const rows: Row[] = [];
+/** Drag steps with weights beside the same steps without (issue 18's goal: at most 10 % slower). */
+const paired: string[] = [];
 function record(name: string, points: number, fast: { cpu: number; wall: number }, ref: number, note: string): void {
   const ms = fast.cpu;
   rows.push({ case: name, points, ms, mpoints_per_s: points / ms / 1000, wall_ms: fast.wall, reference_ms: ref, ratio: ref / ms, note });
@@ -92,6 +94,33 @@ for (const n of sizes) {
     const wnormals: DeformTarget = { positions: new Float32Array(3 * n), normals: new Float32Array(3 * n) };
     wb.evaluate(l, wnormals);
     record('drag-normals-weights', n, time(wdrag(wnormals), 10), ref, 'as drag-normals, per-point weights × strength');
+    // the same step with and without weights, alternated so both see the same machine load
+    for (const [what, a, b] of [['positions', drag(pos), wdrag(wpos)], ['normals', drag(withNormals), wdrag(wnormals)]] as const) {
+      const plain: number[] = [], weighted: number[] = [];
+      for (let r = 0; r < 15; r++) { plain.push(time(a, 1).cpu); weighted.push(time(b, 1).cpu); }
+      paired.push(`| drag-${what} | ${String(n).padStart(8)} | ${median(plain).toFixed(2).padStart(9)} | ${median(weighted).toFixed(2).padStart(11)} | ${(median(weighted) / median(plain)).toFixed(3).padStart(7)} |`);
+    }
+  }
+  // a local-support lattice's drag (the moved point's buckets re-evaluated), with and without weights
+  {
+    const l = fitLattice(positions, { counts: [6, 6, 6], basis: 'bspline' });
+    const weights = Float32Array.from({ length: n }, (_, p) => 0.25 + 0.75 * ((p * 2654435761) % 1000) / 1000);
+    const q = l.index(2, 3, 2);
+    let step = 0;
+    const stepOf = (b: FfdBinding, target: DeformTarget) => () => {
+      const p = l.getPoint(q);
+      l.setPoint(q, [p[0] + 0.01 * Math.sin(step), p[1] + 0.01, p[2]]);
+      step++;
+      b.update(l, [q], target);
+    };
+    const plain = FfdBinding.bind(l, positions, normals), weighted = FfdBinding.bind(l, positions, normals, { weights, strength: 0.8 });
+    const a: DeformTarget = { positions: new Float32Array(3 * n), normals: new Float32Array(3 * n) };
+    const c: DeformTarget = { positions: new Float32Array(3 * n), normals: new Float32Array(3 * n) };
+    plain.evaluate(l, a); weighted.evaluate(l, c);
+    const ms: number[][] = [[], []];
+    for (let r = 0; r < 15; r++) { ms[0]!.push(time(stepOf(plain, a), 1).cpu); ms[1]!.push(time(stepOf(weighted, c), 1).cpu); }
+    paired.push(`| drag-bspline-6-normals | ${String(n).padStart(8)} | ${median(ms[0]!).toFixed(2).padStart(9)} | ${median(ms[1]!).toFixed(2).padStart(11)} | ${(median(ms[1]!) / median(ms[0]!)).toFixed(3).padStart(7)} |`);
+    plain.dispose(); weighted.dispose();
   }
   const full = (name: string, basis: BasisKind, count: number, withNormals = false, float64 = false) => {
     const l = fitLattice(positions, { counts: [count, count, count], basis });
@@ -113,6 +142,11 @@ for (const n of sizes) {
   full('full-bernstein-4-f64', 'bernstein', 4, false, true);
   full('full-bspline-10-f64', 'bspline', 10, false, true);
 }
+
+console.log(`\ndrag with weights vs without (median of 15 alternated steps, CPU ms; goal ratio ≤ 1.10)`);
+console.log('| case | points | plain ms | weights ms | ratio |');
+console.log('|------|--------|----------|------------|-------|');
+for (const line of paired) console.log(line);
 
 if (values.json) {
   writeFileSync(values.json, JSON.stringify(rows, null, 2) + '\n');

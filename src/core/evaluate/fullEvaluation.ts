@@ -26,12 +26,12 @@ export function evaluateAll(points: BoundPoints, rows: PointRows, buckets: Point
   for (let e = 0; e < still.length; e++) writeRest(points, still[e], target, !direct, jacobians);
   if (points.globalOnly) {
     loadBlock(K, points, disp, -1, direct);
-    contractRows(K, points, jacobians, target, 0, points.count - still.length, needJ, direct, false, direct);
+    contractRows(K, points, jacobians, target, 0, points.count - still.length, needJ, direct, false, direct, rows.scale);
   } else {
     const b = buckets!;
     for (let g = 0; g < b.bucketCount; g++) {
       const a = b.start[g], z = b.start[g + 1];
-      if (z > a) { loadBlock(K, points, disp, b.order[a], direct); contractRows(K, points, undefined, target, a, z, needJ, direct, gathered, direct); }
+      if (z > a) { loadBlock(K, points, disp, b.order[a], direct); contractRows(K, points, undefined, target, a, z, needJ, direct, gathered, direct, rows.scale); }
     }
   }
   if (direct) {
@@ -39,8 +39,8 @@ export function evaluateAll(points: BoundPoints, rows: PointRows, buckets: Point
     const P32 = K.positions32, n = 3 * points.count;
     target.positions.set(P32.length === n ? P32 : P32.subarray(0, n));
   }
-  // the kernels write X + D; a scaled binding moves each point by c·D instead
-  if (points.scale) scalePositions(points.rest, points.scale, K.pointIndex, 0, points.count - still.length, target.positions);
+  // the kernels write X + D; a scaled binding moves each point by c·D instead (finishHere already did)
+  if (points.scale && direct) scalePositions(points.rest, points.scale, K.pointIndex, 0, points.count - still.length, target.positions);
 }
 
 /**
@@ -59,8 +59,7 @@ export function evaluateRows(points: BoundPoints, rows: PointRows, buckets: Poin
     let z = a + 1;
     while (z < to && cellOf(bases, dims, local, order[z]) === bucket) z++;
     loadBlock(K, points, disp, p0, false);
-    contractRows(K, points, undefined, target, a, z, needJ, false, false, false);
-    if (points.scale) scalePositions(points.rest, points.scale, order, a, z, target.positions);
+    contractRows(K, points, undefined, target, a, z, needJ, false, false, false, rows.scale);
     a = z;
   }
 }
@@ -94,7 +93,7 @@ function loadBlock(K: TensorContractor, points: BoundPoints, disp: Float64Array,
  * (8 points per SIMD iteration instead of 4).
  */
 function contractRows(K: TensorContractor, points: BoundPoints, jacobians: Float32Array | undefined, target: DeformTarget,
-  from: number, to: number, needJ: boolean, direct: boolean, gathered: boolean, f32: boolean): void {
+  from: number, to: number, needJ: boolean, direct: boolean, gathered: boolean, f32: boolean, rowScale: Float64Array | undefined): void {
   const bases = points.field.bases, kinds = points.cubicKinds;
   const mx = bases[0].m, my = bases[1].m, mz = bases[2].m;
   for (let a = from; a < to; a += GROUP_CHUNK) {
@@ -125,14 +124,25 @@ function contractRows(K: TensorContractor, points: BoundPoints, jacobians: Float
     else K.contract(P, mx, my, mz);
     if (gathered) K.finishRows(a, P);
     else if (direct) K.finish(a, P);
-    else finishHere(K, a, P, target.positions);
+    else finishHere(K, a, P, target.positions, rowScale);
     if (needJ) writeDerived(points, K.out, K.stride, K.pointIndex, a, P, jacobians, target);
   }
 }
 
-/** The JS form of the kernel's `finish`, into any target (float64 targets, partial evaluations). */
-function finishHere(K: TensorContractor, from: number, P: number, pos: OutputArray): void {
+/**
+ * The JS form of the kernel's `finish`, into any target (float64 targets, partial evaluations): X + D,
+ * or X + c·D with a binding's scale c per row (here, in row order, rather than a second pass reading
+ * the rest points and c again in scattered order: that made a B-spline drag at 1M 20–55 % slower).
+ */
+function finishHere(K: TensorContractor, from: number, P: number, pos: OutputArray, rowScale: Float64Array | undefined): void {
   const out = K.out, st = K.stride, R = K.pointRest, S = K.pointStride, I = K.pointIndex;
+  if (rowScale) {
+    for (let e = 0; e < P; e++) {
+      const r = from + e, p3 = 3 * I[r], c = rowScale[r];
+      pos[p3] = R[r] + c * out[e]; pos[p3 + 1] = R[S + r] + c * out[st + e]; pos[p3 + 2] = R[2 * S + r] + c * out[2 * st + e];
+    }
+    return;
+  }
   for (let e = 0; e < P; e++) {
     const r = from + e, p3 = 3 * I[r];
     pos[p3] = R[r] + out[e]; pos[p3 + 1] = R[S + r] + out[st + e]; pos[p3 + 2] = R[2 * S + r] + out[2 * st + e];

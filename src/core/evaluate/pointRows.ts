@@ -16,6 +16,7 @@ export const GROUP_CHUNK = 1024;
  */
 export class PointRows {
   private stillPoints = new Int32Array(0);
+  private scaleRows: Float64Array | undefined;
   private loaded = false;
 
   constructor(private kernels: TensorContractor | null) {}
@@ -50,6 +51,8 @@ export class PointRows {
       const p3 = 3 * still[e];
       P32[p3] = rest[p3]; P32[p3 + 1] = rest[p3 + 1]; P32[p3 + 2] = rest[p3 + 2];
     }
+    const scale = points.scale;
+    this.scaleRows = scale && Float64Array.from(order, (p) => scale[p]);
     // for the gather: target i reads rows32 triple map[i]; the still points' triples follow the rows
     const map = K.pointMap, R32 = K.rows32, moved = order.length;
     for (let r = 0; r < moved; r++) map[order[r]] = r;
@@ -60,6 +63,11 @@ export class PointRows {
     }
     this.loaded = true;
     return K;
+  }
+
+  /** A scaled binding's c per row (row order: read in sequence, not scattered), set with the rows. */
+  get scale(): Float64Array | undefined {
+    return this.scaleRows;
   }
 
   /** Points the lattice does not move (in no group), set with the rows. */
