@@ -10,11 +10,13 @@ const SCREENSHOTS = join(resolve(dirname(fileURLToPath(import.meta.url)), '../..
 /**
  * A real three.js scene through the GPU backend: a textured MeshStandardMaterial teapot, bent by a Bernstein
  * lattice, casting a directional light's shadow on a ground plane; the same deformation by the CPU backend
- * must look the same (and the GPU one must differ from the rest shape, shadow included).
+ * must look the same (and the GPU one must differ from the rest shape, shadow included); also with per-vertex
+ * weights × strength on a falloff lattice (the weighted program through three's material and shadow chunks).
  */
 describe.skipIf(gpuBrowserMissing() !== undefined)('GPU backend in a three.js scene (SwiftShader)', () => {
   let gpu: GpuPage;
-  beforeAll(async () => { gpu = await openGpuPage({ width: 960, height: 740 }); }, 120_000);
+  // four rows of panels (the fourth: weights + falloff)
+  beforeAll(async () => { gpu = await openGpuPage({ width: 960, height: 990 }); }, 120_000);
   afterAll(async () => { await gpu?.close(); });
 
   it('draws the CPU backend\'s picture: lighting, texture and shadow follow the deformation', async () => {
@@ -23,7 +25,7 @@ describe.skipIf(gpuBrowserMissing() !== undefined)('GPU backend in a three.js sc
     writeFileSync(join(SCREENSHOTS, 'gpu-backend-scene.png'), await gpu.page.screenshot());
     console.log(JSON.stringify(report));
     expect(gpu.errors).toEqual([]);
-    expect(report.looks.length).toBe(3);
+    expect(report.looks.length).toBe(4); // the fourth: per-vertex weights on a falloff lattice (its shell on the teapot's top)
     for (const look of report.looks) {
       expect(look.gpuVsRest.changed, `${look.name}: the deformation shows`).toBeGreaterThan(0.03);
       expect(look.cpuVsGpu.mean, `${look.name}: mean channel difference CPU vs GPU`).toBeLessThan(0.5);

@@ -44,11 +44,12 @@ function checker(): THREE.DataTexture {
 }
 
 /** A lattice around the teapot, its top bent sideways and its middle pinched: a deformation that shows. */
-function bentLattice(box: THREE.Box3): Lattice {
+function bentLattice(box: THREE.Box3, fade?: number): Lattice {
   const size = box.getSize(new THREE.Vector3()).multiplyScalar(1.1);
   const origin = box.getCenter(new THREE.Vector3()).addScaledVector(size, -0.5);
   const lattice = new Lattice({
     frame: { origin: origin.toArray(), axes: [[size.x, 0, 0], [0, size.y, 0], [0, 0, size.z]] }, counts: [4, 4, 4], basis: 'bernstein',
+    ...(fade ? { outside: 'falloff' as const, falloff: { distance: fade } } : {}),
   });
   for (let q = 0; q < lattice.count; q++) {
     const [i, j, k] = lattice.ijk(q);
@@ -129,13 +130,23 @@ interface Look {
   material(map: THREE.Texture): THREE.Material;
   ownColors?: boolean;
   volumeColors?: boolean;
+  /** Per-vertex weights × strength 0.9 on a falloff lattice around the lower 60 % (the top in the shell). */
+  weighted?: boolean;
 }
 
 const LOOKS: Look[] = [
   { name: 'standard + map', material: (map) => new THREE.MeshStandardMaterial({ map, roughness: 0.55, metalness: 0.1 }) },
   { name: 'phong + vertex colours', material: () => new THREE.MeshPhongMaterial({ vertexColors: true, shininess: 60 }), ownColors: true },
   { name: 'volume colours (det J)', material: () => new THREE.MeshStandardMaterial({ roughness: 0.7 }), volumeColors: true },
+  { name: 'weights + falloff', material: (map) => new THREE.MeshStandardMaterial({ map, roughness: 0.55, metalness: 0.1 }), weighted: true },
 ];
+
+/** Weights across the teapot: 0 on its left quarter (untouched), rising to 1 on the right. */
+function sideWeights(mesh: THREE.Mesh): Float32Array {
+  const pos = mesh.geometry.getAttribute('position');
+  const box = new THREE.Box3().setFromBufferAttribute(pos as THREE.BufferAttribute);
+  return Float32Array.from({ length: pos.count }, (_, i) => Math.min(1, Math.max(0, ((pos.getX(i) - box.min.x) / (box.max.x - box.min.x) - 0.25) / 0.5)));
+}
 
 function paint(mesh: THREE.Mesh): void {
   const pos = mesh.geometry.getAttribute('position');
@@ -198,7 +209,11 @@ export function renderComparison(): SceneReport {
 
   const rest = teapot(map);
   const restPixels = draw(rest);
-  const lattice = bentLattice(new THREE.Box3().setFromObject(rest));
+  const restBox = new THREE.Box3().setFromObject(rest);
+  const lattice = bentLattice(restBox);
+  const lower = restBox.clone();
+  lower.max.y = lower.min.y + 0.6 * (restBox.max.y - restBox.min.y);
+  const fading = bentLattice(lower, 0.5 * (restBox.max.y - restBox.min.y));
   show(restPixels, 'rest');
 
   const looks: LookReport[] = [];
@@ -208,20 +223,23 @@ export function renderComparison(): SceneReport {
     cpuMesh.material = look.material(map); gpuMesh.material = look.material(map);
     if (look.ownColors) { paint(cpuMesh); paint(gpuMesh); }
     const deformer = new ObjectDeformer(cpuMesh, new CpuDeformBackend());
-    deformer.bind(lattice);
+    const l = look.weighted ? fading : lattice;
+    const weights = look.weighted ? { weights: sideWeights(gpuMesh), strength: 0.9 } : undefined;
+    deformer.bind(l);
+    if (weights) { deformer.setWeights(weights.weights); deformer.setWeightStrength(weights.strength); }
     if (look.volumeColors) {
       // the CPU path writes a colour attribute and needs a material that shows vertex colours
       (cpuMesh.material as THREE.MeshStandardMaterial).vertexColors = true;
       deformer.setVolumeColors(true, 0.5);
     }
-    deformer.deform(lattice, true);
+    deformer.deform(l, true);
     const cpuPixels = draw(cpuMesh);
 
     const g = gpuMesh.geometry;
-    const binding = new GpuDeformBackend().bind(lattice, g.getAttribute('position').array as Float32Array, g.getAttribute('normal').array as Float32Array);
+    const binding = new GpuDeformBackend().bind(l, g.getAttribute('position').array as Float32Array, g.getAttribute('normal').array as Float32Array, undefined, weights);
     binding.shader.attach(gpuMesh);
     if (look.volumeColors) binding.shader.setVolumeColors(true, 0.5);
-    binding.sync(lattice, { positions: new Float32Array(0) });
+    binding.sync(l, { positions: new Float32Array(0) });
     const gpuPixels = draw(gpuMesh);
     show(cpuPixels, `CPU: ${look.name}`);
     show(gpuPixels, `GPU: ${look.name}`);
