@@ -13,6 +13,7 @@ import type { SceneModel } from './model/sceneModel.js';
 import type { InfluenceOverlay } from './overlays/influence.js';
 import { LatticeOverlays } from './overlays/latticeOverlays.js';
 import { Overlays } from './overlays/overlays.js';
+import { createPaintRoom } from './paintWiring.js';
 import { showSizes } from './overlays/showSizes.js';
 import { PointEditor } from './pointEdit/pointEditor.js';
 import type { BackendRequest } from './scene/backendChoice.js';
@@ -28,6 +29,7 @@ import type { SelectionGizmo } from './tools/gizmo/gizmo.js';
 import { coupleGizmo } from './tools/gizmo/gizmoEdits.js';
 import { GizmoRoom } from './tools/gizmo/gizmoRoom.js';
 import { Picking } from './tools/pointer/picking.js';
+import type { PaintRoom } from './tools/paint/paintRoom.js';
 import { SurfaceRoom } from './tools/surface/surfaceToolRoom.js';
 import { TransformTools } from './tools/transform/transformTools.js';
 import { volumeText } from './volume/volumeReadout.js';
@@ -78,6 +80,7 @@ export class Editor {
   readonly picking: Picking;
   /** The surface tool (D), pins, the volume readout and preserve volume. */
   readonly surface: SurfaceRoom;
+  readonly paint: PaintRoom; // weight painting: the brush, the heat map, the weights' undo steps
   /** Modal G/R/S, proportional editing, pivot, 3D cursor, locks, numpad views, axis widget. */
   readonly transforms: TransformTools;
   fit: FitSettings = { ...DEFAULT_FIT };
@@ -123,10 +126,10 @@ export class Editor {
       fit: () => this.fit, setFit: (f) => { this.fit = f; }, view: () => this.view,
       capture: () => captureDocument({
         model: this.model, lattice: () => this.lattice, fit: this.fit, shown: this.docs.doc, timeline: this.animation.timeline,
-        pins: this.surface.pins, locksText: () => this.transforms.locksText(),
+        pins: this.surface.pins, locksText: () => this.transforms.locksText(), weights: this.paint.snapshot(),
       }),
-      busy: () => this.points.active || this.gizmo.dragging || this.surface.tool.dragging || this.transforms.modal.active,
-      adoptExtras: (d) => { this.surface.showPins(d.pins); this.transforms.adoptLocks(d.locks); },
+      busy: () => this.points.active || this.gizmo.dragging || this.surface.tool.dragging || this.transforms.modal.active || this.paint.stroking,
+      adoptExtras: (d) => { this.surface.showPins(d.pins); this.transforms.adoptLocks(d.locks); this.paint.adopt(d.weights); },
       resetForNew: () => {
         if (this.gizmos.rest.active) this.gizmos.rest.setActive(false);
         this.viewStyle.apply(); this.surface.showPins([]); this.animation.timeline.clear();
@@ -175,7 +178,7 @@ export class Editor {
       lattice: () => this.lattice,
       dragWeights: (sel) => this.transforms.dragWeights(sel),
       clearPrompt: (prefix) => { if (this.overlays.message.element.textContent?.startsWith(prefix)) this.overlays.message.clear(); },
-      pickingEnabled: () => !this.gizmos.rest.active && this.ready && !this.surface.surfaceMode,
+      pickingEnabled: () => !this.gizmos.rest.active && this.ready && !this.surface.surfaceMode && !this.paint.paintMode,
     }, events);
     this.surface = new SurfaceRoom({
       scene, canvas, camera, model, lattice,
@@ -187,6 +190,7 @@ export class Editor {
       commit: (label) => { this.bound.deformPending(); commit(label); },
       showVolume: (n) => { stats.volume = volumeText(n); stats.render(); },
     }, events);
+    this.paint = createPaintRoom(this); // before the orbit controls and the shortcuts: the brush owns its presses and F
     const orbit = this.viewport.addOrbitControls();
     orbit.addEventListener('end', () => events.emit('settingsChanged')); // the camera is autosaved too
     // before the shortcuts: a running modal transform owns the keys
@@ -232,7 +236,7 @@ export class Editor {
 
   dispose(): void {
     this.keyboard.dispose();
-    this.surface.dispose();
+    this.surface.dispose(); this.paint.dispose();
     this.transforms.dispose();
     this.animation.dispose();
     this.picking.dispose();

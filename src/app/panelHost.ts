@@ -38,6 +38,7 @@ export function createPanelHost(editor: Editor): PanelHost {
     frame: () => editor.framing.frame(),
     toggleHelp: () => editor.overlays.help.toggle(),
     surface: editor.surface,
+    paint: editor.paint,
     transformPanel: () => transformPanelHost(editor.transforms, lattice, () => editor.selection.size > 0, () => {
       events.emit('renderRequested');
       events.emit('changed'); // the gizmo follows a new pivot or orientation

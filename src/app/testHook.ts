@@ -1,5 +1,6 @@
 import { poseAt } from '../core/index.js';
 import type { Editor } from './editor.js';
+import type { BrushSettings } from './tools/paint/brush.js';
 import { projectPoints } from './viewport/project.js';
 
 declare global {
@@ -58,6 +59,21 @@ export interface LatticeworkHook {
   surface(): SurfaceInfo;
   /** A world (= model root) point in page px. */
   worldToScreen(p: [number, number, number]): [number, number];
+  /** Weight painting (test/browser/weightPaint.test.ts): the model's weights (null: none) and the tool. */
+  paint(): PaintInfo;
+  /** Paint mode on/off and brush settings, as the panel sets them. */
+  setPaint(on: boolean, brush?: Partial<BrushSettings>): void;
+}
+
+export interface PaintInfo {
+  mode: boolean;
+  weights: number[] | null;
+  strength: number;
+  invert: boolean;
+  brush: BrushSettings;
+  lastDabMs: number;
+  /** The weights of the document on screen (null: none), as undo and the autosave hold them. */
+  documentWeights: number[] | null;
 }
 
 export interface SurfaceInfo {
@@ -222,5 +238,14 @@ function createTestHook(editor: Editor): LatticeworkHook {
     dragAxes: () => editor.gizmo.dragAxes.axes,
     settle: () => editor.model?.deformer.settle() ?? 0,
     cpuShapeEvaluations: () => editor.model?.deformer.cpuShapeEvaluations ?? 0,
+    paint: () => {
+      const w = editor.model?.weights, d = editor.doc?.weights;
+      return {
+        mode: editor.paint.paintMode, weights: w ? Array.from(w.values) : null, strength: editor.paint.strength,
+        invert: editor.paint.invert, brush: { ...editor.paint.brush }, lastDabMs: editor.paint.lastDabMs,
+        documentWeights: d ? d.chunks.flatMap((c) => Array.from(c)) : null,
+      };
+    },
+    setPaint: (on, brush) => { if (brush) editor.paint.setBrush(brush); editor.paint.setPaintMode(on); },
   };
 }

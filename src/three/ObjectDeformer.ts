@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import type { DeformTarget, Lattice } from '../core/index.js';
+import type { BindWeights, DeformTarget, Lattice } from '../core/index.js';
 import { CpuDeformBackend, type BindHints, type DeformBackend } from './DeformBackend.js';
 import { collectMeshes, ensureFloat32, isIdentity, showOwnColors, type BoundMesh } from './boundMesh.js';
 import { withExportGeometry } from './exportGeometry.js';
@@ -93,11 +93,18 @@ export class ObjectDeformer {
   /**
    * (Re)binds every mesh to this lattice; needed whenever the lattice's frame, counts, bases or outside change.
    * `hints[i]`: work done ahead for mesh i (restPositionArrays order), passed to the backend.
+   * `weights`: per-vertex weights over all meshes (restPositionsInRoot order) with strength and invert,
+   * each mesh bound with its range (a backend that cannot honour them throws).
    */
-  bind(lattice: Lattice, hints?: readonly (BindHints | undefined)[]): void {
+  bind(lattice: Lattice, hints?: readonly (BindHints | undefined)[], weights?: BindWeights): void {
+    let o = 0;
     for (const [i, m] of this.meshes.entries()) {
       m.binding?.dispose();
-      m.binding = this.backend.bind(lattice, m.restPositions, m.restNormals ?? undefined, hints?.[i]);
+      const all = weights?.weights;
+      const part = all && (all instanceof Float32Array || all instanceof Float64Array ? all.subarray(o, o + m.count) : Array.prototype.slice.call(all, o, o + m.count) as number[]);
+      const own = weights && part ? { ...weights, weights: part } : weights;
+      o += m.count;
+      m.binding = this.backend.bind(lattice, m.restPositions, m.restNormals ?? undefined, hints?.[i], own);
       this.writer.attached(m);
     }
     this.writer.bound(lattice);

@@ -1,6 +1,7 @@
 import { StateStore, type SavedState } from './persistence.js';
 import { DEFAULT_FIT, type EditorDocument, type ModelRef } from '../document/document.js';
 import type { PersistedHistory } from '../document/historyCodec.js';
+import { weightsFromRecord } from '../document/weightsDoc.js';
 import type { ImportedModel } from '../document/importedModels.js';
 import { toolSettingsFrom, toolSettingsRecord, type ToolSettings } from '../tools/toolSettings.js';
 import type { CameraState } from '../viewport/viewport.js';
@@ -39,6 +40,7 @@ export function toSavedState(doc: EditorDocument, view: ViewSettings, extras: Sa
     ...(extras.camera ? { camera: { ...extras.camera } } : {}),
     ...(extras.imported ? { imported: extras.imported.map((m) => ({ name: m.name, bytes: m.bytes })) } : {}),
     ...(doc.animation !== undefined ? { animation: doc.animation } : {}),
+    ...(doc.weights ? { weights: doc.weights } : {}),
   };
 }
 
@@ -50,6 +52,7 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
   const model: ModelRef = state.model.kind === 'builtin'
     ? (detail ? { kind: 'builtin', name: state.model.name, detail } : { kind: 'builtin', name: state.model.name })
     : { kind: 'file', name: state.model.name, bytes: state.model.bytes };
+  const weights = weightsFromRecord(state.weights);
   const pins = Array.isArray(s.pins) && s.pins.every((v) => typeof v === 'number' && Number.isFinite(v)) && s.pins.length % 3 === 0
     ? { pins: s.pins as number[] } : {};
   return {
@@ -65,6 +68,7 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
       ...(typeof s.locks === 'string' && s.locks ? { locks: s.locks } : {}),
       // saved before the timeline existed: no animation
       ...(typeof state.animation === 'string' ? { animation: state.animation } : {}),
+      ...(weights ? { weights } : {}),
     },
     view: (typeof s.view === 'object' && s.view !== null ? s.view : {}) as Partial<ViewSettings>,
     ...(state.history ? { history: state.history } : {}),

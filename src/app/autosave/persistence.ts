@@ -18,6 +18,8 @@ export interface SavedState {
   imported?: { name: string; bytes: ArrayBuffer }[];
   /** The timeline's animation file text; absent in states saved before the timeline (still valid). */
   animation?: string;
+  /** Per-vertex weights (document/weightsDoc.ts: chunks of Float32Array); absent: none (or saved before them). */
+  weights?: unknown;
 }
 
 const DB_NAME = 'latticework';

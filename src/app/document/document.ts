@@ -1,3 +1,5 @@
+import { sameWeights, type WeightsDoc } from './weightsDoc.js';
+
 /**
  * The editor's one serializable document: everything an undo step can change. The live three.js scene is
  * derived from it; history stores snapshots of it; autosave writes it (plus view settings) to IndexedDB.
@@ -30,6 +32,8 @@ export interface EditorDocument {
    * the first key. Optional so documents and autosaves from before the timeline still load.
    */
   animation?: string;
+  /** Per-vertex weights, strength and invert (weightsDoc.ts); absent: every vertex moves fully. */
+  weights?: WeightsDoc;
 }
 
 export const DEFAULT_MODEL: ModelRef = { kind: 'builtin', name: 'teapot' };
@@ -49,7 +53,7 @@ export function sameModel(a: ModelRef, b: ModelRef): boolean {
 export function sameDocument(a: EditorDocument, b: EditorDocument): boolean {
   return a.lattice === b.lattice && a.subdivision === b.subdivision && sameModel(a.model, b.model)
     && a.fit.oriented === b.fit.oriented && a.fit.padding === b.fit.padding && samePins(a.pins, b.pins)
-    && (a.locks ?? '') === (b.locks ?? '') && a.animation === b.animation;
+    && (a.locks ?? '') === (b.locks ?? '') && a.animation === b.animation && sameWeights(a.weights, b.weights);
 }
 
 export function samePins(a: readonly number[] | undefined, b: readonly number[] | undefined): boolean {

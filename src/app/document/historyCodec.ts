@@ -1,5 +1,6 @@
 import type { HistoryStep } from './history.js';
 import type { EditorDocument, FitSettings, ModelRef } from './document.js';
+import { weightsFromRecord, type WeightsDoc } from './weightsDoc.js';
 
 /**
  * The undo history as the autosave stores it: every document of every step as a diff against the one
@@ -29,6 +30,11 @@ export interface DocumentPatch {
   subdivision: number;
   fit: FitSettings;
   lattice: LatticePatch;
+  /**
+   * The step's weights as they are: their chunks are the documents' own Float32Arrays, shared between
+   * steps, which structured clone stores once per record (absent: none).
+   */
+  weights?: WeightsDoc;
 }
 
 /** Whole text, or [line index, line text] pairs to change in the previous document's lattice. */
@@ -79,7 +85,9 @@ export class HistoryCodec {
   /** Keeps the newest `done` steps that fit `budget` characters of lattice text (all `undone` steps first). */
   encode(current: EditorDocument, steps: Steps, budget = HISTORY_BUDGET_CHARS): PersistedHistory {
     let prev = current;
-    const patch = (d: EditorDocument, lattice: LatticePatch): DocumentPatch => ({ model: d.model, subdivision: d.subdivision, fit: { ...d.fit }, lattice });
+    const patch = (d: EditorDocument, lattice: LatticePatch): DocumentPatch => ({
+      model: d.model, subdivision: d.subdivision, fit: { ...d.fit }, lattice, ...(d.weights ? { weights: d.weights } : {}),
+    });
     const undone: PersistedStep[] = [];
     let used = 0;
     for (let i = steps.undone.length - 1; i >= 0; i--) {
@@ -111,7 +119,8 @@ export class HistoryCodec {
       if (typeof p?.model?.name !== 'string' || typeof p.subdivision !== 'number' || typeof p.fit?.padding !== 'number') {
         throw new TypeError('history: a step is missing its model, subdivision or fit');
       }
-      return { model: p.model, subdivision: p.subdivision, fit: { ...p.fit }, lattice: applyLatticePatch(base, p.lattice) };
+      const weights = weightsFromRecord(p.weights);
+      return { model: p.model, subdivision: p.subdivision, fit: { ...p.fit }, lattice: applyLatticePatch(base, p.lattice), ...(weights ? { weights } : {}) };
     };
     let prev = current;
     const undone: HistoryStep<EditorDocument>[] = [];

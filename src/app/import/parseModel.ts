@@ -11,6 +11,7 @@ import { FfdError } from '../../core/index.js';
 import { meshFormatOf, SURFACE_EXTENSIONS, SURFACE_FORMATS, type MeshFormat } from '../../io/meshFormat.js';
 import { parsePlyHeader } from '../../io/plyHeader.js';
 import { describe, ModelImportError } from './modelImportError.js';
+import { WEIGHT_ATTRIBUTE } from '../weights/weightAttribute.js';
 
 /** What the editor imports: src/io's surface formats, the list `ffd` uses too (without the dots). */
 export const IMPORT_EXTENSIONS: readonly string[] = SURFACE_EXTENSIONS.map((e) => e.slice(1));
@@ -119,8 +120,12 @@ async function parseByExtension(fileName: string, extension: ImportExtension, by
       // src/io's header check first (the one `ffd` runs): counts the body cannot hold fail with its message
       // ("element vertex declares 2147483648 records, which need at least ... bytes"), where PLYLoader
       // would read past the end ("Offset is outside the bounds of the DataView") or allocate for them
-      parsePlyHeader(new Uint8Array(bytes));
-      const geometry = new PLYLoader().parse(bytes);
+      const header = parsePlyHeader(new Uint8Array(bytes));
+      const loader = new PLYLoader();
+      // a `weight` vertex property becomes the weights' attribute (PLYLoader would fill a missing one with NaN)
+      const vertex = header.elements.find((e) => e.name === 'vertex');
+      if (vertex?.properties.some((q) => q.name === 'weight' && !q.countType)) loader.setCustomPropertyNameMapping({ [WEIGHT_ATTRIBUTE]: ['weight'] });
+      const geometry = loader.parse(bytes);
       // PLYLoader only sets an index when the file has faces: without one it is a point cloud.
       if (!geometry.index && (geometry.getAttribute('position')?.count ?? 0) > 0) {
         geometry.dispose();

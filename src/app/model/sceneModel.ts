@@ -1,6 +1,7 @@
 import * as THREE from 'three';
 import type { ObjectDeformer } from '../../three/ObjectDeformer.js';
 import type { ModelRef } from '../document/document.js';
+import type { ModelWeights } from '../weights/modelWeights.js';
 
 /**
  * A model in the scene: `root` is an identity-transform group (the model root space the lattice lives in);
@@ -15,6 +16,8 @@ export interface SceneModel {
   materials: Map<THREE.Mesh, THREE.Material | THREE.Material[]>;
   subdivision: number;
   deformer: ObjectDeformer;
+  /** Per-vertex weights (imported or painted) the deformer binds with; absent: every vertex moves fully. */
+  weights?: ModelWeights;
 }
 
 export function disposeSceneModel(model: SceneModel): void {

@@ -8,6 +8,7 @@ import { applySubdivision, disposePrepared, swapInSubdivision, type PreparedSubd
 import { settleOffThread } from '../jobs/settleOffThread.js';
 import { PendingChanges } from '../pointEdit/pendingChanges.js';
 import { PREPARE_IN_WORKER_VERTICES, prepareInWorker } from './prepare/prepareInWorker.js';
+import { bindWithWeights, WEIGHTS_REFUSED } from '../weights/bindWeighted.js';
 
 
 /**
@@ -54,14 +55,30 @@ export class BoundModel {
     this.current = lattice;
     this.events.emit('modelInstalled');
     this.deformAll();
+    this.sayIfRefused();
   }
 
   /** Binds the model to `lattice` (another structure, or a new deformer after subdivision) and evaluates. */
   rebind(lattice: Lattice): void {
     this.current = lattice;
-    this.scenemodel?.deformer.bind(lattice);
+    const model = this.scenemodel;
+    if (model) bindWithWeights(model.deformer, model.weights, lattice);
     this.events.emit('modelInstalled');
     this.deformAll();
+    this.sayIfRefused();
+  }
+
+  /** The model's weights changed (a stroke, undo, strength): binds them in and evaluates, same lattice. */
+  rebindWeights(): void {
+    const model = this.scenemodel;
+    if (!model || !this.current) return;
+    bindWithWeights(model.deformer, model.weights, this.current);
+    this.deformAll();
+    this.sayIfRefused();
+  }
+
+  private sayIfRefused(): void {
+    if (this.scenemodel?.weights?.refused) this.events.emit('warning', WEIGHTS_REFUSED);
   }
 
   /**
@@ -86,7 +103,7 @@ export class BoundModel {
       throw error;
     }
     swapInSubdivision(model, prepared);
-    model.deformer.bind(this.lattice, hints);
+    bindWithWeights(model.deformer, model.weights, this.lattice, hints);
     this.events.emit('modelInstalled');
     this.deformAll();
     // started in this task, so a reader that can wait (the volume readout) sees it running

@@ -12,6 +12,9 @@ import { yieldToBrowser } from '../jobs/pause.js';
 import { settleOffThread } from '../jobs/settleOffThread.js';
 import { disposeSceneModel, type SceneModel } from '../model/sceneModel.js';
 import { PREPARE_IN_WORKER_VERTICES, prepareInWorker } from './prepare/prepareInWorker.js';
+import { bindWithWeights } from '../weights/bindWeighted.js';
+import { ModelWeights } from '../weights/modelWeights.js';
+import { importedWeights } from '../weights/weightAttribute.js';
 
 // Loading a model: its content (built-in or a file), the SceneModel around it, subdivision, the lattice
 // fit and the bind (prepareSceneModel). The type itself and its dispose are model/sceneModel.ts.
@@ -48,6 +51,9 @@ export function createSceneModel(ref: ModelRef, content: THREE.Object3D, subdivi
   });
   const materials = new Map(meshes.map((m) => [m, m.material] as const));
   const model: SceneModel = { ref, root, content, sources, materials, subdivision: 0, deformer: null as unknown as ObjectDeformer };
+  // a file's weights (glTF _WEIGHT, PLY weight) are the model's from the start
+  const imported = importedWeights(content);
+  if (imported) model.weights = new ModelWeights(imported);
   model.deformer = applySubdivision(model, subdivision, backend);
   return model;
 }
@@ -182,12 +188,12 @@ export async function prepareSceneModel(
       lattice = prepared.lattice;
       status(`Binding ${vertices} vertices…`, 0.9);
       await step();
-      model.deformer.bind(lattice, prepared.hints);
+      bindWithWeights(model.deformer, model.weights, lattice, prepared.hints);
     } else {
       lattice = latticeText !== null ? parseLattice(latticeText) : fitLattice(model.deformer.restPositionsInRoot(), fitOptions);
       status(`Binding ${vertices} vertices…`, 0.9);
       await step();
-      model.deformer.bind(lattice);
+      bindWithWeights(model.deformer, model.weights, lattice);
     }
     await step();
     // the GPU backend's CPU shape (grid, volume, exports read it) on workers rather than at the first read here

@@ -3,6 +3,7 @@ import type { SceneModel } from '../model/sceneModel.js';
 import type { PinSet } from '../pins/pinSet.js';
 import type { Timeline } from '../timeline/timeline.js';
 import { sameModel, type EditorDocument, type FitSettings } from '../document/document.js';
+import type { WeightsDoc } from '../document/weightsDoc.js';
 
 /** What one document snapshot is read from. */
 export interface CaptureSources {
@@ -14,6 +15,8 @@ export interface CaptureSources {
   timeline: Pick<Timeline, 'clear' | 'follow' | 'documentText'>;
   pins: Pick<PinSet, 'count' | 'toArray'>;
   locksText: () => string;
+  /** The model's weights as a snapshot (undefined: none). */
+  weights?: WeightsDoc;
 }
 
 /** The live state as an EditorDocument: model ref, lattice text, subdivision, fit, pins, locks, animation. */
@@ -29,6 +32,6 @@ export function captureDocument(s: CaptureSources): EditorDocument {
   const locks = s.locksText();
   return {
     model: model.ref, lattice: stringifyLattice(lattice), subdivision: model.subdivision, fit: { ...s.fit },
-    ...pins, ...(locks ? { locks } : {}), ...(animation !== undefined ? { animation } : {}),
+    ...pins, ...(locks ? { locks } : {}), ...(animation !== undefined ? { animation } : {}), ...(s.weights ? { weights: s.weights } : {}),
   };
 }

@@ -6,6 +6,8 @@ import { KEY_LABELS } from '../keyboard/keyLabels.js';
 import type { Axis } from '../shared/latticeEdits.js';
 import { addSurfaceFolder } from '../tools/surface/surfaceToolPanel.js';
 import type { SurfacePanelHost } from '../tools/surface/surfaceToolRoom.js';
+import { addPaintFolder } from '../tools/paint/paintPanel.js';
+import type { PaintPanelHost } from '../tools/paint/paintRoom.js';
 import { addTransformFolder, type TransformPanelHost } from '../tools/transform/transformPanel.js';
 import { BACKEND_NAMES, type BackendName } from '../scene/backendChoice.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
@@ -59,6 +61,8 @@ export interface PanelHost {
   toggleHelp(): void;
   /** The surface tool's folder. */
   readonly surface: SurfacePanelHost;
+  /** The weight paint tool's folder. */
+  readonly paint: PaintPanelHost;
   /** The Transform folder's host (proportional editing, pivot, locks). */
   transformPanel?(): TransformPanelHost;
   setBackend(name: BackendName): void;
@@ -96,6 +100,7 @@ export class Panel {
   private modelListKey = '';
   private readonly cue: { update(): void } | null;
   private readonly refreshSurface: () => void;
+  private readonly refreshPaint: () => void;
 
   private readonly onModelPick = (v: string) => this.host.pickModel(v);
 
@@ -151,6 +156,7 @@ export class Panel {
 
     // the labels that name a key come from the keymap (keyboard/keyLabels.ts), which the tool folders do not import
     this.refreshSurface = addSurfaceFolder(gui, host.surface, { surfaceTool: KEY_LABELS.surfaceTool.label });
+    this.refreshPaint = addPaintFolder(gui, host.paint);
 
     const tp = host.transformPanel?.();
     if (tp) {
@@ -220,6 +226,7 @@ export class Panel {
       backend: e.backend,
     });
     this.refreshSurface();
+    this.refreshPaint();
     this.refreshTransform();
     for (const ctl of this.gui.controllersRecursive()) ctl.updateDisplay();
     for (const ctl of this.coords) {

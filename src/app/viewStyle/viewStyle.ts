@@ -3,6 +3,7 @@ import type { Lattice } from '../../core/index.js';
 import type { EvaluationPointsHelper } from '../../three/EvaluationPointsHelper.js';
 import type { LatticeHelper } from '../../three/LatticeHelper.js';
 import type { SceneModel } from '../model/sceneModel.js';
+import { createHeatMaterial } from '../weights/heatMaterial.js';
 import { DEFAULT_VIEW, VOLUME_COLOR_RANGE, type ViewSettings } from './viewSettings.js';
 
 /** The material settings the view overrides, as the model brought them. */
@@ -23,7 +24,10 @@ export class ViewStyle {
   readonly settings: ViewSettings = { ...DEFAULT_VIEW };
   private readonly helpers: StyledHelpers;
   private readonly volumeMaterial = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.6, metalness: 0, side: THREE.DoubleSide });
+  private readonly heatMaterial = createHeatMaterial();
   private readonly looks = new WeakMap<THREE.Material, MaterialLook>();
+  /** Weight paint mode: the model shows its weights as a heat map (in place of its materials and volume colours). */
+  heat = false;
 
   constructor(helpers: StyledHelpers) {
     this.helpers = helpers;
@@ -47,10 +51,11 @@ export class ViewStyle {
         mat.depthWrite = v.opacity < 1 ? false : own.depthWrite;
       };
       touch(this.volumeMaterial, this.volumeMaterial);
+      touch(this.heatMaterial, this.heatMaterial);
       for (const [mesh, original] of model.materials) {
         const sources = Array.isArray(original) ? original : [original];
         for (const m of sources) touch(m, m);
-        const source = v.volumeColors ? this.volumeMaterial : original;
+        const source = this.heat ? this.heatMaterial : v.volumeColors ? this.volumeMaterial : original;
         const shown = model.deformer.materialFor(mesh, source);
         if (shown !== source) {
           const from = Array.isArray(source) ? source : [source];
@@ -92,6 +97,7 @@ export class ViewStyle {
 
   dispose(): void {
     this.volumeMaterial.dispose();
+    this.heatMaterial.dispose();
   }
 
   /** A material's own opacity/transparency/wireframe, as it came with the model (exports read it). */

@@ -34,6 +34,13 @@ export class ViewSwitch {
     this.events.emit('renderRequested');
   }
 
+  /** Weight paint mode's heat map on or off (not a saved setting: the mode itself is not saved). */
+  setHeat(on: boolean): void {
+    if (this.style.heat === on) return;
+    this.style.heat = on;
+    this.apply();
+  }
+
   /** Changes view settings; emits `committed` (the autosave keeps them, the panel shows them). */
   set(changes: Partial<ViewSettings>): void {
     const colorsBefore = this.settings.volumeColors;

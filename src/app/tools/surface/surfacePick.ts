@@ -24,6 +24,10 @@ export class SurfacePicker {
   private dirty = true;
   private readonly tri = new THREE.Triangle();
   private readonly bary = new THREE.Vector3();
+  private readonly sphere = new THREE.Sphere();
+  /** verticesNear: the query each vertex was last seen by (so a vertex of six triangles is visited once). */
+  private stamp: Uint32Array | null = null;
+  private mark = 0;
 
   /** `deformed()` reads the deformed positions (root space, same vertex order as `mesh.rest`). */
   constructor(mesh: ModelTriangles, private readonly deformed: () => Float32Array) {
@@ -65,6 +69,36 @@ export class SurfacePicker {
     const rest: Vec3 = [0, 0, 0];
     for (let k = 0; k < 3; k++) rest[k] = u * r[3 * a + k]! + v * r[3 * b + k]! + w * r[3 * c + k]!;
     return { deformed: [hit.point.x, hit.point.y, hit.point.z], rest };
+  }
+
+  /**
+   * Every vertex of the deformed surface within `radius` of `center` (root space), once each, with its
+   * distance: a shapecast down the BVH (the weight brush's query; the cost follows what the sphere covers,
+   * not the model).
+   */
+  verticesNear(center: THREE.Vector3, radius: number, visit: (vertex: number, distance: number) => void): void {
+    if (this.refresh()) this.bvh.refit();
+    const p = this.positions.array as Float32Array;
+    const index = this.geometry.index!.array as Uint32Array;
+    const stamp = (this.stamp ??= new Uint32Array(this.positions.count));
+    if (this.mark === 0xffffffff) { stamp.fill(0); this.mark = 0; }
+    const mark = ++this.mark;
+    this.sphere.set(center, radius);
+    const r2 = radius * radius, cx = center.x, cy = center.y, cz = center.z;
+    this.bvh.shapecast({
+      intersectsBounds: (box) => this.sphere.intersectsBox(box),
+      intersectsRange: (offset, count) => {
+        for (let e = 3 * offset; e < 3 * (offset + count); e++) {
+          const v = index[e]!;
+          if (stamp[v] === mark) continue;
+          stamp[v] = mark;
+          const dx = p[3 * v]! - cx, dy = p[3 * v + 1]! - cy, dz = p[3 * v + 2]! - cz;
+          const d2 = dx * dx + dy * dy + dz * dz;
+          if (d2 <= r2) visit(v, Math.sqrt(d2));
+        }
+        return false;
+      },
+    });
   }
 
   dispose(): void {

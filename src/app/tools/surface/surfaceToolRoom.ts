@@ -111,6 +111,8 @@ export class SurfaceRoom implements SurfacePanelHost {
   get settings(): Readonly<SurfaceSettings> { return this.tool.settings; }
   get pinCount(): number { return this.pins.count; }
   get closed(): boolean { return this.readout.isClosed; }
+  /** The model's triangles (the deformer's vertex order), for the weight brush's neighbours. */
+  get triangles(): ModelTriangles | null { return this.mesh; }
 
   setSurfaceMode(on: boolean): void {
     if (on === this.mode) return;
@@ -222,8 +224,8 @@ export class SurfaceRoom implements SurfacePanelHost {
     }
   }
 
-  /** The BVH, built on the first pick (about a second at 1M vertices: only for users of the tool). */
-  private pickerNow(): SurfacePicker | null {
+  /** The BVH, built on the first pick (about a second at 1M vertices: only for users of the tool or the brush). */
+  pickerNow(): SurfacePicker | null {
     const model = this.host.model();
     if (!this.picker && this.mesh && model) {
       const deformer = model.deformer;

@@ -48,4 +48,25 @@ describe('SurfacePicker', () => {
     expect(picker.pick(ray)!.deformed[2]).toBeCloseTo(2, 2);
     picker.dispose();
   });
+
+  it('verticesNear finds exactly the vertices a brute-force scan of the deformed positions finds, once each', () => {
+    const mesh = sphere();
+    const used = new Set(mesh.index); // the sphere's pole rows leave some vertices in no triangle: never painted
+    const deformed = mesh.rest.map((v, i) => (i % 3 === 0 ? 2 * v : v));
+    const picker = new SurfacePicker(mesh, () => deformed);
+    fc.assert(fc.property(fc.double({ min: -2, max: 2, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }),
+      fc.double({ min: 0.01, max: 1.5, noNaN: true }), (x, y, r) => {
+        const c = new THREE.Vector3(x, y, 0.5);
+        const got = new Map<number, number>();
+        picker.verticesNear(c, r, (v, d) => { expect(got.has(v)).toBe(false); got.set(v, d); });
+        const want = new Map<number, number>();
+        for (let v = 0; v < mesh.vertexCount; v++) {
+          const d = Math.hypot(deformed[3 * v]! - c.x, deformed[3 * v + 1]! - c.y, deformed[3 * v + 2]! - c.z);
+          if (d <= r && used.has(v)) want.set(v, d);
+        }
+        expect([...got.keys()].sort((a, b) => a - b)).toEqual([...want.keys()].sort((a, b) => a - b));
+        for (const [v, d] of want) expect(got.get(v)).toBeCloseTo(d, 5);
+      }), { numRuns: 60 });
+    picker.dispose();
+  });
 });
