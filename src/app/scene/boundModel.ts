@@ -73,6 +73,7 @@ export class BoundModel {
     const model = this.scenemodel;
     if (!model || !this.current) return;
     bindWithWeights(model.deformer, model.weights, this.current);
+    this.events.emit('modelInstalled'); // a shader backend's bind puts its own materials on: the view styles them again
     this.deformAll();
     this.sayIfRefused();
   }

@@ -92,7 +92,7 @@ export class PaintTool {
   private move(e: PointerEvent): void {
     this.pointer = this.local(e);
     if (this.resize) {
-      this.host.brush.radius = Math.max(2, Math.min(500, Math.hypot(this.pointer.x - this.resize.cx, this.pointer.y - this.resize.cy)));
+      this.host.brush.radius = Math.round(Math.max(2, Math.min(500, Math.hypot(this.pointer.x - this.resize.cx, this.pointer.y - this.resize.cy))));
     } else if (this.painting) {
       const from = this.last!, to = this.pointer;
       const steps = Math.min(MAX_STEPS, Math.ceil(Math.hypot(to.x - from.x, to.y - from.y) / (SPACING * this.host.brush.radius)));
