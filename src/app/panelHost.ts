@@ -8,6 +8,12 @@ import type { PanelHost, PanelState } from './ui/panel.js';
 export function createPanelHost(editor: Editor): PanelHost {
   const { session, structure, events } = editor;
   const lattice = () => editor.bound.latticeOrNull;
+  // the shell stays a moment after the slider is let go, then fades out of the view
+  const showShellAWhile = (distance: number | undefined) => {
+    const l = lattice();
+    if (l?.falloff) editor.helpers.shell.show(l, distance ?? l.falloff.distance, 700);
+    events.emit('renderRequested');
+  };
   return {
     state: (): PanelState => {
       const model = editor.model;
@@ -28,6 +34,8 @@ export function createPanelHost(editor: Editor): PanelHost {
     setBasis: (axis, basis) => structure.setBasis(axis, basis),
     useLocalBasis: () => useLocalBasis(structure, () => editor.lattice.counts),
     setOutside: (outside) => structure.setOutside(outside),
+    setFalloff: (changes) => { structure.setFalloff(changes); showShellAWhile(changes.distance); },
+    previewFalloff: (distance) => { const l = lattice(); if (l) editor.helpers.shell.show(l, distance); events.emit('renderRequested'); },
     resetLattice: () => structure.reset(),
     refit: (fit = {}) => structure.refit(fit),
     setRestEdit: (on) => editor.gizmos.rest.setActive(on),

@@ -61,6 +61,8 @@ export interface LatticeworkHook {
   worldToScreen(p: [number, number, number]): [number, number];
   /** Weight painting (test/browser/weightPaint.test.ts): the model's weights (null: none) and the tool. */
   paint(): PaintInfo;
+  /** Whether the outside falloff's shell is drawn, and its corners' extent (min xyz, max xyz). */
+  falloffShell(): { visible: boolean; box: number[] };
   /** Paint mode on/off and brush settings, as the panel sets them. */
   setPaint(on: boolean, brush?: Partial<BrushSettings>): void;
 }
@@ -245,6 +247,13 @@ function createTestHook(editor: Editor): LatticeworkHook {
         invert: editor.paint.invert, brush: { ...editor.paint.brush }, lastDabMs: editor.paint.lastDabMs,
         documentWeights: d ? d.chunks.flatMap((c) => Array.from(c)) : null,
       };
+    },
+    falloffShell: () => {
+      const s = editor.helpers.shell;
+      const p = s.geometry.getAttribute('position').array as Float32Array;
+      const box = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];
+      for (let i = 0; i < p.length; i++) { box[i % 3] = Math.min(box[i % 3]!, p[i]!); box[3 + (i % 3)] = Math.max(box[3 + (i % 3)]!, p[i]!); }
+      return { visible: s.visible, box };
     },
     setPaint: (on, brush) => { if (brush) editor.paint.setBrush(brush); editor.paint.setPaintMode(on); },
   };

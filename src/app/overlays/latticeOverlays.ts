@@ -4,6 +4,7 @@ import { EvaluationPointsHelper } from '../../three/EvaluationPointsHelper.js';
 import { LatticeHelper } from '../../three/LatticeHelper.js';
 import type { EditorEventHub } from '../events/editorEvents.js';
 import type { SceneModel } from '../model/sceneModel.js';
+import { FalloffShell } from './falloffShell.js';
 import { InfluenceOverlay } from './influence.js';
 import type { StatsOverlay } from './stats.js';
 
@@ -29,6 +30,8 @@ export class LatticeOverlays {
   readonly evalPoints = new EvaluationPointsHelper(16);
   /** Hovering a point shows the vertices it moves. */
   readonly influence: InfluenceOverlay;
+  /** The outside falloff's reach, while its slider moves. */
+  readonly shell = new FalloffShell();
 
   constructor(scene: THREE.Object3D, private readonly host: LatticeOverlaysHost, private readonly stats: StatsOverlay, events: EditorEventHub) {
     this.evalPoints.visible = false;
@@ -36,7 +39,8 @@ export class LatticeOverlays {
       rest: () => host.model()?.deformer.restPositionsInRoot() ?? null,
       deformed: () => host.model()?.deformer.deformedPositionsInRoot() ?? null,
     });
-    scene.add(this.lattice, this.evalPoints, this.influence);
+    scene.add(this.lattice, this.evalPoints, this.influence, this.shell);
+    this.shell.onHidden = () => events.emit('renderRequested');
     events.on('deformed', ({ lattice, result }) => {
       if (result && result.changed !== 0) {
         // nothing moved shows ~0 ms; keep the last real update
@@ -66,5 +70,6 @@ export class LatticeOverlays {
     this.lattice.dispose();
     this.evalPoints.dispose();
     this.influence.dispose();
+    this.shell.dispose();
   }
 }

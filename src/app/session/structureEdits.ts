@@ -1,4 +1,4 @@
-import { fitLattice, parseLatticeFile, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../../core/index.js';
+import { fitLattice, parseLatticeFile, type BasisKind, type Lattice, type OutsideFalloff, type OutsideMode, type Vec3 } from '../../core/index.js';
 import { errorText } from '../shared/errorText.js';
 import { changeBasis, changeOutside, changeResolution, resetLattice, type Axis } from '../shared/latticeEdits.js';
 import { EDITOR_MAX_COUNT, type FitSettings } from '../document/document.js';
@@ -51,6 +51,16 @@ export class StructureEdits {
   setOutside(outside: OutsideMode): void {
     if (this.host.lattice().outside === outside) return;
     void this.replace('Outside mode', () => changeOutside(this.host.lattice(), outside));
+  }
+
+  /** The falloff outside mode's distance or curve (only while the lattice is in that mode). */
+  setFalloff(changes: Partial<OutsideFalloff>): void {
+    const f = this.host.lattice().falloff;
+    if (!f || ((changes.distance ?? f.distance) === f.distance && (changes.curve ?? f.curve) === f.curve)) return;
+    void this.replace('Outside falloff', () => {
+      const l = this.host.lattice();
+      return l.with({ falloff: { ...l.falloff!, ...changes } });
+    });
   }
 
   reset(): void {

@@ -121,7 +121,25 @@ export function changeBasis(lattice: Lattice, basis: BasisKind, axis: Axis | 'al
 }
 
 export function changeOutside(lattice: Lattice, outside: OutsideMode): Lattice {
-  return lattice.with({ outside });
+  if (outside !== 'falloff' || lattice.falloff) return lattice.with({ outside });
+  return lattice.with({ outside, falloff: { distance: defaultFalloffDistance(lattice), curve: 'smooth' } });
+}
+
+/** The falloff distance a lattice switched to outside 'falloff' starts with: a quarter of its shortest edge. */
+export function defaultFalloffDistance(lattice: Lattice): number {
+  const edge = Math.min(...lattice.frame.axes.map((a) => Math.hypot(a[0], a[1], a[2])));
+  return 0.25 * edge;
+}
+
+/** The box of `lattice` grown by `distance` along each axis (the falloff shell): origin and edge vectors. */
+export function grownFrame(lattice: Lattice, distance: number): { origin: Vec3; axes: [Vec3, Vec3, Vec3] } {
+  const axes = lattice.frame.axes.map((a) => {
+    const k = 2 * distance / Math.hypot(a[0], a[1], a[2]);
+    return [a[0] * (1 + k), a[1] * (1 + k), a[2] * (1 + k)] as Vec3;
+  }) as [Vec3, Vec3, Vec3];
+  const origin = [...lattice.frame.origin] as Vec3;
+  lattice.frame.axes.forEach((a, i) => { for (let c = 0; c < 3; c++) origin[c]! -= (axes[i]![c]! - a[c]!) / 2; });
+  return { origin, axes };
 }
 
 /** A copy with every point back on the regular rest grid. */

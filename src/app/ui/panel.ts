@@ -1,5 +1,7 @@
 import GUI, { type Controller } from 'lil-gui';
-import { BASIS_KINDS, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../../core/index.js';
+import {
+  BASIS_KINDS, OUTSIDE_FALLOFF_CURVES, OUTSIDE_MODES, type BasisKind, type Lattice, type OutsideFalloff, type OutsideFalloffCurve, type OutsideMode, type Vec3,
+} from '../../core/index.js';
 import { BUILTIN_MODELS } from '../assets/builtinModels.js';
 import type { FitSettings } from '../document/document.js';
 import { KEY_LABELS } from '../keyboard/keyLabels.js';
@@ -50,6 +52,10 @@ export interface PanelHost {
   /** B-spline on every axis with enough points for local control to show. */
   useLocalBasis(): void;
   setOutside(outside: OutsideMode): void;
+  /** The falloff outside mode's distance (world units) or curve: one undo step each. */
+  setFalloff(changes: Partial<OutsideFalloff>): void;
+  /** The distance slider is moving: the falloff shell shows at `distance` (no edit yet). */
+  previewFalloff(distance: number): void;
   resetLattice(): void;
   refit(fit?: Partial<FitSettings>): void;
   setRestEdit(on: boolean): void;
@@ -89,7 +95,7 @@ export class Panel {
     model: 'teapot', subdivision: 0,
     nx: 4, ny: 4, nz: 4,
     basisX: 'bernstein' as BasisKind, basisY: 'bernstein' as BasisKind, basisZ: 'bernstein' as BasisKind,
-    outside: 'keep' as OutsideMode, oriented: false, padding: 0.05, restEdit: false,
+    outside: 'keep' as OutsideMode, falloffDistance: 0.1, falloffCurve: 'smooth' as OutsideFalloffCurve, oriented: false, padding: 0.05, restEdit: false,
     x: 0, y: 0, z: 0, mirror: false, mirrorAxis: 'x' as 'x' | 'y' | 'z', boxMode: false,
     wireframe: false, opacity: 1, volumeColors: false, evalPoints: false, evalSpans: 16, restGhost: false,
     latticeLines: true, pointSize: 11, backend: 'gpu' as BackendName,
@@ -101,6 +107,8 @@ export class Panel {
   private readonly cue: { update(): void } | null;
   private readonly refreshSurface: () => void;
   private readonly refreshPaint: () => void;
+  private readonly falloffCtl: Controller;
+  private readonly curveCtl: Controller;
 
   private readonly onModelPick = (v: string) => this.host.pickModel(v);
 
@@ -132,7 +140,11 @@ export class Panel {
     tip(fl.add(p, 'basisX', bases).name('basis i').onChange((v: BasisKind) => host.setBasis(0, v)), TIPS.basis);
     tip(fl.add(p, 'basisY', bases).name('basis j').onChange((v: BasisKind) => host.setBasis(1, v)), TIPS.basis);
     tip(fl.add(p, 'basisZ', bases).name('basis k').onChange((v: BasisKind) => host.setBasis(2, v)), TIPS.basis);
-    tip(fl.add(p, 'outside', ['keep', 'extend']).name('outside').onChange((v: OutsideMode) => host.setOutside(v)), TIPS.outside);
+    tip(fl.add(p, 'outside', [...OUTSIDE_MODES]).name('outside').onChange((v: OutsideMode) => host.setOutside(v)), TIPS.outside);
+    this.falloffCtl = tip(fl.add(p, 'falloffDistance', 0.001, 1, 0.001).name('falloff distance')
+      .onChange((v: number) => host.previewFalloff(v)).onFinishChange((v: number) => host.setFalloff({ distance: v })), TIPS.falloffDistance);
+    this.curveCtl = tip(fl.add(p, 'falloffCurve', [...OUTSIDE_FALLOFF_CURVES]).name('falloff curve')
+      .onChange((v: OutsideFalloffCurve) => host.setFalloff({ curve: v })), TIPS.falloffCurve);
     tip(fl.add({ reset: () => host.resetLattice() }, 'reset').name('Reset'), TIPS.reset);
     tip(fl.add({ refit: () => host.refit() }, 'refit').name('Re-fit'), TIPS.refit);
     tip(fl.add(p, 'oriented').name('oriented fit').onChange((v: boolean) => host.refit({ oriented: v })), TIPS.oriented);
@@ -208,10 +220,16 @@ export class Panel {
       p.subdivision = e.model.subdivision;
     }
     this.removeCtl.disable(!e.model?.imported);
+    this.falloffCtl.show(e.lattice?.outside === 'falloff');
+    this.curveCtl.show(e.lattice?.outside === 'falloff');
     if (e.lattice) {
       [p.nx, p.ny, p.nz] = e.lattice.counts;
       [p.basisX, p.basisY, p.basisZ] = e.lattice.basis;
       p.outside = e.lattice.outside;
+      // the slider spans the lattice's size: up to its longest edge, in steps of 1/1000 of it
+      const edge = Math.max(...e.lattice.frame.axes.map((a) => Math.hypot(a[0], a[1], a[2])));
+      this.falloffCtl.min(edge / 1000).max(edge).step(edge / 1000);
+      if (e.lattice.falloff) { p.falloffDistance = e.lattice.falloff.distance; p.falloffCurve = e.lattice.falloff.curve; }
     }
     const c = e.selectionCentroid;
     if (c) [p.x, p.y, p.z] = c.map(displayCoordinate) as Vec3;

@@ -4,6 +4,7 @@ import type { WeightsDoc } from '../../document/weightsDoc.js';
 import type { EditorEventHub } from '../../events/editorEvents.js';
 import type { SceneModel } from '../../model/sceneModel.js';
 import type { ModelTriangles } from '../../volume/modelTriangles.js';
+import { WEIGHTS_REFUSED } from '../../weights/bindWeighted.js';
 import { ModelWeights } from '../../weights/modelWeights.js';
 import { WeightAttributes } from '../../weights/weightAttribute.js';
 import type { SurfacePicker } from '../surface/surfacePick.js';
@@ -95,6 +96,8 @@ export class PaintRoom implements PaintPanelHost {
     this.events.emit('status', on
       ? 'Weight paint: drag on the model · Ctrl inverts add/subtract · F resizes the brush · red 1 (moves fully), blue 0 (stays)'
       : 'Weight paint off');
+    // the backend binds without the weights: that stays on screen, not the mode's hint
+    if (on && this.host.model()?.weights?.refused) this.events.emit('warning', WEIGHTS_REFUSED);
     this.events.emit('changed');
   }
 
