@@ -143,3 +143,18 @@ describe('transformWeighted', () => {
     c.getPoint(5).forEach((v, k) => expect(v).toBeCloseTo(start[k]! + 0.5 * (full[k]! - start[k]!), 12));
   });
 });
+
+describe('outside falloff edits', () => {
+  it('switching to falloff starts at a quarter of the shortest edge, smooth; back to keep drops it', async () => {
+    const { Lattice } = await import('../../../src/core/index.js');
+    const { changeOutside, grownFrame } = await import('../../../src/app/shared/latticeEdits.js');
+    const l = new Lattice({ frame: { origin: [1, 2, 3], axes: [[2, 0, 0], [0, 4, 0], [0, 0, 8]] }, counts: [2, 2, 2] });
+    const f = changeOutside(l, 'falloff');
+    expect(f.falloff).toEqual({ distance: 0.5, curve: 'smooth' });
+    expect(changeOutside(f, 'keep').falloff).toBeUndefined();
+    // the shell: every face pushed out by d along its normal
+    const g = grownFrame(l, 0.5);
+    expect(g.origin).toEqual([0.5, 1.5, 2.5]);
+    expect(g.axes).toEqual([[3, 0, 0], [0, 5, 0], [0, 0, 9]]);
+  });
+});
