@@ -28,7 +28,8 @@ export async function exportSceneModel(model: SceneModel, latticeText: string, f
 
 /** Whether `model` exports as its own file deformed through src/io (an unsubdivided import, its own format family). */
 export function ownFormatExport(model: SceneModel, format: ExportFormat): boolean {
-  return model.ref.kind === 'file' && model.subdivision === 0
+  // the file's own bytes are deformed by the lattice alone: weights go the evaluated-geometry way
+  return model.ref.kind === 'file' && model.subdivision === 0 && !model.weights?.bindOptions()
     && meshFormatFamily(meshFormatOf(model.ref.name)) === meshFormatFamily(format);
 }
 
