@@ -43,7 +43,7 @@ async function stroke(page: Page, moves: number, warm: number): Promise<{ handle
     if (s <= warm) continue;
     const timing = await hook(page, 'frameTiming');
     out.handlers.push(await page.evaluate(() => (window as any).__paintProbe.handlerMs as number));
-    out.dabs.push((await hook(page, 'paint')).lastDabMs);
+    out.dabs.push((await hook(page, 'paint', { values: false })).lastDabMs);
     out.frames.push(timing.beforeFrameMs + timing.renderMs);
   }
   const t0 = Date.now();

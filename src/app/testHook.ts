@@ -60,7 +60,7 @@ export interface LatticeworkHook {
   /** A world (= model root) point in page px. */
   worldToScreen(p: [number, number, number]): [number, number];
   /** Weight painting (test/browser/weightPaint.test.ts): the model's weights (null: none) and the tool. */
-  paint(): PaintInfo;
+  paint(options?: { values?: boolean }): PaintInfo;
   /** Whether the outside falloff's shell is drawn, and its corners' extent (min xyz, max xyz). */
   falloffShell(): { visible: boolean; box: number[] };
   /** Paint mode on/off and brush settings, as the panel sets them. */
@@ -69,6 +69,7 @@ export interface LatticeworkHook {
 
 export interface PaintInfo {
   mode: boolean;
+  /** null also when asked without values. */
   weights: number[] | null;
   strength: number;
   invert: boolean;
@@ -240,8 +241,9 @@ function createTestHook(editor: Editor): LatticeworkHook {
     dragAxes: () => editor.gizmo.dragAxes.axes,
     settle: () => editor.model?.deformer.settle() ?? 0,
     cpuShapeEvaluations: () => editor.model?.deformer.cpuShapeEvaluations ?? 0,
-    paint: () => {
-      const w = editor.model?.weights, d = editor.doc?.weights;
+    paint: (options = {}) => {
+      const values = options.values ?? true; // the bench reads the timing only (a 1M-vertex copy per move would weigh on it)
+      const w = values ? editor.model?.weights : undefined, d = values ? editor.doc?.weights : undefined;
       return {
         mode: editor.paint.paintMode, weights: w ? Array.from(w.values) : null, strength: editor.paint.strength,
         invert: editor.paint.invert, brush: { ...editor.paint.brush }, lastDabMs: editor.paint.lastDabMs,
