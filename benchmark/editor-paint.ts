@@ -23,9 +23,10 @@ const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.len
 const p95 = (xs: number[]) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.ceil(0.95 * s.length) - 1)] ?? NaN; };
 const f = (x: number, d = 2) => x.toFixed(d);
 
-async function stroke(page: Page, moves: number, warm: number): Promise<{ handlers: number[]; dabs: number[]; frames: number[]; endMs: number }> {
-  const r = await page.locator('canvas').first().boundingBox();
-  const cx = r!.x + r!.width / 2 - 60, cy = r!.y + r!.height / 2;
+async function stroke(page: Page, moves: number, warm: number): Promise<{ handlers: number[]; dabs: number[]; frames: number[]; endMs: number; endWallMs: number }> {
+  // (evaluate waits for a busy page; a locator gives up after 30 s)
+  const r = await page.evaluate(() => document.querySelector('canvas')!.getBoundingClientRect().toJSON() as { x: number; y: number; width: number; height: number });
+  const cx = r.x + r.width / 2 - 60, cy = r.y + r.height / 2;
   await page.evaluate(() => {
     if ((window as any).__paintProbe) return;
     const probe = { t0: 0, handlerMs: 0 };
@@ -35,7 +36,7 @@ async function stroke(page: Page, moves: number, warm: number): Promise<{ handle
   });
   await page.mouse.move(cx, cy);
   await page.mouse.down();
-  const out = { handlers: [] as number[], dabs: [] as number[], frames: [] as number[], endMs: 0 };
+  const out = { handlers: [] as number[], dabs: [] as number[], frames: [] as number[], endMs: 0, endWallMs: 0 };
   for (let s = 1; s <= warm + moves; s++) {
     const before = (await hook(page, 'frameTiming')).frames;
     await page.mouse.move(cx + 4 * s, cy + (s % 2 ? 3 : -3));
@@ -49,7 +50,8 @@ async function stroke(page: Page, moves: number, warm: number): Promise<{ handle
   const t0 = Date.now();
   await page.mouse.up();
   await page.waitForFunction(() => (window as any).__latticework.undoLabel() === 'Paint weights', undefined, { timeout: 600_000 });
-  out.endMs = Date.now() - t0;
+  out.endMs = (await hook(page, 'paint', { values: false })).lastStrokeEndMs;
+  out.endWallMs = Date.now() - t0;
   return out;
 }
 
@@ -77,7 +79,7 @@ async function main(): Promise<void> {
         await page.evaluate(() => (window as any).__latticework.setPaint(true, { mode: 'subtract', strength: 0.5, radius: 40, curve: 'smooth' }));
         const loadS = (Date.now() - t0) / 1000;
         const r = await stroke(page, moves, 5);
-        const row = `| ${await hook(page, 'backend')} | ${real.toLocaleString('en-US')} | ${r.handlers.length} | ${f(median(r.handlers))} / ${f(p95(r.handlers))} / ${f(Math.max(...r.handlers))} | ${f(median(r.dabs))} | ${f(median(r.frames))} | ${f(r.endMs / 1000, 2)} | ${f(loadS, 1)} |`;
+        const row = `| ${await hook(page, 'backend')} | ${real.toLocaleString('en-US')} | ${r.handlers.length} | ${f(median(r.handlers))} / ${f(p95(r.handlers))} / ${f(Math.max(...r.handlers))} | ${f(median(r.dabs))} | ${f(median(r.frames))} | ${f(r.endMs, 0)} / ${f(r.endWallMs / 1000, 1)} | ${f(loadS, 1)} |`;
         console.log(`  ${row}`);
         rows.push(row);
       } finally {
@@ -88,7 +90,7 @@ async function main(): Promise<void> {
     await server.close();
   }
   console.log(`\nlatticework weight paint — sphere, 4×4×4 lattice, brush radius 40 px (subtract, smooth falloff), one stroke of pointer moves 4 px apart after 5 untimed; Chromium ${version} (SwiftShader)\n`);
-  console.log('| backend | vertices | moves | brush update per pointer move (handlers) median / p95 / max ms | dab ms median | next frame main-thread ms median | stroke end (bind weights, evaluate, undo step) s | load s |');
+  console.log('| backend | vertices | moves | brush update per pointer move (handlers) median / p95 / max ms | dab ms median | next frame main-thread ms median | stroke end: main-thread ms (bind weights, evaluate, undo step) / wall to the step s | load s |');
   console.log('|---|---:|---:|---:|---:|---:|---:|---:|');
   for (const row of rows) console.log(row);
 }

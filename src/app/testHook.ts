@@ -75,6 +75,7 @@ export interface PaintInfo {
   invert: boolean;
   brush: BrushSettings;
   lastDabMs: number;
+  lastStrokeEndMs: number;
   /** The weights of the document on screen (null: none), as undo and the autosave hold them. */
   documentWeights: number[] | null;
 }
@@ -246,7 +247,7 @@ function createTestHook(editor: Editor): LatticeworkHook {
       const w = values ? editor.model?.weights : undefined, d = values ? editor.doc?.weights : undefined;
       return {
         mode: editor.paint.paintMode, weights: w ? Array.from(w.values) : null, strength: editor.paint.strength,
-        invert: editor.paint.invert, brush: { ...editor.paint.brush }, lastDabMs: editor.paint.lastDabMs,
+        invert: editor.paint.invert, brush: { ...editor.paint.brush }, lastDabMs: editor.paint.lastDabMs, lastStrokeEndMs: editor.paint.lastStrokeEndMs,
         documentWeights: d ? d.chunks.flatMap((c) => Array.from(c)) : null,
       };
     },

@@ -54,6 +54,8 @@ export class PaintRoom implements PaintPanelHost {
   readonly tool: PaintTool;
   /** Main-thread ms of the last dab (pick, query, brush, upload marks): the bench and the stats read it. */
   lastDabMs = 0;
+  /** Main-thread ms of the last stroke's end (binding the weights in, evaluating, the undo step). */
+  lastStrokeEndMs = 0;
   private mode = false;
   private stroke: Stroke | null = null;
   private attrs: WeightAttributes | null = null;
@@ -224,8 +226,10 @@ export class PaintRoom implements PaintPanelHost {
     const stroke = this.stroke;
     this.stroke = null;
     if (!stroke || stroke.written.length === 0) return;
+    const t0 = performance.now();
     this.host.rebindWeights();
     this.host.commit('Paint weights');
+    this.lastStrokeEndMs = performance.now() - t0;
   }
 
   dispose(): void {
