@@ -149,8 +149,20 @@ describe('weight paint', () => {
       expect(back.weights).toEqual(firstStroke);
       await page.evaluate(() => (window as any).__latticework.setPaint(true));
       await page.mouse.move(cx, cy + 0.3 * box.height);
-      const png = decodePng(await screenshot(page, 'weight-paint-03-after-reload'));
-      expect(png.width).toBeGreaterThan(0);
+      await screenshot(page, 'weight-paint-03-after-reload');
+
+      // another model while the mode is on: all its weights are 1, and the heat map says so (red, not blue)
+      const sphere = await hook(page, 'modelInfo');
+      await page.evaluate(() => void (window as any).__latticework.setModel('box'));
+      await waitForModelChange(page, sphere);
+      const boxInfo = await hook(page, 'paint');
+      expect(boxInfo.mode).toBe(true);
+      expect(boxInfo.weights!.every((w) => w === 1)).toBe(true);
+      const boxBox = await latticeScreenBox(page);
+      const shot = decodePng(await screenshot(page, 'weight-paint-04-other-model'));
+      const spots = [-0.1, 0, 0.1].map((f) => colourAt(shot, boxBox.centre[0] + f * boxBox.width, boxBox.centre[1] + 0.1 * boxBox.height));
+      const reddest = spots.reduce((best, c) => (c[0] - c[2] > best[0] - best[2] ? c : best));
+      expect(reddest[0], `the new model shows weight 1 (rgb ${reddest.map(Math.round)})`).toBeGreaterThan(1.5 * Math.max(reddest[1], reddest[2], 30));
     });
   });
 });

@@ -167,6 +167,7 @@ export class PaintRoom implements PaintPanelHost {
       this.events.emit('warning', 'Weights cleared: the subdivision level changed the vertices (undo brings them back)');
     }
     if (model.weights) this.show(model);
+    else if (this.mode) this.ensureWeights(); // the heat map needs the attribute (a model without weights: all 1)
     else this.shownFor = null;
   }
 
