@@ -1,5 +1,6 @@
 import { poseAt } from '../core/index.js';
 import type { Editor } from './editor.js';
+import type { BrushSettings } from './tools/paint/brush.js';
 import { projectPoints } from './viewport/project.js';
 
 declare global {
@@ -58,6 +59,25 @@ export interface LatticeworkHook {
   surface(): SurfaceInfo;
   /** A world (= model root) point in page px. */
   worldToScreen(p: [number, number, number]): [number, number];
+  /** Weight painting (test/browser/weightPaint.test.ts): the model's weights (null: none) and the tool. */
+  paint(options?: { values?: boolean }): PaintInfo;
+  /** Whether the outside falloff's shell is drawn, and its corners' extent (min xyz, max xyz). */
+  falloffShell(): { visible: boolean; box: number[] };
+  /** Paint mode on/off and brush settings, as the panel sets them. */
+  setPaint(on: boolean, brush?: Partial<BrushSettings>): void;
+}
+
+export interface PaintInfo {
+  mode: boolean;
+  /** null also when asked without values. */
+  weights: number[] | null;
+  strength: number;
+  invert: boolean;
+  brush: BrushSettings;
+  lastDabMs: number;
+  lastStrokeEndMs: number;
+  /** The weights of the document on screen (null: none), as undo and the autosave hold them. */
+  documentWeights: number[] | null;
 }
 
 export interface SurfaceInfo {
@@ -222,5 +242,22 @@ function createTestHook(editor: Editor): LatticeworkHook {
     dragAxes: () => editor.gizmo.dragAxes.axes,
     settle: () => editor.model?.deformer.settle() ?? 0,
     cpuShapeEvaluations: () => editor.model?.deformer.cpuShapeEvaluations ?? 0,
+    paint: (options = {}) => {
+      const values = options.values ?? true; // the bench reads the timing only (a 1M-vertex copy per move would weigh on it)
+      const w = values ? editor.model?.weights : undefined, d = values ? editor.doc?.weights : undefined;
+      return {
+        mode: editor.paint.paintMode, weights: w ? Array.from(w.values) : null, strength: editor.paint.strength,
+        invert: editor.paint.invert, brush: { ...editor.paint.brush }, lastDabMs: editor.paint.lastDabMs, lastStrokeEndMs: editor.paint.lastStrokeEndMs,
+        documentWeights: d ? d.chunks.flatMap((c) => Array.from(c)) : null,
+      };
+    },
+    falloffShell: () => {
+      const s = editor.helpers.shell;
+      const p = s.geometry.getAttribute('position').array as Float32Array;
+      const box = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];
+      for (let i = 0; i < p.length; i++) { box[i % 3] = Math.min(box[i % 3]!, p[i]!); box[3 + (i % 3)] = Math.max(box[3 + (i % 3)]!, p[i]!); }
+      return { visible: s.visible, box };
+    },
+    setPaint: (on, brush) => { if (brush) editor.paint.setBrush(brush); editor.paint.setPaintMode(on); },
   };
 }

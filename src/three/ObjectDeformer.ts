@@ -92,16 +92,13 @@ export class ObjectDeformer {
    * (setWeightStrength); w′·s ≤ 0 leaves a vertex at rest. Applied at once when bound (the shader
    * backend rewrites its weight attribute only; the CPU backend binds again and evaluates in full).
    */
-  setWeights(weights: ArrayLike<number> | null): void {
-    this.weighting.setWeights(weights);
-    this.applyWeights();
-  }
+  setWeights(weights: ArrayLike<number> | null): void { this.weighting.setWeights(weights); this.applyWeights(); }
+
+  /** Weights, strength and invert at once (null: none), applied once: a stroke's end, an undo. */
+  setWeighting(weights: BindWeights | null): void { this.weighting.take(weights); this.applyWeights(); }
 
   /** The strength s and invert flag (w′ = 1 − w; with weights only). Uniforms on the shader backend. */
-  setWeightStrength(strength: number, invert = false): void {
-    this.weighting.setStrength(strength, invert);
-    this.applyWeights();
-  }
+  setWeightStrength(strength: number, invert = false): void { this.weighting.setStrength(strength, invert); this.applyWeights(); }
 
   /** The weights, strength and invert flag now in use (weights: the deformer's copy, read only; null = all 1). */
   get weights(): { weights: Float32Array | null; strength: number; invert: boolean } {
@@ -127,8 +124,11 @@ export class ObjectDeformer {
   /**
    * (Re)binds every mesh to this lattice; needed whenever the lattice's frame, counts, bases or outside change.
    * `hints[i]`: work done ahead for mesh i (restPositionArrays order), passed to the backend.
+   * `weights`: given, the deformer's weights become these first (as setWeighting, without its evaluation;
+   * null: none); left out, the weights set last stay.
    */
-  bind(lattice: Lattice, hints?: readonly (BindHints | undefined)[]): void {
+  bind(lattice: Lattice, hints?: readonly (BindHints | undefined)[], weights?: BindWeights | null): void {
+    if (weights !== undefined) { this.weighting.take(weights); this.weighting.hand(this.meshes); }
     this.hints = hints;
     for (const [i, m] of this.meshes.entries()) {
       m.binding?.dispose();

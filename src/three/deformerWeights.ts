@@ -41,6 +41,19 @@ export class DeformerWeights {
     this.invert = invert;
   }
 
+  /** All of `weights` at once (checked as above; null: every weight 1, strength 1). */
+  take(weights: BindWeights | null): void {
+    const strength = this.strength, invert = this.invert;
+    this.setStrength(weights?.strength ?? 1, weights?.invertWeights ?? false);
+    try { this.setWeights(weights?.weights ?? null); } catch (error) { this.strength = strength; this.invert = invert; throw error; }
+  }
+
+  /** Gives each mesh its slice (m.weights) for the next bind. */
+  hand(meshes: readonly BoundMesh[]): void {
+    let first = 0;
+    for (const m of meshes) { m.weights = this.of(first, m.count); first += m.count; }
+  }
+
   /** The BindWeights of vertices first..first+count (a view of the copy), or undefined when every scale is 1. */
   of(first: number, count: number): BindWeights | undefined {
     if (this.values) return { weights: this.values.subarray(first, first + count), strength: this.strength, invertWeights: this.invert };
@@ -55,11 +68,7 @@ export class DeformerWeights {
  */
 export function giveWeights(meshes: readonly BoundMesh[], weighting: DeformerWeights, writer: MeshWriter,
   bind: (m: BoundMesh, index: number, lattice: Lattice) => DeformBinding): Lattice | null {
-  let first = 0;
-  for (const m of meshes) {
-    m.weights = weighting.of(first, m.count);
-    first += m.count;
-  }
+  weighting.hand(meshes);
   const lattice = writer.told;
   if (!lattice) return null;
   for (const [i, m] of meshes.entries()) {
