@@ -38,7 +38,7 @@ async function main(): Promise<void> {
   const fileInput = byId<HTMLInputElement>('file-input');
   const latticeInput = byId<HTMLInputElement>('lattice-input');
 
-  const importFile = async (file: File) => {
+  const importFile = async (file: File, add?: boolean) => {
     let bytes: ArrayBuffer;
     try {
       bytes = await file.arrayBuffer();
@@ -46,7 +46,7 @@ async function main(): Promise<void> {
       editor.overlays.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`);
       return;
     }
-    await editor.session.importFile(file.name, bytes);
+    await editor.session.importFile(file.name, bytes, add);
   };
 
   const panel = new Panel(createPanelHost(editor), { openImport: () => fileInput.click() },
@@ -116,7 +116,8 @@ async function main(): Promise<void> {
       void file.text().then((text) => editor.structure.loadText(file.name, text),
         (error) => editor.overlays.message.error(`${file.name}: could not read the file (${error instanceof Error ? error.message : String(error)})`));
     } else {
-      void importFile(file);
+      // the panel's "add to scene" choice, or Shift held on the drop: beside the scene's objects
+      void importFile(file, editor.session.addToScene || e.shiftKey);
     }
   });
 

@@ -15,6 +15,7 @@ export function createPanelHost(editor: Editor): PanelHost {
       return {
         model: model ? { entry: model.ref.name, imported: model.ref.kind === 'file', subdivision: model.subdivision } : null,
         importedModels: editor.importedModels.names,
+        objects: session.objects.rows(), addToScene: session.addToScene,
         lattice: l,
         selectionCentroid: l ? centroid(l, editor.selection.toArray()) : null,
         fit: editor.fit, restEdit: editor.gizmos.rest.active, boxMode: editor.picking.boxMode, view: editor.view,
@@ -22,6 +23,10 @@ export function createPanelHost(editor: Editor): PanelHost {
       };
     },
     pickModel: (entry) => session.pickModel(entry),
+    setAddToScene: (on) => { session.addToScene = on; events.emit('changed'); },
+    selectObject: (id, extend) => session.objects.select(id, extend),
+    setObjectVisible: (id, visible) => session.objects.setVisible(id, visible),
+    removeObject: (id) => void session.objects.remove(id),
     removeImportedModel: (entry) => session.removeImportedModel(entry),
     setSubdivision: (level) => void session.setSubdivision(level),
     setCounts: (counts) => structure.setCounts(counts),

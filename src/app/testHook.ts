@@ -28,7 +28,9 @@ export interface LatticeworkHook {
   latticeJson(): string;
   modelInfo(): { name: string; vertices: number; meshes: number };
   stats(): { lastUpdateMs: number; vertices: number };
-  setModel(name: string, options?: { detail?: number }): Promise<void>;
+  setModel(name: string, options?: { detail?: number; add?: boolean }): Promise<void>;
+  /** The scene's objects as the outliner lists them, with each one's vertex count and deformed root-space bounds. */
+  sceneObjects(): { id: string; name: string; visible: boolean; selected: boolean; vertices: number; bounds: number[] }[];
   moveControlPoints(indices: number[], delta: [number, number, number]): number;
   /** Editor chrome state the layout/persistence tests read. */
   ui(): { boxMode: boolean; hover: number; influenceDots: number; undoLabel: string | undefined; redoLabel: string | undefined;
@@ -139,6 +141,7 @@ function createTestHook(editor: Editor): LatticeworkHook {
     }),
     stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
     setModel: (name, options) => editor.session.setModel(name, options ?? {}),
+    sceneObjects: () => objectProbe(editor),
     moveControlPoints: (indices, delta) => editor.points.move(indices, delta),
     ui: () => {
       const deformed = editor.model?.deformer.deformedPositionsInRoot() ?? new Float32Array();
@@ -223,4 +226,28 @@ function createTestHook(editor: Editor): LatticeworkHook {
     settle: () => editor.model?.deformer.settle() ?? 0,
     cpuShapeEvaluations: () => editor.model?.deformer.cpuShapeEvaluations ?? 0,
   };
+}
+
+/** Per object: its outliner row, vertex count and deformed bounds (from the deformer's root-space shape). */
+function objectProbe(editor: Editor): ReturnType<LatticeworkHook['sceneObjects']> {
+  const model = editor.model;
+  if (!model) return [];
+  const rows = editor.session.objects.rows();
+  const all = model.deformer.deformedPositionsInRoot();
+  const counts = model.deformer.restPositionArrays().map((a) => a.length);
+  let mesh = 0, at = 0;
+  return model.objects.map((o, i) => {
+    let n = 0;
+    for (let k = 0; k < o.meshCount; k++) n += counts[mesh + k]!;
+    mesh += o.meshCount;
+    const b = [Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity];
+    for (let j = at; j < at + n; j += 3) {
+      for (let c = 0; c < 3; c++) {
+        b[c] = Math.min(b[c]!, all[j + c]!);
+        b[c + 3] = Math.max(b[c + 3]!, all[j + c]!);
+      }
+    }
+    at += n;
+    return { ...rows[i]!, vertices: n / 3, bounds: b };
+  });
 }

@@ -15,7 +15,7 @@ export interface BuiltinModelOptions {
 }
 
 /** Largest extent of every built-in model, in world units. */
-const MODEL_SIZE = 2;
+export const MODEL_SIZE = 2;
 
 const COLOURS = {
   teapotBody: 0xd9a066,

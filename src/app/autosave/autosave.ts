@@ -1,5 +1,5 @@
-import { StateStore, type SavedState } from './persistence.js';
-import { DEFAULT_FIT, type EditorDocument, type ModelRef } from '../document/document.js';
+import { StateStore, type SavedObject, type SavedState } from './persistence.js';
+import { DEFAULT_FIT, type EditorDocument, type ModelRef, type SceneObjectEntry } from '../document/document.js';
 import type { PersistedHistory } from '../document/historyCodec.js';
 import type { ImportedModel } from '../document/importedModels.js';
 import { toolSettingsFrom, toolSettingsRecord, type ToolSettings } from '../tools/toolSettings.js';
@@ -39,7 +39,22 @@ export function toSavedState(doc: EditorDocument, view: ViewSettings, extras: Sa
     ...(extras.camera ? { camera: { ...extras.camera } } : {}),
     ...(extras.imported ? { imported: extras.imported.map((m) => ({ name: m.name, bytes: m.bytes })) } : {}),
     ...(doc.animation !== undefined ? { animation: doc.animation } : {}),
+    ...(doc.objects ? { objects: doc.objects.map(savedObject) } : {}),
   };
+}
+
+function savedObject(o: SceneObjectEntry): SavedObject {
+  const model: SavedObject['model'] = o.ref.kind === 'builtin'
+    ? { kind: 'builtin', name: o.ref.name, ...(o.ref.detail ? { detail: o.ref.detail } : {}) }
+    : { kind: 'file', name: o.ref.name, bytes: o.ref.bytes };
+  return { id: o.id, model, visible: o.visible, ...(o.offset ? { offset: [...o.offset] as [number, number, number] } : {}) };
+}
+
+function objectEntry(o: SavedObject): SceneObjectEntry {
+  const m = o.model;
+  const ref: ModelRef = m.kind === 'file' ? { kind: 'file', name: m.name, bytes: m.bytes }
+    : typeof m.detail === 'number' && m.detail > 0 ? { kind: 'builtin', name: m.name, detail: m.detail } : { kind: 'builtin', name: m.name };
+  return { id: o.id, ref, visible: o.visible, ...(o.offset ? { offset: [...o.offset] as [number, number, number] } : {}) };
 }
 
 /** The inverse of toSavedState (tolerant of missing settings). */
@@ -50,6 +65,7 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
   const model: ModelRef = state.model.kind === 'builtin'
     ? (detail ? { kind: 'builtin', name: state.model.name, detail } : { kind: 'builtin', name: state.model.name })
     : { kind: 'file', name: state.model.name, bytes: state.model.bytes };
+  const objects = state.objects && state.objects.length > 0 ? state.objects.map(objectEntry) : undefined;
   const pins = Array.isArray(s.pins) && s.pins.every((v) => typeof v === 'number' && Number.isFinite(v)) && s.pins.length % 3 === 0
     ? { pins: s.pins as number[] } : {};
   return {
@@ -65,6 +81,8 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
       ...(typeof s.locks === 'string' && s.locks ? { locks: s.locks } : {}),
       // saved before the timeline existed: no animation
       ...(typeof state.animation === 'string' ? { animation: state.animation } : {}),
+      // saved before scenes, or a one-object scene: the model alone (objects[0] is the model)
+      ...(objects ? { objects, model: objects[0]!.ref } : {}),
     },
     view: (typeof s.view === 'object' && s.view !== null ? s.view : {}) as Partial<ViewSettings>,
     ...(state.history ? { history: state.history } : {}),

@@ -18,6 +18,19 @@ export interface SavedState {
   imported?: { name: string; bytes: ArrayBuffer }[];
   /** The timeline's animation file text; absent in states saved before the timeline (still valid). */
   animation?: string;
+  /**
+   * The scene's objects when it holds more than `model` alone (the first is `model`); absent in states saved
+   * before scenes and for a one-object scene.
+   */
+  objects?: SavedObject[];
+}
+
+/** One scene object as saved: its id, its model (a file's bytes in a record of their own), shown or not, where. */
+export interface SavedObject {
+  id: string;
+  model: { kind: 'builtin'; name: string; detail?: number } | { kind: 'file'; name: string; bytes: ArrayBuffer };
+  visible: boolean;
+  offset?: [number, number, number];
 }
 
 const DB_NAME = 'latticework';
@@ -69,11 +82,14 @@ export class StateStore {
     const imported = state.imported
       ? await Promise.all(state.imported.map((f) => this.fileRecord(f, db)))
       : undefined;
-    await set(STATE_KEY, { ...state, model, ...(imported ? { imported } : {}) }, db);
+    const objects = state.objects
+      ? await Promise.all(state.objects.map(async (o) => (o.model.kind === 'file' ? { ...o, model: { kind: 'file' as const, ...(await this.fileRecord(o.model, db)) } } : o)))
+      : undefined;
+    await set(STATE_KEY, { ...state, model, ...(imported ? { imported } : {}), ...(objects ? { objects } : {}) }, db);
     const all = await keys(db);
     // the files of records kept aside stay too: downloading one gives its bytes back
     const aside = await getMany(all.filter(isAsideKey), db);
-    const referenced = new Set([model, ...(imported ?? []), ...aside.flatMap((a) => fileRefsOf(isRecord(a) ? a.record : undefined))]
+    const referenced = new Set([model, ...(imported ?? []), ...(objects ?? []).map((o) => o.model), ...aside.flatMap((a) => fileRefsOf(isRecord(a) ? a.record : undefined))]
       .flatMap((f) => (isRecord(f) && typeof f.file === 'string' ? [f.file] : [])));
     const stale = all.filter((k) => typeof k === 'string' && k.startsWith(FILE_PREFIX) && !referenced.has(k));
     if (stale.length > 0) await delMany(stale, db);
@@ -180,7 +196,10 @@ export class StateStore {
     };
     const model = await bytesOf(record.model);
     const imported = Array.isArray(record.imported) ? await Promise.all(record.imported.map(bytesOf)) : record.imported;
-    return { ...record, model, ...(imported !== undefined ? { imported } : {}) };
+    const objects = Array.isArray(record.objects)
+      ? await Promise.all(record.objects.map(async (o: unknown) => (isRecord(o) ? { ...o, model: await bytesOf(o.model) } : o)))
+      : record.objects;
+    return { ...record, model, ...(imported !== undefined ? { imported } : {}), ...(objects !== undefined ? { objects } : {}) };
   }
 }
 
@@ -191,7 +210,8 @@ function isAsideKey(key: IDBValidKey): key is string {
 /** The file entries (model, imported) a stored record names. */
 function fileRefsOf(record: unknown): unknown[] {
   if (!isRecord(record)) return [];
-  return [record.model, ...(Array.isArray(record.imported) ? record.imported : [])];
+  const objects = Array.isArray(record.objects) ? record.objects.map((o: unknown) => (isRecord(o) ? o.model : undefined)) : [];
+  return [record.model, ...(Array.isArray(record.imported) ? record.imported : []), ...objects];
 }
 
 function randomId(): string {
@@ -217,13 +237,23 @@ export function clearState(): Promise<void> {
 export function stateProblem(value: unknown): string | undefined {
   if (!isRecord(value)) return 'not an object';
   if (value.version !== 1) return `unknown version ${JSON.stringify(value.version)}`;
-  const model = value.model;
-  if (!isRecord(model)) return 'model is missing';
-  if (typeof model.name !== 'string' || model.name === '') return 'model.name is not a non-empty string';
-  if (model.kind === 'file') {
-    if (!isArrayBuffer(model.bytes)) return 'model.bytes is not an ArrayBuffer';
-  } else if (model.kind !== 'builtin') {
-    return `model.kind ${JSON.stringify(model.kind)} is neither 'builtin' nor 'file'`;
+  const modelProblem = savedModelProblem(value.model, 'model');
+  if (modelProblem) return modelProblem;
+  if (value.objects !== undefined) {
+    if (!Array.isArray(value.objects) || value.objects.length === 0) return 'objects is not a non-empty array';
+    const ids = new Set<string>();
+    for (const [i, o] of value.objects.entries()) {
+      if (!isRecord(o)) return `objects[${i}] is not an object`;
+      if (typeof o.id !== 'string' || o.id === '' || ids.has(o.id)) return `objects[${i}].id is not a unique non-empty string`;
+      ids.add(o.id);
+      const problem = savedModelProblem(o.model, `objects[${i}].model`);
+      if (problem) return problem;
+      if (typeof o.visible !== 'boolean') return `objects[${i}].visible is not a boolean`;
+      const off = o.offset;
+      if (off !== undefined && !(Array.isArray(off) && off.length === 3 && off.every((v) => typeof v === 'number' && Number.isFinite(v)))) {
+        return `objects[${i}].offset is not three finite numbers`;
+      }
+    }
   }
   if (typeof value.lattice !== 'string') return 'lattice is not a string';
   if (value.animation !== undefined && typeof value.animation !== 'string') return 'animation is not a string';
@@ -234,6 +264,18 @@ export function stateProblem(value: unknown): string | undefined {
   if (value.history !== undefined && !isRecord(value.history)) return 'history is not an object';
   if (value.camera !== undefined && !isRecord(value.camera)) return 'camera is not an object';
   if (value.imported !== undefined && !Array.isArray(value.imported)) return 'imported is not an array';
+  return undefined;
+}
+
+/** Why a saved model (the state's or an object's, named `where`) is not one, or undefined. */
+function savedModelProblem(model: unknown, where: string): string | undefined {
+  if (!isRecord(model)) return `${where} is missing`;
+  if (typeof model.name !== 'string' || model.name === '') return `${where}.name is not a non-empty string`;
+  if (model.kind === 'file') {
+    if (!isArrayBuffer(model.bytes)) return `${where}.bytes is not an ArrayBuffer`;
+  } else if (model.kind !== 'builtin') {
+    return `${where}.kind ${JSON.stringify(model.kind)} is neither 'builtin' nor 'file'`;
+  }
   return undefined;
 }
 

@@ -14,8 +14,26 @@ export interface FitSettings {
   padding: number;
 }
 
+/**
+ * One object of the scene: its model, a stable id (the outliner's row, undo matches objects by it), whether
+ * it is shown, and where it sits in the model root (a built-in added beside the others is moved there).
+ */
+export interface SceneObjectEntry {
+  id: string;
+  ref: ModelRef;
+  visible: boolean;
+  /** Translation of the object in root space; absent: [0, 0, 0]. */
+  offset?: readonly [number, number, number];
+}
+
 export interface EditorDocument {
+  /** The first object's model (what single-object documents and autosaves hold). */
   model: ModelRef;
+  /**
+   * Every object in the scene, all bound to the one lattice; absent: one object, `model`, shown (documents
+   * from before scenes). When present, objects[0].ref is `model`.
+   */
+  objects?: readonly SceneObjectEntry[];
   /** Lattice JSON text (core stringifyLattice), the lattice in the model root's space. */
   lattice: string;
   /** Loop subdivision level 0..3 applied to the rest geometry before binding. */
@@ -45,9 +63,34 @@ export function sameModel(a: ModelRef, b: ModelRef): boolean {
   return false;
 }
 
+/** The id the one object of a document without `objects` has. */
+export const FIRST_OBJECT_ID = 'o1';
+
+/** The document's objects (a document from before scenes: its one model, shown). */
+export function documentObjects(d: Pick<EditorDocument, 'model' | 'objects'>): readonly SceneObjectEntry[] {
+  return d.objects && d.objects.length > 0 ? d.objects : [{ id: FIRST_OBJECT_ID, ref: d.model, visible: true }];
+}
+
+function sameOffset(a: SceneObjectEntry['offset'], b: SceneObjectEntry['offset']): boolean {
+  const x = a ?? [0, 0, 0], y = b ?? [0, 0, 0];
+  return x[0] === y[0] && x[1] === y[1] && x[2] === y[2];
+}
+
+/** Whether two object lists hold the same objects (ids, models, offsets) in the same order; visibility aside. */
+export function sameObjects(a: readonly SceneObjectEntry[], b: readonly SceneObjectEntry[]): boolean {
+  return a.length === b.length && a.every((o, i) => o.id === b[i]!.id && sameModel(o.ref, b[i]!.ref) && sameOffset(o.offset, b[i]!.offset));
+}
+
+/** Whether two object lists show the same objects (after sameObjects). */
+export function sameVisibility(a: readonly SceneObjectEntry[], b: readonly SceneObjectEntry[]): boolean {
+  return a.length === b.length && a.every((o, i) => o.visible === b[i]!.visible);
+}
+
 /** Whether two snapshots describe the same document (one undo step needs them to differ). */
 export function sameDocument(a: EditorDocument, b: EditorDocument): boolean {
+  const oa = documentObjects(a), ob = documentObjects(b);
   return a.lattice === b.lattice && a.subdivision === b.subdivision && sameModel(a.model, b.model)
+    && sameObjects(oa, ob) && sameVisibility(oa, ob)
     && a.fit.oriented === b.fit.oriented && a.fit.padding === b.fit.padding && samePins(a.pins, b.pins)
     && (a.locks ?? '') === (b.locks ?? '') && a.animation === b.animation;
 }
@@ -62,6 +105,14 @@ export function documentDiff(a: EditorDocument | null, b: EditorDocument): { mod
   if (!a) return { model: true, lattice: true };
   const model = !sameModel(a.model, b.model) || a.subdivision !== b.subdivision;
   return { model, lattice: model || a.lattice !== b.lattice };
+}
+
+/** What differs in the scene's objects from document a to b: the set (ids, models, offsets, order), or only what is shown. */
+export function objectsDiff(a: EditorDocument | null, b: EditorDocument): { objects: boolean; visibility: boolean } {
+  if (!a) return { objects: true, visibility: true };
+  const oa = documentObjects(a), ob = documentObjects(b);
+  const objects = !sameObjects(oa, ob);
+  return { objects, visibility: objects || !sameVisibility(oa, ob) };
 }
 
 export function modelLabel(ref: ModelRef): string {

@@ -1,5 +1,5 @@
 import type { HistoryStep } from './history.js';
-import type { EditorDocument, FitSettings, ModelRef } from './document.js';
+import type { EditorDocument, FitSettings, ModelRef, SceneObjectEntry } from './document.js';
 
 /**
  * The undo history as the autosave stores it: every document of every step as a diff against the one
@@ -26,6 +26,8 @@ export interface PersistedStep {
 
 export interface DocumentPatch {
   model: ModelRef;
+  /** The scene's objects (as they are, like `model`); absent for a one-object document. */
+  objects?: readonly SceneObjectEntry[];
   subdivision: number;
   fit: FitSettings;
   lattice: LatticePatch;
@@ -79,7 +81,9 @@ export class HistoryCodec {
   /** Keeps the newest `done` steps that fit `budget` characters of lattice text (all `undone` steps first). */
   encode(current: EditorDocument, steps: Steps, budget = HISTORY_BUDGET_CHARS): PersistedHistory {
     let prev = current;
-    const patch = (d: EditorDocument, lattice: LatticePatch): DocumentPatch => ({ model: d.model, subdivision: d.subdivision, fit: { ...d.fit }, lattice });
+    const patch = (d: EditorDocument, lattice: LatticePatch): DocumentPatch => ({
+      model: d.model, ...(d.objects ? { objects: d.objects } : {}), subdivision: d.subdivision, fit: { ...d.fit }, lattice,
+    });
     const undone: PersistedStep[] = [];
     let used = 0;
     for (let i = steps.undone.length - 1; i >= 0; i--) {
@@ -111,7 +115,13 @@ export class HistoryCodec {
       if (typeof p?.model?.name !== 'string' || typeof p.subdivision !== 'number' || typeof p.fit?.padding !== 'number') {
         throw new TypeError('history: a step is missing its model, subdivision or fit');
       }
-      return { model: p.model, subdivision: p.subdivision, fit: { ...p.fit }, lattice: applyLatticePatch(base, p.lattice) };
+      if (p.objects !== undefined && !(Array.isArray(p.objects) && p.objects.every((o) => typeof o?.id === 'string' && typeof o.ref?.name === 'string' && typeof o.visible === 'boolean'))) {
+        throw new TypeError('history: a step\'s objects are not a list of objects with id, model and visibility');
+      }
+      return {
+        model: p.model, ...(p.objects ? { objects: p.objects } : {}), subdivision: p.subdivision, fit: { ...p.fit },
+        lattice: applyLatticePatch(base, p.lattice),
+      };
     };
     let prev = current;
     const undone: HistoryStep<EditorDocument>[] = [];

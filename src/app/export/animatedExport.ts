@@ -30,9 +30,9 @@ export async function exportAnimatedGlb(model: SceneModel, animation: LatticeAni
   return bakeAnimatedGlb(bytes, animation);
 }
 
-/** The imported glTF/GLB's own bytes when the model is one (unsubdivided), else null. */
+/** The imported glTF/GLB's own bytes when the scene is that one model (unsubdivided), else null. */
 export function ownGltfBytes(model: SceneModel): Uint8Array | null {
-  const own = model.ref.kind === 'file' && model.subdivision === 0 && /\.(glb|gltf)$/i.test(model.ref.name);
+  const own = model.objects.length === 1 && model.ref.kind === 'file' && model.subdivision === 0 && /\.(glb|gltf)$/i.test(model.ref.name);
   return own && model.ref.kind === 'file' ? new Uint8Array(model.ref.bytes) : null;
 }
 

@@ -26,9 +26,10 @@ export async function exportSceneModel(model: SceneModel, latticeText: string, f
   return model.deformer.withExportGeometry(() => exportMeshes(model.root, format));
 }
 
-/** Whether `model` exports as its own file deformed through src/io (an unsubdivided import, its own format family). */
+/** Whether `model` (a one-object scene) exports as its own file deformed through src/io (an unsubdivided import, its own format family). */
 export function ownFormatExport(model: SceneModel, format: ExportFormat): boolean {
-  return model.ref.kind === 'file' && model.subdivision === 0
+  // a scene of several objects is written by the three.js exporters (one file for all of them)
+  return model.objects.length === 1 && model.ref.kind === 'file' && model.subdivision === 0
     && meshFormatFamily(meshFormatOf(model.ref.name)) === meshFormatFamily(format);
 }
 

@@ -5,7 +5,7 @@ import type { DeformBackend } from '../../three/DeformBackend.js';
 import { ObjectDeformer } from '../../three/ObjectDeformer.js';
 import { createBuiltinModel, BUILTIN_MODELS, type BuiltinModelName } from '../assets/builtinModels.js';
 import { subdivideGeometry } from '../assets/subdivide.js';
-import { DEFAULT_COUNTS, type FitSettings, type ModelRef } from '../document/document.js';
+import { DEFAULT_COUNTS, FIRST_OBJECT_ID, modelLabel, type FitSettings, type ModelRef, type SceneObjectEntry } from '../document/document.js';
 import { ImportCancelled, importModel } from '../import/importModel.js';
 import { nextFrame } from '../jobs/nextFrame.js';
 import { yieldToBrowser } from '../jobs/pause.js';
@@ -29,12 +29,36 @@ export async function loadModelContent(ref: ModelRef, onProgress?: (f: number) =
   return importModel(ref.name, ref.bytes, onProgress, { signal });
 }
 
-/** Wraps loaded content into a SceneModel with the given subdivision level (the deformer is not bound yet). */
+/** Wraps loaded content into a one-object SceneModel with the given subdivision level (the deformer is not bound yet). */
 export function createSceneModel(ref: ModelRef, content: THREE.Object3D, subdivision: number, backend: DeformBackend): SceneModel {
+  return createSceneOf([{ entry: { id: FIRST_OBJECT_ID, ref, visible: true }, content }], subdivision, backend);
+}
+
+/** One object going into a scene: its document entry and its loaded content. */
+export interface ScenePart { entry: SceneObjectEntry; content: THREE.Object3D }
+
+/**
+ * Wraps loaded contents into a SceneModel, one object each in order (each in a holder at its entry's offset,
+ * shown as its entry says), one deformer over all their meshes (not bound yet).
+ */
+export function createSceneOf(parts: readonly ScenePart[], subdivision: number, backend: DeformBackend): SceneModel {
+  if (parts.length === 0) throw new Error('a scene needs at least one object');
   const root = new THREE.Group();
   root.name = 'model root';
-  root.add(content);
-  const meshes = collectMeshes(content);
+  const labels = new Map<string, number>();
+  const objects = parts.map(({ entry, content }) => {
+    const holder = new THREE.Group();
+    const label = modelLabel(entry.ref);
+    const n = (labels.get(label) ?? 0) + 1;
+    labels.set(label, n);
+    holder.name = n > 1 ? `${label} ${n}` : label;
+    holder.position.fromArray(entry.offset ?? [0, 0, 0]);
+    holder.visible = entry.visible;
+    holder.add(content);
+    root.add(holder);
+    return { id: entry.id, ref: entry.ref, name: holder.name, holder, content, offset: [...(entry.offset ?? [0, 0, 0])] as [number, number, number], meshCount: collectMeshes(content).length };
+  });
+  const meshes = collectMeshes(root);
   const seen = new Map<THREE.BufferGeometry, THREE.BufferGeometry>();
   const sources = meshes.map((mesh) => {
     // meshes that share a geometry keep sharing one rest source; the deformer clones their live copies
@@ -47,7 +71,9 @@ export function createSceneModel(ref: ModelRef, content: THREE.Object3D, subdivi
     return { mesh, rest };
   });
   const materials = new Map(meshes.map((m) => [m, m.material] as const));
-  const model: SceneModel = { ref, root, content, sources, materials, subdivision: 0, deformer: null as unknown as ObjectDeformer };
+  const model: SceneModel = {
+    ref: parts[0]!.entry.ref, root, content: parts[0]!.content, objects, sources, materials, subdivision: 0, deformer: null as unknown as ObjectDeformer,
+  };
   model.deformer = applySubdivision(model, subdivision, backend);
   return model;
 }
@@ -154,21 +180,51 @@ export async function prepareSceneModel(
   ref: ModelRef, subdivision: number, latticeText: string | null, fit: FitSettings, backend: DeformBackend,
   status: LoadProgress, signal?: AbortSignal,
 ): Promise<{ model: SceneModel; lattice: Lattice }> {
+  return prepareScene([{ id: FIRST_OBJECT_ID, ref, visible: true }], subdivision, latticeText, fit, backend, status, signal);
+}
+
+/** Contents a scene being prepared takes over from the live one instead of loading them again. */
+export interface ReusedContents {
+  /** The object ids whose contents are reused. */
+  has(id: string): boolean;
+  /** Hands the contents over (called once, after the others loaded and before anything can be cancelled). */
+  take(): Map<string, THREE.Object3D>;
+}
+
+/**
+ * prepareSceneModel for a scene of several objects, in `entries` order; `reuse` gives the contents of
+ * objects the live scene already holds (the live scene loses them: see sceneObjects.ts).
+ */
+export async function prepareScene(
+  entries: readonly SceneObjectEntry[], subdivision: number, latticeText: string | null, fit: FitSettings, backend: DeformBackend,
+  status: LoadProgress, signal?: AbortSignal, reuse?: ReusedContents,
+): Promise<{ model: SceneModel; lattice: Lattice }> {
   const step = async (): Promise<void> => {
     await yieldToBrowser();
     if (signal?.aborted) throw new ImportCancelled();
   };
-  // the file's parse is most of an import; binding the rest
-  const content = await loadModelContent(ref, (f) => status(`Loading ${ref.name}… ${Math.round(f * 100)}%`, 0.8 * f), signal);
-  if (signal?.aborted) {
-    disposeContent(content);
-    throw new ImportCancelled();
+  const loaded = new Map<string, THREE.Object3D>();
+  const fresh = entries.filter((e) => !reuse?.has(e.id));
+  try {
+    for (const [n, { id, ref }] of fresh.entries()) {
+      // the file's parse is most of an import; binding the rest
+      const share = 0.8 / fresh.length;
+      loaded.set(id, await loadModelContent(ref, (f) => status(`Loading ${ref.name}… ${Math.round(f * 100)}%`, share * (n + f)), signal));
+      if (signal?.aborted) throw new ImportCancelled();
+    }
+  } catch (error) {
+    for (const c of loaded.values()) disposeContent(c);
+    throw error;
   }
   if (subdivision > 0) {
     status('Subdividing…');
     await nextFrame();
   }
-  const model = createSceneModel(ref, content, subdivision, backend);
+  const taken = reuse?.take() ?? new Map<string, THREE.Object3D>();
+  // the live scene gave its objects up: too late to cancel
+  if (taken.size > 0) signal = undefined;
+  const model = createSceneOf(entries.map((entry) => ({ entry, content: loaded.get(entry.id) ?? taken.get(entry.id)! })), subdivision, backend);
+  const ref = entries[0]!.ref;
   try {
     if (model.deformer.vertexCount === 0) throw new Error(`${ref.name}: the model has no vertices`);
     const vertices = model.deformer.vertexCount.toLocaleString('en-US');

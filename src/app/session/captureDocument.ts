@@ -1,8 +1,8 @@
 import { stringifyLattice, type Lattice } from '../../core/index.js';
-import type { SceneModel } from '../model/sceneModel.js';
+import { objectEntries, type SceneModel } from '../model/sceneModel.js';
 import type { PinSet } from '../pins/pinSet.js';
 import type { Timeline } from '../timeline/timeline.js';
-import { sameModel, type EditorDocument, type FitSettings } from '../document/document.js';
+import { documentObjects, FIRST_OBJECT_ID, sameModel, type EditorDocument, type FitSettings } from '../document/document.js';
 
 /** What one document snapshot is read from. */
 export interface CaptureSources {
@@ -21,14 +21,17 @@ export function captureDocument(s: CaptureSources): EditorDocument {
   const model = s.model;
   if (!model) throw new Error('no model');
   const lattice = s.lattice();
-  // the animation belongs to the lattice of one model: another model starts without one
-  if (s.shown && !sameModel(s.shown.model, model.ref)) s.timeline.clear();
+  const objects = objectEntries(model);
+  // the animation belongs to the lattice of one scene: a scene that kept none of the shown objects starts without one
+  if (s.shown && !documentObjects(s.shown).some((o) => objects.some((x) => x.id === o.id && sameModel(x.ref, o.ref)))) s.timeline.clear();
   else s.timeline.follow(lattice);
   const animation = s.timeline.documentText();
   const pins = s.pins.count > 0 ? { pins: s.pins.toArray() } : {};
   const locks = s.locksText();
+  // a scene of the one first object, shown where it was loaded, is written as before scenes
+  const one = objects.length === 1 && objects[0]!.id === FIRST_OBJECT_ID && objects[0]!.visible && !objects[0]!.offset;
   return {
-    model: model.ref, lattice: stringifyLattice(lattice), subdivision: model.subdivision, fit: { ...s.fit },
+    model: model.ref, ...(one ? {} : { objects }), lattice: stringifyLattice(lattice), subdivision: model.subdivision, fit: { ...s.fit },
     ...pins, ...(locks ? { locks } : {}), ...(animation !== undefined ? { animation } : {}),
   };
 }

@@ -15,6 +15,7 @@ import { showSubdivisionProgress } from '../widgets/subdivisionProgress.js';
 import { SceneLoader } from './sceneLoader.js';
 import { Session } from './session.js';
 import { StructureEdits } from './structureEdits.js';
+import { restPositionsOf } from '../scene/sceneObjects.js';
 
 /** What the document rooms share from the editor; each room gets its own narrow host built from this. */
 export interface DocumentRoomsHost {
@@ -84,7 +85,8 @@ export function createDocumentRooms(h: DocumentRoomsHost, events: EditorEventHub
   const structure = new StructureEdits({
     lattice: () => h.bound.lattice,
     vertexCount: () => h.bound.model?.deformer.vertexCount ?? 0,
-    restPositions: () => h.bound.model?.deformer.restPositionsInRoot() ?? null,
+    // fitting fits the objects selected in the outliner (none: the whole scene)
+    restPositions: () => (h.bound.model ? restPositionsOf(h.bound.model, session.objects.selected) : null),
     fit, setFit, replace,
     run: (job) => h.jobs.run(job),
     working: (text, job) => h.working(text, job),

@@ -1,5 +1,5 @@
 import type * as THREE from 'three';
-import { parseLattice, type Lattice } from '../../core/index.js';
+import { parseLattice, stringifyLattice, type Lattice } from '../../core/index.js';
 import type { DeformBackend } from '../../three/DeformBackend.js';
 import { shapeKey as latticeStructureKey } from '../../core/shapeKey.js';
 import { ImportCancelled } from '../import/importModel.js';
@@ -10,9 +10,10 @@ import { SubdivisionCancelled, subdivideSourcesInWorker } from '../assets/subdiv
 import { errorText } from '../shared/errorText.js';
 import { copyPoints } from '../shared/latticeEdits.js';
 import { disposeSceneModel, type SceneModel } from '../model/sceneModel.js';
-import { applySubdivision, prepareSceneModel, prepareSubdivision } from '../scene/loadModel.js';
+import { applySubdivision, prepareScene, prepareSubdivision } from '../scene/loadModel.js';
+import { reuseContents } from '../scene/sceneObjects.js';
 import type { BoundModel } from '../scene/boundModel.js';
-import { DEFAULT_MODEL, documentDiff, sameModel, type EditorDocument, type FitSettings, type ModelRef } from '../document/document.js';
+import { DEFAULT_MODEL, FIRST_OBJECT_ID, documentDiff, documentObjects, objectsDiff, sameModel, type EditorDocument, type FitSettings, type ModelRef, type SceneObjectEntry } from '../document/document.js';
 import type { DocumentHistory } from '../document/documentHistory.js';
 import type { EditorEventHub } from '../events/editorEvents.js';
 
@@ -56,10 +57,24 @@ export class SceneLoader {
    * A file shows the progress box; with `cancellable` its Cancel (or Escape) rejects with ImportCancelled
    * up to the moment the model goes in, leaving model, lattice, history and list as they were.
    */
-  async load(ref: ModelRef, subdivision: number, latticeText: string | null, cancellable = false): Promise<SceneModel> {
+  load(ref: ModelRef, subdivision: number, latticeText: string | null, cancellable = false): Promise<SceneModel> {
+    return this.loadScene([{ id: FIRST_OBJECT_ID, ref, visible: true }], subdivision, latticeText, cancellable);
+  }
+
+  /**
+   * `load` for a scene of several objects; the objects the live scene holds too (by id) move over instead of
+   * loading again. The first file among the new ones names the progress box.
+   */
+  async loadScene(entries: readonly SceneObjectEntry[], subdivision: number, latticeText: string | null, cancellable = false): Promise<SceneModel> {
     const h = this.host;
+    const live = h.bound.model;
+    const reuse = live ? reuseContents(live, entries.map((e) => e.id).filter((id) => {
+      const o = live.objects.find((x) => x.id === id);
+      return o && sameModel(o.ref, entries.find((e) => e.id === id)!.ref);
+    })) : undefined;
     const prepare = (status: (text: string, fraction?: number) => void, signal?: AbortSignal) =>
-      prepareSceneModel(ref, subdivision, latticeText, h.fit(), h.backend, status, signal);
+      prepareScene(entries, subdivision, latticeText, h.fit(), h.backend, status, signal, reuse);
+    const ref = entries.find((e) => !reuse?.has(e.id) && e.ref.kind === 'file')?.ref ?? entries[0]!.ref;
     if (ref.kind !== 'file') {
       const { model, lattice } = await h.working(`Loading ${ref.name}…`, () => prepare((t) => h.progress(t)));
       await this.installModel(model, lattice);
@@ -79,7 +94,7 @@ export class SceneLoader {
     try {
       status(`Loading ${ref.name}… 0%`, 0);
       const { model, lattice } = await prepare(status, cancellable ? box.signal : undefined);
-      if (box.signal.aborted && cancellable) {
+      if (box.signal.aborted && cancellable && !entries.some((e) => reuse?.has(e.id))) {
         disposeSceneModel(model);
         throw new ImportCancelled();
       }
@@ -165,9 +180,10 @@ export class SceneLoader {
     const shown = h.docs.doc;
     const model = h.bound.model;
     const diff = documentDiff(shown, d);
+    const objects = objectsDiff(shown, d);
     h.setFit({ ...d.fit });
-    if (!model || !shown || !sameModel(model.ref, d.model)) {
-      await this.load(d.model, d.subdivision, d.lattice);
+    if (!model || !shown || objects.objects) {
+      await this.loadScene(documentObjects(d), d.subdivision, d.lattice);
     } else if (diff.model) {
       const ready = await subdivideWithProgress(h, model, d.subdivision);
       await h.working('Subdividing…', () => {
@@ -184,9 +200,41 @@ export class SceneLoader {
         this.installLattice(next, false);
       }
     }
+    if (objects.visibility) this.showObjects(documentObjects(d));
     h.docs.adopt(d);
     this.events.emit('sizesChanged');
     this.events.emit('committed');
+  }
+
+  /** Shows or hides each object as `entries` say (by id). */
+  private showObjects(entries: readonly SceneObjectEntry[]): void {
+    for (const o of this.host.bound.model?.objects ?? []) {
+      const e = entries.find((x) => x.id === o.id);
+      if (e) o.holder.visible = e.visible;
+    }
+    this.events.emit('renderRequested');
+  }
+
+  /**
+   * Puts `entries` in the scene in place of its objects, bound to the live lattice (kept objects move
+   * over), as one undo step named `label`; errors name the model, scene untouched where the load failed.
+   */
+  async changeObjects(entries: readonly SceneObjectEntry[], label: string, status: string): Promise<boolean> {
+    const h = this.host;
+    try {
+      const model = await this.loadScene(entries, h.bound.model?.subdivision ?? 0, h.bound.latticeOrNull ? stringifyLattice(h.bound.lattice) : null, true);
+      h.docs.commit(label);
+      this.events.emit('status', `${status} (${model.objects.length} objects, ${model.deformer.vertexCount.toLocaleString('en-US')} vertices)`);
+      return true;
+    } catch (error) {
+      if (error instanceof ImportCancelled) {
+        this.events.emit('status', `${label} cancelled: the scene is as it was`);
+        return false;
+      }
+      const m = errorText(error);
+      this.events.emit('error', `${label} failed: ${m}`);
+      return false;
+    }
   }
 }
 

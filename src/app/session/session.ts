@@ -4,10 +4,11 @@ import { errorText } from '../shared/errorText.js';
 import type { SceneModel } from '../model/sceneModel.js';
 import type { Viewport } from '../viewport/viewport.js';
 import { DEFAULT_VIEW, type ViewSettings } from '../viewStyle/viewSettings.js';
-import { DEFAULT_FIT, DEFAULT_MODEL, sameModel, type EditorDocument, type FitSettings, type ModelRef } from '../document/document.js';
+import { DEFAULT_FIT, DEFAULT_MODEL, documentObjects, sameModel, type EditorDocument, type FitSettings, type ModelRef } from '../document/document.js';
 import type { DocumentHistory } from '../document/documentHistory.js';
 import type { ImportedModels } from '../document/importedModels.js';
 import type { SceneLoader } from './sceneLoader.js';
+import { SceneObjects } from './sceneObjectEdits.js';
 import type { EditorEventHub } from '../events/editorEvents.js';
 
 /** A saved session to restore at start-up: the document, the view, and the autosave's extras. */
@@ -16,8 +17,8 @@ export type RestoredSession = { doc: EditorDocument; view?: Partial<ViewSettings
 /** What the session lifecycle needs from the editor (no reference to the Editor itself). */
 export interface SessionHost {
   run<T>(job: () => Promise<T> | T): Promise<T>;
-  loader: Pick<SceneLoader, 'load' | 'loadDefault' | 'switchModel' | 'setSubdivision'>;
-  docs: Pick<DocumentHistory, 'adopt' | 'restorePersisted' | 'persisted' | 'history' | 'doc'>;
+  loader: Pick<SceneLoader, 'load' | 'loadScene' | 'loadDefault' | 'switchModel' | 'setSubdivision' | 'changeObjects'>;
+  docs: Pick<DocumentHistory, 'adopt' | 'restorePersisted' | 'persisted' | 'history' | 'doc' | 'commit'>;
   importedModels: ImportedModels;
   viewport: Pick<Viewport, 'setCameraState' | 'cameraState'>;
   model(): SceneModel | null;
@@ -39,7 +40,14 @@ export interface SessionHost {
  * Every model change is one job and one undo step.
  */
 export class Session {
-  constructor(private readonly host: SessionHost, private readonly events: EditorEventHub) {}
+  /** Whether an import or a model picked from the list goes into the scene beside the others (else replaces it). */
+  addToScene = false;
+  /** The scene objects selected in the outliner (fitting a lattice fits them; none: all). */
+  readonly objects: SceneObjects;
+
+  constructor(private readonly host: SessionHost, private readonly events: EditorEventHub) {
+    this.objects = new SceneObjects({ run: (job) => host.run(job), loader: host.loader, model: () => host.model(), commit: (label) => host.docs.commit(label) }, events);
+  }
 
   /**
    * Loads the default (or a restored) document at start-up. Returns why the restored document could not
@@ -58,7 +66,7 @@ export class Session {
           h.adoptAnimation(restored.doc.animation);
           Object.assign(h.view(), restored.view ?? {});
           h.setFit({ ...restored.doc.fit });
-          await h.loader.load(restored.doc.model, restored.doc.subdivision, restored.doc.lattice);
+          await h.loader.loadScene(documentObjects(restored.doc), restored.doc.subdivision, restored.doc.lattice);
           h.adoptExtras(restored.doc);
           h.docs.adopt();
           if (restored.camera) h.viewport.setCameraState(restored.camera);
@@ -96,10 +104,10 @@ export class Session {
     });
   }
 
-  /** Whether there is work a "New" would replace: undoable steps, or another model than the default. */
+  /** Whether there is work a "New" would replace: undoable steps, or another scene than the default model. */
   hasEdits(): boolean {
-    const ref = this.host.model()?.ref;
-    return this.host.docs.history.canUndo || (!!ref && !sameModel(ref, DEFAULT_MODEL));
+    const model = this.host.model();
+    return this.host.docs.history.canUndo || (!!model && (model.objects.length > 1 || !sameModel(model.ref, DEFAULT_MODEL)));
   }
 
   /** What the autosave stores beside the document: history (as diffs), camera, imported-model list. */
@@ -111,32 +119,47 @@ export class Session {
     };
   }
 
-  /** Switches to a built-in model (one undo step); the new model gets a fitted 4x4x4 lattice. */
-  setModel(name: string, options: { detail?: number } = {}): Promise<void> {
+  /**
+   * Switches to a built-in model, or with `add` puts it into the scene beside the others (one undo step);
+   * a new scene gets a fitted 4x4x4 lattice, an added object the live one.
+   */
+  setModel(name: string, options: { detail?: number; add?: boolean } = {}): Promise<void> {
     const ref: ModelRef = options.detail ? { kind: 'builtin', name, detail: options.detail } : { kind: 'builtin', name };
+    if (options.add) return this.objects.add(ref);
     return this.host.run(() => this.host.loader.switchModel(ref, 'Switch model'));
   }
 
-  /** Imports a file (one undo step). Errors name the file; the current model and edits stay untouched. */
-  importFile(name: string, bytes: ArrayBuffer): Promise<void> {
+  /**
+   * Imports a file (one undo step), replacing the scene or with `add` (default: the "add to scene" choice)
+   * beside its objects. Errors name the file; the current scene and edits stay untouched.
+   */
+  importFile(name: string, bytes: ArrayBuffer, add = this.addToScene): Promise<void> {
     const h = this.host;
+    const ref: ModelRef = { kind: 'file', name, bytes };
+    const keep = (): void => {
+      if (!h.model()?.objects.some((o) => o.ref.kind === 'file' && o.ref.bytes === bytes)) return;
+      h.importedModels.add(name, bytes);
+      this.events.emit('committed');
+    };
+    if (add) return this.objects.add(ref).then(() => h.run(keep));
     return h.run(async () => {
-      await h.loader.switchModel({ kind: 'file', name, bytes }, 'Import model');
-      const ref = h.model()?.ref;
-      if (ref?.kind === 'file' && ref.bytes === bytes) {
-        h.importedModels.add(name, bytes);
-        this.events.emit('committed');
-      }
+      await h.loader.switchModel(ref, 'Import model');
+      keep();
     });
   }
 
-  /** Shows a model-list entry (a built-in or a kept import) as one undo step; nothing when it is on screen. */
-  pickModel(entry: string): void {
+  /**
+   * Shows a model-list entry (a built-in or a kept import) as one undo step: in place of the scene (nothing
+   * when the scene is that one model), or with `add` (default: the "add to scene" choice) beside its objects.
+   */
+  pickModel(entry: string, add = this.addToScene): void {
     const h = this.host;
-    const ref = h.model()?.ref;
-    if (ref && ref.name === entry) return;
+    const model = h.model();
     const file = h.importedModels.get(entry);
-    if (file) void h.run(() => h.loader.switchModel({ kind: 'file', name: file.name, bytes: file.bytes }, 'Switch model'));
+    const ref: ModelRef = file ? { kind: 'file', name: file.name, bytes: file.bytes } : { kind: 'builtin', name: entry };
+    if (add) { void this.objects.add(ref); return; }
+    if (model && model.objects.length === 1 && model.ref.name === entry) return;
+    if (file) void h.run(() => h.loader.switchModel(ref, 'Switch model'));
     else void this.setModel(entry);
   }
 
@@ -145,8 +168,11 @@ export class Session {
     const h = this.host;
     if (!h.importedModels.remove(entry)) return;
     const model = h.model();
-    if (model?.ref.kind === 'file' && model.ref.name === entry) {
+    const shown = model?.objects.filter((o) => o.ref.kind === 'file' && o.ref.name === entry) ?? [];
+    if (model && shown.length === model.objects.length) {
       void h.run(() => h.loader.switchModel(DEFAULT_MODEL, 'Remove model'));
+    } else {
+      for (const o of shown) void this.objects.remove(o.id);
     }
     this.events.emit('status', `Removed ${entry} from the model list`);
     this.events.emit('committed');

@@ -9,6 +9,7 @@ import type { SurfacePanelHost } from '../tools/surface/surfaceToolRoom.js';
 import { addTransformFolder, type TransformPanelHost } from '../tools/transform/transformPanel.js';
 import { BACKEND_NAMES, type BackendName } from '../scene/backendChoice.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
+import { Outliner, type OutlinerHost, type OutlinerItem } from './outliner.js';
 import { panelScrollCue } from './scrollCue.js';
 import { TIPS } from './tips.js';
 import { withComponent } from './vectorFields.js';
@@ -24,6 +25,10 @@ export interface PanelState {
   model: { entry: string; imported: boolean; subdivision: number } | null;
   /** Imported files kept in the model list (until removed), in import order. */
   importedModels: readonly string[];
+  /** The scene's objects, for the outliner. */
+  objects: readonly OutlinerItem[];
+  /** Whether an import or a model picked from the list goes into the scene beside the others. */
+  addToScene: boolean;
   lattice: Lattice | null;
   /** Centroid of the selected points, null with none selected. */
   selectionCentroid: Vec3 | null;
@@ -36,8 +41,9 @@ export interface PanelState {
 }
 
 /** What the panel's controls do: the editor hands this in (the panel never sees the editor). */
-export interface PanelHost {
+export interface PanelHost extends OutlinerHost {
   state(): PanelState;
+  setAddToScene(on: boolean): void;
   /** Shows a model-list entry: a built-in name or an imported file's name. */
   pickModel(entry: string): void;
   /** Takes an imported file off the model list. */
@@ -82,7 +88,7 @@ export class Panel {
   private readonly host: PanelHost;
   private refreshTransform: () => void = () => {};
   private readonly params = {
-    model: 'teapot', subdivision: 0,
+    model: 'teapot', subdivision: 0, addToScene: false,
     nx: 4, ny: 4, nz: 4,
     basisX: 'bernstein' as BasisKind, basisY: 'bernstein' as BasisKind, basisZ: 'bernstein' as BasisKind,
     outside: 'keep' as OutsideMode, oriented: false, padding: 0.05, restEdit: false,
@@ -96,6 +102,7 @@ export class Panel {
   private modelListKey = '';
   private readonly cue: { update(): void } | null;
   private readonly refreshSurface: () => void;
+  private readonly outliner: Outliner;
 
   private readonly onModelPick = (v: string) => this.host.pickModel(v);
 
@@ -111,9 +118,16 @@ export class Panel {
     // Model
     const fm = gui.addFolder('Model');
     this.modelCtl = tip(fm.add(p, 'model', [...BUILTIN_MODELS]).name('model').onChange(this.onModelPick), TIPS.model);
+    tip(fm.add(p, 'addToScene').name('add to scene').onChange((v: boolean) => host.setAddToScene(v)), TIPS.addToScene);
     tip(fm.add({ imp: () => actions.openImport() }, 'imp').name('Import…'), TIPS.import);
     this.removeCtl = tip(fm.add({ rm: () => host.removeImportedModel(p.model) }, 'rm').name('Remove from list'), TIPS.remove);
     tip(fm.add(p, 'subdivision', 0, 3, 1).name('subdivision').onFinishChange((v: number) => host.setSubdivision(v)), TIPS.subdivision);
+
+    // Objects: the scene's outliner
+    const fo = gui.addFolder('Objects');
+    this.outliner = new Outliner(host);
+    fo.$children.appendChild(this.outliner.element);
+    note(fo, TIPS.objectsNote);
 
     // Lattice
     const fl = gui.addFolder('Lattice');
@@ -197,6 +211,8 @@ export class Panel {
       this.modelCtl.domElement.title = title;
       parent.$children.insertBefore(this.modelCtl.domElement, before);
     }
+    this.outliner.refresh(e.objects);
+    p.addToScene = e.addToScene;
     if (e.model) {
       p.model = e.model.entry;
       p.subdivision = e.model.subdivision;

@@ -3,6 +3,8 @@ import { keyText } from '../keyboard/keyNames.js';
 /** Tooltips and one-line explanations for the panel and the toolbar: what each control does, in words (keys from the keymap). */
 export const TIPS = {
   model: 'The model on screen. Imported files stay in this list (also after a reload) until you remove them.',
+  addToScene: 'On: Import, a dropped file and a model picked here go into the scene beside its objects (all bound to the lattice). Off: they replace the scene. Hold Shift while dropping to add.',
+  objectsNote: 'Every object is bound to the lattice. Click a name to select it (Ctrl/Shift+click for more): Re-fit fits the selected objects.',
   import: 'Import an OBJ, STL, PLY, glTF or GLB file (or drop one on the page)',
   remove: 'Take the imported model shown here off the list (and show the teapot)',
   subdivision: 'Loop subdivision of the model before it is bound to the lattice (0–3)',
@@ -12,7 +14,7 @@ export const TIPS = {
   basis: 'How control points blend: bernstein (global, smooth), bspline (local), linear (trilinear), catmull-rom (passes through the points)',
   outside: 'Vertices outside the lattice: keep = not deformed; extend = follow the lattice\'s outer cells',
   reset: 'Put every control point back on the regular grid (the frame stays)',
-  refit: 'Fit a new lattice around the model (counts and bases kept; the deformation is cleared)',
+  refit: 'Fit a new lattice around the selected objects, or the whole scene with none selected (counts and bases kept; the deformation is cleared)',
   oriented: 'Fit the lattice to the model\'s principal axes instead of the world axes',
   padding: 'Space between the model and the lattice, as a fraction of the model\'s size on every side (re-fits)',
   restEdit: 'Move, rotate or scale the whole lattice with the gizmo while the model stays put (3ds Max "Set Volume")',

@@ -11,7 +11,9 @@ describe('SceneModel', () => {
     const backend = new CpuDeformBackend();
     const content = await loadModelContent({ kind: 'builtin', name: 'box' });
     const model = createSceneModel({ kind: 'builtin', name: 'box' }, content, 0, backend);
-    expect(model.root.children[0]).toBe(content);
+    // the content sits in its object's holder under the root
+    expect(model.root.children[0]!.children[0]).toBe(content);
+    expect(model.objects.map((o) => [o.id, o.content])).toEqual([['o1', content]]);
     const v0 = model.deformer.vertexCount;
     expect(v0).toBeGreaterThan(0);
     const lattice = fitLattice(model.deformer.restPositionsInRoot(), { counts: [4, 4, 4] });

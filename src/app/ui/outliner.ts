@@ -1,0 +1,65 @@
+/** One row as the outliner shows it. */
+export interface OutlinerItem { id: string; name: string; visible: boolean; selected: boolean }
+
+/** What the outliner's controls do. */
+export interface OutlinerHost {
+  /** Click: this object alone; Ctrl/Shift+click (`extend`): toggles it in the selection. */
+  selectObject(id: string, extend: boolean): void;
+  setObjectVisible(id: string, visible: boolean): void;
+  removeObject(id: string): void;
+}
+
+/**
+ * The scene's objects as a list (Blender's outliner, flat): per row a visibility box, the name (click to
+ * select, Ctrl/Shift+click to add or take off) and a remove button. Rows carry `data-object-id` and the
+ * controls plain accessible names (tests find them by those).
+ */
+export class Outliner {
+  readonly element: HTMLUListElement;
+  private key = '';
+
+  constructor(private readonly host: OutlinerHost) {
+    const list = document.createElement('ul');
+    list.className = 'lw-outliner';
+    list.setAttribute('aria-label', 'Objects');
+    this.element = list;
+  }
+
+  /** Redraws the rows when what they show changed. */
+  refresh(items: readonly OutlinerItem[]): void {
+    const key = JSON.stringify(items);
+    if (key === this.key) return;
+    this.key = key;
+    const only = items.length === 1;
+    this.element.replaceChildren(...items.map((item) => this.row(item, only)));
+  }
+
+  private row(item: OutlinerItem, only: boolean): HTMLLIElement {
+    const li = document.createElement('li');
+    li.dataset.objectId = item.id;
+    if (item.selected) li.classList.add('selected');
+    const eye = document.createElement('input');
+    eye.type = 'checkbox';
+    eye.checked = item.visible;
+    eye.title = item.visible ? `Hide ${item.name}` : `Show ${item.name}`;
+    eye.setAttribute('aria-label', `${item.name} visible`);
+    eye.addEventListener('change', () => this.host.setObjectVisible(item.id, eye.checked));
+    const name = document.createElement('button');
+    name.type = 'button';
+    name.className = 'lw-object-name';
+    name.textContent = item.name;
+    name.title = 'Select (Ctrl or Shift+click: add to or take off the selection); Re-fit fits the selected objects';
+    name.setAttribute('aria-pressed', String(item.selected));
+    name.addEventListener('click', (e) => this.host.selectObject(item.id, e.ctrlKey || e.metaKey || e.shiftKey));
+    const remove = document.createElement('button');
+    remove.type = 'button';
+    remove.className = 'lw-object-remove';
+    remove.textContent = '×';
+    remove.title = only ? 'The only object stays (import or pick a model to replace it)' : `Remove ${item.name} from the scene`;
+    remove.setAttribute('aria-label', `Remove ${item.name}`);
+    remove.disabled = only;
+    remove.addEventListener('click', () => this.host.removeObject(item.id));
+    li.append(eye, name, remove);
+    return li;
+  }
+}
