@@ -48,6 +48,14 @@ export interface DeformBinding {
 export interface BindHints {
   /** GPU backend: `encodeLocalCoordinates` of the rest points for this lattice (3 floats a point). */
   local?: Float32Array;
+  /**
+   * A binding of the same backend and lattice structure whose lattice data this one reads instead of
+   * keeping its own (GPU backend: one displacement texture for every mesh a lattice drives, so a drag step
+   * sends the changed control points once, not once a mesh). The caller steps `share` before this one
+   * in every update/sync/evaluate (ObjectDeformer binds and steps its meshes in order, sharing the first's)
+   * and disposes it last. A backend with nothing to share ignores it.
+   */
+  share?: DeformBinding;
 }
 
 export interface DeformBackend {

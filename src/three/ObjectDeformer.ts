@@ -95,9 +95,12 @@ export class ObjectDeformer {
    * `hints[i]`: work done ahead for mesh i (restPositionArrays order), passed to the backend.
    */
   bind(lattice: Lattice, hints?: readonly (BindHints | undefined)[]): void {
+    // the old bindings go first: a later mesh's may read the first one's lattice data (BindHints.share)
+    for (const m of this.meshes) { m.binding?.dispose(); m.binding = null; }
     for (const [i, m] of this.meshes.entries()) {
-      m.binding?.dispose();
-      m.binding = this.backend.bind(lattice, m.restPositions, m.restNormals ?? undefined, hints?.[i]);
+      // every mesh after the first reads the first one's lattice data: a drag step sends it once
+      const share = i > 0 ? this.meshes[0]!.binding ?? undefined : undefined;
+      m.binding = this.backend.bind(lattice, m.restPositions, m.restNormals ?? undefined, share ? { ...hints?.[i], share } : hints?.[i]);
       this.writer.attached(m);
     }
     this.writer.bound(lattice);
@@ -253,7 +256,8 @@ export class ObjectDeformer {
 
   /** Frees the bindings (the meshes and geometries belong to the caller). */
   dispose(): void {
-    for (const m of this.meshes) {
+    // the first mesh's binding last: the others may read its lattice data (BindHints.share)
+    for (const m of [...this.meshes].reverse()) {
       showOwnColors(m);
       m.binding?.dispose();
       m.binding = null;

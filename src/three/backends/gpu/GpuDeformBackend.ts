@@ -57,6 +57,10 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
   /** Encoded (s,t,u) per vertex; see localAttribute.ts. */
   readonly local: Float32Array;
   readonly displacements: DisplacementTexture;
+  /** The binding whose displacement texture this one reads (BindHints.share), or null when it is its own. */
+  private readonly source: GpuDeformBinding | null;
+  /** How many control points the last sync found changed (what a binding sharing this texture reports). */
+  private lastSync = 0;
   private readonly structure: string;
   private readonly rest: ArrayLike<number>;
   private readonly restNormals: ArrayLike<number> | undefined;
@@ -82,17 +86,20 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     if (hints?.local && hints.local.length !== restPositions.length) throw new FfdError(`hints.local: expected ${restPositions.length} floats, got ${hints.local.length}`);
     this.local = hints?.local ?? encodeLocalCoordinates(new Float32Array(restPositions.length), lattice, restPositions);
     pointsBox(this.restBox, restPositions);
-    this.displacements = new DisplacementTexture(lattice.frame, lattice.counts);
+    // another mesh of the same lattice: its texture (and its uniform object) serve this one too
+    const share = hints?.share;
+    this.source = share instanceof GpuDeformBinding && !share.disposed && share.structure === this.structure ? share : null;
+    this.displacements = this.source ? this.source.displacements : new DisplacementTexture(lattice.frame, lattice.counts);
     const m = dualRows(lattice.frame);
     this.uniforms = {
-      ffdDisplacements: { value: this.displacements.texture },
+      ffdDisplacements: this.source ? this.source.uniforms.ffdDisplacements : { value: this.displacements.texture },
       ffdDual: { value: new THREE.Matrix3().set(m[0]!, m[1]!, m[2]!, m[3]!, m[4]!, m[5]!, m[6]!, m[7]!, m[8]!) },
       ffdToRoot: { value: new THREE.Matrix3() },
       ffdToLocal: { value: new THREE.Matrix3() },
       ffdVolumeOn: { value: false },
       ffdVolumeRange: { value: 1 },
     };
-    this.displacements.setAll(lattice);
+    if (!this.source) this.displacements.setAll(lattice);
   }
 
   /** CPU evaluation by the core (the CPU backend's exact result), and the GPU brought up to date. */
@@ -100,21 +107,22 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     this.check(lattice);
     this.cpu ??= FfdBinding.bind(lattice, this.rest, this.restNormals);
     this.cpu.evaluate(lattice, target);
-    this.displacements.sync(lattice);
+    if (!this.source) this.displacements.sync(lattice);
     this.updateBounds();
   }
 
-  /** GPU only: sends the listed control points; `target` is not written. */
+  /** GPU only: sends the listed control points (a binding sharing another's texture: that one did); `target` is not written. */
   update(lattice: Lattice, changed: ArrayLike<number>, _target: DeformTarget): void {
     this.check(lattice);
-    this.displacements.update(lattice, changed);
+    if (!this.source) this.displacements.update(lattice, changed);
     this.updateBounds();
   }
 
   /** GPU only: sends the control points that changed since the last call; `target` is not written. */
   sync(lattice: Lattice, _target: DeformTarget): number {
     this.check(lattice);
-    const changed = this.displacements.sync(lattice);
+    const changed = this.source ? this.source.lastSync : this.displacements.sync(lattice);
+    this.lastSync = changed;
     if (changed > 0) this.updateBounds();
     return changed;
   }
@@ -192,7 +200,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     for (const mesh of [...this.meshes.keys()]) this.detach(mesh);
     for (const m of this.copies.values()) m.dispose();
     this.copies.clear();
-    this.displacements.dispose();
+    if (!this.source) this.displacements.dispose();
     this.cpu = null;
     this.disposed = true;
   }
