@@ -9,6 +9,9 @@
 //                     many times, and a few steps a few seconds apart (SwiftShader's frames at 1M) would
 //                     otherwise time three.js's render loop in the interpreter, which no session that has
 //                     orbited or dragged for a second does
+//   --objects N       the vertices as N spheres side by side in one scene (each vertices/N), all bound to the one
+//                     lattice, re-fitted around them all (issue 18: one lattice driving N objects); with
+//                     --objects 1,10 each size runs as one sphere and as ten, in the same run
 //   --profile FILE    record a CDP CPU profile of the drag steps (FILE.cpuprofile, for DevTools) and print
 //                     where the main thread's time went (build with `--minify false` for readable names)
 // Per drag step it reports the JS main-thread time from the pointer event to the draw call issued: the
@@ -93,7 +96,7 @@ async function heapMB(page: Page): Promise<number> {
 /** Vertices of the sphere the warm-up drags: small, so its frames take milliseconds in SwiftShader. */
 const WARM_MODEL_VERTICES = 20_000;
 
-async function runOne(browser: Browser, url: string, backend: Backend, vertices: number, steps: number, warm: number): Promise<Run | undefined> {
+async function runOne(browser: Browser, url: string, backend: Backend, vertices: number, steps: number, warm: number, objects = 1): Promise<Run | undefined> {
   const context = await browser.newContext({ viewport: VIEWPORT });
   try {
     const page = await context.newPage();
@@ -106,7 +109,10 @@ async function runOne(browser: Browser, url: string, backend: Backend, vertices:
       if (!(await dragGizmoStepwise(page, warm, undefined, 1))) console.log(`  ${backend}: the warm-up drag found no gizmo handle`);
     }
     const t0 = Date.now();
-    await hook(page, 'setModel', 'sphere', { detail: vertices });
+    await hook(page, 'setModel', 'sphere', { detail: Math.round(vertices / objects) });
+    // the other objects beside it, then one lattice around them all
+    for (let i = 1; i < objects; i++) await hook(page, 'setModel', 'sphere', { detail: Math.round(vertices / objects), add: true });
+    if (objects > 1) await hook(page, 'refitScene');
     // a 10M-vertex model takes longer to build and bind than the tests' ready timeout on a loaded machine
     await page.waitForFunction(() => (window as { __latticework?: { ready?: boolean } }).__latticework?.ready === true,
       undefined, { timeout: 900_000, polling: 250 });
@@ -137,7 +143,7 @@ async function runOne(browser: Browser, url: string, backend: Backend, vertices:
     if (!drag) return undefined;
     return {
       backend, vertices: info.vertices, loadS, ...drag, settleMs, heapMB: heaps[0]!, heapPeakMB: Math.max(...heaps),
-      rendererPeakMB: peakRss('renderer') / MB, gpuProcessPeakMB: peakRss('gpu-process') / MB, active,
+      rendererPeakMB: peakRss('renderer') / MB, gpuProcessPeakMB: peakRss('gpu-process') / MB, active: objects > 1 ? `${active}, ${objects} objects` : active,
     };
   } finally {
     await context.close();
@@ -149,6 +155,8 @@ async function main(): Promise<void> {
   const sizes = (option('vertices') ?? '1000000,10000000').split(',').map(Number);
   const stepsOption = option('steps');
   const warm = Number(option('warm') ?? 200);
+  const objectCounts = (option('objects') ?? '1').split(',').map(Number);
+  if (objectCounts.some((n) => !Number.isInteger(n) || n < 1 || n > 100)) throw new Error('bench:editor: --objects takes counts 1..100');
   if (process.argv.includes('--build') || !existsSync(join(DIST_APP, 'index.html'))) {
     console.log('building dist-app (vite build)…');
     execFileSync('npx', ['vite', 'build', '--logLevel', 'warn'], { cwd: REPO_ROOT, stdio: 'inherit' });
@@ -161,14 +169,14 @@ async function main(): Promise<void> {
   let version = '';
   try {
     for (const vertices of sizes) {
-      for (const backend of backends) for (const [d, server] of servers.entries()) {
+      for (const backend of backends) for (const objects of objectCounts) for (const [d, server] of servers.entries()) {
         // a browser per run: peak RSS per process is per run, and one run's memory never burdens the next
         const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: [...CHROMIUM_ARGS, '--js-flags=--max-old-space-size=8192'] });
         version = browser.version();
         try {
           // SwiftShader shades every vertex of every frame on the CPU (seconds a frame at 1M on the GPU path): few steps
           const steps = stepsOption ? Number(stepsOption) : vertices > 2_000_000 ? 3 : 8;
-          const run = await runOne(browser, server.url, backend, vertices, steps, warm);
+          const run = await runOne(browser, server.url, backend, vertices, steps, warm, objects);
           if (run) {
             runs.push({ ...run, active: run.active + label(d) });
             console.log(`  ${stepRow(runs.at(-1)!)}`); // as it comes: a later run may not finish

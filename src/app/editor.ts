@@ -154,7 +154,9 @@ export class Editor {
       },
     });
     const withOwnLooks = <T>(work: () => Promise<T>): Promise<T> => this.viewStyle.withOwnLooks(work);
-    this.files = new FileActions({ model, lattice: () => this.lattice, withOwnLooks, ownLook: (m) => ({ ...style.ownLook(m) }) }, events);
+    this.files = new FileActions({
+      model, lattice: () => this.lattice, withOwnLooks, ownLook: (m) => ({ ...style.ownLook(m) }), selectedObjects: () => this.session.objects.selected,
+    }, events);
     this.animation = new AnimationRoom({
       scene, model, lattice, commit, run, withOwnLooks,
       installLattice: (l) => this.loader.installLattice(l, true),

@@ -29,6 +29,8 @@ export interface LatticeworkHook {
   modelInfo(): { name: string; vertices: number; meshes: number };
   stats(): { lastUpdateMs: number; vertices: number };
   setModel(name: string, options?: { detail?: number; add?: boolean }): Promise<void>;
+  /** Re-fits the lattice to the whole scene (no object selected) and frames it, as the panel's Re-fit and Frame. */
+  refitScene(): Promise<void>;
   /** The scene's objects as the outliner lists them, with each one's vertex count and deformed root-space bounds. */
   sceneObjects(): { id: string; name: string; visible: boolean; selected: boolean; vertices: number; bounds: number[] }[];
   moveControlPoints(indices: number[], delta: [number, number, number]): number;
@@ -142,6 +144,11 @@ function createTestHook(editor: Editor): LatticeworkHook {
     stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
     setModel: (name, options) => editor.session.setModel(name, options ?? {}),
     sceneObjects: () => objectProbe(editor),
+    refitScene: async () => {
+      editor.session.objects.clearSelection();
+      await editor.structure.refit();
+      editor.framing.frame();
+    },
     moveControlPoints: (indices, delta) => editor.points.move(indices, delta),
     ui: () => {
       const deformed = editor.model?.deformer.deformedPositionsInRoot() ?? new Float32Array();

@@ -26,6 +26,33 @@ export async function exportSceneModel(model: SceneModel, latticeText: string, f
   return model.deformer.withExportGeometry(() => exportMeshes(model.root, format));
 }
 
+/**
+ * One object of the scene, deformed, as `format`: an imported file, unsubdivided, in its own format family
+ * is its own bytes deformed through src/io (as a one-object scene's export); anything else the three.js
+ * exporters' copy of its branch (in root space: the holder's offset applied), on this thread.
+ */
+export async function exportSceneObject(model: SceneModel, id: string, latticeText: string, format: ExportFormat): Promise<Blob> {
+  const object = model.objects.find((o) => o.id === id);
+  if (!object) throw new Error(`no object '${id}' in the scene`);
+  const ref = object.ref;
+  if (ref.kind === 'file' && model.subdivision === 0 && meshFormatFamily(meshFormatOf(ref.name)) === meshFormatFamily(format)) {
+    const blob = await exportImportedFile(ref, latticeText, format);
+    if (blob) return blob;
+  }
+  return model.deformer.withExportGeometry(async () => {
+    // shown or hidden in the view, the object asked for is written
+    const visible = object.holder.visible;
+    object.holder.visible = true;
+    try {
+      const meshesOnly = meshOnlyCopy(object.holder);
+      if (!meshesOnly) throw new Error(`nothing to export: '${object.name}' contains no mesh`);
+      return new Blob([await writeModel(meshesOnly, format)], { type: MIME_TYPES[format] });
+    } finally {
+      object.holder.visible = visible;
+    }
+  });
+}
+
 /** Whether `model` (a one-object scene) exports as its own file deformed through src/io (an unsubdivided import, its own format family). */
 export function ownFormatExport(model: SceneModel, format: ExportFormat): boolean {
   // a scene of several objects is written by the three.js exporters (one file for all of them)

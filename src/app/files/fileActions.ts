@@ -16,6 +16,8 @@ export interface FileHost {
   withOwnLooks<T>(work: () => Promise<T>): Promise<T>;
   /** A material's own look (the values the view style overrides), for exports that only read it. */
   ownLook(material: THREE.Material): Record<string, unknown>;
+  /** The objects selected in the outliner (ids, scene order). */
+  selectedObjects(): readonly string[];
 }
 
 /** Export the deformed model, save the lattice: files the user downloads. */
@@ -57,6 +59,40 @@ export class FileActions {
     } catch (error) {
       if (error instanceof ExportCancelled) this.events.emit('status', `Export ${upper} cancelled`);
       else this.events.emit('error', `Export ${upper} failed: ${errorText(error)}`);
+    } finally {
+      this.exporting = false;
+      box.close();
+    }
+  }
+
+  /**
+   * Exports each object selected in the outliner (the only one, when the scene holds one), deformed, as
+   * `format`: `<object>-deformed.<format>` each. Runs on the page (a progress box, no Cancel).
+   */
+  async exportSelected(format: ExportFormat): Promise<void> {
+    const model = this.host.model();
+    if (!model) return;
+    const ids = model.objects.length === 1 ? [model.objects[0]!.id] : this.host.selectedObjects();
+    if (ids.length === 0) { this.events.emit('status', 'Select an object in the Objects list to export it alone (the toolbar exports the whole scene)'); return; }
+    if (this.exporting) { this.events.emit('status', 'An export is running (Cancel it first)'); return; }
+    const latticeText = stringifyLattice(this.host.lattice());
+    const upper = format.toUpperCase();
+    this.exporting = true;
+    const box = showProgressBox({ id: 'export-progress', label: `Exporting ${upper}`, barLabel: 'Export progress', cancelTitle: 'Exporting on the page: it cannot be stopped' });
+    (box.element.querySelector('button') as HTMLButtonElement | null)?.setAttribute('disabled', '');
+    try {
+      const { exportSceneObject } = await import('../export/exportSceneModel.js');
+      for (const id of ids) {
+        const object = model.objects.find((o) => o.id === id);
+        if (!object) continue;
+        const name = `${object.name}-deformed.${format}`;
+        box.update(`Exporting ${upper}: writing ${name}…`, null);
+        const blob = await this.host.withOwnLooks(() => exportSceneObject(model, id, latticeText, format));
+        download(blob, name);
+        this.events.emit('status', `Exported ${name}`);
+      }
+    } catch (error) {
+      this.events.emit('error', `Export ${upper} failed: ${errorText(error)}`);
     } finally {
       this.exporting = false;
       box.close();

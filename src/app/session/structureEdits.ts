@@ -57,11 +57,11 @@ export class StructureEdits {
     void this.replace('Reset lattice', () => resetLattice(this.host.lattice()));
   }
 
-  /** New rest lattice fitted to the (rest) model; keeps counts, bases and outside mode; deformation cleared. */
-  refit(fit: Partial<FitSettings> = {}): void {
-    if (this.host.vertexCount() === 0) return; // no model
+  /** New rest lattice fitted to the (rest) model, or the objects selected in the outliner; keeps counts, bases and outside mode; deformation cleared. */
+  refit(fit: Partial<FitSettings> = {}): Promise<void> {
+    if (this.host.vertexCount() === 0) return Promise.resolve(); // no model
     this.host.setFit({ ...this.host.fit(), ...fit });
-    void this.replace('Re-fit', () => {
+    return this.replace('Re-fit', () => {
       // read when the job runs: a queued subdivision or a later padding change comes first
       const l = this.host.lattice();
       const settings = this.host.fit();

@@ -2,6 +2,7 @@ import GUI, { type Controller } from 'lil-gui';
 import { BASIS_KINDS, type BasisKind, type Lattice, type OutsideMode, type Vec3 } from '../../core/index.js';
 import { BUILTIN_MODELS } from '../assets/builtinModels.js';
 import type { FitSettings } from '../document/document.js';
+import { EXPORT_FORMATS, type ExportFormat } from '../export/formats.js';
 import { KEY_LABELS } from '../keyboard/keyLabels.js';
 import type { Axis } from '../shared/latticeEdits.js';
 import { addSurfaceFolder } from '../tools/surface/surfaceToolPanel.js';
@@ -44,6 +45,8 @@ export interface PanelState {
 export interface PanelHost extends OutlinerHost {
   state(): PanelState;
   setAddToScene(on: boolean): void;
+  /** Exports the objects selected in the outliner, each deformed, as `format`. */
+  exportSelected(format: ExportFormat): void;
   /** Shows a model-list entry: a built-in name or an imported file's name. */
   pickModel(entry: string): void;
   /** Takes an imported file off the model list. */
@@ -88,7 +91,7 @@ export class Panel {
   private readonly host: PanelHost;
   private refreshTransform: () => void = () => {};
   private readonly params = {
-    model: 'teapot', subdivision: 0, addToScene: false,
+    model: 'teapot', subdivision: 0, addToScene: false, objectFormat: 'glb' as ExportFormat,
     nx: 4, ny: 4, nz: 4,
     basisX: 'bernstein' as BasisKind, basisY: 'bernstein' as BasisKind, basisZ: 'bernstein' as BasisKind,
     outside: 'keep' as OutsideMode, oriented: false, padding: 0.05, restEdit: false,
@@ -128,6 +131,8 @@ export class Panel {
     this.outliner = new Outliner(host);
     fo.$children.appendChild(this.outliner.element);
     note(fo, TIPS.objectsNote);
+    tip(fo.add(p, 'objectFormat', [...EXPORT_FORMATS]).name('object format'), TIPS.objectFormat);
+    tip(fo.add({ exp: () => host.exportSelected(p.objectFormat) }, 'exp').name('Export selected'), TIPS.exportSelected);
 
     // Lattice
     const fl = gui.addFolder('Lattice');
