@@ -63,7 +63,9 @@ export class SceneLoader {
 
   /**
    * `load` for a scene of several objects; the objects the live scene holds too (by id) move over instead of
-   * loading again. The first file among the new ones names the progress box.
+   * loading again. They move once every new object has loaded; a failure after that (in the bind, which
+   * the live lattice already passed for them) leaves the live scene without them. The first new object
+   * names the progress box.
    */
   async loadScene(entries: readonly SceneObjectEntry[], subdivision: number, latticeText: string | null, cancellable = false): Promise<SceneModel> {
     const h = this.host;
@@ -74,7 +76,8 @@ export class SceneLoader {
     })) : undefined;
     const prepare = (status: (text: string, fraction?: number) => void, signal?: AbortSignal) =>
       prepareScene(entries, subdivision, latticeText, h.fit(), h.backend, status, signal, reuse);
-    const ref = entries.find((e) => !reuse?.has(e.id) && e.ref.kind === 'file')?.ref ?? entries[0]!.ref;
+    const fresh = entries.filter((e) => !reuse?.has(e.id));
+    const ref = (fresh.find((e) => e.ref.kind === 'file') ?? fresh[0] ?? entries[0]!).ref;
     if (ref.kind !== 'file') {
       const { model, lattice } = await h.working(`Loading ${ref.name}…`, () => prepare((t) => h.progress(t)));
       await this.installModel(model, lattice);
