@@ -111,7 +111,8 @@ async function runOne(browser: Browser, url: string, backend: Backend, vertices:
     const t0 = Date.now();
     await hook(page, 'setModel', 'sphere', { detail: Math.round(vertices / objects) });
     // the other objects beside it, then one lattice around them all
-    for (let i = 1; i < objects; i++) await hook(page, 'setModel', 'sphere', { detail: Math.round(vertices / objects), add: true });
+    if (objects > 1) await hook(page, 'addObjects', 'sphere', objects - 1, Math.round(vertices / objects));
+    page.on('crash', () => console.log(`  ${backend}: the page crashed`));
     if (objects > 1) await hook(page, 'refitScene');
     // a 10M-vertex model takes longer to build and bind than the tests' ready timeout on a loaded machine
     await page.waitForFunction(() => (window as { __latticework?: { ready?: boolean } }).__latticework?.ready === true,

@@ -29,6 +29,8 @@ export interface LatticeworkHook {
   modelInfo(): { name: string; vertices: number; meshes: number };
   stats(): { lastUpdateMs: number; vertices: number };
   setModel(name: string, options?: { detail?: number; add?: boolean }): Promise<void>;
+  /** Adds `count` built-ins `name` (of `detail`) to the scene in one step, side by side. */
+  addObjects(name: string, count: number, detail?: number): Promise<void>;
   /** Re-fits the lattice to the whole scene (no object selected) and frames it, as the panel's Re-fit and Frame. */
   refitScene(): Promise<void>;
   /** The scene's objects as the outliner lists them, with each one's vertex count and deformed root-space bounds. */
@@ -144,6 +146,7 @@ function createTestHook(editor: Editor): LatticeworkHook {
     stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
     setModel: (name, options) => editor.session.setModel(name, options ?? {}),
     sceneObjects: () => objectProbe(editor),
+    addObjects: (name, count, detail) => editor.session.objects.add(...Array.from({ length: count }, () => (detail ? { kind: 'builtin' as const, name, detail } : { kind: 'builtin' as const, name }))),
     refitScene: async () => {
       editor.session.objects.clearSelection();
       await editor.structure.refit();

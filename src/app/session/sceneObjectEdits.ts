@@ -39,17 +39,27 @@ export class SceneObjects {
   }
 
   /**
-   * Puts `ref` into the scene beside its objects, bound to the live lattice (one undo step). A built-in goes
-   * to the right of the scene's rest bounds (they are all centred at the origin); a file where it was made.
+   * Puts `refs` into the scene beside its objects, bound to the live lattice (one undo step; the new ones
+   * selected). A built-in goes to the right of the scene's rest bounds (they are all centred at the
+   * origin), each next one to the right of the last; a file where it was made.
    */
-  add(ref: ModelRef): Promise<void> {
+  add(...refs: ModelRef[]): Promise<void> {
     const h = this.host;
     return h.run(async () => {
       const model = h.model();
       const entries = model ? objectEntries(model) : [];
-      const entry: SceneObjectEntry = { id: newObjectId(entries), ref, visible: true };
-      if (ref.kind === 'builtin' && model) entry.offset = [besideX(model), 0, 0];
-      if (await h.loader.changeObjects([...entries, entry], 'Add object', `Added ${ref.name} to the scene`)) this.chosen = [entry.id];
+      const added: SceneObjectEntry[] = [];
+      let x = model ? besideX(model) : 0;
+      for (const ref of refs) {
+        const entry: SceneObjectEntry = { id: newObjectId([...entries, ...added]), ref, visible: true };
+        if (ref.kind === 'builtin' && model) {
+          entry.offset = [x, 0, 0];
+          x += 1.15 * MODEL_SIZE;
+        }
+        added.push(entry);
+      }
+      const what = refs.length === 1 ? refs[0]!.name : `${refs.length} objects`;
+      if (await h.loader.changeObjects([...entries, ...added], 'Add object', `Added ${what} to the scene`)) this.chosen = added.map((e) => e.id);
       this.events.emit('changed');
     });
   }
