@@ -2,10 +2,12 @@
 // (the panel's "add to scene" and the model list), both in the outliner, the lattice re-fitted to both
 // selected objects, one control point dragged with the mouse bends both, undo brings both back, and a
 // reload restores the two-object scene with its edit.
+import { readFile } from 'node:fs/promises';
+import { join } from 'node:path';
 import { describe, expect, it, vi } from 'vitest';
 import type { Page } from 'playwright-core';
-import { editorPerScenario, READY_TIMEOUT, screenshot, STEP_TIMEOUT, waitForReady } from './harness.js';
-import { clickButton, controller, hook } from './editorDriver.js';
+import { editorPerScenario, FIXTURES, READY_TIMEOUT, screenshot, STEP_TIMEOUT, waitForReady } from './harness.js';
+import { clickButton, controller, download, hook } from './editorDriver.js';
 import { readStoredRecord } from './savedState.js';
 
 vi.setConfig({ testTimeout: 300_000, hookTimeout: 180_000 });
@@ -88,5 +90,33 @@ describe('several objects bound to one lattice', () => {
     await clickButton(page, 'Undo');
     await expect.poll(async () => (await objects(page)).map((o) => o.visible), { timeout: STEP_TIMEOUT }).toEqual([true, true]);
     await screenshot(page, 'scene-objects-reloaded');
+  }));
+
+  it('a file dropped with Shift joins the scene; removing it is one undo step; Export selected writes it alone', () => scenario(async ({ page }) => {
+    const bytes = [...await readFile(join(FIXTURES, 'icosphere.obj'))];
+    await page.evaluate((b) => {
+      const data = new DataTransfer();
+      data.items.add(new File([new Uint8Array(b)], 'icosphere.obj'));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true, shiftKey: true }));
+    }, bytes);
+    await expect.poll(() => outlinerNames(page), { timeout: STEP_TIMEOUT * 2 }).toEqual(['teapot', 'icosphere']);
+    const two = await objects(page);
+    expect(two[1]!.selected).toBe(true); // the added object is selected
+    // Export selected: the icosphere alone, as OBJ (its own file deformed through src/io)
+    await (await controller(page, 'object format', 'Objects')).locator('select').selectOption('obj');
+    const file = await download(page, 'Export selected', 'Objects');
+    expect(file.name).toBe('icosphere-deformed.obj');
+    const vertexLines = file.bytes.toString('utf8').split('\n').filter((l) => l.startsWith('v ')).length;
+    expect(vertexLines).toBe(Buffer.from(bytes).toString('utf8').split('\n').filter((l) => l.startsWith('v ')).length);
+
+    await page.getByRole('button', { name: 'Remove icosphere', exact: true }).click();
+    await expect.poll(() => outlinerNames(page), { timeout: STEP_TIMEOUT }).toEqual(['teapot']);
+    expect(await page.getByRole('button', { name: 'Remove teapot', exact: true }).isDisabled()).toBe(true); // the last one stays
+    await clickButton(page, 'Undo');
+    await expect.poll(() => outlinerNames(page), { timeout: STEP_TIMEOUT }).toEqual(['teapot', 'icosphere']);
+    expect((await objects(page)).map((o) => o.vertices)).toEqual(two.map((o) => o.vertices));
+    await clickButton(page, 'Redo');
+    await expect.poll(() => outlinerNames(page), { timeout: STEP_TIMEOUT }).toEqual(['teapot']);
+    await screenshot(page, 'scene-objects-removed');
   }));
 });
