@@ -16,6 +16,8 @@ export function reuseContents(model: SceneModel, ids: readonly string[]): Reused
   return {
     has: (id) => kept.has(id),
     take: () => {
+      // nothing kept: the live scene stays whole (a load that fails or is cancelled later leaves it as it was)
+      if (kept.size === 0) return new Map();
       model.deformer.dispose();
       const out = new Map<string, THREE.Object3D>();
       const moved = new Set<THREE.Mesh>();

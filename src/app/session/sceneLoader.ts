@@ -70,10 +70,11 @@ export class SceneLoader {
   async loadScene(entries: readonly SceneObjectEntry[], subdivision: number, latticeText: string | null, cancellable = false): Promise<SceneModel> {
     const h = this.host;
     const live = h.bound.model;
-    const reuse = live ? reuseContents(live, entries.map((e) => e.id).filter((id) => {
+    const kept = live ? entries.map((e) => e.id).filter((id) => {
       const o = live.objects.find((x) => x.id === id);
       return o && sameModel(o.ref, entries.find((e) => e.id === id)!.ref);
-    })) : undefined;
+    }) : [];
+    const reuse = live && kept.length > 0 ? reuseContents(live, kept) : undefined;
     const prepare = (status: (text: string, fraction?: number) => void, signal?: AbortSignal) =>
       prepareScene(entries, subdivision, latticeText, h.fit(), h.backend, status, signal, reuse);
     const fresh = entries.filter((e) => !reuse?.has(e.id));

@@ -79,4 +79,15 @@ describe('a scene of several objects', () => {
     expect(restPositionsOf(model, ['o1'])).toEqual(rest);
     expect(model.deformer.vertexCount).toBeGreaterThan(rest.length / 3);
   });
+
+  it('a new scene that keeps none of the live objects leaves the live one whole (a replace that fails or is cancelled)', async () => {
+    const live = createSceneOf([{ entry: box, content: await loadModelContent(box.ref) }], 0, new CpuDeformBackend());
+    live.deformer.bind(fitLattice(live.deformer.restPositionsInRoot(), { counts: [3, 3, 3] }));
+    const meshes = live.deformer.meshCount;
+    expect(reuseContents(live, []).take().size).toBe(0);
+    expect(reuseContents(live, ['o9']).take().size).toBe(0);
+    expect(live.deformer.meshCount).toBe(meshes);
+    expect(live.objects).toHaveLength(1);
+    expect(live.sources.length).toBe(meshes);
+  });
 });
