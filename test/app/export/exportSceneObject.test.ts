@@ -6,7 +6,8 @@ import { createSceneOf, loadModelContent } from '../../../src/app/scene/loadMode
 import { restPositionsOf } from '../../../src/app/scene/sceneObjects.js';
 import { moveControlPoints } from '../../../src/app/shared/latticeEdits.js';
 import { CpuDeformBackend } from '../../../src/three/DeformBackend.js';
-import { stringifyLattice } from '../../../src/core/index.js';
+import { createAnimation, stringifyLattice } from '../../../src/core/index.js';
+import { exportAnimatedGlb } from '../../../src/app/export/animatedExport.js';
 import type { SceneObjectEntry } from '../../../src/app/document/document.js';
 import { installNodeShims } from '../../assets/nodeShims.js';
 import { meshWorldPositions, unmatched } from '../../assets/pointSets.js';
@@ -58,5 +59,16 @@ describe('exporting one object of a scene', () => {
     expect(names).toEqual(expect.arrayContaining(['box', 'sphere']));
     const expected = expectedPoints(model.deformer.restPositionsInRoot(), (p) => lattice.evaluate(p));
     expect(unmatched(expected, meshWorldPositions(back), 1e-4)).toBe(0);
+  });
+
+  it('the timeline\'s animated GLB bakes morph targets into every object\'s meshes', async () => {
+    const { model, lattice } = await bentScene();
+    const rest = fitLattice(model.deformer.restPositionsInRoot(), { counts: [4, 4, 4] });
+    const animation = createAnimation({ lattice, keys: [{ time: 0, points: rest.points }, { time: 1, points: lattice.points, name: 'bend' }] });
+    const { report } = await exportAnimatedGlb(model, animation);
+    expect(model.sources.length).toBe(2);
+    expect(report.primitives).toBe(2); // box and sphere: one primitive each, both with targets
+    expect(report.vertices).toBe(model.deformer.vertexCount);
+    expect(report.mostMoved).toBeGreaterThan(0);
   });
 });
