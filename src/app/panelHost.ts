@@ -21,6 +21,7 @@ export function createPanelHost(editor: Editor): PanelHost {
       return {
         model: model ? { entry: model.ref.name, imported: model.ref.kind === 'file', subdivision: model.subdivision } : null,
         importedModels: editor.importedModels.names,
+        objects: session.objects.rows(), addToScene: session.addToScene,
         lattice: l,
         selectionCentroid: l ? centroid(l, editor.selection.toArray()) : null,
         fit: editor.fit, restEdit: editor.gizmos.rest.active, boxMode: editor.picking.boxMode, view: editor.view,
@@ -28,6 +29,11 @@ export function createPanelHost(editor: Editor): PanelHost {
       };
     },
     pickModel: (entry) => session.pickModel(entry),
+    setAddToScene: (on) => { session.addToScene = on; events.emit('changed'); },
+    selectObject: (id, extend) => session.objects.select(id, extend),
+    setObjectVisible: (id, visible) => session.objects.setVisible(id, visible),
+    removeObject: (id) => void session.objects.remove(id),
+    exportSelected: (format) => void editor.files.exportSelected(format),
     removeImportedModel: (entry) => session.removeImportedModel(entry),
     setSubdivision: (level) => void session.setSubdivision(level),
     setCounts: (counts) => structure.setCounts(counts),
@@ -37,7 +43,7 @@ export function createPanelHost(editor: Editor): PanelHost {
     setFalloff: (changes) => { structure.setFalloff(changes); showShellAWhile(changes.distance); },
     previewFalloff: (distance) => { const l = lattice(); if (l) editor.helpers.shell.show(l, distance); events.emit('renderRequested'); },
     resetLattice: () => structure.reset(),
-    refit: (fit = {}) => structure.refit(fit),
+    refit: (fit = {}) => void structure.refit(fit),
     setRestEdit: (on) => editor.gizmos.rest.setActive(on),
     setSelectionCentroid: (target) => editor.points.moveCentroidTo(editor.selection.toArray(), target),
     setBoxMode: (on) => { editor.picking.boxMode = on; },

@@ -101,13 +101,10 @@ export class ObjectDeformer {
   setWeightStrength(strength: number, invert = false): void { this.weighting.setStrength(strength, invert); this.applyWeights(); }
 
   /** The weights, strength and invert flag now in use (weights: the deformer's copy, read only; null = all 1). */
-  get weights(): { weights: Float32Array | null; strength: number; invert: boolean } {
-    return { weights: this.weighting.weights, strength: this.weighting.strength, invert: this.weighting.invert };
-  }
+  get weights(): { weights: Float32Array | null; strength: number; invert: boolean } { return this.weighting.state(); }
 
   private applyWeights(): void {
-    const lattice = giveWeights(this.meshes, this.weighting, this.writer,
-      (m, i, l) => this.backend.bind(l, m.restPositions, m.restNormals ?? undefined, this.hints?.[i], m.weights));
+    const lattice = giveWeights(this.meshes, this.weighting, this.writer, (l) => this.bind(l, this.hints));
     if (!lattice) return; // not bound yet: bind() takes them
     this.deform(lattice, true);
   }
@@ -130,9 +127,12 @@ export class ObjectDeformer {
   bind(lattice: Lattice, hints?: readonly (BindHints | undefined)[], weights?: BindWeights | null): void {
     if (weights !== undefined) { this.weighting.take(weights); this.weighting.hand(this.meshes); }
     this.hints = hints;
+    // the old bindings go first: a later mesh's may read the first one's lattice data (BindHints.share)
+    for (const m of this.meshes) { m.binding?.dispose(); m.binding = null; }
     for (const [i, m] of this.meshes.entries()) {
-      m.binding?.dispose();
-      m.binding = this.backend.bind(lattice, m.restPositions, m.restNormals ?? undefined, hints?.[i], m.weights);
+      // every mesh after the first reads the first one's lattice data: a drag step sends it once
+      const share = i > 0 ? this.meshes[0]!.binding ?? undefined : undefined;
+      m.binding = this.backend.bind(lattice, m.restPositions, m.restNormals ?? undefined, share ? { ...hints?.[i], share } : hints?.[i], m.weights);
       this.writer.attached(m);
     }
     this.writer.bound(lattice);
@@ -288,7 +288,8 @@ export class ObjectDeformer {
 
   /** Frees the bindings (the meshes and geometries belong to the caller). */
   dispose(): void {
-    for (const m of this.meshes) {
+    // the first mesh's binding last: the others may read its lattice data (BindHints.share)
+    for (const m of [...this.meshes].reverse()) {
       showOwnColors(m);
       m.binding?.dispose();
       m.binding = null;

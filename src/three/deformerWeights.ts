@@ -1,6 +1,5 @@
 import { FfdError, type BindWeights, type Lattice } from '../core/index.js';
 import type { BoundMesh } from './boundMesh.js';
-import type { DeformBinding } from './DeformBackend.js';
 import type { MeshWriter } from './writers/MeshWriter.js';
 
 /**
@@ -41,6 +40,10 @@ export class DeformerWeights {
     this.invert = invert;
   }
 
+  state(): { weights: Float32Array | null; strength: number; invert: boolean } {
+    return { weights: this.values, strength: this.strength, invert: this.invert };
+  }
+
   /** All of `weights` at once (checked as above; null: every weight 1, strength 1). */
   take(weights: BindWeights | null): void {
     const strength = this.strength, invert = this.invert;
@@ -62,23 +65,22 @@ export class DeformerWeights {
 }
 
 /**
- * Gives each mesh its slice of `weighting`; once bound, each binding takes it in place where it can, else
- * the mesh is bound again (`bind`) and keeps drawing the materials it drew (a view style's). Returns the
- * lattice last told (null before the first bind): the caller then evaluates in full.
+ * Gives each mesh its slice of `weighting`; once bound, each binding takes it in place where it can (the
+ * shader backend's attribute and uniforms). Where one cannot, every mesh is bound again (`rebindAll`:
+ * the meshes after the first read the first one's lattice data, so they go together) and keeps drawing
+ * the materials it drew (a view style's, the heat map's). Returns the lattice last told (null before the
+ * first bind): the caller then evaluates in full.
  */
 export function giveWeights(meshes: readonly BoundMesh[], weighting: DeformerWeights, writer: MeshWriter,
-  bind: (m: BoundMesh, index: number, lattice: Lattice) => DeformBinding): Lattice | null {
+  rebindAll: (lattice: Lattice) => void): Lattice | null {
   weighting.hand(meshes);
   const lattice = writer.told;
   if (!lattice) return null;
-  for (const [i, m] of meshes.entries()) {
-    if (!m.binding || m.binding.setWeights?.(m.weights)) continue;
-    const shown = writer.shownSources(m);
-    m.binding.dispose();
-    m.binding = bind(m, i, lattice);
-    writer.attached(m);
-    m.mesh.material = writer.materialFor(m.mesh, shown);
-  }
-  writer.bound(lattice);
+  let refused = false;
+  for (const m of meshes) if (m.binding && !m.binding.setWeights?.(m.weights)) refused = true;
+  if (!refused) { writer.bound(lattice); return lattice; }
+  const shown = meshes.map((m) => writer.shownSources(m));
+  rebindAll(lattice);
+  for (const [i, m] of meshes.entries()) m.mesh.material = writer.materialFor(m.mesh, shown[i]!);
   return lattice;
 }

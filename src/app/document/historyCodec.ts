@@ -1,5 +1,5 @@
 import type { HistoryStep } from './history.js';
-import type { EditorDocument, FitSettings, ModelRef } from './document.js';
+import type { EditorDocument, FitSettings, ModelRef, SceneObjectEntry } from './document.js';
 import { weightsFromRecord, type WeightsDoc } from './weightsDoc.js';
 
 /**
@@ -27,6 +27,8 @@ export interface PersistedStep {
 
 export interface DocumentPatch {
   model: ModelRef;
+  /** The scene's objects (as they are, like `model`); absent for a one-object document. */
+  objects?: readonly SceneObjectEntry[];
   subdivision: number;
   fit: FitSettings;
   lattice: LatticePatch;
@@ -86,7 +88,7 @@ export class HistoryCodec {
   encode(current: EditorDocument, steps: Steps, budget = HISTORY_BUDGET_CHARS): PersistedHistory {
     let prev = current;
     const patch = (d: EditorDocument, lattice: LatticePatch): DocumentPatch => ({
-      model: d.model, subdivision: d.subdivision, fit: { ...d.fit }, lattice, ...(d.weights ? { weights: d.weights } : {}),
+      model: d.model, ...(d.objects ? { objects: d.objects } : {}), subdivision: d.subdivision, fit: { ...d.fit }, lattice, ...(d.weights ? { weights: d.weights } : {}),
     });
     const undone: PersistedStep[] = [];
     let used = 0;
@@ -119,8 +121,14 @@ export class HistoryCodec {
       if (typeof p?.model?.name !== 'string' || typeof p.subdivision !== 'number' || typeof p.fit?.padding !== 'number') {
         throw new TypeError('history: a step is missing its model, subdivision or fit');
       }
+      if (p.objects !== undefined && !(Array.isArray(p.objects) && p.objects.every((o) => typeof o?.id === 'string' && typeof o.ref?.name === 'string' && typeof o.visible === 'boolean'))) {
+        throw new TypeError('history: a step\'s objects are not a list of objects with id, model and visibility');
+      }
       const weights = weightsFromRecord(p.weights);
-      return { model: p.model, subdivision: p.subdivision, fit: { ...p.fit }, lattice: applyLatticePatch(base, p.lattice), ...(weights ? { weights } : {}) };
+      return {
+        model: p.model, ...(p.objects ? { objects: p.objects } : {}), subdivision: p.subdivision, fit: { ...p.fit },
+        lattice: applyLatticePatch(base, p.lattice), ...(weights ? { weights } : {}),
+      };
     };
     let prev = current;
     const undone: HistoryStep<EditorDocument>[] = [];

@@ -26,10 +26,39 @@ export async function exportSceneModel(model: SceneModel, latticeText: string, f
   return model.deformer.withExportGeometry(() => exportMeshes(model.root, format));
 }
 
-/** Whether `model` exports as its own file deformed through src/io (an unsubdivided import, its own format family). */
+/**
+ * One object of the scene, deformed, as `format`: an imported file, unsubdivided, in its own format family
+ * is its own bytes deformed through src/io (as a one-object scene's export); anything else the three.js
+ * exporters' copy of its branch (in root space: the holder's offset applied), on this thread.
+ */
+export async function exportSceneObject(model: SceneModel, id: string, latticeText: string, format: ExportFormat): Promise<Blob> {
+  const object = model.objects.find((o) => o.id === id);
+  if (!object) throw new Error(`no object '${id}' in the scene`);
+  const ref = object.ref;
+  // (with weights the evaluated geometry is written: the file's own path deforms by the lattice alone)
+  if (ref.kind === 'file' && model.subdivision === 0 && !model.weights?.bindOptions() && meshFormatFamily(meshFormatOf(ref.name)) === meshFormatFamily(format)) {
+    const blob = await exportImportedFile(ref, latticeText, format);
+    if (blob) return blob;
+  }
+  return model.deformer.withExportGeometry(async () => {
+    // shown or hidden in the view, the object asked for is written
+    const visible = object.holder.visible;
+    object.holder.visible = true;
+    try {
+      const meshesOnly = meshOnlyCopy(object.holder);
+      if (!meshesOnly) throw new Error(`nothing to export: '${object.name}' contains no mesh`);
+      return new Blob([await writeModel(meshesOnly, format)], { type: MIME_TYPES[format] });
+    } finally {
+      object.holder.visible = visible;
+    }
+  });
+}
+
+/** Whether `model` (a one-object scene) exports as its own file deformed through src/io (an unsubdivided import, its own format family). */
 export function ownFormatExport(model: SceneModel, format: ExportFormat): boolean {
-  // the file's own bytes are deformed by the lattice alone: weights go the evaluated-geometry way
-  return model.ref.kind === 'file' && model.subdivision === 0 && !model.weights?.bindOptions()
+  // a scene of several objects is written by the three.js exporters (one file for all of them); the file's
+  // own bytes are deformed by the lattice alone: weights go the evaluated-geometry way
+  return model.objects.length === 1 && model.ref.kind === 'file' && model.subdivision === 0 && !model.weights?.bindOptions()
     && meshFormatFamily(meshFormatOf(model.ref.name)) === meshFormatFamily(format);
 }
 

@@ -4,6 +4,7 @@ import {
 } from '../../core/index.js';
 import { BUILTIN_MODELS } from '../assets/builtinModels.js';
 import type { FitSettings } from '../document/document.js';
+import { EXPORT_FORMATS, type ExportFormat } from '../export/formats.js';
 import { KEY_LABELS } from '../keyboard/keyLabels.js';
 import type { Axis } from '../shared/latticeEdits.js';
 import { addSurfaceFolder } from '../tools/surface/surfaceToolPanel.js';
@@ -13,6 +14,7 @@ import type { PaintPanelHost } from '../tools/paint/paintRoom.js';
 import { addTransformFolder, type TransformPanelHost } from '../tools/transform/transformPanel.js';
 import { BACKEND_NAMES, type BackendName } from '../scene/backendChoice.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
+import { Outliner, type OutlinerHost, type OutlinerItem } from './outliner.js';
 import { panelScrollCue } from './scrollCue.js';
 import { TIPS } from './tips.js';
 import { withComponent } from './vectorFields.js';
@@ -28,6 +30,10 @@ export interface PanelState {
   model: { entry: string; imported: boolean; subdivision: number } | null;
   /** Imported files kept in the model list (until removed), in import order. */
   importedModels: readonly string[];
+  /** The scene's objects, for the outliner. */
+  objects: readonly OutlinerItem[];
+  /** Whether an import or a model picked from the list goes into the scene beside the others. */
+  addToScene: boolean;
   lattice: Lattice | null;
   /** Centroid of the selected points, null with none selected. */
   selectionCentroid: Vec3 | null;
@@ -40,8 +46,11 @@ export interface PanelState {
 }
 
 /** What the panel's controls do: the editor hands this in (the panel never sees the editor). */
-export interface PanelHost {
+export interface PanelHost extends OutlinerHost {
   state(): PanelState;
+  setAddToScene(on: boolean): void;
+  /** Exports the objects selected in the outliner, each deformed, as `format`. */
+  exportSelected(format: ExportFormat): void;
   /** Shows a model-list entry: a built-in name or an imported file's name. */
   pickModel(entry: string): void;
   /** Takes an imported file off the model list. */
@@ -92,7 +101,7 @@ export class Panel {
   private readonly host: PanelHost;
   private refreshTransform: () => void = () => {};
   private readonly params = {
-    model: 'teapot', subdivision: 0,
+    model: 'teapot', subdivision: 0, addToScene: false, objectFormat: 'glb' as ExportFormat,
     nx: 4, ny: 4, nz: 4,
     basisX: 'bernstein' as BasisKind, basisY: 'bernstein' as BasisKind, basisZ: 'bernstein' as BasisKind,
     outside: 'keep' as OutsideMode, falloffDistance: 0.1, falloffCurve: 'smooth' as OutsideFalloffCurve, oriented: false, padding: 0.05, restEdit: false,
@@ -109,6 +118,7 @@ export class Panel {
   private readonly refreshPaint: () => void;
   private readonly falloffCtl: Controller;
   private readonly curveCtl: Controller;
+  private readonly outliner: Outliner;
 
   private readonly onModelPick = (v: string) => this.host.pickModel(v);
 
@@ -124,9 +134,18 @@ export class Panel {
     // Model
     const fm = gui.addFolder('Model');
     this.modelCtl = tip(fm.add(p, 'model', [...BUILTIN_MODELS]).name('model').onChange(this.onModelPick), TIPS.model);
+    tip(fm.add(p, 'addToScene').name('add to scene').onChange((v: boolean) => host.setAddToScene(v)), TIPS.addToScene);
     tip(fm.add({ imp: () => actions.openImport() }, 'imp').name('Import…'), TIPS.import);
     this.removeCtl = tip(fm.add({ rm: () => host.removeImportedModel(p.model) }, 'rm').name('Remove from list'), TIPS.remove);
     tip(fm.add(p, 'subdivision', 0, 3, 1).name('subdivision').onFinishChange((v: number) => host.setSubdivision(v)), TIPS.subdivision);
+
+    // Objects: the scene's outliner
+    const fo = gui.addFolder('Objects');
+    this.outliner = new Outliner(host);
+    fo.$children.appendChild(this.outliner.element);
+    note(fo, TIPS.objectsNote);
+    tip(fo.add(p, 'objectFormat', [...EXPORT_FORMATS]).name('object format'), TIPS.objectFormat);
+    tip(fo.add({ exp: () => host.exportSelected(p.objectFormat) }, 'exp').name('Export selected'), TIPS.exportSelected);
 
     // Lattice
     const fl = gui.addFolder('Lattice');
@@ -215,6 +234,8 @@ export class Panel {
       this.modelCtl.domElement.title = title;
       parent.$children.insertBefore(this.modelCtl.domElement, before);
     }
+    this.outliner.refresh(e.objects);
+    p.addToScene = e.addToScene;
     if (e.model) {
       p.model = e.model.entry;
       p.subdivision = e.model.subdivision;

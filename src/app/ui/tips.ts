@@ -3,6 +3,10 @@ import { keyText } from '../keyboard/keyNames.js';
 /** Tooltips and one-line explanations for the panel and the toolbar: what each control does, in words (keys from the keymap). */
 export const TIPS = {
   model: 'The model on screen. Imported files stay in this list (also after a reload) until you remove them.',
+  addToScene: 'On: Import, a dropped file and a model picked here go into the scene beside its objects (all bound to the lattice). Off: they replace the scene. Hold Shift while dropping to add.',
+  objectsNote: 'Every object is bound to the lattice. Click a name to select it (Ctrl/Shift+click for more): Re-fit fits the selected objects.',
+  objectFormat: 'The file format Export selected writes (the toolbar\'s Export writes the whole scene)',
+  exportSelected: 'Export each selected object alone, deformed, in the chosen format (an imported file in its own format keeps everything but the coordinates)',
   import: 'Import an OBJ, STL, PLY, glTF or GLB file (or drop one on the page)',
   remove: 'Take the imported model shown here off the list (and show the teapot)',
   subdivision: 'Loop subdivision of the model before it is bound to the lattice (0–3)',
@@ -14,7 +18,7 @@ export const TIPS = {
   falloffDistance: 'How far outside the box (world units) the deformation fades to nothing; the faint shell shows it while you drag',
   falloffCurve: 'How it fades: smooth (C¹, no crease at the box or the shell) or linear',
   reset: 'Put every control point back on the regular grid (the frame stays)',
-  refit: 'Fit a new lattice around the model (counts and bases kept; the deformation is cleared)',
+  refit: 'Fit a new lattice around the selected objects, or the whole scene with none selected (counts and bases kept; the deformation is cleared)',
   oriented: 'Fit the lattice to the model\'s principal axes instead of the world axes',
   padding: 'Space between the model and the lattice, as a fraction of the model\'s size on every side (re-fits)',
   restEdit: 'Move, rotate or scale the whole lattice with the gizmo while the model stays put (3ds Max "Set Volume")',
