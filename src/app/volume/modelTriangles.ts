@@ -1,4 +1,5 @@
 import * as THREE from 'three';
+import type { BindWeights } from '../../core/index.js';
 import { collectMeshes } from '../../three/boundMesh.js';
 import type { SceneModel } from '../model/sceneModel.js';
 import { snapToGrid } from './snapToGrid.js';
@@ -19,6 +20,11 @@ export interface ModelTriangles {
    * 5e-7 of the size, far below the readout's digits.
    */
   readonly weldedRest: Float32Array;
+  /**
+   * The weights × strength the model deforms with now, and a key that changes exactly when they do (the
+   * weights document's snapshot): the volume code scales each vertex's ∂V/∂P by them. Null or absent: none.
+   */
+  weighting?(): { key: object; weights: BindWeights } | null;
 }
 
 /**
@@ -47,7 +53,12 @@ export function modelTriangles(model: SceneModel): ModelTriangles {
   const rest = model.deformer.restPositionsInRoot();
   // snapped on first use: the closedness worker snaps its own copy, so a big model's install skips it
   let welded: Float32Array | undefined;
-  return { rest, index, vertexCount: base, get weldedRest() { return welded ??= snapToGrid(rest); } };
+  const weighting = () => {
+    const w = model.weights;
+    const weights = w && w.count === base ? w.bindOptions() : undefined;
+    return weights ? { key: w!.snapshot(), weights } : null;
+  };
+  return { rest, index, vertexCount: base, get weldedRest() { return welded ??= snapToGrid(rest); }, weighting };
 }
 
 function indexCount(g: THREE.BufferGeometry): number {

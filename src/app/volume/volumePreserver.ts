@@ -12,7 +12,7 @@ export const PRESERVE_EVERY_STEP_LIMIT = 200_000;
  */
 export class VolumePreserver {
   private keeper: VolumeKeeper | null = null;
-  private keptFor: { mesh: ModelTriangles; lattice: Lattice } | null = null;
+  private keptFor: { mesh: ModelTriangles; lattice: Lattice; weights: object | null } | null = null;
 
   /** Whether corrections run every drag step (small models) or once at the end (above the limit). */
   static everyStep(vertexCount: number): boolean {
@@ -20,9 +20,12 @@ export class VolumePreserver {
   }
 
   private keeperFor(mesh: ModelTriangles, lattice: Lattice): VolumeKeeper {
-    if (!this.keeper || this.keptFor?.mesh !== mesh || this.keptFor.lattice !== lattice) {
-      this.keeper = new VolumeKeeper(lattice, mesh.weldedRest, mesh.index); // FfdError for an open mesh
-      this.keptFor = { mesh, lattice };
+    // painted weights scale the deformation, so they scale ∂V/∂P too: new weights, a new keeper
+    const weighting = mesh.weighting?.() ?? null;
+    if (!this.keeper || this.keptFor?.mesh !== mesh || this.keptFor.lattice !== lattice || this.keptFor.weights !== (weighting?.key ?? null)) {
+      // FfdError for an open mesh
+      this.keeper = new VolumeKeeper(lattice, mesh.weldedRest, mesh.index, weighting ? { weights: weighting.weights } : {});
+      this.keptFor = { mesh, lattice, weights: weighting?.key ?? null };
     }
     return this.keeper;
   }

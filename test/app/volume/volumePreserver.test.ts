@@ -34,6 +34,39 @@ describe('VolumePreserver (control-point edits)', () => {
     expect(Math.abs(volumeUnder(mesh, lattice) - v0) / v0).toBeLessThan(1e-6);
   });
 
+  it('with painted weights, restores the volume of the weighted deformation (new weights, a new keeper)', () => {
+    const mesh = sphereMesh();
+    const n = mesh.vertexCount;
+    const values = Float32Array.from({ length: n }, (_, v) => (mesh.rest[3 * v + 1]! > 0 ? 0.3 : 1));
+    let weights = { weights: values, strength: 0.9 };
+    let key = {};
+    const weighted: ModelTriangles = { ...mesh, weldedRest: mesh.weldedRest, weighting: () => ({ key, weights }) };
+    // plainly: x = X + c·(L(X) − X), c = w·s
+    const volume = (lattice: ReturnType<typeof fitLattice>) => {
+      const X = weighted.weldedRest, out = new Float64Array(X.length);
+      for (let v = 0; v < n; v++) {
+        const x: [number, number, number] = [X[3 * v]!, X[3 * v + 1]!, X[3 * v + 2]!];
+        const d = lattice.evaluate(x), c = weights.weights[v]! * weights.strength;
+        for (let k = 0; k < 3; k++) out[3 * v + k] = x[k]! + c * (d[k]! - x[k]!);
+      }
+      return signedVolume(out, mesh.index);
+    };
+    const lattice = fitLattice(mesh.rest, { counts: [4, 4, 4] });
+    const preserver = new VolumePreserver();
+    for (const dy of [0.6, -0.4]) {
+      preserver.begin(weighted, lattice);
+      const v0 = volume(lattice);
+      const moved = [lattice.index(1, 3, 1), lattice.index(2, 3, 2)];
+      for (const i of moved) { const p = lattice.getPoint(i); lattice.setPoint(i, [p[0], p[1] + dy, p[2]]); }
+      expect(Math.abs(volume(lattice) - v0) / v0).toBeGreaterThan(1e-2);
+      preserver.correctAround(weighted, lattice, moved);
+      expect(Math.abs(volume(lattice) - v0) / v0).toBeLessThan(1e-6);
+      // the person paints again: other weights, the next edit keeps their volume
+      weights = { weights: values.map((w) => 1.3 - w), strength: 0.9 };
+      key = {};
+    }
+  });
+
   it('corrects every step up to 200k vertices, above that once at the end', () => {
     expect(VolumePreserver.everyStep(200_000)).toBe(true);
     expect(VolumePreserver.everyStep(200_001)).toBe(false);
