@@ -1,5 +1,6 @@
-import type * as THREE from 'three';
+import * as THREE from 'three';
 import { objectMeshRange, type SceneModel } from '../model/sceneModel.js';
+import { WEIGHT_ATTRIBUTE } from '../weights/weightAttribute.js';
 import type { ReusedContents } from './loadModel.js';
 
 // Changing which objects a scene holds builds a new SceneModel (one deformer over all meshes); the objects
@@ -10,6 +11,7 @@ import type { ReusedContents } from './loadModel.js';
  * the live deformer is disposed (the GPU backend's materials and the own colours go back), every kept mesh
  * gets its own material and its rest geometry back (the live one, deformed or subdivided, is freed), the
  * contents leave their holders, and the model forgets them (disposing it afterwards frees only the rest).
+ * Painted weights go with a kept object (on its rest geometry, where the new scene reads a file's weights).
  */
 export function reuseContents(model: SceneModel, ids: readonly string[]): ReusedContents {
   const kept = new Set(ids.filter((id) => model.objects.some((o) => o.id === id)));
@@ -18,6 +20,7 @@ export function reuseContents(model: SceneModel, ids: readonly string[]): Reused
     take: () => {
       // nothing kept: the live scene stays whole (a load that fails or is cancelled later leaves it as it was)
       if (kept.size === 0) return new Map();
+      const firstVertex = paintedWeightsAt(model);
       model.deformer.dispose();
       const out = new Map<string, THREE.Object3D>();
       const moved = new Set<THREE.Mesh>();
@@ -27,6 +30,8 @@ export function reuseContents(model: SceneModel, ids: readonly string[]): Reused
         for (const { mesh, rest } of model.sources.slice(start, end)) {
           const own = model.materials.get(mesh);
           if (own) mesh.material = own;
+          const at = firstVertex?.get(mesh);
+          if (at !== undefined) rest.setAttribute(WEIGHT_ATTRIBUTE, new THREE.BufferAttribute(model.weights!.values.slice(at, at + rest.getAttribute('position').count), 1));
           if (mesh.geometry !== rest) mesh.geometry.dispose();
           mesh.geometry = rest;
           moved.add(mesh);
@@ -40,6 +45,15 @@ export function reuseContents(model: SceneModel, ids: readonly string[]): Reused
       return out;
     },
   };
+}
+
+/** Each mesh's first vertex in the model's weights, when it has weights over its rest vertices (not subdivided). */
+function paintedWeightsAt(model: SceneModel): Map<THREE.Mesh, number> | null {
+  if (!model.weights || model.subdivision !== 0 || model.weights.count !== model.deformer.vertexCount) return null;
+  const at = new Map<THREE.Mesh, number>();
+  let first = 0;
+  for (const { mesh } of model.sources) { at.set(mesh, first); first += mesh.geometry.getAttribute('position').count; }
+  return at;
 }
 
 /**

@@ -5,6 +5,7 @@ import { createSceneOf, loadModelContent, prepareScene } from '../../../src/app/
 import { newObjectId, restPositionsOf, reuseContents } from '../../../src/app/scene/sceneObjects.js';
 import { moveControlPoints } from '../../../src/app/shared/latticeEdits.js';
 import { CpuDeformBackend } from '../../../src/three/DeformBackend.js';
+import { ModelWeights } from '../../../src/app/weights/modelWeights.js';
 import type { SceneObjectEntry } from '../../../src/app/document/document.js';
 
 const box: SceneObjectEntry = { id: 'o1', ref: { kind: 'builtin', name: 'box' }, visible: true };
@@ -78,6 +79,21 @@ describe('a scene of several objects', () => {
     // the kept object's rest is its rest, not the shape the old lattice bent it to
     expect(restPositionsOf(model, ['o1'])).toEqual(rest);
     expect(model.deformer.vertexCount).toBeGreaterThan(rest.length / 3);
+  });
+
+  it('painted weights go with a kept object into the new scene; the added object starts at 1', async () => {
+    const backend = new CpuDeformBackend();
+    const live = createSceneOf([{ entry: box, content: await loadModelContent(box.ref) }], 0, backend);
+    live.deformer.bind(fitLattice(live.deformer.restPositionsInRoot(), { counts: [3, 3, 3] }));
+    const n = live.deformer.vertexCount;
+    const painted = Float32Array.from({ length: n }, (_, v) => (v % 7) / 6);
+    live.weights = new ModelWeights(painted.slice());
+    const { model } = await prepareScene([box, { ...sphere, visible: true }], 0, null, { padding: 0.05, oriented: false }, backend, status, undefined,
+      reuseContents(live, ['o1']));
+    expect(model.weights).toBeDefined();
+    expect(model.weights!.count).toBe(model.deformer.vertexCount);
+    expect(model.weights!.values.slice(0, n)).toEqual(painted);
+    expect(model.weights!.values.slice(n).every((w) => w === 1)).toBe(true);
   });
 
   it('a new scene that keeps none of the live objects leaves the live one whole (a replace that fails or is cancelled)', async () => {
