@@ -37,6 +37,7 @@ export function createPanelHost(editor: Editor): PanelHost {
     removeImportedModel: (entry) => session.removeImportedModel(entry),
     setSubdivision: (level) => void session.setSubdivision(level),
     setCounts: (counts) => structure.setCounts(counts),
+    setShape: (kind) => void structure.setShape(kind),
     setBasis: (axis, basis) => structure.setBasis(axis, basis),
     useLocalBasis: () => useLocalBasis(structure, () => editor.lattice.counts),
     setOutside: (outside) => structure.setOutside(outside),

@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import type { Lattice } from '../core/index.js';
+import { isPeriodic, type Lattice } from '../core/index.js';
 import { createDiscTexture } from './pointSprite.js';
 
 export interface LatticeHelperColors {
@@ -21,16 +21,23 @@ const DEFAULT_COLORS: LatticeHelperColors = {
   locked: 0xa070ff,
 };
 
-/** Index pairs of the lattice edges (i, j, k neighbours), flat index (i*ny + j)*nz + k. */
-export function latticeEdges(counts: readonly [number, number, number]): Uint32Array {
+/**
+ * Index pairs of the lattice edges (i, j, k neighbours), flat index (i*ny + j)*nz + k. With `wrapJ` (a
+ * cylinder's full turn, a sphere) the j axis is a ring: its last point joins its first, so a shaped
+ * lattice draws as rings (j), spokes (i) and vertical lines or meridians (k).
+ */
+export function latticeEdges(counts: readonly [number, number, number], wrapJ = false): Uint32Array {
   const [nx, ny, nz] = counts;
   const edges: number[] = [];
   const idx = (i: number, j: number, k: number) => (i * ny + j) * nz + k;
+  // two points around would draw one segment twice
+  const wrap = wrapJ && ny > 2;
   for (let i = 0; i < nx; i++)
     for (let j = 0; j < ny; j++)
       for (let k = 0; k < nz; k++) {
         if (i + 1 < nx) edges.push(idx(i, j, k), idx(i + 1, j, k));
         if (j + 1 < ny) edges.push(idx(i, j, k), idx(i, j + 1, k));
+        else if (wrap) edges.push(idx(i, j, k), idx(i, 0, k));
         if (k + 1 < nz) edges.push(idx(i, j, k), idx(i, j, k + 1));
       }
   return new Uint32Array(edges);
@@ -48,6 +55,8 @@ export class LatticeHelper extends THREE.Group {
   private readonly colors: { [K in keyof LatticeHelperColors]: THREE.Color };
   private readonly disc: THREE.DataTexture;
   private counts: [number, number, number] = [0, 0, 0];
+  /** The shape kind (and whether j wraps) the buffers were built for: edges and rest grid differ at equal counts. */
+  private shapeKind = '';
   private selected = new Set<number>();
   private hover = -1;
   private locks: Uint8Array | null = null;
@@ -110,11 +119,13 @@ export class LatticeHelper extends THREE.Group {
   update(lattice: Lattice): void {
     const [nx, ny, nz] = lattice.counts;
     const n = lattice.count;
-    if (nx !== this.counts[0] || ny !== this.counts[1] || nz !== this.counts[2]) {
+    const shapeKind = `${lattice.shape.kind}${isPeriodic(lattice.shape) ? ':ring' : ''}`;
+    if (nx !== this.counts[0] || ny !== this.counts[1] || nz !== this.counts[2] || shapeKind !== this.shapeKind) {
       this.counts = [nx, ny, nz];
+      this.shapeKind = shapeKind;
       const pos = new THREE.BufferAttribute(new Float32Array(3 * n), 3);
       const col = new THREE.BufferAttribute(new Float32Array(3 * n), 3);
-      const edges = new THREE.BufferAttribute(latticeEdges(this.counts), 1);
+      const edges = new THREE.BufferAttribute(latticeEdges(this.counts, isPeriodic(lattice.shape)), 1);
       this.points.geometry.dispose();
       this.lines.geometry.dispose();
       this.ghost.geometry.dispose();

@@ -1,5 +1,6 @@
-import { fitLattice, parseLatticeFile, type BasisKind, type Lattice, type OutsideFalloff, type OutsideMode, type Vec3 } from '../../core/index.js';
+import { fitLattice, parseLatticeFile, type BasisKind, type LatticeShapeKind, type Lattice, type OutsideFalloff, type OutsideMode, type Vec3 } from '../../core/index.js';
 import { errorText } from '../shared/errorText.js';
+import { shapeChange } from '../shared/shapeChange.js';
 import { changeBasis, changeOutside, changeResolution, resetLattice, type Axis } from '../shared/latticeEdits.js';
 import { EDITOR_MAX_COUNT, type FitSettings } from '../document/document.js';
 import type { EditorEventHub } from '../events/editorEvents.js';
@@ -67,15 +68,27 @@ export class StructureEdits {
     void this.replace('Reset lattice', () => resetLattice(this.host.lattice()));
   }
 
-  /** New rest lattice fitted to the (rest) model, or the objects selected in the outliner; keeps counts, bases and outside mode; deformation cleared. */
+  /** New rest lattice fitted to the (rest) model, or the objects selected in the outliner; keeps shape, counts, bases and outside mode; deformation cleared. */
   refit(fit: Partial<FitSettings> = {}): Promise<void> {
     if (this.host.vertexCount() === 0) return Promise.resolve(); // no model
     this.host.setFit({ ...this.host.fit(), ...fit });
-    return this.replace('Re-fit', () => {
-      // read when the job runs: a queued subdivision or a later padding change comes first
-      const l = this.host.lattice();
-      const settings = this.host.fit();
-      return fitLattice(this.host.restPositions()!, { counts: [...l.counts], basis: [...l.basis], outside: l.outside, ...(l.falloff ? { falloff: { ...l.falloff } } : {}), padding: settings.padding, oriented: settings.oriented });
+    return this.replace('Re-fit', () => this.fitted(this.host.lattice().shape.kind));
+  }
+
+  /** Re-fits the lattice around the model as a box, cylinder or sphere (Re-fit with another shape); one undo step. */
+  setShape(kind: LatticeShapeKind): Promise<void> {
+    if (this.host.vertexCount() === 0 || this.host.lattice().shape.kind === kind) return Promise.resolve();
+    return this.replace('Lattice shape', () => this.fitted(kind));
+  }
+
+  /** A rest lattice of `kind` fitted to the rest model, with the live lattice's counts, bases and outside mode where the shape allows. */
+  private fitted(kind: LatticeShapeKind): Lattice {
+    // read when the job runs: a queued subdivision or a later padding change comes first
+    const l = this.host.lattice();
+    const settings = this.host.fit();
+    const { counts, basis } = shapeChange(l, kind);
+    return fitLattice(this.host.restPositions()!, {
+      shape: kind, counts, basis, outside: l.outside, ...(l.falloff ? { falloff: { ...l.falloff } } : {}), padding: settings.padding, oriented: settings.oriented,
     });
   }
 

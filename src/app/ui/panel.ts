@@ -1,6 +1,6 @@
 import GUI, { type Controller } from 'lil-gui';
 import {
-  BASIS_KINDS, OUTSIDE_FALLOFF_CURVES, OUTSIDE_MODES, type BasisKind, type Lattice, type OutsideFalloff, type OutsideFalloffCurve, type OutsideMode, type Vec3,
+  BASIS_KINDS, LATTICE_SHAPE_KINDS, OUTSIDE_FALLOFF_CURVES, OUTSIDE_MODES, type BasisKind, type Lattice, type LatticeShapeKind, type OutsideFalloff, type OutsideFalloffCurve, type OutsideMode, type Vec3,
 } from '../../core/index.js';
 import { BUILTIN_MODELS } from '../assets/builtinModels.js';
 import type { FitSettings } from '../document/document.js';
@@ -16,7 +16,7 @@ import { BACKEND_NAMES, type BackendName } from '../scene/backendChoice.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
 import { Outliner, type OutlinerHost, type OutlinerItem } from './outliner.js';
 import { panelScrollCue } from './scrollCue.js';
-import { TIPS } from './tips.js';
+import { rowPlaneLabels, TIPS } from './tips.js';
 import { withComponent } from './vectorFields.js';
 
 /** Page-level actions (file pickers) the page wires in. */
@@ -57,6 +57,8 @@ export interface PanelHost extends OutlinerHost {
   removeImportedModel(entry: string): void;
   setSubdivision(level: number): void;
   setCounts(counts: Vec3): void;
+  /** Re-fits the lattice around the model as a box, cylinder or sphere (one undo step). */
+  setShape(kind: LatticeShapeKind): void;
   setBasis(axis: Axis | 'all', basis: BasisKind): void;
   /** B-spline on every axis with enough points for local control to show. */
   useLocalBasis(): void;
@@ -102,7 +104,7 @@ export class Panel {
   private refreshTransform: () => void = () => {};
   private readonly params = {
     model: 'teapot', subdivision: 0, addToScene: false, objectFormat: 'glb' as ExportFormat,
-    nx: 4, ny: 4, nz: 4,
+    shape: 'box' as LatticeShapeKind, nx: 4, ny: 4, nz: 4,
     basisX: 'bernstein' as BasisKind, basisY: 'bernstein' as BasisKind, basisZ: 'bernstein' as BasisKind,
     outside: 'keep' as OutsideMode, falloffDistance: 0.1, falloffCurve: 'smooth' as OutsideFalloffCurve, oriented: false, padding: 0.05, restEdit: false,
     x: 0, y: 0, z: 0, mirror: false, mirrorAxis: 'x' as 'x' | 'y' | 'z', boxMode: false,
@@ -110,6 +112,9 @@ export class Panel {
     latticeLines: true, pointSize: 11, backend: 'gpu' as BackendName,
   };
   private readonly coords: Controller[] = [];
+  /** Select row i, j, k then plane i, j, k: named for the lattice's shape. */
+  private readonly rowCtls: Controller[] = [];
+  private rowShape = 'box';
   private readonly removeCtl: Controller;
   private modelCtl: Controller;
   private modelListKey = '';
@@ -150,6 +155,7 @@ export class Panel {
     // Lattice
     const fl = gui.addFolder('Lattice');
     const counts = () => host.setCounts([p.nx, p.ny, p.nz]);
+    tip(fl.add(p, 'shape', [...LATTICE_SHAPE_KINDS]).name('shape').onChange((v: LatticeShapeKind) => host.setShape(v)), TIPS.shape);
     tip(fl.add(p, 'nx', 2, 16, 1).name('nx').onFinishChange(counts), TIPS.count('i', 'x'));
     tip(fl.add(p, 'ny', 2, 16, 1).name('ny').onFinishChange(counts), TIPS.count('j', 'y'));
     tip(fl.add(p, 'nz', 2, 16, 1).name('nz').onFinishChange(counts), TIPS.count('k', 'z'));
@@ -180,8 +186,8 @@ export class Panel {
     });
     tip(fs.add(p, 'boxMode').name(KEY_LABELS.boxMode.label).onChange((v: boolean) => host.setBoxMode(v)), TIPS.boxMode);
     const rp = (kind: 'row' | 'plane', axis: Axis) => () => host.selectRowOrPlane(kind, axis);
-    AXIS_LETTERS.forEach((l, a) => tip(fs.add({ f: rp('row', a as Axis) }, 'f').name(`Select row along ${l}`), TIPS.row(l)));
-    AXIS_LETTERS.forEach((l, a) => tip(fs.add({ f: rp('plane', a as Axis) }, 'f').name(`Select plane ${l}`), TIPS.plane(l)));
+    AXIS_LETTERS.forEach((l, a) => this.rowCtls.push(tip(fs.add({ f: rp('row', a as Axis) }, 'f').name(`Select row along ${l}`), TIPS.row(l))));
+    AXIS_LETTERS.forEach((l, a) => this.rowCtls.push(tip(fs.add({ f: rp('plane', a as Axis) }, 'f').name(`Select plane ${l}`), TIPS.plane(l))));
     tip(fs.add(p, 'mirror').name(KEY_LABELS.mirror.label).onChange((v: boolean) => host.setView({ mirror: v })), TIPS.mirror);
     tip(fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => host.setView({ mirrorAxis: v })), TIPS.mirrorAxis);
 
@@ -245,6 +251,12 @@ export class Panel {
     this.curveCtl.show(e.lattice?.outside === 'falloff');
     if (e.lattice) {
       [p.nx, p.ny, p.nz] = e.lattice.counts;
+      p.shape = e.lattice.shape.kind;
+      if (p.shape !== this.rowShape) {
+        this.rowShape = p.shape;
+        const { row, plane } = rowPlaneLabels(p.shape);
+        [...row, ...plane].forEach(([name, title], n) => { this.rowCtls[n]!.name(name).domElement.title = title; });
+      }
       [p.basisX, p.basisY, p.basisZ] = e.lattice.basis;
       p.outside = e.lattice.outside;
       // the slider spans the lattice's size: up to its longest edge, in steps of 1/1000 of it

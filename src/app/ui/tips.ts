@@ -33,5 +33,25 @@ export const TIPS = {
   evalPoints: 'Show the lattice evaluated on a regular grid of points (how space is bent)',
   evalSpans: 'Intervals per axis of the evaluation-point grid: 16 draws 17×17×17 points',
   restGhost: 'Show the undeformed lattice as a ghost',
+  shape: 'Re-fit the lattice around the model as a box, a cylinder or a sphere (counts per axis: i radial, j around, k height or pole to pole; the deformation is cleared)',
   frame: `Fit the view to the lattice (${keyText('frameSelected')} frames the selection; the lattice with none selected)`,
 } as const;
+
+/**
+ * The Selection folder's row and plane buttons by lattice shape: on a cylinder or sphere the index axes
+ * are (radial, around, height or polar), so a row is a spoke, a ring or a vertical line / meridian and a
+ * plane a shell, a wedge or a layer / cone. A box keeps the i/j/k words (browser tests click them by text).
+ */
+export function rowPlaneLabels(kind: 'box' | 'cylinder' | 'sphere'): { row: [string, string][]; plane: [string, string][] } {
+  const l = ['i', 'j', 'k'];
+  if (kind === 'box') {
+    return { row: l.map((a) => [`Select row along ${a}`, TIPS.row(a)]), plane: l.map((a) => [`Select plane ${a}`, TIPS.plane(a)]) };
+  }
+  const third = kind === 'cylinder' ? ['vertical line', 'layer', 'height'] : ['meridian', 'cone', 'polar angle'];
+  const rows = ['spoke', 'ring', third[0]!], planes = ['shell', 'wedge', third[1]!];
+  const what = ['radius', 'angle', third[2]!];
+  return {
+    row: rows.map((r, a) => [`Select ${r} (${l[a]})`, `Add the ${r} (the lattice line along ${l[a]}) through each selected point`]),
+    plane: planes.map((r, a) => [`Select ${r} (${l[a]})`, `Add every point at the same ${what[a]} (${l[a]} index) as a selected point`]),
+  };
+}

@@ -69,6 +69,35 @@ describe('StructureEdits', () => {
     expect(state.lattice.falloff).toEqual({ distance: 0.4, curve: 'linear' });
   });
 
+  it('the shape choice re-fits as a cylinder or sphere around the model (one step), keeps counts, at least 8 around; Re-fit keeps the shape', async () => {
+    const { state, log, jobs, edits } = setup();
+    const rest = new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1]);
+    edits.setCounts([3, 4, 5]);
+    edits.setBasis('all', 'bspline');
+    await jobs.idle();
+    log.length = 0;
+    await edits.setShape('cylinder');
+    expect(log).toEqual(['replace Lattice shape']);
+    expect(state.lattice.shape.kind).toBe('cylinder');
+    expect(state.lattice.counts).toEqual([3, 8, 5]);
+    // a solid cylinder's radial axis must pass through the axis ring: not a B-spline there
+    expect(state.lattice.basis).toEqual(['bernstein', 'bspline', 'bspline']);
+    const fresh = fitLattice(rest, { shape: 'cylinder', counts: [3, 8, 5], basis: ['bernstein', 'bspline', 'bspline'], padding: 0.05 });
+    expect(state.lattice.frame).toEqual(fresh.frame);
+    await edits.setShape('cylinder');
+    expect(log).toEqual(['replace Lattice shape']); // no-op
+    await edits.refit({ padding: 0.2 });
+    expect(state.lattice.shape.kind).toBe('cylinder');
+    expect(state.lattice.frame).toEqual(fitLattice(rest, { shape: 'cylinder', counts: [3, 8, 5], basis: ['bernstein', 'bspline', 'bspline'], padding: 0.2 }).frame);
+    await edits.setShape('sphere');
+    expect(state.lattice.shape.kind).toBe('sphere');
+    expect(state.lattice.basis).toEqual(['bernstein', 'bspline', 'bernstein']);
+    await edits.setShape('box');
+    expect(state.lattice.shape.kind).toBe('box');
+    expect(state.lattice.counts).toEqual([3, 8, 5]);
+    expect(state.lattice.frame).toEqual(fitLattice(rest, { counts: [3, 8, 5], padding: 0.2 }).frame);
+  });
+
   it('a lattice file over the editor limit, or broken, is refused naming the file; the lattice stays', async () => {
     const { state, log, jobs, edits } = setup();
     const before = state.lattice;
