@@ -26,6 +26,8 @@ export class BoundModel {
   private readonly pending = new PendingChanges();
   private scenemodel: SceneModel | null = null;
   private current: Lattice | null = null;
+  /** Before a rebind: the backend the model must move to for that lattice, or null (BackendSwitch.backendFor). */
+  backendFor: ((lattice: Lattice) => DeformBackend | null) | null = null;
 
   constructor(scene: THREE.Object3D, events: EditorEventHub) {
     this.scene = scene;
@@ -61,6 +63,9 @@ export class BoundModel {
   rebind(lattice: Lattice): void {
     this.current = lattice;
     const model = this.scenemodel;
+    // a lattice the backend refuses (a shape the GPU does not take yet) moves the model to one that takes it
+    const moveTo = model ? this.backendFor?.(lattice) : null;
+    if (model && moveTo) applySubdivision(model, model.subdivision, moveTo);
     if (model) bindWithWeights(model.deformer, model.weights, lattice);
     this.events.emit('modelInstalled');
     this.deformAll();
