@@ -9,7 +9,7 @@ export interface VolumeNumbers {
   /** Enclosed volume of the rest model (NaN for an open mesh). */
   restVolume: number;
   closed: boolean;
-  /** ∫ det J over the lattice box / box volume. */
+  /** ∫ det J over the lattice box / box volume; NaN for a cylinder or sphere (the core computes it for boxes only). */
   latticeRatio: number;
 }
 
@@ -19,10 +19,10 @@ export interface VolumeNumbers {
  */
 export function volumeText(n: VolumeNumbers | null): string {
   if (!n || !n.closed) return '';
-  const ratio = `lattice vol ×${n.latticeRatio.toFixed(3)}`;
+  const ratio = Number.isNaN(n.latticeRatio) ? '' : ` · lattice vol ×${n.latticeRatio.toFixed(3)}`;
   const pct = n.restVolume !== 0 ? ((n.volume - n.restVolume) / Math.abs(n.restVolume)) * 100 : 0;
   const sign = pct >= 0 ? '+' : '−';
-  return `volume ${n.volume.toPrecision(5)} (${sign}${Math.abs(pct).toFixed(2)}%) · ${ratio}`;
+  return `volume ${n.volume.toPrecision(5)} (${sign}${Math.abs(pct).toFixed(2)}%)${ratio}`;
 }
 
 /**
@@ -122,7 +122,7 @@ export class VolumeReadout {
     const deformed = this.source.deformed();
     if (!this.mesh || !lattice || !deformed || deformed.length !== this.mesh.rest.length) return null;
     const volume = this.closed ? signedVolume(deformed, this.mesh.index) : NaN;
-    this.last = { volume, restVolume: this.restVolume, closed: this.closed, latticeRatio: latticeVolumeRatio(lattice) };
+    this.last = { volume, restVolume: this.restVolume, closed: this.closed, latticeRatio: lattice.shape.kind === 'box' ? latticeVolumeRatio(lattice) : NaN };
     this.show(this.last);
     return this.last;
   }

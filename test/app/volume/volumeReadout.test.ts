@@ -46,6 +46,21 @@ describe('VolumeReadout', () => {
   });
 });
 
+describe('VolumeReadout on a shaped lattice', () => {
+  it('shows the model volume without a lattice ratio (the core has it for boxes only) and throws nothing', () => {
+    const mesh = sphereMesh();
+    const lattice = fitLattice(mesh.rest, { shape: 'cylinder' });
+    const shown: VolumeNumbers[] = [];
+    const r = new VolumeReadout({ deformed: () => mesh.rest, lattice: () => lattice }, (n) => shown.push(n), 100);
+    r.setMesh(mesh);
+    vi.advanceTimersByTime(150);
+    expect(shown).toHaveLength(1);
+    expect(shown[0]!.latticeRatio).toBeNaN();
+    expect(volumeText(shown[0]!)).toMatch(/^volume [0-9.]+ \(\+0\.00%\)$/);
+    r.dispose();
+  });
+});
+
 describe('VolumeReadout on big models', () => {
   it('waits for the running edit to end above the live limit', () => {
     const mesh = sphereMesh(8, 4);
