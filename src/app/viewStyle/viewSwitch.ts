@@ -26,8 +26,14 @@ export class ViewSwitch {
 
   get settings(): ViewSettings { return this.style.settings; }
 
-  /** The mirror plane's axis when mirror editing is on, else null. */
-  get mirrorAxis(): Axis | null { return this.settings.mirror ? AXIS_INDEX[this.settings.mirrorAxis] : null; }
+  /**
+   * The mirror plane's axis when mirror editing is on, else null. Off on a cylinder or sphere: the mirror
+   * pairs i ↔ n−1−i across the box's middle plane, which on rings would pair a spoke's inner and outer points.
+   */
+  get mirrorAxis(): Axis | null {
+    if (!this.settings.mirror || (this.host.lattice()?.shape.kind ?? 'box') !== 'box') return null;
+    return AXIS_INDEX[this.settings.mirrorAxis];
+  }
 
   apply(): void {
     this.style.apply(this.host.model(), this.host.lattice());
