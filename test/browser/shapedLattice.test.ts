@@ -87,6 +87,11 @@ describe('cylindrical lattice in the editor', () => {
       expect(Math.max(...reloaded.positions.map((v, n) => Math.abs(v - after.positions[n]!)))).toBeLessThan(1e-4 * Math.max(...expected.map(Math.abs)));
       await screenshot(page, 'shaped-04-reloaded');
 
+      // a sphere: rings of latitude and meridians (its polar axis k), then a box again
+      await (await controller(page, 'shape', 'Lattice')).locator('select').selectOption('sphere');
+      await page.waitForFunction(() => JSON.parse((window as any).__latticework.latticeJson()).shape?.kind === 'sphere');
+      expect(await hook(page, 'undoLabel')).toBe('Lattice shape');
+      await screenshot(page, 'shaped-05-sphere');
       // a box again: back on the backend the page started on
       await (await controller(page, 'shape', 'Lattice')).locator('select').selectOption('box');
       await page.waitForFunction(() => (JSON.parse((window as any).__latticework.latticeJson()).shape?.kind ?? 'box') === 'box');
