@@ -47,19 +47,20 @@ export class BackendSwitch {
 
   /**
    * The backend the model must move to before binding `lattice` (the asked-for GPU refuses it: the CPU;
-   * the GPU takes it again: the GPU), or null to stay. Becomes the live backend; says so on the status line.
+   * the GPU takes it again: the GPU), or null to stay; `null` stands for a fresh fit (a box). Becomes the
+   * live backend; says so on the status line.
    */
-  backendFor(lattice: Lattice): DeformBackend | null {
+  backendFor(lattice: Lattice | null): DeformBackend | null {
     if (this.wanted !== 'gpu') return null;
     const gpu = this.backend.name === 'gpu' ? this.backend : chooseBackend('gpu', this.host.renderer).backend;
     // a box always binds on the GPU the renderer runs: probe only the others
-    const refusal = gpu.name === 'gpu' && lattice.shape.kind !== 'box' ? bindRefusal(gpu, lattice) : null;
+    const refusal = gpu.name === 'gpu' && lattice && lattice.shape.kind !== 'box' ? bindRefusal(gpu, lattice) : null;
     const next = refusal ? chooseBackend('cpu', this.host.renderer).backend : gpu;
     if (next.name === this.backend.name) return null;
     this.backend = next;
     this.host.stats.backend = next.name;
     this.events.emit('status', refusal
-      ? `Deforming the ${lattice.shape.kind} lattice on the CPU (the GPU backend refuses it: ${refusal}); back on the GPU for a box`
+      ? `Deforming the ${lattice!.shape.kind} lattice on the CPU (the GPU backend refuses it: ${refusal}); back on the GPU for a box`
       : 'Back on the GPU: it takes this lattice');
     return next;
   }

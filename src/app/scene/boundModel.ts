@@ -26,8 +26,8 @@ export class BoundModel {
   private readonly pending = new PendingChanges();
   private scenemodel: SceneModel | null = null;
   private current: Lattice | null = null;
-  /** Before a rebind: the backend the model must move to for that lattice, or null (BackendSwitch.backendFor). */
-  backendFor: ((lattice: Lattice) => DeformBackend | null) | null = null;
+  /** Before a bind: the backend the model must move to for that lattice (null: a fresh fit, a box), or null (BackendSwitch.backendFor). */
+  backendFor: ((lattice: Lattice | null) => DeformBackend | null) | null = null;
 
   constructor(scene: THREE.Object3D, events: EditorEventHub) {
     this.scene = scene;

@@ -74,8 +74,9 @@ export class SceneLoader {
       const o = live.objects.find((x) => x.id === id);
       return o && sameModel(o.ref, entries.find((e) => e.id === id)!.ref);
     }) : [];
-    // a restored or undone-to lattice the backend refuses (a shape the GPU does not take yet): load onto one that takes it
-    if (latticeText !== null) h.bound.backendFor?.(parseLattice(latticeText));
+    // a restored or undone-to lattice the backend refuses (a shape the GPU does not take yet): load onto one
+    // that takes it; a fresh fit (a box) goes back to the GPU a shaped lattice moved off
+    h.bound.backendFor?.(latticeText !== null ? parseLattice(latticeText) : null);
     const reuse = live && kept.length > 0 ? reuseContents(live, kept) : undefined;
     const prepare = (status: (text: string, fraction?: number) => void, signal?: AbortSignal) =>
       prepareScene(entries, subdivision, latticeText, h.fit(), h.backend, status, signal, reuse);

@@ -51,6 +51,10 @@ describe('BackendSwitch with shaped lattices', () => {
     bound.rebind(box);
     expect([switcher.backend.name, stats.backend, bound.model!.deformer.inShader]).toEqual(['gpu', 'gpu', true]);
     if (refused) expect(status.at(-1)).toBe('Back on the GPU: it takes this lattice');
+    // a model loaded with a fresh fit (a box: null) after a shaped lattice moved it off the GPU goes back there
+    bound.rebind(cylinder);
+    expect(switcher.backendFor(null)?.name).toBe(refused ? 'gpu' : undefined);
+    expect(switcher.backend.name).toBe('gpu');
   });
 
   it('asked for the CPU, a shaped lattice stays there silently; asking for the GPU then keeps it on the CPU and says why', async () => {
