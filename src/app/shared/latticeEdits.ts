@@ -3,6 +3,7 @@ import {
   type BasisKind, type Frame, type OutsideMode, type Vec3,
 } from '../../core/index.js';
 import { mirrorIndex } from './selection.js';
+import { legalBases } from './shapeChange.js';
 
 /**
  * Pure lattice edits: what the point editor, structure edits and undo do to a lattice. Each returns a new
@@ -114,8 +115,9 @@ export function changeResolution(lattice: Lattice, counts: Vec3): Lattice {
 
 /** New lattice with another basis on one axis (or all), same deformation as far as the basis can express it. */
 export function changeBasis(lattice: Lattice, basis: BasisKind, axis: Axis | 'all'): Lattice {
-  const b: [BasisKind, BasisKind, BasisKind] = [...lattice.basis];
-  if (axis === 'all') b.fill(basis);
+  let b: [BasisKind, BasisKind, BasisKind] = [...lattice.basis];
+  // 'all' on a cylinder or sphere: the axes whose basis the shape fixes keep theirs
+  if (axis === 'all') b = legalBases(lattice.shape, [basis, basis, basis], lattice.basis);
   else b[axis] = basis;
   return resampleLattice(lattice, [...lattice.counts], b);
 }

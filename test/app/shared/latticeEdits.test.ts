@@ -103,6 +103,19 @@ describe('structure edits keep the shape', () => {
   });
 });
 
+describe('bases on a cylinder or sphere', () => {
+  it('"all" B-spline keeps the axes the shape fixes (solid radial, sphere polar) and the model\'s shape', () => {
+    const pts = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 2];
+    const cyl = fitLattice(pts, { shape: 'cylinder', counts: [4, 8, 4] });
+    expect(changeBasis(cyl, 'bspline', 'all').basis).toEqual(['bernstein', 'bspline', 'bspline']);
+    expect(changeBasis(cyl, 'linear', 'all').basis).toEqual(['linear', 'bspline', 'linear']);
+    const sph = fitLattice(pts, { shape: 'sphere', counts: [4, 8, 4], basis: ['linear', 'bspline', 'catmull-rom'] });
+    expect(changeBasis(sph, 'bspline', 'all').basis).toEqual(['linear', 'bspline', 'catmull-rom']);
+    // a box takes any
+    expect(changeBasis(fitLattice(pts, { counts: [4, 4, 4] }), 'bspline', 'all').basis).toEqual(['bspline', 'bspline', 'bspline']);
+  });
+});
+
 describe('document', () => {
   it('diffs model vs lattice changes and round-trips through SavedState', () => {
     const l = fitLattice([0, 0, 0, 1, 1, 1, 2, 0, 1]);
