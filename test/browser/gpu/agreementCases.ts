@@ -4,6 +4,7 @@ import { weightScale } from '../../../src/core/evaluate/pointScale.js';
 import { FieldEvaluator } from '../../../src/core/fieldEvaluator.js';
 import { GpuDeformBackend } from '../../../src/three/index.js';
 import { randomLattice, rng } from '../../core/helpers.js';
+import { shapedCases } from './shapedCases.js';
 import type { TfJob } from './transformFeedback.js';
 
 /** One agreement case: a lattice, float32 rest points around it, and what the core (float64) makes of them. */
@@ -68,10 +69,12 @@ function randomNormals(random: () => number, n: number): Float32Array {
   return out;
 }
 
-function diagonalOf(lattice: Lattice): number {
+export function diagonalOf(lattice: Lattice): number {
   const box = new THREE.Box3();
+  // a cylinder's or sphere's frame units span [−1, 1] across (and a sphere's along U too)
+  const kind = lattice.shape.kind, lo = kind === 'box' ? 0 : -1, low = kind === 'sphere' ? -1 : 0;
   for (const c of [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, 0, 1], [0, 1, 1], [1, 1, 1]] as Vec3[]) {
-    box.expandByPoint(new THREE.Vector3(...localToWorld(lattice.frame, c)));
+    box.expandByPoint(new THREE.Vector3(...localToWorld(lattice.frame, [c[0] || lo, c[1] || lo, c[2] || low])));
   }
   return box.min.distanceTo(box.max);
 }
@@ -80,7 +83,7 @@ function diagonalOf(lattice: Lattice): number {
  * Builds the job exactly as the backend binds a mesh: GpuDeformBackend.bind gives the GLSL, the encoded
  * attribute and the texture; `toRoot` (mesh → lattice space) exercises the mesh-transform path.
  */
-function makeCase(name: string, lattice: Lattice, rootPoints: number[], random: () => number, toRoot?: THREE.Matrix4,
+export function makeCase(name: string, lattice: Lattice, rootPoints: number[], random: () => number, toRoot?: THREE.Matrix4,
   weights?: BindWeights): AgreementCase {
   const n = rootPoints.length / 3;
   const restRoot = new Float32Array(rootPoints);
@@ -175,6 +178,7 @@ export function agreementCases(): AgreementCase[] {
   const toRoot = new THREE.Matrix4().compose(new THREE.Vector3(0.3, -0.2, 0.5), new THREE.Quaternion().setFromEuler(new THREE.Euler(0.4, -0.7, 0.2)), new THREE.Vector3(1.5, 0.7, 1.1));
   cases.push(makeCase('bspline 5×4×5 extend, mesh with a transform', moved, randomPoints(moved, random, 1200), random, toRoot));
   weightedCases(random, cases);
+  shapedCases(random, cases, makeCase);
   const rest = new Lattice({ frame: moved.frame, counts: [16, 16, 16], basis: 'bernstein', outside: 'keep' });
   cases.push(makeCase('rest bernstein 16×16×16 (identity)', rest, randomPoints(rest, random, 600), random));
   return cases;

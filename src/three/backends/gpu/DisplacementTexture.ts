@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { FfdError, Lattice, type Frame, type Vec3 } from '../../../core/index.js';
+import { FfdError, Lattice, type Frame, type LatticeShape, type Vec3 } from '../../../core/index.js';
 
 /** Above this share of changed control points one whole upload beats many row pieces. */
 const PARTIAL_LIMIT = 0.25;
@@ -11,6 +11,8 @@ const PARTIAL_LIMIT = 0.25;
  * (texture.addUpdateRange → texSubImage2D of one row piece; three.js merges neighbours in a row).
  * Displacements are P − P⁰ in float64 with the core's own rest grid (a rest Lattice's points, so the values
  * are lattice.displacements()' bits) and rounded once; a drag step costs one pass over the points, no allocation.
+ * A cylinder or sphere holds lattice.displacements() itself: the points collapsed onto its axis, centre or
+ * poles tied (each group's mean), so one moved point moves its whole group's texels.
  */
 export class DisplacementTexture {
   readonly texture: THREE.DataTexture;
@@ -19,17 +21,21 @@ export class DisplacementTexture {
   readonly min = new Float64Array(3);
   readonly max = new Float64Array(3);
   private readonly data: Float32Array;
-  /** The rest grid P⁰ of the bound frame. */
+  /** The rest grid P⁰ of the bound frame (a box's). */
   private readonly restGrid: Float64Array;
   private readonly current: Float64Array;
   /** What the texture data holds, in float64, to find changes exactly as the core's sync does. */
   private readonly applied: Float64Array;
   private uploaded = false;
   private filled = false;
+  /** A cylinder or sphere: displacements through lattice.displacements() (tied groups). */
+  private readonly tied: boolean;
 
-  constructor(frame: Frame, counts: Vec3) {
+  constructor(frame: Frame, counts: Vec3, shape?: LatticeShape) {
     const [nx, ny, nz] = counts;
-    this.restGrid = new Lattice({ frame, counts }).points;
+    this.tied = shape !== undefined && shape.kind !== 'box';
+    // (a shaped one reads lattice.displacements(), which knows its own rest grid)
+    this.restGrid = this.tied ? new Float64Array(0) : new Lattice({ frame, counts }).points;
     this.counts = [nx, ny, nz];
     const n = nx * ny * nz;
     this.data = new Float32Array(4 * n);
@@ -73,12 +79,14 @@ export class DisplacementTexture {
     this.check(lattice);
     if (!this.filled) { this.setAll(lattice); return lattice.count; }
     const P = lattice.points, R = this.restGrid, old = this.applied, data = this.data, min = this.min, max = this.max;
+    const tied = this.tied, cur = this.current;
+    if (tied) lattice.displacements(cur);
     const ranges = this.uploaded;
     const limit = Math.max(1, PARTIAL_LIMIT * lattice.count);
     let changed = 0;
     let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
     for (let q = 0, q3 = 0; q < lattice.count; q++, q3 += 3) {
-      const x = P[q3]! - R[q3]!, y = P[q3 + 1]! - R[q3 + 1]!, z = P[q3 + 2]! - R[q3 + 2]!;
+      const x = tied ? cur[q3]! : P[q3]! - R[q3]!, y = tied ? cur[q3 + 1]! : P[q3 + 1]! - R[q3 + 1]!, z = tied ? cur[q3 + 2]! : P[q3 + 2]! - R[q3 + 2]!;
       if (x < x0) x0 = x; if (x > x1) x1 = x;
       if (y < y0) y0 = y; if (y > y1) y1 = y;
       if (z < z0) z0 = z; if (z > z1) z1 = z;
@@ -100,10 +108,19 @@ export class DisplacementTexture {
   /**
    * Sends the listed points (the caller knows what moved): O(listed), not O(lattice), so a drag on a 64³
    * lattice stays cheap. The bounds only grow here (still bounds); sync() or setAll() make them tight again.
+   * A cylinder or sphere: one pass (sync), since a listed point on the axis or a pole moves its group's mean.
    */
   update(lattice: Lattice, changed: ArrayLike<number>): void {
     this.check(lattice);
     if (!this.filled) { this.setAll(lattice); return; }
+    if (this.tied) {
+      for (let e = 0; e < changed.length; e++) {
+        const q = changed[e]!;
+        if (!Number.isInteger(q) || q < 0 || q >= lattice.count) throw new FfdError(`changed: control point index ${q} is out of range`);
+      }
+      this.sync(lattice);
+      return;
+    }
     const P = lattice.points, R = this.restGrid, old = this.applied, data = this.data, min = this.min, max = this.max;
     const partial = this.uploaded && changed.length < Math.max(1, PARTIAL_LIMIT * lattice.count);
     for (let e = 0; e < changed.length; e++) {
@@ -133,6 +150,7 @@ export class DisplacementTexture {
 
   /** current = P − P⁰, as Lattice.displacements computes it. */
   private displacementsOf(lattice: Lattice): void {
+    if (this.tied) { lattice.displacements(this.current); return; }
     const p = lattice.points, r = this.restGrid, out = this.current;
     for (let i = 0; i < out.length; i++) out[i] = p[i]! - r[i]!;
   }

@@ -96,7 +96,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     // another mesh of the same lattice: its texture (and its uniform object) serve this one too
     const share = hints?.share;
     this.source = share instanceof GpuDeformBinding && !share.disposed && share.structure === this.structure ? share : null;
-    this.displacements = this.source ? this.source.displacements : new DisplacementTexture(lattice.frame, lattice.counts);
+    this.displacements = this.source ? this.source.displacements : new DisplacementTexture(lattice.frame, lattice.counts, lattice.shape);
     const m = dualRows(lattice.frame);
     const [S, T, U] = lattice.frame.axes;
     this.uniforms = {
@@ -292,7 +292,9 @@ export class GpuDeformBackend implements DeformBackend {
   /** `hints.local`: the encoded local coordinates computed ahead (a worker), taken instead of encoding here. */
   bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, hints?: BindHints, weights?: BindWeights): GpuDeformBinding {
     if (lattice.counts.some((n) => n > MAX_COUNT)) throw new FfdError(`counts: at most ${MAX_COUNT} per axis`);
-    if (lattice.shape.kind !== 'box') throw new FfdError(`shape "${lattice.shape.kind}": not on the GPU backend yet; use the CPU backend`);
+    if (lattice.shape.kind !== 'box' && lattice.outside === 'falloff') {
+      throw new FfdError(`shape "${lattice.shape.kind}": the falloff outside mode is not on the GPU backend yet (keep and extend are); use the CPU backend`);
+    }
     return new GpuDeformBinding(lattice, restPositions, restNormals, hints, weights);
   }
 }

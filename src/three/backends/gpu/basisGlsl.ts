@@ -9,9 +9,10 @@ import { glslFloat } from './glslNumbers.js';
  * on a local one, encoded so that the shader's decisions (s < 0, s > 1, ⌊x⌋) are the core's float64 ones.
  * Node e of the axis is e itself on Bernstein (first = 0) and clamp(first + e, 0, n−1) on local bases.
  */
-export function axisWeightsGlsl(axis: 'X' | 'Y' | 'Z', kind: BasisKind, n: number): string {
+export function axisWeightsGlsl(axis: 'X' | 'Y' | 'Z', kind: BasisKind, n: number, periodic = false): string {
   const name = `ffdAxis${axis}`;
-  const last = n - 1;
+  // a periodic axis (a full turn, the B-spline only) has x = t·n and nodes taken mod n (by the caller)
+  const last = periodic ? n : n - 1;
   const L = glslFloat(last);
   if (kind === 'bernstein') {
     const c = Array.from(binomialRow(last), glslFloat).join(', ');
@@ -42,9 +43,12 @@ void ${name}(float s, out int first, out float w[${n}], out float dw[${n}]) {
   const head = `void ${name}(float x, out int first, out float w[${m}], out float dw[${m}]) {
   float cell = floor(x);
   float f = x - cell;
-  // far outside (extend mode) every node clamps to an end node anyway; keep the int conversion in range
+${periodic
+    // t in [0, 1) (the encoder keeps ⌊x⌋ ≤ n − 1): first ≥ −1, so (first + e + n) mod n is never negative
+    ? `  first = int(clamp(cell, 0.0, ${glslFloat(n - 1)})) - 1;\n`
+    : `  // far outside (extend mode) every node clamps to an end node anyway; keep the int conversion in range
   first = int(clamp(cell, -4.0, ${glslFloat(last + 4)}))${kind === 'linear' ? '' : ' - 1'};
-`;
+`}`;
   if (kind === 'linear') {
     return `${head}  w[0] = 1.0 - f; w[1] = f;
   dw[0] = -${L}; dw[1] = ${L};

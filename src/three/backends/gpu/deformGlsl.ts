@@ -1,6 +1,7 @@
-import type { AxisBases, BindWeights, Lattice, OutsideFalloffCurve, OutsideMode, Vec3 } from '../../../core/index.js';
+import { isPeriodic, type AxisBases, type BindWeights, type Lattice, type LatticeShape, type OutsideFalloffCurve, type OutsideMode, type Vec3 } from '../../../core/index.js';
 import { axisEntries, axisWeightsGlsl } from './basisGlsl.js';
 import { glslFloat } from './glslNumbers.js';
+import { shapeDualGlsl, type GpuShapeForm } from './shapeGlsl.js';
 
 /**
  * Where a binding's per-point scale c (X' = X + c·D) comes from: none (c = 1, the plain program), the
@@ -19,6 +20,8 @@ export interface GpuLatticeShape {
   /** Outside mode 'falloff' only. */
   curve?: OutsideFalloffCurve;
   weighting: GpuWeighting;
+  /** A cylinder or sphere (absent for a box, so box keys and GLSL stay as they were): see shapeGlsl.ts. */
+  form?: GpuShapeForm;
 }
 
 /** How `weights` (as the backend's bind takes them) weight the points: see GpuWeighting. */
@@ -27,9 +30,14 @@ export function weightingOf(weights: BindWeights | undefined): GpuWeighting {
   return weights.weights ? 'vertex' : (weights.strength ?? 1) === 1 ? 'none' : 'strength';
 }
 
-export function shapeOf(lattice: Pick<Lattice, 'counts' | 'basis' | 'outside' | 'falloff'>, weighting: GpuWeighting = 'none'): GpuLatticeShape {
+export function shapeOf(lattice: Pick<Lattice, 'counts' | 'basis' | 'outside' | 'falloff'> & { shape?: LatticeShape },
+  weighting: GpuWeighting = 'none'): GpuLatticeShape {
   const shape: GpuLatticeShape = { counts: [...lattice.counts], basis: [...lattice.basis], outside: lattice.outside, weighting };
   if (lattice.outside === 'falloff') shape.curve = lattice.falloff?.curve ?? 'smooth';
+  const region = lattice.shape;
+  if (region && region.kind !== 'box') {
+    shape.form = { kind: region.kind, inner: region.inner, span: region.kind === 'cylinder' ? region.span : 2 * Math.PI, periodic: isPeriodic(region) };
+  }
   return shape;
 }
 
@@ -41,7 +49,9 @@ export function programKey(shape: GpuLatticeShape): string {
   // plain shapes keep their key (and program) of before weights and falloff existed
   const curve = shape.outside === 'falloff' ? `:${shape.curve ?? 'smooth'}` : '';
   const weighting = shape.weighting === 'none' ? '' : `:${shape.weighting}`;
-  return `ffd:${shape.counts.join('x')}:${shape.basis.join(',')}:${shape.outside}${curve}${weighting}`;
+  const f = shape.form;
+  const form = f ? `:${f.kind}:${f.inner}:${f.span}` : '';
+  return `ffd:${shape.counts.join('x')}:${shape.basis.join(',')}:${shape.outside}${curve}${weighting}${form}`;
 }
 
 /** The per-vertex weight attribute of a 'vertex'-weighted program (one float a vertex, w before invert and strength). */
@@ -121,8 +131,14 @@ export function deformationGlsl(shape: GpuLatticeShape): string {
   const [nx, ny, nz] = shape.counts;
   const [kx, ky, kz] = shape.basis;
   const mx = axisEntries(kx, nx), my = axisEntries(ky, ny), mz = axisEntries(kz, nz);
-  const node = (kind: string, n: number, e: string, first: string): string =>
-    kind === 'bernstein' ? e : `clamp(${first} + ${e}, 0, ${n - 1})`;
+  const form = shape.form;
+  const periodic = form?.periodic === true;
+  const node = (kind: string, n: number, e: string, first: string, wraps = false): string =>
+    kind === 'bernstein' ? e : wraps ? `(${first} + ${e} + ${n}) % ${n}` : `clamp(${first} + ${e}, 0, ${n - 1})`;
+  const nodeY = (e: string): string => node(ky, ny, e, 'fy', periodic);
+  // shaped: Σ dw = 0, so the t and u derivatives sum dw·(d − d of the first t or u entry at the same other
+  // nodes); a group tied onto the axis, the centre or a pole then adds exactly 0 (not d·Σdw's float32
+  // rounding, which ∂(t,u)/∂X ~ 1/ρ would blow up)
   // keep mode and falloff's far points come encoded as STILL_SENTINEL: the core's decision, not redone in float32
   const sentinel = shape.outside !== 'extend';
   const scaled = shape.weighting !== 'none' || shape.outside === 'falloff';
@@ -136,8 +152,9 @@ export function deformationGlsl(shape: GpuLatticeShape): string {
     + (scaled ? `  vec3 gc;\n  float sc = ffdScale(v, gc);\n  if (!(sc > 0.0)) { ${restFull} }\n` : '');
   const moved = (d: string): string => scaled ? `(sc * ${d})` : d;
   // J = I + c·G·M (+ D ⊗ ∇c where c depends on X: the falloff), as the core's writeDerived
-  const jacobian = !scaled ? 'mat3(1.0) + mat3(S, T, U) * ffdDual'
-    : `mat3(1.0) + sc * (mat3(S, T, U) * ffdDual)${shape.outside === 'falloff' ? ' + outerProduct(D, gc)' : ''}`;
+  const dual = form ? 'ffdShapeDual(v)' : 'ffdDual';
+  const jacobian = !scaled ? `mat3(1.0) + mat3(S, T, U) * ${dual}`
+    : `mat3(1.0) + sc * (mat3(S, T, U) * ${dual})${shape.outside === 'falloff' ? ' + outerProduct(D, gc)' : ''}`;
   const weights = `  int fx, fy, fz;
   float wx[${mx}], dx[${mx}], wy[${my}], dy[${my}], wz[${mz}], dz[${mz}];
   ffdAxisX(v.x, fx, wx, dx); ffdAxisY(v.y, fy, wy, dy); ffdAxisZ(v.z, fz, wz, dz);
@@ -149,9 +166,9 @@ uniform mat3 ffdToRoot;
 uniform mat3 ffdToLocal;
 ${scaled ? scaleGlsl(shape) : ''}
 ${axisWeightsGlsl('X', kx, nx)}
-${axisWeightsGlsl('Y', ky, ny)}
+${axisWeightsGlsl('Y', ky, ny, periodic)}
 ${axisWeightsGlsl('Z', kz, nz)}
-vec3 ffdFetch(int i, int j, int k) {
+${form ? shapeDualGlsl(form, shape.basis, shape.counts) : ''}vec3 ffdFetch(int i, int j, int k) {
   return texelFetch(ffdDisplacements, ivec2(j * ${nz} + k, i), 0).xyz;
 }
 
@@ -161,7 +178,7 @@ ${weights}  vec3 X = vec3(0.0);
     int i = ${node(kx, nx, 'a', 'fx')};
     vec3 ax = vec3(0.0);
     for (int b = 0; b < ${my}; b++) {
-      int j = ${node(ky, ny, 'b', 'fy')};
+      int j = ${nodeY('b')};
       vec3 bx = vec3(0.0);
       for (int c = 0; c < ${mz}; c++) bx += wz[c] * ffdFetch(i, j, ${node(kz, nz, 'c', 'fz')});
       ax += wy[b] * bx;
@@ -178,14 +195,14 @@ ${weights}  vec3 X = vec3(0.0);
   for (int a = 0; a < ${mx}; a++) {
     int i = ${node(kx, nx, 'a', 'fx')};
     vec3 f = vec3(0.0), g = vec3(0.0), h = vec3(0.0);
-    for (int b = 0; b < ${my}; b++) {
-      int j = ${node(ky, ny, 'b', 'fy')};
-      vec3 e = vec3(0.0), p = vec3(0.0);
-      for (int c = 0; c < ${mz}; c++) {
+${form ? `    vec3 ref[${mz}];\n    for (int c = 0; c < ${mz}; c++) ref[c] = ffdFetch(i, ${nodeY('0')}, ${node(kz, nz, 'c', 'fz')});\n` : ''}    for (int b = 0; b < ${my}; b++) {
+      int j = ${nodeY('b')};
+      vec3 e = vec3(0.0), p = vec3(0.0)${form ? ', q = vec3(0.0)' : ''};
+${form ? `      vec3 d0 = ffdFetch(i, j, ${node(kz, nz, '0', 'fz')});\n` : ''}      for (int c = 0; c < ${mz}; c++) {
         vec3 d = ffdFetch(i, j, ${node(kz, nz, 'c', 'fz')});
-        e += wz[c] * d; p += dz[c] * d;
+        e += wz[c] * d; p += dz[c] * ${form ? '(d - d0)' : 'd'};${form ? ' q += wz[c] * (d - ref[c]);' : ''}
       }
-      f += wy[b] * e; g += dy[b] * e; h += wy[b] * p;
+      f += wy[b] * e; g += dy[b] * ${form ? 'q' : 'e'}; h += wy[b] * p;
     }
     X += wx[a] * f; S += dx[a] * f; T += wx[a] * g; U += wx[a] * h;
   }

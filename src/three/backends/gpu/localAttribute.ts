@@ -47,7 +47,8 @@ export function encodeLocal(s: number, last: number): number {
 /**
  * The per-vertex attribute of the GPU backend: the local coordinates of each rest point, computed once by
  * the core (localCoordinates, the binding's own arithmetic) and encoded per axis for the shader (s on
- * Bernstein axes, s·(n−1) on local ones, see the encoders); points the lattice leaves alone (keep mode,
+ * Bernstein axes, s·(n−1) on local ones, t·n on a full turn's periodic angular axis, see the encoders; a
+ * cylinder's or sphere's (s,t,u) are the core's shaped ones, shapedLocal); points the lattice leaves alone (keep mode,
  * the core's FieldEvaluator.moves) get STILL_SENTINEL, so the shader never has to redo the face test in
  * float32. `out` holds 3 floats per point.
  */
@@ -57,11 +58,13 @@ export function encodeLocalCoordinates(out: Float32Array, lattice: Lattice, posi
   const count = positions.length / 3;
   const field = new FieldEvaluator(lattice);
   const kinds = lattice.basis;
-  const lasts = lattice.counts.map((n) => n - 1);
+  // n − 1, or n on a periodic angular axis (x = t·n)
+  const lasts = field.bases.map((b) => b.scale);
   const scratch = new Float64Array(3 * Math.min(CHUNK, Math.max(count, 1)));
   for (let first = 0; first < count; first += CHUNK) {
     const n = Math.min(CHUNK, count - first);
-    const local = localCoordinates(n === CHUNK ? scratch : scratch.subarray(0, 3 * n), lattice.frame, positions, first);
+    const chunk = n === CHUNK ? scratch : scratch.subarray(0, 3 * n);
+    const local = field.shaped ? shapedCoordinates(chunk, field, positions, first) : localCoordinates(chunk, lattice.frame, positions, first);
     for (let p = 0; p < n; p++) {
       const o = 3 * (first + p);
       const s = local[3 * p], t = local[3 * p + 1], u = local[3 * p + 2];
@@ -75,6 +78,16 @@ export function encodeLocalCoordinates(out: Float32Array, lattice: Lattice, posi
         out[o + a] = kinds[a] === 'bernstein' ? encodeBernstein(v) : encodeLocal(v, lasts[a]);
       }
     }
+  }
+  return out;
+}
+
+/** A cylinder's or sphere's (s,t,u) of points first.. into out, as the core's binding computes them (bindPoints). */
+function shapedCoordinates(out: Float64Array, field: FieldEvaluator, positions: ArrayLike<number>, first: number): Float64Array {
+  for (let p = 0; p < out.length / 3; p++) {
+    const q = 3 * (first + p);
+    // Number(): the binding widens float32 points the same way (Float64Array.from)
+    field.shapedPoint(Number(positions[q]), Number(positions[q + 1]), Number(positions[q + 2]), out, 3 * p, null, 0);
   }
   return out;
 }
