@@ -1,6 +1,6 @@
 // The GPU backend's CPU half for cylinders and spheres: the encoded attribute, the tied texture, the program key.
 import { describe, expect, it } from 'vitest';
-import { FfdBinding, FfdError, Lattice, type Frame } from '../../../src/core/index.js';
+import { FfdBinding, FfdError, Lattice, type Frame, type LatticeShapeInput } from '../../../src/core/index.js';
 import { GpuDeformBackend } from '../../../src/three/index.js';
 import { deformationGlsl, programKey, shapeOf } from '../../../src/three/backends/gpu/deformGlsl.js';
 import { DisplacementTexture } from '../../../src/three/backends/gpu/DisplacementTexture.js';
@@ -19,7 +19,7 @@ function points(n: number, seed: number): Float32Array {
 
 describe('GPU backend, cylinder and sphere lattices', () => {
   it('encodes the core binding\'s shaped (s,t,u): t·n on the periodic angular axis, with ⌊t·n⌋ kept below n', () => {
-    for (const shape of ['cylinder', 'sphere', { kind: 'cylinder' as const, span: 2 }]) {
+    for (const shape of ['cylinder', 'sphere', { kind: 'cylinder', span: 2 }] as LatticeShapeInput[]) {
       const lattice = new Lattice({ frame, counts: [3, 6, 4], shape, basis: ['bernstein', 'bspline', 'catmull-rom'], outside: 'extend' });
       const rest = points(400, 3);
       const core = FfdBinding.bind(lattice, rest).localCoordinates;
