@@ -10,7 +10,9 @@ import type { TfResult } from './gpu/transformFeedback.js';
  * 1e-3 rad, det J of the same sign wherever |det J| > 1e-3; every basis, both outside modes, mixed bases,
  * 16³ Bernstein, 64-point axes, points on faces and knots, a mesh with its own transform, the identity; per-vertex
  * weights × strength (inverted too) and the falloff outside mode (both curves), whose untouched points (c ≤ 0,
- * beyond the falloff distance) must come back as their rest bits.
+ * beyond the falloff distance) must come back as their rest bits; cylinders (full turn, partial span, hollow)
+ * and spheres (solid, hollow), keep and extend, with points on and next to the axis, centre, poles, seam,
+ * angular knots and span ends (gpu/shapedCases.ts).
  */
 const missing = gpuBrowserMissing();
 

@@ -64,4 +64,9 @@ export function shapedCases(random: () => number, cases: AgreementCase[], make: 
       cases.push(make(`${name} ${counts.join('×')} ${basis.join('/')} ${outside}`, lattice, shapedPoints(lattice, random, 1000), random));
     }
   }
+  // the rest lattices are the identity: every point comes back as its rest bits (the test checks 'rest …' cases)
+  for (const shape of ['cylinder', 'sphere'] as const) {
+    const rest = new Lattice({ frame: skewedFrame(random), counts: [3, 6, 4], shape, outside: 'extend' });
+    cases.push(make(`rest ${shape} 3×6×4 extend (identity)`, rest, shapedPoints(rest, random, 600), random));
+  }
 }

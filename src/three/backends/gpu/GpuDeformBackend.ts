@@ -282,8 +282,8 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
 /**
  * The deformation in the vertex shader, behind the DeformBackend interface (see ShaderDeformation for what
  * differs from the CPU backend). Counts 2..64 on every axis (the format's range), any mix of bases, both
- * outside modes, per-vertex weights × strength (BindWeights, as the core); see docs/gpu.md for the limits and
- * the cost per vertex.
+ * outside modes, per-vertex weights × strength (BindWeights, as the core); boxes, cylinders and spheres (the
+ * latter two with keep or extend, not falloff yet); see docs/gpu.md for the limits and the cost per vertex.
  */
 export class GpuDeformBackend implements DeformBackend {
   readonly name = 'gpu';
