@@ -1,6 +1,6 @@
 // The GPU backend's CPU half for cylinders and spheres: the encoded attribute, the tied texture, the program key.
 import { describe, expect, it } from 'vitest';
-import { FfdBinding, FfdError, Lattice, type Frame, type LatticeShapeInput } from '../../../src/core/index.js';
+import { FfdBinding, Lattice, type Frame, type LatticeShapeInput } from '../../../src/core/index.js';
 import { GpuDeformBackend } from '../../../src/three/index.js';
 import { deformationGlsl, programKey, shapeOf } from '../../../src/three/backends/gpu/deformGlsl.js';
 import { DisplacementTexture } from '../../../src/three/backends/gpu/DisplacementTexture.js';
@@ -65,18 +65,16 @@ describe('GPU backend, cylinder and sphere lattices', () => {
     expect(deformationGlsl(shapeOf(box.with({ shape: 'sphere' })))).toContain('% 6');
   });
 
-  it('binds a cylinder or sphere with keep or extend; refuses falloff on one in one line', () => {
+  it('binds a cylinder or sphere in every outside mode, the falloff with the shaped shell', () => {
     for (const shape of ['cylinder', 'sphere'] as const) {
-      for (const outside of ['keep', 'extend'] as const) {
-        const lattice = new Lattice({ frame, counts: [3, 6, 3], shape, outside });
+      for (const outside of ['keep', 'extend', 'falloff'] as const) {
+        const lattice = new Lattice({ frame, counts: [3, 6, 3], shape, outside, ...(outside === 'falloff' ? { falloff: { distance: 1 } } : {}) });
         const binding = new GpuDeformBackend().bind(lattice, points(10, 1));
         expect(binding.glsl).toContain('ffdShapeDual');
+        // the shaped shell's distance (R·ρ·span arcs, not the box's ffdAxes·offset)
+        if (outside === 'falloff') expect(binding.glsl).toContain('float la = R * rho *');
         binding.dispose();
       }
-      const fading = new Lattice({ frame, counts: [3, 6, 3], shape, outside: 'falloff', falloff: { distance: 1 } });
-      expect(() => new GpuDeformBackend().bind(fading, points(10, 1))).toThrow(FfdError);
-      expect(() => new GpuDeformBackend().bind(fading, points(10, 1)))
-        .toThrow(`shape "${shape}": the falloff outside mode is not on the GPU backend yet (keep and extend are); use the CPU backend`);
     }
   });
 });

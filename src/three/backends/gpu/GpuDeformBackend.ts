@@ -282,8 +282,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
 /**
  * The deformation in the vertex shader, behind the DeformBackend interface (see ShaderDeformation for what
  * differs from the CPU backend). Counts 2..64 on every axis (the format's range), any mix of bases, both
- * outside modes, per-vertex weights × strength (BindWeights, as the core); boxes, cylinders and spheres (the
- * latter two with keep or extend, not falloff yet); see docs/gpu.md for the limits and the cost per vertex.
+ * outside modes, per-vertex weights × strength (BindWeights, as the core); boxes, cylinders and spheres; see docs/gpu.md for the limits and the cost per vertex.
  */
 export class GpuDeformBackend implements DeformBackend {
   readonly name = 'gpu';
@@ -292,9 +291,6 @@ export class GpuDeformBackend implements DeformBackend {
   /** `hints.local`: the encoded local coordinates computed ahead (a worker), taken instead of encoding here. */
   bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, hints?: BindHints, weights?: BindWeights): GpuDeformBinding {
     if (lattice.counts.some((n) => n > MAX_COUNT)) throw new FfdError(`counts: at most ${MAX_COUNT} per axis`);
-    if (lattice.shape.kind !== 'box' && lattice.outside === 'falloff') {
-      throw new FfdError(`shape "${lattice.shape.kind}": the falloff outside mode is not on the GPU backend yet (keep and extend are); use the CPU backend`);
-    }
     return new GpuDeformBinding(lattice, restPositions, restNormals, hints, weights);
   }
 }

@@ -1,7 +1,7 @@
 import { isPeriodic, type AxisBases, type BindWeights, type Lattice, type LatticeShape, type OutsideFalloffCurve, type OutsideMode, type Vec3 } from '../../../core/index.js';
 import { axisEntries, axisWeightsGlsl } from './basisGlsl.js';
 import { glslFloat } from './glslNumbers.js';
-import { shapeDualGlsl, type GpuShapeForm } from './shapeGlsl.js';
+import { shapeDualGlsl, shapeFalloffGlsl, type GpuShapeForm } from './shapeGlsl.js';
 
 /**
  * Where a binding's per-point scale c (X' = X + c·D) comes from: none (c = 1, the plain program), the
@@ -75,7 +75,8 @@ function scaleGlsl(shape: GpuLatticeShape): string {
   if (shape.weighting === 'vertex') out += `in float ${WEIGHT_ATTRIBUTE};\nuniform bool ffdInvertWeights;\n`;
   if (shape.weighting !== 'none') out += 'uniform float ffdStrength;\n';
   const falloff = shape.outside === 'falloff';
-  if (falloff) {
+  if (falloff && shape.form) out += shapeFalloffGlsl(shape.form, shape.curve ?? 'smooth');
+  else if (falloff) {
     // the offset beyond the box along one axis, in s units, from the encoded coordinate (s, or s·(n−1))
     const beyond = (a: number, e: string): string => shape.basis[a] === 'bernstein'
       ? `(${e} < 0.0 ? ${e} : ${e} > 1.0 ? ${e} - 1.0 : 0.0)`
@@ -164,11 +165,11 @@ uniform highp sampler2D ffdDisplacements;
 uniform mat3 ffdDual;
 uniform mat3 ffdToRoot;
 uniform mat3 ffdToLocal;
-${scaled ? scaleGlsl(shape) : ''}
+${form ? shapeDualGlsl(form, shape.basis, shape.counts) : ''}${scaled ? scaleGlsl(shape) : ''}
 ${axisWeightsGlsl('X', kx, nx)}
 ${axisWeightsGlsl('Y', ky, ny, periodic)}
 ${axisWeightsGlsl('Z', kz, nz)}
-${form ? shapeDualGlsl(form, shape.basis, shape.counts) : ''}vec3 ffdFetch(int i, int j, int k) {
+vec3 ffdFetch(int i, int j, int k) {
   return texelFetch(ffdDisplacements, ivec2(j * ${nz} + k, i), 0).xyz;
 }
 

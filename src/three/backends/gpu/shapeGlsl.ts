@@ -1,4 +1,4 @@
-import type { AxisBases, Vec3 } from '../../../core/index.js';
+import type { AxisBases, OutsideFalloffCurve, Vec3 } from '../../../core/index.js';
 import { glslFloat } from './glslNumbers.js';
 
 /** What the shader of a cylinder or sphere depends on (not the frame: ffdDual). span: 2π for a sphere. */
@@ -26,9 +26,15 @@ export function shapeDualGlsl(form: GpuShapeForm, basis: AxisBases, counts: Vec3
   const decode = (a: number, e: string): string => basis[a] === 'bernstein' ? e
     : `${e} / ${glslFloat(a === 1 && form.periodic ? counts[a] : counts[a] - 1)}`;
   const I = glslFloat(form.inner), W = glslFloat(1 - form.inner), K = glslFloat(1 / (1 - form.inner));
-  const head = `// ∂(s,t,u)/∂X of a ${form.kind}, as the core's writeShapeDual
+  const head = `// (s,t,u) from the encoded v
+vec3 ffdShapeLocal(vec3 v) {
+  return vec3(${decode(0, 'v.x')}, ${decode(1, 'v.y')}, ${decode(2, 'v.z')});
+}
+
+// ∂(s,t,u)/∂X of a ${form.kind}, as the core's writeShapeDual
 mat3 ffdShapeDual(vec3 v) {
-  float s = ${decode(0, 'v.x')}, t = ${decode(1, 'v.y')}, u = ${decode(2, 'v.z')};
+  vec3 L = ffdShapeLocal(v);
+  float s = L.x, t = L.y, u = L.z;
 `;
   if (form.kind === 'cylinder') {
     return `${head}  float rho = ${I} + s * ${W};
@@ -52,6 +58,38 @@ mat3 ffdShapeDual(vec3 v) {
   vec3 g = rho > 0.0 ? vec3(-st, ct, 0.0) * (${glslFloat(1 / (2 * Math.PI))} / rho) : vec3(0.0);
   vec3 h = r > 0.0 ? vec3(cp * ct, cp * st, -sp) * (${glslFloat(1 / Math.PI)} / r) : vec3(0.0);
   return transpose(mat3(f, g, h)) * ffdDual;
+}
+`;
+}
+
+/**
+ * GLSL of `float ffdFalloff(vec3 v, out vec3 grad)` for a cylinder or sphere: the core's shapeOutsideScale
+ * (shapeFalloff.ts) line by line: dist² = (R(1 − r₀)·e_s)² + (h·e_u)² + (R·ρ·span·e_t)² with e the excess
+ * beyond [0, 1], R = |S| and h = |U| (columns of ffdAxes), ∇φ = φ′/d · (∂(s,t,u)/∂X)ᵀ·∂dist/∂(s,t,u).
+ */
+export function shapeFalloffGlsl(form: GpuShapeForm, curve: OutsideFalloffCurve): string {
+  const phi = curve === 'linear' ? ['1.0 - x', '-1.0'] : ['1.0 - x * x * (3.0 - 2.0 * x)', '-6.0 * x * (1.0 - x)'];
+  const span = glslFloat(form.kind === 'cylinder' ? form.span : 0), W = glslFloat(1 - form.inner);
+  const excess = (e: string): string => `(${e} < 0.0 ? ${e} : ${e} > 1.0 ? ${e} - 1.0 : 0.0)`;
+  return `uniform mat3 ffdAxes;
+uniform float ffdFalloffDistance;
+// φ(dist / d) outside the ${form.kind} (1 inside), ∇φ into grad; as the core's shapeOutsideScale
+float ffdFalloff(vec3 v, out vec3 grad) {
+  grad = vec3(0.0);
+  vec3 L = ffdShapeLocal(v);
+  vec3 e = vec3(${excess('L.x')}, ${excess('L.y')}, ${excess('L.z')});
+  if (e == vec3(0.0)) return 1.0;
+  float R = length(ffdAxes[0]), lr = R * ${W}, lh = length(ffdAxes[2]);
+  float rho = ${glslFloat(form.inner)} + L.x * ${W};
+  float la = R * rho * ${span};
+  float dist = sqrt(lr * lr * e.x * e.x + lh * lh * e.z * e.z + la * la * e.y * e.y);
+  if (dist == 0.0) return 1.0;
+  float x = dist / ffdFalloffDistance;
+  if (!(x < 1.0)) return 0.0;
+  // ∂dist/∂(s,t,u); the arc term's length depends on s through ρ
+  vec3 q = vec3(lr * lr * e.x + la * R * ${span} * ${W} * e.y * e.y, la * la * e.y, lh * lh * e.z) / dist;
+  grad = (${phi[1]}) / ffdFalloffDistance * (transpose(ffdShapeDual(v)) * q);
+  return ${phi[0]};
 }
 `;
 }
