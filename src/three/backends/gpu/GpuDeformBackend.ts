@@ -96,7 +96,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     // another mesh of the same lattice: its texture (and its uniform object) serve this one too
     const share = hints?.share;
     this.source = share instanceof GpuDeformBinding && !share.disposed && share.structure === this.structure ? share : null;
-    this.displacements = this.source ? this.source.displacements : new DisplacementTexture(lattice.frame, lattice.counts);
+    this.displacements = this.source ? this.source.displacements : new DisplacementTexture(lattice.frame, lattice.counts, lattice.shape);
     const m = dualRows(lattice.frame);
     const [S, T, U] = lattice.frame.axes;
     this.uniforms = {
@@ -282,8 +282,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
 /**
  * The deformation in the vertex shader, behind the DeformBackend interface (see ShaderDeformation for what
  * differs from the CPU backend). Counts 2..64 on every axis (the format's range), any mix of bases, both
- * outside modes, per-vertex weights × strength (BindWeights, as the core); see docs/gpu.md for the limits and
- * the cost per vertex.
+ * outside modes, per-vertex weights × strength (BindWeights, as the core); boxes, cylinders and spheres; see docs/gpu.md for the limits and the cost per vertex.
  */
 export class GpuDeformBackend implements DeformBackend {
   readonly name = 'gpu';
@@ -292,7 +291,6 @@ export class GpuDeformBackend implements DeformBackend {
   /** `hints.local`: the encoded local coordinates computed ahead (a worker), taken instead of encoding here. */
   bind(lattice: Lattice, restPositions: ArrayLike<number>, restNormals?: ArrayLike<number>, hints?: BindHints, weights?: BindWeights): GpuDeformBinding {
     if (lattice.counts.some((n) => n > MAX_COUNT)) throw new FfdError(`counts: at most ${MAX_COUNT} per axis`);
-    if (lattice.shape.kind !== 'box') throw new FfdError(`shape "${lattice.shape.kind}": not on the GPU backend yet; use the CPU backend`);
     return new GpuDeformBinding(lattice, restPositions, restNormals, hints, weights);
   }
 }
