@@ -3,7 +3,6 @@ import { availableParallelism } from 'node:os';
 import { meshFormatFamily, type MeshFormat } from '../io/meshFormat.js';
 import { PlyDocument } from '../io/ply.js';
 import { readPlyWeights } from '../io/plyWeights.js';
-import { deformByCage } from './cageDeform.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
@@ -46,6 +45,20 @@ export const MIN_PARALLEL_VERTICES = 8_000_000;
 /** The thread count `ffd deform` uses without --threads. */
 export function defaultThreads(vertices: number): number {
   return vertices < MIN_PARALLEL_VERTICES ? 1 : availableParallelism();
+}
+
+/**
+ * The fewest vertices for which `ffd deform --cage` uses worker threads when --threads is not given.
+ * A cage vertex costs about a hundred lattice vertices (every cage face for every vertex: ~30 µs at
+ * a 320-triangle cage, bench:cage), so the pool's start pays far sooner than MIN_PARALLEL_VERTICES.
+ * Measured as whole runs of `ffd deform --cage` --threads 1 against 2 on the project's 2-core VM
+ * (docs/cages.md, "Threads"). Rerun that comparison on a new machine.
+ */
+export const MIN_CAGE_PARALLEL_VERTICES = 50_000;
+
+/** The thread count `ffd deform --cage` uses without --threads. */
+export function defaultCageThreads(vertices: number): number {
+  return vertices < MIN_CAGE_PARALLEL_VERTICES ? 1 : availableParallelism();
 }
 
 /** Most --threads: a few per core; more would only start workers that wait (each costs memory). */
@@ -120,8 +133,9 @@ async function deformInput(input: string, inFormat: MeshFormat, by: Deformer, op
   const mesh = await loadMesh(input, inFormat);
   for (const warning of mesh.warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
   if ('cage' in by) {
-    // one thread for now (--threads is accepted and not used); no weights yet
-    const warnings = await blamingFile(input, () => deformByCage(by.cage, mesh.document));
+    // no weights yet
+    const threads = options.threads ?? defaultCageThreads(mesh.document.positions.length / 3);
+    const warnings = await blamingFile(input, () => deformer.deformByCage(by.cage, mesh.document, threads));
     for (const warning of warnings) output.stderr(`${oneLine(`ffd: warning: ${input}: ${warning}`)}\n`);
     return mesh;
   }
