@@ -8,7 +8,9 @@ import { readdir, readFile, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
+import { boxGrid } from '../../src/core/cage/boxCage.js';
 import { Lattice, stringifyLattice } from '../../src/core/index.js';
+import { writeObjCage } from '../../src/io/objCage.js';
 import { withTempDir } from './cliHarness.js';
 
 const bin = fileURLToPath(new URL('../../bin/ffd.js', import.meta.url));
@@ -56,6 +58,18 @@ describe.skipIf(!built)('worker threads that fail (bin/ffd.js; needs npm run bui
       const ran = await run(process.execPath, ['--import', './fail-in-workers.mjs', bin, 'deform', '-l', 'L.json', 'in.obj', '-o', 'out.obj', '-t', '2'], dir);
       await expectFallback(dir, ran, /this worker refuses to start/, 'one.obj');
     }
+  }), 120_000);
+
+  it('ffd deform --cage with workers that fail to start: the one-thread result and the same warning line', () => withTempDir(async (dir) => {
+    await setup(dir);
+    const cage = boxGrid([-0.1, -0.1, -0.1], [1.1, 1.1, 1.1], 1);
+    await writeFile(join(dir, 'rest.obj'), writeObjCage(cage));
+    await writeFile(join(dir, 'posed.obj'), writeObjCage(cage, cage.vertices.map((x, i) => x * (1 + 0.1 * Math.sin(i)))));
+    await writeFile(join(dir, 'fail-in-workers.mjs'), "import { isMainThread } from 'node:worker_threads';\nif (!isMainThread) throw new Error('this worker refuses to start');\n");
+    const cageArgs = ['deform', '--cage', 'rest.obj', '--cage-deformed', 'posed.obj', '--coordinates', 'green', 'in.obj'];
+    expect(await run(process.execPath, [bin, ...cageArgs, '-o', 'cage-one.obj', '-t', '1'], dir)).toMatchObject({ code: 0, stderr: '' });
+    const ran = await run(process.execPath, ['--import', './fail-in-workers.mjs', bin, ...cageArgs, '-o', 'out.obj', '-t', '2'], dir);
+    await expectFallback(dir, ran, /this worker refuses to start/, 'cage-one.obj');
   }), 120_000);
 
   it('a worker that dies with a task: the one-thread result and one warning line', () => withTempDir(async (dir) => {
