@@ -8,7 +8,7 @@ import { parseBasis, parseCounts, parseDamping, parsePadding } from './cliOption
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
 import { availableParallelism } from 'node:os';
-import { MAX_INPUTS, maxThreads, MIN_PARALLEL_VERTICES, parseThreads, runDeform } from './deformCommand.js';
+import { MAX_INPUTS, maxThreads, MIN_CAGE_PARALLEL_VERTICES, MIN_PARALLEL_VERTICES, parseThreads, runDeform } from './deformCommand.js';
 import { parseFalloffDistance, parseStrength } from './weightsOptions.js';
 import { CAGE_KINDS, parseCoordinates, parseOffset, parseResolution } from './cageOptions.js';
 
@@ -31,12 +31,12 @@ export function buildProgram(version: string, output: CliOutput): Command {
       + `Several inputs (at most ${MAX_INPUTS}) go with --out-dir: each is written there under its own name, all of them or none.`)
     .argument('<input...>', 'mesh or point file(s) to deform')
     .option('-l, --lattice <file>', `${LATTICE_FILE} (or --cage)`)
-    .option('--cage <file>', 'cage instead of a lattice: a latticework/cage .json (rest and posed), or the rest cage as .obj with --cage-deformed (closed, outward-facing; one thread for now, normals kept as they are)')
+    .option('--cage <file>', 'cage instead of a lattice: a latticework/cage .json (rest and posed), or the rest cage as .obj with --cage-deformed (closed, outward-facing; normals kept as they are)')
     .option('--cage-deformed <file>', 'with an .obj --cage: the posed cage, same vertices and faces in the same order')
     .option('--coordinates <kind>', 'with --cage: mvc (mean value: every point follows, affine maps exact) or green (Green: shape-preserving, points outside the cage stay); default: the .json\'s own, else mvc', parseCoordinates)
     .option('-o, --out <file>', 'where to write the deformed file (one input): same format as the input (.gltf <-> .glb allowed); may be the input')
     .option('--out-dir <dir>', 'write each input as <dir>/<its name> (made if missing), the whole set or nothing on failure; never over an input')
-    .option('-t, --threads <n>', `worker threads for the lattice evaluation (--cage runs on one thread for now), 1 to ${maxThreads()} (4 per core), same result bit for bit; at most one worker per 16384 vertices (default: the machine's cores, ${availableParallelism()} here, for meshes of ${MIN_PARALLEL_VERTICES} vertices or more, else 1; 1: no workers; if workers fail, one thread with a warning)`, parseThreads)
+    .option('-t, --threads <n>', `worker threads for the evaluation, 1 to ${maxThreads()} (4 per core), same result bit for bit; at most one worker per 16384 vertices (--cage: per 2048) (default: the machine's cores, ${availableParallelism()} here, for meshes of ${MIN_PARALLEL_VERTICES} vertices or more (--cage: ${MIN_CAGE_PARALLEL_VERTICES}), else 1; 1: no workers; if workers fail, one thread with a warning)`, parseThreads)
     .option('--weights <name>', 'per-vertex weights in [0, 1] from each input: a glTF vertex attribute (e.g. _WEIGHT) or a PLY vertex property (e.g. weight; unsigned integers are normalised, 255 = 1 for uchar); 0 leaves a vertex alone')
     .option('--weights-file <file>', 'per-vertex weights from a text file, one number in [0, 1] per vertex (per v line for OBJ); one input only')
     .option('--strength <s>', 'scales every weight (default 1); with no weights, the whole deformation', parseStrength)

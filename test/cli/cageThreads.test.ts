@@ -6,6 +6,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { stringifyCage } from '../../src/core/index.js';
 import { writeObjCage } from '../../src/io/objCage.js';
+import { MIN_CAGE_PARALLEL_VERTICES } from '../../src/cli/deformCommand.js';
 import { MIN_CAGE_CHUNK } from '../../src/node/ParallelCageEvaluator.js';
 import { icosphere, posedBy } from '../core/cage/cages.js';
 import { runCli, withTempDir } from './cliHarness.js';
@@ -60,4 +61,11 @@ describe('ffd deform --cage --threads', () => {
       }
     }
   }), 120_000);
+
+  it('--help gives the cage chunk and default-thread sizes (and no longer says --cage runs on one thread)', async () => {
+    const help = (await runCli(['deform', '--help'])).stdout.replace(/\s+/g, ' ');
+    expect(help).toContain(`(--cage: per ${MIN_CAGE_CHUNK})`);
+    expect(help).toContain(`(--cage: ${MIN_CAGE_PARALLEL_VERTICES})`);
+    expect(help).not.toMatch(/one thread for now/);
+  });
 });
