@@ -1,20 +1,24 @@
-// npm run bench:cage [-- --sizes 100000,1000000] [-- --runs 3] [-- --kinds mvc,green]
+// npm run bench:cage [-- --sizes 100000,1000000] [-- --runs 3] [-- --kinds mvc,green] [-- --threads 1,2]
 // Cage deformation on one thread, plain JS: bind (one full pass: the per-point normalisation and
 // classification), a full evaluation with every cage vertex moved, and an edit moving one cage
 // vertex, for mean value and Green coordinates, on a UV sphere grid of radius 0.8 inside a
 // 320-triangle cage (the icosahedron subdivided twice, radius 1), beside the plain references
-// (timed on a few hundred points, scaled to N) and Blender 3.4's Mesh Deform from issue 19.
+// (timed on a few hundred points, scaled to N) and Blender 3.4's Mesh Deform from issue 19. Then
+// bind + first evaluation through latticework/node's ParallelCageEvaluator per thread count (a
+// fresh pool each run, its start included, as one `ffd deform --cage` pays it).
 import { availableParallelism, loadavg } from 'node:os';
 import { performance } from 'node:perf_hooks';
 import { parseArgs } from 'node:util';
 import { CageBinding, CAGE_BYTES_PER_POINT, greenDeformReference, mvcDeformReference, type CageCoordinates, type Vec3 } from '../src/core/index.js';
+import { ParallelCageEvaluator } from '../src/node/index.js';
 import { icosphere } from '../test/core/cage/cages.js';
 import { sphere } from './cliMeshes.js';
 
-const { values } = parseArgs({ options: { sizes: { type: 'string' }, runs: { type: 'string' }, kinds: { type: 'string' } } });
+const { values } = parseArgs({ options: { sizes: { type: 'string' }, runs: { type: 'string' }, kinds: { type: 'string' }, threads: { type: 'string' } } });
 const kinds = (values.kinds ?? 'mvc,green').split(',') as CageCoordinates[];
 const sizes = (values.sizes ?? '100000,1000000').split(',').map(Number);
 const runs = Number(values.runs ?? 3);
+const threadCounts = (values.threads ?? '1,2').split(',').map(Number);
 const cage = icosphere(2);
 const posed = cage.vertices.map((x, i) => x * (1 + 0.1 * Math.sin(i)));
 // CPU ms of this thread's process (user + system): on a shared machine the wall time also counts
@@ -60,5 +64,31 @@ for (const n of sizes) {
     });
     const reference = referenceMsPerPoint(kind, points) * count;
     console.log(`| ${count} | ${kind} | ${bind} | ${full} | ${edit} | ${reference.toFixed(0)} | ${BLENDER[n] ?? '–'} |`);
+  }
+}
+
+/** Wall ms (CPU ms of every thread of the process) of one awaited call. */
+async function timedAsync(work: () => Promise<void>): Promise<string> {
+  const t = performance.now(), c = cpuMs();
+  await work();
+  return `${(performance.now() - t).toFixed(0)} (${(cpuMs() - c).toFixed(0)})`;
+}
+
+console.log('\nbind + first evaluation on worker threads (ParallelCageEvaluator; CPU: every thread of the process). First call: the pool starts (from the sources, each worker also compiles the core through tsx); then one call on the warm pool\n');
+console.log('| points | coordinates | threads | first call ms (CPU) | warm pool ms (CPU) |');
+console.log('|---:|---|---:|---:|---:|');
+for (const n of sizes) {
+  const points = grid(n), count = points.length / 3, out = new Float64Array(points.length);
+  for (const kind of kinds) {
+    for (const threads of threadCounts) {
+      const evaluator = new ParallelCageEvaluator({ threads });
+      try {
+        const first = await timedAsync(() => evaluator.evaluate(cage, kind, points, posed, out));
+        const warm = await timedAsync(() => evaluator.evaluate(cage, kind, points, posed, out));
+        console.log(`| ${count} | ${kind} | ${threads} | ${first} | ${warm} |`);
+      } finally {
+        await evaluator.destroy();
+      }
+    }
   }
 }

@@ -51,8 +51,9 @@ export function defaultThreads(vertices: number): number {
  * The fewest vertices for which `ffd deform --cage` uses worker threads when --threads is not given.
  * A cage vertex costs about a hundred lattice vertices (every cage face for every vertex: ~30 µs at
  * a 320-triangle cage, bench:cage), so the pool's start pays far sooner than MIN_PARALLEL_VERTICES.
- * Measured as whole runs of `ffd deform --cage` --threads 1 against 2 on the project's 2-core VM
- * (docs/cages.md, "Threads"). Rerun that comparison on a new machine.
+ * The number is that cost arithmetic (the pool's ~0.3 s of CPU against ~0.8 s saved at 50k on a free
+ * second core); whole runs of --threads 1 against 2 on the project's 2-core VM at load 6–8 showed
+ * the pool's cost but no free core to win on (docs/cages.md, "Threads"). Rerun on an idle machine.
  */
 export const MIN_CAGE_PARALLEL_VERTICES = 50_000;
 
