@@ -26,7 +26,7 @@ export interface DeformOptions extends WeightOptions, CageOptions {
   outDir?: string;
   /**
    * Worker threads for the evaluation; 1 (or a mesh too small to split) evaluates on the main
-   * thread. Not given: every core for meshes of MIN_PARALLEL_VERTICES or more, else 1.
+   * thread. Not given: every core for meshes of MIN_PARALLEL_VERTICES (a cage: MIN_CAGE_PARALLEL_VERTICES) or more, else 1.
    */
   threads?: number;
 }
