@@ -4,10 +4,9 @@
 import { CAGE_COORDINATES, CageBinding, FfdError, checkPosed, validateCage, type Cage, type CageCoordinates } from '../core/index.js';
 import { splitIntoChunks } from '../parallel/chunkTask.js';
 import { isShared, sharedCopy, sharedFloat64 } from '../parallel/sharedArrays.js';
-import { checkAddressSpace } from './addressSpace.js';
 import type { CageChunkTask } from './cageWorker.js';
 import { defaultThreads, type ParallelOptions } from './ParallelEvaluator.js';
-import { WorkerPool } from './workerPool.js';
+import { GrowingPool } from './growingPool.js';
 
 /**
  * Fewest points in a default chunk. A cage point costs about a hundred lattice points (every face,
@@ -32,7 +31,7 @@ export function splitCageChunks(count: number, threads: number, chunkSize?: numb
 export class ParallelCageEvaluator {
   readonly threads: number;
   private readonly chunkSize: number | undefined;
-  private pool: WorkerPool | undefined;
+  private readonly pool = new GrowingPool('cageWorker');
 
   constructor(options: ParallelOptions = {}) {
     const threads = options.threads ?? defaultThreads();
@@ -61,28 +60,18 @@ export class ParallelCageEvaluator {
     if (out.buffer === points.buffer) throw new FfdError('out: must not share memory with the bound points (the binding reads them as the rest positions)');
     const sharedOut = isShared(out) ? out : sharedFloat64(out.length);
     const base = { vertices: cage.vertices, triangles: cage.triangles, kind, posed, points: sharedCopy(points), out: sharedOut };
-    const pool = this.ensurePool(Math.min(this.threads, chunks.length));
+    const pool = this.pool.ensure(Math.min(this.threads, chunks.length));
     await Promise.all(chunks.map(([from, to]) => pool.run({ ...base, from, to } satisfies CageChunkTask)));
     if (sharedOut !== out) out.set(sharedOut);
   }
 
   /** Worker threads running now: none before an evaluation needs them. */
   get workers(): number {
-    return this.pool?.threads ?? 0;
+    return this.pool.workers;
   }
 
   /** Stops the workers. The evaluator can still be used; it starts new ones. */
-  async destroy(): Promise<void> {
-    const pool = this.pool;
-    this.pool = undefined;
-    await pool?.destroy();
-  }
-
-  private ensurePool(size: number): WorkerPool {
-    if (this.pool && this.pool.size >= size) return this.pool;
-    checkAddressSpace(size);
-    void this.pool?.close();
-    this.pool = new WorkerPool('cageWorker', size, 30_000);
-    return this.pool;
+  destroy(): Promise<void> {
+    return this.pool.destroy();
   }
 }

@@ -5,8 +5,7 @@ import { availableParallelism } from 'node:os';
 import { FfdError, type BindWeights, type DeformTarget, type Lattice } from '../core/index.js';
 import { chunksOrEvaluateHere, chunkWeightsOf, latticeOptionsOf, type ChunkTask } from '../parallel/chunkTask.js';
 import { copyBack, sharedCopy, sharedTargetFor, type FloatArray } from '../parallel/sharedArrays.js';
-import { checkAddressSpace } from './addressSpace.js';
-import { WorkerPool } from './workerPool.js';
+import { GrowingPool } from './growingPool.js';
 
 export interface ParallelOptions {
   /**
@@ -37,7 +36,7 @@ function checkThreads(threads: number): number {
 export class ParallelEvaluator {
   readonly threads: number;
   private readonly chunkSize: number | undefined;
-  private pool: WorkerPool | undefined;
+  private readonly pool = new GrowingPool('evaluateWorker');
 
   constructor(options: ParallelOptions = {}) {
     this.threads = checkThreads(options.threads ?? defaultThreads());
@@ -55,30 +54,19 @@ export class ParallelEvaluator {
     if (!chunks) return;
     const shared = sharedTargetFor(target);
     const base = { lattice: latticeOptionsOf(lattice), positions: sharedCopy(positions), normals: normals && sharedCopy(normals), weights: chunkWeightsOf(weights), target: shared };
-    const pool = this.ensurePool(Math.min(this.threads, chunks.length));
+    const pool = this.pool.ensure(Math.min(this.threads, chunks.length));
     await Promise.all(chunks.map(([from, to]) => pool.run({ ...base, from, to } satisfies ChunkTask)));
     copyBack(shared, target);
   }
 
   /** Worker threads running now: none before an evaluation needs them, at most one per chunk. */
   get workers(): number {
-    return this.pool?.threads ?? 0;
+    return this.pool.workers;
   }
 
   /** Stops the workers. The evaluator can still be used; it starts new ones. */
-  async destroy(): Promise<void> {
-    const pool = this.pool;
-    this.pool = undefined;
-    await pool?.destroy();
-  }
-
-  /** A pool of `size` workers (never more than the work has chunks); a smaller one retires once its tasks are done. */
-  private ensurePool(size: number): WorkerPool {
-    if (this.pool && this.pool.size >= size) return this.pool;
-    checkAddressSpace(size);
-    void this.pool?.close();
-    this.pool = new WorkerPool('evaluateWorker', size, 30_000);
-    return this.pool;
+  destroy(): Promise<void> {
+    return this.pool.destroy();
   }
 }
 
