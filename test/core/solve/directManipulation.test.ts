@@ -77,7 +77,11 @@ describe('direct manipulation: exactness (float64)', () => {
       const random = rng(seed);
       const lattice = randomLattice(random, [2, 2, 2], [basis, basis, basis], outside, 0.1);
       const m = 12;
-      const pts = points(lattice, random, m);
+      // Strictly inside the box, so every control point carries weight and the normal matrix has full
+      // rank 8. (Outside an `extend` box, points past a face can leave a control point with no weight at
+      // all: rank 7, the pseudo-inverse case, tested on its own below.)
+      const inside = pointsAround(lattice, random, m, 0);
+      const pts = Array.from({ length: m }, (_, p) => [inside[3 * p], inside[3 * p + 1], inside[3 * p + 2]] as Vec3);
       const before = pts.map((p) => lattice.evaluate(p));
       const targets = before.map((p) => p.map((v) => v + 0.3 * (random() - 0.5)) as Vec3);
       const weights = pts.map(() => (weighted ? 0.2 + 2 * random() : 1));
@@ -95,7 +99,7 @@ describe('direct manipulation: exactness (float64)', () => {
       expect(result.residualMax).toBeCloseTo(max, 8);
       expect(result.residualMax).toBeGreaterThan(1e-6);
       expect(result.rank).toBe(8);
-    }), { numRuns: 40 });
+    }), { numRuns: 200, examples: [[-848937344, 'linear', 'extend', false]] });
   });
 
   it('the same point dragged twice to two targets lands halfway (rank-deficient: pseudo-inverse)', () => {
