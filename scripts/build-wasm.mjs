@@ -7,6 +7,7 @@
 //   src/core/wasm/tensorKernels.wat  ->  src/core/wasm/tensorKernelsBinary.ts  (TENSOR_KERNELS_WASM)
 //   src/core/wasm/dragKernels.wat    ->  src/core/wasm/dragKernelsBinary.ts    (DRAG_KERNELS_WASM)
 //   src/core/wasm/volumeKernels.wat  ->  src/core/wasm/volumeKernelsBinary.ts  (VOLUME_KERNELS_WASM)
+//   src/core/wasm/mvcKernels.wat     ->  src/core/wasm/mvcKernelsBinary.ts     (MVC_KERNELS_WASM)
 //
 //   npm run build:wasm                       (all modules)
 //   node scripts/build-wasm.mjs drag         (only those whose .wat name contains an argument)
@@ -24,12 +25,15 @@ export const DRAG_WAT_PATH = path.join(root, 'src/core/wasm/dragKernels.wat');
 export const DRAG_BINARY_TS_PATH = path.join(root, 'src/core/wasm/dragKernelsBinary.ts');
 export const VOLUME_WAT_PATH = path.join(root, 'src/core/wasm/volumeKernels.wat');
 export const VOLUME_BINARY_TS_PATH = path.join(root, 'src/core/wasm/volumeKernelsBinary.ts');
+export const MVC_WAT_PATH = path.join(root, 'src/core/wasm/mvcKernels.wat');
+export const MVC_BINARY_TS_PATH = path.join(root, 'src/core/wasm/mvcKernelsBinary.ts');
 
 /** The modules this script builds: source .wat, generated .ts and the name of its constant. */
 export const MODULES = [
   { wat: WAT_PATH, ts: BINARY_TS_PATH, name: 'TENSOR_KERNELS_WASM' },
   { wat: DRAG_WAT_PATH, ts: DRAG_BINARY_TS_PATH, name: 'DRAG_KERNELS_WASM' },
   { wat: VOLUME_WAT_PATH, ts: VOLUME_BINARY_TS_PATH, name: 'VOLUME_KERNELS_WASM' },
+  { wat: MVC_WAT_PATH, ts: MVC_BINARY_TS_PATH, name: 'MVC_KERNELS_WASM' },
 ];
 
 /** The .wat compiled to wasm bytes (fixed-width SIMD only, no debug names: deterministic). */
@@ -107,6 +111,11 @@ export function binaryModuleSource(bytes, module = MODULES[0]) {
 /** binaryModuleSource for volumeKernels.wat. */
 export function volumeBinaryModuleSource(bytes) {
   return binaryModuleSource(bytes, MODULES[2]);
+}
+
+/** binaryModuleSource for mvcKernels.wat. */
+export function mvcBinaryModuleSource(bytes) {
+  return binaryModuleSource(bytes, MODULES[3]);
 }
 
 /** binaryModuleSource for dragKernels.wat. */

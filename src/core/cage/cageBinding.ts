@@ -11,6 +11,8 @@ import { greenGeometry, type GreenGeometry } from './greenKernel.js';
 import { faceNormals, greenEditPass, greenFaceTerms, greenFullPass } from './greenPasses.js';
 import { GREEN_EPSILON } from './greenReference.js';
 import { MVC_EPSILON } from './mvcReference.js';
+import { createMvcKernel } from '../wasm/kernels.js';
+import type { MvcKernel } from '../wasm/mvcLayout.js';
 
 export const CAGE_COORDINATES = ['mvc', 'green'] as const;
 export type CageCoordinates = (typeof CAGE_COORDINATES)[number];
@@ -31,8 +33,10 @@ export class CageBinding {
   private readonly faceList: Int32Array;
   /** MVC: the cage's edges (angles are per edge). */
   private readonly edges: MvcEdges;
+  /** MVC: the fast kernel (wasm SIMD, or its plain-JS twin). */
+  private readonly mvc: MvcKernel | null;
 
-  private constructor(readonly cage: Cage, readonly kind: CageCoordinates, points: Float64Array) {
+  private constructor(readonly cage: Cage, readonly kind: CageCoordinates, points: Float64Array, mvc?: MvcKernel) {
     const count = points.length / 3;
     const eps = kind === 'mvc' ? MVC_EPSILON : GREEN_EPSILON;
     this.state = { cage, points, scalar: new Float64Array(count), code: new Int32Array(count), tol: eps * cageDiagonal(cage.vertices) };
@@ -43,18 +47,20 @@ export class CageBinding {
     if (kind === 'green') greenFaceTerms(cage.vertices, this.current, cage.triangles, null, this.terms);
     [this.faceStart, this.faceList] = incidentFaces(cage);
     this.edges = cageEdges(cage.vertices.length / 3, cage.triangles);
+    this.mvc = kind === 'mvc' ? mvc ?? createMvcKernel() : null;
   }
 
   /**
    * Binds `points` (xyz triples; kept by reference, not copied) to `cage` (validated here). One
    * full pass; with `posed` and `out`, that pass also writes the deformed points (bind and first
    * evaluation together), else the binding starts at the rest cage and `out` should hold the points.
+   * `options.mvcKernel`: the MVC kernel to use (default: wasm SIMD where available, else its twin).
    */
-  static bind(cage: Cage, points: Float64Array, kind: CageCoordinates, posed?: Float64Array, out?: Float64Array): CageBinding {
+  static bind(cage: Cage, points: Float64Array, kind: CageCoordinates, posed?: Float64Array, out?: Float64Array, options: { mvcKernel?: MvcKernel } = {}): CageBinding {
     if (!(CAGE_COORDINATES as readonly string[]).includes(kind)) throw new FfdError(`unknown cage coordinates "${kind}" (expected ${CAGE_COORDINATES.join(' or ')})`);
     if (points.length % 3 !== 0) throw new FfdError(`points: ${points.length} numbers is not a whole number of xyz triples`);
     validateCage(cage);
-    const binding = new CageBinding(cage, kind, points);
+    const binding = new CageBinding(cage, kind, points, options.mvcKernel);
     if (posed && out) binding.evaluate(posed, out);
     else binding.fullPass(null, null);
     return binding;
@@ -95,7 +101,7 @@ export class CageBinding {
     for (const j of list) for (let a = 0; a < 3; a++) delta[3 * j + a] = posed[3 * j + a] - this.current[3 * j + a];
     const faces = this.facesAround(list);
     const involved = cornersOf(this.cage.triangles, faces, n);
-    if (this.kind === 'mvc') mvcEditPass(this.state, this.edges, delta, faces, involved, out);
+    if (this.kind === 'mvc') mvcEditPass(this.state, this.edges, this.mvc!, delta, faces, involved, out);
     else {
       const before = this.terms.slice();
       for (const j of list) for (let a = 0; a < 3; a++) this.current[3 * j + a] = posed[3 * j + a];
@@ -117,7 +123,7 @@ export class CageBinding {
   }
 
   private fullPass(posed: Float64Array | null, out: Float64Array | null): void {
-    if (this.kind === 'mvc') mvcFullPass(this.state, this.edges, posed, out);
+    if (this.kind === 'mvc') mvcFullPass(this.state, this.edges, this.mvc!, posed, out);
     else greenFullPass(this.state, this.geometry!, posed, posed ? this.terms : null, out);
   }
 

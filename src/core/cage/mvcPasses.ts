@@ -1,27 +1,92 @@
 // Mean value coordinates over all points: the full pass (classifies each point and stores its
 // normalisation W; with a posed cage, also writes Σ w_j p'_j / W) and the edit pass, which adds
-// Σ_k w_k δ_k / W for the moved vertices k from the faces around them only.
+// Σ_k w_k δ_k / W for the moved vertices k from the faces around them only. Both run the fast
+// kernel (wasm or its twin, src/core/wasm/mvcLayout.ts) over blocks of points, then the robust
+// per-point path (mvcKernel.ts) for the points it flags: at a vertex, on or near a face's plane or
+// an edge's line.
 import { CODE_REGULAR, restBarycentric, type BindState } from './bindState.js';
 import { FACE_NORMAL, FACE_ON, mvcEdgeTerms, mvcFace, mvcVertexTerms } from './mvcKernel.js';
+import { mvcRunTopology, type MvcCageRun, type MvcKernel } from '../wasm/mvcLayout.js';
 
-/** The cage's edges for the kernel (mvcKernel.cageEdges). */
+/** The cage's edges for the robust kernel (mvcKernel.cageEdges). */
 export interface MvcEdges { readonly edgeEnds: Int32Array; readonly faceEdges: Int32Array }
 
-export function mvcFullPass(state: BindState, edges: MvcEdges, posed: Float64Array | null, out: Float64Array | null): void {
+/** Points per call of the fast kernel (its W, S and flags live in buffers of this size). */
+const BLOCK = 16384;
+
+export function mvcFullPass(state: BindState, edges: MvcEdges, kernel: MvcKernel, posed: Float64Array | null, out: Float64Array | null): void {
   const { cage, points, scalar, code, tol } = state;
-  const { vertices, triangles } = cage;
-  const n = vertices.length / 3, faceCount = triangles.length / 3, count = points.length / 3;
-  const { edgeEnds, faceEdges } = edges, edgeCount = edgeEnds.length / 2;
-  const U = new Float64Array(4 * n), T = new Float64Array(2 * edgeCount), w = new Float64Array(3);
-  for (let i = 0; i < count; i++) {
-    const x = points[3 * i], y = points[3 * i + 1], z = points[3 * i + 2];
-    const at = mvcVertexTerms(vertices, x, y, z, null, n, tol, U);
+  const count = points.length / 3;
+  const run: MvcCageRun = { vertices: cage.vertices, values: posed ?? cage.vertices, ...mvcRunTopology(cage.triangles, null), tol };
+  const S = new Float64Array(3 * BLOCK), flag = new Uint8Array(BLOCK), robust = new MvcRobust(state, edges);
+  for (let first = 0; first < count; first += BLOCK) {
+    const m = Math.min(BLOCK, count - first);
+    kernel.run(run, points.subarray(3 * first, 3 * (first + m)), scalar.subarray(first, first + m), S, flag);
+    for (let k = 0; k < m; k++) {
+      const i = first + k;
+      if (flag[k]) { robust.full(i, posed, out); continue; }
+      code[i] = CODE_REGULAR;
+      if (posed && out) { const W = scalar[i]; out[3 * i] = S[3 * k] / W; out[3 * i + 1] = S[3 * k + 1] / W; out[3 * i + 2] = S[3 * k + 2] / W; }
+    }
+  }
+}
+
+/**
+ * out += the change of every point when the cage vertices move by `delta` (xyz per vertex, zero
+ * but for the moved ones); `faces`: the faces around the moved vertices, `involved`: their corners.
+ */
+export function mvcEditPass(state: BindState, edges: MvcEdges, kernel: MvcKernel, delta: Float64Array, faces: Int32Array, involved: Int32Array, out: Float64Array): void {
+  const { cage, points, scalar, code, tol } = state;
+  const triangles = cage.triangles, count = points.length / 3;
+  const topology = mvcRunTopology(triangles, faces);
+  const run: MvcCageRun = { vertices: cage.vertices, values: delta, ...topology, vertexList: involved, tol };
+  const W = new Float64Array(BLOCK), S = new Float64Array(3 * BLOCK), flag = new Uint8Array(BLOCK), robust = new MvcRobust(state, edges);
+  const w = new Float64Array(3);
+  for (let first = 0; first < count; first += BLOCK) {
+    const m = Math.min(BLOCK, count - first);
+    kernel.run(run, points.subarray(3 * first, 3 * (first + m)), W, S, flag);
+    for (let k = 0; k < m; k++) {
+      const i = first + k, kind = code[i];
+      if (kind < -1) {
+        const j = -kind - 2;
+        out[3 * i] += delta[3 * j]; out[3 * i + 1] += delta[3 * j + 1]; out[3 * i + 2] += delta[3 * j + 2];
+      } else if (kind > 0) {
+        const f = kind - 1;
+        restBarycentric(state, i, f, w);
+        const a = 3 * triangles[3 * f], b = 3 * triangles[3 * f + 1], c = 3 * triangles[3 * f + 2];
+        for (let a3 = 0; a3 < 3; a3++) out[3 * i + a3] += w[0] * delta[a + a3] + w[1] * delta[b + a3] + w[2] * delta[c + a3];
+      } else if (flag[k]) robust.edit(i, delta, faces, involved, out);
+      else { const Wi = scalar[i]; out[3 * i] += S[3 * k] / Wi; out[3 * i + 1] += S[3 * k + 1] / Wi; out[3 * i + 2] += S[3 * k + 2] / Wi; }
+    }
+  }
+}
+
+/** The robust per-point path (Ju et al.'s section 3.3 on typed arrays), for the points the fast kernel flags. */
+export class MvcRobust {
+  private readonly U: Float64Array;
+  private readonly T: Float64Array;
+  private readonly w = new Float64Array(3);
+  private edgeList: Int32Array | null = null;
+  private edgeFaces: Int32Array | null = null;
+
+  constructor(private readonly state: BindState, private readonly edges: MvcEdges) {
+    this.U = new Float64Array(4 * (state.cage.vertices.length / 3));
+    this.T = new Float64Array(edges.edgeEnds.length);
+  }
+
+  /** Classifies point i, sets its code and scalar and, with `posed` and `out`, writes its deformed position. */
+  full(i: number, posed: Float64Array | null, out: Float64Array | null): void {
+    const { cage, points, scalar, code, tol } = this.state;
+    const { vertices, triangles } = cage;
+    const { edgeEnds, faceEdges } = this.edges, U = this.U, T = this.T, w = this.w;
+    const n = vertices.length / 3, faceCount = triangles.length / 3;
+    const at = mvcVertexTerms(vertices, points[3 * i], points[3 * i + 1], points[3 * i + 2], null, n, tol, U);
     if (at >= 0) {
       code[i] = -(at + 2); scalar[i] = 0;
       if (posed && out) { out[3 * i] = posed[3 * at]; out[3 * i + 1] = posed[3 * at + 1]; out[3 * i + 2] = posed[3 * at + 2]; }
-      continue;
+      return;
     }
-    mvcEdgeTerms(U, edgeEnds, null, edgeCount, T);
+    mvcEdgeTerms(U, edgeEnds, null, edgeEnds.length / 2, T);
     let W = 0, sx = 0, sy = 0, sz = 0, on = -1;
     for (let f = 0; f < faceCount; f++) {
       const a = triangles[3 * f], b = triangles[3 * f + 1], c = triangles[3 * f + 2];
@@ -41,38 +106,19 @@ export function mvcFullPass(state: BindState, edges: MvcEdges, posed: Float64Arr
         const a = 3 * triangles[3 * on], b = 3 * triangles[3 * on + 1], c = 3 * triangles[3 * on + 2];
         for (let k = 0; k < 3; k++) out[3 * i + k] = w[0] * posed[a + k] + w[1] * posed[b + k] + w[2] * posed[c + k];
       }
-      continue;
+      return;
     }
     code[i] = CODE_REGULAR; scalar[i] = W;
     if (posed && out) { out[3 * i] = sx / W; out[3 * i + 1] = sy / W; out[3 * i + 2] = sz / W; }
   }
-}
 
-/**
- * out += the change of every point when the cage vertices move by `delta` (xyz per vertex, zero
- * but for the moved ones); `faces`: the faces around the moved vertices, `involved`: their corners.
- */
-export function mvcEditPass(state: BindState, edges: MvcEdges, delta: Float64Array, faces: Int32Array, involved: Int32Array, out: Float64Array): void {
-  const { cage, points, scalar, code, tol } = state;
-  const { vertices, triangles } = cage;
-  const count = points.length / 3;
-  const { edgeEnds, faceEdges } = edges;
-  const U = new Float64Array(vertices.length / 3 * 4), T = new Float64Array(edgeEnds.length), w = new Float64Array(3);
-  const edgeList = edgesOf(faces, faceEdges, edgeEnds.length / 2);
-  for (let i = 0; i < count; i++) {
-    const kind = code[i];
-    if (kind < -1) {
-      const j = -kind - 2;
-      out[3 * i] += delta[3 * j]; out[3 * i + 1] += delta[3 * j + 1]; out[3 * i + 2] += delta[3 * j + 2];
-      continue;
-    }
-    if (kind > 0) {
-      const f = kind - 1;
-      restBarycentric(state, i, f, w);
-      const a = 3 * triangles[3 * f], b = 3 * triangles[3 * f + 1], c = 3 * triangles[3 * f + 2];
-      for (let k = 0; k < 3; k++) out[3 * i + k] += w[0] * delta[a + k] + w[1] * delta[b + k] + w[2] * delta[c + k];
-      continue;
-    }
+  /** out[i] += the change of regular point i for `delta`, from `faces` (corners `involved`). */
+  edit(i: number, delta: Float64Array, faces: Int32Array, involved: Int32Array, out: Float64Array): void {
+    const { cage, points, scalar, tol } = this.state;
+    const { vertices, triangles } = cage;
+    const { edgeEnds, faceEdges } = this.edges, U = this.U, T = this.T, w = this.w;
+    if (this.edgeFaces !== faces) { this.edgeList = edgesOf(faces, faceEdges, edgeEnds.length / 2); this.edgeFaces = faces; }
+    const edgeList = this.edgeList!;
     mvcVertexTerms(vertices, points[3 * i], points[3 * i + 1], points[3 * i + 2], involved, involved.length, tol, U);
     mvcEdgeTerms(U, edgeEnds, edgeList, edgeList.length, T);
     let sx = 0, sy = 0, sz = 0;

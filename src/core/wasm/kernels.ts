@@ -9,6 +9,9 @@ import { ReferenceTensorKernels } from './contractReference.js';
 import { TensorKernels } from './TensorKernels.js';
 import type { TensorContractor } from './tensorLayout.js';
 import { VolumeKernels } from './VolumeKernels.js';
+import { MvcKernels } from './MvcKernels.js';
+import type { MvcKernel } from './mvcLayout.js';
+import { MvcTwin } from './mvcTwin.js';
 import type { VolumeScatter } from './volumeLayout.js';
 import { ReferenceVolumeScatter } from './volumeScatterReference.js';
 
@@ -25,4 +28,9 @@ export function createDragKernel(): DragKernel {
 /** The volume-gradient scatter: wasm where WebAssembly SIMD is available, else the plain-JS twin. */
 export function createVolumeScatter(): VolumeScatter {
   return VolumeKernels.create() ?? new ReferenceVolumeScatter();
+}
+
+/** The fast mean value kernel: wasm where WebAssembly SIMD is available, else the plain-JS twin. */
+export function createMvcKernel(): MvcKernel {
+  return MvcKernels.create() ?? new MvcTwin();
 }

@@ -135,6 +135,22 @@ describe('CageBinding (fast path)', () => {
     }
   });
 
+  it('mvc: a point the full pass gives the robust path (in a face\'s plane) and an edit the fast one agree with the reference', () => {
+    // the two paths' weights must share one scale: the edit divides the fast path's sum by the robust path's W
+    const cage = icosphere(1), v = cage.vertices, t = cage.triangles, d = cageDiagonal(v), f = 3;
+    const corner = (c: number) => [0, 1, 2].map((k) => v[3 * t[3 * f + c] + k]);
+    const [a, b, c] = [corner(0), corner(1), corner(2)];
+    // beyond edge (b, c) in the face's plane, outside the cage
+    const x = [0, 1, 2].map((k) => a[k] + 2.5 * ((b[k] + c[k]) / 2 - a[k])) as Vec3;
+    const points = Float64Array.from(x), out = points.slice();
+    const binding = CageBinding.bind(cage, points, 'mvc');
+    const far = Array.from({ length: v.length / 3 }, (_, j) => j).find((j) => ![t[3 * f], t[3 * f + 1], t[3 * f + 2]].includes(j) && Math.hypot(v[3 * j] - x[0], v[3 * j + 1] - x[1], v[3 * j + 2] - x[2]) > 1.5)!;
+    const posed = v.slice();
+    posed[3 * far] += 0.2; posed[3 * far + 2] -= 0.1;
+    binding.edit(posed, out, [far]);
+    expectNear(out, mvcDeformReference(cage, posed, x), 1e-10 * d);
+  });
+
   for (const kind of ['mvc', 'green'] as const) {
     it(`${kind}: full evaluation and one- and many-vertex edits agree with the reference on random cages (fast-check)`, () => {
       fc.assert(fc.property(fc.integer({ min: 1, max: 2 ** 31 - 1 }), fc.boolean(), (seed, star) => {
