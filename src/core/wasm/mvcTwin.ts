@@ -6,16 +6,25 @@ import { ASIN_P, ASIN_Q, MVC_FAST_DET, MVC_FAST_SIN, type MvcCageRun, type MvcKe
 const [P0, P1, P2, P3, P4, P5] = ASIN_P;
 const [Q1, Q2, Q3, Q4] = ASIN_Q;
 
-/** θ = 2 asin(p) for p in [0, 1]: fdlibm's rational form, and past 0.5 asin p = π/2 - 2 asin sqrt((1 - p)/2). */
-export function twiceAsin(p: number): number {
-  const big = p > 0.5;
-  const z = big ? (1 - p) * 0.5 : p * p;
-  const s = big ? Math.sqrt(z) : p;
+/**
+ * θ / sin θ of an edge from pa = sin(θ/2) = |u_a - u_b|/2 and pb = cos(θ/2) = |u_a + u_b|/2: θ/2 is
+ * asin pa (pa ≤ 1/2), π/2 - asin pb (pb ≤ 1/2) or else π/4 + asin((pa - pb)/√2), so the arcsine
+ * (fdlibm's rational form, asin x = x + x·P(x²)/Q(x²)) only sees |x| ≤ 1/2 and needs no square
+ * root; its division and the one by sin θ = 2 pa pb are one.
+ */
+export function thetaOverSin(pa: number, pb: number): number {
+  const a = pa <= 0.5, c = pb <= 0.5;
+  const x = a ? pa : c ? pb : (pa - pb) * Math.SQRT1_2;
+  const off = a ? 0 : c ? HALF_PI : QUARTER_PI;
+  const z = x * x;
   const num = z * (P0 + z * (P1 + z * (P2 + z * (P3 + z * (P4 + z * P5)))));
   const den = 1 + z * (Q1 + z * (Q2 + z * (Q3 + z * Q4)));
-  const r = s + s * (num / den);
-  return big ? Math.PI - 4 * r : 2 * r;
+  const r = x * den + x * num; // (asin x)·den
+  const half = off * den + (c && !a ? -r : r); // (θ/2)·den
+  return (2 * half) / (den * ((2 * pa) * pb));
 }
+
+const HALF_PI = Math.PI / 2, QUARTER_PI = Math.PI / 4;
 
 export class MvcTwin implements MvcKernel {
   private scratch = new Float64Array(0);
@@ -40,12 +49,10 @@ export class MvcTwin implements MvcKernel {
       for (let e = 0; e < edgeCount; e++) {
         const a = 5 * edgeEnds[2 * e], b = 5 * edgeEnds[2 * e + 1], o = E + 6 * e;
         const ax = U[a], ay = U[a + 1], az = U[a + 2], bx = U[b], by = U[b + 1], bz = U[b + 2];
-        const ex = ax - bx, ey = ay - by, ez = az - bz;
-        const p = Math.min(1, 0.5 * Math.sqrt(ex * ex + ey * ey + ez * ez));
-        const theta = twiceAsin(p);
-        const sin = 2 * p * Math.sqrt(1 - p * p);
-        smin = Math.min(smin, sin);
-        const f = theta / sin; // the robust form's scale (twice the mean vector's)
+        const ex = ax - bx, ey = ay - by, ez = az - bz, hx = ax + bx, hy = ay + by, hz = az + bz;
+        const pa = 0.5 * Math.sqrt(ex * ex + ey * ey + ez * ez), pb = 0.5 * Math.sqrt(hx * hx + hy * hy + hz * hz);
+        smin = Math.min(smin, (2 * pa) * pb);
+        const f = thetaOverSin(pa, pb); // the robust form's scale (twice the mean vector's)
         const cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
         U[o] = cx; U[o + 1] = cy; U[o + 2] = cz; U[o + 3] = cx * f; U[o + 4] = cy * f; U[o + 5] = cz * f;
       }

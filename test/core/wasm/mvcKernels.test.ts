@@ -11,7 +11,7 @@ import { createMvcKernel } from '../../../src/core/wasm/kernels.js';
 import { MvcKernels } from '../../../src/core/wasm/MvcKernels.js';
 import { MVC_KERNELS_WASM } from '../../../src/core/wasm/mvcKernelsBinary.js';
 import { mvcRunTopology, type MvcCageRun, type MvcKernel } from '../../../src/core/wasm/mvcLayout.js';
-import { MvcTwin, twiceAsin } from '../../../src/core/wasm/mvcTwin.js';
+import { MvcTwin, thetaOverSin } from '../../../src/core/wasm/mvcTwin.js';
 import { rng } from '../helpers.js';
 import { bumpySphere, cup, icosphere } from '../cage/cages.js';
 
@@ -77,10 +77,11 @@ describe('mean value kernel', () => {
     }
   });
 
-  it('takes 2 asin p within 4 ε (relative) of Math.asin on [0, 1]', () => {
-    for (let k = 0; k <= 20000; k++) {
-      const p = k / 20000, want = 2 * Math.asin(p);
-      expect(Math.abs(twiceAsin(p) - want)).toBeLessThanOrEqual(4 * Number.EPSILON * Math.max(want, 1e-300));
+  it('takes θ / sin θ within 4 ε (relative) of 2 (θ/2) / (2 pa pb), θ in (0, π)', () => {
+    for (let k = 1; k < 20000; k++) {
+      const half = (k / 20000) * (Math.PI / 2), pa = Math.sin(half), pb = Math.cos(half);
+      const want = (2 * half) / (2 * pa * pb);
+      expect(Math.abs(thetaOverSin(pa, pb) - want)).toBeLessThanOrEqual(4 * Number.EPSILON * want);
     }
   });
 });
