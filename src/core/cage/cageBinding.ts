@@ -5,7 +5,7 @@
 import { FfdError } from '../errors.js';
 import { cageDiagonal, checkPosed, validateCage, type Cage } from './cage.js';
 import type { BindState } from './bindState.js';
-import { mvcEditPass, mvcFullPass, type MvcEdges } from './mvcPasses.js';
+import { mvcEditPass, mvcFullPass, mvcVertexWeights, type MvcEdges } from './mvcPasses.js';
 import { cageEdges } from './mvcKernel.js';
 import { greenGeometry, type GreenGeometry } from './greenKernel.js';
 import { faceNormals, greenEditPass, greenFaceTerms, greenFullPass } from './greenPasses.js';
@@ -17,8 +17,11 @@ import type { MvcKernel } from '../wasm/mvcLayout.js';
 export const CAGE_COORDINATES = ['mvc', 'green'] as const;
 export type CageCoordinates = (typeof CAGE_COORDINATES)[number];
 
-/** Bytes the binding keeps per point (beyond the points and the output). */
-export const CAGE_BYTES_PER_POINT = 12;
+/**
+ * Bytes the binding keeps per point (beyond the points and the output): 12, and for MVC 8 more
+ * once a single vertex is edited (its weights, so that dragging it again is a multiply-add a point).
+ */
+export const CAGE_BYTES_PER_POINT = 20;
 
 export class CageBinding {
   private readonly state: BindState;
@@ -35,6 +38,9 @@ export class CageBinding {
   private readonly edges: MvcEdges;
   /** MVC: the fast kernel (wasm SIMD, or its plain-JS twin). */
   private readonly mvc: MvcKernel | null;
+  /** MVC: every point's normalised weight of cage vertex `lambdaVertex`, the last one edited alone (a drag moves one vertex many times). */
+  private lambda: Float64Array | null = null;
+  private lambdaVertex = -1;
 
   private constructor(readonly cage: Cage, readonly kind: CageCoordinates, points: Float64Array, mvc?: MvcKernel) {
     const count = points.length / 3;
@@ -70,7 +76,7 @@ export class CageBinding {
 
   /** Bytes of every array the binding holds, the points (the caller's) excepted: per point, per cage vertex and per face. */
   retainedBytes(): number {
-    const arrays = [this.state.scalar, this.state.code, this.current, this.terms, this.faceStart, this.faceList, this.edges.edgeEnds, this.edges.faceEdges];
+    const arrays = [this.state.scalar, this.state.code, this.current, ...(this.lambda ? [this.lambda] : []), this.terms, this.faceStart, this.faceList, this.edges.edgeEnds, this.edges.faceEdges];
     const g = this.geometry;
     if (g) arrays.push(g.normals, g.edgeEnds, g.edgeDir, g.edgeLength, g.faceEdges, g.edgeNormals);
     return arrays.reduce((sum, a) => sum + a.byteLength, 0);
@@ -101,7 +107,8 @@ export class CageBinding {
     for (const j of list) for (let a = 0; a < 3; a++) delta[3 * j + a] = posed[3 * j + a] - this.current[3 * j + a];
     const faces = this.facesAround(list);
     const involved = cornersOf(this.cage.triangles, faces, n);
-    if (this.kind === 'mvc') mvcEditPass(this.state, this.edges, this.mvc!, delta, faces, involved, out);
+    if (this.kind === 'mvc' && list.length === 1) this.editOne(list[0], delta, faces, involved, out);
+    else if (this.kind === 'mvc') mvcEditPass(this.state, this.edges, this.mvc!, delta, faces, involved, out);
     else {
       const before = this.terms.slice();
       for (const j of list) for (let a = 0; a < 3; a++) this.current[3 * j + a] = posed[3 * j + a];
@@ -120,6 +127,20 @@ export class CageBinding {
       for (let k = this.faceStart[list[q]]; k < this.faceStart[list[q] + 1]; k++) seen.add(this.faceList[k]);
     }
     return Int32Array.from([...seen].sort((a, b) => a - b));
+  }
+
+  /** MVC, one vertex j moved by delta[3j..]: out += λ_j δ, with λ_j computed on j's first edit and kept. */
+  private editOne(j: number, delta: Float64Array, faces: Int32Array, involved: Int32Array, out: Float64Array): void {
+    if (this.lambdaVertex !== j) {
+      this.lambda ??= new Float64Array(this.pointCount);
+      mvcVertexWeights(this.state, this.edges, this.mvc!, j, faces, involved, this.lambda);
+      this.lambdaVertex = j;
+    }
+    const lambda = this.lambda!, dx = delta[3 * j], dy = delta[3 * j + 1], dz = delta[3 * j + 2];
+    for (let i = 0; i < lambda.length; i++) {
+      const l = lambda[i];
+      out[3 * i] += l * dx; out[3 * i + 1] += l * dy; out[3 * i + 2] += l * dz;
+    }
   }
 
   private fullPass(posed: Float64Array | null, out: Float64Array | null): void {

@@ -61,11 +61,40 @@ export function mvcEditPass(state: BindState, edges: MvcEdges, kernel: MvcKernel
   }
 }
 
+/**
+ * lambda[i] = point i's normalised weight of cage vertex j (what moving j alone by δ adds: λ δ),
+ * from the faces around j (`faces`, corners `involved`): one edit pass, kept so that dragging the
+ * same vertex again costs a multiply-add a point.
+ */
+export function mvcVertexWeights(state: BindState, edges: MvcEdges, kernel: MvcKernel, j: number, faces: Int32Array, involved: Int32Array, lambda: Float64Array): void {
+  const { cage, points, scalar, code, tol } = state;
+  const triangles = cage.triangles, count = points.length / 3;
+  const unit = new Float64Array(cage.vertices.length); unit[3 * j] = 1; // S.x = w_j
+  const run: MvcCageRun = { vertices: cage.vertices, values: unit, ...mvcRunTopology(triangles, faces), vertexList: involved, tol };
+  const W = new Float64Array(BLOCK), S = new Float64Array(3 * BLOCK), flag = new Uint8Array(BLOCK), robust = new MvcRobust(state, edges);
+  const w = new Float64Array(3);
+  for (let first = 0; first < count; first += BLOCK) {
+    const m = Math.min(BLOCK, count - first);
+    kernel.run(run, points.subarray(3 * first, 3 * (first + m)), W, S, flag);
+    for (let k = 0; k < m; k++) {
+      const i = first + k, kind = code[i];
+      if (kind < -1) lambda[i] = -kind - 2 === j ? 1 : 0;
+      else if (kind > 0) {
+        const f = kind - 1, c = [0, 1, 2].find((q) => triangles[3 * f + q] === j);
+        if (c === undefined) lambda[i] = 0;
+        else { restBarycentric(state, i, f, w); lambda[i] = w[c]; }
+      } else if (flag[k]) lambda[i] = robust.change(i, unit, faces, involved)[0];
+      else lambda[i] = S[3 * k] / scalar[i];
+    }
+  }
+}
+
 /** The robust per-point path (Ju et al.'s section 3.3 on typed arrays), for the points the fast kernel flags. */
 export class MvcRobust {
   private readonly U: Float64Array;
   private readonly T: Float64Array;
   private readonly w = new Float64Array(3);
+  private readonly d = new Float64Array(3);
   private edgeList: Int32Array | null = null;
   private edgeFaces: Int32Array | null = null;
 
@@ -114,6 +143,12 @@ export class MvcRobust {
 
   /** out[i] += the change of regular point i for `delta`, from `faces` (corners `involved`). */
   edit(i: number, delta: Float64Array, faces: Int32Array, involved: Int32Array, out: Float64Array): void {
+    const d = this.change(i, delta, faces, involved);
+    out[3 * i] += d[0]; out[3 * i + 1] += d[1]; out[3 * i + 2] += d[2];
+  }
+
+  /** The change of regular point i for `delta` (a view, valid until the next call). */
+  change(i: number, delta: Float64Array, faces: Int32Array, involved: Int32Array): Float64Array {
     const { cage, points, scalar, tol } = this.state;
     const { vertices, triangles } = cage;
     const { edgeEnds, faceEdges } = this.edges, U = this.U, T = this.T, w = this.w;
@@ -130,8 +165,9 @@ export class MvcRobust {
       sy += w[0] * delta[3 * a + 1] + w[1] * delta[3 * b + 1] + w[2] * delta[3 * c + 1];
       sz += w[0] * delta[3 * a + 2] + w[1] * delta[3 * b + 2] + w[2] * delta[3 * c + 2];
     }
-    const W = scalar[i];
-    out[3 * i] += sx / W; out[3 * i + 1] += sy / W; out[3 * i + 2] += sz / W;
+    const W = scalar[i], d = this.d;
+    d[0] = sx / W; d[1] = sy / W; d[2] = sz / W;
+    return d;
   }
 }
 

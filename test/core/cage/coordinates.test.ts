@@ -129,7 +129,13 @@ describe('CageBinding (fast path)', () => {
   it('keeps at most 32 bytes a point whatever the cage size (no point × vertex table)', () => {
     for (const kind of ['mvc', 'green'] as const) {
       for (const cage of [icosphere(1), icosphere(3)]) { // 42 and 642 vertices: a float32 table would be 168 and 2568 B a point
-        const bytes = (n: number) => CageBinding.bind(cage, Float64Array.from({ length: 3 * n }, (_, i) => 0.1 * Math.sin(i)), kind).retainedBytes();
+        // after a one-vertex edit too (MVC then keeps that vertex's weights)
+        const bytes = (n: number) => {
+          const points = Float64Array.from({ length: 3 * n }, (_, i) => 0.1 * Math.sin(i)), binding = CageBinding.bind(cage, points, kind);
+          const posed = cage.vertices.slice(); posed[3] += 0.1;
+          binding.edit(posed, points.slice(), [1]);
+          return binding.retainedBytes();
+        };
         expect((bytes(400) - bytes(200)) / 200).toBeLessThanOrEqual(32);
       }
     }
@@ -149,6 +155,20 @@ describe('CageBinding (fast path)', () => {
     posed[3 * far] += 0.2; posed[3 * far + 2] -= 0.1;
     binding.edit(posed, out, [far]);
     expectNear(out, mvcDeformReference(cage, posed, x), 1e-10 * d);
+  });
+
+  it('mvc: a drag (one vertex edited again and again, then another, then several) agrees with the reference at every step', () => {
+    const random = rng(12), cage = bumpySphere(random, 1, 0.25), v = cage.vertices, t = cage.triangles, d = cageDiagonal(v);
+    const onFace = [0, 1, 2].map((k) => 0.2 * v[3 * t[6] + k] + 0.3 * v[3 * t[7] + k] + 0.5 * v[3 * t[8] + k]) as Vec3;
+    const pts: Vec3[] = [...starInside(cage, random, 30), onFace, [v[3 * t[6]], v[3 * t[6] + 1], v[3 * t[6] + 2]], [1.5, -0.4, 0.9]];
+    const points = Float64Array.from(pts.flat()), out = points.slice();
+    const binding = CageBinding.bind(cage, points, 'mvc');
+    const posed = v.slice();
+    for (const moved of [[t[6]], [t[6]], [t[6]], [t[7]], [t[6]], [t[6], t[7], 3]]) {
+      for (const j of moved) for (let a = 0; a < 3; a++) posed[3 * j + a] += 0.05 * (2 * random() - 1);
+      binding.edit(posed, out, moved);
+      pts.forEach((x, i) => expectNear(out.subarray(3 * i, 3 * i + 3), mvcDeformReference(cage, posed, x), 1e-10 * d));
+    }
   });
 
   for (const kind of ['mvc', 'green'] as const) {
