@@ -1,37 +1,45 @@
-// npm run bench:cage [-- --sizes 100000,1000000] [-- --runs 3] [-- --kinds mvc,green] [-- --threads 1,2]
-// Cage deformation on one thread, plain JS: bind (one full pass: the per-point normalisation and
-// classification), a full evaluation with every cage vertex moved, and an edit moving one cage
-// vertex, for mean value and Green coordinates, on a UV sphere grid of radius 0.8 inside a
-// 320-triangle cage (the icosahedron subdivided twice, radius 1), beside the plain references
-// (timed on a few hundred points, scaled to N) and Blender 3.4's Mesh Deform from issue 19. Then
-// bind + first evaluation through latticework/node's ParallelCageEvaluator per thread count (a
-// fresh pool each run, its start included, as one `ffd deform --cage` pays it).
+// npm run bench:cage [-- --sizes 100000,1000000] [-- --kinds mvc,green] [-- --threads 1,2] [-- --sample 100000] [-- --thread-kinds mvc]
+// Cage deformation on one thread: bind + first evaluation (one pass: the per-point normalisation,
+// classification and the posed result), the first edit of one cage vertex and the next edit of the
+// same vertex (a drag step), on a UV sphere grid of radius 0.8 inside a 320-triangle cage (the
+// icosahedron subdivided twice, radius 1). MVC: the WebAssembly SIMD kernel (the default path)
+// beside its plain-JS twin (the same math, the fallback), the robust per-point JS path (the fast
+// path before the kernel; now only for flagged points) and the plain reference, with each one's CPU
+// time as a multiple of the wasm's. Green: its plain-JS path and reference. Anything but the wasm
+// MVC is timed on `--sample` points (marked *) and scaled to N: a point's cost does not depend on N.
+// Blender 3.4's Mesh Deform from issue 19 beside. Then bind + first evaluation through
+// latticework/node's ParallelCageEvaluator per thread count (a fresh pool, its start included).
 import { availableParallelism, loadavg } from 'node:os';
 import { performance } from 'node:perf_hooks';
 import { parseArgs } from 'node:util';
 import { CageBinding, CAGE_BYTES_PER_POINT, greenDeformReference, mvcDeformReference, type CageCoordinates, type Vec3 } from '../src/core/index.js';
+import { cageEdges } from '../src/core/cage/mvcKernel.js';
+import { MvcRobust } from '../src/core/cage/mvcPasses.js';
+import { MvcKernels } from '../src/core/wasm/MvcKernels.js';
+import { MvcTwin } from '../src/core/wasm/mvcTwin.js';
+import type { MvcKernel } from '../src/core/wasm/mvcLayout.js';
 import { ParallelCageEvaluator } from '../src/node/index.js';
 import { icosphere } from '../test/core/cage/cages.js';
 import { sphere } from './cliMeshes.js';
 
-const { values } = parseArgs({ options: { sizes: { type: 'string' }, runs: { type: 'string' }, kinds: { type: 'string' }, threads: { type: 'string' } } });
+const { values } = parseArgs({ options: { sizes: { type: 'string' }, kinds: { type: 'string' }, threads: { type: 'string' }, sample: { type: 'string' }, 'thread-kinds': { type: 'string' } } });
 const kinds = (values.kinds ?? 'mvc,green').split(',') as CageCoordinates[];
+const threadKinds = (values['thread-kinds'] ?? 'mvc').split(',') as CageCoordinates[];
 const sizes = (values.sizes ?? '100000,1000000').split(',').map(Number);
-const runs = Number(values.runs ?? 3);
+const sample = Number(values.sample ?? 100000);
 const threadCounts = (values.threads ?? '1,2').split(',').map(Number);
 const cage = icosphere(2);
 const posed = cage.vertices.map((x, i) => x * (1 + 0.1 * Math.sin(i)));
-// CPU ms of this thread's process (user + system): on a shared machine the wall time also counts
-// the other processes' turns; both are printed, wall (CPU).
+// CPU ms of this process (user + system): on a shared machine the wall time also counts the other
+// processes' turns; both are printed, wall (CPU).
 const cpuMs = (): number => { const u = process.cpuUsage(); return (u.user + u.system) / 1000; };
-let lastCpu = 0;
-const time = (work: () => void): number => { const t = performance.now(), c = cpuMs(); work(); lastCpu = cpuMs() - c; return performance.now() - t; };
-/** Runs `work` `times` times: the median wall ms and the CPU ms of that same run. */
-function medianTimed(times: number, work: () => void): string {
-  const runs = Array.from({ length: times }, () => [time(work), lastCpu]).sort((a, b) => a[0] - b[0]);
-  const [wall, cpu] = runs[Math.floor(times / 2)];
-  return `${wall < 100 ? wall.toFixed(1) : wall.toFixed(0)} (${cpu < 100 ? cpu.toFixed(1) : cpu.toFixed(0)})`;
+interface Timing { wall: number; cpu: number }
+function time(work: () => void): Timing {
+  const t = performance.now(), c = cpuMs();
+  work();
+  return { wall: performance.now() - t, cpu: cpuMs() - c };
 }
+const ms = (x: number) => (x < 100 ? x.toFixed(1) : x.toFixed(0));
 const BLENDER: Record<number, string> = { 100000: '4600 / 18', 1000000: '16000 / 353' };
 
 function grid(n: number): Float64Array {
@@ -41,29 +49,64 @@ function grid(n: number): Float64Array {
   return out;
 }
 
-function referenceMsPerPoint(kind: CageCoordinates, points: Float64Array): number {
-  const count = Math.min(200, points.length / 3), deform = kind === 'mvc' ? mvcDeformReference : greenDeformReference;
-  const ms = time(() => { for (let i = 0; i < count; i++) deform(cage, posed, [points[3 * i], points[3 * i + 1], points[3 * i + 2]] as Vec3); });
-  return ms / count;
+/** Every `count / m`-th point: a sample spread over the whole grid. */
+function spread(points: Float64Array, m: number): Float64Array {
+  const count = points.length / 3, step = count / m, out = new Float64Array(3 * m);
+  for (let k = 0; k < m; k++) out.set(points.subarray(3 * Math.floor(k * step), 3 * Math.floor(k * step) + 3), 3 * k);
+  return out;
 }
 
-console.log(`cage deform, ${cage.triangles.length / 3}-triangle cage (${cage.vertices.length / 3} vertices), one thread, plain JS; median of ${runs}; node ${process.version}, ${availableParallelism()} cores, load ${loadavg()[0].toFixed(2)}`);
-console.log(`binding memory: ${CAGE_BYTES_PER_POINT} bytes per point (no weight table; a dense one is ${cage.vertices.length / 3 * 4} B a point as float32)\n`);
-console.log('| points | coordinates | bind ms (CPU) | full evaluation ms (CPU) | one-vertex edit ms (CPU) | reference full evaluation ms, scaled | Blender Mesh Deform bind / edit ms |');
-console.log('|---:|---|---:|---:|---:|---:|---:|');
+/** Bind + first evaluation, first one-vertex edit and the next one of the same vertex, scaled from the points timed to `count`. */
+function bindAndEdits(kind: CageCoordinates, points: Float64Array, count: number, mvcKernel?: MvcKernel): Timing[] {
+  const out = new Float64Array(points.length), scale = count / (points.length / 3);
+  let binding: CageBinding | undefined;
+  const bind = time(() => { binding = CageBinding.bind(cage, points, kind, posed, out, mvcKernel ? { mvcKernel } : {}); });
+  const edited = posed.slice();
+  const edit = () => time(() => { edited[3 * 7] += 0.01; binding!.edit(edited, out, [7]); });
+  return [bind, edit(), edit()].map((t) => ({ wall: t.wall * scale, cpu: t.cpu * scale }));
+}
+
+function robustMs(points: Float64Array, count: number): Timing {
+  const m = points.length / 3;
+  const state = { cage, points, scalar: new Float64Array(m), code: new Int32Array(m), tol: 1e-10 };
+  const robust = new MvcRobust(state, cageEdges(cage.vertices.length / 3, cage.triangles)), out = new Float64Array(points.length);
+  const t = time(() => { for (let i = 0; i < m; i++) robust.full(i, posed, out); });
+  return { wall: (t.wall * count) / m, cpu: (t.cpu * count) / m };
+}
+
+function referenceMs(kind: CageCoordinates, points: Float64Array, count: number): Timing {
+  const m = Math.min(200, points.length / 3), deform = kind === 'mvc' ? mvcDeformReference : greenDeformReference;
+  const t = time(() => { for (let i = 0; i < m; i++) deform(cage, posed, [points[3 * i], points[3 * i + 1], points[3 * i + 2]] as Vec3); });
+  return { wall: (t.wall * count) / m, cpu: (t.cpu * count) / m };
+}
+
+console.log(`cage deform, ${cage.triangles.length / 3}-triangle cage (${cage.vertices.length / 3} vertices), one thread; node ${process.version}, ${availableParallelism()} cores, load ${loadavg().map((x) => x.toFixed(2)).join(' ')}`);
+console.log(`binding memory: ${CAGE_BYTES_PER_POINT} bytes per point at most (no weight table; a dense one is ${cage.vertices.length / 3 * 4} B a point as float32)`);
+console.log(`ms wall (CPU); × wasm: CPU time over the wasm MVC's; * timed on ${sample} points (the reference on 200) and scaled to N\n`);
+console.log('| points | coordinates | path | bind + first evaluation ms | × wasm | first one-vertex edit ms | drag step (same vertex again) ms | Blender Mesh Deform bind / edit ms |');
+console.log('|---:|---|---|---:|---:|---:|---:|---:|');
 for (const n of sizes) {
-  const points = grid(n), count = points.length / 3, out = new Float64Array(points.length);
+  const points = grid(n), count = points.length / 3;
+  const sampled = count > sample ? spread(points, sample) : points, star = count > sample ? '*' : '';
+  let wasmCpu = NaN;
+  const row = (kind: string, path: string, t: Timing[], mark: string) => {
+    const [bind, first, again] = t;
+    const ratio = Number.isNaN(wasmCpu) ? '–' : `${(bind.cpu / wasmCpu).toFixed(1)}×`;
+    const edits = first ? `${ms(first.wall)} (${ms(first.cpu)})${mark} | ${ms(again.wall)} (${ms(again.cpu)})${mark}` : '– | –';
+    console.log(`| ${count} | ${kind} | ${path} | ${ms(bind.wall)} (${ms(bind.cpu)})${mark} | ${ratio} | ${edits} | ${BLENDER[n] ?? '–'} |`);
+  };
   for (const kind of kinds) {
-    let binding: CageBinding | undefined;
-    const bind = medianTimed(runs, () => { binding = CageBinding.bind(cage, points, kind); });
-    const full = medianTimed(runs, () => binding!.evaluate(posed, out));
-    const edited = posed.slice();
-    const edit = medianTimed(runs, () => {
-      edited[3 * 7] += 0.01; // vertex 7 moves a little each run
-      binding!.edit(edited, out, [7]);
-    });
-    const reference = referenceMsPerPoint(kind, points) * count;
-    console.log(`| ${count} | ${kind} | ${bind} | ${full} | ${edit} | ${reference.toFixed(0)} | ${BLENDER[n] ?? '–'} |`);
+    if (kind === 'mvc') {
+      const wasm = bindAndEdits('mvc', points, count, MvcKernels.create() ?? undefined);
+      wasmCpu = wasm[0].cpu;
+      row('mvc', 'wasm SIMD (default)', wasm, '');
+      row('mvc', 'plain-JS twin', bindAndEdits('mvc', sampled, count, new MvcTwin()), star);
+      row('mvc', 'robust JS (before)', [robustMs(sampled, count)], star);
+      row('mvc', 'reference', [referenceMs('mvc', points, count)], '*');
+    } else {
+      row('green', 'plain JS', bindAndEdits('green', sampled, count), star);
+      row('green', 'reference', [referenceMs('green', points, count)], '*');
+    }
   }
 }
 
@@ -75,20 +118,21 @@ async function timedAsync(work: () => Promise<void>): Promise<string> {
 }
 
 console.log('\nbind + first evaluation on worker threads (ParallelCageEvaluator; CPU: every thread of the process). First call: the pool starts (from the sources, each worker also compiles the core through tsx); then one call on the warm pool\n');
-console.log('| points | coordinates | threads | first call ms (CPU) | warm pool ms (CPU) |');
-console.log('|---:|---|---:|---:|---:|');
+console.log('| points | coordinates | threads | first call ms (CPU) | warm pool ms (CPU) | Blender Mesh Deform bind ms (2 threads) |');
+console.log('|---:|---|---:|---:|---:|---:|');
 for (const n of sizes) {
   const points = grid(n), count = points.length / 3, out = new Float64Array(points.length);
-  for (const kind of kinds) {
+  for (const kind of threadKinds) {
     for (const threads of threadCounts) {
       const evaluator = new ParallelCageEvaluator({ threads });
       try {
         const first = await timedAsync(() => evaluator.evaluate(cage, kind, points, posed, out));
         const warm = await timedAsync(() => evaluator.evaluate(cage, kind, points, posed, out));
-        console.log(`| ${count} | ${kind} | ${threads} | ${first} | ${warm} |`);
+        console.log(`| ${count} | ${kind} | ${threads} | ${first} | ${warm} | ${BLENDER[n]?.split(' / ')[0] ?? '–'} |`);
       } finally {
         await evaluator.destroy();
       }
     }
   }
 }
+console.log(`\nload at the end: ${loadavg().map((x) => x.toFixed(2)).join(' ')}`);
