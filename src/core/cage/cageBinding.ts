@@ -1,5 +1,5 @@
 // Points bound to a cage by mean value or Green coordinates, without a weight table: the binding
-// keeps 12 bytes a point (bindState.ts) and recomputes the terms it needs. A full evaluation runs
+// keeps 12 bytes a point (bindState.ts; MVC 8 more once a vertex is dragged) and recomputes the terms it needs. A full evaluation runs
 // every face for every point; an edit that moves k cage vertices runs only the faces around them
 // and adds the change to the previous result (docs/cages.md).
 import { FfdError } from '../errors.js';
