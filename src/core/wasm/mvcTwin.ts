@@ -16,9 +16,9 @@ export function thetaOverSin(pa: number, pb: number): number {
   const a = pa <= 0.5, c = pb <= 0.5;
   const x = a ? pa : c ? pb : (pa - pb) * Math.SQRT1_2;
   const off = a ? 0 : c ? HALF_PI : QUARTER_PI;
-  const z = x * x;
-  const num = z * (P0 + z * (P1 + z * (P2 + z * (P3 + z * (P4 + z * P5)))));
-  const den = 1 + z * (Q1 + z * (Q2 + z * (Q3 + z * Q4)));
+  const z = x * x, z2 = z * z; // Estrin's scheme: shorter dependency chains than Horner's
+  const num = z * ((P0 + z * P1) + z2 * ((P2 + z * P3) + z2 * (P4 + z * P5)));
+  const den = (1 + z * Q1) + z2 * ((Q2 + z * Q3) + z2 * Q4);
   const r = x * den + x * num; // (asin x)·den
   const half = off * den + (c && !a ? -r : r); // (θ/2)·den
   return (2 * half) / (den * ((2 * pa) * pb));
@@ -38,20 +38,20 @@ export class MvcTwin implements MvcKernel {
     const U = this.scratch, E = 5 * n;
     for (let i = 0; i < points.length / 3; i++) {
       const x = points[3 * i], y = points[3 * i + 1], z = points[3 * i + 2];
-      let dmin = Infinity, smin = Infinity, detmin = Infinity;
+      let flagged = false;
       for (let k = 0; k < vertexList.length; k++) {
         const j = vertexList[k], o = 5 * j;
         const dx = vertices[3 * j] - x, dy = vertices[3 * j + 1] - y, dz = vertices[3 * j + 2] - z;
         const d = Math.sqrt(dx * dx + dy * dy + dz * dz), inv = 1 / d;
         U[o] = dx * inv; U[o + 1] = dy * inv; U[o + 2] = dz * inv; U[o + 3] = inv; U[o + 4] = 0;
-        dmin = Math.min(dmin, d);
+        if (d < tol) flagged = true;
       }
       for (let e = 0; e < edgeCount; e++) {
         const a = 5 * edgeEnds[2 * e], b = 5 * edgeEnds[2 * e + 1], o = E + 6 * e;
         const ax = U[a], ay = U[a + 1], az = U[a + 2], bx = U[b], by = U[b + 1], bz = U[b + 2];
         const ex = ax - bx, ey = ay - by, ez = az - bz, hx = ax + bx, hy = ay + by, hz = az + bz;
         const pa = 0.5 * Math.sqrt(ex * ex + ey * ey + ez * ez), pb = 0.5 * Math.sqrt(hx * hx + hy * hy + hz * hz);
-        smin = Math.min(smin, (2 * pa) * pb);
+        if ((2 * pa) * pb <= MVC_FAST_SIN) flagged = true;
         const f = thetaOverSin(pa, pb); // the robust form's scale (twice the mean vector's)
         const cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
         U[o] = cx; U[o + 1] = cy; U[o + 2] = cz; U[o + 3] = cx * f; U[o + 4] = cy * f; U[o + 5] = cz * f;
@@ -64,7 +64,7 @@ export class MvcTwin implements MvcKernel {
         const my = s0 * U[e0 + 4] + s1 * U[e1 + 4] + s2 * U[e2 + 4];
         const mz = s0 * U[e0 + 5] + s1 * U[e1 + 5] + s2 * U[e2 + 5];
         const det = s0 * (U[a] * U[e0] + U[a + 1] * U[e0 + 1] + U[a + 2] * U[e0 + 2]);
-        detmin = Math.min(detmin, Math.abs(det));
+        if (Math.abs(det) <= MVC_FAST_DET) flagged = true;
         const inv = 1 / det;
         const t0 = U[e0] * mx + U[e0 + 1] * my + U[e0 + 2] * mz;
         const t1 = U[e1] * mx + U[e1 + 1] * my + U[e1 + 2] * mz;
@@ -79,7 +79,7 @@ export class MvcTwin implements MvcKernel {
         w += wj; sx += wj * values[3 * j]; sy += wj * values[3 * j + 1]; sz += wj * values[3 * j + 2];
       }
       W[i] = w; S[3 * i] = sx; S[3 * i + 1] = sy; S[3 * i + 2] = sz;
-      flag[i] = dmin < tol || smin <= MVC_FAST_SIN || detmin <= MVC_FAST_DET ? 1 : 0;
+      flag[i] = flagged ? 1 : 0;
     }
   }
 
