@@ -67,13 +67,18 @@
       (br_if $points (i32.ne (local.get $po) (local.get $nb)))))
 
   ;; Positions and Jacobians for nb/4 points; with $write ≠ 0 also detJ and the normals.
-  (func (export "dragWithNormals")
+  ;; dragWithNormals takes one M for every point (a box: m0..m8); dragWithPointDuals reads each
+  ;; point's M from $mp, in groups of 4 points: 9 vectors [M_r of points 4g..4g+3], r = 0..8
+  ;; (144 bytes a group). {{ONE}} / {{EACH}} comment out the other variant's lines.
+  ;; @template dragNormals NAME ONE EACH
+  (func (export "{{NAME}}")
     (param $nb i32) (param $sb i32)
     (param $wx i32) (param $wy i32) (param $wz i32) (param $dx i32) (param $dy i32) (param $dz i32)
     (param $pos i32) (param $J i32) (param $rn i32) (param $nrm i32) (param $det i32)
     (param $ex f32) (param $ey f32) (param $ez f32)
-    (param $m0 f32) (param $m1 f32) (param $m2 f32) (param $m3 f32) (param $m4 f32)
-    (param $m5 f32) (param $m6 f32) (param $m7 f32) (param $m8 f32)
+    {{ONE}}(param $m0 f32) (param $m1 f32) (param $m2 f32) (param $m3 f32) (param $m4 f32)
+    {{ONE}}(param $m5 f32) (param $m6 f32) (param $m7 f32) (param $m8 f32)
+    {{EACH}}(param $mp i32)
     (param $write i32)
     (local $po i32) (local $p3 i32)          ;; SoA byte offset (16 per iteration), interleaved (48)
     (local $q i32)                           ;; scratch address
@@ -102,11 +107,11 @@
     (local.set $vx (f32x4.splat (local.get $ex)))
     (local.set $vy (f32x4.splat (local.get $ey)))
     (local.set $vz (f32x4.splat (local.get $ez)))
-    (local.set $M0 (f32x4.splat (local.get $m0))) (local.set $M1 (f32x4.splat (local.get $m1)))
-    (local.set $M2 (f32x4.splat (local.get $m2))) (local.set $M3 (f32x4.splat (local.get $m3)))
-    (local.set $M4 (f32x4.splat (local.get $m4))) (local.set $M5 (f32x4.splat (local.get $m5)))
-    (local.set $M6 (f32x4.splat (local.get $m6))) (local.set $M7 (f32x4.splat (local.get $m7)))
-    (local.set $M8 (f32x4.splat (local.get $m8)))
+    {{ONE}}(local.set $M0 (f32x4.splat (local.get $m0))) (local.set $M1 (f32x4.splat (local.get $m1)))
+    {{ONE}}(local.set $M2 (f32x4.splat (local.get $m2))) (local.set $M3 (f32x4.splat (local.get $m3)))
+    {{ONE}}(local.set $M4 (f32x4.splat (local.get $m4))) (local.set $M5 (f32x4.splat (local.get $m5)))
+    {{ONE}}(local.set $M6 (f32x4.splat (local.get $m6))) (local.set $M7 (f32x4.splat (local.get $m7)))
+    {{ONE}}(local.set $M8 (f32x4.splat (local.get $m8)))
     (local.set $j0 (local.get $J))
     (local.set $j1 (i32.add (local.get $j0) (local.get $sb)))
     (local.set $j2 (i32.add (local.get $j1) (local.get $sb)))
@@ -127,6 +132,11 @@
         ;; positions and J only (every moved point but the last of a step). In the J stores the
         ;; address operand comes first, so it is the one that sets $q (operands run in order).
         (loop $points
+          ;; this point group's duals: 9 vectors, entry r at offset 16·r
+          {{EACH}}(local.set $M0 (v128.load offset=0 (local.get $mp))) (local.set $M1 (v128.load offset=16 (local.get $mp))) (local.set $M2 (v128.load offset=32 (local.get $mp)))
+          {{EACH}}(local.set $M3 (v128.load offset=48 (local.get $mp))) (local.set $M4 (v128.load offset=64 (local.get $mp))) (local.set $M5 (v128.load offset=80 (local.get $mp)))
+          {{EACH}}(local.set $M6 (v128.load offset=96 (local.get $mp))) (local.set $M7 (v128.load offset=112 (local.get $mp))) (local.set $M8 (v128.load offset=128 (local.get $mp)))
+          {{EACH}}(local.set $mp (i32.add (local.get $mp) (i32.const 144)))
           (local.set $a (v128.load (i32.add (local.get $wx) (local.get $po))))
           (local.set $b (v128.load (i32.add (local.get $wy) (local.get $po))))
           (local.set $c (v128.load (i32.add (local.get $wz) (local.get $po))))
@@ -188,6 +198,11 @@
       (else
         ;; the same, then detJ and the normals
         (loop $points
+          ;; this point group's duals: 9 vectors, entry r at offset 16·r
+          {{EACH}}(local.set $M0 (v128.load offset=0 (local.get $mp))) (local.set $M1 (v128.load offset=16 (local.get $mp))) (local.set $M2 (v128.load offset=32 (local.get $mp)))
+          {{EACH}}(local.set $M3 (v128.load offset=48 (local.get $mp))) (local.set $M4 (v128.load offset=64 (local.get $mp))) (local.set $M5 (v128.load offset=80 (local.get $mp)))
+          {{EACH}}(local.set $M6 (v128.load offset=96 (local.get $mp))) (local.set $M7 (v128.load offset=112 (local.get $mp))) (local.set $M8 (v128.load offset=128 (local.get $mp)))
+          {{EACH}}(local.set $mp (i32.add (local.get $mp) (i32.const 144)))
           (local.set $a (v128.load (i32.add (local.get $wx) (local.get $po))))
           (local.set $b (v128.load (i32.add (local.get $wy) (local.get $po))))
           (local.set $c (v128.load (i32.add (local.get $wz) (local.get $po))))
@@ -296,4 +311,7 @@
           (local.set $po (i32.add (local.get $po) (i32.const 16)))
           (local.set $p3 (i32.add (local.get $p3) (i32.const 48)))
           (br_if $points (i32.ne (local.get $po) (local.get $nb)))))))
+  ;; @end
+  ;; @expand dragNormals dragWithNormals |  | ;;
+  ;; @expand dragNormals dragWithPointDuals | ;; | 
 )

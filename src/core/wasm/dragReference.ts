@@ -1,7 +1,7 @@
-import { checkDrag, nextDragLayout, sameBase, type DragKernel, type DragLayout } from './dragLayout.js';
+import { checkDrag, nextDragLayout, NO_DRAG_LAYOUT, sameBase, type DragKernel, type DragLayout } from './dragLayout.js';
 
 /**
- * Plain-JS twin of the WebAssembly drag kernels (dragKernels.wat): the same two operations over
+ * Plain-JS twin of the WebAssembly drag kernels (dragKernels.wat): the same three operations over
  * the same layouts (dragLayout.ts), written for reading. It is the reference the tests compare the
  * wasm against, the fallback where WebAssembly SIMD is unavailable, and (the functions, on float64
  * positions and normals) the binding's drag path for float64 targets. Arithmetic is in f64 (JS
@@ -29,7 +29,8 @@ export function dragPositionsReference(
  * As dragPositionsReference, plus J += Δ ⊗ h with h = Mᵀ(∂w/∂s, ∂w/∂t, ∂w/∂u) (J in SoA rows
  * a0 a1 a2 b0 b1 b2 c0 c1 c2, stride apart), and with writeOutputs ≠ 0 detJ = a·(b×c) and
  * normals = n'/|n'| (0 where |n'| = 0), n' = n0·(b×c) + n1·(c×a) + n2·(a×b) from the SoA rest
- * normals n. An empty `normals` or `detJ` is not written (the wasm kernel writes both).
+ * normals n. An empty `normals` or `detJ` is not written (the wasm kernel writes both). Points
+ * `first`..N-1 (dragWithPointDualsReference runs it one point at a time).
  */
 export function dragWithNormalsReference(
   N: number, stride: number, i: number, j: number, k: number, ex: number, ey: number, ez: number,
@@ -37,14 +38,14 @@ export function dragWithNormalsReference(
   wx: Float32Array, wy: Float32Array, wz: Float32Array,
   dx: Float32Array, dy: Float32Array, dz: Float32Array,
   pos: Floats, J: Float32Array, restNormals: Floats,
-  normals: Floats, detJ: Floats,
+  normals: Floats, detJ: Floats, first = 0,
 ): void {
   const S = stride;
   const ox = i * S, oy = j * S, oz = k * S;
   const m0 = M[0], m1 = M[1], m2 = M[2], m3 = M[3], m4 = M[4], m5 = M[5], m6 = M[6], m7 = M[7], m8 = M[8];
   const writeDet = writeOutputs !== 0 && detJ.length > 0, writeNormals = writeOutputs !== 0 && normals.length > 0;
   const write = writeDet || writeNormals;
-  for (let p = 0; p < N; p++) {
+  for (let p = first; p < N; p++) {
     const a = wx[ox + p], b = wy[oy + p], c = wz[oz + p];
     const bc = b * c, w = a * bc;
     const p3 = 3 * p;
@@ -75,6 +76,28 @@ export function dragWithNormalsReference(
   }
 }
 
+/**
+ * As dragWithNormalsReference with each point's own M (a cylinder's or a sphere's), read from
+ * `duals` (groups of 4 points, dragLayout.ts: entry r of point p at 36·⌊p/4⌋ + 4·r + p mod 4):
+ * that function, one point at a time, so the update is written once (the wasm kernels share
+ * theirs through a template). M: scratch for one point's dual (allocates nothing when given).
+ */
+export function dragWithPointDualsReference(
+  N: number, stride: number, i: number, j: number, k: number, ex: number, ey: number, ez: number,
+  duals: Float32Array, writeOutputs: number,
+  wx: Float32Array, wy: Float32Array, wz: Float32Array,
+  dx: Float32Array, dy: Float32Array, dz: Float32Array,
+  pos: Floats, J: Float32Array, restNormals: Floats,
+  normals: Floats, detJ: Floats, M: Float64Array = new Float64Array(9),
+): void {
+  for (let p = 0; p < N; p++) {
+    const m = 9 * (p & ~3) + (p & 3);
+    for (let r = 0; r < 9; r++) M[r] = duals[m + 4 * r];
+    dragWithNormalsReference(p + 1, stride, i, j, k, ex, ey, ez, M, writeOutputs, wx, wy, wz, dx, dy, dz,
+      pos, J, restNormals, normals, detJ, p);
+  }
+}
+
 const EMPTY = new Float32Array(0);
 
 /**
@@ -91,22 +114,23 @@ export class ReferenceDragKernels implements DragKernel {
   restNormals = EMPTY;
   normals = EMPTY;
   detJ = EMPTY;
-  private layout: DragLayout = { stride: 0, cx: 0, cy: 0, cz: 0, normals: false };
+  duals = EMPTY;
+  private layout: DragLayout = NO_DRAG_LAYOUT;
   private readonly M = new Float64Array(9);
   private disposed = false;
 
   /** Lets go of the arrays: every view becomes empty; using the kernels afterwards throws. */
   dispose(): void {
     this.disposed = true;
-    this.layout = { stride: 0, cx: 0, cy: 0, cz: 0, normals: false };
+    this.layout = NO_DRAG_LAYOUT;
     this.stride = 0;
     this.wx = this.wy = this.wz = this.dx = this.dy = this.dz = EMPTY;
-    this.positions = this.J = this.restNormals = this.normals = this.detJ = EMPTY;
+    this.positions = this.J = this.restNormals = this.normals = this.detJ = this.duals = EMPTY;
   }
 
-  reserve(N: number, nx: number, ny: number, nz: number, withNormals: boolean): this {
+  reserve(N: number, nx: number, ny: number, nz: number, withNormals: boolean, withDuals = false): this {
     if (this.disposed) throw new RangeError('ReferenceDragKernels: used after dispose()');
-    const L = nextDragLayout(this.layout, N, nx, ny, nz, withNormals);
+    const L = nextDragLayout(this.layout, N, nx, ny, nz, withNormals, withDuals);
     if (!L) return this;
     const keep = sameBase(L, this.layout);
     this.layout = L;
@@ -125,6 +149,7 @@ export class ReferenceDragKernels implements DragKernel {
     this.restNormals = n ? new Float32Array(3 * S) : EMPTY;
     this.normals = n ? new Float32Array(3 * S) : EMPTY;
     this.detJ = n ? new Float32Array(S) : EMPTY;
+    this.duals = L.duals ? new Float32Array(9 * S) : EMPTY;
     return this;
   }
 
@@ -144,5 +169,14 @@ export class ReferenceDragKernels implements DragKernel {
     dragWithNormalsReference(N, this.stride, i, j, k, ex, ey, ez, M, writeOutputs,
       this.wx, this.wy, this.wz, this.dx, this.dy, this.dz,
       this.positions, this.J, this.restNormals, this.normals, this.detJ);
+  }
+
+  dragWithPointDuals(N: number, i: number, j: number, k: number, ex: number, ey: number, ez: number,
+    writeOutputs: number): void {
+    if (N <= 0) return;
+    checkDrag(this.layout, N, i, j, k, true, true);
+    dragWithPointDualsReference(N, this.stride, i, j, k, ex, ey, ez, this.duals, writeOutputs,
+      this.wx, this.wy, this.wz, this.dx, this.dy, this.dz,
+      this.positions, this.J, this.restNormals, this.normals, this.detJ, this.M);
   }
 }
