@@ -1,9 +1,8 @@
 import type { DeformTarget } from '../deformTarget.js';
 import type { Lattice } from '../lattice.js';
-import type { DragKernel } from '../wasm/dragLayout.js';
+import { setPointDual, type DragKernel } from '../wasm/dragLayout.js';
 import { dragPositionsReference, dragWithNormalsReference } from '../wasm/dragReference.js';
 import { createDragKernel } from '../wasm/kernels.js';
-import { dragShapedWithNormals } from '../shape/shapedDrag.js';
 import type { BoundPoints } from './boundPoints.js';
 
 /** Past this, per-point weight tables are not built and the binding falls back to a full evaluation. */
@@ -90,9 +89,9 @@ export class BernsteinDrag {
     const needJ = !!(target.normals || target.detJ);
     // c depending on X (falloff) adds w·Δd ⊗ ∇c to J, which the per-axis tables cannot hold
     if (needJ && points.scaleGradient) return false;
-    // a shaped lattice's ∂(s,t,u)/∂X varies per point, which the kernel's one dual cannot hold: its own JS step
-    if (needJ && points.shaped) return this.dragShaped(points, lattice, list, current, applied, target, jacobians);
     if (target.positions instanceof Float32Array && this.dragWithKernel(points, lattice, list, current, applied, target, jacobians, needJ)) return true;
+    // a shaped lattice's per-point ∂(s,t,u)/∂X lives only in the kernel's memory (float32 targets, binding.ts)
+    if (needJ && points.shaped) return false;
     const t = this.weightTables(points, needJ);
     if (!t) return false;
     const N = points.count, m = points.field.dual, pos = target.positions;
@@ -108,37 +107,23 @@ export class BernsteinDrag {
     return true;
   }
 
-  /** The drag step with normals or det J of a cylinder or sphere (shape/shapedDrag.ts), on the float64 path's tables. */
-  private dragShaped(points: BoundPoints, lattice: Lattice, list: readonly number[], current: Float64Array, applied: Float64Array,
-    target: DeformTarget, jacobians: Float32Array | undefined): boolean {
-    const t = jacobians && this.weightTables(points, true);
-    if (!t) return false;
-    const N = points.count, rn = this.restNormals(points);
-    for (let e = 0; e < list.length; e++) {
-      const q = list[e];
-      const [i, j, k] = lattice.ijk(q);
-      const ex = current[3 * q] - applied[3 * q], ey = current[3 * q + 1] - applied[3 * q + 1], ez = current[3 * q + 2] - applied[3 * q + 2];
-      dragShapedWithNormals(points.field, points.rest, N, i, j, k, ex, ey, ez, e === list.length - 1, t.wx, t.wy, t.wz, t.dx!, t.dy!, t.dz!,
-        target.positions, jacobians!, rn, target.normals ?? EMPTY, target.detJ ?? EMPTY);
-    }
-    return true;
-  }
-
   /**
    * The same drag step on the SIMD kernel, for float32 targets (the editor's): the kernel keeps its
    * own float32 working copy of positions, Jacobians and normals next to the weight tables, and the
-   * result is copied into the target. Returns false where the tables would not fit the budget.
+   * result is copied into the target. A cylinder's or sphere's J updates take each point's
+   * ∂(s,t,u)/∂X from the kernel's duals table. Returns false where the tables would not fit the budget.
    */
   private dragWithKernel(points: BoundPoints, lattice: Lattice, list: readonly number[], current: Float64Array, applied: Float64Array,
     target: DeformTarget, jacobians: Float32Array | undefined, needJ: boolean): boolean {
     const K = this.readyKernel(points, target, jacobians, needJ);
     if (!K) return false;
-    const N = points.count, m = points.field.dual;
+    const N = points.count, m = points.field.dual, shaped = points.shaped;
     for (let e = 0; e < list.length; e++) {
       const q = list[e];
       const [i, j, k] = lattice.ijk(q);
       const ex = current[3 * q] - applied[3 * q], ey = current[3 * q + 1] - applied[3 * q + 1], ez = current[3 * q + 2] - applied[3 * q + 2];
       if (!needJ) K.dragPositions(N, i, j, k, ex, ey, ez);
+      else if (shaped) K.dragWithPointDuals(N, i, j, k, ex, ey, ez, e === list.length - 1 ? 1 : 0);
       else K.dragWithNormals(N, i, j, k, ex, ey, ez, m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], e === list.length - 1 ? 1 : 0);
     }
     target.positions.set(K.positions.subarray(0, 3 * N));
@@ -151,11 +136,11 @@ export class BernsteinDrag {
   private readyKernel(points: BoundPoints, target: DeformTarget, jacobians: Float32Array | undefined, needJ: boolean): DragKernel | undefined {
     if (this.loaded === (needJ ? 'normals' : 'positions')) return this.kernel;
     const [bx, by, bz] = points.field.bases;
-    const N = points.count;
-    const floats = N * ((bx.n + by.n + bz.n) * (needJ ? 2 : 1) + (needJ ? 19 : 3));
+    const N = points.count, duals = needJ && points.shaped;
+    const floats = N * ((bx.n + by.n + bz.n) * (needJ ? 2 : 1) + (needJ ? 19 : 3) + (duals ? 9 : 0));
     if (floats * 4 > TABLE_BUDGET_BYTES) return undefined;
     this.kernel ??= createDragKernel();
-    const K = this.kernel.reserve(N, bx.n, by.n, bz.n, needJ);
+    const K = this.kernel.reserve(N, bx.n, by.n, bz.n, needJ, duals);
     const S = K.stride;
     fillWeightTables(points, S, needJ ? K : { wx: K.wx, wy: K.wy, wz: K.wz, dx: null, dy: null, dz: null });
     K.positions.set(target.positions.subarray(0, 3 * N));
@@ -163,6 +148,14 @@ export class BernsteinDrag {
       const J = jacobians!, KJ = K.J, rn = points.restNormals, KN = K.restNormals;
       for (let r = 0; r < 9; r++) KJ.set(J.subarray(r * N, (r + 1) * N), r * S);
       for (let p = 0; p < N; p++) for (let c = 0; c < 3; c++) KN[c * S + p] = rn ? rn[3 * p + c] : 0;
+    }
+    if (duals) {
+      // each point's ∂(s,t,u)/∂X from its rest position (9 float32 a point, 36 bytes)
+      const f = points.field, M = f.dualScratch, rest = points.rest, D = K.duals;
+      for (let p = 0; p < N; p++) {
+        f.shapedDual(rest[3 * p], rest[3 * p + 1], rest[3 * p + 2], M);
+        setPointDual(D, p, M);
+      }
     }
     this.loaded = needJ ? 'normals' : 'positions';
     return K;
