@@ -6,7 +6,8 @@
  * Prints the best and the median of a few runs (after warm-up, so V8 has tiered both up) of this
  * process's CPU time (user + system, robust on a shared machine), with the wall-clock best beside
  * it. Cases: positions only; positions + J (writeOutputs = 0, every moved point of a step but the
- * last); positions + J + normals + detJ (writeOutputs = 1).
+ * last); positions + J + normals + detJ (writeOutputs = 1); the same two with each point's own M
+ * (dragWithPointDuals, a cylinder's or a sphere's).
  */
 import { DragKernels } from '../src/core/wasm/DragKernels.js';
 import type { DragKernel } from '../src/core/wasm/dragLayout.js';
@@ -23,6 +24,7 @@ function fill(k: DragKernel): void {
     for (let i = 0; i < arr.length; i++) arr[i] = rnd() - 0.25;
   }
   for (let r = 0; r < 9; r++) for (let p = 0; p < k.stride; p++) k.J[r * k.stride + p] = (r % 4 === 0 ? 1 : 0) + 0.1 * (rnd() - 0.5);
+  for (let e = 0; e < k.duals.length; e++) k.duals[e] = M[(e >> 2) % 9] + 0.1 * (rnd() - 0.5);
 }
 
 /** [best CPU ms, median CPU ms, best wall ms] */
@@ -41,14 +43,16 @@ function time(fn: () => void, reps: number): [number, number, number] {
 }
 
 if (!DragKernels.create()) throw new Error('WebAssembly SIMD is unavailable here');
-const wasm = DragKernels.create()!.reserve(N, n, n, n, true);
-const js = new ReferenceDragKernels().reserve(N, n, n, n, true);
+const wasm = DragKernels.create()!.reserve(N, n, n, n, true, true);
+const js = new ReferenceDragKernels().reserve(N, n, n, n, true, true);
 fill(wasm); fill(js);
 
 const cases: [string, (k: DragKernel, s: number) => void][] = [
   ['positions', (k, s) => k.dragPositions(N, 1, 2, 1, 0.01 * s, -0.02, 0.03)],
   ['positions + J', (k, s) => k.dragWithNormals(N, 1, 2, 1, 0.01 * s, -0.02, 0.03, ...M, 0)],
   ['positions + J + normals/detJ', (k, s) => k.dragWithNormals(N, 1, 2, 1, 0.01 * s, -0.02, 0.03, ...M, 1)],
+  ['positions + J, per-point M', (k, s) => k.dragWithPointDuals(N, 1, 2, 1, 0.01 * s, -0.02, 0.03, 0)],
+  ['positions + J + normals/detJ, per-point M', (k, s) => k.dragWithPointDuals(N, 1, 2, 1, 0.01 * s, -0.02, 0.03, 1)],
 ];
 
 console.log(`N = ${N} points, ${n}×${n}×${n} nodes, ${process.version}\n`);

@@ -30,7 +30,7 @@ export interface BoundPoints {
   readonly scaleGradient: Float64Array | undefined;
   /**
    * A cylinder or sphere: ∂(s,t,u)/∂X varies from point to point (field.shapedDual, recomputed from
-   * the rest position where needed rather than kept: 9 numbers a point); a box's is field.dual.
+   * the rest position where needed; only the float32 drag keeps it, in its kernel); a box's is field.dual.
    */
   readonly shaped: boolean;
   /** Per axis: the kernel's cubic weight kind (0 Bernstein-4, 1 B-spline, 2 Catmull–Rom) or −1. */

@@ -12,13 +12,16 @@
 ;;   J                        9 rows sb apart: a0 a1 a2 b0 b1 b2 c0 c1 c2 (columns a, b, c)
 ;;   rn                       rest normals, 3 rows sb apart
 ;;   det                      one row
+;;   mp                       (dragWithPointDuals) the duals: per group of 4 points, 9 vectors
+;;                            [entry r of M for the 4 points], r = 0..8, 144 bytes a group
 ;;
 ;; `nb` is the number of points processed times 4 (bytes of one row): > 0, a multiple of 16
 ;; (4 points). All loops are do-while loops that stop on pointer equality.
 ;;
 ;; Per point:  w = wx·wy·wz                         pos += w·Δ
 ;;             gs = dx·(wy·wz)  gt = (wx·dy)·wz  gu = (wx·wy)·dz
-;;             h = Mᵀ(gs,gt,gu)   (M row-major: h0 = gs·M0 + gt·M3 + gu·M6, …)
+;;             h = Mᵀ(gs,gt,gu)   (M row-major: h0 = gs·M0 + gt·M3 + gu·M6, …; one M for all
+;;                                 points in dragWithNormals, each point's own in dragWithPointDuals)
 ;;             a += Δ·h0, b += Δ·h1, c += Δ·h2      (J columns)
 ;;   and with write = 1:  detJ = a·(b×c),  n' = n0·(b×c) + n1·(c×a) + n2·(a×b),
 ;;                        normal = n'/|n'|  (0 where |n'| is 0)

@@ -1,7 +1,7 @@
 /**
  * The memory layout and contract of the drag kernels, shared by the WebAssembly SIMD wrapper
  * (DragKernels.ts over dragKernels.wat) and its plain-JS twin (dragReference.ts). The drag path of
- * all-Bernstein lattices: one moved control point
+ * all-Bernstein lattices (and of cylinders and spheres into float32 targets): one moved control point
  * (i,j,k) with displacement change Δ = (ex,ey,ez) updates every point p by
  *
  *   w = wx[i·S+p]·wy[j·S+p]·wz[k·S+p]                  pos[p] += w·Δ
