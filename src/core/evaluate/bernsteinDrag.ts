@@ -64,6 +64,13 @@ export class BernsteinDrag {
   /** The SIMD drag kernel and what it holds: nothing current, or the state after the last full evaluation. */
   private kernel: DragKernel | undefined;
   private loaded: 'none' | 'positions' | 'normals' = 'none';
+  /**
+   * The kernel's wx view when its tables (and rest normals, duals) were last filled, and whether
+   * with derivatives: they depend only on the bound points, so a reload after a full evaluation
+   * copies only positions and J, unless a reserve that grew replaced the views.
+   */
+  private filledView: Float32Array | undefined;
+  private filledWithNormals = false;
 
   /** The target was rewritten by a full evaluation: the kernel's copy must be reloaded before the next step. */
   invalidate(): void {
@@ -74,6 +81,7 @@ export class BernsteinDrag {
   dispose(): void {
     this.kernel?.dispose();
     this.kernel = undefined;
+    this.filledView = undefined;
     this.tables = undefined;
     this.restNormalRows = undefined;
     this.loaded = 'none';
@@ -132,7 +140,7 @@ export class BernsteinDrag {
     return true;
   }
 
-  /** The drag kernel loaded with the tables and the target's current state (once per full evaluation). */
+  /** The drag kernel loaded with the target's current state (once per full evaluation), and the tables where not yet. */
   private readyKernel(points: BoundPoints, target: DeformTarget, jacobians: Float32Array | undefined, needJ: boolean): DragKernel | undefined {
     if (this.loaded === (needJ ? 'normals' : 'positions')) return this.kernel;
     const [bx, by, bz] = points.field.bases;
@@ -142,11 +150,22 @@ export class BernsteinDrag {
     this.kernel ??= createDragKernel();
     const K = this.kernel.reserve(N, bx.n, by.n, bz.n, needJ, duals);
     const S = K.stride;
-    fillWeightTables(points, S, needJ ? K : { wx: K.wx, wy: K.wy, wz: K.wz, dx: null, dy: null, dz: null });
+    if (this.filledView !== K.wx || (needJ && !this.filledWithNormals)) this.fillKernel(points, K, needJ, duals);
     K.positions.set(target.positions.subarray(0, 3 * N));
     if (needJ) {
-      const J = jacobians!, KJ = K.J, rn = points.restNormals, KN = K.restNormals;
+      const J = jacobians!, KJ = K.J;
       for (let r = 0; r < 9; r++) KJ.set(J.subarray(r * N, (r + 1) * N), r * S);
+    }
+    this.loaded = needJ ? 'normals' : 'positions';
+    return K;
+  }
+
+  /** What the kernel holds of the bound points: the weight tables, and with J the rest normals and (shaped) duals. */
+  private fillKernel(points: BoundPoints, K: DragKernel, needJ: boolean, duals: boolean): void {
+    const N = points.count, S = K.stride;
+    fillWeightTables(points, S, needJ ? K : { wx: K.wx, wy: K.wy, wz: K.wz, dx: null, dy: null, dz: null });
+    if (needJ) {
+      const rn = points.restNormals, KN = K.restNormals;
       for (let p = 0; p < N; p++) for (let c = 0; c < 3; c++) KN[c * S + p] = rn ? rn[3 * p + c] : 0;
     }
     if (duals) {
@@ -157,8 +176,8 @@ export class BernsteinDrag {
         setPointDual(D, p, M);
       }
     }
-    this.loaded = needJ ? 'normals' : 'positions';
-    return K;
+    this.filledView = K.wx;
+    this.filledWithNormals = needJ;
   }
 
   /** Tables for the float64 path, built on its first step; undefined past the memory budget. */
