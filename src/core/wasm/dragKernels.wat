@@ -12,13 +12,16 @@
 ;;   J                        9 rows sb apart: a0 a1 a2 b0 b1 b2 c0 c1 c2 (columns a, b, c)
 ;;   rn                       rest normals, 3 rows sb apart
 ;;   det                      one row
+;;   mp                       (dragWithPointDuals) the duals: per group of 4 points, 9 vectors
+;;                            [entry r of M for the 4 points], r = 0..8, 144 bytes a group
 ;;
 ;; `nb` is the number of points processed times 4 (bytes of one row): > 0, a multiple of 16
 ;; (4 points). All loops are do-while loops that stop on pointer equality.
 ;;
 ;; Per point:  w = wx·wy·wz                         pos += w·Δ
 ;;             gs = dx·(wy·wz)  gt = (wx·dy)·wz  gu = (wx·wy)·dz
-;;             h = Mᵀ(gs,gt,gu)   (M row-major: h0 = gs·M0 + gt·M3 + gu·M6, …)
+;;             h = Mᵀ(gs,gt,gu)   (M row-major: h0 = gs·M0 + gt·M3 + gu·M6, …; one M for all
+;;                                 points in dragWithNormals, each point's own in dragWithPointDuals)
 ;;             a += Δ·h0, b += Δ·h1, c += Δ·h2      (J columns)
 ;;   and with write = 1:  detJ = a·(b×c),  n' = n0·(b×c) + n1·(c×a) + n2·(a×b),
 ;;                        normal = n'/|n'|  (0 where |n'| is 0)
@@ -67,13 +70,18 @@
       (br_if $points (i32.ne (local.get $po) (local.get $nb)))))
 
   ;; Positions and Jacobians for nb/4 points; with $write ≠ 0 also detJ and the normals.
-  (func (export "dragWithNormals")
+  ;; dragWithNormals takes one M for every point (a box: m0..m8); dragWithPointDuals reads each
+  ;; point's M from $mp, in groups of 4 points: 9 vectors [M_r of points 4g..4g+3], r = 0..8
+  ;; (144 bytes a group). {{ONE}} / {{EACH}} comment out the other variant's lines.
+  ;; @template dragNormals NAME ONE EACH
+  (func (export "{{NAME}}")
     (param $nb i32) (param $sb i32)
     (param $wx i32) (param $wy i32) (param $wz i32) (param $dx i32) (param $dy i32) (param $dz i32)
     (param $pos i32) (param $J i32) (param $rn i32) (param $nrm i32) (param $det i32)
     (param $ex f32) (param $ey f32) (param $ez f32)
-    (param $m0 f32) (param $m1 f32) (param $m2 f32) (param $m3 f32) (param $m4 f32)
-    (param $m5 f32) (param $m6 f32) (param $m7 f32) (param $m8 f32)
+    {{ONE}}(param $m0 f32) (param $m1 f32) (param $m2 f32) (param $m3 f32) (param $m4 f32)
+    {{ONE}}(param $m5 f32) (param $m6 f32) (param $m7 f32) (param $m8 f32)
+    {{EACH}}(param $mp i32)
     (param $write i32)
     (local $po i32) (local $p3 i32)          ;; SoA byte offset (16 per iteration), interleaved (48)
     (local $q i32)                           ;; scratch address
@@ -102,11 +110,11 @@
     (local.set $vx (f32x4.splat (local.get $ex)))
     (local.set $vy (f32x4.splat (local.get $ey)))
     (local.set $vz (f32x4.splat (local.get $ez)))
-    (local.set $M0 (f32x4.splat (local.get $m0))) (local.set $M1 (f32x4.splat (local.get $m1)))
-    (local.set $M2 (f32x4.splat (local.get $m2))) (local.set $M3 (f32x4.splat (local.get $m3)))
-    (local.set $M4 (f32x4.splat (local.get $m4))) (local.set $M5 (f32x4.splat (local.get $m5)))
-    (local.set $M6 (f32x4.splat (local.get $m6))) (local.set $M7 (f32x4.splat (local.get $m7)))
-    (local.set $M8 (f32x4.splat (local.get $m8)))
+    {{ONE}}(local.set $M0 (f32x4.splat (local.get $m0))) (local.set $M1 (f32x4.splat (local.get $m1)))
+    {{ONE}}(local.set $M2 (f32x4.splat (local.get $m2))) (local.set $M3 (f32x4.splat (local.get $m3)))
+    {{ONE}}(local.set $M4 (f32x4.splat (local.get $m4))) (local.set $M5 (f32x4.splat (local.get $m5)))
+    {{ONE}}(local.set $M6 (f32x4.splat (local.get $m6))) (local.set $M7 (f32x4.splat (local.get $m7)))
+    {{ONE}}(local.set $M8 (f32x4.splat (local.get $m8)))
     (local.set $j0 (local.get $J))
     (local.set $j1 (i32.add (local.get $j0) (local.get $sb)))
     (local.set $j2 (i32.add (local.get $j1) (local.get $sb)))
@@ -127,6 +135,11 @@
         ;; positions and J only (every moved point but the last of a step). In the J stores the
         ;; address operand comes first, so it is the one that sets $q (operands run in order).
         (loop $points
+          ;; this point group's duals: 9 vectors, entry r at offset 16·r
+          {{EACH}}(local.set $M0 (v128.load offset=0 (local.get $mp))) (local.set $M1 (v128.load offset=16 (local.get $mp))) (local.set $M2 (v128.load offset=32 (local.get $mp)))
+          {{EACH}}(local.set $M3 (v128.load offset=48 (local.get $mp))) (local.set $M4 (v128.load offset=64 (local.get $mp))) (local.set $M5 (v128.load offset=80 (local.get $mp)))
+          {{EACH}}(local.set $M6 (v128.load offset=96 (local.get $mp))) (local.set $M7 (v128.load offset=112 (local.get $mp))) (local.set $M8 (v128.load offset=128 (local.get $mp)))
+          {{EACH}}(local.set $mp (i32.add (local.get $mp) (i32.const 144)))
           (local.set $a (v128.load (i32.add (local.get $wx) (local.get $po))))
           (local.set $b (v128.load (i32.add (local.get $wy) (local.get $po))))
           (local.set $c (v128.load (i32.add (local.get $wz) (local.get $po))))
@@ -188,6 +201,11 @@
       (else
         ;; the same, then detJ and the normals
         (loop $points
+          ;; this point group's duals: 9 vectors, entry r at offset 16·r
+          {{EACH}}(local.set $M0 (v128.load offset=0 (local.get $mp))) (local.set $M1 (v128.load offset=16 (local.get $mp))) (local.set $M2 (v128.load offset=32 (local.get $mp)))
+          {{EACH}}(local.set $M3 (v128.load offset=48 (local.get $mp))) (local.set $M4 (v128.load offset=64 (local.get $mp))) (local.set $M5 (v128.load offset=80 (local.get $mp)))
+          {{EACH}}(local.set $M6 (v128.load offset=96 (local.get $mp))) (local.set $M7 (v128.load offset=112 (local.get $mp))) (local.set $M8 (v128.load offset=128 (local.get $mp)))
+          {{EACH}}(local.set $mp (i32.add (local.get $mp) (i32.const 144)))
           (local.set $a (v128.load (i32.add (local.get $wx) (local.get $po))))
           (local.set $b (v128.load (i32.add (local.get $wy) (local.get $po))))
           (local.set $c (v128.load (i32.add (local.get $wz) (local.get $po))))
@@ -296,4 +314,7 @@
           (local.set $po (i32.add (local.get $po) (i32.const 16)))
           (local.set $p3 (i32.add (local.get $p3) (i32.const 48)))
           (br_if $points (i32.ne (local.get $po) (local.get $nb)))))))
+  ;; @end
+  ;; @expand dragNormals dragWithNormals |  | ;;
+  ;; @expand dragNormals dragWithPointDuals | ;; | 
 )
