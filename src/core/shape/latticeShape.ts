@@ -91,7 +91,7 @@ export function checkShapeCounts(shape: LatticeShape, counts: Vec3): void {
   if (isPeriodic(shape) && counts[1] < 3) throw new FfdError(`counts: a full turn needs at least 3 points around, got ${counts[1]}`);
 }
 
-/** For the parts that work in a box's straight local coordinates only (the solvers): a clear refusal of the others. */
+/** For the parts that work in a box's straight local coordinates only (latticeVolumeRatio): a clear refusal of the others. */
 export function requireBox(shape: LatticeShape, what: string): void {
   if (shape.kind !== 'box') throw new FfdError(`${what}: works on box lattices only, not on a ${shape.kind} yet`);
 }

@@ -7,7 +7,8 @@ import type { FieldEvaluator } from '../fieldEvaluator.js';
 export function cellRuns(field: FieldEvaluator, local: Float64Array, moves: Uint8Array): { order: Int32Array; runs: Int32Array } {
   const [bx, by, bz] = field.bases, n = moves.length;
   const cx = bx.bucketCount, cy = by.bucketCount, cz = bz.bucketCount;
-  const ox = bx.isLocal ? 2 : 0, oy = by.isLocal ? 2 : 0, oz = bz.isLocal ? 2 : 0;
+  // a periodic (full-turn) axis numbers its n buckets from 0; a clamped local axis from −2
+  const ox = bx.bucketOffset, oy = by.bucketOffset, oz = bz.bucketOffset;
   const key = new Int32Array(n), counts = new Int32Array(cx * cy * cz + 1);
   let moving = 0;
   for (let v = 0; v < n; v++) {

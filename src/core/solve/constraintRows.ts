@@ -1,7 +1,8 @@
 import { AxisBasis } from '../basis.js';
 import { FfdError } from '../errors.js';
 import { dualRows } from '../frame.js';
-import { requireBox } from '../shape/latticeShape.js';
+import { FieldEvaluator } from '../fieldEvaluator.js';
+import { isPeriodic } from '../shape/latticeShape.js';
 import type { Lattice } from '../lattice.js';
 import { INSIDE_TOLERANCE } from '../types.js';
 
@@ -9,7 +10,9 @@ import { INSIDE_TOLERANCE } from '../types.js';
  * The basis weights of m rest points over the control points, kept in tensor form: row c of B is
  * B_c(i,j,k) = x_c[i]·y_c[j]·z_c[k], with x_c, y_c, z_c dense per-axis weight rows (duplicate clamped
  * nodes of the local bases already summed). Built with the lattice's own AxisBasis, so it is exactly
- * the weight the deformation applies to a point: X' = X + Σ_q B(q)·(P_q − P⁰_q).
+ * the weight the deformation applies to a point: X' = X + Σ_q B(q)·(P_q − P⁰_q). On a cylinder or
+ * sphere (s, t, u) are the shape's (radial, angular, height or polar) and a full turn's angular row is
+ * the periodic B-spline's; tied groups are summed by the free set (tiedFreeSet.ts), not here.
  */
 export class ConstraintRows {
   readonly m: number;
@@ -24,7 +27,6 @@ export class ConstraintRows {
   readonly points: Float64Array;
 
   constructor(lattice: Lattice, points: ArrayLike<number>) {
-    requireBox(lattice.shape, 'constraints');
     if (points.length % 3 !== 0) throw new FfdError(`constraints: expected 3 coordinates per point, got ${points.length} numbers`);
     const m = points.length / 3;
     const [nx, ny, nz] = lattice.counts;
@@ -34,7 +36,8 @@ export class ConstraintRows {
     this.support = new Int32Array(6 * m);
     this.local = new Float64Array(3 * m);
     this.points = Float64Array.from(points);
-    const bases = [new AxisBasis(lattice.basis[0], nx), new AxisBasis(lattice.basis[1], ny), new AxisBasis(lattice.basis[2], nz)];
+    const bases = [new AxisBasis(lattice.basis[0], nx), new AxisBasis(lattice.basis[1], ny, isPeriodic(lattice.shape)), new AxisBasis(lattice.basis[2], nz)];
+    const shaped = lattice.shape.kind !== 'box' ? new FieldEvaluator(lattice) : null;
     const rows = [this.wx, this.wy, this.wz];
     const dual = dualRows(lattice.frame), o = lattice.frame.origin;
     const maxM = Math.max(bases[0].m, bases[1].m, bases[2].m);
@@ -42,7 +45,8 @@ export class ConstraintRows {
     for (let c = 0; c < m; c++) {
       const x = points[3 * c] - o[0], y = points[3 * c + 1] - o[1], z = points[3 * c + 2] - o[2];
       if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) throw new FfdError(`constraint ${c}: the point must have three finite coordinates`);
-      for (let a = 0; a < 3; a++) this.local[3 * c + a] = dual[3 * a] * x + dual[3 * a + 1] * y + dual[3 * a + 2] * z;
+      if (shaped) shaped.shapedPoint(points[3 * c], points[3 * c + 1], points[3 * c + 2], this.local, 3 * c, null, 0);
+      else for (let a = 0; a < 3; a++) this.local[3 * c + a] = dual[3 * a] * x + dual[3 * a + 1] * y + dual[3 * a + 2] * z;
       if (lattice.outside === 'keep' && !inside(this.local, c)) {
         throw new FfdError(`constraint ${c}: point (${fmt(points, c)}) is outside the lattice, which has outside "keep" and so cannot move it; use outside "extend" or a larger lattice`);
       }

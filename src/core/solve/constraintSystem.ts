@@ -63,7 +63,7 @@ export class ConstraintSystem {
   /**
    * ΔP for constraint displacements ΔX (3m, xyz per constraint): writes 3 numbers per active point
    * into `out` (3·active, in the order of `active`), the change of control point
-   * free.indices[active[a]].
+   * free.indices[active[a]] (of each of free.members[active[a]] on a tied group).
    */
   solve(deltaX: ArrayLike<number>, out: Float64Array): void {
     const m = this.m, n = this.active.length, z = this.zm;
@@ -189,9 +189,11 @@ function activePoints(rows: ConstraintRows, free: FreeSet): Int32Array {
       touched.fill(1, row + k0, row + k1 + 1);
     }
   }
-  const indices = free.indices, out = new Int32Array(indices.length);
+  const indices = free.indices, members = free.members, out = new Int32Array(indices.length);
   let n = 0;
-  for (let f = 0; f < indices.length; f++) if (touched[indices[f]]) out[n++] = f;
+  for (let f = 0; f < indices.length; f++) {
+    if (members ? members[f].some((q) => touched[q]) : touched[indices[f]]) out[n++] = f;
+  }
   return out.slice(0, n);
 }
 
@@ -214,6 +216,7 @@ function fillScaledRows(A: Float64Array, rows: ConstraintRows, free: FreeSet, ac
     }
     return;
   }
+  if (free.members) { fillTiedRows(A, rows, free, active, sqrtC); return; }
   const ai = new Int32Array(n), aj = new Int32Array(n), ak = new Int32Array(n), sw = new Float64Array(n);
   for (let a = 0; a < n; a++) {
     const f = active[a], q = free.indices[f];
@@ -222,5 +225,19 @@ function fillScaledRows(A: Float64Array, rows: ConstraintRows, free: FreeSet, ac
   for (let c = 0; c < rows.m; c++) {
     const ox = c * nx, oy = c * ny, oz = c * nz, row = c * n, sc = sqrtC[c];
     for (let a = 0; a < n; a++) A[row + a] = sc * wx[ox + ai[a]] * wy[oy + aj[a]] * wz[oz + ak[a]] * sw[a];
+  }
+}
+
+/** fillScaledRows with tied groups (free.members): an unknown's column is the sum of its members' B. */
+function fillTiedRows(A: Float64Array, rows: ConstraintRows, free: FreeSet, active: Int32Array, sqrtC: Float64Array): void {
+  const [, ny, nz] = rows.counts, n = active.length, members = free.members!;
+  for (let c = 0; c < rows.m; c++) {
+    const row = c * n, sc = sqrtC[c];
+    for (let a = 0; a < n; a++) {
+      const f = active[a];
+      let sum = 0;
+      for (const q of members[f]) sum += rows.weight(c, Math.floor(q / (ny * nz)), Math.floor(q / nz) % ny, q % nz);
+      A[row + a] = sc * sum * free.sqrtWeight[f];
+    }
   }
 }

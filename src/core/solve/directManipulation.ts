@@ -89,9 +89,15 @@ export class DirectManipulation {
     });
     const free = resolveFreeSet(lattice, options.free, { local: anchorLocal, world: anchorWorld });
     this.system = new ConstraintSystem(rows, free, weights, options.damping ?? 0);
-    const active = this.system.active;
-    this.changed = new Int32Array(active.length);
-    for (let a = 0; a < active.length; a++) this.changed[a] = free.indices[active[a]];
+    const active = this.system.active, members = free.members;
+    if (members) {
+      const all: number[] = [];
+      for (let a = 0; a < active.length; a++) all.push(...members[active[a]]);
+      this.changed = Int32Array.from(all);
+    } else {
+      this.changed = new Int32Array(active.length);
+      for (let a = 0; a < active.length; a++) this.changed[a] = free.indices[active[a]];
+    }
     this.changed.sort();
     this.next = new Float64Array(this.startPoints.length);
     this.deltaX = new Float64Array(3 * m);
@@ -125,7 +131,13 @@ export class DirectManipulation {
     sys.solve(dx, dp);
     const next = this.next;
     next.set(this.startPoints);
+    const members = free.members;
     for (let a = 0; a < active.length; a++) {
+      if (members) {
+        // a tied group's members all take the unknown's change
+        for (const q of members[active[a]]) { next[3 * q] += dp[3 * a]; next[3 * q + 1] += dp[3 * a + 1]; next[3 * q + 2] += dp[3 * a + 2]; }
+        continue;
+      }
       const q = free.indices[active[a]];
       next[3 * q] += dp[3 * a]; next[3 * q + 1] += dp[3 * a + 1]; next[3 * q + 2] += dp[3 * a + 2];
     }

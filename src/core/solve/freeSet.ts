@@ -1,5 +1,7 @@
 import { FfdError } from '../errors.js';
 import type { Lattice } from '../lattice.js';
+import { isPeriodic } from '../shape/latticeShape.js';
+import { tieFreeSet } from './tiedFreeSet.js';
 
 /** How the proportional falloff weight drops from 1 at the dragged point to 0 at `radius`. */
 export type FalloffCurve = 'smooth' | 'linear' | 'sphere' | 'constant';
@@ -21,12 +23,18 @@ export type FreeSetSpec =
   | { kind: 'falloff'; radius: number; curve?: FalloffCurve }
   | { kind: 'points'; indices: ArrayLike<number>; weights?: ArrayLike<number> };
 
-/** A resolved free set: control point indices and √weight of each (weights are 1 for `all`/`cells`). */
+/**
+ * A resolved free set: the solve's unknowns, each a control point index and √weight (weights are 1 for
+ * `all`/`cells`). On a cylinder or sphere a tied group (the points on the axis, centre or a pole,
+ * tiedRings.ts) is one unknown: `members[f]` lists every control point unknown f moves (all by the same
+ * change), indices[f] being the first; null when every unknown is its one point (every box).
+ */
 export interface FreeSet {
   readonly indices: Int32Array;
   readonly sqrtWeight: Float64Array;
   /** lo/hi node per axis (inclusive) when the set is exactly that index box with unit weights. */
   readonly box: Int32Array | null;
+  readonly members: readonly Int32Array[] | null;
 }
 
 /** Where the dragged points are: local (s,t,u) and current world positions, 3 numbers each. */
@@ -36,6 +44,11 @@ export interface FreeSetAnchors {
 }
 
 export function resolveFreeSet(lattice: Lattice, spec: FreeSetSpec | undefined, anchors: FreeSetAnchors): FreeSet {
+  return tieFreeSet(lattice, resolvePoints(lattice, spec, anchors));
+}
+
+/** The free set point by point (tied groups not yet merged). */
+function resolvePoints(lattice: Lattice, spec: FreeSetSpec | undefined, anchors: FreeSetAnchors): FreeSet {
   const [nx, ny, nz] = lattice.counts;
   const kind = spec?.kind ?? 'all';
   if (!spec || kind === 'all') return boxSet(lattice, new Int32Array([0, nx - 1, 0, ny - 1, 0, nz - 1]));
@@ -43,6 +56,7 @@ export function resolveFreeSet(lattice: Lattice, spec: FreeSetSpec | undefined, 
     if (!Number.isInteger(spec.cells) || spec.cells < 0) throw new FfdError(`free set: cells must be a non-negative integer, got ${String(spec.cells)}`);
     const count = anchors.local.length / 3;
     if (count === 0) return boxSet(lattice, new Int32Array([0, nx - 1, 0, ny - 1, 0, nz - 1]));
+    if (isPeriodic(lattice.shape)) return ringCells(lattice, spec.cells, anchors.local);
     const n = lattice.counts;
     const box = new Int32Array([n[0], 0, n[1], 0, n[2], 0]);
     for (let p = 0; p < count; p++) {
@@ -66,7 +80,32 @@ function boxSet(lattice: Lattice, box: Int32Array): FreeSet {
   const indices = new Int32Array(size);
   let f = 0;
   for (let i = box[0]; i <= box[1]; i++) for (let j = box[2]; j <= box[3]; j++) for (let k = box[4]; k <= box[5]; k++) indices[f++] = (i * ny + j) * nz + k;
-  return { indices, sqrtWeight: new Float64Array(size).fill(1), box };
+  return { indices, sqrtWeight: new Float64Array(size).fill(1), box, members: null };
+}
+
+/**
+ * `cells` on a full turn: the radial and height axes as on a box (one index range each), the angular
+ * one the union of each dragged point's ring cell ⌊t·n⌋ grown by `cells` on each side, mod n (its
+ * nodes are j/n apart and wrap across the seam, so it is no index range: the set is a list).
+ */
+function ringCells(lattice: Lattice, grow: number, local: ArrayLike<number>): FreeSet {
+  const [nx, ny, nz] = lattice.counts, count = local.length / 3;
+  const lo = [nx, 0, nz], hi = [0, 0, 0], around = new Uint8Array(ny);
+  for (let p = 0; p < count; p++) {
+    for (const a of [0, 2]) {
+      const cells = lattice.counts[a] - 1;
+      const cell = Math.min(Math.max(Math.floor(local[3 * p + a] * cells), 0), cells - 1);
+      lo[a] = Math.min(lo[a], Math.max(cell - grow, 0));
+      hi[a] = Math.max(hi[a], Math.min(cell + 1 + grow, cells));
+    }
+    const cell = Math.floor(local[3 * p + 1] * ny);
+    for (let j = cell - grow; j <= cell + 1 + grow && j - (cell - grow) < ny; j++) around[((j % ny) + ny) % ny] = 1;
+  }
+  const indices: number[] = [];
+  for (let i = lo[0]; i <= hi[0]; i++) for (let j = 0; j < ny; j++) {
+    if (around[j]) for (let k = lo[2]; k <= hi[2]; k++) indices.push((i * ny + j) * nz + k);
+  }
+  return { indices: Int32Array.from(indices), sqrtWeight: new Float64Array(indices.length).fill(1), box: null, members: null };
 }
 
 export function falloffWeight(curve: FalloffCurve, x: number): number {
@@ -95,7 +134,7 @@ function falloffSet(lattice: Lattice, radius: number, curve: FalloffCurve, world
       if (w > 0) { indices.push(q); weights.push(Math.sqrt(w)); }
     }
   }
-  return { indices: Int32Array.from(indices), sqrtWeight: Float64Array.from(weights), box: null };
+  return { indices: Int32Array.from(indices), sqrtWeight: Float64Array.from(weights), box: null, members: null };
 }
 
 function listSet(lattice: Lattice, list: ArrayLike<number>, weights: ArrayLike<number> | undefined): FreeSet {
@@ -112,5 +151,5 @@ function listSet(lattice: Lattice, list: ArrayLike<number>, weights: ArrayLike<n
     indices[f] = q;
     sqrtWeight[f] = Math.sqrt(w);
   }
-  return { indices, sqrtWeight, box: null };
+  return { indices, sqrtWeight, box: null, members: null };
 }

@@ -4,12 +4,12 @@ import { FfdError } from '../errors.js';
 import { FieldEvaluator } from '../fieldEvaluator.js';
 import { shapeKey } from '../shapeKey.js';
 import type { Lattice } from '../lattice.js';
-import { requireBox } from '../shape/latticeShape.js';
 import { ConstraintRows } from './constraintRows.js';
 import { ConstraintSystem } from './constraintSystem.js';
 import { meshClosure } from './meshVolume.js';
 import { resolveFreeSet, type FreeSetSpec } from './freeSet.js';
 import { cellRuns } from './cellRuns.js';
+import { copyToMembers, sumOverMembers } from './tiedFreeSet.js';
 import { createVolumeScatter } from '../wasm/kernels.js';
 import type { VolumeScatter } from '../wasm/volumeLayout.js';
 
@@ -76,7 +76,6 @@ export class VolumeKeeper {
   private readonly disp: Float64Array; private readonly g: Float64Array; private readonly D: Float64Array;
 
   constructor(lattice: Lattice, restPositions: ArrayLike<number>, index: ArrayLike<number>, options: VolumeKeeperOptions = {}) {
-    requireBox(lattice.shape, 'preserve volume');
     const open = meshClosure(restPositions, index);
     if (open > 0) throw new FfdError(`preserve volume: the mesh is open (${open} edge${open === 1 ? '' : 's'} not shared by exactly two triangles), so it encloses no volume`);
     this.tolerance = options.tolerance ?? 1e-9;
@@ -128,6 +127,7 @@ export class VolumeKeeper {
       V = this.volumeAndGradient(true);
       if (Math.abs(V - V0) <= this.tolerance * Math.abs(V0) || iterations >= this.maxIterations) break;
       this.scatterGradient();
+      sumOverMembers(free, this.g);
       // y-space direction h = W^½ g over the free points, then the constraint projection
       const nf = free.indices.length, h = new Float64Array(3 * nf);
       for (let f = 0; f < nf; f++) {
@@ -146,14 +146,16 @@ export class VolumeKeeper {
         for (let d = 0; d < 3; d++) { D[3 * q + d] = sw * h[3 * f + d]; slope += h[3 * f + d] * h[3 * f + d]; }
       }
       if (!(slope > 1e-300)) break; // the constraints leave no direction that changes the volume
+      copyToMembers(free, D);
       this.gatherDirection(lattice);
       const [mu, predicted] = this.stepLength(V, V0);
       if (!Number.isFinite(mu)) break;
       const next = Float64Array.from(lattice.points);
       for (let f = 0; f < nf; f++) {
-        const q = free.indices[f];
-        for (let d = 0; d < 3; d++) next[3 * q + d] += mu * D[3 * q + d];
-        if (D[3 * q] !== 0 || D[3 * q + 1] !== 0 || D[3 * q + 2] !== 0) moved[q] = 1;
+        for (const q of free.members ? free.members[f] : [free.indices[f]]) {
+          for (let d = 0; d < 3; d++) next[3 * q + d] += mu * D[3 * q + d];
+          if (D[3 * q] !== 0 || D[3 * q + 1] !== 0 || D[3 * q + 2] !== 0) moved[q] = 1;
+        }
       }
       lattice.setPoints(next);
       iterations++;

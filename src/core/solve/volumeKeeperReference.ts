@@ -6,6 +6,7 @@ import type { Lattice } from '../lattice.js';
 import { ConstraintSystem } from './constraintSystem.js';
 import { meshClosure } from './meshVolume.js';
 import { cellRuns } from './cellRuns.js';
+import { copyToMembers, sumOverMembers } from './tiedFreeSet.js';
 import { unconstrainedSystem, type VolumeCorrection, type VolumeKeeperOptions } from './volumeKeeper.js';
 
 /**
@@ -92,6 +93,7 @@ export class ReferenceVolumeKeeper {
       V = this.volumeAndGradient(true);
       if (Math.abs(V - V0) <= this.tolerance * Math.abs(V0) || iterations >= this.maxIterations) break;
       this.scatterGradient();
+      sumOverMembers(free, this.g);
       // y-space direction h = W^½ g over the free points, then the constraint projection
       const nf = free.indices.length, h = new Float64Array(3 * nf);
       for (let f = 0; f < nf; f++) {
@@ -110,14 +112,16 @@ export class ReferenceVolumeKeeper {
         for (let d = 0; d < 3; d++) { D[3 * q + d] = sw * h[3 * f + d]; slope += h[3 * f + d] * h[3 * f + d]; }
       }
       if (!(slope > 1e-300)) break; // the constraints leave no direction that changes the volume
+      copyToMembers(free, D);
       this.gatherDirection(lattice);
       const [mu, predicted] = this.stepLength(V0);
       if (!Number.isFinite(mu)) break;
       const next = Float64Array.from(lattice.points);
       for (let f = 0; f < nf; f++) {
-        const q = free.indices[f];
-        for (let d = 0; d < 3; d++) next[3 * q + d] += mu * D[3 * q + d];
-        if (D[3 * q] !== 0 || D[3 * q + 1] !== 0 || D[3 * q + 2] !== 0) moved[q] = 1;
+        for (const q of free.members ? free.members[f] : [free.indices[f]]) {
+          for (let d = 0; d < 3; d++) next[3 * q + d] += mu * D[3 * q + d];
+          if (D[3 * q] !== 0 || D[3 * q + 1] !== 0 || D[3 * q + 2] !== 0) moved[q] = 1;
+        }
       }
       lattice.setPoints(next);
       iterations++;

@@ -17,6 +17,41 @@ export function measuredRows(lattice: Lattice, points: Vec3[]): number[][] {
   return B;
 }
 
+/**
+ * The unknowns of a shaped lattice's solve, found from the public API alone: control points whose rest
+ * positions coincide (a cylinder's axis ring, a sphere's poles and centre) form one group, every other
+ * point is its own. Ascending by first member.
+ */
+export function coincidentGroups(lattice: Lattice): number[][] {
+  const rest = Array.from({ length: lattice.count }, (_, q) => lattice.restPoint(q));
+  let size = 0;
+  for (const p of rest) size = Math.max(size, Math.abs(p[0]), Math.abs(p[1]), Math.abs(p[2]));
+  const groupOf = new Array<number>(lattice.count).fill(-1), groups: number[][] = [];
+  for (let q = 0; q < lattice.count; q++) {
+    if (groupOf[q] >= 0) continue;
+    groupOf[q] = groups.length;
+    const g = [q];
+    for (let r = q + 1; r < lattice.count; r++) {
+      if (groupOf[r] < 0 && Math.hypot(rest[r][0] - rest[q][0], rest[r][1] - rest[q][1], rest[r][2] - rest[q][2]) <= 1e-12 * size) { groupOf[r] = groups.length; g.push(r); }
+    }
+    groups.push(g);
+  }
+  return groups;
+}
+
+/** B[c][u] = how far point c moves (in x) when every control point of unknown u moves by one unit in x. */
+export function measuredGroupRows(lattice: Lattice, points: Vec3[], unknowns: number[][]): number[][] {
+  const probe = lattice.clone();
+  const base = points.map((p) => probe.evaluate(p));
+  return points.map((x, c) => unknowns.map((members) => {
+    const saved = members.map((q) => probe.getPoint(q));
+    members.forEach((q, e) => probe.setPoint(q, [saved[e][0] + 1, saved[e][1], saved[e][2]]));
+    const moved = probe.evaluate(x)[0] - base[c][0];
+    members.forEach((q, e) => probe.setPoint(q, saved[e]));
+    return moved;
+  }));
+}
+
 /** Solves M·X = R (M n×n, R n×k) by Gauss–Jordan with partial pivoting. */
 export function gaussSolve(M: number[][], R: number[][]): number[][] {
   const n = M.length, k = R[0]?.length ?? 0;
