@@ -1,4 +1,5 @@
 import { FfdError, VolumeKeeper, unconstrainedSystem, type ConstraintSystem, type FreeSetSpec, type Lattice } from '../../core/index.js';
+import { collapsedGroups } from '../../core/shape/tiedRings.js';
 import type { ModelTriangles } from './modelTriangles.js';
 
 /** Above this many vertices a correction (~650 ms at 1M) runs once when a drag ends, not every step. */
@@ -52,6 +53,10 @@ export class VolumePreserver {
   /** For control-point edits: only the points outside `moved` may change (the user's points stay put). */
   correctAround(mesh: ModelTriangles, lattice: Lattice, moved: readonly number[]): Int32Array {
     const taken = new Set(moved);
+    // a tied group (a cylinder's axis ring, a sphere's pole) is one unknown of the solve: one moved member holds it all
+    for (const g of lattice.shape.kind === 'box' ? [] : collapsedGroups(lattice.shape, lattice.counts)) {
+      if (g.some((q) => taken.has(q))) for (const q of g) taken.add(q);
+    }
     const free: number[] = [];
     for (let i = 0; i < lattice.count; i++) if (!taken.has(i)) free.push(i);
     if (free.length === 0) return new Int32Array(0);

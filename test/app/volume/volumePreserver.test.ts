@@ -34,6 +34,24 @@ describe('VolumePreserver (control-point edits)', () => {
     expect(Math.abs(volumeUnder(mesh, lattice) - v0) / v0).toBeLessThan(1e-6);
   });
 
+  it('on a cylinder, moving one point of the axis ring keeps the whole ring (it moves as one) out of the correction', () => {
+    const mesh = sphereMesh();
+    const lattice = fitLattice(mesh.rest, { shape: 'cylinder', counts: [3, 6, 4] });
+    const preserver = new VolumePreserver();
+    preserver.begin(mesh, lattice);
+    const v0 = volumeUnder(mesh, lattice);
+    const axis = lattice.index(0, 2, 1), ring = [0, 1, 2, 3, 4, 5].map((j) => lattice.index(0, j, 1));
+    const p = lattice.getPoint(axis);
+    lattice.setPoint(axis, [p[0] + 0.8, p[1] + 0.8, p[2]]);
+    const at = ring.map((i) => lattice.getPoint(i));
+    expect(Math.abs(volumeUnder(mesh, lattice) - v0) / v0).toBeGreaterThan(1e-3);
+    const changed = preserver.correctAround(mesh, lattice, [axis]);
+    expect(changed.length).toBeGreaterThan(0);
+    for (const i of ring) expect(Array.from(changed)).not.toContain(i);
+    expect(ring.map((i) => lattice.getPoint(i))).toEqual(at);
+    expect(Math.abs(volumeUnder(mesh, lattice) - v0) / v0).toBeLessThan(1e-6);
+  });
+
   it('with painted weights, restores the volume of the weighted deformation (new weights, a new keeper)', () => {
     const mesh = sphereMesh();
     const n = mesh.vertexCount;
