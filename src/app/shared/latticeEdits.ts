@@ -4,6 +4,7 @@ import {
 } from '../../core/index.js';
 import { mirrorIndex } from './selection.js';
 import { legalBases } from './shapeChange.js';
+import { selfMirrored, shapedMirrorIndex, shapedMirrorPoint } from './shapedMirror.js';
 
 /**
  * Pure lattice edits: what the point editor, structure edits and undo do to a lattice. Each returns a new
@@ -43,16 +44,20 @@ export function mirrorPoint(frame: Frame, p: Vec3, axis: Axis): Vec3 {
 /**
  * After the points in `indices` were edited, sets each counterpart (i <-> n-1-i on `axis`) to the mirror of
  * its edited partner. Counterparts that are themselves in `indices` are left as edited (the user moved both);
- * points on the middle plane are their own counterpart and are left as edited. Mutates `lattice`.
- * Returns the counterpart indices that were written.
+ * points on the middle plane are their own counterpart and are left as edited. On a cylinder or sphere the
+ * mirror is θ ↦ −θ on the same ring and layer whatever `axis` says (shapedMirror.ts); the axis ring and the
+ * poles lie in its plane and are left as edited. Mutates `lattice`. Returns the counterpart indices written.
  */
 export function applyMirror(lattice: Lattice, indices: readonly number[], axis: Axis): number[] {
   const edited = new Set(indices);
   const written: number[] = [];
+  const shaped = lattice.shape.kind !== 'box', inPlane = selfMirrored(lattice);
   for (const idx of indices) {
-    const m = mirrorIndex(lattice.counts, idx, axis);
+    if (inPlane.has(idx)) continue;
+    const m = shaped ? shapedMirrorIndex(lattice, idx) : mirrorIndex(lattice.counts, idx, axis);
     if (m === idx || edited.has(m)) continue;
-    lattice.setPoint(m, mirrorPoint(lattice.frame, lattice.getPoint(idx), axis));
+    const p = lattice.getPoint(idx);
+    lattice.setPoint(m, shaped ? shapedMirrorPoint(lattice, p) : mirrorPoint(lattice.frame, p, axis));
     written.push(m);
   }
   return written;

@@ -116,6 +116,7 @@ export class Panel {
   private readonly rowCtls: Controller[] = [];
   private rowShape = 'box';
   private mirrorCtl!: Controller;
+  private mirrorAxisCtl!: Controller;
   private readonly removeCtl: Controller;
   private modelCtl: Controller;
   private modelListKey = '';
@@ -190,7 +191,7 @@ export class Panel {
     AXIS_LETTERS.forEach((l, a) => this.rowCtls.push(tip(fs.add({ f: rp('row', a as Axis) }, 'f').name(`Select row along ${l}`), TIPS.row(l))));
     AXIS_LETTERS.forEach((l, a) => this.rowCtls.push(tip(fs.add({ f: rp('plane', a as Axis) }, 'f').name(`Select plane ${l}`), TIPS.plane(l))));
     this.mirrorCtl = tip(fs.add(p, 'mirror').name(KEY_LABELS.mirror.label).onChange((v: boolean) => host.setView({ mirror: v })), TIPS.mirror);
-    tip(fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => host.setView({ mirrorAxis: v })), TIPS.mirrorAxis);
+    this.mirrorAxisCtl = tip(fs.add(p, 'mirrorAxis', ['x', 'y', 'z']).name('mirror axis').onChange((v: 'x' | 'y' | 'z') => host.setView({ mirrorAxis: v })), TIPS.mirrorAxis);
 
     // the labels that name a key come from the keymap (keyboard/keyLabels.ts), which the tool folders do not import
     this.refreshSurface = addSurfaceFolder(gui, host.surface, { surfaceTool: KEY_LABELS.surfaceTool.label });
@@ -257,8 +258,9 @@ export class Panel {
         this.rowShape = p.shape;
         const { row, plane } = rowPlaneLabels(p.shape);
         [...row, ...plane].forEach(([name, title], n) => { this.rowCtls[n]!.name(name).domElement.title = title; });
-        // mirroring pairs points across a box's middle plane: off on rings (viewSwitch.ts)
-        this.mirrorCtl.disable(p.shape !== 'box').domElement.title = p.shape === 'box' ? TIPS.mirror : TIPS.mirrorShaped;
+        // on rings the mirror plane is fixed (θ ↦ −θ, shapedMirror.ts): no axis to choose
+        this.mirrorCtl.domElement.title = p.shape === 'box' ? TIPS.mirror : TIPS.mirrorShaped;
+        this.mirrorAxisCtl.disable(p.shape !== 'box').domElement.title = p.shape === 'box' ? TIPS.mirrorAxis : TIPS.mirrorShaped;
       }
       [p.basisX, p.basisY, p.basisZ] = e.lattice.basis;
       p.outside = e.lattice.outside;

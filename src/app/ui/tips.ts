@@ -27,7 +27,7 @@ export const TIPS = {
   row: (l: string) => `Add every point on the lattice line along ${l} through each selected point`,
   plane: (l: string) => `Add every point with the same ${l} index as a selected point (a slab of the lattice)`,
   mirror: `Edits are mirrored onto the counterpart points across the lattice's middle plane (key ${keyText('toggleMirror')})`,
-  mirrorShaped: 'Mirror editing works on box lattices only for now: on a cylinder or sphere each point moves alone',
+  mirrorShaped: `On a cylinder or sphere edits are mirrored across the plane through the axis and the θ = 0 spoke (θ ↔ −θ, same ring and layer; a partial span across its middle); points on the axis or a pole move alone (key ${keyText('toggleMirror')})`,
   mirrorAxis: 'The axis mirrored across (the lattice\'s own axis through its middle)',
   xray: 'Toggle a see-through model so points inside stay visible',
   volumeColors: 'Colour the model by volume change: blue shrinks, orange grows, red folds over',

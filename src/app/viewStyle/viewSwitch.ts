@@ -27,11 +27,12 @@ export class ViewSwitch {
   get settings(): ViewSettings { return this.style.settings; }
 
   /**
-   * The mirror plane's axis when mirror editing is on, else null. Off on a cylinder or sphere: the mirror
-   * pairs i ↔ n−1−i across the box's middle plane, which on rings would pair a spoke's inner and outer points.
+   * The mirror plane's axis when mirror editing is on, else null. On a cylinder or sphere the mirror is
+   * θ ↦ −θ (shapedMirror.ts) whatever axis is chosen: 1, the index axis it reverses (j around).
    */
   get mirrorAxis(): Axis | null {
-    if (!this.settings.mirror || (this.host.lattice()?.shape.kind ?? 'box') !== 'box') return null;
+    if (!this.settings.mirror) return null;
+    if ((this.host.lattice()?.shape.kind ?? 'box') !== 'box') return 1;
     return AXIS_INDEX[this.settings.mirrorAxis];
   }
 
