@@ -77,6 +77,26 @@ describe('ffd match', () => {
     expect(distance(out.evaluate([0, -1, 0]), [0, -1, 0])).toBeLessThan(1e-9);
   }));
 
+  it.each(['cylinder', 'sphere'])('matches on a %s lattice (fit --shape), pins and --preserve-volume held', (shape) => withTempDir(async (dir) => {
+    const sphere = icosphere(2);
+    const obj = [...Array(sphere.positions.length / 3).keys()].map((v) => `v ${sphere.positions.subarray(3 * v, 3 * v + 3).join(' ')}`)
+      .concat([...Array(sphere.index.length / 3).keys()].map((t) => `f ${[0, 1, 2].map((c) => sphere.index[3 * t + c] + 1).join(' ')}`)).join('\n');
+    await writeFile(join(dir, 'ball.obj'), obj + '\n');
+    expect((await runCli(['fit', join(dir, 'ball.obj'), '--shape', shape, '--counts', '4,8,4', '-o', join(dir, 'L.json')])).code).toBe(0);
+    await writeFile(join(dir, 'pairs.txt'), '0.3 0.8 0.2 0.4 0.5 0.3\n0 -0.9 0\n');
+    const run = await runCli(['match', '-l', join(dir, 'L.json'), '-p', join(dir, 'pairs.txt'), '--preserve-volume', join(dir, 'ball.obj'), '-o', join(dir, 'L2.json')]);
+    expect(run.stderr).toBe('');
+    expect(run.code).toBe(0);
+    const out = parseLattice(await readFile(join(dir, 'L2.json'), 'utf8'));
+    expect(out.shape.kind).toBe(shape);
+    expect(distance(out.evaluate([0.3, 0.8, 0.2]), [0.4, 0.5, 0.3])).toBeLessThan(1e-9);
+    expect(distance(out.evaluate([0, -0.9, 0]), [0, -0.9, 0])).toBeLessThan(1e-9);
+    const moved = new Float64Array(sphere.positions.length);
+    FfdBinding.bind(out, sphere.positions).evaluate(out, { positions: moved });
+    const before = signedVolume(sphere.positions, sphere.index);
+    expect(Math.abs(signedVolume(moved, sphere.index) - before) / before).toBeLessThan(1e-9);
+  }));
+
   it.each([
     ['1 2 3 4 5\n', /^ffd: pairs\.txt: line 1: expected "x y z x' y' z' \[weight\]" or "x y z \[weight\]" \(a pin\), got 5 numbers$/],
     ['# only a comment\n', /^ffd: pairs\.txt: no point pairs/],

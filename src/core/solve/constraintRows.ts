@@ -12,7 +12,8 @@ import { INSIDE_TOLERANCE } from '../types.js';
  * nodes of the local bases already summed). Built with the lattice's own AxisBasis, so it is exactly
  * the weight the deformation applies to a point: X' = X + Σ_q B(q)·(P_q − P⁰_q). On a cylinder or
  * sphere (s, t, u) are the shape's (radial, angular, height or polar) and a full turn's angular row is
- * the periodic B-spline's; tied groups are summed by the free set (tiedFreeSet.ts), not here.
+ * the periodic B-spline's; tied groups are summed by the free set (tiedFreeSet.ts), not here. Outside
+ * "falloff" the x row carries the point's fade φ (1 inside, so those rows are the plain weights).
  */
 export class ConstraintRows {
   readonly m: number;
@@ -37,7 +38,8 @@ export class ConstraintRows {
     this.local = new Float64Array(3 * m);
     this.points = Float64Array.from(points);
     const bases = [new AxisBasis(lattice.basis[0], nx), new AxisBasis(lattice.basis[1], ny, isPeriodic(lattice.shape)), new AxisBasis(lattice.basis[2], nz)];
-    const shaped = lattice.shape.kind !== 'box' ? new FieldEvaluator(lattice) : null;
+    const field = lattice.shape.kind !== 'box' || lattice.outside === 'falloff' ? new FieldEvaluator(lattice) : null;
+    const shaped = lattice.shape.kind !== 'box' ? field : null, fades = lattice.outside === 'falloff';
     const rows = [this.wx, this.wy, this.wz];
     const dual = dualRows(lattice.frame), o = lattice.frame.origin;
     const maxM = Math.max(bases[0].m, bases[1].m, bases[2].m);
@@ -60,6 +62,12 @@ export class ConstraintRows {
         }
         this.support[6 * c + 2 * a] = lo; this.support[6 * c + 2 * a + 1] = hi;
       }
+      // outside "falloff" the lattice moves a point by φ·Σ w·d: φ joins the row (on the x factor, so B stays a tensor product)
+      const scale = fades ? field!.scaleAt(this.local[3 * c], this.local[3 * c + 1], this.local[3 * c + 2], null, 0) : 1;
+      if (scale === 0) {
+        throw new FfdError(`constraint ${c}: point (${fmt(points, c)}) is beyond the lattice's falloff distance (${lattice.falloff!.distance}), so the lattice cannot move it; use a larger distance or lattice`);
+      }
+      if (scale !== 1) for (let i = 0; i < nx; i++) this.wx[c * nx + i] *= scale;
     }
   }
 

@@ -256,6 +256,28 @@ describe('direct manipulation: free sets', () => {
   });
 });
 
+describe('direct manipulation: outside "falloff"', () => {
+  // the lattice moves a point in the fade zone by φ·Σ w·d: the rows must carry φ, or a drag there falls short
+  const frame = { origin: [0, 0, 0] as Vec3, axes: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] as [Vec3, Vec3, Vec3] };
+  for (const [name, options] of [
+    ['box', { counts: [3, 3, 3] as Vec3 }],
+    ['cylinder', { counts: [3, 6, 3] as Vec3, shape: 'cylinder' as const }],
+  ] as const) {
+    it(`${name}: a dragged point in the fade zone lands and a pinned one there stays; beyond the distance a point is refused`, () => {
+      const lattice = new Lattice({ frame, ...options, outside: 'falloff', falloff: { distance: 1 } });
+      const dragged: Vec3 = [1.3, 0.4, 0.5], pinned: Vec3 = [0.45, 0.2, 1.35];
+      const now = lattice.evaluate(dragged), target: Vec3 = [now[0] + 0.1, now[1] - 0.05, now[2] + 0.02];
+      const result = new DirectManipulation(lattice, [{ point: dragged }, { point: pinned, pinned: true }]).solve(target);
+      const landed = lattice.evaluate(dragged), held = lattice.evaluate(pinned);
+      expect(Math.hypot(landed[0] - target[0], landed[1] - target[1], landed[2] - target[2])).toBeLessThan(1e-12);
+      expect(Math.hypot(held[0] - pinned[0], held[1] - pinned[1], held[2] - pinned[2])).toBeLessThan(1e-12);
+      expect(result.residualMax).toBeLessThan(1e-12);
+      expect(() => new DirectManipulation(lattice, [{ point: [0.5, 0.5, 0.5] }, { point: [3, 0.5, 0.5] }]))
+        .toThrow(new FfdError('constraint 1: point (3, 0.5, 0.5) is beyond the lattice\'s falloff distance (1), so the lattice cannot move it; use a larger distance or lattice'));
+    });
+  }
+});
+
 describe('direct manipulation: bad input', () => {
   it('refuses a constraint outside a keep lattice, naming it', () => {
     const lattice = randomLattice(rng(1), [4, 4, 4], ['bspline', 'bspline', 'bspline'], 'keep', 0);
