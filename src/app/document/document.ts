@@ -1,3 +1,4 @@
+import { sameLatticeSet, type LatticeEntry } from './latticesDoc.js';
 import { sameWeights, type WeightsDoc } from './weightsDoc.js';
 
 /**
@@ -26,6 +27,8 @@ export interface SceneObjectEntry {
   visible: boolean;
   /** Translation of the object in root space; absent: [0, 0, 0]. */
   offset?: readonly [number, number, number];
+  /** The lattice ids it is bound to, applied in order (latticesDoc.ts); absent: the first lattice. */
+  stack?: readonly string[];
 }
 
 export interface EditorDocument {
@@ -36,8 +39,12 @@ export interface EditorDocument {
    * from before scenes). When present, objects[0].ref is `model`.
    */
   objects?: readonly SceneObjectEntry[];
-  /** Lattice JSON text (core stringifyLattice), the lattice in the model root's space. */
+  /** Lattice JSON text (core stringifyLattice), the lattice in the model root's space: the active lattice's. */
   lattice: string;
+  /** Every lattice in order (latticesDoc.ts); absent: one lattice, every object bound to it. */
+  lattices?: readonly LatticeEntry[];
+  /** The id of the active lattice (whose text `lattice` is); absent: the first. */
+  activeLattice?: string;
   /** Loop subdivision level 0..3 applied to the rest geometry before binding. */
   subdivision: number;
   fit: FitSettings;
@@ -96,7 +103,8 @@ export function sameDocument(a: EditorDocument, b: EditorDocument): boolean {
   return a.lattice === b.lattice && a.subdivision === b.subdivision && sameModel(a.model, b.model)
     && sameObjects(oa, ob) && sameVisibility(oa, ob)
     && a.fit.oriented === b.fit.oriented && a.fit.padding === b.fit.padding && samePins(a.pins, b.pins)
-    && (a.locks ?? '') === (b.locks ?? '') && a.animation === b.animation && sameWeights(a.weights, b.weights);
+    && (a.locks ?? '') === (b.locks ?? '') && a.animation === b.animation && sameWeights(a.weights, b.weights)
+    && sameLatticeSet(a, b);
 }
 
 export function samePins(a: readonly number[] | undefined, b: readonly number[] | undefined): boolean {
