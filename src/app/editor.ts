@@ -24,6 +24,7 @@ import { createDocumentRooms } from './session/documentRooms.js';
 import type { SceneLoader } from './session/sceneLoader.js';
 import type { Session } from './session/session.js';
 import type { StructureEdits } from './session/structureEdits.js';
+import type { LatticeStackEdits } from './session/latticeStackEdits.js';
 import { Selection } from './shared/selection.js';
 import type { SelectionGizmo } from './tools/gizmo/gizmo.js';
 import { coupleGizmo } from './tools/gizmo/gizmoEdits.js';
@@ -69,6 +70,7 @@ export class Editor {
   readonly framing: Framing;
   readonly docs: DocumentHistory;
   readonly structure: StructureEdits;
+  readonly stacks: LatticeStackEdits; // several lattices, the objects' modifier stacks
   /** Start-up, restore, New, the model list, subdivision, the autosave's extras. */
   readonly session: Session;
   readonly points: PointEditor;
@@ -114,7 +116,7 @@ export class Editor {
     this.bound = new BoundModel(scene, events);
     this.backends = new BackendSwitch({ renderer: this.viewport.renderer, bound: this.bound, stats, run, working }, events, backend);
     this.helpers = new LatticeOverlays(scene, {
-      model, evalPoints: () => this.view.evalPoints, hover: () => this.picking.hover, editing: () => this.points.active,
+      model, evalPoints: () => this.view.evalPoints, hover: () => this.picking.hover, editing: () => this.points.active, others: () => this.bound.lattices.others(),
     }, stats, events);
     const { lattice: latticeHelper, evalPoints } = this.helpers;
     const style = new ViewStyle({ lattice: latticeHelper, evalPoints });
@@ -126,10 +128,10 @@ export class Editor {
       fit: () => this.fit, setFit: (f) => { this.fit = f; }, view: () => this.view,
       capture: () => captureDocument({
         model: this.model, lattice: () => this.lattice, fit: this.fit, shown: this.docs.doc, timeline: this.animation.timeline,
-        pins: this.surface.pins, locksText: () => this.transforms.locksText(), weights: this.paint.snapshot(),
+        pins: this.surface.pins, locksText: () => this.transforms.locksText(), weights: this.paint.snapshot(), lattices: this.bound.lattices,
       }),
       busy: () => this.points.active || this.gizmo.dragging || this.surface.tool.dragging || this.transforms.modal.active || this.paint.stroking,
-      adoptExtras: (d) => { this.surface.showPins(d.pins); this.transforms.adoptLocks(d.locks); this.paint.adopt(d.weights); },
+      adoptExtras: (d) => { this.surface.showPins(d.pins); this.transforms.adoptLocks(d.locks); this.paint.adopt(d.weights); this.bound.adoptLattices(d); },
       resetForNew: () => {
         if (this.gizmos.rest.active) this.gizmos.rest.setActive(false);
         this.viewStyle.apply(); this.surface.showPins([]); this.animation.timeline.clear();
@@ -143,7 +145,7 @@ export class Editor {
       working, progress: (t) => stats.setWorking(t), frame: (moveCamera) => this.framing.frame(moveCamera),
     }, events);
     events.on('sizesChanged', () => showSizes(stats, this.model, this.bound.latticeOrNull));
-    ({ docs: this.docs, loader: this.loader, structure: this.structure, session: this.session } = rooms);
+    ({ docs: this.docs, loader: this.loader, structure: this.structure, session: this.session, stacks: this.stacks } = rooms);
     const commit = (label: string) => this.docs.commit(label);
     this.points = new PointEditor({
       lattice: () => this.lattice, mirrorAxis: () => this.viewStyle.mirrorAxis, locks: () => this.transforms.locks,
@@ -237,10 +239,8 @@ export class Editor {
   dispose(): void {
     this.keyboard.dispose();
     this.surface.dispose(); this.paint.dispose();
-    this.transforms.dispose();
-    this.animation.dispose();
-    this.picking.dispose();
-    this.gizmos.dispose();
+    this.transforms.dispose(); this.animation.dispose();
+    this.picking.dispose(); this.gizmos.dispose();
     this.helpers.dispose();
     this.overlays.dispose();
     this.bound.dispose();

@@ -3,6 +3,18 @@ import { useLocalBasis } from './session/localBasis.js';
 import { centroid } from './shared/latticeEdits.js';
 import { transformPanelHost } from './tools/transform/transformPanelHost.js';
 import type { PanelHost, PanelState } from './ui/panel.js';
+import type { OutlinerItem } from './ui/outliner.js';
+
+/** The outliner's rows with each object's stack, once the scene has more than one lattice. */
+function stackRows(editor: Editor, rows: readonly OutlinerItem[]): OutlinerItem[] {
+  const set = editor.bound.lattices;
+  const all = set.list();
+  if (all.length === 1) return [...rows];
+  return rows.map((r) => {
+    const ids = set.stackOf(r.id);
+    return { ...r, stack: ids.map((id) => ({ id, name: all.find((l) => l.id === id)?.name ?? id })), unbound: all.filter((l) => !ids.includes(l.id)).map(({ id, name }) => ({ id, name })) };
+  });
+}
 
 /** The panel's host, built from the rooms: what the panel shows (state) and what its controls do. */
 export function createPanelHost(editor: Editor): PanelHost {
@@ -21,7 +33,7 @@ export function createPanelHost(editor: Editor): PanelHost {
       return {
         model: model ? { entry: model.ref.name, imported: model.ref.kind === 'file', subdivision: model.subdivision } : null,
         importedModels: editor.importedModels.names,
-        objects: session.objects.rows(), addToScene: session.addToScene,
+        objects: stackRows(editor, session.objects.rows()), lattices: editor.bound.lattices.list(), addToScene: session.addToScene,
         lattice: l,
         selectionCentroid: l ? centroid(l, editor.selection.toArray()) : null,
         fit: editor.fit, restEdit: editor.gizmos.rest.active, boxMode: editor.picking.boxMode, view: editor.view,
@@ -33,6 +45,12 @@ export function createPanelHost(editor: Editor): PanelHost {
     selectObject: (id, extend) => session.objects.select(id, extend),
     setObjectVisible: (id, visible) => session.objects.setVisible(id, visible),
     removeObject: (id) => void session.objects.remove(id),
+    addLattice: () => void editor.stacks.add(),
+    activateLattice: (id) => void editor.stacks.activate(id),
+    deleteLattice: (id) => void editor.stacks.remove(id),
+    moveInStack: (o, l, by) => void editor.stacks.move(o, l, by),
+    unbindLattice: (o, l) => void editor.stacks.unbind(o, l),
+    bindLattice: (o, l) => void editor.stacks.bind(o, l),
     exportSelected: (format) => void editor.files.exportSelected(format),
     removeImportedModel: (entry) => session.removeImportedModel(entry),
     setSubdivision: (level) => void session.setSubdivision(level),

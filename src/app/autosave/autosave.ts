@@ -42,6 +42,8 @@ export function toSavedState(doc: EditorDocument, view: ViewSettings, extras: Sa
     ...(doc.animation !== undefined ? { animation: doc.animation } : {}),
     ...(doc.weights ? { weights: doc.weights } : {}),
     ...(doc.objects ? { objects: doc.objects.map(savedObject) } : {}),
+    ...(doc.lattices ? { lattices: doc.lattices.map((l) => ({ ...l })) } : {}),
+    ...(doc.activeLattice !== undefined ? { activeLattice: doc.activeLattice } : {}),
   };
 }
 
@@ -49,14 +51,14 @@ function savedObject(o: SceneObjectEntry): SavedObject {
   const model: SavedObject['model'] = o.ref.kind === 'builtin'
     ? { kind: 'builtin', name: o.ref.name, ...(o.ref.detail ? { detail: o.ref.detail } : {}) }
     : { kind: 'file', name: o.ref.name, bytes: o.ref.bytes };
-  return { id: o.id, model, visible: o.visible, ...(o.offset ? { offset: [...o.offset] as [number, number, number] } : {}) };
+  return { id: o.id, model, visible: o.visible, ...(o.offset ? { offset: [...o.offset] as [number, number, number] } : {}), ...(o.stack ? { stack: [...o.stack] } : {}) };
 }
 
 function objectEntry(o: SavedObject): SceneObjectEntry {
   const m = o.model;
   const ref: ModelRef = m.kind === 'file' ? { kind: 'file', name: m.name, bytes: m.bytes }
     : typeof m.detail === 'number' && m.detail > 0 ? { kind: 'builtin', name: m.name, detail: m.detail } : { kind: 'builtin', name: m.name };
-  return { id: o.id, ref, visible: o.visible, ...(o.offset ? { offset: [...o.offset] as [number, number, number] } : {}) };
+  return { id: o.id, ref, visible: o.visible, ...(o.offset ? { offset: [...o.offset] as [number, number, number] } : {}), ...(o.stack ? { stack: [...o.stack] } : {}) };
 }
 
 /** The inverse of toSavedState (tolerant of missing settings). */
@@ -87,6 +89,9 @@ export function fromSavedState(state: SavedState): { doc: EditorDocument; view: 
       ...(weights ? { weights } : {}),
       // saved before scenes, or a one-object scene: the model alone (objects[0] is the model)
       ...(objects ? { objects, model: objects[0]!.ref } : {}),
+      // saved before several lattices: one lattice, every object bound to it
+      ...(state.lattices ? { lattices: state.lattices.map((l) => ({ ...l })) } : {}),
+      ...(typeof state.activeLattice === 'string' ? { activeLattice: state.activeLattice } : {}),
     },
     view: (typeof s.view === 'object' && s.view !== null ? s.view : {}) as Partial<ViewSettings>,
     ...(state.history ? { history: state.history } : {}),

@@ -1,5 +1,6 @@
 import { clear, createStore, delMany, get, getMany, keys, promisifyRequest, set, type UseStore } from 'idb-keyval';
 import type { PersistedHistory } from '../document/historyCodec.js';
+import { latticesProblem, stackProblem } from '../document/latticesDoc.js';
 import type { CameraState } from '../viewport/viewport.js';
 
 /** Everything the editor needs to come back after a reload. */
@@ -25,6 +26,9 @@ export interface SavedState {
    * before scenes and for a one-object scene.
    */
   objects?: SavedObject[];
+  /** Several lattices (document/latticesDoc.ts) and the active one's id; absent: one lattice, as before. */
+  lattices?: { id: string; name: string; lattice?: string; animation?: string }[];
+  activeLattice?: string;
 }
 
 /** One scene object as saved: its id, its model (a file's bytes in a record of their own), shown or not, where. */
@@ -33,6 +37,8 @@ export interface SavedObject {
   model: { kind: 'builtin'; name: string; detail?: number } | { kind: 'file'; name: string; bytes: ArrayBuffer };
   visible: boolean;
   offset?: [number, number, number];
+  /** The lattice ids it is bound to, in order; absent: the first lattice. */
+  stack?: string[];
 }
 
 const DB_NAME = 'latticework';
@@ -255,9 +261,13 @@ export function stateProblem(value: unknown): string | undefined {
       if (off !== undefined && !(Array.isArray(off) && off.length === 3 && off.every((v) => typeof v === 'number' && Number.isFinite(v)))) {
         return `objects[${i}].offset is not three finite numbers`;
       }
+      const stack = stackProblem(o.stack, `objects[${i}]`);
+      if (stack) return stack;
     }
   }
   if (typeof value.lattice !== 'string') return 'lattice is not a string';
+  if (value.lattices !== undefined) { const problem = latticesProblem(value.lattices); if (problem) return problem; }
+  if (value.activeLattice !== undefined && typeof value.activeLattice !== 'string') return 'activeLattice is not a string';
   if (value.animation !== undefined && typeof value.animation !== 'string') return 'animation is not a string';
   if (!isRecord(value.settings)) return 'settings is not an object';
   const sub = value.subdivision;

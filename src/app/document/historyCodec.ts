@@ -1,6 +1,7 @@
 import type { HistoryStep } from './history.js';
 import type { EditorDocument, FitSettings, ModelRef, SceneObjectEntry } from './document.js';
 import { weightsFromRecord, type WeightsDoc } from './weightsDoc.js';
+import { latticesProblem } from './latticesDoc.js';
 
 /**
  * The undo history as the autosave stores it: every document of every step as a diff against the one
@@ -37,6 +38,14 @@ export interface DocumentPatch {
    * steps, which structured clone stores once per record (absent: none).
    */
   weights?: WeightsDoc;
+  /** The other lattices and the active one's id, as they are (absent: one lattice). */
+  lattices?: EditorDocument['lattices'];
+  activeLattice?: string;
+}
+
+/** The document's lattice-set fields, as a patch holds them. */
+function latticeFields(d: Pick<EditorDocument, 'lattices' | 'activeLattice'>): Pick<EditorDocument, 'lattices' | 'activeLattice'> {
+  return { ...(d.lattices ? { lattices: d.lattices } : {}), ...(d.activeLattice !== undefined ? { activeLattice: d.activeLattice } : {}) };
 }
 
 /** Whole text, or [line index, line text] pairs to change in the previous document's lattice. */
@@ -88,7 +97,7 @@ export class HistoryCodec {
   encode(current: EditorDocument, steps: Steps, budget = HISTORY_BUDGET_CHARS): PersistedHistory {
     let prev = current;
     const patch = (d: EditorDocument, lattice: LatticePatch): DocumentPatch => ({
-      model: d.model, ...(d.objects ? { objects: d.objects } : {}), subdivision: d.subdivision, fit: { ...d.fit }, lattice, ...(d.weights ? { weights: d.weights } : {}),
+      model: d.model, ...(d.objects ? { objects: d.objects } : {}), subdivision: d.subdivision, fit: { ...d.fit }, lattice, ...(d.weights ? { weights: d.weights } : {}), ...latticeFields(d),
     });
     const undone: PersistedStep[] = [];
     let used = 0;
@@ -125,9 +134,10 @@ export class HistoryCodec {
         throw new TypeError('history: a step\'s objects are not a list of objects with id, model and visibility');
       }
       const weights = weightsFromRecord(p.weights);
+      if (p.lattices !== undefined && latticesProblem(p.lattices)) throw new TypeError(`history: a step's ${latticesProblem(p.lattices)}`);
       return {
         model: p.model, ...(p.objects ? { objects: p.objects } : {}), subdivision: p.subdivision, fit: { ...p.fit },
-        lattice: applyLatticePatch(base, p.lattice), ...(weights ? { weights } : {}),
+        lattice: applyLatticePatch(base, p.lattice), ...(weights ? { weights } : {}), ...latticeFields(p),
       };
     };
     let prev = current;

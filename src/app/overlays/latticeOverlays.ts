@@ -5,6 +5,7 @@ import { LatticeHelper } from '../../three/LatticeHelper.js';
 import type { EditorEventHub } from '../events/editorEvents.js';
 import type { SceneModel } from '../model/sceneModel.js';
 import { FalloffShell } from './falloffShell.js';
+import { OtherLattices } from './otherLattices.js';
 import { InfluenceOverlay } from './influence.js';
 import type { StatsOverlay } from './stats.js';
 
@@ -17,6 +18,8 @@ export interface LatticeOverlaysHost {
   hover(): number;
   /** A point edit is running (the influence dots wait for its release). */
   editing(): boolean;
+  /** The scene's lattices other than the active one (drawn faintly). */
+  others?(): readonly Lattice[];
 }
 
 /**
@@ -32,6 +35,7 @@ export class LatticeOverlays {
   readonly influence: InfluenceOverlay;
   /** The outside falloff's reach, while its slider moves. */
   readonly shell = new FalloffShell();
+  readonly others = new OtherLattices();
 
   constructor(scene: THREE.Object3D, private readonly host: LatticeOverlaysHost, private readonly stats: StatsOverlay, events: EditorEventHub) {
     this.evalPoints.visible = false;
@@ -39,7 +43,7 @@ export class LatticeOverlays {
       rest: () => host.model()?.deformer.restPositionsInRoot() ?? null,
       deformed: () => host.model()?.deformer.deformedPositionsInRoot() ?? null,
     });
-    scene.add(this.lattice, this.evalPoints, this.influence, this.shell);
+    scene.add(this.lattice, this.evalPoints, this.influence, this.shell, this.others);
     this.shell.onHidden = () => events.emit('renderRequested');
     events.on('deformed', ({ lattice, result }) => {
       if (result && result.changed !== 0) {
@@ -48,6 +52,7 @@ export class LatticeOverlays {
         this.stats.render();
       }
       this.follow(lattice);
+      if (host.others) this.others.update(host.others());
       events.emit('renderRequested');
     });
   }
@@ -71,5 +76,6 @@ export class LatticeOverlays {
     this.evalPoints.dispose();
     this.influence.dispose();
     this.shell.dispose();
+    this.others.dispose();
   }
 }

@@ -1,6 +1,7 @@
 import type * as THREE from 'three';
 import { CpuDeformBackend, type DeformBackend } from '../../three/DeformBackend.js';
 import { GpuDeformBackend, gpuDeformSupport } from '../../three/backends/gpu/GpuDeformBackend.js';
+import { StackBackend } from './latticeStack.js';
 
 /** The deformation backends the editor offers. */
 export type BackendName = 'cpu' | 'gpu';
@@ -24,11 +25,12 @@ export interface BackendChoice {
 
 /**
  * The GPU backend where `renderer` can run it (WebGL2, texture units in the vertex stage: see
- * gpuDeformSupport), else the CPU backend; 'cpu' always gets the CPU backend.
+ * gpuDeformSupport), else the CPU backend; 'cpu' always gets the CPU backend. The CPU backend reads the
+ * objects' lattice stacks (StackBackend; without stacks it is the core's binding as before).
  */
 export function chooseBackend(request: BackendRequest, renderer: THREE.WebGLRenderer): BackendChoice {
-  if (request === 'cpu') return { backend: new CpuDeformBackend(), name: 'cpu' };
+  if (request === 'cpu') return { backend: new StackBackend(new CpuDeformBackend()), name: 'cpu' };
   const support = gpuDeformSupport(renderer);
   if (support.ok) return { backend: new GpuDeformBackend(), name: 'gpu' };
-  return { backend: new CpuDeformBackend(), name: 'cpu', fallback: `GPU deformation unavailable (${support.reason}); using the CPU` };
+  return { backend: new StackBackend(new CpuDeformBackend()), name: 'cpu', fallback: `GPU deformation unavailable (${support.reason}); using the CPU` };
 }

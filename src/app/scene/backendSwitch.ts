@@ -4,11 +4,15 @@ import type { DeformBackend } from '../../three/DeformBackend.js';
 import { chooseBackend, type BackendName, type BackendRequest } from './backendChoice.js';
 import type { EditorEventHub } from '../events/editorEvents.js';
 import type { BoundModel } from './boundModel.js';
+import { StackBackend } from './latticeStack.js';
+
+/** Why a scene with lattice stacks deforms on the CPU (the status line says it). */
+export const STACKED_ON_CPU = 'Several lattices in the scene: deforming it on the CPU (the GPU shader does not chain lattices yet); back on the GPU with one lattice';
 
 export interface BackendSwitchHost {
   readonly renderer: THREE.WebGLRenderer;
   /** Takes `backendFor` as its hook: a rebind asks it first. */
-  readonly bound: Pick<BoundModel, 'switchBackend' | 'latticeOrNull' | 'backendFor'>;
+  readonly bound: Pick<BoundModel, 'switchBackend' | 'latticeOrNull' | 'backendFor' | 'stacked'>;
   /** The stats line names the backend. */
   readonly stats: { backend: string };
   run(job: () => Promise<void>): Promise<void>;
@@ -38,7 +42,9 @@ export class BackendSwitch {
 
   constructor(private readonly host: BackendSwitchHost, private readonly events: EditorEventHub, request: DeformBackend | BackendRequest) {
     const choice = typeof request === 'string' ? chooseBackend(request, host.renderer) : null;
-    this.backend = choice ? choice.backend : (request as DeformBackend);
+    const given = request as DeformBackend;
+    // a CPU backend handed in reads the stacks too
+    this.backend = choice ? choice.backend : given.inShader || given instanceof StackBackend ? given : new StackBackend(given);
     this.wanted = choice ? choice.name : null;
     if (choice?.fallback) events.emit('status', choice.fallback);
     host.stats.backend = this.backend.name;
@@ -54,12 +60,13 @@ export class BackendSwitch {
     if (this.wanted !== 'gpu') return null;
     const gpu = this.backend.name === 'gpu' ? this.backend : chooseBackend('gpu', this.host.renderer).backend;
     // a box always binds on the GPU the renderer runs: probe only the others
-    const refusal = gpu.name === 'gpu' && lattice && lattice.shape.kind !== 'box' ? bindRefusal(gpu, lattice) : null;
-    const next = refusal ? chooseBackend('cpu', this.host.renderer).backend : gpu;
+    const stacked = this.host.bound.stacked;
+    const refusal = !stacked && gpu.name === 'gpu' && lattice && lattice.shape.kind !== 'box' ? bindRefusal(gpu, lattice) : null;
+    const next = refusal || stacked ? chooseBackend('cpu', this.host.renderer).backend : gpu;
     if (next.name === this.backend.name) return null;
     this.backend = next;
     this.host.stats.backend = next.name;
-    this.events.emit('status', refusal
+    this.events.emit('status', stacked ? STACKED_ON_CPU : refusal
       ? `Deforming the ${lattice!.shape.kind} lattice on the CPU (the GPU backend refuses it: ${refusal}); back on the GPU for a box`
       : 'Back on the GPU: it takes this lattice');
     return next;
@@ -75,6 +82,7 @@ export class BackendSwitch {
       if (choice.fallback) events.emit('error', choice.fallback);
       if (choice.name === this.backend.name) { events.emit('changed'); return; }
       this.wanted = choice.name;
+      if (choice.name === 'gpu' && h.bound.stacked) { events.emit('status', STACKED_ON_CPU); events.emit('changed'); return; }
       const lattice = h.bound.latticeOrNull;
       const refusal = lattice && lattice.shape.kind !== 'box' ? bindRefusal(choice.backend, lattice) : null;
       if (refusal) {

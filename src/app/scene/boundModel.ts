@@ -9,6 +9,10 @@ import { settleOffThread } from '../jobs/settleOffThread.js';
 import { PendingChanges } from '../pointEdit/pendingChanges.js';
 import { PREPARE_IN_WORKER_VERTICES, prepareInWorker } from './prepare/prepareInWorker.js';
 import { applyWeights, bindWithWeights } from '../weights/bindWeighted.js';
+import { LatticeSet } from './latticeSet.js';
+import { documentObjects, type EditorDocument } from '../document/document.js';
+import { StackBackend } from './latticeStack.js';
+import type { BindHints } from '../../three/DeformBackend.js';
 
 
 /**
@@ -26,6 +30,10 @@ export class BoundModel {
   private readonly pending = new PendingChanges();
   private scenemodel: SceneModel | null = null;
   private current: Lattice | null = null;
+  /** The scene's lattices (the active one is `lattice`) and the objects' stacks. */
+  readonly lattices = new LatticeSet(() => this.current);
+  /** lattices.signature at the last bind: a different one binds again (restack). */
+  private boundSignature = '';
   /** Before a bind: the backend the model must move to for that lattice (null: a fresh fit, a box), or null (BackendSwitch.backendFor). */
   backendFor: ((lattice: Lattice | null) => DeformBackend | null) | null = null;
 
@@ -55,8 +63,37 @@ export class BoundModel {
     this.scenemodel = model;
     this.scene.add(model.root);
     this.current = lattice;
+    // prepared bound to the active lattice alone: objects with other stacks bind again with theirs
+    const hints = this.stackHints(model);
+    if (hints) bindWithWeights(model.deformer, model.weights, lattice, hints);
+    this.boundSignature = this.signature();
     this.events.emit('modelInstalled');
     this.deformAll();
+  }
+
+  /** Takes document `d`'s lattices and stacks (after the scene shows `d`) and binds again where they changed. */
+  adoptLattices(d: EditorDocument): void {
+    this.lattices.adopt(d, documentObjects(d));
+    this.restack();
+  }
+
+  /** Binds again when the lattices or stacks changed since the last bind (a document shown, a stack edit). */
+  restack(): void {
+    if (this.current && this.scenemodel && this.signature() !== this.boundSignature) this.rebind(this.current);
+  }
+
+  /** Whether some object is bound to something other than the active lattice alone (the CPU deforms then). */
+  get stacked(): boolean {
+    return !!this.scenemodel && !this.lattices.single(this.scenemodel.objects.map((o) => o.id));
+  }
+
+  private signature(): string {
+    return this.lattices.signature(this.scenemodel?.objects.map((o) => o.id) ?? []);
+  }
+
+  /** Each mesh's stack as bind hints (over `base`), on a backend that reads them; undefined in the one-lattice case. */
+  private stackHints(model: SceneModel, base?: readonly (BindHints | undefined)[]): readonly (BindHints | undefined)[] | undefined {
+    return model.deformer.backend instanceof StackBackend ? this.lattices.hints(model, base) ?? base : base;
   }
 
   /** Binds the model to `lattice` (another structure, or a new deformer after subdivision) and evaluates. */
@@ -66,7 +103,8 @@ export class BoundModel {
     // a lattice the backend refuses (a shape the GPU does not take yet) moves the model to one that takes it
     const moveTo = model ? this.backendFor?.(lattice) : null;
     if (model && moveTo) applySubdivision(model, model.subdivision, moveTo);
-    if (model) bindWithWeights(model.deformer, model.weights, lattice);
+    if (model) bindWithWeights(model.deformer, model.weights, lattice, this.stackHints(model));
+    this.boundSignature = this.signature();
     this.events.emit('modelInstalled');
     this.deformAll();
   }
@@ -101,7 +139,8 @@ export class BoundModel {
       throw error;
     }
     swapInSubdivision(model, prepared);
-    bindWithWeights(model.deformer, model.weights, this.lattice, hints);
+    bindWithWeights(model.deformer, model.weights, this.lattice, this.stackHints(model, hints));
+    this.boundSignature = this.signature();
     this.events.emit('modelInstalled');
     this.deformAll();
     // started in this task, so a reader that can wait (the volume readout) sees it running

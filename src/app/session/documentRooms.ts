@@ -15,6 +15,7 @@ import { showSubdivisionProgress } from '../widgets/subdivisionProgress.js';
 import { SceneLoader } from './sceneLoader.js';
 import { Session } from './session.js';
 import { StructureEdits } from './structureEdits.js';
+import { LatticeStackEdits } from './latticeStackEdits.js';
 import { restPositionsOf } from '../scene/sceneObjects.js';
 
 /** What the document rooms share from the editor; each room gets its own narrow host built from this. */
@@ -25,7 +26,7 @@ export interface DocumentRoomsHost {
   readonly importedModels: ImportedModels;
   readonly viewport: Pick<Viewport, 'setCameraState' | 'cameraState'>;
   readonly selection: Pick<Selection, 'clear' | 'clamp'>;
-  readonly timeline: Pick<Timeline, 'adoptText' | 'structureEdited'>;
+  readonly timeline: Pick<Timeline, 'adoptText' | 'structureEdited' | 'documentText'>;
   fit(): FitSettings;
   setFit(fit: FitSettings): void;
   view(): ViewSettings;
@@ -49,6 +50,8 @@ export interface DocumentRooms {
   loader: SceneLoader;
   structure: StructureEdits;
   session: Session;
+  /** Several lattices and the objects' stacks: add, activate, delete, bind, reorder. */
+  stacks: LatticeStackEdits;
   /** Rebinds to a lattice of another structure (the timeline's keys follow) as one undo step. */
   replace(lattice: Lattice, label: string): void;
 }
@@ -100,5 +103,10 @@ export function createDocumentRooms(h: DocumentRoomsHost, events: EditorEventHub
     resetForNew: () => h.resetForNew(),
     started: () => h.started(),
   }, events);
-  return { docs, loader, structure, session, replace };
+  const stacks = new LatticeStackEdits({
+    bound: h.bound, loader, get timeline() { return h.timeline; }, fitNew: () => structure.fitNew(),
+    selectedObjects: () => session.objects.selected, clearSelection: () => h.selection.clear(),
+    run: (job) => h.jobs.run(job), commit: (label) => docs.commit(label),
+  }, events);
+  return { docs, loader, structure, session, stacks, replace };
 }

@@ -84,7 +84,7 @@ export class SceneLoader {
     const ref = (fresh.find((e) => e.ref.kind === 'file') ?? fresh[0] ?? entries[0]!).ref;
     if (ref.kind !== 'file') {
       const { model, lattice } = await h.working(`Loading ${ref.name}…`, () => prepare((t) => h.progress(t)));
-      await this.installModel(model, lattice);
+      await this.installModel(model, lattice, false, latticeText === null);
       return model;
     }
     const box = h.progressBox({
@@ -108,17 +108,21 @@ export class SceneLoader {
       // from here on the model goes in: too late to cancel
       cancel.disabled = true;
       status(`Showing ${ref.name}…`, 1);
-      await this.installModel(model, lattice, true);
+      await this.installModel(model, lattice, true, latticeText === null);
       return model;
     } finally {
       box.close();
     }
   }
 
-  /** Puts the prepared model in; `inSteps`: framing it (the grid reads the deformed shape) is a task of its own. */
-  private async installModel(model: SceneModel, lattice: Lattice, inSteps = false): Promise<void> {
+  /**
+   * Puts the prepared model in; `inSteps`: framing it (the grid reads the deformed shape) is a task of its own.
+   * `fresh` (a fitted lattice, the scene replaced): back to one lattice, every object bound to it.
+   */
+  private async installModel(model: SceneModel, lattice: Lattice, inSteps = false, fresh = false): Promise<void> {
     const h = this.host;
     h.clearSelection();
+    if (fresh) h.bound.lattices.reset();
     h.bound.install(model, lattice);
     if (inSteps) await yieldToBrowser();
     this.events.emit('sizesChanged');

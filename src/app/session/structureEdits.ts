@@ -81,6 +81,11 @@ export class StructureEdits {
     return this.replace('Lattice shape', () => this.fitted(kind));
   }
 
+  /** A new rest lattice fitted to the selected objects (none: the scene), shaped as the live one; null without a model. */
+  fitNew(): Lattice | null {
+    return this.host.vertexCount() === 0 ? null : this.fitted(this.host.lattice().shape.kind);
+  }
+
   /** A rest lattice of `kind` fitted to the rest model, with the live lattice's counts, bases and outside mode where the shape allows. */
   private fitted(kind: LatticeShapeKind): Lattice {
     // read when the job runs: a queued subdivision or a later padding change comes first

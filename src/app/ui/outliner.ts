@@ -1,5 +1,9 @@
-/** One row as the outliner shows it. */
-export interface OutlinerItem { id: string; name: string; visible: boolean; selected: boolean }
+/** One row as the outliner shows it; `stack` (with several lattices): its lattices in order, and those it lacks. */
+export interface OutlinerItem {
+  id: string; name: string; visible: boolean; selected: boolean;
+  stack?: readonly { id: string; name: string }[];
+  unbound?: readonly { id: string; name: string }[];
+}
 
 /** What the outliner's controls do. */
 export interface OutlinerHost {
@@ -7,6 +11,10 @@ export interface OutlinerHost {
   selectObject(id: string, extend: boolean): void;
   setObjectVisible(id: string, visible: boolean): void;
   removeObject(id: string): void;
+  /** The object's modifier stack: move a lattice up (-1) or down (+1), take it out, add one at the end. */
+  moveInStack?(objectId: string, latticeId: string, by: -1 | 1): void;
+  unbindLattice?(objectId: string, latticeId: string): void;
+  bindLattice?(objectId: string, latticeId: string): void;
 }
 
 /**
@@ -60,6 +68,54 @@ export class Outliner {
     remove.disabled = only;
     remove.addEventListener('click', () => this.host.removeObject(item.id));
     li.append(eye, name, remove);
+    if (item.stack) li.append(this.stack(item));
     return li;
   }
+
+  /** The object's stack (Blender's modifier stack, first applied on top): per lattice ↑ ↓ ×, then "+ lattice". */
+  private stack(item: OutlinerItem): HTMLOListElement {
+    const h = this.host;
+    const list = document.createElement('ol');
+    list.className = 'lw-stack';
+    list.setAttribute('aria-label', `${item.name} lattice stack`);
+    const stack = item.stack!;
+    for (const [i, l] of stack.entries()) {
+      const row = document.createElement('li');
+      row.dataset.latticeId = l.id;
+      const label = document.createElement('span');
+      label.textContent = `${i + 1}. ${l.name}`;
+      row.append(label,
+        button('↑', `Move ${l.name} up in ${item.name}'s stack`, i === 0, () => h.moveInStack?.(item.id, l.id, -1)),
+        button('↓', `Move ${l.name} down in ${item.name}'s stack`, i === stack.length - 1, () => h.moveInStack?.(item.id, l.id, 1)),
+        button('×', `Unbind ${item.name} from ${l.name}`, false, () => h.unbindLattice?.(item.id, l.id)));
+      list.append(row);
+    }
+    if (stack.length === 0) {
+      const none = document.createElement('li');
+      none.textContent = 'no lattice: at rest';
+      list.append(none);
+    }
+    if (item.unbound && item.unbound.length > 0) {
+      const add = document.createElement('select');
+      add.setAttribute('aria-label', `Bind ${item.name} to a lattice`);
+      add.title = 'Adds a lattice at the end of the stack (it deforms what the ones above made)';
+      add.append(new Option('+ lattice', ''), ...item.unbound.map((l) => new Option(l.name, l.id)));
+      add.addEventListener('change', () => { if (add.value) h.bindLattice?.(item.id, add.value); });
+      const row = document.createElement('li');
+      row.append(add);
+      list.append(row);
+    }
+    return list;
+  }
+}
+
+function button(text: string, label: string, disabled: boolean, click: () => void): HTMLButtonElement {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.textContent = text;
+  b.title = label;
+  b.setAttribute('aria-label', label);
+  b.disabled = disabled;
+  b.addEventListener('click', click);
+  return b;
 }

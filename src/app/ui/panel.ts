@@ -15,6 +15,7 @@ import { addTransformFolder, type TransformPanelHost } from '../tools/transform/
 import { BACKEND_NAMES, type BackendName } from '../scene/backendChoice.js';
 import type { ViewSettings } from '../viewStyle/viewSettings.js';
 import { Outliner, type OutlinerHost, type OutlinerItem } from './outliner.js';
+import { LatticeList, type LatticeItem, type LatticeListHost } from './latticeList.js';
 import { panelScrollCue } from './scrollCue.js';
 import { rowPlaneLabels, TIPS } from './tips.js';
 import { withComponent } from './vectorFields.js';
@@ -32,6 +33,8 @@ export interface PanelState {
   importedModels: readonly string[];
   /** The scene's objects, for the outliner. */
   objects: readonly OutlinerItem[];
+  /** The scene's lattices, the active one marked. */
+  lattices: readonly LatticeItem[];
   /** Whether an import or a model picked from the list goes into the scene beside the others. */
   addToScene: boolean;
   lattice: Lattice | null;
@@ -46,7 +49,7 @@ export interface PanelState {
 }
 
 /** What the panel's controls do: the editor hands this in (the panel never sees the editor). */
-export interface PanelHost extends OutlinerHost {
+export interface PanelHost extends OutlinerHost, LatticeListHost {
   state(): PanelState;
   setAddToScene(on: boolean): void;
   /** Exports the objects selected in the outliner, each deformed, as `format`. */
@@ -125,6 +128,7 @@ export class Panel {
   private readonly falloffCtl: Controller;
   private readonly curveCtl: Controller;
   private readonly outliner: Outliner;
+  private readonly latticeList: LatticeList;
 
   private readonly onModelPick = (v: string) => this.host.pickModel(v);
 
@@ -152,6 +156,11 @@ export class Panel {
     note(fo, TIPS.objectsNote);
     tip(fo.add(p, 'objectFormat', [...EXPORT_FORMATS]).name('object format'), TIPS.objectFormat);
     tip(fo.add({ exp: () => host.exportSelected(p.objectFormat) }, 'exp').name('Export selected'), TIPS.exportSelected);
+
+    // Lattices: the scene's lattices (the active one is what the Lattice folder and the tools edit)
+    const fls = gui.addFolder('Lattices');
+    this.latticeList = new LatticeList(host);
+    fls.$children.appendChild(this.latticeList.element);
 
     // Lattice
     const fl = gui.addFolder('Lattice');
@@ -242,6 +251,7 @@ export class Panel {
       parent.$children.insertBefore(this.modelCtl.domElement, before);
     }
     this.outliner.refresh(e.objects);
+    this.latticeList.refresh(e.lattices);
     p.addToScene = e.addToScene;
     if (e.model) {
       p.model = e.model.entry;
