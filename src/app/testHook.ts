@@ -1,4 +1,5 @@
-import { poseAt } from '../core/index.js';
+import { poseAt, stringifyLattice } from '../core/index.js';
+import { restPositionsOf } from './scene/sceneObjects.js';
 import type { Editor } from './editor.js';
 import type { BrushSettings } from './tools/paint/brush.js';
 import { projectPoints } from './viewport/project.js';
@@ -34,6 +35,8 @@ export interface LatticeworkHook {
   addObjects(name: string, count: number, detail?: number): Promise<void>;
   /** Re-fits the lattice to the whole scene (no object selected) and frames it, as the panel's Re-fit and Frame. */
   refitScene(): Promise<void>;
+  /** The scene's lattices (JSON), the active one, and per object its stack, rest and deformed root-space positions. */
+  latticeStacks(): { active: string; lattices: { id: string; name: string; json: string }[]; objects: { id: string; stack: string[]; rest: number[]; deformed: number[] }[] };
   /** The scene's objects as the outliner lists them, with each one's vertex count and deformed root-space bounds. */
   sceneObjects(): { id: string; name: string; visible: boolean; selected: boolean; vertices: number; bounds: number[] }[];
   moveControlPoints(indices: number[], delta: [number, number, number]): number;
@@ -166,6 +169,7 @@ function createTestHook(editor: Editor): LatticeworkHook {
     stats: () => ({ lastUpdateMs: editor.overlays.stats.lastUpdateMs, vertices: editor.model?.deformer.vertexCount ?? 0 }),
     setModel: (name, options) => editor.session.setModel(name, options ?? {}),
     sceneObjects: () => objectProbe(editor),
+    latticeStacks: () => stackProbe(editor),
     addObjects: (name, count, detail) => editor.session.objects.add(...Array.from({ length: count }, () => (detail ? { kind: 'builtin' as const, name, detail } : { kind: 'builtin' as const, name }))),
     refitScene: async () => {
       editor.session.objects.clearSelection();
@@ -273,6 +277,23 @@ function createTestHook(editor: Editor): LatticeworkHook {
     },
     setPaint: (on, brush) => { if (brush) editor.paint.setBrush(brush); editor.paint.setPaintMode(on); },
   };
+}
+
+/** The lattices and, per object, its stack with its rest and deformed positions (root space). */
+function stackProbe(editor: Editor): ReturnType<LatticeworkHook['latticeStacks']> {
+  const set = editor.bound.lattices;
+  const model = editor.model;
+  const lattices = set.list().map((l) => ({ id: l.id, name: l.name, json: stringifyLattice(set.latticeOf(l.id)!) }));
+  if (!model) return { active: set.activeId, lattices, objects: [] };
+  const all = model.deformer.deformedPositionsInRoot();
+  let at = 0;
+  const objects = model.objects.map((o) => {
+    const rest = restPositionsOf(model, [o.id]);
+    const deformed = [...all.subarray(at, at + rest.length)];
+    at += rest.length;
+    return { id: o.id, stack: set.stackOf(o.id), rest: [...rest], deformed };
+  });
+  return { active: set.activeId, lattices, objects };
 }
 
 /** Per object: its outliner row, vertex count and deformed bounds (from the deformer's root-space shape). */

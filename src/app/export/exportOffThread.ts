@@ -35,8 +35,8 @@ export interface OffThreadExport {
  */
 export async function exportOffThread(model: SceneModel, latticeText: string, format: ExportFormat, job: OffThreadExport = {}): Promise<Blob | null> {
   if (!job.runner && typeof Worker === 'undefined') return null;
-  // the worker evaluates the lattice alone: with weights the page's binding (which has them) exports
-  if (model.weights?.bindOptions()) return null;
+  // the worker evaluates the lattice alone: with weights or lattice stacks the page's bindings (which have them) export
+  if (model.weights?.bindOptions() || model.stacked) return null;
   const inputs = model.deformer.exportInputs();
   const own = ownFormatExport(model, format);
   if (!own && !inputs.lattice) return null;

@@ -36,7 +36,7 @@ export async function exportSceneObject(model: SceneModel, id: string, latticeTe
   if (!object) throw new Error(`no object '${id}' in the scene`);
   const ref = object.ref;
   // (with weights the evaluated geometry is written: the file's own path deforms by the lattice alone)
-  if (ref.kind === 'file' && model.subdivision === 0 && !model.weights?.bindOptions() && meshFormatFamily(meshFormatOf(ref.name)) === meshFormatFamily(format)) {
+  if (ref.kind === 'file' && model.subdivision === 0 && !model.weights?.bindOptions() && !model.stacked && meshFormatFamily(meshFormatOf(ref.name)) === meshFormatFamily(format)) {
     const blob = await exportImportedFile(ref, latticeText, format);
     if (blob) return blob;
   }
@@ -57,8 +57,8 @@ export async function exportSceneObject(model: SceneModel, id: string, latticeTe
 /** Whether `model` (a one-object scene) exports as its own file deformed through src/io (an unsubdivided import, its own format family). */
 export function ownFormatExport(model: SceneModel, format: ExportFormat): boolean {
   // a scene of several objects is written by the three.js exporters (one file for all of them); the file's
-  // own bytes are deformed by the lattice alone: weights go the evaluated-geometry way
-  return model.objects.length === 1 && model.ref.kind === 'file' && model.subdivision === 0 && !model.weights?.bindOptions()
+  // own bytes are deformed by the lattice alone: weights and lattice stacks go the evaluated-geometry way
+  return model.objects.length === 1 && model.ref.kind === 'file' && model.subdivision === 0 && !model.weights?.bindOptions() && !model.stacked
     && meshFormatFamily(meshFormatOf(model.ref.name)) === meshFormatFamily(format);
 }
 

@@ -37,6 +37,8 @@ export interface SceneModel {
   deformer: ObjectDeformer;
   /** Per-vertex weights (imported or painted) the deformer binds with; absent: every vertex moves fully. */
   weights?: ModelWeights;
+  /** The deformer binds objects to lattice stacks (scene/latticeStack.ts): exports write its evaluated geometry. */
+  stacked?: boolean;
 }
 
 export function disposeSceneModel(model: SceneModel): void {

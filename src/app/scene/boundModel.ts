@@ -93,7 +93,9 @@ export class BoundModel {
 
   /** Each mesh's stack as bind hints (over `base`), on a backend that reads them; undefined in the one-lattice case. */
   private stackHints(model: SceneModel, base?: readonly (BindHints | undefined)[]): readonly (BindHints | undefined)[] | undefined {
-    return model.deformer.backend instanceof StackBackend ? this.lattices.hints(model, base) ?? base : base;
+    const stacks = model.deformer.backend instanceof StackBackend ? this.lattices.hints(model, base) : undefined;
+    model.stacked = stacks !== undefined;
+    return stacks ?? base;
   }
 
   /** Binds the model to `lattice` (another structure, or a new deformer after subdivision) and evaluates. */

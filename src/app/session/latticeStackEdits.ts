@@ -42,7 +42,9 @@ export class LatticeStackEdits {
       h.loader.installLattice(lattice, false);
       h.timeline.adoptText(undefined);
       h.commit('Add lattice');
-      this.events.emit('status', `Added ${this.nameOf(id)} (active), bound to ${chosen.length} object${chosen.length === 1 ? '' : 's'}`);
+      const cpu = h.bound.model?.deformer.inShader === false ? '; several lattices: the scene deforms on the CPU' : '';
+      // the CPU fallback is a warning: it holds the line longer than plain news
+      this.events.emit(cpu ? 'warning' : 'status', `Added ${this.nameOf(id)} (active), bound to ${chosen.length} object${chosen.length === 1 ? '' : 's'}${cpu}`);
     });
   }
 

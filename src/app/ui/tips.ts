@@ -4,7 +4,7 @@ import { keyText } from '../keyboard/keyNames.js';
 export const TIPS = {
   model: 'The model on screen. Imported files stay in this list (also after a reload) until you remove them.',
   addToScene: 'On: Import, a dropped file and a model picked here go into the scene beside its objects (all bound to the lattice). Off: they replace the scene. Hold Shift while dropping to add.',
-  objectsNote: 'Every object is bound to the lattice. Click a name to select it (Ctrl/Shift+click for more): Re-fit fits the selected objects.',
+  objectsNote: 'Every object is bound to the lattice; with several lattices each shows its stack (applied top to bottom: ↑ ↓ reorder, × unbinds, + adds). Click a name to select it (Ctrl/Shift+click for more): Re-fit and Add lattice fit the selected objects.',
   objectFormat: 'The file format Export selected writes (the toolbar\'s Export writes the whole scene)',
   exportSelected: 'Export each selected object alone, deformed, in the chosen format (an imported file in its own format keeps everything but the coordinates)',
   import: 'Import an OBJ, STL, PLY, glTF or GLB file (or drop one on the page)',
