@@ -51,6 +51,7 @@ describe('several lattices and the modifier stack', () => {
     await hook(page, 'addObjects', 'sphere', 1);
     await expect.poll(async () => (await stacks(page)).objects.length, { timeout: STEP_TIMEOUT }).toBe(2);
     await hook(page, 'refitScene'); // lattice 1 around both
+    const backend = await hook(page, 'backend'); // the GPU where the page's WebGL runs it
     // the one-lattice case: no lattice stack shown, one lattice listed
     expect(await page.locator('.lw-stack').count()).toBe(0);
     await expect.poll(() => page.locator('.lw-lattice-list li').count(), { timeout: STEP_TIMEOUT }).toBe(1);
@@ -117,5 +118,12 @@ describe('several lattices and the modifier stack', () => {
     await expect.poll(async () => (await stacks(page)).lattices[0]!.json, { timeout: STEP_TIMEOUT }).toBe(before1);
     expect(stackError(await stacks(page))).toBeLessThan(TOL);
     await screenshot(page, 'lattice-stack-reloaded');
+
+    // deleting lattice 2: the stacks drop it, the scene is the one-lattice case again (its backend back)
+    await page.getByRole('button', { name: 'Delete Lattice 2', exact: true }).click();
+    await expect.poll(async () => (await stacks(page)).objects.map((o) => o.stack), { timeout: STEP_TIMEOUT }).toEqual([['L1'], ['L1']]);
+    expect(stackError(await stacks(page))).toBeLessThan(TOL);
+    expect(await hook(page, 'backend')).toBe(backend);
+    expect(await page.locator('.lw-stack').count()).toBe(0);
   }));
 });

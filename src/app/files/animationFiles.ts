@@ -58,6 +58,11 @@ export class AnimationFiles {
       this.events.emit('status', 'No animation yet: set keys (K) first; Export GLB in the File folder writes the current pose');
       return;
     }
+    if (model.stacked) {
+      // the morph targets bake the one animated lattice over every object: a stack would be written wrong
+      this.events.emit('error', 'Export GLB (animated): the scene has several lattices; only a one-lattice scene is baked (Export GLB writes the current pose)');
+      return;
+    }
     const name = `${modelLabel(model.ref)}-animated.glb`;
     const box = showProgressBox({ id: 'export-progress', label: `Exporting ${name}`, barLabel: 'Export progress', cancelTitle: 'Stop the export: nothing is downloaded' });
     box.update(`Exporting ${name}: baking ${a.keys.length} key${a.keys.length === 1 ? '' : 's'}…`, null);
