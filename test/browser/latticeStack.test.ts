@@ -51,7 +51,8 @@ describe('several lattices and the modifier stack', () => {
     await hook(page, 'addObjects', 'sphere', 1);
     await expect.poll(async () => (await stacks(page)).objects.length, { timeout: STEP_TIMEOUT }).toBe(2);
     await hook(page, 'refitScene'); // lattice 1 around both
-    const backend = await hook(page, 'backend'); // the GPU where the page's WebGL runs it
+    const backend = await hook(page, 'backend');
+    expect(backend, 'the default backend: one lattice deforms in the shader').toBe('gpu');
     // the one-lattice case: no lattice stack shown, one lattice listed
     expect(await page.locator('.lw-stack').count()).toBe(0);
     await expect.poll(() => page.locator('.lw-lattice-list li').count(), { timeout: STEP_TIMEOUT }).toBe(1);

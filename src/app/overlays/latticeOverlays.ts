@@ -43,7 +43,8 @@ export class LatticeOverlays {
       rest: () => host.model()?.deformer.restPositionsInRoot() ?? null,
       deformed: () => host.model()?.deformer.deformedPositionsInRoot() ?? null,
     });
-    scene.add(this.lattice, this.evalPoints, this.influence, this.shell, this.others);
+    scene.add(this.lattice, this.evalPoints, this.influence, this.shell);
+    this.lattice.add(this.others); // under the active one: the view style's lattice switch hides them too
     this.shell.onHidden = () => events.emit('renderRequested');
     events.on('deformed', ({ lattice, result }) => {
       if (result && result.changed !== 0) {
@@ -53,6 +54,7 @@ export class LatticeOverlays {
       }
       this.follow(lattice);
       if (host.others) this.others.update(host.others());
+      this.others.visible = this.lattice.lines.visible; // "lattice lines" off hides the other lattices' too
       events.emit('renderRequested');
     });
   }
