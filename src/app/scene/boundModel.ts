@@ -79,7 +79,7 @@ export class BoundModel {
 
   /** Binds again when the lattices or stacks changed since the last bind (a document shown, a stack edit). */
   restack(): void {
-    if (this.current && this.scenemodel && this.signature() !== this.boundSignature) this.rebind(this.current);
+    if (this.current && this.scenemodel && this.lattices.signature(this.scenemodel.objects.map((o) => o.id)) !== this.boundSignature) this.rebind(this.current);
   }
 
   /** Whether some object is bound to something other than the active lattice alone (the CPU deforms then). */
@@ -87,8 +87,11 @@ export class BoundModel {
     return !!this.scenemodel && !this.lattices.single(this.scenemodel.objects.map((o) => o.id));
   }
 
+  /** The signature the deformer is bound to now: none while stacks wait for a backend that reads them (the next restack tries again). */
   private signature(): string {
-    return this.lattices.signature(this.scenemodel?.objects.map((o) => o.id) ?? []);
+    const model = this.scenemodel;
+    if (model && this.stacked && !model.stacked) return '';
+    return this.lattices.signature(model?.objects.map((o) => o.id) ?? []);
   }
 
   /** Each mesh's stack as bind hints (over `base`), on a backend that reads them; undefined in the one-lattice case. */
