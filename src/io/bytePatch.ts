@@ -1,12 +1,13 @@
 // patchNumberSpans (textPatch.ts) over bytes instead of a string, for files too big for one
 // JavaScript string (V8 caps strings near 512 MB): the result is built as one byte array.
+import { FLOAT64_TEXT_MAX } from './float64Bytes.js';
 import { nextChangedSet, type NumberSpans } from './textPatch.js';
 
 /** Gaps between numbers shorter than this are copied byte by byte (a subarray per gap costs more). */
 const SHORT_GAP = 64;
 
-/** The longest text formatFloat64 / formatPlyScalar give ("-2.2250738585072014e-308"). */
-const LONGEST_NUMBER = 24;
+/** The longest text formatFloat64 / formatPlyScalar give ("-0.0000012345678901234567"), the room a `write` gets. */
+const LONGEST_NUMBER = FLOAT64_TEXT_MAX;
 
 /**
  * `bytes` with every changed value's span replaced by its formatted text (ASCII), every other
@@ -33,17 +34,21 @@ export function patchNumberSpanBytes(bytes: Uint8Array, allSets: readonly Number
     const pick = nextChangedSet(sets, cursor);
     if (pick < 0) break;
     const set = sets[pick], i = cursor[pick]++;
-    const text = set.format(set.values[i], i);
+    const write = set.write;
+    const text = write ? '' : set.format(set.values[i], i);
     const start = set.starts[i];
-    const target = reserve(start - copied + text.length);
+    const target = reserve(start - copied + (write ? LONGEST_NUMBER : text.length));
     if (start - copied < SHORT_GAP) {
       for (let b = copied; b < start; b++) target[at++] = bytes[b];
     } else {
       target.set(bytes.subarray(copied, start), at);
       at += start - copied;
     }
-    for (let c = 0; c < text.length; c++) target[at + c] = text.charCodeAt(c);
-    at += text.length;
+    if (write) at = write(set.values[i], i, target, at);
+    else {
+      for (let c = 0; c < text.length; c++) target[at + c] = text.charCodeAt(c);
+      at += text.length;
+    }
     copied = set.ends[i];
   }
   if (!out) return bytes;

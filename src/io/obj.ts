@@ -5,6 +5,7 @@ import type { MeshDocument, NormalRefs } from './meshDocument.js';
 import { coordinateProblem, formatFloat64 } from './numberText.js';
 import { bytesToLatin1 } from './latin1.js';
 import { patchNumberSpanBytes } from './bytePatch.js';
+import { Float64Writer } from './float64Bytes.js';
 import { TokenScanner } from './tokenScanner.js';
 
 const SLASH = 0x2f;
@@ -36,9 +37,10 @@ export class ObjDocument implements MeshDocument {
 
   /** The file's bytes with the current positions and normals; works past the string size limit. */
   encode(): Uint8Array {
+    const writer = new Float64Writer(), write = (x: number, _: number, out: Uint8Array, at: number): number => writer.write(x, out, at);
     return patchNumberSpanBytes(this.bytes, [
-      { ...this.positionSpans, values: this.positions, rest: this.restPositions, format: formatFloat64 },
-      { ...this.normalSpans, values: this.normals ?? this.restNormals, rest: this.restNormals, format: formatFloat64 },
+      { ...this.positionSpans, values: this.positions, rest: this.restPositions, format: formatFloat64, write },
+      { ...this.normalSpans, values: this.normals ?? this.restNormals, rest: this.restNormals, format: formatFloat64, write },
     ]);
   }
 }

@@ -4,6 +4,7 @@ import { MeshFormatError } from './formatError.js';
 import { FloatList, OffsetList } from './growableArrays.js';
 import { bytesToLatin1 } from './latin1.js';
 import { patchNumberSpanBytes } from './bytePatch.js';
+import { Float64Writer } from './float64Bytes.js';
 import type { EncodableMeshDocument } from './meshDocument.js';
 import { coordinateProblem, formatFloat64 } from './numberText.js';
 import { TokenScanner } from './tokenScanner.js';
@@ -48,7 +49,8 @@ export class AsciiStlDocument implements EncodableMeshDocument {
       if (moved) triangleNormal(this.positions, t * 3, values, t * 12);
       else for (let c = 0; c < 3; c++) values[t * 12 + c] = rest[t * 12 + c];
     }
-    return patchNumberSpanBytes(this.bytes, [{ starts: this.starts, ends: this.ends, values, rest, format: formatFloat64 }]);
+    const writer = new Float64Writer();
+    return patchNumberSpanBytes(this.bytes, [{ starts: this.starts, ends: this.ends, values, rest, format: formatFloat64, write: (x, _, out, at) => writer.write(x, out, at) }]);
   }
 }
 

@@ -34,6 +34,11 @@ export interface NumberSpans {
   readonly values: ArrayLike<number>;
   readonly rest: ArrayLike<number>;
   readonly format: (value: number, index: number) => string;
+  /**
+   * format's characters written straight into out[at..] (room for FLOAT64_TEXT_MAX bytes), returning the index
+   * after them: patchNumberSpanBytes uses it where given, so no string is built per number.
+   */
+  readonly write?: (value: number, index: number, out: Uint8Array, at: number) => number;
 }
 
 /**

@@ -6,6 +6,7 @@ import { MeshFormatError } from './formatError.js';
 import { FloatList, OffsetList } from './growableArrays.js';
 import { bytesToLatin1 } from './latin1.js';
 import { patchNumberSpanBytes } from './bytePatch.js';
+import { Float64Writer } from './float64Bytes.js';
 import type { MeshDocument } from './meshDocument.js';
 import { coordinateProblem, formatFloat64 } from './numberText.js';
 import { TokenScanner } from './tokenScanner.js';
@@ -33,9 +34,11 @@ export class XyzDocument implements MeshDocument {
 
   /** The file's bytes with the current positions; works past the string size limit. */
   encode(): Uint8Array {
-    return patchNumberSpanBytes(this.bytes, [
-      { starts: this.starts, ends: this.ends, values: this.positions, rest: this.restPositions, format: formatFloat64 },
-    ]);
+    const writer = new Float64Writer();
+    return patchNumberSpanBytes(this.bytes, [{
+      starts: this.starts, ends: this.ends, values: this.positions, rest: this.restPositions, format: formatFloat64,
+      write: (x, _, out, at) => writer.write(x, out, at),
+    }]);
   }
 }
 
