@@ -32,12 +32,13 @@ export function formatFloat64(x: number): string {
 /**
  * Shortest text whose float32 rounding is the float32 rounding of x: the first of x's roundings to
  * 1, 2, ... 8 significant digits (toPrecision) that rounds back, else its 9-digit rounding. Those
- * roundings are computed in float64 where that is exact (see float32Text); elsewhere as text.
+ * roundings are computed in float64 where that is exact (see float32Decimal); elsewhere as text.
  */
 export function formatFloat32(x: number): string {
   const f = Math.fround(x);
   if (!Number.isFinite(f) || f === 0) return formatFloat64(f);
-  return float32Text(Math.abs(f), f < 0) ?? formatFloat32ByText(f);
+  const parts = float32Decimal(Math.abs(f));
+  return parts >= 0 ? decimalText(decimalDigits(parts), decimalScale(parts), f < 0) : formatFloat32ByText(f);
 }
 
 /** formatFloat32 by its definition: every toPrecision parsed back. */
@@ -57,23 +58,36 @@ const POWERS_OF_TEN: readonly number[] = Array.from({ length: 23 }, (_, k) => Nu
 /** 2^k for k = −60..60 (index k + 60): exact doubles (2 ** k is a slow call where k varies). */
 const POWERS_OF_TWO: readonly number[] = Array.from({ length: 121 }, (_, i) => 2 ** (i - 60));
 
-/** 2^-50: above the few float64 roundings (2^-53 each, relative) in float32Text. */
+/** 2^-50: above the few float64 roundings (2^-53 each, relative) in float32Decimal. */
 const SLACK = 2 ** -50;
 
 /** Adding and subtracting 1.5·2^52 rounds a double below 2^51 to an integer (ties to even). */
 const ROUND = 1.5 * 2 ** 52;
 
+/** float32Decimal's answer packs n and k into one number (no object per value): n·64 + (k + 32). */
+const SCALE_SLOTS = 64, SCALE_OFFSET = 32;
+
+/** n of a float32Decimal answer (a whole number of at most 9 digits). */
+export function decimalDigits(parts: number): number {
+  return Math.floor(parts / SCALE_SLOTS);
+}
+
+/** k of a float32Decimal answer: the value is n·10^-k. */
+export function decimalScale(parts: number): number {
+  return parts - decimalDigits(parts) * SCALE_SLOTS - SCALE_OFFSET;
+}
+
 /**
- * formatFloat32ByText's answer for a float32 magnitude a in 1e-14..1e15 (negated), or undefined
- * where this float64 arithmetic cannot be sure of it. Number(a.toPrecision(d)) is the
+ * formatFloat32ByText's answer for a float32 magnitude a in 1e-14..1e15 as n·10^-k, packed (see
+ * decimalDigits, decimalScale), or -1 where this float64 arithmetic cannot be sure of it. Number(a.toPrecision(d)) is the
  * integer n nearest a·10^k (k = d − 1 − a's decimal exponent; ties up), scaled back: n / 10^k is one
  * correctly rounded division of exact doubles, as the parse of the text is. a·10^k itself is rounded
  * once, so n is certain unless its fraction is within that rounding of one half. A digit count whose
  * nearest decimal is farther from a than half a float32 step cannot round back and is skipped.
  */
-function float32Text(a: number, negative: boolean): string | undefined {
+export function float32Decimal(a: number): number {
   const e10 = decimalExponent(a);
-  if (e10 === undefined) return undefined;
+  if (e10 === undefined) return -1;
   const halfStep = POWERS_OF_TWO[binaryExponent(a) - 24 + 60]; // half of float32's spacing above a (a normal float32)
   for (let digits = 1; digits <= 9; digits++) {
     const k = digits - 1 - e10, p = POWERS_OF_TEN[Math.abs(k)];
@@ -81,11 +95,11 @@ function float32Text(a: number, negative: boolean): string | undefined {
     // ties to even, not up as toPrecision: the same n wherever it is certain (near-ties are refused below)
     const n = (scaled + ROUND) - ROUND, off = Math.abs(scaled - n), slack = (scaled + bound) * SLACK;
     if (digits < 9 && off > bound + slack) continue; // farther than half a step: cannot round back
-    if (Math.abs(off - 0.5) <= slack) return undefined; // a near-tie: which way toPrecision goes is not certain here
+    if (Math.abs(off - 0.5) <= slack) return -1; // a near-tie: which way toPrecision goes is not certain here
     const candidate = k >= 0 ? n / p : n * p;
-    if (digits === 9 || Math.fround(candidate) === a) return decimalText(n, k, negative);
+    if (digits === 9 || Math.fround(candidate) === a) return n * SCALE_SLOTS + k + SCALE_OFFSET;
   }
-  return undefined; // not reached: digits 9 returns
+  return -1; // not reached: digits 9 returns
 }
 
 /**
@@ -94,7 +108,7 @@ function float32Text(a: number, negative: boolean): string | undefined {
  * further apart than a double's spacing), so its shortest text is those digits, placed as
  * Number::toString places them (ECMA-262: plain from 1e-6 to 1e21, exponent form outside).
  */
-function decimalText(n: number, k: number, negative: boolean): string {
+export function decimalText(n: number, k: number, negative: boolean): string {
   let digits = String(n);
   const point = digits.length - k; // value = 0.digits × 10^point
   let end = digits.length;
@@ -110,7 +124,7 @@ function decimalText(n: number, k: number, negative: boolean): string {
 
 /**
  * The decimal exponent e of a (a = m·10^e, 1 ≤ m < 10), or undefined outside 1e-14..1e15 (the
- * powers of ten float32Text uses must be exact: 10^0..10^22) or with m within about 1e-9 of 1 or 10.
+ * powers of ten float32Decimal uses must be exact: 10^0..10^22) or with m within about 1e-9 of 1 or 10.
  */
 function decimalExponent(a: number): number | undefined {
   if (!(a >= 1e-14 && a < 1e15)) return undefined;

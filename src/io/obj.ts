@@ -113,6 +113,8 @@ function readFaceNormals(
   cornerNormal: IntList, cornerVertex: IntList, cornerLine: IntList,
 ): void {
   const text = scanner.bytes;
+  // `f 1 2 3` (no normals): nothing to read, and the line is passed over in one loop
+  if (!scanner.restOfLineHas(SLASH)) return;
   while (scanner.nextInLine()) {
     // Searched within the token only: an unbounded indexOf runs to the next '/' in the file,
     // which for `f 1 2 3` files is the end: quadratic in the file size.

@@ -1,6 +1,8 @@
 // PLY (ascii, binary_little_endian, binary_big_endian): x y z (and nx ny nz) are rewritten in
 // place in their own property type; header, other properties and other elements are kept.
 import { patchNumberSpanBytes } from './bytePatch.js';
+import { writeFloat32 } from './float32Bytes.js';
+import { Float64Writer } from './float64Bytes.js';
 import { MeshFormatError } from './formatError.js';
 import type { EncodableMeshDocument } from './meshDocument.js';
 import { readPlyAsciiBody } from './plyAsciiBody.js';
@@ -85,12 +87,22 @@ export class PlyDocument implements EncodableMeshDocument {
       rest[k] = c < n3 ? this.restPositions[c] : this.restNormals![c - n3];
     }
     // on the bytes, not a string: an ASCII PLY may be larger than a JavaScript string can be
+    const slotOf = (k: number): number => {
+      const c = storage.valueIndex[k];
+      return c < n3 ? c % 3 : 3 + (c % 3);
+    };
+    const writer = new Float64Writer();
     return patchNumberSpanBytes(this.bytes, [{
       starts: storage.starts, ends: storage.ends, values, rest,
-      format: (value, k) => {
-        const c = storage.valueIndex[k];
-        const slot = c < n3 ? c % 3 : 3 + (c % 3);
-        return formatPlyScalar(value, this.layout.slotType[slot]);
+      format: (value, k) => formatPlyScalar(value, this.layout.slotType[slotOf(k)]),
+      // floats without a string per number; integer properties through their text
+      write: (value, k, out, at) => {
+        const type = this.layout.slotType[slotOf(k)];
+        if (type === 'float32') return writeFloat32(value, out, at);
+        if (type === 'float64') return writer.write(value, out, at);
+        const text = formatPlyScalar(value, type);
+        for (let c = 0; c < text.length; c++) out[at + c] = text.charCodeAt(c);
+        return at + text.length;
       },
     }]);
   }

@@ -71,6 +71,20 @@ export class TokenScanner {
     return true;
   }
 
+  /**
+   * Whether `byte` occurs between the cursor and the end of its line (comments included), without
+   * moving: lets a reader pass over a line it has nothing to read from in one loop over its bytes.
+   */
+  restOfLineHas(byte: number): boolean {
+    const text = this.bytes;
+    for (let p = this.pos; p < text.length; p++) {
+      const c = text[p];
+      if (c === byte) return true;
+      if (c === LF) return false;
+    }
+    return false;
+  }
+
   /** Moves past the end of the current line; false when there is no next line. */
   skipLine(): boolean {
     const i = this.bytes.indexOf(LF, this.pos);
