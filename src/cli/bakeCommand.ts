@@ -2,7 +2,9 @@
 // ffd bake --animation A.json IN --frames N --out 'f_%04d.obj'  a frame sequence in IN's format
 import { InvalidArgumentError, type Command } from 'commander';
 import { statSync, type Stats } from 'node:fs';
-import { animationRange, parseAnimation, poseAt, type LatticeAnimation } from '../core/index.js';
+import { animationRange, type LatticeAnimation } from '../core/animation/animation.js';
+import { parseAnimation } from '../core/animation/animationJson.js';
+import { poseAt } from '../core/animation/poseAt.js';
 import type { GltfMeshDocument } from '../io/gltf.js';
 import { isGltfFormat, meshFormatFamily } from '../io/meshFormat.js';
 import { checkMorphAnimation } from '../io/morphAnimation.js';

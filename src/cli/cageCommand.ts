@@ -1,6 +1,7 @@
 // ffd cage IN --out cage.obj|cage.json [--kind box] [--resolution N] [--offset D]: a starting cage
 // that encloses every vertex of the model (a subdivided box).
-import { boxCage, stringifyCage } from '../core/index.js';
+import { boxCage } from '../core/cage/boxCage.js';
+import { stringifyCage } from '../core/cage/cageJson.js';
 import { writeObjCage } from '../io/objCage.js';
 import { blamingFile, writeOutputFile } from './cliFiles.js';
 import type { CliOutput } from './cliOutput.js';

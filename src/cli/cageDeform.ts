@@ -3,7 +3,10 @@
 // (latticework/node's ParallelCageEvaluator on worker threads). What the cage leaves where it was
 // keeps its exact value, and an unmoved cage leaves the file as it was.
 // Normals are not turned yet (the coordinates' Jacobian is not computed): they are kept, with a warning.
-import { CageBinding, FfdError, type Cage, type CageCoordinates, type CageDocument } from '../core/index.js';
+import { CageBinding, type CageCoordinates } from '../core/cage/cageBinding.js';
+import { FfdError } from '../core/errors.js';
+import { type Cage } from '../core/cage/cage.js';
+import { type CageDocument } from '../core/cage/cageJson.js';
 import type { MeshDocument } from '../io/meshDocument.js';
 
 /** out = points deformed by the cage posed at `posed`, as CageBinding.bind(cage, points, kind, posed, out) writes it. */

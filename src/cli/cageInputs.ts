@@ -1,6 +1,8 @@
 // ffd deform's cage options: --cage C.json (latticework/cage: rest and posed), or --cage REST.obj
 // --cage-deformed POSED.obj (same topology), with --coordinates mvc|green.
-import { cageFromPair, parseCage, validateCage, type CageCoordinates, type CageDocument } from '../core/index.js';
+import { cageFromPair, parseCage, type CageDocument } from '../core/cage/cageJson.js';
+import { validateCage } from '../core/cage/cage.js';
+import { type CageCoordinates } from '../core/cage/cageBinding.js';
 import { readObjCage } from '../io/objCage.js';
 import { blamingFile, readInputFile } from './cliFiles.js';
 import { UsageError } from './cliErrors.js';

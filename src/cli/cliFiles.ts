@@ -1,5 +1,5 @@
 // File access for the commands: fs and format failures become InputError naming the file.
-import { FfdError } from '../core/index.js';
+import { FfdError } from '../core/errors.js';
 import { outputTarget, writeFileAtomic } from './atomicWrite.js';
 import type { OutputBatch } from './outputBatch.js';
 import { readWholeFile } from './chunkedRead.js';

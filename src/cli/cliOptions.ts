@@ -1,7 +1,7 @@
 // Parsers for option values; they throw commander's InvalidArgumentError so bad values are usage
 // errors (exit 2) with commander's "option '--x <v>' argument 'y' is invalid." prefix.
 import { InvalidArgumentError } from 'commander';
-import { BASIS_KINDS, MAX_COUNT, MIN_COUNT, type BasisKind, type Vec3 } from '../core/index.js';
+import { BASIS_KINDS, MAX_COUNT, MIN_COUNT, type BasisKind, type Vec3 } from '../core/types.js';
 
 /** `n` (all three axes) or `nx,ny,nz`, each an integer MIN_COUNT..MAX_COUNT. */
 export function parseCounts(text: string): Vec3 {

@@ -1,6 +1,7 @@
 // Inputs and outputs several commands share: a mesh path's format and a lattice file (latticework JSON,
 // or PyGeM's .prm by its extension), read or written.
-import { parseLatticeFile, stringifyLatticeFile, type Lattice } from '../core/index.js';
+import { parseLatticeFile, stringifyLatticeFile } from '../core/latticeFile.js';
+import { type Lattice } from '../core/lattice.js';
 import { meshFormatOf, type MeshFormat } from '../io/meshFormat.js';
 import { blamingFile, readInputFile, writeOutputFile } from './cliFiles.js';
 import { UsageError } from './cliErrors.js';

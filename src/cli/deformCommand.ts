@@ -10,12 +10,13 @@ import { blamingFile } from './cliFiles.js';
 import { commandFiles } from './commandFiles.js';
 import { formatOfArgument, readLattice } from './commandInputs.js';
 import { loadMesh, type LoadedMesh } from './meshFiles.js';
-import { FfdError, type Lattice } from '../core/index.js';
+import { FfdError } from '../core/errors.js';
+import { type Lattice } from '../core/lattice.js';
 import { weightsOf, type WeightOptions } from './weightsOptions.js';
 import { deformIntoFolder } from './deformOutDir.js';
 import { MeshDeformer } from './meshDeformer.js';
 import { readCageOptions, type CageOptions } from './cageInputs.js';
-import type { CageDocument } from '../core/index.js';
+import type { CageDocument } from '../core/cage/cageJson.js';
 
 export interface DeformOptions extends WeightOptions, CageOptions {
   /** The lattice file; exactly one of it and --cage. */

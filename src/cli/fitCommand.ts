@@ -1,5 +1,6 @@
 // ffd fit IN --counts 4,4,4 [--basis ...] [--outside keep|extend|falloff --falloff D [--falloff-curve smooth|linear]] [--padding 0.05] [--oriented] [--shape box|cylinder|sphere] --out L.json|L.prm
-import { fitLattice, type BasisKind, type OutsideMode, type Vec3 } from '../core/index.js';
+import { fitLattice } from '../core/fit.js';
+import { type BasisKind, type OutsideMode, type Vec3 } from '../core/types.js';
 import { blamingFile } from './cliFiles.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';

@@ -5,7 +5,7 @@
 import type { Document, NodeIO } from '@gltf-transform/core';
 import { readFile, realpath } from 'node:fs/promises';
 import { dirname, join, sep } from 'node:path';
-import { FfdError } from '../core/index.js';
+import { FfdError } from '../core/errors.js';
 import { MeshFormatError } from '../io/formatError.js';
 import {
   checkDeclaredSizes, checkDecodableExtensions, externalResources, GLB_BIN_RESOURCE, parseGltfContainer, type GltfJson,

@@ -2,7 +2,7 @@
 // 0 success, 1 bad input (unreadable or malformed file), 2 bad usage.
 import { CommanderError } from 'commander';
 import { readFileSync } from 'node:fs';
-import { FfdError } from '../core/index.js';
+import { FfdError } from '../core/errors.js';
 import { InputError, UsageError } from './cliErrors.js';
 import { processOutput, type CliOutput } from './cliOutput.js';
 import { withCommandFiles } from './commandFiles.js';

@@ -1,7 +1,10 @@
 // ffd match --lattice L.json --pairs pairs.txt [--preserve-volume MESH] [--damping λ] --out L2.json
 // Landmark morphing: the lattice that moves each source point to its target (minimum-norm change of
 // the control points, Hsu et al. 1992), pins held; prints the residual.
-import { DirectManipulation, FfdError, VolumeKeeper, type Lattice } from '../core/index.js';
+import { DirectManipulation } from '../core/solve/directManipulation.js';
+import { FfdError } from '../core/errors.js';
+import { VolumeKeeper } from '../core/solve/volumeKeeper.js';
+import { type Lattice } from '../core/lattice.js';
 import { blamingFile, readInputFile } from './cliFiles.js';
 import { InputError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';

@@ -2,7 +2,9 @@
 // pool of worker threads started on first need and kept for the run's other inputs (--out-dir), each
 // count its own pool. If the workers fail (the document is then untouched), that input and every
 // later one are evaluated on one thread, with one warning.
-import type { BindWeights, CageDocument, Lattice } from '../core/index.js';
+import type { BindWeights } from '../core/evaluate/pointScale.js';
+import type { CageDocument } from '../core/cage/cageJson.js';
+import type { Lattice } from '../core/lattice.js';
 import { deformMesh, deformMeshWith } from '../io/deformMesh.js';
 import type { MeshDocument } from '../io/meshDocument.js';
 import type { ParallelCageEvaluator } from '../node/ParallelCageEvaluator.js';

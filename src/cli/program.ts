@@ -1,7 +1,8 @@
 // The commander program: options and help text for each command; the work is in *Command.ts,
 // loaded when its command runs (fit, resample and match are not loaded by `ffd deform`).
 import { Command, Option } from 'commander';
-import { BASIS_KINDS, MAX_BOX_RESOLUTION, MAX_COUNT, MIN_COUNT } from '../core/index.js';
+import { BASIS_KINDS, MAX_COUNT, MIN_COUNT } from '../core/types.js';
+import { MAX_BOX_RESOLUTION } from '../core/cage/boxCage.js';
 import { MESH_EXTENSIONS } from '../io/meshFormat.js';
 import { defineBakeCommand } from './bakeCommand.js';
 import { parseBasis, parseCounts, parseDamping, parsePadding } from './cliOptions.js';

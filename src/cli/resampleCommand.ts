@@ -1,5 +1,6 @@
 // ffd resample --lattice L.json --counts 6,6,6 [--basis ...] --out L2.json
-import { resampleLattice, type BasisKind, type Vec3 } from '../core/index.js';
+import { resampleLattice } from '../core/resample.js';
+import { type BasisKind, type Vec3 } from '../core/types.js';
 import { blamingFile } from './cliFiles.js';
 import { commandFiles } from './commandFiles.js';
 import { checkLatticeOut, readLattice, writeLattice } from './commandInputs.js';

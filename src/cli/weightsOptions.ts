@@ -1,6 +1,7 @@
 // ffd deform's weight options: --weights NAME (a glTF attribute / PLY property), --weights-file F
 // (a sidecar, one number per vertex), --strength S, --invert-weights; and --falloff D.
-import { FfdError, type BindWeights } from '../core/index.js';
+import { FfdError } from '../core/errors.js';
+import { type BindWeights } from '../core/evaluate/pointScale.js';
 import type { MeshDocument } from '../io/meshDocument.js';
 import { parseWeightsText } from '../io/weightsText.js';
 import { blamingFile, readInputFile } from './cliFiles.js';

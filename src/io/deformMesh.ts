@@ -1,7 +1,10 @@
 // Deforms a parsed mesh document in place with a lattice: positions, then the normals that follow
 // the deformation (exactly, with the lattice Jacobian at the vertex they sit at). What the lattice
 // leaves where it was keeps its exact value, so an unchanged file is written back byte for byte.
-import { FfdBinding, type BindWeights, type DeformTarget, type Lattice } from '../core/index.js';
+import { FfdBinding } from '../core/binding.js';
+import { type BindWeights } from '../core/evaluate/pointScale.js';
+import { type DeformTarget } from '../core/deformTarget.js';
+import { type Lattice } from '../core/lattice.js';
 import { deformIndexedNormals, deformVertexNormals } from './deformNormals.js';
 import { checkFinitePositions, checkLocalCoordinates, rangeScale, scaledLattice } from './deformRange.js';
 import type { MeshDocument, NormalRefs } from './meshDocument.js';

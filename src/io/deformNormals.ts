@@ -1,6 +1,9 @@
 // Normals that follow a deformation: n' ∝ cof(J)·n, scaled back to the length n had. A normal the
 // deformation does not turn keeps its exact value (the writers then keep its bytes or text).
-import { FfdBinding, FfdError, type BindWeights, type Lattice } from '../core/index.js';
+import { FfdBinding } from '../core/binding.js';
+import { FfdError } from '../core/errors.js';
+import { type BindWeights } from '../core/evaluate/pointScale.js';
+import { type Lattice } from '../core/lattice.js';
 import { weightScale } from '../core/evaluate/pointScale.js';
 import type { NormalRefs } from './meshDocument.js';
 

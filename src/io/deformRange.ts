@@ -2,7 +2,9 @@
 // the differences the evaluation takes (P − P⁰, X − X0), not in the answer: the FFD commutes with
 // a uniform scale, so such inputs are evaluated scaled down by a power of two (exact) and the result
 // scaled back. What still overflows is refused with a message naming it, never written as NaN/Inf.
-import { FfdError, Lattice, type Frame } from '../core/index.js';
+import { FfdError } from '../core/errors.js';
+import { Lattice } from '../core/lattice.js';
+import { type Frame } from '../core/frame.js';
 
 /**
  * Inputs up to 2^HEADROOM_EXPONENT in magnitude are evaluated as they are: a difference of two of

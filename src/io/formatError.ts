@@ -1,4 +1,4 @@
-import { FfdError } from '../core/index.js';
+import { FfdError } from '../core/errors.js';
 
 /**
  * A mesh file that cannot be read. An FfdError, so callers catch one class for every bad input;

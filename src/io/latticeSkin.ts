@@ -9,7 +9,12 @@
 // leaves alone are bound to a static root joint. Each mesh must be shown by exactly one node.
 import type { Accessor, Document, Node } from '@gltf-transform/core';
 import { FieldEvaluator } from '../core/fieldEvaluator.js';
-import { AxisBasis, FfdError, keyTangent, validateAnimation, worldToLocal, type LatticeAnimation, type Vec3 } from '../core/index.js';
+import { AxisBasis } from '../core/basis.js';
+import { FfdError } from '../core/errors.js';
+import { keyTangent } from '../core/animation/keyWeights.js';
+import { validateAnimation, type LatticeAnimation } from '../core/animation/animation.js';
+import { worldToLocal } from '../core/frame.js';
+import { type Vec3 } from '../core/types.js';
 import { gltfKeyTimes } from './morphAnimation.js';
 
 export interface LatticeSkinOptions {

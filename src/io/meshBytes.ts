@@ -3,7 +3,8 @@
 // carry its buffers as data: URIs (the CLI reads referenced files through NodeIO instead).
 import { WebIO, type Document, type ILogger, type PlatformIO } from '@gltf-transform/core';
 import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
-import type { BindWeights, Lattice } from '../core/index.js';
+import type { BindWeights } from '../core/evaluate/pointScale.js';
+import type { Lattice } from '../core/lattice.js';
 import { deformMesh } from './deformMesh.js';
 import { MeshFormatError } from './formatError.js';
 import { gltfMeshDocument } from './gltf.js';

@@ -9,7 +9,9 @@
 // so the file holds a few numbers per key. Memory while baking and in the player is still the dense
 // size, which MAX_MORPH_KEYS bounds.
 import type { Animation, Document } from '@gltf-transform/core';
-import { FfdError, keyTangent, validateAnimation, type LatticeAnimation } from '../core/index.js';
+import { FfdError } from '../core/errors.js';
+import { keyTangent } from '../core/animation/keyWeights.js';
+import { validateAnimation, type LatticeAnimation } from '../core/animation/animation.js';
 
 export interface MorphAnimationOptions {
   name?: string;

@@ -1,7 +1,7 @@
 // Bakes a lattice animation into a glTF document: morph targets (morphTargets.ts) and the weights
 // animation that plays them (morphAnimation.ts).
 import type { Document } from '@gltf-transform/core';
-import type { LatticeAnimation } from '../core/index.js';
+import type { LatticeAnimation } from '../core/animation/animation.js';
 import { addMorphAnimation, checkMorphAnimation } from './morphAnimation.js';
 import { addMorphTargets, type MorphTargetOptions, type MorphTargetReport } from './morphTargets.js';
 

@@ -8,7 +8,8 @@
 // `ffd deform` uses (gltfMeshDocument): GltfMeshDocument.apply() takes each key's world result back
 // into the primitives' own coordinates; the difference to the rest accessor is the target.
 import type { Accessor, Document, Primitive } from '@gltf-transform/core';
-import { FfdBinding, keyLattice, keyName, type LatticeAnimation } from '../core/index.js';
+import { FfdBinding } from '../core/binding.js';
+import { keyLattice, keyName, type LatticeAnimation } from '../core/animation/animation.js';
 import { MeshFormatError } from './formatError.js';
 import { gltfMeshDocument } from './gltf.js';
 import { checkMorphAnimation } from './morphAnimation.js';

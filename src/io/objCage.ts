@@ -5,7 +5,7 @@ import { formatFloat64 } from './numberText.js';
 import { MeshFormatError } from './formatError.js';
 import { parseObj } from './obj.js';
 import { latin1ToBytes } from './latin1.js';
-import { triangulateFaces, type Cage } from '../core/index.js';
+import { triangulateFaces, type Cage } from '../core/cage/cage.js';
 
 /** The vertices and triangles of an OBJ file, unvalidated (validateCage says what is wrong as a cage). */
 export function readObjCage(source: string | Uint8Array): Cage {

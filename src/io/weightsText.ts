@@ -1,6 +1,6 @@
 // The weights sidecar: one number per vertex, one a line, in the mesh's vertex order (for OBJ: one
 // per `v` line, the format having no slot for them). Blank lines and `#` comments are skipped.
-import { FfdError } from '../core/index.js';
+import { FfdError } from '../core/errors.js';
 
 /** Parses a sidecar for `count` vertices; errors name the line and what is wrong. */
 export function parseWeightsText(text: string, count: number): Float64Array {
