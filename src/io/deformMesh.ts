@@ -8,6 +8,7 @@ import { type Lattice } from '../core/lattice.js';
 import { deformIndexedNormals, deformVertexNormals } from './deformNormals.js';
 import { checkFinitePositions, checkLocalCoordinates, rangeScale, scaledLattice } from './deformRange.js';
 import type { MeshDocument, NormalRefs } from './meshDocument.js';
+import { unweld, weldPositions, type Weld } from './weldPositions.js';
 
 /**
  * A full evaluation, as `FfdBinding.bind(lattice, positions, normals).evaluate(lattice, target)`
@@ -25,6 +26,8 @@ interface Plan {
   vertexNormals: Float64Array | undefined;
   /** One per vertex, as given to the binding (the indexed normals take them from their vertex). */
   weights: BindWeights | undefined;
+  /** Where `at` holds each distinct rest position once (an STL without weights), else null. */
+  weld: Weld | null;
 }
 
 /**
@@ -36,8 +39,14 @@ interface Plan {
  * what would still overflow is an FfdError naming the vertex, and the document is left unchanged.
  */
 export function deformMesh(lattice: Lattice, document: MeshDocument, weights?: BindWeights): void {
-  const plan = planOf(lattice, document, weights);
+  deformPlanned(planOf(lattice, document, weights), document);
+}
+
+function deformPlanned(plan: Plan, document: MeshDocument): void {
+  const { weights } = plan;
   const binding = FfdBinding.bind(plan.scaled, plan.at, plan.vertexNormals, weights);
+  // an error names the file's vertex, so it comes from the evaluation of every vertex
+  if (plan.weld && !inRange(plan.scaled, binding.localCoordinates)) { deformPlanned(unwelded(plan, document), document); return; }
   checkLocalCoordinates(plan.scaled, binding.localCoordinates);
   const target = targetOf(plan, (n) => new Float64Array(n));
   binding.evaluate(plan.scaled, target);
@@ -65,10 +74,29 @@ function planOf(lattice: Lattice, document: MeshDocument, weights: BindWeights |
   const rest = document.positions;
   const factor = rangeScale(lattice, rest);
   const scaled = scaledLattice(lattice, factor);
-  const at = factor === 1 ? rest : rest.map((x) => x / factor);
   const { normals, normalRefs } = document;
+  // weights and normals are per vertex, so only bare repeated points are welded
+  const weld = document.repeatsPositions && !weights && !normals ? weldPositions(rest) : null;
+  const points = weld ? weld.unique : rest;
+  const at = factor === 1 ? points : points.map((x) => x / factor);
   const perVertex = normals !== null && (normalRefs === null || isOnePerVertex(normalRefs, normals.length / 3, rest.length / 3));
-  return { factor, scaled, at, vertexNormals: perVertex ? normals : undefined, weights };
+  return { factor, scaled, at, vertexNormals: perVertex ? normals : undefined, weights, weld };
+}
+
+/** The plan with every vertex evaluated on its own. */
+function unwelded(plan: Plan, document: MeshDocument): Plan {
+  const rest = document.positions;
+  return { ...plan, at: plan.factor === 1 ? rest : rest.map((x) => x / plan.factor), weld: null };
+}
+
+/** Whether checkLocalCoordinates passes (without its error, which must name a vertex of the file). */
+function inRange(lattice: Lattice, local: Float64Array): boolean {
+  try {
+    checkLocalCoordinates(lattice, local);
+    return true;
+  } catch {
+    return false;
+  }
 }
 
 function targetOf(plan: Plan, make: (length: number) => Float64Array): { positions: Float64Array; normals?: Float64Array } {
@@ -79,8 +107,9 @@ function targetOf(plan: Plan, make: (length: number) => Float64Array): { positio
 function finish(plan: Plan, document: MeshDocument, target: { positions: Float64Array; normals?: Float64Array }): void {
   const { factor, scaled, at } = plan;
   const rest = document.positions, { normals, normalRefs } = document;
-  const deformed = target.positions;
-  if (factor !== 1) for (let i = 0; i < deformed.length; i++) deformed[i] *= factor;
+  const evaluated = target.positions;
+  if (factor !== 1) for (let i = 0; i < evaluated.length; i++) evaluated[i] *= factor;
+  const deformed = plan.weld ? unweld(plan.weld, evaluated) : evaluated;
   checkFinitePositions(deformed);
 
   let turned: Float64Array | null = null;

@@ -29,6 +29,11 @@ export interface MeshDocument {
    * throws an FfdError naming what is missing. Absent where the format has no such slot (OBJ, STL, XYZ).
    */
   vertexScalar?(name: string): Float64Array;
+  /**
+   * True where the format stores a point once per use (STL: every triangle's corners), so that
+   * deformMesh evaluates each distinct position once (weldPositions.ts).
+   */
+  readonly repeatsPositions?: boolean;
 }
 
 /** A document of a self-contained format that serialises itself to bytes. */

@@ -15,6 +15,7 @@ export class AsciiStlDocument implements EncodableMeshDocument {
   readonly positions: Float64Array;
   readonly normals = null;
   readonly normalRefs = null;
+  readonly repeatsPositions = true;
 
   /** @internal use parseAsciiStl */
   constructor(

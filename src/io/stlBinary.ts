@@ -13,6 +13,7 @@ export class BinaryStlDocument implements EncodableMeshDocument {
   readonly positions: Float64Array;
   readonly normals = null;
   readonly normalRefs = null;
+  readonly repeatsPositions = true;
 
   /** @internal use parseBinaryStl */
   constructor(private readonly bytes: Uint8Array, private readonly restPositions: Float64Array) {
