@@ -67,7 +67,8 @@ try {
   console.log('| start-up | median ms | best ms |\n| --- | ---: | ---: |');
   for (const row of startup) console.log(`| ${row.name} | ${median(row.ms).toFixed(0)} | ${Math.min(...row.ms).toFixed(0)} |`);
 
-  console.log('\n| input | MB | run | median s | best s | × floor |\n| --- | ---: | --- | ---: | ---: | ---: |');
+  // × --threads 1: the default's median over --threads 1's of the same checkout (goal: never above 1)
+  console.log('\n| input | MB | run | median s | best s | × floor | × --threads 1 |\n| --- | ---: | --- | ---: | ---: | ---: | ---: |');
   for (const format of formats) {
     const input = join(dir, `sphere.${format}`);
     const ext = format === 'ascii.ply' ? 'ply' : format;
@@ -90,9 +91,11 @@ try {
     for (const row of rows.slice(3)) if (!(await readFile(row.out!)).equals(one)) throw new Error(`${format}: ${row.name} wrote different bytes`);
     const mb = (await stat(input)).size / 1e6;
     const base = median(rows[0].ms);
-    for (const row of rows) {
-      console.log(`| ${format} | ${mb.toFixed(0)} | ${row.name} | ${(median(row.ms) / 1000).toFixed(2)} | ${(Math.min(...row.ms) / 1000).toFixed(2)} | ${(median(row.ms) / base).toFixed(1)} |`);
-    }
+    rows.forEach((row, r) => {
+      const one = r === 2 ? rows[1] : r === 4 ? rows[3] : undefined;
+      const versusOne = one ? (median(row.ms) / median(one.ms)).toFixed(2) : '';
+      console.log(`| ${format} | ${mb.toFixed(0)} | ${row.name} | ${(median(row.ms) / 1000).toFixed(2)} | ${(Math.min(...row.ms) / 1000).toFixed(2)} | ${(median(row.ms) / base).toFixed(1)} | ${versusOne} |`);
+    });
   }
   console.log(`\nload average after: ${load()}`);
 
