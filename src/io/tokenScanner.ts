@@ -7,6 +7,9 @@
 import { parseCountBytes, parseDecimalBytes } from './decimalBytes.js';
 import { bytesToLatin1, latin1ToBytes } from './latin1.js';
 
+/** Bytes skipLine looks at itself before it asks indexOf. */
+const NEAR_LINE_END = 32;
+
 /** Bytes decoded at a time for token(). */
 const WINDOW = 1 << 16;
 
@@ -87,7 +90,17 @@ export class TokenScanner {
 
   /** Moves past the end of the current line; false when there is no next line. */
   skipLine(): boolean {
-    const i = this.bytes.indexOf(LF, this.pos);
+    // readers call this with the cursor near the end of a short line: a few bytes looked at here
+    // cost less than the native indexOf call, which takes over for long lines
+    const text = this.bytes, near = Math.min(text.length, this.pos + NEAR_LINE_END);
+    for (let p = this.pos; p < near; p++) {
+      if (text[p] === LF) {
+        this.pos = p + 1;
+        this.line++;
+        return true;
+      }
+    }
+    const i = near < text.length ? text.indexOf(LF, near) : -1;
     if (i < 0) {
       this.pos = this.bytes.length;
       return false;

@@ -18,3 +18,25 @@ describe('TokenScanner.restOfLineHas', () => {
     }));
   });
 });
+
+describe('TokenScanner lines', () => {
+  it('gives every token with its line, as splitting the text into lines and words does (long lines and comments included)', () => {
+    const word = fc.string({ unit: fc.constantFrom('a', '1', '.', '-'), minLength: 1, maxLength: 12 });
+    const line = fc.tuple(fc.array(word, { maxLength: 8 }), fc.constantFrom('', ' ', '\t', ' #', ' # a comment past the first 32 bytes of its line', '\r'));
+    fc.assert(fc.property(fc.array(line, { maxLength: 12 }), fc.boolean(), (lines, finalNewline) => {
+      const texts = lines.map(([words, tail]) => words.join(' ') + tail);
+      const source = texts.join('\n') + (finalNewline ? '\n' : '');
+      const expected: [string, number][] = [];
+      texts.forEach((text, i) => {
+        for (const w of text.split(/[ \t\r]+/)) {
+          if (w.startsWith('#')) break;
+          if (w !== '') expected.push([w, i + 1]);
+        }
+      });
+      const scanner = new TokenScanner(source, { hashComments: true });
+      const got: [string, number][] = [];
+      while (scanner.next()) got.push([scanner.token(), scanner.line]);
+      expect(got).toEqual(expected);
+    }));
+  });
+});
