@@ -8,6 +8,7 @@
 //   src/core/wasm/dragKernels.wat    ->  src/core/wasm/dragKernelsBinary.ts    (DRAG_KERNELS_WASM)
 //   src/core/wasm/volumeKernels.wat  ->  src/core/wasm/volumeKernelsBinary.ts  (VOLUME_KERNELS_WASM)
 //   src/core/wasm/mvcKernels.wat     ->  src/core/wasm/mvcKernelsBinary.ts     (MVC_KERNELS_WASM)
+//   src/core/wasm/greenKernels.wat   ->  src/core/wasm/greenKernelsBinary.ts   (GREEN_KERNELS_WASM)
 //
 //   npm run build:wasm                       (all modules)
 //   node scripts/build-wasm.mjs drag         (only those whose .wat name contains an argument)
@@ -27,6 +28,8 @@ export const VOLUME_WAT_PATH = path.join(root, 'src/core/wasm/volumeKernels.wat'
 export const VOLUME_BINARY_TS_PATH = path.join(root, 'src/core/wasm/volumeKernelsBinary.ts');
 export const MVC_WAT_PATH = path.join(root, 'src/core/wasm/mvcKernels.wat');
 export const MVC_BINARY_TS_PATH = path.join(root, 'src/core/wasm/mvcKernelsBinary.ts');
+export const GREEN_WAT_PATH = path.join(root, 'src/core/wasm/greenKernels.wat');
+export const GREEN_BINARY_TS_PATH = path.join(root, 'src/core/wasm/greenKernelsBinary.ts');
 
 /** The modules this script builds: source .wat, generated .ts and the name of its constant. */
 export const MODULES = [
@@ -34,6 +37,7 @@ export const MODULES = [
   { wat: DRAG_WAT_PATH, ts: DRAG_BINARY_TS_PATH, name: 'DRAG_KERNELS_WASM' },
   { wat: VOLUME_WAT_PATH, ts: VOLUME_BINARY_TS_PATH, name: 'VOLUME_KERNELS_WASM' },
   { wat: MVC_WAT_PATH, ts: MVC_BINARY_TS_PATH, name: 'MVC_KERNELS_WASM' },
+  { wat: GREEN_WAT_PATH, ts: GREEN_BINARY_TS_PATH, name: 'GREEN_KERNELS_WASM' },
 ];
 
 /** The .wat compiled to wasm bytes (fixed-width SIMD only, no debug names: deterministic). */
@@ -116,6 +120,11 @@ export function volumeBinaryModuleSource(bytes) {
 /** binaryModuleSource for mvcKernels.wat. */
 export function mvcBinaryModuleSource(bytes) {
   return binaryModuleSource(bytes, MODULES[3]);
+}
+
+/** binaryModuleSource for greenKernels.wat. */
+export function greenBinaryModuleSource(bytes) {
+  return binaryModuleSource(bytes, MODULES[4]);
 }
 
 /** binaryModuleSource for dragKernels.wat. */

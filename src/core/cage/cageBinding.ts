@@ -11,7 +11,8 @@ import { greenGeometry, type GreenGeometry } from './greenKernel.js';
 import { faceNormals, greenEditPass, greenFaceTerms, greenFullPass } from './greenPasses.js';
 import { GREEN_EPSILON } from './greenReference.js';
 import { MVC_EPSILON } from './mvcReference.js';
-import { createMvcKernel } from '../wasm/kernels.js';
+import { createGreenKernel, createMvcKernel } from '../wasm/kernels.js';
+import type { GreenKernel } from '../wasm/greenLayout.js';
 import type { MvcKernel } from '../wasm/mvcLayout.js';
 
 export const CAGE_COORDINATES = ['mvc', 'green'] as const;
@@ -22,6 +23,9 @@ export type CageCoordinates = (typeof CAGE_COORDINATES)[number];
  * once a single vertex is edited (its weights, so that dragging it again is a multiply-add a point).
  */
 export const CAGE_BYTES_PER_POINT = 20;
+
+/** The fast kernels a binding runs (each defaults to wasm SIMD where available, else its twin). */
+export interface CageKernels { readonly mvcKernel?: MvcKernel; readonly greenKernel?: GreenKernel }
 
 export class CageBinding {
   private readonly state: BindState;
@@ -39,10 +43,12 @@ export class CageBinding {
   /** MVC: the fast kernel (wasm SIMD, or its plain-JS twin). */
   private readonly mvc: MvcKernel | null;
   /** MVC: every point's normalised weight of cage vertex `lambdaVertex`, the last one edited alone (a drag moves one vertex many times). */
+  /** Green: the fast kernel of the full pass (wasm SIMD, or its plain-JS twin). */
+  private readonly green: GreenKernel | null;
   private lambda: Float64Array | null = null;
   private lambdaVertex = -1;
 
-  private constructor(readonly cage: Cage, readonly kind: CageCoordinates, points: Float64Array, mvc?: MvcKernel) {
+  private constructor(readonly cage: Cage, readonly kind: CageCoordinates, points: Float64Array, kernels: CageKernels) {
     const count = points.length / 3;
     const eps = kind === 'mvc' ? MVC_EPSILON : GREEN_EPSILON;
     this.state = { cage, points, scalar: new Float64Array(count), code: new Int32Array(count), tol: eps * cageDiagonal(cage.vertices) };
@@ -53,20 +59,21 @@ export class CageBinding {
     if (kind === 'green') greenFaceTerms(cage.vertices, this.current, cage.triangles, null, this.terms);
     [this.faceStart, this.faceList] = incidentFaces(cage);
     this.edges = cageEdges(cage.vertices.length / 3, cage.triangles);
-    this.mvc = kind === 'mvc' ? mvc ?? createMvcKernel() : null;
+    this.mvc = kind === 'mvc' ? kernels.mvcKernel ?? createMvcKernel() : null;
+    this.green = kind === 'green' ? kernels.greenKernel ?? createGreenKernel() : null;
   }
 
   /**
    * Binds `points` (xyz triples; kept by reference, not copied) to `cage` (validated here). One
    * full pass; with `posed` and `out`, that pass also writes the deformed points (bind and first
    * evaluation together), else the binding starts at the rest cage and `out` should hold the points.
-   * `options.mvcKernel`: the MVC kernel to use (default: wasm SIMD where available, else its twin).
+   * `options.mvcKernel`, `options.greenKernel`: the fast kernels to use (default: wasm SIMD where available, else their twins).
    */
-  static bind(cage: Cage, points: Float64Array, kind: CageCoordinates, posed?: Float64Array, out?: Float64Array, options: { mvcKernel?: MvcKernel } = {}): CageBinding {
+  static bind(cage: Cage, points: Float64Array, kind: CageCoordinates, posed?: Float64Array, out?: Float64Array, options: CageKernels = {}): CageBinding {
     if (!(CAGE_COORDINATES as readonly string[]).includes(kind)) throw new FfdError(`unknown cage coordinates "${kind}" (expected ${CAGE_COORDINATES.join(' or ')})`);
     if (points.length % 3 !== 0) throw new FfdError(`points: ${points.length} numbers is not a whole number of xyz triples`);
     validateCage(cage);
-    const binding = new CageBinding(cage, kind, points, options.mvcKernel);
+    const binding = new CageBinding(cage, kind, points, options);
     if (posed && out) binding.evaluate(posed, out);
     else binding.fullPass(null, null);
     return binding;
@@ -145,7 +152,7 @@ export class CageBinding {
 
   private fullPass(posed: Float64Array | null, out: Float64Array | null): void {
     if (this.kind === 'mvc') mvcFullPass(this.state, this.edges, this.mvc!, posed, out);
-    else greenFullPass(this.state, this.geometry!, posed, posed ? this.terms : null, out);
+    else greenFullPass(this.state, this.geometry!, this.green!, posed, posed ? this.terms : null, out);
   }
 
   private checkOut(out: Float64Array): void {

@@ -1,8 +1,10 @@
 // Green coordinates over all points: the full pass (classifies each point: inside, outside, on a
-// face with its jump; with a posed cage, writes Σ φ_i v'_i + Σ ψ_f s_f n'_f) and the edit pass,
+// face with its jump; with a posed cage, writes Σ φ_i v'_i + Σ ψ_f s_f n'_f; the fast kernel, and
+// the robust path for the points it flags) and the edit pass (plain JS),
 // which adds the φ δ of the moved vertices and the ψ Δ(s n') of their faces, from those faces only.
 import { CODE_OUTSIDE, CODE_REGULAR, restBarycentric, type BindState } from './bindState.js';
 import { GREEN_NORMAL, GREEN_ON, greenEdgeTerms, greenFace, greenVertexTerms, type GreenGeometry } from './greenKernel.js';
+import { greenRunFaces, type GreenCageRun, type GreenKernel } from '../wasm/greenLayout.js';
 
 /** Unit outward normal per face of the rest cage. */
 export function faceNormals(vertices: Float64Array, triangles: Uint32Array): Float64Array {
@@ -36,16 +38,63 @@ export function greenFaceTerms(rest: Float64Array, posed: Float64Array, triangle
   }
 }
 
-export function greenFullPass(state: BindState, geometry: GreenGeometry, posed: Float64Array | null, terms: Float64Array | null, out: Float64Array | null): void {
+/** Points per call of the fast kernel. */
+const BLOCK = 16384;
+/** Heights over a face, distances to a vertex or an edge's line below this many `tol` take the robust path. */
+const NEAR = 1e3;
+
+/**
+ * Classifies every point (code, scalar) and, with `posed`, `terms` and `out`, writes its deformed
+ * position: the fast kernel (wasm or its twin, src/core/wasm/greenLayout.ts) over blocks of points,
+ * then the robust per-point path for the points it flags.
+ */
+export function greenFullPass(state: BindState, geometry: GreenGeometry, kernel: GreenKernel, posed: Float64Array | null, terms: Float64Array | null, out: Float64Array | null): void {
   const { cage, points, scalar, code, tol } = state;
-  const { vertices, triangles } = cage;
-  const faceCount = triangles.length / 3, count = points.length / 3;
-  const g = new Float64Array(7), bary = new Float64Array(3);
-  const edgeCount = geometry.edgeEnds.length / 2, P = new Float64Array(vertices.length / 3 * 4), E = new Float64Array(edgeCount);
-  for (let i = 0; i < count; i++) {
+  const count = points.length / 3;
+  const run: GreenCageRun = {
+    vertices: cage.vertices, values: posed ?? cage.vertices, edgeEnds: geometry.edgeEnds, edgeDir: geometry.edgeDir,
+    ...greenRunFaces(cage.triangles, geometry.faceEdges, geometry.normals, geometry.edgeNormals, geometry.edgeLength, posed ? terms : null),
+    near: NEAR * tol,
+  };
+  const T = new Float64Array(BLOCK), S = new Float64Array(3 * BLOCK), flag = new Uint8Array(BLOCK), robust = new GreenRobust(state, geometry);
+  for (let first = 0; first < count; first += BLOCK) {
+    const m = Math.min(BLOCK, count - first);
+    kernel.run(run, points.subarray(3 * first, 3 * (first + m)), T, S, flag);
+    for (let k = 0; k < m; k++) {
+      const i = first + k;
+      if (flag[k]) { robust.full(i, posed, terms, out); continue; }
+      scalar[i] = 0;
+      if (T[k] > 0.5) {
+        code[i] = CODE_REGULAR;
+        if (posed && out) { out[3 * i] = S[3 * k]; out[3 * i + 1] = S[3 * k + 1]; out[3 * i + 2] = S[3 * k + 2]; }
+      } else {
+        code[i] = CODE_OUTSIDE;
+        if (out) { out[3 * i] = points[3 * i]; out[3 * i + 1] = points[3 * i + 1]; out[3 * i + 2] = points[3 * i + 2]; }
+      }
+    }
+  }
+}
+
+/** The robust per-point full pass (greenKernel.ts on typed arrays), for the points the fast kernel flags. */
+export class GreenRobust {
+  private readonly g = new Float64Array(7);
+  private readonly bary = new Float64Array(3);
+  private readonly P: Float64Array;
+  private readonly E: Float64Array;
+
+  constructor(private readonly state: BindState, private readonly geometry: GreenGeometry) {
+    this.P = new Float64Array(state.cage.vertices.length / 3 * 4);
+    this.E = new Float64Array(geometry.edgeEnds.length / 2);
+  }
+
+  full(i: number, posed: Float64Array | null, terms: Float64Array | null, out: Float64Array | null): void {
+    const { cage, points, scalar, code, tol } = this.state;
+    const { vertices, triangles } = cage;
+    const geometry = this.geometry, g = this.g, bary = this.bary, P = this.P, E = this.E;
+    const faceCount = triangles.length / 3;
     const x = points[3 * i], y = points[3 * i + 1], z = points[3 * i + 2];
     greenVertexTerms(vertices, x, y, z, null, vertices.length / 3, P);
-    greenEdgeTerms(geometry, P, null, edgeCount, tol, E);
+    greenEdgeTerms(geometry, P, null, E.length, tol, E);
     let total = 0, on = -1, sx = 0, sy = 0, sz = 0;
     for (let f = 0; f < faceCount; f++) {
       const a = triangles[3 * f], b = triangles[3 * f + 1], c = triangles[3 * f + 2];
@@ -69,7 +118,7 @@ export function greenFullPass(state: BindState, geometry: GreenGeometry, posed: 
         out[3 * i + 1] = sy + missing * (bary[0] * posed[a + 1] + bary[1] * posed[b + 1] + bary[2] * posed[c + 1]);
         out[3 * i + 2] = sz + missing * (bary[0] * posed[a + 2] + bary[1] * posed[b + 2] + bary[2] * posed[c + 2]);
       }
-      continue;
+      return;
     }
     scalar[i] = 0;
     if (total > 0.5) {

@@ -12,6 +12,9 @@ import { VolumeKernels } from './VolumeKernels.js';
 import { MvcKernels } from './MvcKernels.js';
 import type { MvcKernel } from './mvcLayout.js';
 import { MvcTwin } from './mvcTwin.js';
+import { GreenKernels } from './GreenKernels.js';
+import type { GreenKernel } from './greenLayout.js';
+import { GreenTwin } from './greenTwin.js';
 import type { VolumeScatter } from './volumeLayout.js';
 import { ReferenceVolumeScatter } from './volumeScatterReference.js';
 
@@ -33,4 +36,9 @@ export function createVolumeScatter(): VolumeScatter {
 /** The fast mean value kernel: wasm where WebAssembly SIMD is available, else the plain-JS twin. */
 export function createMvcKernel(): MvcKernel {
   return MvcKernels.create() ?? new MvcTwin();
+}
+
+/** The fast Green kernel (full pass): wasm where WebAssembly SIMD is available, else the plain-JS twin. */
+export function createGreenKernel(): GreenKernel {
+  return GreenKernels.create() ?? new GreenTwin();
 }
