@@ -2,7 +2,8 @@
 ;; pass), the closed form of greenLayout.ts with its own log and atan2 (fdlibm's polynomials). Only
 ;; MVP + fixed-width SIMD (no relaxed-simd, no FMA): every lane rounds as the plain-JS twin
 ;; (greenTwin.ts) does, so the two agree bit for bit. Built by scripts/build-wasm.mjs into
-;; greenKernelsBinary.ts; the JS wrapper is GreenKernels.ts. Layouts (byte pointers, 16-byte aligned):
+;; greenKernelsBinary.ts; the JS wrapper is GreenKernels.ts. The log and atan2 are templates expanded
+;; in place (no call per edge and face). Layouts (byte pointers, 16-byte aligned):
 ;;
 ;;   px py pz          the points' coordinates, 2·pairs f64 each
 ;;   T Sx Sy Sz F      per point: Σ φ, Σ φ v' + Σ ψ s n' (x y z), the flag (nonzero: needs the robust path)
@@ -13,67 +14,6 @@
 ;;   es                per edge its log term (v128, stride 16)
 (module
   (import "env" "memory" (memory 1))
-
-  ;; log x (x > 0 normal): x = 2^k m from the bits, m in [√2/2, √2), then fdlibm's rational form
-  (func $log (param $x v128) (result v128)
-    (local $k v128) (local $m v128) (local $mask v128) (local $f v128) (local $hfsq v128) (local $s v128)
-    (local $z v128) (local $w v128) (local $r v128)
-    (local.set $k (f64x2.sub (f64x2.sub
-      (v128.or (i64x2.shr_u (local.get $x) (i32.const 52)) (v128.const i64x2 0x4330000000000000 0x4330000000000000))
-      (v128.const f64x2 4503599627370496 4503599627370496)) (v128.const f64x2 1023 1023)))
-    (local.set $m (v128.or (v128.and (local.get $x) (v128.const i64x2 0x000fffffffffffff 0x000fffffffffffff)) (v128.const i64x2 0x3ff0000000000000 0x3ff0000000000000)))
-    (local.set $mask (f64x2.gt (local.get $m) (v128.const f64x2 1.4142135623730951 1.4142135623730951)))
-    (local.set $m (v128.bitselect (f64x2.mul (local.get $m) (v128.const f64x2 0.5 0.5)) (local.get $m) (local.get $mask)))
-    (local.set $k (f64x2.add (local.get $k) (v128.and (local.get $mask) (v128.const f64x2 1 1))))
-    (local.set $f (f64x2.sub (local.get $m) (v128.const f64x2 1 1)))
-    (local.set $hfsq (f64x2.mul (f64x2.mul (v128.const f64x2 0.5 0.5) (local.get $f)) (local.get $f)))
-    (local.set $s (f64x2.div (local.get $f) (f64x2.add (v128.const f64x2 2 2) (local.get $f))))
-    (local.set $z (f64x2.mul (local.get $s) (local.get $s)))
-    (local.set $w (f64x2.mul (local.get $z) (local.get $z)))
-    ;; R = t2 + t1, t1 = w (Lg2 + w (Lg4 + w Lg6)), t2 = z (Lg1 + w (Lg3 + w (Lg5 + w Lg7)))
-    (local.set $r (f64x2.mul (local.get $w) (f64x2.add (v128.const f64x2 2.222219843214978396e-01 2.222219843214978396e-01) (f64x2.mul (local.get $w) (v128.const f64x2 1.531383769920937332e-01 1.531383769920937332e-01)))))
-    (local.set $r (f64x2.mul (local.get $w) (f64x2.add (v128.const f64x2 3.999999999940941908e-01 3.999999999940941908e-01) (local.get $r))))
-    (local.set $m (f64x2.mul (local.get $w) (f64x2.add (v128.const f64x2 1.818357216161805012e-01 1.818357216161805012e-01) (f64x2.mul (local.get $w) (v128.const f64x2 1.479819860511658591e-01 1.479819860511658591e-01)))))
-    (local.set $m (f64x2.mul (local.get $w) (f64x2.add (v128.const f64x2 2.857142874366239149e-01 2.857142874366239149e-01) (local.get $m))))
-    (local.set $m (f64x2.mul (local.get $z) (f64x2.add (v128.const f64x2 6.666666666666735130e-01 6.666666666666735130e-01) (local.get $m))))
-    (local.set $r (f64x2.add (local.get $m) (local.get $r)))
-    (f64x2.sub (f64x2.mul (local.get $k) (v128.const f64x2 6.93147180369123816490e-01 6.93147180369123816490e-01))
-      (f64x2.sub (f64x2.sub (local.get $hfsq)
-        (f64x2.add (f64x2.mul (local.get $s) (f64x2.add (local.get $hfsq) (local.get $r))) (f64x2.mul (local.get $k) (v128.const f64x2 1.90821492927058770002e-10 1.90821492927058770002e-10))))
-        (local.get $f))))
-
-  ;; atan2(y, x) for y ≥ 0: one division, fdlibm's polynomial on |v| ≤ tan(π/8)
-  (func $atan2 (param $y v128) (param $x v128) (result v128)
-    (local $ax v128) (local $swap v128) (local $n v128) (local $d v128) (local $big v128) (local $v v128)
-    (local $z v128) (local $w v128) (local $s1 v128) (local $s2 v128) (local $a v128)
-    (local.set $ax (f64x2.abs (local.get $x)))
-    (local.set $swap (f64x2.gt (local.get $y) (local.get $ax)))
-    (local.set $n (v128.bitselect (local.get $ax) (local.get $y) (local.get $swap)))
-    (local.set $d (v128.bitselect (local.get $y) (local.get $ax) (local.get $swap)))
-    (local.set $big (f64x2.gt (local.get $n) (f64x2.mul (v128.const f64x2 0.41421356237309503 0.41421356237309503) (local.get $d))))
-    (local.set $v (f64x2.div
-      (v128.bitselect (f64x2.sub (local.get $n) (local.get $d)) (local.get $n) (local.get $big))
-      (v128.bitselect (f64x2.add (local.get $n) (local.get $d)) (local.get $d) (local.get $big))))
-    (local.set $z (f64x2.mul (local.get $v) (local.get $v)))
-    (local.set $w (f64x2.mul (local.get $z) (local.get $z)))
-    (local.set $s1 (f64x2.mul (local.get $z) (f64x2.add (v128.const f64x2 3.33333333333329318027e-01 3.33333333333329318027e-01) (f64x2.mul (local.get $w)
-      (f64x2.add (v128.const f64x2 1.42857142725034663711e-01 1.42857142725034663711e-01) (f64x2.mul (local.get $w)
-        (f64x2.add (v128.const f64x2 9.09088713343650656196e-02 9.09088713343650656196e-02) (f64x2.mul (local.get $w)
-          (f64x2.add (v128.const f64x2 6.66107313738753120669e-02 6.66107313738753120669e-02) (f64x2.mul (local.get $w)
-            (f64x2.add (v128.const f64x2 4.97687799461593236017e-02 4.97687799461593236017e-02) (f64x2.mul (local.get $w) (v128.const f64x2 1.62858201153657823623e-02 1.62858201153657823623e-02)))))))))))))
-    (local.set $s2 (f64x2.mul (local.get $w) (f64x2.add (v128.const f64x2 -1.99999999998764832476e-01 -1.99999999998764832476e-01) (f64x2.mul (local.get $w)
-      (f64x2.add (v128.const f64x2 -1.11111104054623557880e-01 -1.11111104054623557880e-01) (f64x2.mul (local.get $w)
-        (f64x2.add (v128.const f64x2 -7.69187620504482999495e-02 -7.69187620504482999495e-02) (f64x2.mul (local.get $w)
-          (f64x2.add (v128.const f64x2 -5.83357013379057348645e-02 -5.83357013379057348645e-02) (f64x2.mul (local.get $w) (v128.const f64x2 -3.65315727442169155270e-02 -3.65315727442169155270e-02)))))))))))
-    (local.set $a (f64x2.sub (v128.and (local.get $big) (v128.const f64x2 7.85398163397448278999e-01 7.85398163397448278999e-01))
-      (f64x2.sub (f64x2.sub (f64x2.mul (local.get $v) (f64x2.add (local.get $s1) (local.get $s2))) (v128.and (local.get $big) (v128.const f64x2 3.06161699786838301793e-17 3.06161699786838301793e-17)))
-        (local.get $v))))
-    (local.set $a (v128.bitselect
-      (f64x2.add (f64x2.sub (v128.const f64x2 1.57079632679489655800e+00 1.57079632679489655800e+00) (local.get $a)) (v128.const f64x2 6.12323399573676603587e-17 6.12323399573676603587e-17))
-      (local.get $a) (local.get $swap)))
-    (v128.bitselect
-      (f64x2.add (f64x2.sub (v128.const f64x2 3.1415926535897931160e+00 3.1415926535897931160e+00) (local.get $a)) (v128.const f64x2 1.2246467991473531772e-16 1.2246467991473531772e-16))
-      (local.get $a) (f64x2.lt (local.get $x) (v128.const f64x2 0 0))))
 
   (func (export "greenRun")
     (param $pairs i32) (param $px i32) (param $py i32) (param $pz i32)
@@ -97,6 +37,69 @@
     (local $wx v128) (local $wy v128) (local $wz v128) (local $inv v128) (local $g0 v128) (local $g1 v128) (local $g2 v128)
     (local $total v128) (local $sx v128) (local $sy v128) (local $sz v128)
 
+    (local $lg_x v128) (local $at_x v128) (local $at_y v128) (local $elog v128) (local $atn v128) (local $lg_k v128) (local $lg_m v128) (local $lg_mask v128) (local $lg_f v128) (local $lg_hfsq v128) (local $lg_s v128) (local $lg_z v128) (local $lg_w v128) (local $lg_r v128) (local $at_ax v128) (local $at_swap v128) (local $at_n v128) (local $at_d v128) (local $at_big v128) (local $at_v v128) (local $at_z v128) (local $at_w v128) (local $at_s1 v128) (local $at_s2 v128) (local $at_a v128)
+    ;; log x (x > 0 normal): x = 2^k m from the bits, m in [√2/2, √2), then fdlibm's rational form
+    ;; @template LOG X OUT
+    (local.set $lg_x {{X}})
+    (local.set $lg_k (f64x2.sub (f64x2.sub
+      (v128.or (i64x2.shr_u (local.get $lg_x) (i32.const 52)) (v128.const i64x2 0x4330000000000000 0x4330000000000000))
+      (v128.const f64x2 4503599627370496 4503599627370496)) (v128.const f64x2 1023 1023)))
+    (local.set $lg_m (v128.or (v128.and (local.get $lg_x) (v128.const i64x2 0x000fffffffffffff 0x000fffffffffffff)) (v128.const i64x2 0x3ff0000000000000 0x3ff0000000000000)))
+    (local.set $lg_mask (f64x2.gt (local.get $lg_m) (v128.const f64x2 1.4142135623730951 1.4142135623730951)))
+    (local.set $lg_m (v128.bitselect (f64x2.mul (local.get $lg_m) (v128.const f64x2 0.5 0.5)) (local.get $lg_m) (local.get $lg_mask)))
+    (local.set $lg_k (f64x2.add (local.get $lg_k) (v128.and (local.get $lg_mask) (v128.const f64x2 1 1))))
+    (local.set $lg_f (f64x2.sub (local.get $lg_m) (v128.const f64x2 1 1)))
+    (local.set $lg_hfsq (f64x2.mul (f64x2.mul (v128.const f64x2 0.5 0.5) (local.get $lg_f)) (local.get $lg_f)))
+    (local.set $lg_s (f64x2.div (local.get $lg_f) (f64x2.add (v128.const f64x2 2 2) (local.get $lg_f))))
+    (local.set $lg_z (f64x2.mul (local.get $lg_s) (local.get $lg_s)))
+    (local.set $lg_w (f64x2.mul (local.get $lg_z) (local.get $lg_z)))
+    ;; R = t2 + t1, t1 = w (Lg2 + w (Lg4 + w Lg6)), t2 = z (Lg1 + w (Lg3 + w (Lg5 + w Lg7)))
+    (local.set $lg_r (f64x2.mul (local.get $lg_w) (f64x2.add (v128.const f64x2 2.222219843214978396e-01 2.222219843214978396e-01) (f64x2.mul (local.get $lg_w) (v128.const f64x2 1.531383769920937332e-01 1.531383769920937332e-01)))))
+    (local.set $lg_r (f64x2.mul (local.get $lg_w) (f64x2.add (v128.const f64x2 3.999999999940941908e-01 3.999999999940941908e-01) (local.get $lg_r))))
+    (local.set $lg_m (f64x2.mul (local.get $lg_w) (f64x2.add (v128.const f64x2 1.818357216161805012e-01 1.818357216161805012e-01) (f64x2.mul (local.get $lg_w) (v128.const f64x2 1.479819860511658591e-01 1.479819860511658591e-01)))))
+    (local.set $lg_m (f64x2.mul (local.get $lg_w) (f64x2.add (v128.const f64x2 2.857142874366239149e-01 2.857142874366239149e-01) (local.get $lg_m))))
+    (local.set $lg_m (f64x2.mul (local.get $lg_z) (f64x2.add (v128.const f64x2 6.666666666666735130e-01 6.666666666666735130e-01) (local.get $lg_m))))
+    (local.set $lg_r (f64x2.add (local.get $lg_m) (local.get $lg_r)))
+    (local.set {{OUT}}
+    (f64x2.sub (f64x2.mul (local.get $lg_k) (v128.const f64x2 6.93147180369123816490e-01 6.93147180369123816490e-01))
+      (f64x2.sub (f64x2.sub (local.get $lg_hfsq)
+        (f64x2.add (f64x2.mul (local.get $lg_s) (f64x2.add (local.get $lg_hfsq) (local.get $lg_r))) (f64x2.mul (local.get $lg_k) (v128.const f64x2 1.90821492927058770002e-10 1.90821492927058770002e-10))))
+        (local.get $lg_f))))
+    ;; @end
+    ;; atan2(y, x) for y ≥ 0: one division, fdlibm's polynomial on |v| ≤ tan(π/8)
+    ;; @template ATAN2 Y X OUT
+    (local.set $at_y {{Y}})
+    (local.set $at_x {{X}})
+    (local.set $at_ax (f64x2.abs (local.get $at_x)))
+    (local.set $at_swap (f64x2.gt (local.get $at_y) (local.get $at_ax)))
+    (local.set $at_n (v128.bitselect (local.get $at_ax) (local.get $at_y) (local.get $at_swap)))
+    (local.set $at_d (v128.bitselect (local.get $at_y) (local.get $at_ax) (local.get $at_swap)))
+    (local.set $at_big (f64x2.gt (local.get $at_n) (f64x2.mul (v128.const f64x2 0.41421356237309503 0.41421356237309503) (local.get $at_d))))
+    (local.set $at_v (f64x2.div
+      (v128.bitselect (f64x2.sub (local.get $at_n) (local.get $at_d)) (local.get $at_n) (local.get $at_big))
+      (v128.bitselect (f64x2.add (local.get $at_n) (local.get $at_d)) (local.get $at_d) (local.get $at_big))))
+    (local.set $at_z (f64x2.mul (local.get $at_v) (local.get $at_v)))
+    (local.set $at_w (f64x2.mul (local.get $at_z) (local.get $at_z)))
+    (local.set $at_s1 (f64x2.mul (local.get $at_z) (f64x2.add (v128.const f64x2 3.33333333333329318027e-01 3.33333333333329318027e-01) (f64x2.mul (local.get $at_w)
+      (f64x2.add (v128.const f64x2 1.42857142725034663711e-01 1.42857142725034663711e-01) (f64x2.mul (local.get $at_w)
+        (f64x2.add (v128.const f64x2 9.09088713343650656196e-02 9.09088713343650656196e-02) (f64x2.mul (local.get $at_w)
+          (f64x2.add (v128.const f64x2 6.66107313738753120669e-02 6.66107313738753120669e-02) (f64x2.mul (local.get $at_w)
+            (f64x2.add (v128.const f64x2 4.97687799461593236017e-02 4.97687799461593236017e-02) (f64x2.mul (local.get $at_w) (v128.const f64x2 1.62858201153657823623e-02 1.62858201153657823623e-02)))))))))))))
+    (local.set $at_s2 (f64x2.mul (local.get $at_w) (f64x2.add (v128.const f64x2 -1.99999999998764832476e-01 -1.99999999998764832476e-01) (f64x2.mul (local.get $at_w)
+      (f64x2.add (v128.const f64x2 -1.11111104054623557880e-01 -1.11111104054623557880e-01) (f64x2.mul (local.get $at_w)
+        (f64x2.add (v128.const f64x2 -7.69187620504482999495e-02 -7.69187620504482999495e-02) (f64x2.mul (local.get $at_w)
+          (f64x2.add (v128.const f64x2 -5.83357013379057348645e-02 -5.83357013379057348645e-02) (f64x2.mul (local.get $at_w) (v128.const f64x2 -3.65315727442169155270e-02 -3.65315727442169155270e-02)))))))))))
+    (local.set $at_a (f64x2.sub (v128.and (local.get $at_big) (v128.const f64x2 7.85398163397448278999e-01 7.85398163397448278999e-01))
+      (f64x2.sub (f64x2.sub (f64x2.mul (local.get $at_v) (f64x2.add (local.get $at_s1) (local.get $at_s2))) (v128.and (local.get $at_big) (v128.const f64x2 3.06161699786838301793e-17 3.06161699786838301793e-17)))
+        (local.get $at_v))))
+    (local.set $at_a (v128.bitselect
+      (f64x2.add (f64x2.sub (v128.const f64x2 1.57079632679489655800e+00 1.57079632679489655800e+00) (local.get $at_a)) (v128.const f64x2 6.12323399573676603587e-17 6.12323399573676603587e-17))
+      (local.get $at_a) (local.get $at_swap)))
+    (local.set {{OUT}}
+    (v128.bitselect
+      (f64x2.add (f64x2.sub (v128.const f64x2 3.1415926535897931160e+00 3.1415926535897931160e+00) (local.get $at_a)) (v128.const f64x2 1.2246467991473531772e-16 1.2246467991473531772e-16))
+      (local.get $at_a) (f64x2.lt (local.get $at_x) (v128.const f64x2 0 0))))
+    ;; @end
     (local.set $nearV (f64x2.splat (local.get $near)))
     (local.set $near2 (f64x2.mul (local.get $nearV) (local.get $nearV)))
     (loop $points
@@ -142,14 +145,15 @@
         (local.set $first (f64x2.ge (local.get $ta) (v128.const f64x2 0 0)))
         (local.set $second (f64x2.le (local.get $tb) (v128.const f64x2 0 0)))
         (local.set $flag (v128.or (local.get $flag) (v128.andnot (v128.andnot (f64x2.le (local.get $d2) (local.get $near2)) (local.get $first)) (local.get $second))))
-        (v128.store (i32.add (local.get $es) (i32.shl (local.get $k) (i32.const 4)))
-          (call $log (f64x2.div
+        (local.set $elog (f64x2.div
             (v128.bitselect (f64x2.add (local.get $rb) (local.get $tb))
               (v128.bitselect (f64x2.sub (local.get $ra) (local.get $ta)) (f64x2.mul (f64x2.add (local.get $rb) (local.get $tb)) (f64x2.sub (local.get $ra) (local.get $ta))) (local.get $second))
               (local.get $first))
             (v128.bitselect (f64x2.add (local.get $ra) (local.get $ta))
               (v128.bitselect (f64x2.sub (local.get $rb) (local.get $tb)) (local.get $d2) (local.get $second))
-              (local.get $first)))))
+              (local.get $first))))
+        ;; @expand LOG (local.get $elog) | $elog
+        (v128.store (i32.add (local.get $es) (i32.shl (local.get $k) (i32.const 4))) (local.get $elog))
         (br_if $edgeLoop (i32.lt_u (local.tee $k (i32.add (local.get $k) (i32.const 1))) (local.get $ne))))
 
       ;; faces: ψ, the corners' shares, the sums
@@ -192,10 +196,11 @@
           (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (local.get $v0x) (local.get $v1x)) (f64x2.mul (local.get $v0y) (local.get $v1y))) (f64x2.mul (local.get $v0z) (local.get $v1z))) (local.get $r2)))
           (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (local.get $v0x) (local.get $v2x)) (f64x2.mul (local.get $v0y) (local.get $v2y))) (f64x2.mul (local.get $v0z) (local.get $v2z))) (local.get $r1)))
           (f64x2.mul (f64x2.add (f64x2.add (f64x2.mul (local.get $v1x) (local.get $v2x)) (f64x2.mul (local.get $v1y) (local.get $v2y))) (f64x2.mul (local.get $v1z) (local.get $v2z))) (local.get $r0))))
+        ;; @expand ATAN2 (f64x2.abs (local.get $det)) | (local.get $denom) | $atn
         ;; ψ = (Σ t_l E_l - |h| Ω) / 4π, Ω = 2 atan2(|det|, denom)
         (local.set $psi (f64x2.mul (f64x2.sub
           (f64x2.add (f64x2.add (f64x2.mul (local.get $t0) (local.get $E0)) (f64x2.mul (local.get $t1) (local.get $E1))) (f64x2.mul (local.get $t2) (local.get $E2)))
-          (f64x2.mul (local.get $h) (f64x2.mul (v128.const f64x2 2 2) (call $atan2 (f64x2.abs (local.get $det)) (local.get $denom)))))
+          (f64x2.mul (local.get $h) (f64x2.mul (v128.const f64x2 2 2) (local.get $atn))))
           (v128.const f64x2 0.079577471545947673 0.079577471545947673)))
         (local.set $k0 (f64x2.mul (local.get $E0) (f64x2.splat (f64.load offset=96 (local.get $dp)))))
         (local.set $k1 (f64x2.mul (local.get $E1) (f64x2.splat (f64.load offset=104 (local.get $dp)))))
