@@ -5,8 +5,10 @@
 // icosahedron subdivided twice, radius 1). MVC: the WebAssembly SIMD kernel (the default path)
 // beside its plain-JS twin (the same math, the fallback), the robust per-point JS path (the fast
 // path before the kernel; now only for flagged points) and the plain reference, with each one's CPU
-// time as a multiple of the wasm's. Green: its plain-JS path and reference. Anything but the wasm
-// MVC is timed on `--sample` points (marked *) and scaled to N: a point's cost does not depend on N.
+// time as a multiple of the wasm's. Green likewise: its wasm full pass (the edits are plain JS), the
+// twin, the robust per-point JS path (before the kernel: a kernel that flags every point) and the
+// reference, as multiples of the wasm Green's. Anything but the wasm rows is timed on `--sample`
+// points (marked *) and scaled to N: a point's cost does not depend on N.
 // Blender 3.4's Mesh Deform from issue 19 beside. Then bind + first evaluation through
 // latticework/node's ParallelCageEvaluator per thread count (a fresh pool, its start included).
 import { availableParallelism, loadavg } from 'node:os';
@@ -17,7 +19,10 @@ import { cageEdges } from '../src/core/cage/mvcKernel.js';
 import { MvcRobust } from '../src/core/cage/mvcPasses.js';
 import { MvcKernels } from '../src/core/wasm/MvcKernels.js';
 import { MvcTwin } from '../src/core/wasm/mvcTwin.js';
-import type { MvcKernel } from '../src/core/wasm/mvcLayout.js';
+import { GreenKernels } from '../src/core/wasm/GreenKernels.js';
+import { GreenTwin } from '../src/core/wasm/greenTwin.js';
+import type { GreenKernel } from '../src/core/wasm/greenLayout.js';
+import type { CageKernels } from '../src/core/cage/cageBinding.js';
 import { ParallelCageEvaluator } from '../src/node/index.js';
 import { icosphere } from '../test/core/cage/cages.js';
 import { sphere } from './cliMeshes.js';
@@ -57,14 +62,17 @@ function spread(points: Float64Array, m: number): Float64Array {
 }
 
 /** Bind + first evaluation, first one-vertex edit and the next one of the same vertex, scaled from the points timed to `count`. */
-function bindAndEdits(kind: CageCoordinates, points: Float64Array, count: number, mvcKernel?: MvcKernel): Timing[] {
+function bindAndEdits(kind: CageCoordinates, points: Float64Array, count: number, kernels: CageKernels = {}): Timing[] {
   const out = new Float64Array(points.length), scale = count / (points.length / 3);
   let binding: CageBinding | undefined;
-  const bind = time(() => { binding = CageBinding.bind(cage, points, kind, posed, out, mvcKernel ? { mvcKernel } : {}); });
+  const bind = time(() => { binding = CageBinding.bind(cage, points, kind, posed, out, kernels); });
   const edited = posed.slice();
   const edit = () => time(() => { edited[3 * 7] += 0.01; binding!.edit(edited, out, [7]); });
   return [bind, edit(), edit()].map((t) => ({ wall: t.wall * scale, cpu: t.cpu * scale }));
 }
+
+/** A Green kernel that flags every point: the full pass is then the robust per-point JS path alone. */
+const FLAG_ALL: GreenKernel = { run: (_cage, points, _T, _S, flag) => { flag.fill(1, 0, points.length / 3); }, dispose: () => {} };
 
 function robustMs(points: Float64Array, count: number): Timing {
   const m = points.length / 3;
@@ -82,7 +90,7 @@ function referenceMs(kind: CageCoordinates, points: Float64Array, count: number)
 
 console.log(`cage deform, ${cage.triangles.length / 3}-triangle cage (${cage.vertices.length / 3} vertices), one thread; node ${process.version}, ${availableParallelism()} cores, load ${loadavg().map((x) => x.toFixed(2)).join(' ')}`);
 console.log(`binding memory: ${CAGE_BYTES_PER_POINT} bytes per point at most (no weight table; a dense one is ${cage.vertices.length / 3 * 4} B a point as float32)`);
-console.log(`ms wall (CPU); × wasm: CPU time over the wasm MVC's; * timed on ${sample} points (the reference on 200) and scaled to N\n`);
+console.log(`ms wall (CPU); × wasm: CPU time over the wasm's of the same coordinates; * timed on ${sample} points (the reference on 200) and scaled to N\n`);
 console.log('| points | coordinates | path | bind + first evaluation ms | × wasm | first one-vertex edit ms | drag step (same vertex again) ms | Blender Mesh Deform bind / edit ms |');
 console.log('|---:|---|---|---:|---:|---:|---:|---:|');
 for (const n of sizes) {
@@ -97,14 +105,18 @@ for (const n of sizes) {
   };
   for (const kind of kinds) {
     if (kind === 'mvc') {
-      const wasm = bindAndEdits('mvc', points, count, MvcKernels.create() ?? undefined);
+      const wasm = bindAndEdits('mvc', points, count, { mvcKernel: MvcKernels.create() ?? undefined });
       wasmCpu = wasm[0].cpu;
       row('mvc', 'wasm SIMD (default)', wasm, '');
-      row('mvc', 'plain-JS twin', bindAndEdits('mvc', sampled, count, new MvcTwin()), star);
+      row('mvc', 'plain-JS twin', bindAndEdits('mvc', sampled, count, { mvcKernel: new MvcTwin() }), star);
       row('mvc', 'robust JS (before)', [robustMs(sampled, count)], star);
       row('mvc', 'reference', [referenceMs('mvc', points, count)], '*');
     } else {
-      row('green', 'plain JS', bindAndEdits('green', sampled, count), star);
+      const wasm = bindAndEdits('green', points, count, { greenKernel: GreenKernels.create() ?? undefined });
+      wasmCpu = wasm[0].cpu;
+      row('green', 'wasm SIMD (default)', wasm, '');
+      row('green', 'plain-JS twin', bindAndEdits('green', sampled, count, { greenKernel: new GreenTwin() }), star);
+      row('green', 'robust JS (before)', bindAndEdits('green', sampled, count, { greenKernel: FLAG_ALL }), star);
       row('green', 'reference', [referenceMs('green', points, count)], '*');
     }
   }
