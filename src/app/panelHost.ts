@@ -3,6 +3,7 @@ import { useLocalBasis } from './session/localBasis.js';
 import { centroid } from './shared/latticeEdits.js';
 import { transformPanelHost } from './tools/transform/transformPanelHost.js';
 import type { PanelHost, PanelState } from './ui/panel.js';
+import { withVolumes } from './volume/objectVolumes.js';
 
 /** The panel's host, built from the rooms: what the panel shows (state) and what its controls do. */
 export function createPanelHost(editor: Editor): PanelHost {
@@ -21,7 +22,7 @@ export function createPanelHost(editor: Editor): PanelHost {
       return {
         model: model ? { entry: model.ref.name, imported: model.ref.kind === 'file', subdivision: model.subdivision } : null,
         importedModels: editor.importedModels.names,
-        objects: session.objects.rows(), addToScene: session.addToScene,
+        objects: withVolumes(session.objects.rows(), editor.surface.readout.numbers), addToScene: session.addToScene,
         lattice: l,
         selectionCentroid: l ? centroid(l, editor.selection.toArray()) : null,
         fit: editor.fit, restEdit: editor.gizmos.rest.active, boxMode: editor.picking.boxMode, view: editor.view,

@@ -95,7 +95,7 @@ export interface SurfaceInfo {
   pinsDeformed: number[];
   lastDrag: { rest: number[]; target: number[]; solved: number[] } | null;
   /** The volume readout computed now. */
-  volume: { volume: number; restVolume: number; closed: boolean; latticeRatio: number } | null;
+  volume: { volume: number; restVolume: number; closed: boolean; latticeRatio: number; objects?: { id: string; volume: number; restVolume: number; closed: boolean }[] } | null;
   statsText: string;
 }
 

@@ -1,5 +1,9 @@
 /** One row as the outliner shows it. */
-export interface OutlinerItem { id: string; name: string; visible: boolean; selected: boolean }
+export interface OutlinerItem {
+  id: string; name: string; visible: boolean; selected: boolean;
+  /** The object's enclosed volume now and its change from rest ("4.1888 (+0.56%)"); absent or '': none shown. */
+  volume?: string;
+}
 
 /** What the outliner's controls do. */
 export interface OutlinerHost {
@@ -59,7 +63,15 @@ export class Outliner {
     remove.setAttribute('aria-label', `Remove ${item.name}`);
     remove.disabled = only;
     remove.addEventListener('click', () => this.host.removeObject(item.id));
-    li.append(eye, name, remove);
+    li.append(eye, name);
+    if (item.volume) {
+      const volume = document.createElement('span');
+      volume.className = 'lw-object-volume';
+      volume.textContent = item.volume;
+      volume.title = `${item.name}: enclosed volume (change from rest)`;
+      li.append(volume);
+    }
+    li.append(remove);
     return li;
   }
 }

@@ -25,7 +25,18 @@ export interface ModelTriangles {
    * weights document's snapshot): the volume code scales each vertex's ∂V/∂P by them. Null or absent: none.
    */
   weighting?(): { key: object; weights: BindWeights } | null;
+  /**
+   * The scene's objects as ranges of `index` ([start, end), 3 per triangle), in scene order: each object's
+   * volume is the sum over its own triangles. Absent: the model is one object.
+   */
+  readonly objects?: readonly ObjectTriangles[];
 }
+
+/**
+ * One object's triangles: `index.subarray(start, end)` (their vertex numbers stay the model's), and its
+ * vertices [firstVertex, endVertex) (each object's are consecutive).
+ */
+export interface ObjectTriangles { readonly id: string; readonly start: number; readonly end: number; readonly firstVertex: number; readonly endVertex: number }
 
 /**
  * Collects the model's triangles once per model: the deformer binds meshes in `collectMeshes` order and
@@ -38,7 +49,12 @@ export function modelTriangles(model: SceneModel): ModelTriangles {
   for (const m of meshes) triangles += indexCount(m.geometry);
   const index = new Uint32Array(triangles);
   let o = 0, base = 0;
+  // where each object's triangles start: its meshes are the next meshCount ones (SceneObject)
+  const starts: number[] = [], firsts: number[] = [];
+  let nextObject = 0, meshesLeft = 0;
   for (const m of meshes) {
+    while (meshesLeft === 0 && nextObject < model.objects.length) { starts.push(o); firsts.push(base); meshesLeft = model.objects[nextObject++]!.meshCount; }
+    meshesLeft--;
     const g = m.geometry;
     const n = g.getAttribute('position').count;
     const idx = g.index;
@@ -58,7 +74,11 @@ export function modelTriangles(model: SceneModel): ModelTriangles {
     const weights = w && w.count === base ? w.bindOptions() : undefined;
     return weights ? { key: w!.snapshot(), weights } : null;
   };
-  return { rest, index, vertexCount: base, get weldedRest() { return welded ??= snapToGrid(rest); }, weighting };
+  while (nextObject < model.objects.length) { starts.push(o); firsts.push(base); nextObject++; }
+  const objects = model.objects.length > 1
+    ? model.objects.map((ob, i) => ({ id: ob.id, start: starts[i]!, end: starts[i + 1] ?? o, firstVertex: firsts[i]!, endVertex: firsts[i + 1] ?? base }))
+    : undefined;
+  return { rest, index, vertexCount: base, get weldedRest() { return welded ??= snapToGrid(rest); }, weighting, objects };
 }
 
 function indexCount(g: THREE.BufferGeometry): number {

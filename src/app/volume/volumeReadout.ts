@@ -1,6 +1,7 @@
 import { latticeVolumeRatio, meshVolume, signedVolume, type Lattice } from '../../core/index.js';
 import type { ClosednessReply, ClosednessRequest } from './closednessWorker.js';
 import type { ModelTriangles } from './modelTriangles.js';
+import { objectVolumeText, restVolumeOf, type ObjectVolume } from './objectVolumes.js';
 
 /** What the stats line shows about volume. */
 export interface VolumeNumbers {
@@ -11,7 +12,12 @@ export interface VolumeNumbers {
   closed: boolean;
   /** ∫ det J over the lattice box / box volume; NaN for a cylinder or sphere (the core computes it for boxes only). */
   latticeRatio: number;
+  /** A scene of several objects: each one's numbers (ModelTriangles.objects' order); `volume` is their sum. */
+  objects?: ObjectVolumeNumbers[];
 }
+
+/** One object's volume now and at rest (NaN for an open object). */
+export interface ObjectVolumeNumbers { id: string; volume: number; restVolume: number; closed: boolean }
 
 /**
  * "volume 1.234 (+0.56%) · lattice vol ×1.002" for a closed model; nothing for an open one (the default
@@ -20,9 +26,7 @@ export interface VolumeNumbers {
 export function volumeText(n: VolumeNumbers | null): string {
   if (!n || !n.closed) return '';
   const ratio = Number.isNaN(n.latticeRatio) ? '' : ` · lattice vol ×${n.latticeRatio.toFixed(3)}`;
-  const pct = n.restVolume !== 0 ? ((n.volume - n.restVolume) / Math.abs(n.restVolume)) * 100 : 0;
-  const sign = pct >= 0 ? '+' : '−';
-  return `volume ${n.volume.toPrecision(5)} (${sign}${Math.abs(pct).toFixed(2)}%)${ratio}`;
+  return `volume ${objectVolumeText(n)}${ratio}`;
 }
 
 /**
@@ -35,6 +39,8 @@ export class VolumeReadout {
   private mesh: ModelTriangles | null = null;
   private closed = false;
   private restVolume = NaN;
+  /** Per object (a scene of several): closedness and rest volume, decided with the model's. */
+  private perObject: ObjectVolume[] = [];
   private timer: ReturnType<typeof setTimeout> | undefined;
   private last: VolumeNumbers | null = null;
   /** The closedness worker of the current mesh while it runs (big meshes). */
@@ -67,7 +73,9 @@ export class VolumeReadout {
     this.mesh = mesh;
     this.worker?.terminate();
     this.worker = null;
+    this.perObject = [];
     if (!mesh) return;
+    const ranges = mesh.objects?.map((o) => ({ start: o.start, end: o.end }));
     if (mesh.vertexCount > this.workerLimit && typeof Worker !== 'undefined') {
       this.closed = false;
       this.restVolume = NaN;
@@ -79,9 +87,11 @@ export class VolumeReadout {
         this.worker = null;
         this.closed = event.data.closed;
         this.restVolume = event.data.restVolume;
+        this.perObject = event.data.objects ?? [];
+        this.sumRestVolumes();
         this.changed();
       };
-      const request: ClosednessRequest = { rest: mesh.rest, index: mesh.index };
+      const request: ClosednessRequest = { rest: mesh.rest, index: mesh.index, objects: ranges };
       worker.postMessage(request);
       this.changed();
       return;
@@ -89,6 +99,8 @@ export class VolumeReadout {
     // closedness on the welded copy; the volume on the same positions the deformed readout uses
     this.closed = meshVolume(mesh.weldedRest, mesh.index).closed;
     this.restVolume = this.closed ? signedVolume(mesh.rest, mesh.index) : NaN;
+    this.perObject = ranges?.map((r) => restVolumeOf(mesh.weldedRest, mesh.rest, mesh.index.subarray(r.start, r.end))) ?? [];
+    this.sumRestVolumes();
     this.changed();
   }
 
@@ -121,10 +133,28 @@ export class VolumeReadout {
     const lattice = this.source.lattice();
     const deformed = this.source.deformed();
     if (!this.mesh || !lattice || !deformed || deformed.length !== this.mesh.rest.length) return null;
-    const volume = this.closed ? signedVolume(deformed, this.mesh.index) : NaN;
-    this.last = { volume, restVolume: this.restVolume, closed: this.closed, latticeRatio: lattice.shape.kind === 'box' ? latticeVolumeRatio(lattice) : NaN };
+    const latticeRatio = lattice.shape.kind === 'box' ? latticeVolumeRatio(lattice) : NaN;
+    const objects = this.objectNumbers(deformed);
+    // several objects: the scene's volume is the sum of theirs (one pass over the triangles, not two)
+    const volume = !this.closed ? NaN : objects ? objects.reduce((sum, o) => sum + o.volume, 0) : signedVolume(deformed, this.mesh.index);
+    this.last = { volume, restVolume: this.restVolume, closed: this.closed, latticeRatio, ...(objects ? { objects } : {}) };
     this.show(this.last);
     return this.last;
+  }
+
+  /** Several objects: the rest volume is the sum of theirs, as the live volume is (the same rounding: +0.00% at rest). */
+  private sumRestVolumes(): void {
+    if (this.closed && this.perObject.length > 0) this.restVolume = this.perObject.reduce((sum, o) => sum + o.restVolume, 0);
+  }
+
+  /** Each object's numbers (closed ones summed over their own triangles), or undefined for one object. */
+  private objectNumbers(deformed: Float32Array): ObjectVolumeNumbers[] | undefined {
+    const objects = this.mesh?.objects;
+    if (!objects || this.perObject.length !== objects.length) return undefined;
+    return objects.map((o, i) => {
+      const { closed, restVolume } = this.perObject[i]!;
+      return { id: o.id, closed, restVolume, volume: closed ? signedVolume(deformed, this.mesh!.index.subarray(o.start, o.end)) : NaN };
+    });
   }
 
   dispose(): void {

@@ -106,3 +106,68 @@ describe('VolumeReadout on big models', () => {
     r.dispose();
   });
 });
+
+describe('VolumeReadout on a scene of several objects', () => {
+  /** Two meshes' triangles as one model (the second's vertex numbers after the first's), one object each. */
+  function scene(a: THREE.BufferGeometry, b: THREE.BufferGeometry): ModelTriangles {
+    const pa = a.getAttribute('position').array as Float32Array, pb = b.getAttribute('position').array as Float32Array;
+    const rest = new Float32Array(pa.length + pb.length);
+    rest.set(pa); rest.set(pb, pa.length);
+    const ia = a.index!.array, ib = b.index!.array;
+    const index = new Uint32Array(ia.length + ib.length);
+    index.set(ia); index.set(Array.from(ib, (v) => v + pa.length / 3), ia.length);
+    return { rest, index, vertexCount: rest.length / 3, weldedRest: snapToGrid(rest),
+      objects: [{ id: 'o1', start: 0, end: ia.length, firstVertex: 0, endVertex: pa.length / 3 },
+        { id: 'o2', start: ia.length, end: index.length, firstVertex: pa.length / 3, endVertex: rest.length / 3 }] };
+  }
+  const alone = (g: THREE.BufferGeometry) => {
+    const rest = new Float32Array(g.getAttribute('position').array as Float32Array);
+    return { rest, index: Uint32Array.from(g.index!.array), vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
+  };
+  /** The volume one object alone reads (the single-object readout, the reference). */
+  function readAlone(mesh: ModelTriangles, deformed: Float32Array, lattice: Lattice): VolumeNumbers {
+    const r = new VolumeReadout({ deformed: () => deformed, lattice: () => lattice }, () => {}, 100);
+    r.setMesh(mesh);
+    const n = r.computeNow()!;
+    r.dispose();
+    return n;
+  }
+
+  it('reads each object\'s volume as that object alone reads it, and the scene\'s as their sum', () => {
+    const small = new THREE.SphereGeometry(1, 24, 12), big = new THREE.SphereGeometry(2, 24, 12).translate(5, 0, 0);
+    const mesh = scene(small, big);
+    const lattice = fitLattice(mesh.rest, { counts: [2, 2, 2] });
+    // stretch the big sphere only, along y: its volume doubles, the small one's stays
+    const split = small.getAttribute('position').array.length;
+    const deformed = mesh.rest.map((v, i) => (i >= split && i % 3 === 1 ? 2 * v : v));
+    const shown: VolumeNumbers[] = [];
+    const r = new VolumeReadout({ deformed: () => deformed, lattice: () => lattice }, (n) => shown.push(n), 100);
+    r.setMesh(mesh);
+    vi.advanceTimersByTime(150);
+    const n = shown.at(-1)!;
+    expect(n.objects!.map((o) => o.id)).toEqual(['o1', 'o2']);
+    const a = readAlone(alone(small), deformed.slice(0, split), lattice), b = readAlone(alone(big), deformed.slice(split), lattice);
+    expect(n.objects![0]).toEqual({ id: 'o1', closed: true, volume: a.volume, restVolume: a.restVolume });
+    expect(n.objects![1]).toEqual({ id: 'o2', closed: true, volume: b.volume, restVolume: b.restVolume });
+    expect(n.objects![1]!.volume / n.objects![1]!.restVolume).toBeCloseTo(2, 5);
+    expect(n.volume).toBe(a.volume + b.volume);
+    expect(n.restVolume).toBe(a.restVolume + b.restVolume);
+    r.dispose();
+  });
+
+  it('reads a closed object\'s volume beside an open one (the scene as a whole encloses none)', () => {
+    const open = new THREE.CylinderGeometry(1, 1, 2, 16, 1, true), sphere = new THREE.SphereGeometry(1, 24, 12).translate(4, 0, 0);
+    const mesh = scene(open, sphere);
+    const lattice = fitLattice(mesh.rest, { counts: [2, 2, 2] });
+    const r = new VolumeReadout({ deformed: () => mesh.rest, lattice: () => lattice }, () => {}, 100);
+    r.setMesh(mesh);
+    const n = r.computeNow()!;
+    expect(n.closed).toBe(false);
+    expect(volumeText(n)).toBe('');
+    expect(n.objects![0]!.closed).toBe(false);
+    expect(n.objects![0]!.volume).toBeNaN();
+    expect(n.objects![1]!.closed).toBe(true);
+    expect(n.objects![1]!.volume).toBe(readAlone(alone(sphere), mesh.rest.slice(open.getAttribute('position').array.length), lattice).volume);
+    r.dispose();
+  });
+});
