@@ -29,8 +29,11 @@ export class SurfacePicker {
   private stamp: Uint32Array | null = null;
   private mark = 0;
 
-  /** `deformed()` reads the deformed positions (root space, same vertex order as `mesh.rest`). */
-  constructor(mesh: ModelTriangles, private readonly deformed: () => Float32Array) {
+  /**
+   * `deformed()` reads the deformed positions (root space, same vertex order as `mesh.rest`); `shown(v)`,
+   * given, says whether vertex v's object is shown now: a pick goes through the triangles of hidden ones.
+   */
+  constructor(mesh: ModelTriangles, private readonly deformed: () => Float32Array, private readonly shown?: (vertex: number) => boolean) {
     this.rest = mesh.rest;
     this.positions = new THREE.BufferAttribute(new Float32Array(mesh.rest), 3);
     this.geometry.setAttribute('position', this.positions);
@@ -56,7 +59,7 @@ export class SurfacePicker {
   /** The first hit of `ray` (world space) on the deformed surface, either side, or null. */
   pick(ray: THREE.Ray): SurfaceHit | null {
     if (this.refresh()) this.bvh.refit();
-    const hit = this.bvh.raycastFirst(ray, THREE.DoubleSide);
+    const hit = this.firstShown(ray);
     if (!hit || !hit.face) return null;
     const { a, b, c } = hit.face;
     const p = this.positions.array as Float32Array;
@@ -69,6 +72,17 @@ export class SurfacePicker {
     const rest: Vec3 = [0, 0, 0];
     for (let k = 0; k < 3; k++) rest[k] = u * r[3 * a + k]! + v * r[3 * b + k]! + w * r[3 * c + k]!;
     return { deformed: [hit.point.x, hit.point.y, hit.point.z], rest };
+  }
+
+  /** The nearest hit on a shown object's triangle (every hit when something may be hidden, else the BVH's first). */
+  private firstShown(ray: THREE.Ray): THREE.Intersection | null {
+    const shown = this.shown;
+    if (!shown) return this.bvh.raycastFirst(ray, THREE.DoubleSide);
+    let best: THREE.Intersection | null = null;
+    for (const hit of this.bvh.raycast(ray, THREE.DoubleSide)) {
+      if (hit.face && shown(hit.face.a) && (!best || hit.distance < best.distance)) best = hit;
+    }
+    return best;
   }
 
   /**

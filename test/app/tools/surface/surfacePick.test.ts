@@ -36,6 +36,26 @@ describe('SurfacePicker', () => {
     expect(picker.pick(new THREE.Ray(new THREE.Vector3(5, 5, 10), new THREE.Vector3(0, 0, -1)))).toBeNull();
   });
 
+  it('passes through the triangles of a hidden object to the shown one behind it', () => {
+    // two spheres on the z axis, the front one (z = +3) first in the vertex order
+    const front = new THREE.SphereGeometry(1, 32, 16).translate(0, 0, 3), back = new THREE.SphereGeometry(1, 32, 16);
+    const pf = front.getAttribute('position').array as Float32Array, pb = back.getAttribute('position').array as Float32Array;
+    const rest = new Float32Array([...pf, ...pb]);
+    const split = pf.length / 3;
+    const index = Uint32Array.from([...front.index!.array, ...Array.from(back.index!.array, (v) => v + split)]);
+    const mesh: ModelTriangles = { rest, index, vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
+    const ray = new THREE.Ray(new THREE.Vector3(0.1, 0.2, 10), new THREE.Vector3(0, 0, -1));
+    let frontShown = true;
+    const picker = new SurfacePicker(mesh, () => rest, (v) => frontShown || v >= split);
+    expect(picker.pick(ray)!.deformed[2]).toBeGreaterThan(3); // the front sphere's near side
+    frontShown = false;
+    const hit = picker.pick(ray)!;
+    expect(hit.deformed[2]).toBeGreaterThan(0);
+    expect(hit.deformed[2]).toBeLessThan(1); // the back sphere's near side
+    expect(hit).toEqual(new SurfacePicker(mesh, () => rest, (v) => v >= split).pick(ray));
+    picker.dispose();
+  });
+
   it('refits only when told the surface moved', () => {
     const mesh = sphere();
     let deformed = new Float32Array(mesh.rest);
