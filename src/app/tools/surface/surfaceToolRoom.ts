@@ -1,10 +1,10 @@
 import type * as THREE from 'three';
 import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { Lattice } from '../../../core/index.js';
-import { sameModel, type ModelRef } from '../../document/document.js';
 import { errorText } from '../../shared/errorText.js';
 import type { SceneModel } from '../../model/sceneModel.js';
 import { PinSet } from '../../pins/pinSet.js';
+import { pinsKept, restBox, type PinObject } from '../../pins/pinsKept.js';
 import { SurfaceMarkers } from '../../pins/surfaceMarkers.js';
 import { modelTriangles, type ModelTriangles } from '../../volume/modelTriangles.js';
 import { VolumePreserver } from '../../volume/volumePreserver.js';
@@ -61,7 +61,8 @@ export class SurfaceRoom implements SurfacePanelHost {
   private mode = false;
   private mesh: ModelTriangles | null = null;
   private picker: SurfacePicker | null = null;
-  private refSeen: ModelRef | null = null;
+  /** The objects of the model last installed (their rest boxes), to tell which pins an object change keeps. */
+  private objectsSeen: PinObject[] | null = null;
   private deformerSeen: SceneModel['deformer'] | null = null;
   /** Preserve volume for control-point edits: its own keeper cache and the volume of the last commit. */
   private readonly pointPreserver = new VolumePreserver();
@@ -82,7 +83,8 @@ export class SurfaceRoom implements SurfacePanelHost {
         busy: () => host.editing() || (host.model()?.deformer.settlingOffThread ?? false),
         deformedAtHand: () => host.model()?.deformer.cpuShapeCurrent ?? true,
       },
-      (n) => host.showVolume(n),
+      // several objects: the outliner shows each one's volume, so the panel redraws
+      (n) => { host.showVolume(n); if (n.objects) events.emit('changed'); },
     );
     // eslint-disable-next-line @typescript-eslint/no-this-alias
     const room = this;
@@ -166,13 +168,15 @@ export class SurfaceRoom implements SurfacePanelHost {
     this.pointPreserver.reset();
     // same geometry, another lattice: the triangles stand (subdivision makes a new deformer)
     if ((model?.deformer ?? null) === this.deformerSeen) return;
-    if (this.refSeen && model && !sameModel(this.refSeen, model.ref)) this.pins.clear();
-    this.refSeen = model?.ref ?? null;
     this.deformerSeen = model?.deformer ?? null;
     this.picker?.dispose();
     this.picker = null;
     this.mesh = model ? modelTriangles(model) : null;
     this.readout.setMesh(this.mesh);
+    // pins on an object taken out (or on a replaced model) go; pins on the objects that stay, stay
+    const objects = model && this.mesh ? pinObjects(model, this.mesh) : null;
+    if (this.objectsSeen && objects) this.pins.set(pinsKept(this.pins.toArray(), this.objectsSeen, objects));
+    this.objectsSeen = objects;
   }
 
   /** The deformer ran: the BVH is stale (refitted at the next pick), markers follow, volume re-read soon. */
@@ -229,7 +233,10 @@ export class SurfaceRoom implements SurfacePanelHost {
     const model = this.host.model();
     if (!this.picker && this.mesh && model) {
       const deformer = model.deformer;
-      this.picker = new SurfacePicker(this.mesh, () => deformer.deformedPositionsInRoot());
+      // several objects: a hidden one (its holder) is not picked; the mesh's objects are the model's, in order
+      const ranges = this.mesh.objects;
+      const shown = ranges && ((v: number) => model.objects[ranges.findIndex((o) => v < o.endVertex)]?.holder.visible !== false);
+      this.picker = new SurfacePicker(this.mesh, () => deformer.deformedPositionsInRoot(), shown);
     }
     return this.picker;
   }
@@ -247,4 +254,10 @@ export class SurfaceRoom implements SurfacePanelHost {
     this.markers.removeFromParent();
     this.markers.dispose();
   }
+}
+
+/** The model's objects with their rest boxes (one object: the whole model). */
+function pinObjects(model: SceneModel, mesh: ModelTriangles): PinObject[] {
+  const ranges = mesh.objects ?? [{ id: model.objects[0]?.id ?? '', firstVertex: 0, endVertex: mesh.vertexCount }];
+  return ranges.map((r, i) => ({ id: r.id, ref: model.objects[i]?.ref ?? model.ref, box: restBox(mesh.rest, r.firstVertex, r.endVertex) }));
 }
