@@ -1,7 +1,7 @@
 import type { DeformTarget } from './deformTarget.js';
 import { FfdError } from './errors.js';
 import { BernsteinDrag } from './evaluate/bernsteinDrag.js';
-import { bindPoints, type BoundPoints } from './evaluate/boundPoints.js';
+import { bindPoints, reweightPoints, type BoundPoints } from './evaluate/boundPoints.js';
 import { evaluateAll } from './evaluate/fullEvaluation.js';
 import { updateSupport } from './evaluate/localSupport.js';
 import type { BindWeights } from './evaluate/pointScale.js';
@@ -34,7 +34,7 @@ const INCREMENTAL_LIMIT = 0.125;
  */
 export class FfdBinding {
   readonly count: number;
-  private readonly points: BoundPoints;
+  private points: BoundPoints;
   private readonly key: string;
   /** Displacements last written into `lastTarget`, and the lattice's current ones. */
   private readonly applied: Float64Array;
@@ -126,6 +126,25 @@ export class FfdBinding {
     }
     if (list.length) this.applyChanges(lattice, list, target);
     return list.length;
+  }
+
+  /**
+   * New weights × strength (as `bind` takes them) without binding again: the local coordinates stay, each
+   * point's scale and whether it moves are recomputed, and everything derived from them (kernel rows,
+   * buckets, drag tables, kept Jacobians) goes, so the next evaluate/update/sync evaluates in full exactly
+   * as a fresh `bind(lattice, positions, normals, weights)` would: bit for bit. Bad weights throw (FfdError)
+   * and change nothing.
+   */
+  setWeights(weights?: BindWeights): void {
+    if (this.disposed) throw new FfdError('binding: used after dispose(); bind again');
+    this.points = reweightPoints(this.points, weights);
+    this.rows.dispose();
+    this.rows = new PointRows(createTensorContractor());
+    this.drag?.dispose();
+    this.drag = undefined;
+    this.jacobians = undefined;
+    this.buckets = undefined;
+    this.lastTarget = undefined;
   }
 
   /**

@@ -103,6 +103,12 @@ class CpuDeformBinding implements DeformBinding {
     return this.live.sync(lattice, target);
   }
 
+  /** New weights in place: the core re-weights its points (no new local coordinates), bit for bit a fresh bind. */
+  setWeights(weights: BindWeights | undefined): boolean {
+    this.live.setWeights(weights);
+    return true;
+  }
+
   /** Frees the core binding's kernel memory; safe to call twice. */
   dispose(): void {
     this.binding?.dispose();

@@ -121,3 +121,27 @@ describe('ObjectDeformer weights on the GPU backend', () => {
     expect(d.cpuShapeCurrent).toBe(false);
   });
 });
+
+describe('ObjectDeformer weights on the CPU backend', () => {
+  it('a weights change re-weights the bindings in place (no new bind) and is bit for bit a fresh bind with them', () => {
+    let binds = 0;
+    const cpu = new CpuDeformBackend();
+    const counting: DeformBackend = { name: 'cpu', bind: (...a) => { binds++; return cpu.bind(...a); } };
+    const { d, lattice } = setup(counting);
+    const bound = binds;
+    const random = rng(11);
+    const weights = Float32Array.from({ length: d.vertexCount }, (_, p) => (p % 5 === 0 ? 0 : random()));
+    d.setWeights(weights);
+    d.setWeightStrength(0.7, true);
+    expect(binds).toBe(bound);
+    const fresh = new ObjectDeformer(model(), new CpuDeformBackend());
+    fresh.bind(lattice, undefined, { weights, strength: 0.7, invertWeights: true });
+    fresh.deform(lattice, true);
+    expect(Buffer.from(d.deformedPositionsInRoot().buffer)).toEqual(Buffer.from(fresh.deformedPositionsInRoot().buffer));
+    // and the next drag step too
+    const moved = moveControlPoints(lattice, [lattice.index(2, 1, 3)], [0.2, -0.1, 0.3]);
+    d.update(lattice, moved);
+    fresh.update(lattice, moved);
+    expect(Buffer.from(d.deformedPositionsInRoot().buffer)).toEqual(Buffer.from(fresh.deformedPositionsInRoot().buffer));
+  });
+});

@@ -37,6 +37,46 @@ export interface BoundPoints {
   readonly cubicKinds: readonly [number, number, number];
 }
 
+/**
+ * Point p's scale c and whether it moves, from its local coordinates and its weight × strength `weighted`
+ * (falloff, `scaleGradient` given: c = w·φ with ∇c = w·∇φ into scaleGradient, which must hold zeros;
+ * `pointDual`: a shaped lattice's ∂(s,t,u)/∂X at the point).
+ */
+function decide(field: FieldEvaluator, local: Float64Array, p: number, weighted: Float64Array | undefined, scale: Float64Array | undefined,
+  scaleGradient: Float64Array | undefined, pointDual: Float64Array, moving: Uint8Array): void {
+  const p3 = 3 * p;
+  if (scaleGradient) {
+    const w = weighted ? weighted[p] : 1;
+    const c = w > 0 ? w * field.scaleAt(local[p3], local[p3 + 1], local[p3 + 2], scaleGradient, p3, pointDual, 0) : 0;
+    scale![p] = c;
+    if (w !== 1) { scaleGradient[p3] *= w; scaleGradient[p3 + 1] *= w; scaleGradient[p3 + 2] *= w; }
+    moving[p] = c > 0 ? 1 : 0;
+    return;
+  }
+  moving[p] = field.moves(local[p3], local[p3 + 1], local[p3 + 2]) && (!scale || scale[p] > 0) ? 1 : 0;
+}
+
+/**
+ * `points` with other weights: the scales and moving flags recomputed as `bindPoints` computes them (the
+ * same per-point arithmetic, so bit for bit a fresh bind's); the local coordinates, rest points and field
+ * are the same objects. A shaped lattice with falloff recomputes each point's ∂(s,t,u)/∂X (not kept).
+ */
+export function reweightPoints(points: BoundPoints, weights: BindWeights | undefined): BoundPoints {
+  const { count, field, local, rest } = points;
+  const weighted = weightScale(count, weights);
+  const fades = field.falloff !== undefined;
+  const scale = fades ? new Float64Array(count) : weighted;
+  const scaleGradient = fades ? new Float64Array(3 * count) : undefined;
+  const moving = new Uint8Array(count);
+  const pointDual = new Float64Array(9), scratch = new Float64Array(3);
+  for (let p = 0; p < count; p++) {
+    const p3 = 3 * p;
+    if (fades && points.shaped) field.shapedPoint(rest[p3], rest[p3 + 1], rest[p3 + 2], scratch, 0, pointDual, 0);
+    decide(field, local, p, weighted, scale, scaleGradient, pointDual, moving);
+  }
+  return { ...points, scale, scaleGradient, moving };
+}
+
 /** Validates the point set and computes its local coordinates in the lattice's frame. */
 export function bindPoints(lattice: Lattice, positions: ArrayLike<number>, normals: ArrayLike<number> | undefined,
   weights?: BindWeights): BoundPoints {
@@ -64,15 +104,7 @@ export function bindPoints(lattice: Lattice, positions: ArrayLike<number>, norma
       d[0] = rest[p3] - o[0]; d[1] = rest[p3 + 1] - o[1]; d[2] = rest[p3 + 2] - o[2];
       transformAt(local, p3, m, d, 0);
     }
-    if (fades) {
-      const w = weighted ? weighted[p] : 1;
-      const c = w > 0 ? w * field.scaleAt(local[p3], local[p3 + 1], local[p3 + 2], scaleGradient!, p3, pointDual, 0) : 0;
-      scale![p] = c;
-      if (w !== 1) { scaleGradient![p3] *= w; scaleGradient![p3 + 1] *= w; scaleGradient![p3 + 2] *= w; }
-      moving[p] = c > 0 ? 1 : 0;
-      continue;
-    }
-    moving[p] = field.moves(local[p3], local[p3 + 1], local[p3 + 2]) && (!scale || scale[p] > 0) ? 1 : 0;
+    decide(field, local, p, weighted, scale, scaleGradient, pointDual, moving);
   }
   const cubicKinds = field.bases.map((b) =>
     b.kind === 'bspline' ? 1 : b.kind === 'catmull-rom' ? 2 : b.kind === 'bernstein' && b.n === 4 ? 0 : -1) as [number, number, number];
