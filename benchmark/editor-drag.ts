@@ -12,6 +12,8 @@
 //   --objects N       the vertices as N spheres side by side in one scene (each vertices/N), all bound to the one
 //                     lattice, re-fitted around them all (issue 18: one lattice driving N objects); with
 //                     --objects 1,10 each size runs as one sphere and as ten, in the same run
+//   --count-gl        also count the WebGL calls per drawn frame (uniform uploads, texture binds, draws), a
+//                     count no machine load disturbs, unlike the ms (printed as a last table)
 //   --profile FILE    record a CDP CPU profile of the drag steps (FILE.cpuprofile, for DevTools) and print
 //                     where the main thread's time went (build with `--minify false` for readable names)
 // Per drag step it reports the JS main-thread time from the pointer event to the draw call issued: the
@@ -75,6 +77,7 @@ function peakRss(type: string): number {
 
 interface Run {
   backend: Backend; vertices: number; loadS: number; steps: number[]; handlers: number[]; edits: number[]; renders: number[]; walls: number[]; drawCalls: number[];
+  glCalls: { uniform: number; bindTexture: number; useProgram: number; draw: number }[];
   settleMs: number; heapMB: number; heapPeakMB: number; rendererPeakMB: number; gpuProcessPeakMB: number; active: string;
 }
 
@@ -101,6 +104,7 @@ async function runOne(browser: Browser, url: string, backend: Backend, vertices:
   try {
     const page = await context.newPage();
     page.setDefaultTimeout(600_000);
+    if (process.argv.includes('--count-gl')) await page.addInitScript(countGlCalls);
     await page.goto(`${editorUrl(url)}&backend=${backend}`);
     await waitForReady(page);
     const active = await hook(page, 'backend');
@@ -201,6 +205,14 @@ async function main(): Promise<void> {
   for (const r of runs) {
     console.log(`| ${r.active} | ${r.vertices.toLocaleString('en-US')} | ${f(r.heapMB, 0)} | ${f(r.heapPeakMB, 0)} | ${f(r.rendererPeakMB, 0)} | ${f(r.gpuProcessPeakMB, 0)} |`);
   }
+  if (runs.some((r) => r.glCalls.length > 0)) {
+    console.log('\n| backend | vertices | WebGL calls per frame (median): uniform* / bindTexture / useProgram / draw* |');
+    console.log('|---|---:|---:|');
+    for (const r of runs) {
+      const m = (k: keyof Run['glCalls'][number]) => f(summary(r.glCalls.map((g) => g[k])).median, 0);
+      console.log(`| ${r.active} | ${r.vertices.toLocaleString('en-US')} | ${m('uniform')} / ${m('bindTexture')} / ${m('useProgram')} / ${m('draw')} |`);
+    }
+  }
 }
 
 /**
@@ -208,7 +220,7 @@ async function main(): Promise<void> {
  * increments; after each, waits for the point to move and the frame that brings the edit in to be drawn.
  * Per step: JS ms = pointermove handlers + that frame's main-thread work; wall ms = move -> frame drawn.
  */
-async function dragGizmoStepwise(page: Page, steps: number, profiler?: CDPSession, stepPx = 3): Promise<{ steps: number[]; handlers: number[]; edits: number[]; renders: number[]; walls: number[]; drawCalls: number[] } | undefined> {
+async function dragGizmoStepwise(page: Page, steps: number, profiler?: CDPSession, stepPx = 3): Promise<{ steps: number[]; handlers: number[]; edits: number[]; renders: number[]; walls: number[]; drawCalls: number[]; glCalls: Run['glCalls'] } | undefined> {
   const counts = JSON.parse(await hook(page, 'latticeJson')).counts as Vec3;
   const index = (counts[0] - 1) * counts[1] * counts[2] + (counts[1] - 1) * counts[2] + (counts[2] - 1); // top corner
   const [x, y] = await hook(page, 'controlPointToScreen', index);
@@ -232,10 +244,12 @@ async function dragGizmoStepwise(page: Page, steps: number, profiler?: CDPSessio
     await page.mouse.down();
     // profile the steps only (the press selects the handle and starts the drag)
     if (profiler) await profiler.send('Profiler.start');
-    const out = { steps: [] as number[], handlers: [] as number[], edits: [] as number[], renders: [] as number[], walls: [] as number[], drawCalls: [] as number[] };
+    const out = { steps: [] as number[], handlers: [] as number[], edits: [] as number[], renders: [] as number[], walls: [] as number[], drawCalls: [] as number[],
+      glCalls: [] as Run['glCalls'] };
     let previous = await hook(page, 'controlPoint', index);
     for (let s = 1; s <= steps; s++) {
       const framesBefore = (await hook(page, 'frameTiming')).frames;
+      const glBefore = await page.evaluate(() => ({ ...(window as any).__glCalls }));
       const t0 = Date.now();
       await page.mouse.move(start[0] + dir[0] * stepPx * s, start[1] + dir[1] * stepPx * s);
       const moved = await page.waitForFunction(([i, old, f]) => {
@@ -251,6 +265,12 @@ async function dragGizmoStepwise(page: Page, steps: number, profiler?: CDPSessio
       out.edits.push(timing.beforeFrameMs);
       out.renders.push(timing.renderMs);
       out.drawCalls.push(timing.drawCalls ?? NaN);
+      const glAfter = await page.evaluate(() => ({ ...(window as any).__glCalls }));
+      if (glAfter.draw !== undefined) {
+        const frames = Math.max(1, timing.frames - framesBefore);
+        out.glCalls.push({ uniform: (glAfter.uniform - glBefore.uniform) / frames, bindTexture: (glAfter.bindTexture - glBefore.bindTexture) / frames,
+          useProgram: (glAfter.useProgram - glBefore.useProgram) / frames, draw: (glAfter.draw - glBefore.draw) / frames });
+      }
       out.steps.push(handlerMs + timing.beforeFrameMs + timing.renderMs);
       previous = await hook(page, 'controlPoint', index);
     }
@@ -259,6 +279,20 @@ async function dragGizmoStepwise(page: Page, steps: number, profiler?: CDPSessio
     if (profiler) await profiler.send('Profiler.stop');
   }
   return undefined;
+}
+
+/** Runs in the page before its scripts: counts WebGL2 calls by kind into window.__glCalls (all contexts). */
+function countGlCalls(): void {
+  const counts = { uniform: 0, bindTexture: 0, useProgram: 0, draw: 0 };
+  (window as any).__glCalls = counts;
+  const proto = WebGL2RenderingContext.prototype as any;
+  for (const name of Object.getOwnPropertyNames(proto)) {
+    const kind = name.startsWith('uniform') ? 'uniform' : name === 'bindTexture' ? 'bindTexture' : name === 'useProgram' ? 'useProgram'
+      : name.startsWith('draw') ? 'draw' : null;
+    const f = Object.getOwnPropertyDescriptor(proto, name)?.value;
+    if (!kind || typeof f !== 'function') continue;
+    proto[name] = function (this: unknown, ...args: unknown[]) { counts[kind]++; return f.apply(this, args); };
+  }
 }
 
 main().catch((error) => {
