@@ -12,7 +12,6 @@ import { yieldToBrowser } from '../jobs/pause.js';
 import { settleOffThread } from '../jobs/settleOffThread.js';
 import { disposeSceneModel, type SceneModel } from '../model/sceneModel.js';
 import { PREPARE_IN_WORKER_VERTICES, prepareInWorker } from './prepare/prepareInWorker.js';
-import { shareBuiltinMaterials } from './sharedMaterials.js';
 import { bindWithWeights } from '../weights/bindWeighted.js';
 import { ModelWeights } from '../weights/modelWeights.js';
 import { importedWeights } from '../weights/weightAttribute.js';
@@ -62,7 +61,6 @@ export function createSceneOf(parts: readonly ScenePart[], subdivision: number, 
     root.add(holder);
     return { id: entry.id, ref: entry.ref, name: holder.name, holder, content, offset: [...(entry.offset ?? [0, 0, 0])] as [number, number, number], meshCount: collectMeshes(content).length };
   });
-  shareBuiltinMaterials(objects);
   const meshes = collectMeshes(root);
   const seen = new Map<THREE.BufferGeometry, THREE.BufferGeometry>();
   const sources = meshes.map((mesh) => {
