@@ -82,42 +82,4 @@ describe('one lattice driving several meshes on the GPU backend', () => {
     b.dispose();
     a.dispose();
   });
-
-  it('meshes of one source material, placed apart by translations, draw with ONE patched material and uniform set', () => {
-    const { backend, bindings } = recordingGpu();
-    const shared = new THREE.MeshStandardMaterial({ color: 0x3366cc });
-    const root = spheres(4);
-    const meshes = root.children as THREE.Mesh[];
-    for (const m of meshes) m.material = shared;
-    meshes[2]!.rotation.set(0, 0.7, 0); // rotated: its own linear part, its own copy
-    (meshes[3]!.material as THREE.Material) = new THREE.MeshStandardMaterial(); // another source: its own copy
-    const d = new ObjectDeformer(root, backend);
-    const lattice = fitLattice(d.restPositionsInRoot(), { counts: [3, 3, 3] });
-    d.bind(lattice);
-    const drawn = meshes.map((m) => m.material as THREE.Material);
-    expect(drawn[0]).not.toBe(shared); // a patched copy
-    expect(drawn[1]).toBe(drawn[0]);
-    expect(drawn[2]).not.toBe(drawn[0]);
-    expect(drawn[3]).not.toBe(drawn[0]);
-    expect(meshes[1]!.customDepthMaterial).toBe(meshes[0]!.customDepthMaterial);
-    // the uniforms each mesh draws with hold its own values (only equal ones are shared)
-    expect(bindings[1]!.uniforms).toBe(bindings[0]!.uniforms);
-    expect(bindings[3]!.uniforms).toBe(bindings[0]!.uniforms); // translated, same program: one uniform set
-    expect(bindings[2]!.uniforms).not.toBe(bindings[0]!.uniforms);
-    const linear = new THREE.Matrix3().setFromMatrix4(meshes[2]!.matrixWorld);
-    expect(bindings[2]!.uniforms.ffdToRoot.value.elements).toEqual(linear.elements);
-    expect(d.materialFor(meshes[1]!, shared)).toBe(drawn[0]);
-    // strength and volume colours reach every mesh
-    d.setWeightStrength(0.5);
-    d.setVolumeColors(true, 2);
-    for (const b of bindings.slice(-4)) expect([b.uniforms.ffdStrength.value, b.uniforms.ffdVolumeOn.value, b.uniforms.ffdVolumeRange.value]).toEqual([0.5, true, 2]);
-    // a rebind and the dispose give every mesh its own material back
-    d.bind(lattice);
-    expect(meshes[1]!.material).toBe(meshes[0]!.material);
-    d.dispose();
-    expect(meshes.map((m) => m.material)).toEqual([shared, shared, shared, meshes[3]!.material]);
-    expect(meshes[3]!.material).not.toBe(shared);
-    expect(meshes.every((m) => m.customDepthMaterial === undefined)).toBe(true);
-  });
 });
-

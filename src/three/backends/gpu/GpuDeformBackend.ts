@@ -54,18 +54,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
   /** The generated GLSL (the same text the agreement test compiles). */
   readonly glsl: string;
   readonly key: string;
-  /** This binding's own uniform objects (see `uniforms`). */
-  private readonly own: FfdUniforms;
-  /**
-   * The binding whose patched materials and uniforms this one's mesh draws with (set at attach): the
-   * binding it shares the texture with, when their program and every uniform value are the same (a mesh
-   * of the same lattice and weighting, whose transform to the lattice differs at most by a translation).
-   * Meshes that share a source material then draw with ONE material, so three.js uploads its uniforms
-   * once, not once per mesh.
-   */
-  private drawSource: GpuDeformBinding | null = null;
-  /** Patched shadow materials (made on first attach), shared like the surface copies. */
-  private shadows: { depth: THREE.Material; distance: THREE.Material } | null = null;
+  readonly uniforms: FfdUniforms;
   /** Encoded (s,t,u) per vertex; see localAttribute.ts. */
   readonly local: Float32Array;
   readonly displacements: DisplacementTexture;
@@ -110,7 +99,7 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     this.displacements = this.source ? this.source.displacements : new DisplacementTexture(lattice.frame, lattice.counts, lattice.shape);
     const m = dualRows(lattice.frame);
     const [S, T, U] = lattice.frame.axes;
-    this.own = {
+    this.uniforms = {
       ffdDisplacements: this.source ? this.source.uniforms.ffdDisplacements : { value: this.displacements.texture },
       ffdDual: { value: new THREE.Matrix3().set(m[0]!, m[1]!, m[2]!, m[3]!, m[4]!, m[5]!, m[6]!, m[7]!, m[8]!) },
       ffdToRoot: { value: new THREE.Matrix3() },
@@ -151,7 +140,6 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
       attribute.needsUpdate = true;
     }
     this.weights = weights && { ...weights, weights: weights.weights && (attribute ? attribute.array as Float32Array : Float32Array.from(weights.weights)) };
-    // a binding drawing with another's uniforms writes them too: the deformer gives all its meshes one strength
     this.uniforms.ffdStrength.value = weights?.strength ?? 1;
     // as the core (and Blender): invert applies to given weights only
     this.uniforms.ffdInvertWeights.value = !!weights?.weights && !!weights.invertWeights;
@@ -192,19 +180,14 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     if (!pos || pos.count !== this.count) throw new FfdError(`attach: the mesh has ${pos ? pos.count : 0} vertices, the binding ${this.count}`);
     if (this.meshes.has(mesh)) this.detach(mesh);
     this.toLocal = toRoot ? toRoot.clone().invert() : null;
-    const u = this.own;
-    if (toRoot) u.ffdToRoot.value.setFromMatrix4(toRoot); else u.ffdToRoot.value.identity();
-    if (this.toLocal) u.ffdToLocal.value.setFromMatrix4(this.toLocal); else u.ffdToLocal.value.identity();
-    if (this.meshes.size === 0) {
-      this.drawSource = null;
-      this.drawSource = this.source && drawsAlike(this.source, this) ? this.source : null;
-    }
+    if (toRoot) this.uniforms.ffdToRoot.value.setFromMatrix4(toRoot); else this.uniforms.ffdToRoot.value.identity();
+    if (this.toLocal) this.uniforms.ffdToLocal.value.setFromMatrix4(this.toLocal); else this.uniforms.ffdToLocal.value.identity();
     geometry.setAttribute(LOCAL_ATTRIBUTE, new THREE.BufferAttribute(this.local, 3));
     if (this.weightAttribute) geometry.setAttribute(WEIGHT_ATTRIBUTE, this.weightAttribute);
     const patched: THREE.Material[] = [];
     const patch = (m: THREE.Material): THREE.Material => this.material(m);
-    const drawer = this.drawSource ?? this;
-    const shadows = (drawer.shadows ??= shadowMaterials(this.glsl, this.key, drawer.uniforms));
+    const shadows = shadowMaterials(this.glsl, this.key, this.uniforms);
+    patched.push(shadows.depth, shadows.distance);
     this.meshes.set(mesh, {
       material: mesh.material, customDepthMaterial: mesh.customDepthMaterial, customDistanceMaterial: mesh.customDistanceMaterial,
       frustumCulled: mesh.frustumCulled, patched,
@@ -221,7 +204,10 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
     const saved = this.meshes.get(mesh);
     if (!saved) return;
     this.meshes.delete(mesh);
-    if (this.meshes.size === 0) this.disposeCopies();
+    if (this.meshes.size === 0) {
+      for (const m of this.copies.values()) m.dispose();
+      this.copies.clear();
+    }
     mesh.material = saved.material;
     mesh.customDepthMaterial = saved.customDepthMaterial;
     mesh.customDistanceMaterial = saved.customDistanceMaterial;
@@ -240,18 +226,12 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
   material(source: THREE.Material): THREE.Material {
     this.live();
     if (!canPatch(source)) return source; // a raw shader has none of three's chunks to hook
-    if (this.drawSource && !this.drawSource.disposed) return this.drawSource.material(source);
     let copy = this.copies.get(source);
     if (!copy) {
       copy = patchMaterial(source, this.glsl, this.key, this.uniforms, 'surface');
       this.copies.set(source, copy);
     }
     return copy;
-  }
-
-  /** The uniform objects this binding's patched materials read: its own, or those of the binding it draws with. */
-  get uniforms(): FfdUniforms {
-    return this.drawSource && !this.drawSource.disposed ? this.drawSource.uniforms : this.own;
   }
 
   setVolumeColors(on: boolean, range = 1): void {
@@ -266,20 +246,12 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
 
   dispose(): void {
     for (const mesh of [...this.meshes.keys()]) this.detach(mesh);
-    this.disposeCopies();
-    this.drawSource = null;
+    for (const m of this.copies.values()) m.dispose();
+    this.copies.clear();
     if (!this.source) this.displacements.dispose();
     this.cpu?.dispose();
     this.cpu = null;
     this.disposed = true;
-  }
-
-  private disposeCopies(): void {
-    for (const m of this.copies.values()) m.dispose();
-    this.copies.clear();
-    this.shadows?.depth.dispose();
-    this.shadows?.distance.dispose();
-    this.shadows = null;
   }
 
   private updateBounds(): void {
@@ -305,19 +277,6 @@ class GpuDeformBinding implements DeformBinding, ShaderDeformation {
       throw new FfdError('binding: the lattice frame, counts, bases or outside mode changed since bind; bind again');
     }
   }
-}
-
-/**
- * Whether `b` can draw with `a`'s materials: the same program, and the same value in every uniform that is
- * not shared already (ffdToRoot/ffdToLocal are linear parts only, so meshes placed apart by translations
- * draw alike). b shares a's texture (BindHints.share); the volume colours are set alike on every binding
- * of a deformer (ShaderShapeCache).
- */
-function drawsAlike(a: GpuDeformBinding, b: GpuDeformBinding): boolean {
-  const x = a.uniforms, y = b.uniforms;
-  return a.key === b.key && x.ffdToRoot.value.equals(y.ffdToRoot.value) && x.ffdToLocal.value.equals(y.ffdToLocal.value)
-    && x.ffdStrength.value === y.ffdStrength.value && x.ffdInvertWeights.value === y.ffdInvertWeights.value
-    && x.ffdDual.value.equals(y.ffdDual.value) && x.ffdAxes.value.equals(y.ffdAxes.value) && x.ffdFalloffDistance.value === y.ffdFalloffDistance.value;
 }
 
 /**
