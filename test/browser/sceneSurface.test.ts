@@ -107,7 +107,7 @@ describe('surface tool and pins with several objects', () => {
     // removing the second sphere takes its pin and leaves the first one's
     await page.getByRole('button', { name: `Remove ${objectsList[1]!.name}`, exact: true }).click();
     await expect.poll(async () => (await hook(page, 'sceneObjects')).length, { timeout: STEP_TIMEOUT }).toBe(1);
-    expect((await hook(page, 'surface')).pins).toEqual(firstPin);
+    await expect.poll(async () => (await hook(page, 'surface')).pins, { timeout: STEP_TIMEOUT }).toEqual(firstPin);
     await screenshot(page, 'scene-surface-removed');
     // undo brings the sphere and its pin back
     await page.keyboard.press('Control+z');
