@@ -4,6 +4,7 @@ import { centroid } from './shared/latticeEdits.js';
 import { transformPanelHost } from './tools/transform/transformPanelHost.js';
 import type { PanelHost, PanelState } from './ui/panel.js';
 import type { OutlinerItem } from './ui/outliner.js';
+import { withVolumes } from './volume/objectVolumes.js';
 
 /** The outliner's rows with each object's stack, once the scene has more than one lattice. */
 function stackRows(editor: Editor, rows: readonly OutlinerItem[]): OutlinerItem[] {
@@ -33,7 +34,7 @@ export function createPanelHost(editor: Editor): PanelHost {
       return {
         model: model ? { entry: model.ref.name, imported: model.ref.kind === 'file', subdivision: model.subdivision } : null,
         importedModels: editor.importedModels.names,
-        objects: stackRows(editor, session.objects.rows()), lattices: editor.bound.lattices.list(), addToScene: session.addToScene,
+        objects: stackRows(editor, withVolumes(session.objects.rows(), editor.surface.readout.numbers)), lattices: editor.bound.lattices.list(), addToScene: session.addToScene,
         lattice: l,
         selectionCentroid: l ? centroid(l, editor.selection.toArray()) : null,
         fit: editor.fit, restEdit: editor.gizmos.rest.active, boxMode: editor.picking.boxMode, view: editor.view,

@@ -1,8 +1,9 @@
-/** One row as the outliner shows it; `stack` (with several lattices): its lattices in order, and those it lacks. */
+/** One row as the outliner shows it; `volume`: its enclosed volume now and its change from rest ("4.1888 (+0.56%)"; absent or '': none shown); `stack` (with several lattices): its lattices in order, and those it lacks. */
 export interface OutlinerItem {
   id: string; name: string; visible: boolean; selected: boolean;
   stack?: readonly { id: string; name: string }[];
   unbound?: readonly { id: string; name: string }[];
+  volume?: string;
 }
 
 /** What the outliner's controls do. */
@@ -67,7 +68,15 @@ export class Outliner {
     remove.setAttribute('aria-label', `Remove ${item.name}`);
     remove.disabled = only;
     remove.addEventListener('click', () => this.host.removeObject(item.id));
-    li.append(eye, name, remove);
+    li.append(eye, name);
+    if (item.volume) {
+      const volume = document.createElement('span');
+      volume.className = 'lw-object-volume';
+      volume.textContent = item.volume;
+      volume.title = `${item.name}: enclosed volume (change from rest)`;
+      li.append(volume);
+    }
+    li.append(remove);
     if (item.stack) li.append(this.stack(item));
     return li;
   }
