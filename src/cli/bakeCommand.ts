@@ -1,6 +1,5 @@
 // ffd bake --animation A.json IN --out OUT.glb              glTF in → GLB/glTF with morph targets + animation
 // ffd bake --animation A.json IN --frames N --out 'f_%04d.obj'  a frame sequence in IN's format
-import { InvalidArgumentError, type Command } from 'commander';
 import { statSync, type Stats } from 'node:fs';
 import { animationRange, type LatticeAnimation } from '../core/animation/animation.js';
 import { parseAnimation } from '../core/animation/animationJson.js';
@@ -13,36 +12,12 @@ import { deformMesh } from '../io/deformMesh.js';
 import { blamingFile, readInputFile } from './cliFiles.js';
 import { UsageError } from './cliErrors.js';
 import type { CliOutput } from './cliOutput.js';
+import type { BakeOptions } from './bakeOptions.js';
 import { oneLine } from './messageLine.js';
 import { formatOfArgument } from './commandInputs.js';
 import { loadMesh } from './meshFiles.js';
 import { keepRestPose } from './restPose.js';
 import { OutputBatch } from './outputBatch.js';
-
-export interface BakeOptions {
-  animation: string;
-  out: string;
-  frames?: number;
-}
-
-/** Options and help of `ffd bake` on a command configured by the program. */
-export function defineBakeCommand(command: Command, output: CliOutput): Command {
-  return command
-    .description('Bake a lattice animation (latticework/animation JSON). glTF/GLB input becomes a file with one morph '
-      + 'target per key and an animation of their weights that engines play. With --frames, any input becomes a '
-      + 'sequence of deformed files in its own format (each as `ffd deform` writes it).')
-    .argument('<input>', 'mesh file to animate')
-    .requiredOption('-a, --animation <file>', 'animation JSON (latticework/animation)')
-    .option('-f, --frames <n>', 'write n frames evenly from the first to the last key instead of morph targets', parseFrames)
-    .requiredOption('-o, --out <file>', 'output file; with --frames a pattern with one %d or %0Nd for the frame number (from 0)')
-    .action((input: string, options: BakeOptions) => runBake(input, options, output));
-}
-
-function parseFrames(text: string): number {
-  const n = /^\s*\d+\s*$/.test(text) ? Number(text) : NaN;
-  if (!Number.isInteger(n) || n < 1 || n > 100_000) throw new InvalidArgumentError('expected a whole number of frames from 1 to 100000');
-  return n;
-}
 
 export async function runBake(input: string, options: BakeOptions, output: CliOutput): Promise<void> {
   const inFormat = formatOfArgument(input);

@@ -1,6 +1,6 @@
 // Parsers for the cage options of ffd deform and ffd cage (loaded with the program; the commands' work is in cageInputs.ts and cageCommand.ts).
 import { InvalidArgumentError } from 'commander';
-import { CAGE_COORDINATES, type CageCoordinates } from '../core/cage/cageBinding.js';
+import { CAGE_COORDINATES, type CageCoordinates } from '../core/cage/cageCoordinates.js';
 import { MAX_BOX_RESOLUTION } from '../core/cage/boxCage.js';
 
 /** ffd cage --kind: the shapes it makes (a convex hull is not there yet). */

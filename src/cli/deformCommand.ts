@@ -15,7 +15,7 @@ import { type Lattice } from '../core/lattice.js';
 import { weightsOf, type WeightOptions } from './weightsOptions.js';
 import { deformIntoFolder } from './deformOutDir.js';
 import { MeshDeformer } from './meshDeformer.js';
-import { readCageOptions, type CageOptions } from './cageInputs.js';
+import type { CageOptions } from './cageInputs.js';
 import type { CageDocument } from '../core/cage/cageJson.js';
 
 export interface DeformOptions extends WeightOptions, CageOptions {
@@ -124,6 +124,8 @@ async function readDeformer(options: DeformOptions): Promise<Deformer> {
     for (const [given, name] of [[options.weights, '--weights'], [options.weightsFile, '--weights-file'], [options.strength, '--strength'], [options.invertWeights, '--invert-weights']] as const) {
       if (given !== undefined) throw new UsageError(`${name} goes with --lattice; cage deformation takes no weights yet`);
     }
+    // loaded only for a cage run: a lattice run does not load the cage modules
+    const { readCageOptions } = await import('./cageInputs.js');
     return { cage: await readCageOptions(options) };
   }
   if (options.cageDeformed !== undefined || options.coordinates !== undefined) throw new UsageError('--cage-deformed and --coordinates go with --cage');

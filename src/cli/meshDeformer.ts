@@ -9,7 +9,6 @@ import { deformMesh, deformMeshWith } from '../io/deformMesh.js';
 import type { MeshDocument } from '../io/meshDocument.js';
 import type { ParallelCageEvaluator } from '../node/ParallelCageEvaluator.js';
 import type { ParallelEvaluator } from '../node/ParallelEvaluator.js';
-import { deformByCage } from './cageDeform.js';
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';
 
@@ -37,6 +36,7 @@ export class MeshDeformer {
 
   /** The cage's deformation of `document` (see cageDeform.ts), on `threads` threads; returns its warnings. */
   async deformByCage(cage: CageDocument, document: MeshDocument, threads: number): Promise<string[]> {
+    const { deformByCage } = await import('./cageDeform.js');
     if (threads === 1 || this.failed) return deformByCage(cage, document);
     const { ParallelCageEvaluator } = await import('../node/ParallelCageEvaluator.js');
     let evaluator = this.cagePools.get(threads);

@@ -4,7 +4,7 @@ import { Command, Option } from 'commander';
 import { BASIS_KINDS, MAX_COUNT, MIN_COUNT } from '../core/types.js';
 import { MAX_BOX_RESOLUTION } from '../core/cage/boxCage.js';
 import { MESH_EXTENSIONS } from '../io/meshFormat.js';
-import { defineBakeCommand } from './bakeCommand.js';
+import { defineBakeCommand } from './bakeOptions.js';
 import { parseBasis, parseCounts, parseDamping, parsePadding } from './cliOptions.js';
 import type { CliOutput } from './cliOutput.js';
 import { oneLine } from './messageLine.js';

@@ -11,12 +11,12 @@ import { greenGeometry, type GreenGeometry } from './greenKernel.js';
 import { faceNormals, greenEditPass, greenFaceTerms, greenFullPass } from './greenPasses.js';
 import { GREEN_EPSILON } from './greenReference.js';
 import { MVC_EPSILON } from './mvcReference.js';
-import { createGreenKernel, createMvcKernel } from '../wasm/kernels.js';
+import { createGreenKernel, createMvcKernel } from '../wasm/cageKernels.js';
 import type { GreenKernel } from '../wasm/greenLayout.js';
 import type { MvcKernel } from '../wasm/mvcLayout.js';
+import { CAGE_COORDINATES, type CageCoordinates } from './cageCoordinates.js';
 
-export const CAGE_COORDINATES = ['mvc', 'green'] as const;
-export type CageCoordinates = (typeof CAGE_COORDINATES)[number];
+export { CAGE_COORDINATES, type CageCoordinates };
 
 /**
  * Bytes the binding keeps per point (beyond the points and the output): 12, and for MVC 8 more

@@ -3,7 +3,7 @@
 import { FfdError } from '../errors.js';
 import { shown } from '../latticeJson.js';
 import { checkPosed, triangulateFaces, validateCage, type Cage } from './cage.js';
-import { CAGE_COORDINATES, type CageCoordinates } from './cageBinding.js';
+import { CAGE_COORDINATES, type CageCoordinates } from './cageCoordinates.js';
 
 export const CAGE_FORMAT = 'latticework/cage';
 export const CAGE_VERSION = 1;

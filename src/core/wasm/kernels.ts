@@ -1,6 +1,7 @@
 /**
  * Which implementation of the kernels runs: the WebAssembly SIMD one where the platform has it,
- * else its plain-JS twin (same layout and contract, see tensorLayout.ts / dragLayout.ts).
+ * else its plain-JS twin (same layout and contract, see tensorLayout.ts / dragLayout.ts). The cage
+ * kernels are in cageKernels.ts, so that a lattice run does not load them.
  */
 import { DragKernels } from './DragKernels.js';
 import type { DragKernel } from './dragLayout.js';
@@ -9,12 +10,6 @@ import { ReferenceTensorKernels } from './contractReference.js';
 import { TensorKernels } from './TensorKernels.js';
 import type { TensorContractor } from './tensorLayout.js';
 import { VolumeKernels } from './VolumeKernels.js';
-import { MvcKernels } from './MvcKernels.js';
-import type { MvcKernel } from './mvcLayout.js';
-import { MvcTwin } from './mvcTwin.js';
-import { GreenKernels } from './GreenKernels.js';
-import type { GreenKernel } from './greenLayout.js';
-import { GreenTwin } from './greenTwin.js';
 import type { VolumeScatter } from './volumeLayout.js';
 import { ReferenceVolumeScatter } from './volumeScatterReference.js';
 
@@ -31,14 +26,4 @@ export function createDragKernel(): DragKernel {
 /** The volume-gradient scatter: wasm where WebAssembly SIMD is available, else the plain-JS twin. */
 export function createVolumeScatter(): VolumeScatter {
   return VolumeKernels.create() ?? new ReferenceVolumeScatter();
-}
-
-/** The fast mean value kernel: wasm where WebAssembly SIMD is available, else the plain-JS twin. */
-export function createMvcKernel(): MvcKernel {
-  return MvcKernels.create() ?? new MvcTwin();
-}
-
-/** The fast Green kernel (full pass): wasm where WebAssembly SIMD is available, else the plain-JS twin. */
-export function createGreenKernel(): GreenKernel {
-  return GreenKernels.create() ?? new GreenTwin();
 }

@@ -8,7 +8,7 @@ import { describe, expect, it } from 'vitest';
 import type { Cage } from '../../../src/core/cage/cage.js';
 import { greenGeometry } from '../../../src/core/cage/greenKernel.js';
 import { faceNormals, greenFaceTerms } from '../../../src/core/cage/greenPasses.js';
-import { createGreenKernel } from '../../../src/core/wasm/kernels.js';
+import { createGreenKernel } from '../../../src/core/wasm/cageKernels.js';
 import { GreenKernels } from '../../../src/core/wasm/GreenKernels.js';
 import { GREEN_KERNELS_WASM } from '../../../src/core/wasm/greenKernelsBinary.js';
 import { greenRunFaces, type GreenCageRun, type GreenKernel } from '../../../src/core/wasm/greenLayout.js';

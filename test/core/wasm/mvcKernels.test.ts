@@ -7,7 +7,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { cageEdges, FACE_NORMAL, mvcEdgeTerms, mvcFace, mvcVertexTerms } from '../../../src/core/cage/mvcKernel.js';
 import type { Cage } from '../../../src/core/cage/cage.js';
-import { createMvcKernel } from '../../../src/core/wasm/kernels.js';
+import { createMvcKernel } from '../../../src/core/wasm/cageKernels.js';
 import { MvcKernels } from '../../../src/core/wasm/MvcKernels.js';
 import { MVC_KERNELS_WASM } from '../../../src/core/wasm/mvcKernelsBinary.js';
 import { mvcRunTopology, type MvcCageRun, type MvcKernel } from '../../../src/core/wasm/mvcLayout.js';
