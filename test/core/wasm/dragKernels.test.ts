@@ -3,82 +3,14 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { DragKernels } from '../../../src/core/wasm/DragKernels.js';
+import type { DragKernel } from '../../../src/core/wasm/dragLayout.js';
 import { DRAG_KERNELS_WASM } from '../../../src/core/wasm/dragKernelsBinary.js';
-import { setPointDual, type DragKernel } from '../../../src/core/wasm/dragLayout.js';
 import {
-  ReferenceDragKernels, dragPositionsReference, dragWithNormalsReference, dragWithPointDualsReference,
+  ReferenceDragKernels, dragPositionsReference, dragWithNormalsReference,
 } from '../../../src/core/wasm/dragReference.js';
 import { createDragKernel } from '../../../src/core/wasm/kernels.js';
+import { dragStrideFor, filler, fillState, id, nodes, points, relError, soa, type M9 } from './dragFixtures.js';
 
-/** Deterministic values in [-1, 1) (Park–Miller), so a fast-check seed reproduces a case. */
-function filler(seed: number): () => number {
-  let s = (seed % 2147483646) + 1;
-  return () => (s = (s * 48271) % 2147483647) / 1073741823.5 - 1;
-}
-
-type M9 = [number, number, number, number, number, number, number, number, number];
-
-/**
- * Writes the same random state into both: weights in [0, 1), derivatives in [-1, 1), J near the
- * identity, unit rest normals. Padding lanes of the wasm side get garbage (NaN, huge values).
- */
-function fillState(k: DragKernel, r: DragKernel, N: number, nx: number, ny: number, nz: number,
-  rnd: () => number): void {
-  const S = k.stride, T = r.stride;
-  const rows = (a: Float32Array, b: Float32Array, m: number, value: (row: number) => number) => {
-    for (let i = 0; i < m; i++) {
-      for (let p = 0; p < N; p++) { const v = value(i); a[i * S + p] = v; b[i * T + p] = v; }
-      for (let p = N; p < S; p++) a[i * S + p] = p % 2 ? NaN : 3e38;
-    }
-  };
-  const weight = () => 0.5 * (rnd() + 1);
-  rows(k.wx, r.wx, nx, weight); rows(k.wy, r.wy, ny, weight); rows(k.wz, r.wz, nz, weight);
-  rows(k.dx, r.dx, nx, rnd); rows(k.dy, r.dy, ny, rnd); rows(k.dz, r.dz, nz, rnd);
-  rows(k.J, r.J, 9, (row) => (row % 4 === 0 ? 1 : 0) + 0.1 * rnd());
-  for (let p = 0; p < N; p++) {
-    let x = rnd(), y = rnd(), z = rnd();
-    const len = Math.hypot(x, y, z) || 1;
-    x /= len; y /= len; z /= len;
-    k.restNormals[p] = r.restNormals[p] = x;
-    k.restNormals[S + p] = r.restNormals[T + p] = y;
-    k.restNormals[2 * S + p] = r.restNormals[2 * T + p] = z;
-    for (let c = 0; c < 3; c++) { const v = 10 * rnd(); k.positions[3 * p + c] = v; r.positions[3 * p + c] = v; }
-  }
-  for (let p = N; p < S; p++) for (let c = 0; c < 3; c++) {
-    k.restNormals[c * S + p] = NaN; k.positions[3 * p + c] = NaN;
-  }
-  // per-point duals (where reserved): near the identity, a different one at every point
-  if (k.duals.length === 0) return;
-  const M = new Float64Array(9);
-  for (let p = 0; p < S; p++) {
-    for (let e = 0; e < 9; e++) M[e] = p < N ? (e % 4 === 0 ? 1 : 0) + 0.3 * rnd() : p % 2 ? NaN : 3e38;
-    setPointDual(k.duals, p, M);
-    if (p < N) setPointDual(r.duals, p, M);
-  }
-}
-
-/** max |a − b| over count values (a[at(i)], b[bt(i)]), relative to max(1, max |b|). */
-function relError(count: number, a: Float32Array, at: (i: number) => number,
-  b: Float32Array, bt: (i: number) => number, absolute = false): number {
-  let err = 0, scale = 1;
-  for (let i = 0; i < count; i++) {
-    const x = a[at(i)], y = b[bt(i)];
-    if (!Number.isFinite(x)) return Infinity;
-    err = Math.max(err, Math.abs(x - y));
-    scale = Math.max(scale, Math.abs(y));
-  }
-  return absolute ? err : err / scale;
-}
-
-/** The stride the layout gives N points (dragLayout.ts), as a fresh twin reserves it. */
-const dragStrideFor = (N: number) => new ReferenceDragKernels().reserve(N, 1, 1, 1, false).stride;
-
-const id = (i: number) => i;
-const soa = (N: number, S: number) => (i: number) => Math.floor(i / N) * S + (i % N);
-
-const points = fc.oneof(fc.constantFrom(1, 2, 3, 4, 5, 7, 8, 255, 256, 257, 999, 1000),
-  fc.integer({ min: 1, max: 1000 }));
-const nodes = fc.integer({ min: 1, max: 6 });
 
 describe('DragKernels (wasm SIMD) vs the plain-JS twin', () => {
   const kernels = DragKernels.create();
@@ -256,120 +188,6 @@ describe('DragKernels (wasm SIMD) vs the plain-JS twin', () => {
       expect(s).toBeGreaterThanOrEqual(Math.max(N, 4));
       expect(s % 256).not.toBe(0);
     }
-  });
-});
-
-describe('dragWithPointDuals (each point its own M: cylinders and spheres)', () => {
-  const steps = (N: number, nx: number, ny: number, nz: number, rnd: () => number) => {
-    const node = (n: number) => Math.min(n - 1, Math.floor(0.5 * (rnd() + 1) * n));
-    return [0, 1, 2].map((s) => [node(nx), node(ny), node(nz), 0.1 * rnd(), 0.1 * rnd(), 0.1 * rnd(), s] as const);
-  };
-
-  it('the wasm kernel agrees with the twin on random states, duals and drag sequences', () => {
-    const k = DragKernels.create()!;
-    fc.assert(fc.property(points, nodes, nodes, nodes, fc.nat(), (N, nx, ny, nz, seed) => {
-      const r = new ReferenceDragKernels();
-      k.reserve(N, nx, ny, nz, true, true); r.reserve(N, nx, ny, nz, true, true);
-      const rnd = filler(seed);
-      fillState(k, r, N, nx, ny, nz, rnd);
-      for (const [i, j, kk, ex, ey, ez, s] of steps(N, nx, ny, nz, rnd)) {
-        for (const t of [k, r]) {
-          if (s === 0) t.dragPositions(N, i, j, kk, ex, ey, ez);
-          else t.dragWithPointDuals(N, i, j, kk, ex, ey, ez, s === 2 ? 1 : 0);
-        }
-      }
-      const S = k.stride, T = r.stride;
-      expect(relError(3 * N, k.positions, id, r.positions, id)).toBeLessThanOrEqual(1e-6);
-      expect(relError(9 * N, k.J, soa(N, S), r.J, soa(N, T))).toBeLessThanOrEqual(1e-6);
-      expect(relError(N, k.detJ, id, r.detJ, id)).toBeLessThanOrEqual(1e-6);
-      expect(relError(3 * N, k.normals, id, r.normals, id, true)).toBeLessThanOrEqual(1e-5);
-    }), { numRuns: 150 });
-  });
-
-  it('with every point given the same M it is dragWithNormals to the bit (wasm, and twin)', () => {
-    fc.assert(fc.property(points, fc.nat(), (N, seed) => {
-      const rnd = filler(seed);
-      const M = Array.from({ length: 9 }, (_, e) => Math.fround((e % 4 === 0 ? 1 : 0) + 0.3 * rnd())) as M9;
-      for (const make of [() => DragKernels.create()!, () => new ReferenceDragKernels()] as (() => DragKernel)[]) {
-        const one = make().reserve(N, 3, 4, 2, true), each = make().reserve(N, 3, 4, 2, true, true);
-        fillState(one, each, N, 3, 4, 2, filler(seed + 1));
-        for (let p = 0; p < each.stride; p++) setPointDual(each.duals, p, M);
-        for (const [i, j, kk, ex, ey, ez, s] of steps(N, 3, 4, 2, filler(seed + 2))) {
-          one.dragWithNormals(N, i, j, kk, ex, ey, ez, ...M, s === 2 ? 1 : 0);
-          each.dragWithPointDuals(N, i, j, kk, ex, ey, ez, s === 2 ? 1 : 0);
-        }
-        const S = one.stride;
-        expect(Array.from(each.positions.subarray(0, 3 * N))).toEqual(Array.from(one.positions.subarray(0, 3 * N)));
-        for (let row = 0; row < 9; row++) {
-          expect(Array.from(each.J.subarray(row * S, row * S + N))).toEqual(Array.from(one.J.subarray(row * S, row * S + N)));
-        }
-        expect(Array.from(each.normals.subarray(0, 3 * N))).toEqual(Array.from(one.normals.subarray(0, 3 * N)));
-        expect(Array.from(each.detJ.subarray(0, N))).toEqual(Array.from(one.detJ.subarray(0, N)));
-      }
-    }), { numRuns: 40 });
-  });
-
-  it('a hand case: two points, two different duals (wasm and twin, and the reference function)', () => {
-    // point 0 has the tiny case's M = [1 0 .5; 0 8 0; 0 0 1] → h = (2, 1, 1), det 2 (as above);
-    // point 1 has M = 2I → h = (4, .25, 0): a = (3,0,0), b = (.125,1,0), c = (0,0,1), det 3
-    const M0: M9 = [1, 0, 0.5, 0, 8, 0, 0, 0, 1], M1: M9 = [2, 0, 0, 0, 2, 0, 0, 0, 2];
-    const check = (J: Float32Array, S: number, det: Float32Array) => {
-      expect(Array.from({ length: 9 }, (_, r) => J[r * S])).toEqual([2, 0, 0, 0.5, 1, 0, 0.5, 0, 1]);
-      expect(Array.from({ length: 9 }, (_, r) => J[r * S + 1])).toEqual([3, 0, 0, 0.125, 1, 0, 0, 0, 1]);
-      expect(Array.from(det.subarray(0, 2))).toEqual([2, 3]);
-    };
-    for (const k of [DragKernels.create()!, new ReferenceDragKernels()] as DragKernel[]) {
-      k.reserve(2, 1, 1, 1, true, true);
-      const S = k.stride;
-      for (let p = 0; p < 2; p++) {
-        k.wx[p] = 0.5; k.wy[p] = 2; k.wz[p] = 0.25; k.dx[p] = 4; k.dy[p] = 1; k.dz[p] = 0;
-        for (let r = 0; r < 9; r++) k.J[r * S + p] = r % 4 === 0 ? 1 : 0;
-      }
-      setPointDual(k.duals, 0, M0); setPointDual(k.duals, 1, M1);
-      k.restNormals.fill(0); k.restNormals[0] = k.restNormals[1] = 1;
-      k.dragWithPointDuals(2, 0, 0, 0, 0.5, 0, 0, 1);
-      check(k.J, S, k.detJ);
-      expect(Array.from(k.positions.subarray(0, 6))).toEqual([0.125, 0, 0, 0.125, 0, 0]);
-      expect(k.normals[4] / k.normals[3]).toBeCloseTo(-0.125, 6); // b×c = (1, −.125, 0)
-    }
-    const S = 4, row = (v: number) => Float32Array.from([v, v, 0, 0]);
-    const J = new Float32Array(9 * S), duals = new Float32Array(9 * S), det = new Float32Array(S);
-    for (let r = 0; r < 9; r++) J[r * S] = J[r * S + 1] = r % 4 === 0 ? 1 : 0;
-    setPointDual(duals, 0, M0); setPointDual(duals, 1, M1);
-    dragWithPointDualsReference(2, S, 0, 0, 0, 0.5, 0, 0, duals, 1, row(0.5), row(2), row(0.25), row(4), row(1), row(0),
-      new Float32Array(3 * S), J, new Float32Array(3 * S), new Float32Array(0), det);
-    check(J, S, det);
-  });
-
-  it('writes nothing outside its outputs, nor past the last group of 4 points; needs the duals reserved', () => {
-    for (const N of [1, 3, 4, 5, 250, 257]) {
-      const k = DragKernels.create()!;
-      k.reserve(N, 3, 2, 4, true);
-      expect(() => k.dragWithPointDuals(N, 0, 0, 0, 1, 1, 1, 1)).toThrow(RangeError);
-      const tables = k.wx;
-      tables[0] = 0.625;
-      k.reserve(N, 3, 2, 4, true, true);
-      expect(k.wx[0]).toBe(0.625); // the tables stay where they were
-      expect(k.duals.length).toBe(9 * k.stride);
-      fillState(k, new ReferenceDragKernels().reserve(N, 3, 2, 4, true, true), N, 3, 2, 4, filler(N));
-      const memory = new Uint8Array(k.wx.buffer), before = memory.slice();
-      k.dragWithPointDuals(N, 1, 0, 2, 0.1, 0.2, 0.3, 0);
-      k.dragWithPointDuals(N, 0, 1, 1, 0.1, 0.2, 0.3, 1);
-      const n4 = (N + 3) & ~3, S = k.stride, writable = new Uint8Array(memory.length);
-      const mark = (v: Float32Array, from: number, to: number) => writable.fill(1, v.byteOffset + 4 * from, v.byteOffset + 4 * to);
-      mark(k.positions, 0, 3 * n4); mark(k.normals, 0, 3 * n4); mark(k.detJ, 0, n4);
-      for (let r = 0; r < 9; r++) mark(k.J, r * S, r * S + n4);
-      let changedOutside = 0;
-      for (let b = 0; b < memory.length; b++) if (!writable[b] && memory[b] !== before[b]) changedOutside++;
-      expect(changedOutside, `N=${N}`).toBe(0);
-    }
-  });
-
-  it('setPointDual keeps a dual finite past float32\'s range (a zero gradient still adds zero)', () => {
-    const duals = new Float32Array(36);
-    setPointDual(duals, 2, [1e39, -1e39, 1, 0, 0, 0, 0, 0, 3e38]);
-    expect([duals[2], duals[6], duals[10], duals[34]]).toEqual([3.4028234663852886e38, -3.4028234663852886e38, 1, Math.fround(3e38)]);
-    expect(0 * duals[2]).toBe(0);
   });
 });
 
