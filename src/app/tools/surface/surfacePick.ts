@@ -88,7 +88,7 @@ export class SurfacePicker {
   /**
    * Every vertex of the deformed surface within `radius` of `center` (root space), once each, with its
    * distance: a shapecast down the BVH (the weight brush's query; the cost follows what the sphere covers,
-   * not the model).
+   * not the model). Vertices of hidden objects are left out: the brush paints only what is shown.
    */
   verticesNear(center: THREE.Vector3, radius: number, visit: (vertex: number, distance: number) => void): void {
     if (this.refresh()) this.bvh.refit();
@@ -98,7 +98,7 @@ export class SurfacePicker {
     if (this.mark === 0xffffffff) { stamp.fill(0); this.mark = 0; }
     const mark = ++this.mark;
     this.sphere.set(center, radius);
-    const r2 = radius * radius, cx = center.x, cy = center.y, cz = center.z;
+    const r2 = radius * radius, cx = center.x, cy = center.y, cz = center.z, shown = this.shown;
     this.bvh.shapecast({
       intersectsBounds: (box) => this.sphere.intersectsBox(box),
       intersectsRange: (offset, count) => {
@@ -106,6 +106,7 @@ export class SurfacePicker {
           const v = index[e]!;
           if (stamp[v] === mark) continue;
           stamp[v] = mark;
+          if (shown && !shown(v)) continue;
           const dx = p[3 * v]! - cx, dy = p[3 * v + 1]! - cy, dz = p[3 * v + 2]! - cz;
           const d2 = dx * dx + dy * dy + dz * dz;
           if (d2 <= r2) visit(v, Math.sqrt(d2));

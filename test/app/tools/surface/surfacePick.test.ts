@@ -89,4 +89,23 @@ describe('SurfacePicker', () => {
       }), { numRuns: 60 });
     picker.dispose();
   });
+
+  it('verticesNear leaves out the vertices of hidden objects (the weight brush paints only what is shown)', () => {
+    // two overlapping spheres: every vertex of the first is within the query, shown or hidden
+    const a = new THREE.SphereGeometry(1, 16, 8), b = new THREE.SphereGeometry(1, 16, 8).translate(0.5, 0, 0);
+    const pa = a.getAttribute('position').array as Float32Array, pb = b.getAttribute('position').array as Float32Array;
+    const rest = new Float32Array([...pa, ...pb]);
+    const split = pa.length / 3;
+    const index = Uint32Array.from([...a.index!.array, ...Array.from(b.index!.array, (v) => v + split)]);
+    const mesh: ModelTriangles = { rest, index, vertexCount: rest.length / 3, weldedRest: snapToGrid(rest) };
+    let firstShown = true;
+    const picker = new SurfacePicker(mesh, () => rest, (v) => firstShown || v >= split);
+    const near = () => { const got: number[] = []; picker.verticesNear(new THREE.Vector3(0.25, 0, 0), 3, (v) => got.push(v)); return got; };
+    expect(near().some((v) => v < split)).toBe(true);
+    firstShown = false;
+    const got = near();
+    expect(got.filter((v) => v < split)).toEqual([]);
+    expect(new Set(got)).toEqual(new Set(Array.from(new Set(index)).filter((v) => v >= split)));
+    picker.dispose();
+  });
 });
