@@ -138,6 +138,7 @@ export class Editor {
       },
       started: () => {
         this.viewport.renderNow();
+        performance.mark('lw:first-frame'); // bench:start reads it
         this.transforms.rendered(); // the axis widget follows the first frame too
         this.viewport.start();
         this.ready = true; events.emit('changed');
