@@ -17,6 +17,10 @@ function byId<T extends HTMLElement>(id: string): T {
 }
 
 async function main(): Promise<void> {
+  // the stored state is read (IndexedDB, off the page's thread) while the editor and its panel are built;
+  // the autosave reads the editor and reports to the session files only once start-up is over
+  const autosave = new Autosave(() => current(), 300, { failed: (c, s) => sessions.report.failed(c, s), recovered: () => sessions.report.recovered() });
+  const stored = autosave.restore();
   // ?backend=cpu|gpu; by default the GPU where the renderer can deform in the vertex shader
   const editor = new Editor({ container: byId('app'), message: byId('message'), stats: byId('stats') }, backendRequestFrom(window.location.search));
   // window.__latticework (browser tests, the drag benchmark): its own chunk, fetched only when the page
@@ -33,7 +37,6 @@ async function main(): Promise<void> {
     notices: new NoticeBar(byId('notices')), current, autosave: (): Autosave => autosave, hasEdits: () => editor.session.hasEdits(),
     dialogParent: document.body, reload: () => window.location.reload(),
   }, editor.events);
-  const autosave = new Autosave(current, 300, sessions.report);
   byId('hint').textContent = STATUS_HINT; // names the keymap's help key
   const fileInput = byId<HTMLInputElement>('file-input');
   const latticeInput = byId<HTMLInputElement>('lattice-input');
@@ -123,11 +126,11 @@ async function main(): Promise<void> {
 
   // a stored record that cannot be restored (junk, a newer version, a missing file, or one that fails to
   // load) is kept aside, never overwritten by the next autosave, and the notice stays until dismissed
-  const stored = await autosave.restore();
-  const restored = stored.state ? fromSavedState(stored.state) : undefined;
+  const { state, unrestorable } = await stored;
+  const restored = state ? fromSavedState(state) : undefined;
   const failure = await editor.session.init(restored);
   const asideKey = await autosave.restored(failure);
-  if (stored.unrestorable) sessions.showUnrestorable(stored.unrestorable.reason, stored.unrestorable.key);
+  if (unrestorable) sessions.showUnrestorable(unrestorable.reason, unrestorable.key);
   if (failure) sessions.showUnrestorable(failure, asideKey);
   if (restored?.tools) adoptToolSettings(restored.tools, editor.transforms, editor.gizmo);
   panel.refresh();
