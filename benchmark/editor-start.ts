@@ -20,13 +20,15 @@ interface Run { firstFrame: number; dcl: number; load: number; scriptKB: number;
 
 const median = (v: number[]): number => { const s = [...v].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]!; };
 
-// --dist a,b: several builds, their runs interleaved (a before/after comparison on a shared machine)
+// --dist a,b: several builds, their runs interleaved (a before/after comparison on a shared machine), the
+// order turned round every run (the second of a pair came out slower or faster as the load moved)
 const dists = arg('dist', DIST_APP).split(',');
 const servers = await Promise.all(dists.map((d) => serveStatic(d)));
 const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS });
 const out: Run[][] = dists.map(() => []);
 try {
-  for (let r = 0; r < runs; r++) for (let d = 0; d < dists.length; d++) {
+  const order = dists.map((_, d) => d);
+  for (let r = 0; r < runs; r++) for (const d of r % 2 ? [...order].reverse() : order) {
     const server = servers[d]!;
     const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
     const page = await context.newPage();
