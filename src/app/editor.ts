@@ -137,8 +137,7 @@ export class Editor {
         this.viewStyle.apply(); this.surface.showPins([]); this.animation.timeline.clear();
       },
       started: () => {
-        this.viewport.renderNow();
-        performance.mark('lw:first-frame'); // bench:start reads it
+        this.viewport.renderNow(); performance.mark('lw:first-frame'); // the first frame: bench:start reads the mark
         this.transforms.rendered(); // the axis widget follows the first frame too
         this.viewport.start();
         this.ready = true; events.emit('changed');
