@@ -164,6 +164,10 @@ export class Editor {
       scene, model, lattice, commit, run, withOwnLooks,
       installLattice: (l) => this.loader.installLattice(l, true),
       ready: () => this.ready && !!this.model, busy: () => this.points.active || this.gizmo.dragging,
+      others: {
+        animations: () => this.bound.lattices.otherAnimations(),
+        poseAt: (t) => { const posed = this.bound.poseOthersAt(t); if (posed) events.emit('renderRequested'); return posed; },
+      },
     }, events);
     // Order matters: the gizmo's, the pointer tool's and the surface tool's pointerdown run before
     // OrbitControls' so they can switch orbiting off for presses they own.

@@ -6,7 +6,7 @@ import { AnimationFiles } from '../files/animationFiles.js';
 import type { TimelineKeyAction } from '../keyboard/keymap.js';
 import type { SceneModel } from '../model/sceneModel.js';
 import { OnionSkin } from '../timeline/onionSkin.js';
-import { Timeline } from '../timeline/timeline.js';
+import { Timeline, type TimelineHost } from '../timeline/timeline.js';
 import { TimelineStrip, type TimelineStripHost } from '../timeline/timelineStrip.js';
 
 /** What the animation room needs from the editor. */
@@ -24,6 +24,8 @@ export interface AnimationHost {
   ready(): boolean;
   /** A point or gizmo drag is running. */
   busy(): boolean;
+  /** The scene's other lattices with their own keys (posed with the active one; see TimelineHost.others). */
+  others?: TimelineHost['others'];
 }
 
 /**
@@ -49,6 +51,7 @@ export class AnimationRoom implements TimelineStripHost {
       posed: () => this.posedAll(),
       commit: (label) => host.commit(label),
       busy: () => host.busy(),
+      ...(host.others ? { others: host.others } : {}),
     }, events);
     this.onionSkin = new OnionSkin(host.scene);
     this.files = new AnimationFiles({

@@ -34,6 +34,8 @@ export class BoundModel {
   readonly lattices = new LatticeSet(() => this.current);
   /** lattices.signature at the last bind: a different one binds again (restack). */
   private boundSignature = '';
+  /** Another lattice than the active one was posed (the timeline): the next deformPending evaluates in full. */
+  private othersMoved = false;
   /** Before a bind: the backend the model must move to for that lattice (null: a fresh fit, a box), or null (BackendSwitch.backendFor). */
   backendFor: ((lattice: Lattice | null) => DeformBackend | null) | null = null;
 
@@ -171,17 +173,30 @@ export class BoundModel {
     this.pending.add(indices);
   }
 
+  /**
+   * The timeline's time `t` for the lattices other than the active one: each with keys takes its pose there;
+   * the objects bound to them follow on the next `deformPending` (in full: which meshes hold which lattice is
+   * the stack's business). Returns whether any was posed.
+   */
+  poseOthersAt(t: number): boolean {
+    const posed = this.lattices.poseOthersAt(t);
+    if (posed) this.othersMoved = true;
+    return posed;
+  }
+
   get hasPending(): boolean {
-    return this.pending.size > 0;
+    return this.pending.size > 0 || this.othersMoved;
   }
 
   /** Tells the deformer the points that moved since it was last told; returns the core ms. */
   deformPending(): number {
+    if (this.othersMoved) return this.deformAll();
     return this.report(this.scenemodel?.deformer.update(this.lattice, this.pending.take()));
   }
 
   /** Full evaluation: after a rebind or a volume-colour switch. */
   deformAll(): number {
+    this.othersMoved = false;
     this.pending.reset(this.lattice.count);
     return this.report(this.scenemodel?.deformer.deform(this.lattice, true));
   }

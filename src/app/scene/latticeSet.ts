@@ -1,4 +1,4 @@
-import { parseLattice, stringifyLattice, type Lattice } from '../../core/index.js';
+import { applyPoseAt, parseAnimation, parseLattice, stringifyLattice, type Lattice, type LatticeAnimation } from '../../core/index.js';
 import type { EditorDocument, SceneObjectEntry } from '../document/document.js';
 import {
   activeLatticeId, documentLattices, FIRST_LATTICE_ID, FIRST_LATTICE_NAME, isSingleLatticeScene, newLatticeId, objectStack, type LatticeEntry,
@@ -7,8 +7,11 @@ import type { BindHints } from '../../three/DeformBackend.js';
 import { objectMeshRange, type SceneModel } from '../model/sceneModel.js';
 import type { StackHints } from './latticeStack.js';
 
-/** A lattice that is not the active one: its live copy (drawn faintly, read by the stacks), text and animation. */
-interface Inactive { lattice: Lattice; text: string; animation?: string }
+/**
+ * A lattice that is not the active one: its live copy (drawn faintly, read by the stacks), text and animation
+ * (`keys`: the animation parsed, on first pose; null when it does not parse or is not of this lattice's shape).
+ */
+interface Inactive { lattice: Lattice; text: string; animation?: string; keys?: LatticeAnimation | null }
 
 /**
  * The scene's lattices and each object's stack, live. The ACTIVE lattice is BoundModel's own (`active()`,
@@ -106,6 +109,24 @@ export class LatticeSet {
     return true;
   }
 
+  /** The other lattices' animations (those that parse and fit their lattice): the timeline plays over them too. */
+  otherAnimations(): LatticeAnimation[] {
+    return [...this.inactive.values()].map((l) => keysOf(l)).filter((a): a is LatticeAnimation => a !== null);
+  }
+
+  /**
+   * Poses every other lattice with keys at time `t` from its own animation (the live copy's points; its text,
+   * what the document stores, stays: its pose comes from its keys). Returns whether any was posed.
+   */
+  poseOthersAt(t: number): boolean {
+    let posed = false;
+    for (const l of this.inactive.values()) {
+      const keys = keysOf(l);
+      if (keys) { applyPoseAt(l.lattice, keys, t); posed = true; }
+    }
+    return posed;
+  }
+
   /** The document's lattice fields and the objects with their stacks (nothing new in the one-lattice case). */
   capture(objects: readonly SceneObjectEntry[]): Pick<EditorDocument, 'lattices' | 'activeLattice'> & { objects: SceneObjectEntry[] } {
     if (this.single(objects.map((o) => o.id))) return { objects: [...objects] };
@@ -144,4 +165,17 @@ export class LatticeSet {
     if (live) this.inactive.set(this.activeId, { lattice: live, text: stringifyLattice(live), ...(animation !== undefined ? { animation } : {}) });
     return live;
   }
+}
+
+/** `l`'s animation parsed once (null: none, or one that does not parse or does not fit the lattice: not played). */
+function keysOf(l: Inactive): LatticeAnimation | null {
+  if (l.keys === undefined) {
+    try {
+      const a = l.animation === undefined ? null : parseAnimation(l.animation, 'a lattice\'s animation');
+      l.keys = a && a.shape.points.length === l.lattice.points.length ? a : null;
+    } catch {
+      l.keys = null;
+    }
+  }
+  return l.keys;
 }

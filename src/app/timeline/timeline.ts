@@ -4,7 +4,7 @@ import {
 } from '../../core/index.js';
 import { adaptAnimation } from './adaptAnimation.js';
 import { errorText } from '../shared/errorText.js';
-import { advance, DEFAULT_FPS, editDisposition, playRange, snapToFrame, stepFrame } from './timelineModel.js';
+import { advance, DEFAULT_FPS, editDisposition, playRangeOf, snapToFrame, stepFrame } from './timelineModel.js';
 import type { EditorEventHub } from '../events/editorEvents.js';
 
 /** What the timeline needs from the editor. */
@@ -17,6 +17,11 @@ export interface TimelineHost {
   commit(label: string): void;
   /** True mid-drag: playback holds still so the drag is not overwritten. */
   busy(): boolean;
+  /**
+   * The scene's other lattices, each keyed in its own animation: the playhead poses them too (`poseAt`,
+   * true when one was posed; the host tells their objects) and play loops over all their keys.
+   */
+  others?: { animations(): readonly LatticeAnimation[]; poseAt(t: number): boolean };
 }
 
 /**
@@ -197,7 +202,7 @@ export class Timeline {
   }
 
   play(): void {
-    const range = playRange(this.current);
+    const range = this.range();
     if (!range) {
       this.events.emit('status', 'Set two keys at different times to play');
       return;
@@ -218,7 +223,7 @@ export class Timeline {
 
   /** Once per display frame (requestAnimationFrame, before the deformer runs): advance and pose. */
   tick(now: number): void {
-    const range = playRange(this.current);
+    const range = this.range();
     if (!this.playing || !range) return;
     if (this.host.busy()) {
       this.lastTick = 0; // resume from here after the drag, without a jump
@@ -258,7 +263,13 @@ export class Timeline {
     }
   }
 
-  /** The pose at the playhead into the live lattice. */
+  /** The looped range over the active lattice's keys and the other lattices'. */
+  private range(): [number, number] | null {
+    const others = this.host.others?.animations() ?? [];
+    return playRangeOf(this.current ? [this.current, ...others] : others);
+  }
+
+  /** The pose at the playhead into the live lattice, and each other lattice's from its own keys. */
   private showPose(): void {
     const lattice = this.host.lattice();
     if (lattice && this.current) {
@@ -270,6 +281,7 @@ export class Timeline {
       applyPoseAt(lattice, this.current, this.time, this.scratch);
       this.host.posed();
     }
+    if (lattice) this.host.others?.poseAt(this.time);
     this.events.emit('timelineChanged');
   }
 

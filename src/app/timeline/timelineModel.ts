@@ -21,6 +21,16 @@ export function playRange(animation: LatticeAnimation | null): [number, number] 
   return [animation.keys[0]!.time, animation.keys[animation.keys.length - 1]!.time];
 }
 
+/** The looped range over several animations (the scene's lattices): earliest first key to latest last key. */
+export function playRangeOf(animations: readonly LatticeAnimation[]): [number, number] | null {
+  let range: [number, number] | null = null;
+  for (const a of animations) {
+    const r = playRange(a);
+    if (r) range = range ? [Math.min(range[0], r[0]), Math.max(range[1], r[1])] : r;
+  }
+  return range;
+}
+
 /** `t` advanced by `dt` seconds, wrapped into [start, end) (play with loop). */
 export function advance(t: number, dt: number, range: readonly [number, number]): number {
   const [start, end] = range;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
-import { fitLattice, parseLattice, stringifyLattice, type Lattice, type Vec3 } from '../../../src/core/index.js';
+import { createAnimation, fitLattice, parseLattice, poseAt, setKey, stringifyAnimation, stringifyLattice, type Lattice, type Vec3 } from '../../../src/core/index.js';
 import { createSceneOf, loadModelContent } from '../../../src/app/scene/loadModel.js';
 import { restPositionsOf } from '../../../src/app/scene/sceneObjects.js';
 import { BoundModel } from '../../../src/app/scene/boundModel.js';
@@ -119,5 +119,46 @@ describe('LatticeSet in the bound model', () => {
     bound.restack();
     expect(bound.stacked).toBe(false); // one lattice, every object bound: the case from before
     expect(bound.lattices.capture([a, b])).toEqual({ objects: [a, b] });
+  });
+
+  it('the timeline poses the other lattices from their own keys: an object bound to an inactive lattice follows its animation', async () => {
+    const { bound, l1, model } = await scene();
+    // lattice 1 keyed at 0 s (rest) and 2 s (bent), then parked with that animation when lattice 2 comes in
+    const rest1 = parseLattice(stringifyLattice(l1));
+    const bent = parseLattice(stringifyLattice(l1));
+    nudge(bent, 13, [0.3, -0.2, 0.1]);
+    nudge(bent, 4, [0, 0.25, 0]);
+    const keys1 = setKey(createAnimation({ lattice: l1, fps: 24, keys: [{ time: 0, points: l1.points }] }), 2, bent);
+    const l2 = fitLattice(restPositionsOf(model, ['o2']), { counts: [3, 3, 3], padding: 0.2 });
+    bound.lattices.add(l2, stringifyAnimation(keys1), ['o1', 'o2'], ['o2']);
+    bound.rebind(l2);
+    bound.lattices.setStack('o2', ['L2']);
+    bound.restack();
+    expect(bound.lattices.otherAnimations().map((x) => x.keys.map((k) => k.time))).toEqual([[0, 2]]);
+
+    for (const t of [0.5, 1.25, 2]) {
+      expect(bound.poseOthersAt(t)).toBe(true);
+      expect(bound.hasPending).toBe(true);
+      bound.deformPending();
+      const byHand = poseAt(keys1, t);
+      expect(Array.from(bound.lattices.latticeOf('L1')!.points)).toEqual(Array.from(byHand.points));
+      expect(error(bound, 'o1', [byHand])).toBeLessThan(1e-6);
+      expect(error(bound, 'o2', [l2])).toBeLessThan(1e-6); // the active lattice's object does not move
+    }
+    expect(error(bound, 'o1', [rest1])).toBeGreaterThan(1e-3); // it did bend (l1 is the live, posed copy)
+    // the document keeps lattice 1's text and keys as they were (its pose comes from its keys)
+    expect(bound.lattices.capture([a, b]).lattices![0]).toEqual({ id: 'L1', name: 'Lattice', lattice: stringifyLattice(rest1), animation: stringifyAnimation(keys1) });
+  });
+
+  it('an other lattice without keys or with keys of another shape is not posed', async () => {
+    const { bound, model, l1 } = await scene();
+    const l2 = fitLattice(restPositionsOf(model, ['o2']), { counts: [4, 3, 3] });
+    const wrong = createAnimation({ lattice: l2, fps: 24, keys: [{ time: 0, points: l2.points }, { time: 1, points: l2.points }] });
+    bound.lattices.add(l2, stringifyAnimation(wrong), ['o1', 'o2'], ['o2']); // lattice 1 parked with lattice 2's keys
+    bound.rebind(l2);
+    const before = Array.from(l1.points);
+    expect(bound.poseOthersAt(0.5)).toBe(false);
+    expect(bound.lattices.otherAnimations()).toEqual([]);
+    expect(Array.from(l1.points)).toEqual(before);
   });
 });

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { Lattice, parseAnimation, poseAt, resampleLattice } from '../../../src/core/index.js';
+import { applyPoseAt, createAnimation, Lattice, parseAnimation, poseAt, resampleLattice, type LatticeAnimation } from '../../../src/core/index.js';
 import { Timeline } from '../../../src/app/timeline/timeline.js';
 import { createEditorEvents } from '../../../src/app/events/editorEvents.js';
 
@@ -166,5 +166,42 @@ describe('Timeline', () => {
     live.lattice = rest;
     timeline.structureEdited(rest);
     expect(Array.from(timeline.animation!.keys[0]!.points)).toEqual(Array.from(rest.points));
+  });
+
+  it('several lattices: the playhead poses each other lattice from its own keys, and plays over all their keys', () => {
+    const events = createEditorEvents();
+    const active = new Lattice({ frame: { origin: [0, 0, 0], axes: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] }, counts: [2, 2, 2] });
+    const other = new Lattice({ frame: { origin: [2, 0, 0], axes: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] }, counts: [3, 2, 2] });
+    const bent = other.points.slice();
+    bent[4] = 0.7; bent[10] = -0.4;
+    const keys: LatticeAnimation = createAnimation({ lattice: other, fps: 24, keys: [{ time: 0.5, points: other.points }, { time: 3, points: bent }] });
+    const seen: number[] = [];
+    const timeline = new Timeline({
+      lattice: () => active, posed: () => {}, commit: () => {}, busy: () => false,
+      others: { animations: () => [keys], poseAt: (t) => { seen.push(t); applyPoseAt(other, keys, t); return true; } },
+    }, events);
+    // the active lattice has no keys: the other one's still play
+    timeline.play();
+    expect(timeline.playing).toBe(true);
+    expect(timeline.time).toBe(0.5);
+    timeline.tick(1000);
+    timeline.tick(2000);
+    expect(timeline.time).toBeCloseTo(1.5, 12);
+    expect(Array.from(other.points)).toEqual(Array.from(poseAt(keys, 1.5).points));
+    timeline.pause();
+    // the active lattice keyed over [0, 1]: the loop spans both animations' keys, [0, 3]
+    timeline.setTime(0);
+    timeline.setKey();
+    timeline.setTime(1);
+    timeline.setKey();
+    timeline.setTime(2.5);
+    expect(Array.from(other.points)).toEqual(Array.from(poseAt(keys, 2.5).points));
+    expect(Array.from(active.points)).toEqual(Array.from(poseAt(timeline.animation!, 2.5).points));
+    timeline.play();
+    expect(timeline.time).toBe(2.5); // inside the range: plays on from the playhead
+    timeline.tick(1000);
+    timeline.tick(1600);
+    expect(timeline.time).toBeCloseTo(0.1, 12); // looped at 3 s back to 0 s
+    expect(seen.at(-1)).toBeCloseTo(0.1, 12);
   });
 });

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { createAnimation, Lattice, type LatticeAnimation } from '../../../src/core/index.js';
-import { advance, editDisposition, playRange, snapToFrame, stepFrame, timeToX, trackEnd, xToTime } from '../../../src/app/timeline/timelineModel.js';
+import { advance, editDisposition, playRange, playRangeOf, snapToFrame, stepFrame, timeToX, trackEnd, xToTime } from '../../../src/app/timeline/timelineModel.js';
 
 function animation(times: number[]): LatticeAnimation {
   const lattice = new Lattice({ frame: { origin: [0, 0, 0], axes: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] }, counts: [2, 2, 2] });
@@ -21,6 +21,10 @@ describe('timeline maths', () => {
     expect(playRange(null)).toBeNull();
     expect(playRange(animation([0.5]))).toBeNull();
     expect(playRange(animation([0.5, 1, 2]))).toEqual([0.5, 2]);
+    // several lattices: earliest first key to latest last key; one-key animations span nothing
+    expect(playRangeOf([])).toBeNull();
+    expect(playRangeOf([animation([0.5]), animation([1])])).toBeNull();
+    expect(playRangeOf([animation([0.5, 1]), animation([0.25]), animation([0.75, 3])])).toEqual([0.5, 3]);
   });
 
   it('advance wraps into [start, end) like a loop (property)', () => {
