@@ -168,6 +168,7 @@ export class Editor {
         animations: () => this.bound.lattices.otherAnimations(),
         poseAt: (t) => { const posed = this.bound.poseOthersAt(t); if (posed) events.emit('renderRequested'); return posed; },
       },
+      latticeSet: () => this.bound.lattices,
     }, events);
     // Order matters: the gizmo's, the pointer tool's and the surface tool's pointerdown run before
     // OrbitControls' so they can switch orbiting off for presses they own.

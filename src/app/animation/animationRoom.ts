@@ -6,6 +6,7 @@ import { AnimationFiles } from '../files/animationFiles.js';
 import type { TimelineKeyAction } from '../keyboard/keymap.js';
 import type { SceneModel } from '../model/sceneModel.js';
 import { OnionSkin } from '../timeline/onionSkin.js';
+import type { AnimatedLattice, LatticeSet } from '../scene/latticeSet.js';
 import { Timeline, type TimelineHost } from '../timeline/timeline.js';
 import { TimelineStrip, type TimelineStripHost } from '../timeline/timelineStrip.js';
 
@@ -26,6 +27,8 @@ export interface AnimationHost {
   busy(): boolean;
   /** The scene's other lattices with their own keys (posed with the active one; see TimelineHost.others). */
   others?: TimelineHost['others'];
+  /** The scene's lattices and stacks (the animated GLB of a stacked scene bakes through them). */
+  latticeSet?(): LatticeSet;
 }
 
 /**
@@ -58,6 +61,7 @@ export class AnimationRoom implements TimelineStripHost {
       model: () => host.model(),
       animation: () => this.timeline.animation,
       withOwnLooks: (work) => host.withOwnLooks(work),
+      ...(host.latticeSet ? { stacks: () => this.stacks(host.latticeSet!()) } : {}),
     }, events);
     this.strip = new TimelineStrip(this);
     events.on('timelineChanged', () => this.changed());
@@ -115,6 +119,11 @@ export class AnimationRoom implements TimelineStripHost {
     if (this.allPoints.length !== n) this.allPoints = Array.from({ length: n }, (_, i) => i);
     this.events.emit('latticeMoved', this.allPoints);
     this.events.emit('renderRequested');
+  }
+
+  /** Every lattice with its keys (the active one's: the timeline's) and each object's stack. */
+  private stacks(set: LatticeSet): { lattices: AnimatedLattice[]; stackOf(objectId: string): readonly string[] } {
+    return { lattices: set.animated(this.timeline.animation), stackOf: (id) => set.stackOf(id) };
   }
 
   private changed(): void {

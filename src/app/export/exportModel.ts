@@ -2,6 +2,7 @@ import type * as THREE from 'three';
 import type { LatticeAnimation } from '../../core/index.js';
 import type { SceneModel } from '../model/sceneModel.js';
 import type { AnimatedExport } from './animatedOffThread.js';
+import type { AnimatedLattice } from '../scene/latticeSet.js';
 import { ExportCancelled, exportOffThread, type ExportProgress } from './exportOffThread.js';
 import { exportSceneModel } from './exportSceneModel.js';
 
@@ -49,6 +50,23 @@ export async function exportAnimated(model: SceneModel, animation: LatticeAnimat
       const glb = await exportAnimatedGlb(model, animation);
       return { ...glb, blob: new Blob([glb.bytes as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' }) };
     });
+  if (signal?.aborted) throw new ExportCancelled();
+  return out;
+}
+
+/**
+ * The animated export of a scene with lattice stacks: one morph target per frame, each mesh through its
+ * stack (stackedAnimated.ts), on the page (the stack is evaluated by the page's CPU bindings; the worker
+ * bakes one lattice). Its own chunk, as the one-lattice bake.
+ */
+export async function exportStackedAnimated(model: SceneModel, lattices: readonly AnimatedLattice[], stackOf: (objectId: string) => readonly string[],
+  options: Pick<ExportOptions, 'signal' | 'withOwnLooks'>): Promise<AnimatedExport & { frames: number }> {
+  const { signal, withOwnLooks } = options;
+  const out = await withOwnLooks(async () => {
+    const { exportStackedAnimatedGlb } = await import('./stackedAnimated.js');
+    const glb = await exportStackedAnimatedGlb(model, lattices, stackOf);
+    return { ...glb, blob: new Blob([glb.bytes as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' }) };
+  });
   if (signal?.aborted) throw new ExportCancelled();
   return out;
 }

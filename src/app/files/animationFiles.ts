@@ -2,7 +2,8 @@ import { parseAnimation, stringifyAnimation, type LatticeAnimation } from '../..
 import { EDITOR_MAX_COUNT, modelLabel } from '../document/document.js';
 import { errorText } from '../shared/errorText.js';
 import type { SceneModel } from '../model/sceneModel.js';
-import { ExportCancelled, exportAnimated } from '../export/exportModel.js';
+import { ExportCancelled, exportAnimated, exportStackedAnimated } from '../export/exportModel.js';
+import type { AnimatedLattice } from '../scene/latticeSet.js';
 import { showProgressBox } from '../widgets/progressBox.js';
 import { download } from './download.js';
 import type { EditorEventHub } from '../events/editorEvents.js';
@@ -13,6 +14,8 @@ export interface AnimationFileHost {
   animation(): LatticeAnimation | null;
   /** Runs `work` with the model's own materials (no x-ray, no volume colours). */
   withOwnLooks<T>(work: () => Promise<T>): Promise<T>;
+  /** The scene's lattices with their keys and each object's stack (a stacked scene bakes through them). */
+  stacks?(): { lattices: AnimatedLattice[]; stackOf(objectId: string): readonly string[] };
 }
 
 /** Save the animation file, export the animated GLB; parse a loaded file (the editor installs it). */
@@ -54,23 +57,27 @@ export class AnimationFiles {
     const model = this.host.model();
     const a = this.host.animation();
     if (!model) return;
-    if (!a) {
-      this.events.emit('status', 'No animation yet: set keys (K) first; Export GLB in the File folder writes the current pose');
+    // a stacked scene bakes frames through each object's stack, from every lattice's keys
+    const stacked = model.stacked ? this.host.stacks?.() : undefined;
+    if (model.stacked && !stacked) {
+      this.events.emit('error', 'Export GLB (animated): the scene has several lattices and this editor cannot read its stacks (Export GLB writes the current pose)');
       return;
     }
-    if (model.stacked) {
-      // the morph targets bake the one animated lattice over every object: a stack would be written wrong
-      this.events.emit('error', 'Export GLB (animated): the scene has several lattices; only a one-lattice scene is baked (Export GLB writes the current pose)');
+    if (!a && !stacked?.lattices.some((l) => l.animation)) {
+      this.events.emit('status', 'No animation yet: set keys (K) first; Export GLB in the File folder writes the current pose');
       return;
     }
     const name = `${modelLabel(model.ref)}-animated.glb`;
     const box = showProgressBox({ id: 'export-progress', label: `Exporting ${name}`, barLabel: 'Export progress', cancelTitle: 'Stop the export: nothing is downloaded' });
-    box.update(`Exporting ${name}: baking ${a.keys.length} key${a.keys.length === 1 ? '' : 's'}…`, null);
+    box.update(stacked ? `Exporting ${name}: baking the lattice stacks frame by frame…` : `Exporting ${name}: baking ${a!.keys.length} key${a!.keys.length === 1 ? '' : 's'}…`, null);
     try {
-      const out = await exportAnimated(model, a, { signal: box.signal, withOwnLooks: (work) => this.host.withOwnLooks(work) });
+      const options = { signal: box.signal, withOwnLooks: <T>(work: () => Promise<T>) => this.host.withOwnLooks(work) };
+      const out = stacked ? await exportStackedAnimated(model, stacked.lattices, (id) => stacked.stackOf(id), options) : await exportAnimated(model, a!, options);
       download(out.blob, name);
       const sparse = out.report.sparseAccessors ? `, ${out.report.sparseAccessors} sparse` : '';
-      this.events.emit('status', `Exported ${name}: ${a.keys.length} morph target${a.keys.length === 1 ? '' : 's'} on ${out.report.primitives} primitive${out.report.primitives === 1 ? '' : 's'}${sparse}`
+      const targets = 'frames' in out ? out.frames : a!.keys.length;
+      const what = `${targets} ${'frames' in out ? 'frame ' : ''}morph target${targets === 1 ? '' : 's'}`;
+      this.events.emit('status', `Exported ${name}: ${what} on ${out.report.primitives} primitive${out.report.primitives === 1 ? '' : 's'}${sparse}`
         + (out.warnings.length ? ` (${out.warnings.length} warning${out.warnings.length === 1 ? '' : 's'}: ${out.warnings[0]})` : ''));
     } catch (error) {
       if (error instanceof ExportCancelled) this.events.emit('status', 'Export GLB (animated) cancelled');

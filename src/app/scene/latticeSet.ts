@@ -13,6 +13,9 @@ import type { StackHints } from './latticeStack.js';
  */
 interface Inactive { lattice: Lattice; text: string; animation?: string; keys?: LatticeAnimation | null }
 
+/** One of the scene's lattices: its live points (the pose when it has no keys) and its keys. */
+export interface AnimatedLattice { id: string; lattice: Lattice; animation: LatticeAnimation | null }
+
 /**
  * The scene's lattices and each object's stack, live. The ACTIVE lattice is BoundModel's own (`active()`,
  * what the tools edit); the others are kept here. An object this set has no stack for yet (just added)
@@ -112,6 +115,17 @@ export class LatticeSet {
   /** The other lattices' animations (those that parse and fit their lattice): the timeline plays over them too. */
   otherAnimations(): LatticeAnimation[] {
     return [...this.inactive.values()].map((l) => keysOf(l)).filter((a): a is LatticeAnimation => a !== null);
+  }
+
+  /** The lattices in order, live, each with its keys (the active one's: `active`, the timeline's). */
+  animated(active: LatticeAnimation | null): AnimatedLattice[] {
+    return this.list().map((l) => ({ id: l.id, lattice: this.latticeOf(l.id)!, animation: l.active ? active : this.animationOf(l.id) }));
+  }
+
+  /** Inactive lattice `id`'s keys (null: the active one, whose keys are the timeline's, none, or unplayable). */
+  animationOf(id: string): LatticeAnimation | null {
+    const l = this.inactive.get(id);
+    return l ? keysOf(l) : null;
   }
 
   /**
