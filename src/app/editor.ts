@@ -162,13 +162,8 @@ export class Editor {
     this.files = new FileActions({ model, lattice: () => this.lattice, withOwnLooks, ownLook: (m) => ({ ...style.ownLook(m) }), selectedObjects: () => this.session.objects.selected }, events);
     this.animation = new AnimationRoom({
       scene, model, lattice, commit, run, withOwnLooks,
-      installLattice: (l) => this.loader.installLattice(l, true),
+      installLattice: (l) => this.loader.installLattice(l, true), lattices: this.bound,
       ready: () => this.ready && !!this.model, busy: () => this.points.active || this.gizmo.dragging,
-      others: {
-        animations: () => this.bound.lattices.otherAnimations(),
-        poseAt: (t) => { const posed = this.bound.poseOthersAt(t); if (posed) events.emit('renderRequested'); return posed; },
-      },
-      latticeSet: () => this.bound.lattices,
     }, events);
     // Order matters: the gizmo's, the pointer tool's and the surface tool's pointerdown run before
     // OrbitControls' so they can switch orbiting off for presses they own.

@@ -25,10 +25,11 @@ export interface AnimationHost {
   ready(): boolean;
   /** A point or gizmo drag is running. */
   busy(): boolean;
-  /** The scene's other lattices with their own keys (posed with the active one; see TimelineHost.others). */
-  others?: TimelineHost['others'];
-  /** The scene's lattices and stacks (the animated GLB of a stacked scene bakes through them). */
-  latticeSet?(): LatticeSet;
+  /**
+   * The scene's lattices and stacks: the playhead poses the other lattices from their own keys with the
+   * active one (TimelineHost.others), and the animated GLB of a stacked scene bakes through them.
+   */
+  lattices?: { readonly lattices: LatticeSet; poseOthersAt(t: number): boolean };
 }
 
 /**
@@ -54,14 +55,14 @@ export class AnimationRoom implements TimelineStripHost {
       posed: () => this.posedAll(),
       commit: (label) => host.commit(label),
       busy: () => host.busy(),
-      ...(host.others ? { others: host.others } : {}),
+      ...(host.lattices ? { others: this.others(host.lattices) } : {}),
     }, events);
     this.onionSkin = new OnionSkin(host.scene);
     this.files = new AnimationFiles({
       model: () => host.model(),
       animation: () => this.timeline.animation,
       withOwnLooks: (work) => host.withOwnLooks(work),
-      ...(host.latticeSet ? { stacks: () => this.stacks(host.latticeSet!()) } : {}),
+      ...(host.lattices ? { stacks: () => this.stacks(host.lattices!.lattices) } : {}),
     }, events);
     this.strip = new TimelineStrip(this);
     events.on('timelineChanged', () => this.changed());
@@ -119,6 +120,18 @@ export class AnimationRoom implements TimelineStripHost {
     if (this.allPoints.length !== n) this.allPoints = Array.from({ length: n }, (_, i) => i);
     this.events.emit('latticeMoved', this.allPoints);
     this.events.emit('renderRequested');
+  }
+
+  /** The other lattices for the timeline: their keys (the play range) and their poses (a new frame when one moved). */
+  private others(scene: NonNullable<AnimationHost['lattices']>): NonNullable<TimelineHost['others']> {
+    return {
+      animations: () => scene.lattices.otherAnimations(),
+      poseAt: (t) => {
+        const posed = scene.poseOthersAt(t);
+        if (posed) this.events.emit('renderRequested');
+        return posed;
+      },
+    };
   }
 
   /** Every lattice with its keys (the active one's: the timeline's) and each object's stack. */
