@@ -6,7 +6,8 @@ import { AnimationFiles } from '../files/animationFiles.js';
 import type { TimelineKeyAction } from '../keyboard/keymap.js';
 import type { SceneModel } from '../model/sceneModel.js';
 import { OnionSkin } from '../timeline/onionSkin.js';
-import { Timeline } from '../timeline/timeline.js';
+import type { AnimatedLattice, LatticeSet } from '../scene/latticeSet.js';
+import { Timeline, type TimelineHost } from '../timeline/timeline.js';
 import { TimelineStrip, type TimelineStripHost } from '../timeline/timelineStrip.js';
 
 /** What the animation room needs from the editor. */
@@ -24,6 +25,11 @@ export interface AnimationHost {
   ready(): boolean;
   /** A point or gizmo drag is running. */
   busy(): boolean;
+  /**
+   * The scene's lattices and stacks: the playhead poses the other lattices from their own keys with the
+   * active one (TimelineHost.others), and the animated GLB of a stacked scene bakes through them.
+   */
+  lattices?: { readonly lattices: LatticeSet; poseOthersAt(t: number): boolean };
 }
 
 /**
@@ -49,12 +55,14 @@ export class AnimationRoom implements TimelineStripHost {
       posed: () => this.posedAll(),
       commit: (label) => host.commit(label),
       busy: () => host.busy(),
+      ...(host.lattices ? { others: this.others(host.lattices) } : {}),
     }, events);
     this.onionSkin = new OnionSkin(host.scene);
     this.files = new AnimationFiles({
       model: () => host.model(),
       animation: () => this.timeline.animation,
       withOwnLooks: (work) => host.withOwnLooks(work),
+      ...(host.lattices ? { stacks: () => this.stacks(host.lattices!.lattices) } : {}),
     }, events);
     this.strip = new TimelineStrip(this);
     events.on('timelineChanged', () => this.changed());
@@ -112,6 +120,23 @@ export class AnimationRoom implements TimelineStripHost {
     if (this.allPoints.length !== n) this.allPoints = Array.from({ length: n }, (_, i) => i);
     this.events.emit('latticeMoved', this.allPoints);
     this.events.emit('renderRequested');
+  }
+
+  /** The other lattices for the timeline: their keys (the play range) and their poses (a new frame when one moved). */
+  private others(scene: NonNullable<AnimationHost['lattices']>): NonNullable<TimelineHost['others']> {
+    return {
+      animations: () => scene.lattices.otherAnimations(),
+      poseAt: (t) => {
+        const posed = scene.poseOthersAt(t);
+        if (posed) this.events.emit('renderRequested');
+        return posed;
+      },
+    };
+  }
+
+  /** Every lattice with its keys (the active one's: the timeline's) and each object's stack. */
+  private stacks(set: LatticeSet): { lattices: AnimatedLattice[]; stackOf(objectId: string): readonly string[] } {
+    return { lattices: set.animated(this.timeline.animation), stackOf: (id) => set.stackOf(id) };
   }
 
   private changed(): void {
