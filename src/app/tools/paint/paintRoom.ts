@@ -1,5 +1,4 @@
 import type * as THREE from 'three';
-import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { WeightsDoc } from '../../document/weightsDoc.js';
 import type { EditorEventHub } from '../../events/editorEvents.js';
 import type { SceneModel } from '../../model/sceneModel.js';
@@ -7,20 +6,15 @@ import type { ModelTriangles } from '../../volume/modelTriangles.js';
 import { ModelWeights } from '../../weights/modelWeights.js';
 import { WeightAttributes } from '../../weights/weightAttribute.js';
 import type { SurfacePicker } from '../surface/surfacePick.js';
+import type { ViewportToolHost } from '../viewportToolHost.js';
 import { DEFAULT_BRUSH, Stroke, vertexNeighbours, type BrushSettings, type DabHits, type Neighbours } from './brush.js';
 import { PaintTool } from './paintTool.js';
 
 /** What the weight-paint room needs from the editor. */
-export interface PaintRoomHost {
-  readonly canvas: HTMLCanvasElement;
-  readonly camera: THREE.Camera;
-  readonly controls: OrbitControls;
-  ready(): boolean;
-  model(): SceneModel | null;
+export interface PaintRoomHost extends ViewportToolHost {
   /** The surface tool's BVH over the deformed mesh (built on first use) and the model's triangles. */
   picker(): SurfacePicker | null;
   triangles(): ModelTriangles | null;
-  gizmoWantsPointer(): boolean;
   /** Paint mode and the surface tool exclude each other. */
   leaveSurfaceTool(): void;
   surfaceMode(): boolean;

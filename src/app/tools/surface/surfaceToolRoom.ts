@@ -1,5 +1,4 @@
 import type * as THREE from 'three';
-import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { Lattice } from '../../../core/index.js';
 import { errorText } from '../../shared/errorText.js';
 import type { SceneModel } from '../../model/sceneModel.js';
@@ -12,20 +11,15 @@ import { VolumeReadout, type VolumeNumbers } from '../../volume/volumeReadout.js
 import { SurfacePicker } from './surfacePick.js';
 import { SurfaceTool, type SurfaceSettings } from './surfaceTool.js';
 import type { EditorEventHub } from '../../events/editorEvents.js';
+import type { ViewportToolHost } from '../viewportToolHost.js';
 
 /** Above this many vertices the BVH is built with a message first. */
 const BIG_MESH = 200_000;
 
 /** What the surface room needs from the editor. */
-export interface SurfaceRoomHost {
+export interface SurfaceRoomHost extends ViewportToolHost {
   readonly scene: THREE.Object3D;
-  readonly canvas: HTMLCanvasElement;
-  readonly camera: THREE.Camera;
-  readonly controls: OrbitControls;
-  ready(): boolean;
-  model(): SceneModel | null;
   lattice(): Lattice | null;
-  gizmoWantsPointer(): boolean;
   /** An edit (any drag) is running. */
   editing(): boolean;
   /** Deform what is pending now. */
