@@ -117,7 +117,12 @@ describe('the modal header stays off the selection', () => {
     for (const [n, target] of targets.entries()) {
       await page.mouse.move(target[0], target[1], { steps: 6 });
       await until(`(() => { const h = document.getElementById('modal-header'); return h && !h.hidden; })()`);
-      const point = await hook(page, 'controlPointToScreen', 21);
+      // the grab applies the last move on the next frame: give it a few frames before measuring
+      let point = await hook(page, 'controlPointToScreen', 21);
+      for (let f = 0; f < 40 && Math.hypot(point[0] - target[0], point[1] - target[1]) >= 3; f++) {
+        await page.waitForTimeout(50);
+        point = await hook(page, 'controlPointToScreen', 21);
+      }
       expect(Math.hypot(point[0] - target[0], point[1] - target[1]), 'the point follows the mouse').toBeLessThan(3);
       const header = await rectOf('#modal-header');
       const lineHeight = await page.locator('#modal-header').evaluate((el) => parseFloat(getComputedStyle(el).lineHeight));
